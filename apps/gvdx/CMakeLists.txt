@@ -1,0 +1,1 @@
+# the gvdx command line

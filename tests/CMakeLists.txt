@@ -1,0 +1,15 @@
+# One test executable per module; gvdx_add_test(NAME sources... [LIBS libs...]).
+function(gvdx_add_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE gvdx_core gvdx_io ${T_LIBS} GTest::gtest GTest::gtest_main gvdx_warnings)
+  target_compile_definitions(${name} PRIVATE GVDX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             GVDX_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module grid io gvd frontier tour explore sim viz bench cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

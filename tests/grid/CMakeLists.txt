@@ -1,0 +1,1 @@
+gvdx_add_test(grid_tests geometry_test.cpp)

@@ -1,0 +1,1 @@
+gvdx_add_test(io_tests config_test.cpp)

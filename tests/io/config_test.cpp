@@ -1,0 +1,94 @@
+#include "gvdx/io/config.h"
+
+#include <gtest/gtest.h>
+
+#include "gvdx/common/error.h"
+
+namespace gvdx {
+namespace {
+
+struct Inner {
+  double rate_hz = 15.0;
+  int beams = 811;
+  void visit(OptionVisitor& v) {
+    v.field("rate_hz", rate_hz, "scan rate", kPositive);
+    v.field("beams", beams, "beam count", {1, 100000});
+  }
+};
+
+struct Root final : Configurable {
+  Inner laser;
+  bool flag = false;
+  std::string mode = "a";
+  void visit(OptionVisitor& v) override {
+    v.section("laser", laser, "the laser");
+    v.field("flag", flag, "a flag");
+    v.field("mode", mode, "a mode", {"a", "b"});
+  }
+};
+
+TEST(Config, AppliesYamlValues) {
+  Root r;
+  applyConfigYaml(r, "laser:\n  rate_hz: 10\n  beams: 5\nflag: true\nmode: b\n", "test");
+  EXPECT_EQ(r.laser.rate_hz, 10.0);
+  EXPECT_EQ(r.laser.beams, 5);
+  EXPECT_TRUE(r.flag);
+  EXPECT_EQ(r.mode, "b");
+}
+
+TEST(Config, RejectsUnknownKeysNamingThem) {
+  Root r;
+  try {
+    applyConfigYaml(r, "laser:\n  rate: 10\n", "cfg.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("laser.rate"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cfg.yaml"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(applyConfigYaml(r, "nosuch: 1\n", "t"), InputError);
+  EXPECT_THROW(applyConfigSetting(r, "no.such.key=1"), InputError);
+}
+
+TEST(Config, RejectsWrongTypesBoundsAndChoices) {
+  Root r;
+  EXPECT_THROW(applyConfigYaml(r, "laser:\n  beams: 1.5\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "laser:\n  beams: 0\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "laser:\n  rate_hz: -1\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "laser:\n  rate_hz: .nan\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "laser:\n  rate_hz: [1, 2]\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "laser: 3\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "flag: maybe\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "mode: c\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "[1, 2]\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "a: [\n", "t"), InputError);
+  EXPECT_EQ(r.laser.beams, 811);  // nothing applied from rejected input
+}
+
+TEST(Config, SettingOverridesOneKey) {
+  Root r;
+  applyConfigSetting(r, "laser.beams=42");
+  EXPECT_EQ(r.laser.beams, 42);
+  applyConfigSetting(r, "flag=true");
+  EXPECT_TRUE(r.flag);
+  EXPECT_THROW(applyConfigSetting(r, "laser.beams"), InputError);
+  EXPECT_THROW(applyConfigSetting(r, "=3"), InputError);
+  EXPECT_THROW(applyConfigSetting(r, "laser..beams=3"), InputError);
+  EXPECT_THROW(applyConfigSetting(r, "laser.beams="), InputError);
+  EXPECT_THROW(applyConfigSetting(r, "laser=3"), InputError);
+}
+
+TEST(Config, YamlOutputRoundTrips) {
+  Root a;
+  a.laser.rate_hz = 7.25;
+  a.mode = "b";
+  std::string text = configToYaml(a);
+  Root b;
+  applyConfigYaml(b, text, "roundtrip");
+  EXPECT_EQ(b.laser.rate_hz, 7.25);
+  EXPECT_EQ(b.mode, "b");
+  EXPECT_EQ(configToJson(a), configToJson(b));
+  EXPECT_EQ(configToJson(a)["laser"]["beams"], 811);
+}
+
+}  // namespace
+}  // namespace gvdx
