@@ -1,0 +1,1 @@
+target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp registry.cpp)

@@ -1,0 +1,27 @@
+#pragma once
+// The exploration methods by name, and their options as one config section.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gvdx/explore/classic_frontier_explorer.h"
+#include "gvdx/explore/explorer.h"
+
+namespace gvdx {
+
+/// The `explorer` section of the configuration: one subsection per method.
+struct ExplorerConfig {
+  ClassicFrontierOptions nearest;
+  void visit(OptionVisitor& v);
+};
+
+/// The method names gvdx knows, in the order the paper lists them plus mexplore.
+const std::vector<std::string>& explorerNames();
+
+/// Throws InputError naming the known methods when method is unknown.
+std::unique_ptr<Explorer> makeExplorer(const std::string& method, const ExplorerConfig& config,
+                                       Footprint footprint, std::uint64_t seed);
+
+}  // namespace gvdx

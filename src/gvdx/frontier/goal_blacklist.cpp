@@ -1,0 +1,41 @@
+#include "gvdx/frontier/goal_blacklist.h"
+
+namespace gvdx {
+
+int GoalBlacklist::knownCellsAround(const OccupancyGrid& map, Point2 p) const {
+  const auto& g = map.geometry();
+  const Cell c = g.cellOf(p);
+  const int r = g.cellsCeil(radius_m_);
+  int known = 0;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      Cell n{c.x + dx, c.y + dy};
+      if (dx * dx + dy * dy <= r * r && g.contains(n) && !map.isUnknown(n)) ++known;
+    }
+  return known;
+}
+
+void GoalBlacklist::add(const OccupancyGrid& map, Point2 goal) {
+  for (Entry& e : entries_) {
+    if (distance(e.goal, goal) > radius_m_) continue;
+    e = {goal, knownCellsAround(map, goal), e.strikes + 1, true};
+    return;
+  }
+  entries_.push_back({goal, knownCellsAround(map, goal), 1, true});
+}
+
+bool GoalBlacklist::contains(const OccupancyGrid& map, Point2 p) {
+  bool hit = false;
+  for (Entry& e : entries_) {
+    if (!e.active) continue;
+    const bool permanent = e.strikes >= max_strikes_;
+    if (!permanent && knownCellsAround(map, e.goal) != e.known_cells) {
+      e.active = false;  // the map changed there: worth another try (strikes are kept)
+      continue;
+    }
+    hit = hit || distance(e.goal, p) <= radius_m_;
+  }
+  return hit;
+}
+
+}  // namespace gvdx

@@ -1,0 +1,60 @@
+#pragma once
+// Classic frontiers (Yamauchi 1997) found by a wavefront from the robot (Keidar and Kaminka's
+// WFD): free cells with an unknown 4-neighbour, reachable from the robot through known free
+// space, grouped 8-connected. Each frontier gets a goal: the cell nearest to it that the robot
+// can stand on (known free, clearance >= the inflation radius) and reach from its own cell.
+// Goals therefore never lie inside or beside a wall.
+
+#include <cstdint>
+#include <vector>
+
+#include "gvdx/common/options.h"
+#include "gvdx/grid/geometry.h"
+#include "gvdx/grid/occupancy_grid.h"
+
+namespace gvdx {
+
+/// The robot's footprint as the navigation sees it.
+struct Footprint {
+  double radius_m = 0.18;
+  double inflation_m = 0.25;  ///< radius + planner margin: the clearance a goal needs
+};
+
+struct FrontierOptions {
+  double min_size_m = 0.3;           ///< frontiers shorter than this (cells x resolution) are noise
+  double goal_search_radius_m = 1.0;  ///< how far from the frontier a standing cell may be
+  void visit(OptionVisitor& v);
+};
+
+struct Frontier {
+  std::vector<Cell> cells;
+  Cell goal;                    ///< where the robot should stand to observe it
+  Point2 goal_m;                ///< the same in world metres (cell centre)
+  Point2 centroid_m;            ///< mean of the cells
+  double min_distance_m = 0.0;  ///< Euclidean distance from the robot to the nearest cell
+  double size_m = 0.0;          ///< cell count x resolution, as explore_lite measures size
+};
+
+class WavefrontFrontierDetector {
+ public:
+  WavefrontFrontierDetector(Footprint footprint, FrontierOptions options)
+      : footprint_(footprint), options_(options) {}
+
+  /// All frontiers reachable from robot, each with a reachable goal.
+  std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot);
+
+  /// Whether cell is free and has an unknown 4-neighbour.
+  static bool isFrontierCell(const OccupancyGrid& map, Cell cell);
+
+ private:
+  void computeStanding(const OccupancyGrid& map);
+  bool findGoal(const OccupancyGrid& map, Frontier& frontier, std::int32_t stamp);
+
+  Footprint footprint_;
+  FrontierOptions options_;
+  std::vector<std::uint8_t> standing_;  // 1: reachable from the robot and safe to stand on
+  std::vector<std::int32_t> marks_;       // known-free and frontier-group flood marks
+  std::vector<std::int32_t> goal_marks_;  // goal searches, one stamp per frontier
+};
+
+}  // namespace gvdx

@@ -1,0 +1,1 @@
+target_sources(gvdx_core PRIVATE world.cpp laser.cpp mapper.cpp robot.cpp navigation.cpp simulation.cpp)

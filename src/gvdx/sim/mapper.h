@@ -1,0 +1,64 @@
+#pragma once
+// Log-odds occupancy mapping with an inverse sensor model, standing in for SLAM with perfect
+// localisation. Each scan updates each cell at most once (hits before misses, as Cartographer
+// does), so the dense beams near the robot do not count one observation many times, and a wall
+// cell grazed by a neighbouring beam is not erased.
+//
+// Log-odds are kept as integers in units of 0.01 so that updates are exact and deterministic;
+// the published map holds 100 (occupied), 0 (free) or -1 (unknown) by the two thresholds.
+
+#include <cstdint>
+#include <vector>
+
+#include "gvdx/common/options.h"
+#include "gvdx/grid/occupancy_grid.h"
+#include "gvdx/sim/laser.h"
+
+namespace gvdx {
+
+struct MapperOptions {
+  double hit_logodds = 0.85;    // p = 0.7 per hit, as OctoMap
+  double miss_logodds = -0.4;   // p = 0.4 per miss, as OctoMap
+  double min_logodds = -2.0;    // clamp, so cells can change their mind
+  double max_logodds = 3.5;
+  double occupied_prob = 0.65;  // published occupied at or above (map_server's default)
+  double free_prob = 0.35;      // published free at or below: two misses, a cell seen twice
+  void visit(OptionVisitor& v);
+};
+
+/// What one scan changed in the published map.
+struct MapUpdate {
+  CellBox box;                          ///< bounding box of published changes
+  std::vector<std::size_t> changed;     ///< cells whose published value changed
+  std::vector<std::int8_t> previous;    ///< their values before this scan
+  std::vector<std::size_t> newly_occupied;  ///< the subset that became occupied
+};
+
+class LogOddsMapper {
+ public:
+  LogOddsMapper(const GridGeometry& geometry, MapperOptions options);
+
+  /// Integrates a scan taken at sensor_pose; returns what changed.
+  const MapUpdate& integrate(Pose2 sensor_pose, const LaserScan& scan);
+
+  const OccupancyGrid& map() const { return map_; }
+  /// Sum over cells of the binary entropy of the occupancy probability [bits].
+  double entropyBits() const { return double(entropy_millibits_) / 1000.0; }
+  /// Occupancy probability of a cell.
+  double probability(Cell c) const;
+
+ private:
+  void update(std::size_t index, int delta);
+
+  MapperOptions options_;
+  OccupancyGrid map_;
+  std::vector<std::int16_t> logodds_;   // units of 0.01
+  std::vector<std::uint32_t> stamp_;    // the scan that last updated a cell
+  std::uint32_t scan_id_ = 0;
+  int hit_, miss_, lo_, hi_, occ_thresh_, free_thresh_;
+  std::vector<std::int64_t> entropy_table_;  // millibits by log-odds - lo_
+  std::int64_t entropy_millibits_ = 0;
+  MapUpdate update_;
+};
+
+}  // namespace gvdx

@@ -1,0 +1,281 @@
+#include "gvdx/sim/navigation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+
+#include "gvdx/grid/distance_transform.h"
+#include "gvdx/grid/footprint.h"
+
+namespace gvdx {
+
+void NavOptions::visit(OptionVisitor& v) {
+  v.field("planner", planner, "global planner", {"astar", "dijkstra"});
+  v.field("inflation_margin_m", inflation_margin_m,
+          "added to the robot radius: closer to an obstacle is lethal [m]", kNonNegative);
+  v.field("cost_decay_m", cost_decay_m, "extra cost fades to zero over this distance [m]",
+          kNonNegative);
+  v.field("cost_weight", cost_weight, "extra cost factor at the inflation edge", kNonNegative);
+  v.field("goal_tolerance_m", goal_tolerance_m, "a goal this close counts as reached [m]",
+          kPositive);
+  v.field("lookahead_m", lookahead_m, "path follower lookahead [m]", kPositive);
+  v.field("rotate_in_place_rad", rotate_in_place_rad, "turn on the spot above this heading error",
+          {0.05, 3.2});
+  v.field("yaw_tolerance_rad", yaw_tolerance_rad, "goal heading reached within this [rad]",
+          {0.01, 3.2});
+  v.field("heading_gain", heading_gain, "turn rate per radian of heading error", kPositive);
+  v.field("progress_timeout_s", progress_timeout_s, "fail a goal after this long without progress",
+          kPositive);
+  v.field("progress_min_m", progress_min_m, "getting this much closer counts as progress",
+          kPositive);
+}
+
+// ---------------------------------------------------------------------------------------------
+// GridPlanner
+
+void GridPlanner::setMap(const OccupancyGrid& map) {
+  geometry_ = map.geometry();
+  std::vector<std::uint8_t> occupied(geometry_.cellCount());
+  for (std::size_t i = 0; i < occupied.size(); ++i) occupied[i] = map[i] >= 65;
+  clearance2_ = squaredDistanceTransform(geometry_, occupied);
+  if (g_.size() != geometry_.cellCount()) {
+    g_.assign(geometry_.cellCount(), 0.0f);
+    parent_.assign(geometry_.cellCount(), -1);
+    visited_.assign(geometry_.cellCount(), 0);
+    search_id_ = 0;
+  }
+}
+
+bool GridPlanner::passable(Cell c) const {
+  if (!geometry_.contains(c)) return false;
+  const double r = options_.inflationRadius(robot_) / geometry_.resolution();
+  return clearance2_[geometry_.index(c)] >= r * r;
+}
+
+std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal_m,
+                                                     double tolerance_m) {
+  const GridGeometry& g = geometry_;
+  const Cell start = g.cellOf(start_m);
+  const Cell goal = g.cellOf(goal_m);
+  if (!g.contains(start) || !g.contains(goal)) return std::nullopt;
+  const double res = g.resolution();
+  const double inflation = options_.inflationRadius(robot_) / res;
+  const double decay = std::max(options_.cost_decay_m / res, 1e-9);
+  const double robot_r = robot_.radius_m / res;
+  const double escape2 = std::pow(2.0 * inflation, 2.0);
+  const double tol = tolerance_m / res;
+  const bool astar = options_.planner == "astar";
+
+  // Near the start the robot may already sit inside the inflation: let it out through cells
+  // whose centre is at least one radius from any obstacle.
+  auto cellCost = [&](Cell c) -> double {  // < 0: impassable
+    const double d2 = clearance2_[g.index(c)];
+    if (d2 >= inflation * inflation) {
+      const double d = std::sqrt(d2);
+      return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
+    }
+    if (squaredNorm(c - start) <= escape2 && d2 >= robot_r * robot_r)
+      return 1.0 + options_.cost_weight;
+    return c == start ? 1.0 + options_.cost_weight : -1.0;
+  };
+  auto heuristic = [&](Cell c) {
+    if (!astar) return 0.0;
+    const double dx = std::abs(c.x - goal.x), dy = std::abs(c.y - goal.y);
+    const double octile = std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
+    return std::max(0.0, octile - tol);
+  };
+  auto inGoal = [&](Cell c) {
+    const double dx = (c.x + 0.5) - (goal_m.x - g.origin().x) / res;
+    const double dy = (c.y + 0.5) - (goal_m.y - g.origin().y) / res;
+    return dx * dx + dy * dy <= tol * tol && clearance2_[g.index(c)] >= inflation * inflation;
+  };
+
+  if (++search_id_ == 0) {
+    std::fill(visited_.begin(), visited_.end(), 0);
+    search_id_ = 1;
+  }
+  using Item = std::pair<double, std::int32_t>;  // f, index
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  const auto s = std::int32_t(g.index(start));
+  g_[std::size_t(s)] = 0.0f;
+  parent_[std::size_t(s)] = -1;
+  visited_[std::size_t(s)] = search_id_;
+  open.emplace(heuristic(start), s);
+  std::int32_t reached = -1;
+  static constexpr Cell kSteps[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                     {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+  while (!open.empty()) {
+    auto [f, i] = open.top();
+    open.pop();
+    const Cell c = g.cellAt(std::size_t(i));
+    if (f - heuristic(c) > g_[std::size_t(i)] + 1e-4) continue;  // stale entry
+    if (inGoal(c)) {
+      reached = i;
+      break;
+    }
+    for (int k = 0; k < 8; ++k) {
+      const Cell n = c + kSteps[k];
+      if (!g.contains(n)) continue;
+      const double cost = cellCost(n);
+      if (cost < 0.0) continue;
+      if (k >= 4 && (cellCost({c.x + kSteps[k].x, c.y}) < 0.0 || cellCost({c.x, c.y + kSteps[k].y}) < 0.0))
+        continue;  // no cutting corners past impassable cells
+      const double step = (k < 4 ? 1.0 : std::numbers::sqrt2) * cost;
+      const auto ni = std::size_t(g.index(n));
+      const double gn = g_[std::size_t(i)] + step;
+      if (visited_[ni] == search_id_ && g_[ni] <= gn) continue;
+      visited_[ni] = search_id_;
+      g_[ni] = float(gn);
+      parent_[ni] = i;
+      open.emplace(gn + heuristic(n), std::int32_t(ni));
+    }
+  }
+  if (reached < 0) return std::nullopt;
+  std::vector<Point2> path;
+  for (std::int32_t i = reached; i >= 0; i = parent_[std::size_t(i)])
+    path.push_back(g.centerOf(g.cellAt(std::size_t(i))));
+  std::reverse(path.begin(), path.end());
+  path.front() = start_m;
+  return path;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Navigator
+
+Navigator::Navigator(NavOptions options, RobotOptions robot)
+    : options_(options), robot_(robot), planner_(options, robot) {}
+
+void Navigator::cancel() {
+  markPath(false);
+  path_.clear();
+  goal_.reset();
+  state_ = NavState::kIdle;
+}
+
+void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyGrid& map,
+                        Pose2 pose, double time_s) {
+  cancel();
+  goal_ = goal;
+  goal_yaw_ = yaw;
+  arrived_ = false;
+  state_ = NavState::kActive;
+  last_progress_time_s_ = time_s;
+  best_remaining_m_ = std::numeric_limits<double>::infinity();
+  if (!replan(map, pose)) state_ = NavState::kFailed;
+}
+
+bool Navigator::replan(const OccupancyGrid& map, Pose2 pose) {
+  markPath(false);
+  ++plans_;
+  planner_.setMap(map);
+  auto path = planner_.plan(pose.position(), *goal_, options_.goal_tolerance_m);
+  replan_needed_ = false;
+  if (!path) {
+    path_.clear();
+    return false;
+  }
+  path_ = std::move(*path);
+  progress_ = 0;
+  markPath(true);
+  return true;
+}
+
+// Stamps (or clears) every cell within the inflation radius of the path with the index of the
+// last path point near it, so a newly occupied cell tells at once whether it blocks what is left.
+void Navigator::markPath(bool on) {
+  if (path_.empty()) return;
+  const GridGeometry& g = planner_.geometry();
+  if (!(marked_geometry_ == g) || path_mark_.size() != g.cellCount()) {
+    path_mark_.assign(g.cellCount(), 0);
+    marked_geometry_ = g;
+  }
+  const int r = g.cellsCeil(options_.inflationRadius(robot_));
+  for (std::size_t k = 0; k < path_.size(); ++k) {
+    const Cell c = g.cellOf(path_[k]);
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        if (dx * dx + dy * dy > r * r || !g.contains(n)) continue;
+        auto& m = path_mark_[g.index(n)];
+        m = on ? std::max(m, std::int32_t(k + 1)) : 0;
+      }
+  }
+}
+
+void Navigator::onMapUpdate(const MapUpdate& update) {
+  if (state_ != NavState::kActive || path_.empty()) return;
+  for (std::size_t i : update.newly_occupied)
+    if (i < path_mark_.size() && path_mark_[i] > std::int32_t(progress_)) {
+      replan_needed_ = true;
+      return;
+    }
+}
+
+bool Navigator::knownCollision(const OccupancyGrid& map, Point2 p) const {
+  const GridGeometry& g = map.geometry();
+  return discOverlaps(g, p, robot_.radius_m,
+                      [&](Cell c) { return g.contains(c) && map.at(c) >= 65; });
+}
+
+Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, double dt_s) {
+  if (state_ != NavState::kActive) return {};
+  const Point2 here = pose.position();
+  if (arrived_ || distance(here, *goal_) <= options_.goal_tolerance_m) {
+    if (!arrived_) markPath(false);
+    arrived_ = true;
+    const double error = goal_yaw_ ? wrapAngle(*goal_yaw_ - pose.yaw) : 0.0;
+    if (std::abs(error) <= options_.yaw_tolerance_rad) {
+      state_ = NavState::kReached;
+      return {};
+    }
+    const double w = std::clamp(options_.heading_gain * error, -robot_.max_angular_rps,
+                                robot_.max_angular_rps);
+    return {0.0, std::copysign(std::max(std::abs(w), 0.3), error)};
+  }
+  if ((replan_needed_ || path_.empty()) && !replan(map, pose)) {
+    state_ = NavState::kFailed;
+    return {};
+  }
+  // Progress along the path: the nearest point among the next few.
+  const std::size_t window = std::min(path_.size(), progress_ + 20);
+  for (std::size_t k = progress_ + 1; k < window; ++k)
+    if (distance(path_[k], here) < distance(path_[progress_], here)) progress_ = k;
+  double remaining = distance(here, path_[std::min(progress_ + 1, path_.size() - 1)]);
+  for (std::size_t k = progress_ + 1; k + 1 < path_.size(); ++k)
+    remaining += distance(path_[k], path_[k + 1]);
+  if (remaining < best_remaining_m_ - options_.progress_min_m) {
+    best_remaining_m_ = remaining;
+    last_progress_time_s_ = time_s;
+  } else if (time_s - last_progress_time_s_ > options_.progress_timeout_s) {
+    markPath(false);
+    state_ = NavState::kFailed;
+    return {};
+  }
+
+  // Pure pursuit towards the first path point at least lookahead away.
+  std::size_t target = progress_;
+  while (target + 1 < path_.size() && distance(path_[target], here) < options_.lookahead_m)
+    ++target;
+  const Point2 to = path_[target] - here;
+  const double error = wrapAngle(std::atan2(to.y, to.x) - pose.yaw);
+  Twist cmd;
+  cmd.angular_rps =
+      std::clamp(options_.heading_gain * error, -robot_.max_angular_rps, robot_.max_angular_rps);
+  if (std::abs(error) < options_.rotate_in_place_rad) {
+    const double slow_down = 1.0 - std::abs(error) / options_.rotate_in_place_rad;
+    const double goal_dist = distance(here, *goal_);
+    cmd.linear_mps = robot_.max_linear_mps * std::min(1.0, 0.3 + 0.7 * slow_down);
+    cmd.linear_mps = std::min(cmd.linear_mps, std::max(0.05, goal_dist));
+  }
+  // Never drive into a known obstacle: stop, turn if asked, and plan again.
+  if (cmd.linear_mps > 0.0 &&
+      knownCollision(map, integrateUnicycle(pose, cmd, dt_s, robot_).position())) {
+    cmd.linear_mps = 0.0;
+    replan_needed_ = true;
+  }
+  return cmd;
+}
+
+}  // namespace gvdx

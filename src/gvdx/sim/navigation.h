@@ -1,0 +1,105 @@
+#pragma once
+// Navigation standing in for move_base: a global grid planner on the current map inflated by
+// the robot radius plus a margin (unknown cells traversable, as move_base with allow_unknown),
+// a path follower within the robot's limits, replanning when newly seen obstacles block the
+// path, and goal outcomes: reached within a tolerance, or failed when no path exists or no
+// progress is made for a while.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gvdx/common/options.h"
+#include "gvdx/grid/occupancy_grid.h"
+#include "gvdx/sim/mapper.h"
+#include "gvdx/sim/robot.h"
+
+namespace gvdx {
+
+struct NavOptions {
+  std::string planner = "astar";       ///< astar | dijkstra
+  double inflation_margin_m = 0.1;     ///< added to the robot radius for the lethal zone
+  double cost_decay_m = 0.5;           ///< beyond the inflation, extra cost fades over this
+  double cost_weight = 3.0;            ///< extra cost per metre right at the inflation edge
+  double goal_tolerance_m = 0.3;
+  double lookahead_m = 0.35;
+  double rotate_in_place_rad = 0.7;    ///< heading errors above this turn on the spot
+  double yaw_tolerance_rad = 0.2;      ///< goal heading reached within this
+  double heading_gain = 2.5;           ///< turn rate per radian of heading error
+  double progress_timeout_s = 20.0;    ///< fail a goal after this long without progress
+  double progress_min_m = 0.1;         ///< how much closer counts as progress
+  void visit(OptionVisitor& v);
+  double inflationRadius(const RobotOptions& robot) const {
+    return robot.radius_m + inflation_margin_m;
+  }
+};
+
+/// A* or Dijkstra on an 8-connected grid with an inflation cost.
+class GridPlanner {
+ public:
+  GridPlanner(NavOptions options, RobotOptions robot) : options_(options), robot_(robot) {}
+  /// Recomputes obstacle clearance from the map; call when the map changed before plan().
+  void setMap(const OccupancyGrid& map);
+  /// A path (world points, start first) from start to any passable cell within tolerance of
+  /// goal, or nothing if there is none.
+  std::optional<std::vector<Point2>> plan(Point2 start, Point2 goal, double tolerance_m);
+  /// Whether the robot may stand at cell c (clearance >= the inflation radius).
+  bool passable(Cell c) const;
+  const GridGeometry& geometry() const { return geometry_; }
+
+ private:
+  NavOptions options_;
+  RobotOptions robot_;
+  GridGeometry geometry_;
+  std::vector<float> clearance2_;  // squared distance to the nearest occupied cell [cells^2]
+  std::vector<float> g_;
+  std::vector<std::int32_t> parent_;
+  std::vector<std::uint32_t> visited_;
+  std::uint32_t search_id_ = 0;
+};
+
+enum class NavState { kIdle, kActive, kReached, kFailed };
+
+class Navigator {
+ public:
+  Navigator(NavOptions options, RobotOptions robot);
+
+  /// Plans to goal on map; the state becomes kActive, or kFailed if there is no path. With a
+  /// yaw, the robot turns to it on arrival before the goal counts as reached.
+  void setGoal(Point2 goal, std::optional<double> yaw, const OccupancyGrid& map, Pose2 pose,
+               double time_s);
+  void cancel();
+  /// Called after each map update: replans if newly occupied cells block the remaining path.
+  void onMapUpdate(const MapUpdate& update);
+  /// The velocity command for the next dt; detects arrival and lack of progress.
+  Twist step(const OccupancyGrid& map, Pose2 pose, double time_s, double dt_s);
+
+  NavState state() const { return state_; }
+  std::optional<Point2> goal() const { return goal_; }
+  const std::vector<Point2>& path() const { return path_; }
+  int plans() const { return plans_; }
+
+ private:
+  bool replan(const OccupancyGrid& map, Pose2 pose);
+  void markPath(bool on);
+  bool knownCollision(const OccupancyGrid& map, Point2 p) const;
+
+  NavOptions options_;
+  RobotOptions robot_;
+  GridPlanner planner_;
+  NavState state_ = NavState::kIdle;
+  std::optional<Point2> goal_;
+  std::optional<double> goal_yaw_;
+  bool arrived_ = false;  // at the goal position, turning to goal_yaw_
+  std::vector<Point2> path_;
+  std::size_t progress_ = 0;          // index of the path point the robot is at
+  std::vector<std::int32_t> path_mark_;  // path point index + 1 for cells near the path
+  GridGeometry marked_geometry_;
+  bool replan_needed_ = false;
+  double best_remaining_m_ = 0.0;
+  double last_progress_time_s_ = 0.0;
+  int plans_ = 0;
+};
+
+}  // namespace gvdx

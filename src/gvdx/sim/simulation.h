@@ -1,0 +1,104 @@
+#pragma once
+// The exploration loop of DESIGN.md section 1: drive, sense, map, let the explorer decide, until
+// it says finished, the time cap, or no progress for too long (stuck). Fixed dt, seeded noise.
+// Coverage is measured against the ground truth, whatever the explorer believes.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gvdx/common/options.h"
+#include "gvdx/common/profiler.h"
+#include "gvdx/explore/explorer.h"
+#include "gvdx/explore/registry.h"
+#include "gvdx/sim/laser.h"
+#include "gvdx/sim/mapper.h"
+#include "gvdx/sim/navigation.h"
+#include "gvdx/sim/robot.h"
+#include "gvdx/sim/world.h"
+
+namespace gvdx {
+
+struct SimOptions {
+  double dt_s = 1.0 / 30.0;         ///< integration step; the laser fires every round(1/(rate dt))
+  double max_time_s = 3600.0;       ///< time cap
+  double stuck_time_s = 300.0;      ///< stuck when no cell became known for this long
+  double curve_period_s = 1.0;      ///< curves.csv sampling
+  double warmup_s = 0.5;            ///< the robot stands and scans this long before deciding
+  void visit(OptionVisitor& v);
+};
+
+/// The whole configuration tree (`gvdx config`).
+struct RunConfig final : Configurable {
+  RobotOptions robot;
+  LaserOptions laser;
+  MapperOptions mapper;
+  NavOptions nav;
+  SimOptions sim;
+  ExplorerConfig explorer;
+  void visit(OptionVisitor& v) override;
+  Footprint footprint() const { return {robot.radius_m, nav.inflationRadius(robot)}; }
+};
+
+struct CurveSample {
+  double t_s, coverage, entropy_bits, path_m;
+};
+
+struct RunResult {
+  std::string termination;  ///< finished | timeout | stuck | error
+  double time_s = 0.0, motion_time_s = 0.0, path_m = 0.0, coverage = 0.0;
+  std::optional<double> t90_s, t95_s, t99_s;
+  int decisions = 0, goals_failed = 0, goals_reached = 0, collisions = 0, plans = 0;
+  double wall_s = 0.0;
+  std::map<std::string, int> strategies;  ///< decisions per strategy
+  Profiler profile;
+  std::vector<CurveSample> curves;
+  std::vector<Pose2> trajectory;  ///< sampled every step the robot moved noticeably
+  std::vector<Point2> goals;
+  std::string error;
+};
+
+struct RunSpec {
+  std::string method = "gvd";
+  Pose2 start;
+  std::uint64_t seed = 1;
+  bool deterministic = false;
+};
+
+class Simulation {
+ public:
+  /// Throws InputError if the start pose is outside the map, in or too close to an obstacle.
+  Simulation(const OccupancyGrid& truth, const RunConfig& config, const RunSpec& spec);
+  ~Simulation();
+
+  /// Runs to termination. progress (optional) gets the simulated time now and then.
+  RunResult run(const std::function<void(double)>& progress = {});
+
+  const LogOddsMapper& mapper() const { return mapper_; }
+  const Explorer& explorer() const { return *explorer_; }
+  const World& world() const { return world_; }
+
+ private:
+  void scanAndMap(double time_s, RunResult& result);
+  double coverage() const;
+
+  RunConfig config_;
+  RunSpec spec_;
+  World world_;
+  Laser laser_;
+  LogOddsMapper mapper_;
+  Navigator nav_;
+  std::unique_ptr<Explorer> explorer_;
+  std::mt19937_64 rng_;
+  Pose2 pose_;
+  LaserScan scan_;
+  std::size_t covered_ = 0;
+  std::size_t known_ = 0;
+  bool explorer_asked_ = false;
+};
+
+}  // namespace gvdx

@@ -1,0 +1,56 @@
+#include "gvdx/sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "gvdx/grid/distance_transform.h"
+#include "gvdx/grid/footprint.h"
+
+namespace gvdx {
+
+World::World(const OccupancyGrid& truth) : geometry_(truth.geometry()) {
+  blocked_.resize(geometry_.cellCount());
+  for (std::size_t i = 0; i < blocked_.size(); ++i)
+    blocked_[i] = !truth.isFree(geometry_.cellAt(i));
+  clearance_ = squaredDistanceTransform(geometry_, blocked_);
+  // The map edge blocks too: clearance never exceeds the distance to it.
+  for (int y = 0; y < geometry_.height(); ++y)
+    for (int x = 0; x < geometry_.width(); ++x) {
+      float edge = float(std::min({x + 1, y + 1, geometry_.width() - x, geometry_.height() - y}));
+      float& d = clearance_[geometry_.index({x, y})];
+      d = std::min(std::sqrt(d), edge);
+    }
+  coverage_mask_.assign(geometry_.cellCount(), 0);
+}
+
+bool World::discCollides(Point2 centre_m, double radius_m) const {
+  const Cell c = geometry_.cellOf(centre_m);
+  // Far from everything: a cell centre is within sqrt(2)/2 cells of any point in its cell.
+  if (!blocked(c) && clearanceCells(c) > radius_m / geometry_.resolution() + 1.5) return false;
+  return discOverlaps(geometry_, centre_m, radius_m, [&](Cell n) { return blocked(n); });
+}
+
+std::size_t World::setCoverageStart(Point2 start_m) {
+  std::fill(coverage_mask_.begin(), coverage_mask_.end(), 0);
+  coverage_cells_ = 0;
+  const Cell start = geometry_.cellOf(start_m);
+  if (blocked(start)) return 0;
+  std::deque<Cell> queue{start};
+  coverage_mask_[geometry_.index(start)] = 1;
+  while (!queue.empty()) {
+    Cell c = queue.front();
+    queue.pop_front();
+    ++coverage_cells_;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        Cell n{c.x + dx, c.y + dy};
+        if (blocked(n) || coverage_mask_[geometry_.index(n)]) continue;
+        coverage_mask_[geometry_.index(n)] = 1;
+        queue.push_back(n);
+      }
+  }
+  return coverage_cells_;
+}
+
+}  // namespace gvdx
