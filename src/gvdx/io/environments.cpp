@@ -1,0 +1,162 @@
+#include "gvdx/io/environments.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "gvdx/common/error.h"
+
+#ifndef GVDX_DEFAULT_MAPS_DIR
+#define GVDX_DEFAULT_MAPS_DIR "maps"
+#endif
+
+namespace gvdx {
+namespace {
+
+namespace fs = std::filesystem;
+
+class EntryReader {
+ public:
+  EntryReader(std::string_view source, std::size_t index) : source_(source), index_(index) {}
+
+  void setName(const std::string& name) { name_ = name; }
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    std::string where = std::string(source_) + ": entry " + std::to_string(index_ + 1);
+    if (!name_.empty()) where += " (" + name_ + ")";
+    throw InputError(where + ": " + problem);
+  }
+
+  YAML::Node require(const YAML::Node& entry, const char* key) const {
+    YAML::Node n = entry[key];
+    if (!n.IsDefined() || n.IsNull()) fail(std::string("missing key '") + key + "'");
+    return n;
+  }
+
+  std::string string(const YAML::Node& entry, const char* key) const {
+    YAML::Node n = require(entry, key);
+    if (!n.IsScalar() || n.Scalar().empty())
+      fail(std::string("'") + key + "' must be a non-empty string");
+    return n.Scalar();
+  }
+
+  std::vector<double> numbers(const YAML::Node& entry, const char* key, std::size_t count,
+                              const char* what) const {
+    YAML::Node n = require(entry, key);
+    if (!n.IsSequence() || n.size() != count)
+      fail(std::string("'") + key + "' must be a list of " + std::to_string(count) + " numbers " +
+           what);
+    std::vector<double> out;
+    for (const auto& item : n) {
+      double v = 0.0;
+      if (!item.IsScalar()) fail(std::string("'") + key + "' must hold numbers " + what);
+      try {
+        v = item.as<double>();
+      } catch (const YAML::Exception&) {
+        fail(std::string("'") + key + "' holds '" + item.Scalar() + "', not a number");
+      }
+      if (!std::isfinite(v))
+        fail(std::string("'") + key + "' holds '" + item.Scalar() + "', not a finite number");
+      out.push_back(v);
+    }
+    return out;
+  }
+
+ private:
+  std::string_view source_;
+  std::size_t index_;
+  std::string name_;
+};
+
+const std::set<std::string>& knownKeys() {
+  static const std::set<std::string> keys{"name", "map", "start", "size", "description"};
+  return keys;
+}
+
+}  // namespace
+
+std::vector<EnvironmentInfo> parseEnvironmentList(const std::string& yaml_text,
+                                                  std::string_view source,
+                                                  const std::string& maps_dir) {
+  const std::string src(source);
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(src + ": not valid YAML: " + e.what());
+  }
+  if (!doc.IsSequence())
+    throw InputError(src + ": must be a list of environments (- {name: ..., map: ..., ...})");
+  if (doc.size() == 0) throw InputError(src + ": the list of environments is empty");
+
+  std::error_code ec;
+  fs::path base = fs::absolute(fs::path(maps_dir.empty() ? "." : maps_dir), ec);
+  if (ec) base = fs::path(maps_dir);
+
+  std::vector<EnvironmentInfo> envs;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < doc.size(); ++i) {
+    const YAML::Node entry = doc[i];
+    EntryReader r(source, i);
+    if (!entry.IsMap()) r.fail("must be a mapping {name: ..., map: ..., start: ..., size: ...}");
+    EnvironmentInfo info;
+    info.name = r.string(entry, "name");
+    r.setName(info.name);
+    for (const auto& kv : entry) {
+      std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (!knownKeys().count(key))
+        r.fail("unknown key '" + key + "' (known: description, map, name, size, start)");
+    }
+    if (!names.insert(info.name).second) r.fail("duplicate name '" + info.name + "'");
+    const std::string map = r.string(entry, "map");
+    const auto start = r.numbers(entry, "start", 3, "[x, y, yaw]");
+    info.start = {start[0], start[1], start[2]};
+    const auto size = r.numbers(entry, "size", 2, "[width, height] in metres");
+    if (size[0] <= 0.0 || size[1] <= 0.0) r.fail("'size' must be positive");
+    info.width_m = size[0];
+    info.height_m = size[1];
+    if (entry["description"].IsDefined()) {
+      if (!entry["description"].IsScalar()) r.fail("'description' must be a string");
+      info.description = entry["description"].Scalar();
+    }
+    fs::path map_path(map);
+    if (map_path.is_relative()) map_path = base / map_path;
+    info.map_file = map_path.lexically_normal().string();
+    if (!fs::is_regular_file(map_path, ec))
+      r.fail("map file '" + info.map_file + "' does not exist");
+    envs.push_back(std::move(info));
+  }
+  return envs;
+}
+
+std::vector<EnvironmentInfo> loadEnvironmentList(const std::string& maps_dir) {
+  const std::string path = (fs::path(maps_dir) / "envs.yaml").string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the list of environments");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the list of environments");
+  return parseEnvironmentList(text.str(), path, maps_dir);
+}
+
+const EnvironmentInfo& findEnvironment(const std::vector<EnvironmentInfo>& envs,
+                                       std::string_view name) {
+  for (const auto& e : envs)
+    if (e.name == name) return e;
+  std::string known;
+  for (const auto& e : envs) known += (known.empty() ? "" : ", ") + e.name;
+  throw InputError("unknown environment '" + std::string(name) +
+                   "' (known: " + (known.empty() ? std::string("none") : known) + ")");
+}
+
+std::string defaultMapsDirectory() {
+  if (const char* env = std::getenv("GVDX_MAPS_DIR"); env && *env) return env;
+  return GVDX_DEFAULT_MAPS_DIR;
+}
+
+}  // namespace gvdx

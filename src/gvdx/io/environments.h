@@ -1,0 +1,45 @@
+#pragma once
+// The registry of built-in environments: maps/envs.yaml (written by maps/generate_envs.py) lists
+// each environment's name, map_server YAML, default start pose, size and a one-line description.
+// The first entry is the default environment.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gvdx/grid/geometry.h"
+
+namespace gvdx {
+
+struct EnvironmentInfo {
+  std::string name;         ///< e.g. "env-1"
+  std::string map_file;     ///< absolute path of the map_server YAML
+  std::string description;  ///< one line
+  Pose2 start;              ///< default start pose (world metres, radians)
+  double width_m = 0.0;     ///< map width as listed in envs.yaml
+  double height_m = 0.0;    ///< map height as listed in envs.yaml
+};
+
+/// Reads MAPS_DIR/envs.yaml. Entries look like
+///   - {name: env-1, map: env-1.yaml, start: [x, y, yaw], size: [w, h], description: "..."}
+/// `map` is relative to MAPS_DIR unless absolute. Throws InputError naming the file and the entry
+/// for a missing or unreadable file, invalid YAML, an empty list, a missing, unknown or mistyped
+/// key, a non-finite start, a non-positive size, a duplicate name or a map file that does not
+/// exist.
+std::vector<EnvironmentInfo> loadEnvironmentList(const std::string& maps_dir);
+
+/// As loadEnvironmentList, from YAML text; `source` names the text in messages and map paths are
+/// resolved against maps_dir.
+std::vector<EnvironmentInfo> parseEnvironmentList(const std::string& yaml_text,
+                                                  std::string_view source,
+                                                  const std::string& maps_dir);
+
+/// The environment called `name`; throws InputError listing the known names when there is none.
+const EnvironmentInfo& findEnvironment(const std::vector<EnvironmentInfo>& envs,
+                                       std::string_view name);
+
+/// Where the built-in maps live: $GVDX_MAPS_DIR when set and non-empty, else the source tree's
+/// maps/ directory as configured at build time.
+std::string defaultMapsDirectory();
+
+}  // namespace gvdx
