@@ -252,7 +252,7 @@ def env6():
     # outside the building: the north-west notch
     e.fill(0.0, 22.0, 10.0, 30.0, UNKNOWN)
     e.block(0.0, 0.0, 30.0, 0.2)
-    e.block(0.0, 29.8, 30.0, 30.0)
+    e.block(10.0, 29.8, 30.0, 30.0)
     e.block(0.0, 0.0, 0.2, 22.2)
     e.block(29.8, 0.0, 30.0, 30.0)
     e.block(0.0, 22.0, 10.2, 22.2)
