@@ -116,7 +116,7 @@ def env1():
     e = Env("env-1", 10.0, 10.0, (2.0, 2.0, 0.7854),
             "Two rooms joined by a wide opening, a little furniture (simple)",
             "A 10 x 10 m flat: a living room (west) and a bedroom (east) separated by a wall "
-            "with a 3 m opening at its north end; a sofa, a table and a bed.")
+            "with a 3.2 m opening at its north end; a sofa, a table, a wardrobe and a bed.")
     e.outer()
     e.vwall(5.4, 0.2, 6.6)  # partition; opening y in [6.6, 9.8]
     e.block(0.2, 7.4, 0.9, 9.8)  # sofa in the north-west corner
@@ -170,7 +170,7 @@ def env4():
             "Compact multi-branch floor: lobby, two corridors, a pillared hall, five rooms, "
             "loops and dead ends",
             "A lobby (SW) opens to a south corridor and a central north-south corridor; rooms "
-            "branch off both; a pillared hall links the two corridors (a loop) and leads to a "
+            "branch off both (one also opens to the lobby); a pillared hall links the two corridors (a loop) and leads to a "
             "north-east room with a closet; the north-west room is a dead end.")
     e.outer()
     # west column x in [0.2, 3.0]: lobby (y < 3.8), room W2 (4.0..6.8), room W3 (7.0..9.8)
