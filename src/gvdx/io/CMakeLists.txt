@@ -1,3 +1,3 @@
-target_sources(gvdx_io PRIVATE config.cpp environments.cpp)
+target_sources(gvdx_io PRIVATE config.cpp environments.cpp run_record.cpp)
 # Where defaultMapsDirectory() finds the built-in environments (overridable by $GVDX_MAPS_DIR).
 target_compile_definitions(gvdx_io PRIVATE GVDX_DEFAULT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")

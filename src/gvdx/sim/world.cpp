@@ -6,6 +6,7 @@
 
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
+#include "gvdx/common/error.h"
 
 namespace gvdx {
 
@@ -51,6 +52,25 @@ std::size_t World::setCoverageStart(Point2 start_m) {
       }
   }
   return coverage_cells_;
+}
+
+}  // namespace gvdx
+
+namespace gvdx {
+
+Pose2 largestClearancePose(const OccupancyGrid& truth) {
+  const World world(truth);
+  const GridGeometry& g = truth.geometry();
+  std::size_t best = g.cellCount();
+  for (std::size_t i = 0; i < g.cellCount(); ++i) {
+    const Cell c = g.cellAt(i);
+    if (!world.blocked(c) && (best == g.cellCount() || world.clearanceCells(c) >
+                                                          world.clearanceCells(g.cellAt(best))))
+      best = i;
+  }
+  if (best == g.cellCount()) throw InputError("the map has no free cell to start from");
+  const Point2 p = g.centerOf(g.cellAt(best));
+  return {p.x, p.y, 0.0};
 }
 
 }  // namespace gvdx

@@ -1,0 +1,35 @@
+// The gvdx command line: a thin front end over the gvdx libraries.
+
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "gvdx/common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"gvdx: GVD-based autonomous exploration, simulator and benchmarks"};
+  app.require_subcommand(1);
+  gvdx::cli::Action action;
+  gvdx::cli::addExploreCommand(app, action);
+  gvdx::cli::addEnvsCommand(app, action);
+  gvdx::cli::addConfigCommand(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // usage errors are bad input
+  }
+  try {
+    return action ? action() : 2;
+  } catch (const gvdx::InputError& e) {
+    std::cerr << "gvdx: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gvdx: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,1 @@
+target_sources(gvdx_io PRIVATE exploration_run.cpp)

@@ -1,0 +1,74 @@
+#include "gvdx/io/run_record.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace gvdx {
+namespace {
+
+nlohmann::json optionalNumber(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& r) {
+  nlohmann::json profile = nlohmann::json::object();
+  for (const auto& [stage, samples] : r.profile.stages()) {
+    const SampleSummary s = summarize(samples);
+    profile[stage] = {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}};
+  }
+  if (!profile.contains("decision"))
+    profile["decision"] = {{"count", 0}, {"median", 0.0}, {"p95", 0.0}, {"max", 0.0}};
+  nlohmann::json strategies = nlohmann::json::object();
+  for (const auto& [name, count] : r.strategies) strategies[name] = count;
+  return {
+      {"schema", kRunSchema},
+      {"gvdx_version", id.gvdx_version},
+      {"map", id.map},
+      {"env", id.env ? nlohmann::json(*id.env) : nlohmann::json(nullptr)},
+      {"method", id.spec.method},
+      {"seed", id.spec.seed},
+      {"start", {id.spec.start.x, id.spec.start.y, id.spec.start.yaw}},
+      {"deterministic", id.spec.deterministic},
+      {"termination", r.termination},
+      {"completed", r.termination == "finished"},
+      {"time_s", r.time_s},
+      {"motion_time_s", r.motion_time_s},
+      {"path_m", r.path_m},
+      {"coverage", r.coverage},
+      {"t90_s", optionalNumber(r.t90_s)},
+      {"t95_s", optionalNumber(r.t95_s)},
+      {"t99_s", optionalNumber(r.t99_s)},
+      {"decisions", r.decisions},
+      {"goals_failed", r.goals_failed},
+      {"goals_reached", r.goals_reached},
+      {"collisions", r.collisions},
+      {"plans", r.plans},
+      {"wall_s", r.wall_s},
+      {"speedup", r.wall_s > 0.0 ? r.time_s / r.wall_s : 0.0},
+      {"strategies", strategies},
+      {"profile_ms", profile},
+      {"config", id.config},
+  };
+}
+
+std::string curvesCsv(const RunResult& r) {
+  std::string out = "t,coverage,entropy_bits,path_m\n";
+  char line[160];
+  for (const CurveSample& c : r.curves) {
+    std::snprintf(line, sizeof line, "%.3f,%.6f,%.1f,%.3f\n", c.t_s, c.coverage, c.entropy_bits,
+                  c.path_m);
+    out += line;
+  }
+  return out;
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(path + ": cannot write the file");
+}
+
+}  // namespace gvdx
