@@ -1,1 +1,1 @@
-target_sources(gvdx_io PRIVATE config.cpp)
+target_sources(gvdx_io PRIVATE config.cpp map_io.cpp)
