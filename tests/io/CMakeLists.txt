@@ -1,1 +1,1 @@
-gvdx_add_test(io_tests config_test.cpp)
+gvdx_add_test(io_tests config_test.cpp map_io_test.cpp LIBS PNG::PNG)
