@@ -1,0 +1,1 @@
+target_sources(gvdx_io PRIVATE image.cpp png.cpp svg.cpp chart.cpp)

@@ -1,0 +1,49 @@
+#pragma once
+// Line and bar charts with axes, ticks and a legend, rendered to SVG text or to an Image (tick
+// labels in the built-in 5x7 font). Both renderings share one layout.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gvdx/grid/geometry.h"
+#include "gvdx/viz/image.h"
+
+namespace gvdx {
+
+struct ChartSeries {
+  std::string name;
+  std::vector<Point2> points;  ///< (x, y); non-finite points are skipped
+  std::optional<Rgb> color;    ///< default: colors::palette(series index)
+};
+
+struct BarSeries {
+  std::string name;
+  std::vector<double> values;  ///< one per category
+  std::optional<Rgb> color;
+};
+
+struct BarChartData {
+  std::vector<std::string> categories;
+  std::vector<BarSeries> series;
+};
+
+struct ChartOptions {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  int width = 640;
+  int height = 400;
+  /// Axis ranges; unset: from the data, widened to whole ticks.
+  std::optional<double> x_min, x_max, y_min, y_max;
+};
+
+/// About `target` round tick values (steps of 1, 2 or 5 times a power of ten) covering [lo, hi].
+std::vector<double> niceTicks(double lo, double hi, int target = 6);
+
+std::string lineChartSvg(const std::vector<ChartSeries>& series, const ChartOptions& options = {});
+Image lineChartImage(const std::vector<ChartSeries>& series, const ChartOptions& options = {});
+std::string barChartSvg(const BarChartData& data, const ChartOptions& options = {});
+Image barChartImage(const BarChartData& data, const ChartOptions& options = {});
+
+}  // namespace gvdx

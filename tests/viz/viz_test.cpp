@@ -1,0 +1,272 @@
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "gvdx/common/error.h"
+#include "gvdx/io/map_io.h"
+#include "gvdx/viz/chart.h"
+#include "gvdx/viz/image.h"
+#include "gvdx/viz/png.h"
+#include "gvdx/viz/svg.h"
+
+namespace gvdx {
+namespace {
+
+int countPixels(const Image& img, Rgb c) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y) {
+    for (int x = 0; x < img.width(); ++x) n += img.at(x, y) == c;
+  }
+  return n;
+}
+int countSubstr(const std::string& s, const std::string& sub) {
+  int n = 0;
+  for (auto p = s.find(sub); p != std::string::npos; p = s.find(sub, p + 1)) ++n;
+  return n;
+}
+
+TEST(Png, EncodeDecodeRoundTripsPixels) {
+  Image img(7, 5, colors::kWhite);
+  for (int y = 0; y < 5; ++y) {
+    for (int x = 0; x < 7; ++x) img.set(x, y, {std::uint8_t(x * 30), std::uint8_t(y * 50), 77});
+  }
+  const auto bytes = encodePng(img);
+  ASSERT_GT(bytes.size(), 8u);
+
+  png_image decoded{};
+  decoded.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_memory(&decoded, bytes.data(), bytes.size()));
+  EXPECT_EQ(decoded.width, 7u);
+  EXPECT_EQ(decoded.height, 5u);
+  decoded.format = PNG_FORMAT_RGB;
+  std::vector<std::uint8_t> px(PNG_IMAGE_SIZE(decoded));
+  ASSERT_TRUE(png_image_finish_read(&decoded, nullptr, px.data(), 0, nullptr));
+  EXPECT_EQ(px, img.data());
+
+  // The map loader's own decoder agrees.
+  auto again = decodeMapImage(bytes, "memory");
+  EXPECT_EQ(again.channels, 3);
+  EXPECT_EQ(again.samples, img.data());
+}
+
+TEST(Png, WriteFileAndFailToWrite) {
+  auto dir = std::filesystem::path(::testing::TempDir()) / "gvdx_viz_png";
+  std::filesystem::create_directories(dir);
+  Image img(3, 3, colors::kRed);
+  writePng(img, (dir / "a.png").string());
+  EXPECT_EQ(readMapImage((dir / "a.png").string()).samples, img.data());
+  try {
+    writePng(img, (dir / "missing" / "b.png").string());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("b.png"), std::string::npos);
+  }
+  EXPECT_THROW(encodePng(Image()), std::runtime_error);
+}
+
+TEST(Image, Primitives) {
+  Image img(20, 10, colors::kWhite);
+  img.line({0.5, 2.5}, {19.5, 2.5}, colors::kBlack);
+  for (int x = 0; x < 20; ++x) EXPECT_EQ(img.at(x, 2), colors::kBlack) << x;
+  EXPECT_EQ(countPixels(img, colors::kBlack), 20);
+
+  img.fill(colors::kWhite);
+  img.line({2, 5}, {18, 5}, colors::kBlack, 3.0);  // rows 4, 5 and 6 (centres within 1.5)
+  EXPECT_EQ(img.at(10, 4), colors::kBlack);
+  EXPECT_EQ(img.at(10, 6), colors::kBlack);
+  EXPECT_EQ(img.at(10, 8), colors::kWhite);
+
+  Image d(41, 41, colors::kWhite);
+  d.disc({20.5, 20.5}, 10, colors::kBlue);
+  EXPECT_NEAR(countPixels(d, colors::kBlue), M_PI * 100, 20);
+  d.fill(colors::kWhite);
+  d.circle({20.5, 20.5}, 10, colors::kRed);
+  EXPECT_EQ(d.at(20, 20), colors::kWhite);
+  EXPECT_EQ(d.at(30, 20), colors::kRed);
+  EXPECT_NEAR(countPixels(d, colors::kRed), 2 * M_PI * 10, 12);
+
+  Image p(10, 10);
+  p.polyline({{0.5, 0.5}, {9.5, 0.5}, {9.5, 9.5}}, colors::kGreen);
+  EXPECT_EQ(p.at(5, 0), colors::kGreen);
+  EXPECT_EQ(p.at(9, 5), colors::kGreen);
+  EXPECT_EQ(p.at(5, 5), colors::kWhite);
+
+  p.fillRect(-5, -5, 2, 2, colors::kRed);  // clipped
+  EXPECT_EQ(countPixels(p, colors::kRed), 4);
+  p.set(-1, 3, colors::kRed);
+  p.set(10, 3, colors::kRed);
+  EXPECT_EQ(countPixels(p, colors::kRed), 4);
+  p.blend(5, 5, colors::kBlack, 0.5);
+  EXPECT_EQ(p.at(5, 5), (Rgb{128, 128, 128}));
+}
+
+TEST(Image, FarAwayAndNonFiniteCoordinatesAreSafe) {
+  Image img(16, 16, colors::kWhite);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  img.line({-1e15, 8.5}, {1e15, 8.5}, colors::kBlack);  // clipped, not 1e15 steps
+  EXPECT_EQ(countPixels(img, colors::kBlack), 16);
+  img.line({-1e15, -1e15}, {1e15, 1e15}, colors::kBlack, 5);
+  img.line({nan, 0}, {3, 3}, colors::kRed);
+  img.line({0, 0}, {inf, 3}, colors::kRed);
+  img.disc({nan, 1}, 3, colors::kRed);
+  img.disc({1, 1}, inf, colors::kRed);
+  img.circle({8, 8}, 1e12, colors::kRed);  // far outside: nothing on screen
+  img.polyline({{0, 0}, {nan, nan}, {5, 5}}, colors::kBlack);
+  EXPECT_EQ(countPixels(img, colors::kRed), 0);
+  EXPECT_THROW(Image(-1, 5), std::invalid_argument);
+  EXPECT_THROW(Image(1 << 20, 1 << 20), std::invalid_argument);
+}
+
+TEST(Image, BitmapFont) {
+  Image img(60, 10, colors::kWhite);
+  img.text(1, 1, "0123456789", colors::kBlack);
+  EXPECT_GT(countPixels(img, colors::kBlack), 60);
+  EXPECT_EQ(Image::textWidth("12", 1), 11);
+  EXPECT_EQ(Image::textWidth("12", 2), 22);
+  EXPECT_EQ(Image::textHeight(2), 14);
+  Image a(20, 10), b(20, 10);
+  a.text(0, 0, "abc", colors::kBlack);
+  b.text(0, 0, "ABC", colors::kBlack);
+  EXPECT_EQ(a, b);  // lower case is drawn as upper case
+  Image c(20, 10);
+  c.text(0, 0, "\x01\x7f", colors::kBlack);  // unknown characters draw nothing
+  EXPECT_EQ(countPixels(c, colors::kBlack), 0);
+  // Every digit and letter has a glyph.
+  for (char ch : std::string("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ.-+%")) {
+    Image g(6, 8);
+    g.text(0, 0, std::string(1, ch), colors::kBlack);
+    EXPECT_GT(countPixels(g, colors::kBlack), 0) << ch;
+  }
+}
+
+TEST(MapCanvas, WorldToPixelMapping) {
+  GridGeometry g(10, 5, 0.5, {-1.0, 2.0});
+  MapCanvas canvas(g, 4);
+  EXPECT_EQ(canvas.image().width(), 40);
+  EXPECT_EQ(canvas.image().height(), 20);
+  auto near = [](Point2 a, Point2 b) { return distance(a, b) < 1e-9; };
+  EXPECT_TRUE(near(canvas.toPixel({-1.0, 2.0}), {0, 20}));  // origin: bottom-left corner
+  EXPECT_TRUE(near(canvas.toPixel({4.0, 4.5}), {40, 0}));   // far corner: top-right
+  EXPECT_TRUE(near(canvas.toPixel(g.centerOf({0, 0})), {2, 18}));
+  EXPECT_TRUE(near(canvas.toWorld(canvas.toPixel({1.3, 3.7})), {1.3, 3.7}));
+  EXPECT_DOUBLE_EQ(canvas.pixelsPerMetre(), 8.0);
+
+  OccupancyGrid grid(g, kFree);
+  grid.at({0, 0}) = kOccupied;
+  grid.at({9, 4}) = kUnknown;
+  MapCanvas m(grid, 2);
+  EXPECT_EQ(m.image().at(0, 9), colors::kBlack);  // cell (0,0): bottom-left
+  EXPECT_EQ(m.image().at(1, 8), colors::kBlack);
+  EXPECT_EQ(m.image().at(19, 0), colors::kUnknown);  // cell (9,4): top-right
+  EXPECT_EQ(m.image().at(10, 5), colors::kWhite);
+
+  m.marker(g.centerOf({5, 2}), 0.8, colors::kRed);
+  EXPECT_EQ(m.image().at(10, 5), colors::kRed);
+  m.fillCell({3, 1}, colors::kGreen);
+  EXPECT_EQ(m.image().at(6, 6), colors::kGreen);
+  EXPECT_EQ(m.image().at(7, 7), colors::kGreen);
+  m.line(g.centerOf({0, 2}), g.centerOf({9, 2}), colors::kBlue);
+  EXPECT_EQ(m.image().at(15, 5), colors::kBlue);
+  m.pose({0.0, 3.0, 0.0}, 1.0, colors::kPurple);
+  m.circle({1.5, 3.0}, 1.0, colors::kOrange);
+  m.disc({1.5, 3.0}, 0.2, colors::kCyan);
+  EXPECT_GT(countPixels(m.image(), colors::kOrange), 5);
+  EXPECT_THROW(MapCanvas(g, 0), std::invalid_argument);
+}
+
+TEST(MapCanvas, CellColours) {
+  EXPECT_EQ(cellColor(kFree), colors::kWhite);
+  EXPECT_EQ(cellColor(kOccupied), colors::kBlack);
+  EXPECT_EQ(cellColor(kUnknown), colors::kUnknown);
+  EXPECT_EQ(cellColor(50), (Rgb{127, 127, 127}));
+}
+
+TEST(Svg, ContainsTheElements) {
+  SvgDocument doc(200, 100);
+  SvgStyle red;
+  red.stroke = "#ff0000";
+  doc.polyline({{0, 0}, {10, 20}, {std::nan(""), 1}, {30, 5.5}}, red);
+  doc.circle({5, 5}, 3);
+  SvgStyle filled;
+  filled.fill = svgColor({1, 2, 255});
+  doc.rect(1, 2, 3, 4, filled);
+  doc.line({0, 0}, {1, 1});
+  doc.text({10, 10}, "a < b & \"c\"", 12, "middle");
+  const std::string s = doc.str();
+  EXPECT_EQ(s.rfind("<?xml", 0), 0u);
+  EXPECT_NE(s.find("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"100\""),
+            std::string::npos);
+  EXPECT_NE(s.find("<polyline points=\"0,0 10,20 30,5.5\""), std::string::npos);
+  EXPECT_NE(s.find("stroke=\"#ff0000\""), std::string::npos);
+  EXPECT_NE(s.find("<circle cx=\"5\" cy=\"5\" r=\"3\""), std::string::npos);
+  EXPECT_NE(s.find("<rect x=\"1\" y=\"2\" width=\"3\" height=\"4\""), std::string::npos);
+  EXPECT_NE(s.find("fill=\"#0102ff\""), std::string::npos);
+  EXPECT_NE(s.find("<line x1=\"0\""), std::string::npos);
+  EXPECT_NE(s.find(">a &lt; b &amp; &quot;c&quot;</text>"), std::string::npos);
+  EXPECT_NE(s.find("text-anchor=\"middle\""), std::string::npos);
+  EXPECT_EQ(s.substr(s.size() - 7), "</svg>\n");
+  EXPECT_THROW(doc.write("/nonexistent-dir/x.svg"), InputError);
+}
+
+TEST(Chart, NiceTicks) {
+  EXPECT_EQ(niceTicks(0, 1, 5), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1}));
+  auto t = niceTicks(3, 97, 6);
+  ASSERT_GE(t.size(), 4u);
+  EXPECT_DOUBLE_EQ(t[1] - t[0], 20);
+  EXPECT_TRUE(niceTicks(1, 1).empty());
+  EXPECT_TRUE(niceTicks(0, std::nan("")).empty());
+  EXPECT_LE(niceTicks(-1e300, 1e300).size(), 30u);
+}
+
+TEST(Chart, LineChartSvgAndPng) {
+  std::vector<ChartSeries> series = {
+      {"gvd", {{0, 0}, {10, 0.5}, {20, 0.9}, {30, 1.0}}, std::nullopt},
+      {"nearest", {{0, 0}, {10, 0.3}, {25, 0.8}, {40, 0.99}}, colors::kRed},
+  };
+  ChartOptions o;
+  o.title = "Coverage";
+  o.x_label = "time [s]";
+  o.y_label = "coverage";
+  const std::string svg = lineChartSvg(series, o);
+  EXPECT_EQ(countSubstr(svg, "<polyline"), 2);
+  EXPECT_NE(svg.find(">Coverage</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">gvd</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">nearest</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">time [s]</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">0.4</text>"), std::string::npos);  // a y tick
+  EXPECT_NE(svg.find(">40</text>"), std::string::npos);   // an x tick
+  EXPECT_NE(svg.find(svgColor(colors::kRed)), std::string::npos);
+
+  Image img = lineChartImage(series, o);
+  EXPECT_EQ(img.width(), 640);
+  EXPECT_EQ(img.height(), 400);
+  EXPECT_GT(countPixels(img, colors::kRed), 50);
+  EXPECT_GT(countPixels(img, colors::palette(0)), 50);
+  EXPECT_FALSE(encodePng(img).empty());
+
+  // Degenerate data still gives a picture.
+  EXPECT_NO_THROW(lineChartImage({}, {}));
+  EXPECT_NO_THROW(lineChartSvg({{"flat", {{1, 5}, {1, 5}}, std::nullopt}}));
+  EXPECT_NO_THROW(lineChartImage({{"nan", {{std::nan(""), 1}}, std::nullopt}}));
+}
+
+TEST(Chart, BarChart) {
+  BarChartData d;
+  d.categories = {"env1", "env2", "env3"};
+  d.series = {{"gvd", {10, 20, 30}, std::nullopt}, {"nearest", {12, 25, -5}, std::nullopt}};
+  ChartOptions o;
+  o.title = "Time";
+  const std::string svg = barChartSvg(d, o);
+  // 6 bars + background + legend box.
+  EXPECT_EQ(countSubstr(svg, "<rect"), 8);
+  EXPECT_NE(svg.find(">env2</text>"), std::string::npos);
+  Image img = barChartImage(d, o);
+  EXPECT_GT(countPixels(img, colors::palette(1)), 100);
+}
+
+}  // namespace
+}  // namespace gvdx
