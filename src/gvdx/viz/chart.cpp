@@ -76,13 +76,24 @@ class ImagePainter final : public Painter {
     img_.fillRect(int(std::lround(x)), int(std::lround(y)), int(std::lround(x + w)),
                   int(std::lround(y + h)), fill);
   }
-  void text(Point2 at, const std::string& s, Rgb c, Anchor anchor, bool large, bool) override {
+  void text(Point2 at, const std::string& s, Rgb c, Anchor anchor, bool large,
+            bool vertical) override {
     const int scale = large ? 2 : 1;
+    if (vertical) {  // the bitmap font cannot rotate: stack the characters instead
+      const double step = Image::textHeight(scale) + 2.0 * scale;
+      double y = at.y - step * double(s.size()) / 2.0;
+      for (char ch : s) {
+        img_.text(int(std::lround(at.x - 2.5 * scale)), int(std::lround(y)), std::string(1, ch), c,
+                  scale);
+        y += step;
+      }
+      return;
+    }
     const int w = Image::textWidth(s, scale);
     double x = at.x;
     if (anchor == Anchor::kMiddle) x -= w / 2.0;
     if (anchor == Anchor::kEnd) x -= w;
-    // The bitmap font cannot rotate: keep the text inside the picture instead.
+    // Keep the text inside the picture.
     x = std::clamp(x, 1.0, std::max(1.0, double(img_.width() - w - 1)));
     img_.text(int(std::lround(x)), int(std::lround(at.y - Image::textHeight(scale) / 2.0)), s, c,
               scale);
