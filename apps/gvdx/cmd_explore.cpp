@@ -6,6 +6,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "gvdx/bench/exploration_run.h"
+#include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
 
 namespace gvdx::cli {
