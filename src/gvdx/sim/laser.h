@@ -27,17 +27,30 @@ struct LaserScan {
   std::vector<float> ranges;
 };
 
+/// Beam directions of a scan, rotated by the sensor yaw without a sin/cos per beam.
+class BeamDirections {
+ public:
+  /// Unit directions of the beams of scan seen from yaw (cached between calls).
+  const std::vector<Point2>& compute(const LaserScan& scan, double yaw);
+
+ private:
+  double angle_min_ = 0.0, increment_ = 0.0;
+  std::vector<Point2> relative_, rotated_;
+};
+
 class Laser {
  public:
   explicit Laser(LaserOptions options) : options_(options) {}
   const LaserOptions& options() const { return options_; }
   /// Casts every beam from pose. rng is used only when noise is on.
   void scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan& out) const;
-  /// The exact range (metres) of one ray, +infinity if nothing within range_max.
-  double castRay(const World& world, Point2 origin_m, double angle_rad) const;
+  /// The exact range (metres) of one ray along unit direction dir, +infinity if nothing is
+  /// within range_max.
+  double castRay(const World& world, Point2 origin_m, Point2 dir) const;
 
  private:
   LaserOptions options_;
+  mutable BeamDirections directions_;
 };
 
 }  // namespace gvdx

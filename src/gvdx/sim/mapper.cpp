@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "gvdx/grid/ray.h"
+#include <limits>
 
 namespace gvdx {
 namespace {
@@ -64,6 +64,46 @@ void LogOddsMapper::update(std::size_t i, int delta) {
   if (v == kOccupied) update_.newly_occupied.push_back(i);
 }
 
+// The cells the ray pierces before `length` (cells), each updated as a miss unless this scan
+// already updated it. The walk (Amanatides and Woo) is clipped to the map first, so the loop
+// needs no bounds checks.
+void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
+  const GridGeometry& g = map_.geometry();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.
+  double t_exit = length - 1e-3;  // stop short of the hit cell
+  if (dir.x > 0) t_exit = std::min(t_exit, (g.width() - origin.x) / dir.x);
+  if (dir.x < 0) t_exit = std::min(t_exit, -origin.x / dir.x);
+  if (dir.y > 0) t_exit = std::min(t_exit, (g.height() - origin.y) / dir.y);
+  if (dir.y < 0) t_exit = std::min(t_exit, -origin.y / dir.y);
+  int cx = int(std::floor(origin.x)), cy = int(std::floor(origin.y));
+  if (cx < 0 || cy < 0 || cx >= g.width() || cy >= g.height() || !(t_exit > 0.0)) return;
+  const long step_x = dir.x > 0 ? 1 : -1;
+  const long step_y = dir.y > 0 ? g.width() : -long(g.width());
+  const double delta_x = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
+  const double delta_y = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
+  double next_x = dir.x != 0.0 ? (dir.x > 0 ? (cx + 1 - origin.x) : (origin.x - cx)) * delta_x : kInf;
+  double next_y = dir.y != 0.0 ? (dir.y > 0 ? (cy + 1 - origin.y) : (origin.y - cy)) * delta_y : kInf;
+  long index = long(cy) * g.width() + cx;
+  double t = 0.0;
+  while (t < t_exit) {
+    const auto i = std::size_t(index);
+    if (logodds_[i] != lo_ && stamp_[i] != scan_id_) {  // saturated free: a miss changes nothing
+      stamp_[i] = scan_id_;
+      update(i, miss_);
+    }
+    if (next_x < next_y) {
+      t = next_x;
+      next_x += delta_x;
+      index += step_x;
+    } else {
+      t = next_y;
+      next_y += delta_y;
+      index += step_y;
+    }
+  }
+}
+
 const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   update_.box = {};
   update_.changed.clear();
@@ -76,35 +116,25 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   const GridGeometry& g = map_.geometry();
   const Point2 origin = g.toGrid(pose.position());
   const double range_max = scan.range_max / g.resolution();
+  const std::vector<Point2>& dirs = directions_.compute(scan, pose.yaw);
   // Hits first, then misses that skip cells already updated by this scan.
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double r = scan.ranges[b] / g.resolution();
     if (!(r < range_max)) continue;
-    const double a = pose.yaw + scan.angle_min + double(b) * scan.angle_increment;
+    const Point2 d = dirs[b];
     // Ranges arrive as float (as in sensor_msgs/LaserScan): step a little past the surface so
     // that rounding never puts the hit in the free cell before it.
     constexpr double kIntoSurface = 1e-3;  // cells
-    const Cell c{int(std::floor(origin.x + (r + kIntoSurface) * std::cos(a))),
-                 int(std::floor(origin.y + (r + kIntoSurface) * std::sin(a)))};
+    const Cell c{int(std::floor(origin.x + (r + kIntoSurface) * d.x)),
+                 int(std::floor(origin.y + (r + kIntoSurface) * d.y))};
     if (!g.contains(c)) continue;
     const std::size_t i = g.index(c);
     if (stamp_[i] == scan_id_) continue;
     stamp_[i] = scan_id_;
     update(i, hit_);
   }
-  for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
-    const double r = std::min(double(scan.ranges[b]) / g.resolution(), range_max);
-    const double a = pose.yaw + scan.angle_min + double(b) * scan.angle_increment;
-    traverseRay(origin, {std::cos(a), std::sin(a)}, r, [&](Cell c, double t_enter) {
-      if (t_enter >= r - 1e-3 || !g.contains(c)) return false;
-      const std::size_t i = g.index(c);
-      if (logodds_[i] == lo_) return true;  // saturated free: a miss changes nothing
-      if (stamp_[i] == scan_id_) return true;
-      stamp_[i] = scan_id_;
-      update(i, miss_);
-      return true;
-    });
-  }
+  for (std::size_t b = 0; b < scan.ranges.size(); ++b)
+    integrateMisses(origin, dirs[b], std::min(double(scan.ranges[b]) / g.resolution(), range_max));
   return update_;
 }
 

@@ -49,6 +49,7 @@ class LogOddsMapper {
 
  private:
   void update(std::size_t index, int delta);
+  void integrateMisses(Point2 origin, Point2 dir, double length);
 
   MapperOptions options_;
   OccupancyGrid map_;
@@ -59,6 +60,7 @@ class LogOddsMapper {
   std::vector<std::int64_t> entropy_table_;  // millibits by log-odds - lo_
   std::int64_t entropy_millibits_ = 0;
   MapUpdate update_;
+  BeamDirections directions_;
 };
 
 }  // namespace gvdx

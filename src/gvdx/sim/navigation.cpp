@@ -35,17 +35,38 @@ void NavOptions::visit(OptionVisitor& v) {
 // ---------------------------------------------------------------------------------------------
 // GridPlanner
 
-void GridPlanner::setMap(const OccupancyGrid& map) {
-  geometry_ = map.geometry();
-  std::vector<std::uint8_t> occupied(geometry_.cellCount());
-  for (std::size_t i = 0; i < occupied.size(); ++i) occupied[i] = map[i] >= 65;
-  clearance2_ = squaredDistanceTransform(geometry_, occupied);
-  if (g_.size() != geometry_.cellCount()) {
+void GridPlanner::setMap(const OccupancyGrid& map, const CellBox& changed) {
+  const double cap = (options_.inflationRadius(robot_) + options_.cost_decay_m) /
+                         map.geometry().resolution() + 2.0;
+  if (!(geometry_ == map.geometry()) || clearance2_.size() != map.geometry().cellCount()) {
+    geometry_ = map.geometry();
+    cap2_ = float(cap * cap);
+    clearance2_.assign(geometry_.cellCount(), cap2_);
     g_.assign(geometry_.cellCount(), 0.0f);
     parent_.assign(geometry_.cellCount(), -1);
     visited_.assign(geometry_.cellCount(), 0);
     search_id_ = 0;
+    updateClearance(map, CellBox::of(geometry_));
+    return;
   }
+  if (!changed.empty()) updateClearance(map, changed.grown(int(std::ceil(cap))).clippedTo(geometry_));
+}
+
+// Exact squared distances for the cells of region: the nearest occupied cell within the cap
+// lies within region grown by the cap, so a transform of that window suffices.
+void GridPlanner::updateClearance(const OccupancyGrid& map, const CellBox& region) {
+  const int cap = int(std::ceil(std::sqrt(cap2_)));
+  const CellBox window = region.grown(cap).clippedTo(geometry_);
+  const GridGeometry sub(window.width(), window.height(), 1.0);
+  std::vector<std::uint8_t> occupied(sub.cellCount());
+  for (int y = 0; y < window.height(); ++y)
+    for (int x = 0; x < window.width(); ++x)
+      occupied[sub.index({x, y})] = map.at({window.x0 + x, window.y0 + y}) >= 65;
+  const auto d2 = squaredDistanceTransform(sub, occupied);
+  for (int y = region.y0; y < region.y1; ++y)
+    for (int x = region.x0; x < region.x1; ++x)
+      clearance2_[geometry_.index({x, y})] =
+          std::min(cap2_, d2[sub.index({x - window.x0, y - window.y0})]);
 }
 
 bool GridPlanner::passable(Cell c) const {
@@ -169,7 +190,8 @@ void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyG
 bool Navigator::replan(const OccupancyGrid& map, Pose2 pose) {
   markPath(false);
   ++plans_;
-  planner_.setMap(map);
+  planner_.setMap(map, dirty_);
+  dirty_ = {};
   auto path = planner_.plan(pose.position(), *goal_, options_.goal_tolerance_m);
   replan_needed_ = false;
   if (!path) {
@@ -205,6 +227,7 @@ void Navigator::markPath(bool on) {
 }
 
 void Navigator::onMapUpdate(const MapUpdate& update) {
+  dirty_.unite(update.box);
   if (state_ != NavState::kActive || path_.empty()) return;
   for (std::size_t i : update.newly_occupied)
     if (i < path_mark_.size() && path_mark_[i] > std::int32_t(progress_)) {

@@ -39,8 +39,10 @@ struct NavOptions {
 class GridPlanner {
  public:
   GridPlanner(NavOptions options, RobotOptions robot) : options_(options), robot_(robot) {}
-  /// Recomputes obstacle clearance from the map; call when the map changed before plan().
-  void setMap(const OccupancyGrid& map);
+  /// Brings the obstacle clearance up to date with map, where cells in `changed` may differ
+  /// from the last call (everything is recomputed when the geometry changed). Clearance is
+  /// exact up to the distance the costs look at and recomputed only near the changes.
+  void setMap(const OccupancyGrid& map, const CellBox& changed);
   /// A path (world points, start first) from start to any passable cell within tolerance of
   /// goal, or nothing if there is none.
   std::optional<std::vector<Point2>> plan(Point2 start, Point2 goal, double tolerance_m);
@@ -52,7 +54,11 @@ class GridPlanner {
   NavOptions options_;
   RobotOptions robot_;
   GridGeometry geometry_;
-  std::vector<float> clearance2_;  // squared distance to the nearest occupied cell [cells^2]
+  void updateClearance(const OccupancyGrid& map, const CellBox& region);
+
+  std::vector<float> clearance2_;  // squared distance to the nearest occupied cell [cells^2],
+                                   // capped at cap2_
+  float cap2_ = 0.0f;
   std::vector<float> g_;
   std::vector<std::int32_t> parent_;
   std::vector<std::uint32_t> visited_;
@@ -97,6 +103,7 @@ class Navigator {
   std::vector<std::int32_t> path_mark_;  // path point index + 1 for cells near the path
   GridGeometry marked_geometry_;
   bool replan_needed_ = false;
+  CellBox dirty_;  // map changes the planner has not seen yet
   double best_remaining_m_ = 0.0;
   double last_progress_time_s_ = 0.0;
   int plans_ = 0;

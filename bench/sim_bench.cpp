@@ -1,0 +1,74 @@
+// Per-scan cost of the simulator's laser (exact ray casting) and mapper (log-odds integration),
+// and the planner, on the built-in Env-6 (30 x 30 m) from its default start.
+
+#include <benchmark/benchmark.h>
+
+#include "gvdx/io/environments.h"
+#include "gvdx/io/map_io.h"
+#include "gvdx/sim/simulation.h"
+
+namespace gvdx {
+namespace {
+
+struct Env6 {
+  OccupancyGrid truth;
+  Pose2 start;
+  Env6() {
+    const auto envs = loadEnvironmentList(defaultMapsDirectory());
+    const auto& e = findEnvironment(envs, "env-6");
+    truth = loadMap(e.map_file).grid;
+    start = e.start;
+  }
+};
+
+const Env6& env6() {
+  static const Env6 env;
+  return env;
+}
+
+// Poses along the main corridor, so that scans see varied geometry.
+Pose2 poseAt(int i) {
+  const Pose2 s = env6().start;
+  return {s.x + 0.2 * (i % 100), s.y, 0.05 * i};
+}
+
+void BM_LaserScan(benchmark::State& state) {
+  const World world(env6().truth);
+  const Laser laser(LaserOptions{});
+  std::mt19937_64 rng(1);
+  LaserScan scan;
+  int i = 0;
+  for (auto _ : state) {
+    laser.scan(world, poseAt(i++), rng, scan);
+    benchmark::DoNotOptimize(scan.ranges.data());
+  }
+  state.counters["beams"] = double(scan.ranges.size());
+}
+BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
+
+void BM_MapperIntegrate(benchmark::State& state) {
+  const World world(env6().truth);
+  const Laser laser(LaserOptions{});
+  std::mt19937_64 rng(1);
+  std::vector<LaserScan> scans(100);
+  for (int i = 0; i < 100; ++i) laser.scan(world, poseAt(i), rng, scans[std::size_t(i)]);
+  LogOddsMapper mapper(env6().truth.geometry(), MapperOptions{});
+  int i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(mapper.integrate(poseAt(i % 100), scans[std::size_t(i % 100)]));
+    ++i;
+  }
+}
+BENCHMARK(BM_MapperIntegrate)->Unit(benchmark::kMicrosecond);
+
+void BM_PlanAcrossEnv6(benchmark::State& state) {
+  GridPlanner planner(NavOptions{}, RobotOptions{});
+  planner.setMap(env6().truth, CellBox::of(env6().truth.geometry()));
+  const Point2 from = env6().start.position();
+  const Point2 to{27.0, 3.0};
+  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(from, to, 0.3));
+}
+BENCHMARK(BM_PlanAcrossEnv6)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace gvdx
