@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -437,6 +438,11 @@ TEST_F(BadMap, MissingYaml) {
 TEST_F(BadMap, YamlIsAFolder) {
   expectError([&] { loadMap(dir.string()); }, {"folder"});
 }
+TEST_F(BadMap, DeviceFilesAreRefused) {
+  expectError([&] { loadMap("/dev/null"); }, {"/dev/null", "not a regular file"});
+  auto y = yaml(yamlFor("/dev/zero"));
+  expectError([&] { loadMap(y); }, {"/dev/zero", "not a regular file"});
+}
 TEST_F(BadMap, YamlSyntaxError) {
   expectError([&] { loadMap(yaml("image: [a, b\nresolution: 0.1\n")); }, {"bad.yaml", "syntax"});
 }
@@ -596,6 +602,53 @@ TEST_F(BadMap, HugeYamlRefused) {
 TEST_F(BadMap, DeeplyNestedYamlIsAnErrorNotACrash) {
   auto y = yaml("image: " + std::string(100000, '[') + "\n");
   expectError([&] { loadMap(y); }, {"bad.yaml"});
+}
+
+// Seeded random corruption of valid images: every outcome is a grid or an InputError.
+TEST(MapFuzz, CorruptedImagesNeverCrash) {
+  std::mt19937 rng(12345);
+  std::vector<int> px(12 * 9);
+  for (std::size_t i = 0; i < px.size(); ++i) px[i] = int((i * 37) % 256);
+  std::vector<int> rgba;
+  for (int v : px) rgba.insert(rgba.end(), {v, 255 - v, v / 2, v > 128 ? 255 : 0});
+  const std::string p2 = pgmP2(12, 9, px);
+  const std::vector<Bytes> seeds = {
+      pgmP5(12, 9, px), Bytes(p2.begin(), p2.end()), pgmP5(12, 9, px, 4095),
+      makePng(12, 9, PNG_COLOR_TYPE_GRAY, 8, px), makePng(12, 9, PNG_COLOR_TYPE_RGBA, 8, rgba)};
+  MapLoadLimits limits;
+  limits.max_cells = 1 << 16;
+  int decoded = 0, rejected = 0;
+  for (const auto& seed : seeds) {
+    for (int trial = 0; trial < 400; ++trial) {
+      Bytes b = seed;
+      const int edits = 1 + int(rng() % 4);
+      for (int e = 0; e < edits; ++e) {
+        switch (rng() % 3) {
+          case 0:
+            b[rng() % b.size()] = std::uint8_t(rng());
+            break;
+          case 1:
+            b.resize(rng() % b.size() + 1);
+            break;
+          default:
+            b.insert(b.begin() + long(rng() % b.size()), std::uint8_t(rng()));
+        }
+      }
+      try {
+        MapImage img = decodeMapImage(b, "fuzz", limits);
+        ASSERT_EQ(img.samples.size(),
+                  std::size_t(img.width) * std::size_t(img.height) * std::size_t(img.channels));
+        ASSERT_LE(img.samples.size(), std::size_t(4) << 16);
+        MapMetadata m;
+        (void)mapImageToGrid(img, m);
+        ++decoded;
+      } catch (const InputError&) {
+        ++rejected;
+      }
+    }
+  }
+  EXPECT_GT(decoded, 0);
+  EXPECT_GT(rejected, 0);
 }
 
 }  // namespace

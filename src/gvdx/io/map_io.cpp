@@ -45,6 +45,8 @@ std::vector<std::uint8_t> readFileBytes(const std::string& path, std::uint64_t m
   std::error_code ec;
   if (!fs::exists(path, ec)) fail(path, std::string(what) + " file does not exist");
   if (fs::is_directory(path, ec)) fail(path, std::string(what) + " path is a folder, not a file");
+  // Devices and pipes could block or never end: only plain files are read.
+  if (!fs::is_regular_file(path, ec)) fail(path, std::string(what) + " path is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, std::string("cannot open ") + what + " file for reading");
   in.seekg(0, std::ios::end);
