@@ -651,5 +651,39 @@ TEST(MapFuzz, CorruptedImagesNeverCrash) {
   EXPECT_GT(rejected, 0);
 }
 
+TEST(MapFuzz, CorruptedYamlNeverCrashes) {
+  std::mt19937 rng(777);
+  const std::string seed =
+      "image: m.pgm\nresolution: 0.05\norigin: [-1.5, 2.0, 0.0]\nnegate: 0\n"
+      "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n";
+  const std::string alphabet = ":[]{},-#'\"\n .0123456789abcxyz&*!|>%@`";
+  int ok = 0, rejected = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string t = seed;
+    const int edits = 1 + int(rng() % 3);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % t.size();
+      if (rng() % 2) {
+        t[at] = alphabet[rng() % alphabet.size()];
+      } else {
+        t.erase(at, 1 + rng() % 4);
+      }
+      if (t.empty()) t.push_back('x');
+    }
+    try {
+      MapMetadata m = parseMapYaml(t, "fuzz.yaml", "/maps");
+      EXPECT_GT(m.resolution, 0);
+      EXPECT_LT(m.free_thresh, m.occupied_thresh);
+      EXPECT_FALSE(m.image_path.empty());
+      ++ok;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("fuzz.yaml: ", 0), 0u) << e.what();
+      ++rejected;
+    }
+  }
+  EXPECT_GT(ok, 0);
+  EXPECT_GT(rejected, 0);
+}
+
 }  // namespace
 }  // namespace gvdx
