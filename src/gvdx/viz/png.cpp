@@ -46,7 +46,8 @@ bool pngWriteAll(PngWriteJob* job) {
   png_set_IHDR(job->png, job->info, png_uint_32(job->img->width()), png_uint_32(job->img->height()),
                8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(job->png, 6);
+  png_set_compression_level(job->png, 3);      // pictures compress well; speed matters more
+  png_set_filter(job->png, 0, PNG_FILTER_UP);  // cheap and good on flat map pictures
   png_write_info(job->png, job->info);
   const std::uint8_t* base = job->img->data().data();
   const std::size_t stride = std::size_t(job->img->width()) * 3;
