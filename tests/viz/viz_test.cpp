@@ -117,6 +117,14 @@ TEST(Image, FarAwayAndNonFiniteCoordinatesAreSafe) {
   img.circle({8, 8}, 1e12, colors::kRed);  // far outside: nothing on screen
   img.polyline({{0, 0}, {nan, nan}, {5, 5}}, colors::kBlack);
   EXPECT_EQ(countPixels(img, colors::kRed), 0);
+  img.disc({1e300, -1e300}, 1e300, colors::kRed);
+  img.circle({-1e300, 1e300}, 5, colors::kRed);
+  img.line({1e308, -1e308}, {-1e308, 1e308}, colors::kRed, 3);
+  img.text(-2000000000, 3, "HUGE", colors::kRed, 1 << 30);
+  img.text(5, 5, "X", colors::kRed, 1 << 30);  // scale capped: draws, does not overflow
+  EXPECT_GT(countPixels(img, colors::kRed), 0);
+  img.fill(colors::kWhite);
+  EXPECT_EQ(countPixels(img, colors::kRed), 0);
   EXPECT_THROW(Image(-1, 5), std::invalid_argument);
   EXPECT_THROW(Image(1 << 20, 1 << 20), std::invalid_argument);
 }
@@ -176,6 +184,11 @@ TEST(MapCanvas, WorldToPixelMapping) {
   m.disc({1.5, 3.0}, 0.2, colors::kCyan);
   EXPECT_GT(countPixels(m.image(), colors::kOrange), 5);
   EXPECT_THROW(MapCanvas(g, 0), std::invalid_argument);
+  // A grid of another geometry far away draws nothing and does not overflow.
+  OccupancyGrid far(GridGeometry(3, 3, 1e290, {1e300, -1e300}), kOccupied);
+  Image before = m.image();
+  m.drawMap(far);
+  EXPECT_EQ(m.image(), before);
 }
 
 TEST(MapCanvas, CellColours) {

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "gvdx/common/error.h"
 
@@ -471,6 +472,8 @@ MapImage readMapImage(const std::string& path, const MapLoadLimits& limits) {
 
 std::int8_t pixelToCell(const std::uint8_t* s, int channels, bool has_alpha,
                         const MapMetadata& meta) {
+  if (channels < 1) return kUnknown;
+  if (channels == 1) has_alpha = false;
   const int avg_channels = (meta.mode == MapMode::kTrinary || !has_alpha) ? channels : channels - 1;
   int sum = 0;
   for (int k = 0; k < avg_channels; ++k) sum += s[k];
@@ -490,6 +493,11 @@ std::int8_t pixelToCell(const std::uint8_t* s, int channels, bool has_alpha,
 }
 
 OccupancyGrid mapImageToGrid(const MapImage& image, const MapMetadata& meta) {
+  if (image.width < 0 || image.height < 0 || image.channels < 1 || image.channels > 4 ||
+      image.samples.size() !=
+          std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels)) {
+    throw std::invalid_argument("mapImageToGrid: samples do not match width x height x channels");
+  }
   OccupancyGrid grid(GridGeometry(image.width, image.height, meta.resolution, meta.origin));
   const std::size_t w = std::size_t(image.width);
   const std::size_t ch = std::size_t(image.channels);

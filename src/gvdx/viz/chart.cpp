@@ -12,6 +12,10 @@ namespace {
 
 enum class Anchor { kStart, kMiddle, kEnd };
 
+int pixelInt(double v) {
+  return std::isnan(v) ? 0 : int(std::lround(std::clamp(v, -1e9, 1e9)));
+}
+
 // The drawing operations a chart needs; implemented once for SVG and once for Image.
 class Painter {
  public:
@@ -73,8 +77,7 @@ class ImagePainter final : public Painter {
   void rect(double x, double y, double w, double h, Rgb fill) override {
     if (w < 0) x += w, w = -w;
     if (h < 0) y += h, h = -h;
-    img_.fillRect(int(std::lround(x)), int(std::lround(y)), int(std::lround(x + w)),
-                  int(std::lround(y + h)), fill);
+    img_.fillRect(pixelInt(x), pixelInt(y), pixelInt(x + w), pixelInt(y + h), fill);
   }
   void text(Point2 at, const std::string& s, Rgb c, Anchor anchor, bool large,
             bool vertical) override {
@@ -83,8 +86,7 @@ class ImagePainter final : public Painter {
       const double step = Image::textHeight(scale) + 2.0 * scale;
       double y = at.y - step * double(s.size()) / 2.0;
       for (char ch : s) {
-        img_.text(int(std::lround(at.x - 2.5 * scale)), int(std::lround(y)), std::string(1, ch), c,
-                  scale);
+        img_.text(pixelInt(at.x - 2.5 * scale), pixelInt(y), std::string(1, ch), c, scale);
         y += step;
       }
       return;
@@ -95,8 +97,7 @@ class ImagePainter final : public Painter {
     if (anchor == Anchor::kEnd) x -= w;
     // Keep the text inside the picture.
     x = std::clamp(x, 1.0, std::max(1.0, double(img_.width() - w - 1)));
-    img_.text(int(std::lround(x)), int(std::lround(at.y - Image::textHeight(scale) / 2.0)), s, c,
-              scale);
+    img_.text(pixelInt(x), pixelInt(at.y - Image::textHeight(scale) / 2.0), s, c, scale);
   }
 
  private:

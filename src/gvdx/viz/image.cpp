@@ -54,8 +54,13 @@ double segmentDistance(Point2 p, Point2 a, Point2 b) {
 
 // Integer pixel range [lo, hi) covering [a, b], clipped to [0, n).
 void pixelRange(double a, double b, int n, int& lo, int& hi) {
-  lo = int(std::max(0.0, std::floor(std::min(a, b))));
-  hi = int(std::min(double(n), std::ceil(std::max(a, b)) + 1.0));
+  lo = int(std::clamp(std::floor(std::min(a, b)), 0.0, double(n)));
+  hi = int(std::clamp(std::ceil(std::max(a, b)) + 1.0, 0.0, double(n)));
+}
+
+// A pixel coordinate as an int, clamped well outside any image (no overflow for huge values).
+int pixelInt(double v) {
+  return std::isnan(v) ? 0 : int(std::lround(std::clamp(v, -1e9, 1e9)));
 }
 
 // 5x7 glyphs: 7 rows, bit 4 is the leftmost column.
@@ -184,6 +189,7 @@ void Image::line(Point2 a, Point2 b, Rgb c, double width) {
   if (!finite(a) || !finite(b) || !std::isfinite(width)) return;
   const double half = std::max(width, 1.0) / 2.0;
   if (!clipSegment(a, b, -half - 1, -half - 1, width_ + half + 1, height_ + half + 1)) return;
+  if (!finite(a) || !finite(b)) return;  // huge inputs can overflow inside the clipping
   if (width <= 1.0) {
     const int steps = int(std::ceil(std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)))) + 1;
     for (int i = 0; i <= steps; ++i) {
@@ -233,7 +239,8 @@ void Image::circle(Point2 center, double radius, Rgb c, double width) {
 }
 
 void Image::text(int x, int y, std::string_view s, Rgb c, int scale) {
-  scale = std::max(scale, 1);
+  scale = std::clamp(scale, 1, 64);
+  if (y >= height_ || y + 7 * scale <= 0 || x < -(1 << 24) || x >= width_) return;
   for (char ch : s) {
     if (x >= width_) break;
     if (const Glyph* g = glyphOf(ch)) {
@@ -250,7 +257,8 @@ void Image::text(int x, int y, std::string_view s, Rgb c, int scale) {
 }
 
 int Image::textWidth(std::string_view s, int scale) {
-  return s.empty() ? 0 : int(s.size()) * 6 * std::max(scale, 1) - std::max(scale, 1);
+  scale = std::clamp(scale, 1, 64);
+  return s.empty() ? 0 : int(std::min<std::size_t>(s.size(), 1 << 20)) * 6 * scale - scale;
 }
 
 Rgb cellColor(std::int8_t value) {
@@ -304,8 +312,8 @@ void MapCanvas::drawMap(const OccupancyGrid& grid) {
     for (int x = 0; x < g.width(); ++x) {
       const Point2 lo = toPixel(g.toWorld({double(x), double(y + 1)}));
       const Point2 hi = toPixel(g.toWorld({double(x + 1), double(y)}));
-      image_.fillRect(int(std::lround(lo.x)), int(std::lround(lo.y)), int(std::lround(hi.x)),
-                      int(std::lround(hi.y)), cellColor(grid.at({x, y})));
+      image_.fillRect(pixelInt(lo.x), pixelInt(lo.y), pixelInt(hi.x), pixelInt(hi.y),
+                      cellColor(grid.at({x, y})));
     }
   }
 }

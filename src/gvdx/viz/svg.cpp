@@ -14,6 +14,10 @@ std::string num(double v) {
   if (!std::isfinite(v)) return "0";
   char buf[32];
   // Two decimals are plenty for pictures and keep files small.
+  if (std::abs(v) >= 1e12) {
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, "%.2f", v);
   std::string s(buf);
   while (!s.empty() && s.back() == '0') s.pop_back();
