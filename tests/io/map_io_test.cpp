@@ -435,6 +435,9 @@ struct BadMap : ::testing::Test {
 TEST_F(BadMap, MissingYaml) {
   expectError([&] { loadMap((dir / "nope.yaml").string()); }, {"nope.yaml", "does not exist"});
 }
+TEST_F(BadMap, EmptyPath) {
+  expectError([&] { loadMap(""); }, {"empty path"});
+}
 TEST_F(BadMap, YamlIsAFolder) {
   expectError([&] { loadMap(dir.string()); }, {"folder"});
 }

@@ -43,6 +43,7 @@ constexpr std::uint64_t kMaxSide = 1u << 30;
 
 std::vector<std::uint8_t> readFileBytes(const std::string& path, std::uint64_t max_bytes,
                                         const char* what) {
+  if (path.empty()) fail("(empty path)", std::string("no ") + what + " file given");
   std::error_code ec;
   if (!fs::exists(path, ec)) fail(path, std::string(what) + " file does not exist");
   if (fs::is_directory(path, ec)) fail(path, std::string(what) + " path is a folder, not a file");
@@ -439,7 +440,7 @@ MapMetadata parseMapYaml(const std::string& yaml_text, const std::string& source
     }
   }
 
-  if (m.image_path[0] == '/' || yaml_dir.empty()) {
+  if (fs::path(m.image_path).is_absolute() || yaml_dir.empty()) {
     m.resolved_image_path = m.image_path;
   } else {
     m.resolved_image_path = (fs::path(yaml_dir) / m.image_path).string();
