@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "gvdx/common/error.h"
 
@@ -42,9 +43,12 @@ constexpr std::uint64_t kMaxSide = 1u << 30;
 
 std::vector<std::uint8_t> readFileBytes(const std::string& path, std::uint64_t max_bytes,
                                         const char* what) {
+  if (path.empty()) fail("(empty path)", std::string("no ") + what + " file given");
   std::error_code ec;
   if (!fs::exists(path, ec)) fail(path, std::string(what) + " file does not exist");
   if (fs::is_directory(path, ec)) fail(path, std::string(what) + " path is a folder, not a file");
+  // Devices and pipes could block or never end: only plain files are read.
+  if (!fs::is_regular_file(path, ec)) fail(path, std::string(what) + " path is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, std::string("cannot open ") + what + " file for reading");
   in.seekg(0, std::ios::end);
@@ -436,7 +440,7 @@ MapMetadata parseMapYaml(const std::string& yaml_text, const std::string& source
     }
   }
 
-  if (m.image_path[0] == '/' || yaml_dir.empty()) {
+  if (fs::path(m.image_path).is_absolute() || yaml_dir.empty()) {
     m.resolved_image_path = m.image_path;
   } else {
     m.resolved_image_path = (fs::path(yaml_dir) / m.image_path).string();
@@ -469,6 +473,8 @@ MapImage readMapImage(const std::string& path, const MapLoadLimits& limits) {
 
 std::int8_t pixelToCell(const std::uint8_t* s, int channels, bool has_alpha,
                         const MapMetadata& meta) {
+  if (channels < 1) return kUnknown;
+  if (channels == 1) has_alpha = false;
   const int avg_channels = (meta.mode == MapMode::kTrinary || !has_alpha) ? channels : channels - 1;
   int sum = 0;
   for (int k = 0; k < avg_channels; ++k) sum += s[k];
@@ -488,6 +494,11 @@ std::int8_t pixelToCell(const std::uint8_t* s, int channels, bool has_alpha,
 }
 
 OccupancyGrid mapImageToGrid(const MapImage& image, const MapMetadata& meta) {
+  if (image.width < 0 || image.height < 0 || image.channels < 1 || image.channels > 4 ||
+      image.samples.size() !=
+          std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels)) {
+    throw std::invalid_argument("mapImageToGrid: samples do not match width x height x channels");
+  }
   OccupancyGrid grid(GridGeometry(image.width, image.height, meta.resolution, meta.origin));
   const std::size_t w = std::size_t(image.width);
   const std::size_t ch = std::size_t(image.channels);
