@@ -1,0 +1,1 @@
+gvdx_add_test(tour_tests tour_test.cpp)
