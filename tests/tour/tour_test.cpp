@@ -248,7 +248,7 @@ TEST(LocalSearch, NeverIncreasesTheCostOfAnyOrder) {
     const double before = pathCost(m, order);
     std::vector<int> a = order, b = order, c = order;
     const double two = twoOpt(m, a);
-    const double orr = orOpt(m, b, 1 + trial % 3);
+    const double orr = orOpt(m, b, 1 + trial % 3, trial % 2 ? 0 : 3);
     const double both = localSearch(m, c);
     for (const auto* o : {&a, &b, &c}) EXPECT_NO_THROW(checkOrder(m, *o));
     EXPECT_LE(two, before);

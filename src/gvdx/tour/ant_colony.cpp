@@ -91,7 +91,8 @@ Tour AntColonySolver::solve(const CostMatrix& costs) const {
 
   std::vector<int> best = tour_detail::nearestNeighbourOrder(c);
   const double nn_cost = tour_detail::pathCost(c, best);
-  double best_cost = tour_detail::localSearch(c, best, o.local);
+  const auto neighbours = tour_detail::neighboursFor(c, o.local);
+  double best_cost = tour_detail::localSearch(c, best, o.local, neighbours.get());
   const double tau0 = 1.0 / (double(n) * std::max(nn_cost, double(n) * floor_cost));
   std::vector<double> tau(nn * nn, tau0);
   const bool unit_alpha = o.alpha == 1.0;
@@ -150,7 +151,7 @@ Tour AntColonySolver::solve(const CostMatrix& costs) const {
         // Ants often rebuild a path already searched in this solve: skip the repeat, its
         // result has already competed for the best.
         if (!searched.insert(pathHash(path)).second) continue;
-        cost = tour_detail::localSearch(c, path, o.local);
+        cost = tour_detail::localSearch(c, path, o.local, neighbours.get());
       } else {
         cost = tour_detail::pathCost(c, path);
       }
@@ -159,7 +160,7 @@ Tour AntColonySolver::solve(const CostMatrix& costs) const {
         iter_best = path;
       }
     }
-    if (search_best) iter_cost = tour_detail::localSearch(c, iter_best, o.local);
+    if (search_best) iter_cost = tour_detail::localSearch(c, iter_best, o.local, neighbours.get());
     if (iter_cost < best_cost) {
       best_cost = iter_cost;
       best = iter_best;

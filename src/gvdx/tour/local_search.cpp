@@ -61,13 +61,52 @@ double twoOpt(const Penalised& c, std::vector<int>& o) {
   }
 }
 
-double orOpt(const Penalised& c, std::vector<int>& o, int max_segment) {
+Neighbours::Neighbours(const Penalised& c, int k) {
+  const int n = c.size();
+  k_ = std::max(0, std::min(k, n - 2));
+  pred_.resize(std::size_t(n) * std::size_t(k_));
+  succ_.resize(std::size_t(n) * std::size_t(k_));
+  std::vector<int> cand;
+  for (int v = 0; v < n; ++v) {
+    cand.clear();
+    for (int u = 0; u < n; ++u)
+      if (u != v) cand.push_back(u);
+    const auto by_in = [&](int x, int y) {
+      return c.at(x, v) < c.at(y, v) || (c.at(x, v) == c.at(y, v) && x < y);
+    };
+    const std::size_t kk = std::min(std::size_t(k_), cand.size());
+    std::partial_sort(cand.begin(), cand.begin() + std::ptrdiff_t(kk), cand.end(), by_in);
+    std::copy(cand.begin(), cand.begin() + std::ptrdiff_t(kk),
+              pred_.begin() + std::ptrdiff_t(std::size_t(v) * std::size_t(k_)));
+    cand.clear();
+    for (int w = 1; w < n; ++w)
+      if (w != v) cand.push_back(w);
+    const auto by_out = [&](int x, int y) {
+      return c.at(v, x) < c.at(v, y) || (c.at(v, x) == c.at(v, y) && x < y);
+    };
+    const std::size_t ks = std::min(std::size_t(k_), cand.size());
+    std::partial_sort(cand.begin(), cand.begin() + std::ptrdiff_t(ks), cand.end(), by_out);
+    // neighboursFor only asks for k < n - 2, so there are always k successors; pad defensively.
+    for (std::size_t t = 0; t < std::size_t(k_); ++t)
+      succ_[std::size_t(v) * std::size_t(k_) + t] = ks ? cand[std::min(t, ks - 1)] : 1;
+  }
+}
+
+std::unique_ptr<Neighbours> neighboursFor(const Penalised& c, const LocalSearchOptions& options) {
+  if (!options.or_opt || options.or_opt_neighbours <= 0 ||
+      options.or_opt_neighbours >= c.size() - 2)
+    return nullptr;
+  return std::make_unique<Neighbours>(c, options.or_opt_neighbours);
+}
+
+double orOpt(const Penalised& c, std::vector<int>& o, int max_segment, const Neighbours* nb) {
   if (max_segment < 1) throw std::invalid_argument("orOpt: max_segment must be >= 1");
   const int n = int(o.size());
   double cost = pathCost(c, o);
   if (n < 3) return cost;
-  std::vector<int> moved;
+  std::vector<int> moved, pos(static_cast<std::size_t>(n));
   moved.reserve(std::size_t(n));
+  for (int t = 0; t < n; ++t) pos[std::size_t(o[std::size_t(t)])] = t;
   // The (segment length, segment start) pairs are scanned cyclically; after a move the scan
   // goes on with the changed path, and stops once a full cycle of pairs finds nothing.
   const int max_len = std::min(max_segment, n - 2);
@@ -88,35 +127,48 @@ double orOpt(const Penalised& c, std::vector<int>& o, int max_segment) {
     const double cut = (b >= 0 ? c.at(a, b) - c.at(s1, b) : 0.0) - c.at(a, s0) - inner_fwd;
     const double tol = tolerance(cost);
     bool applied = false;
-    for (int k = 0; k < n && !applied; ++k) {
-      if (k >= i - 1 && k <= i + len - 1) continue;
+    // Tries inserting the segment between positions k and k + 1 (k = n - 1: at the open end).
+    const auto tryInsert = [&](int k, bool reversed) {
+      if (k >= i - 1 && k <= i + len - 1) return false;
       const int p = o[std::size_t(k)];
       const int q = k + 1 < n ? o[std::size_t(k + 1)] : -1;
-      const double gap = q >= 0 ? c.at(p, q) : 0.0;
-      for (int reversed = 0; reversed < (len > 1 ? 2 : 1) && !applied; ++reversed) {
-        const int head = reversed ? s1 : s0;
-        const int tail = reversed ? s0 : s1;
-        const double paste = c.at(p, head) + (reversed ? inner_bwd : inner_fwd) +
-                             (q >= 0 ? c.at(tail, q) : 0.0) - gap;
-        if (cut + paste >= -tol) continue;
-        moved.clear();
-        for (int t = 0; t < n; ++t) {
-          if (t >= i && t < i + len) continue;
-          moved.push_back(o[std::size_t(t)]);
-          if (t == k) {
-            if (reversed)
-              for (int u = i + len - 1; u >= i; --u) moved.push_back(o[std::size_t(u)]);
-            else
-              for (int u = i; u < i + len; ++u) moved.push_back(o[std::size_t(u)]);
-          }
-        }
-        const double new_cost = pathCost(c, moved);
-        if (new_cost < cost) {  // exact check: rounding can never make a move worsen the path
-          o.swap(moved);
-          cost = new_cost;
-          applied = true;
+      const int head = reversed ? s1 : s0;
+      const int tail = reversed ? s0 : s1;
+      const double paste = c.at(p, head) + (reversed ? inner_bwd : inner_fwd) +
+                           (q >= 0 ? c.at(tail, q) - c.at(p, q) : 0.0);
+      if (cut + paste >= -tol) return false;
+      moved.clear();
+      for (int t = 0; t < n; ++t) {
+        if (t >= i && t < i + len) continue;
+        moved.push_back(o[std::size_t(t)]);
+        if (t == k) {
+          if (reversed)
+            for (int u = i + len - 1; u >= i; --u) moved.push_back(o[std::size_t(u)]);
+          else
+            for (int u = i; u < i + len; ++u) moved.push_back(o[std::size_t(u)]);
         }
       }
+      const double new_cost = pathCost(c, moved);
+      if (!(new_cost < cost)) return false;  // exact check: rounding never worsens the path
+      o.swap(moved);
+      cost = new_cost;
+      for (int t = 0; t < n; ++t) pos[std::size_t(o[std::size_t(t)])] = t;
+      return true;
+    };
+    for (int reversed = 0; reversed < (len > 1 ? 2 : 1) && !applied; ++reversed) {
+      if (nb == nullptr) {
+        for (int k = 0; k < n && !applied; ++k) applied = tryInsert(k, reversed);
+        continue;
+      }
+      const int head = reversed ? s1 : s0;
+      const int tail = reversed ? s0 : s1;
+      const int* pred = nb->predecessors(head);
+      const int* succ = nb->successors(tail);
+      for (int r = 0; r < nb->k() && !applied; ++r) {
+        applied = tryInsert(pos[std::size_t(pred[r])], reversed);
+        if (!applied) applied = tryInsert(pos[std::size_t(succ[r])] - 1, reversed);
+      }
+      if (!applied) applied = tryInsert(n - 1, reversed);
     }
     if (applied) since = -1;  // a full cycle from here on must find nothing
     if (++i + len > n) {
@@ -127,7 +179,8 @@ double orOpt(const Penalised& c, std::vector<int>& o, int max_segment) {
   return cost;
 }
 
-double localSearch(const Penalised& c, std::vector<int>& order, const LocalSearchOptions& options) {
+double localSearch(const Penalised& c, std::vector<int>& order, const LocalSearchOptions& options,
+                   const Neighbours* neighbours) {
   double cost = pathCost(c, order);
   // Each neighbourhood runs to its local optimum; one only needs to run again after the other
   // changed the path.
@@ -140,7 +193,7 @@ double localSearch(const Penalised& c, std::vector<int>& order, const LocalSearc
       cost = next;
     }
     if (need_or) {
-      const double next = orOpt(c, order, options.or_opt_max_segment);
+      const double next = orOpt(c, order, options.or_opt_max_segment, neighbours);
       need_or = false;
       if (next < cost) need_two = options.two_opt;
       cost = next;
@@ -157,9 +210,14 @@ double twoOpt(const CostMatrix& costs, std::vector<int>& order) {
   return pathCost(costs, order);
 }
 
-double orOpt(const CostMatrix& costs, std::vector<int>& order, int max_segment) {
+double orOpt(const CostMatrix& costs, std::vector<int>& order, int max_segment, int neighbours) {
   checkOrder(costs, order);
-  tour_detail::orOpt(tour_detail::Penalised(costs), order, max_segment);
+  if (neighbours < 0) throw std::invalid_argument("orOpt: neighbours must be >= 0");
+  const tour_detail::Penalised c(costs);
+  LocalSearchOptions o;
+  o.or_opt_neighbours = neighbours;
+  const auto nb = tour_detail::neighboursFor(c, o);
+  tour_detail::orOpt(c, order, max_segment, nb.get());
   return pathCost(costs, order);
 }
 
@@ -168,7 +226,10 @@ double localSearch(const CostMatrix& costs, std::vector<int>& order,
   checkOrder(costs, order);
   if (options.or_opt && options.or_opt_max_segment < 1)
     throw std::invalid_argument("localSearch: or_opt_max_segment must be >= 1");
-  tour_detail::localSearch(tour_detail::Penalised(costs), order, options);
+  if (options.or_opt_neighbours < 0)
+    throw std::invalid_argument("localSearch: or_opt_neighbours must be >= 0");
+  const tour_detail::Penalised c(costs);
+  tour_detail::localSearch(c, order, options, tour_detail::neighboursFor(c, options).get());
   return pathCost(costs, order);
 }
 
