@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "gvdx/io/config.h"
 #include "gvdx/tour/ant_colony.h"
 #include "gvdx/tour/held_karp.h"
 #include "gvdx/tour/local_search.h"
@@ -353,6 +354,26 @@ TEST(InvalidInput, FiniteCostsTooLargeToPenaliseAreRejected) {
   m.set(0, 1, 1e308);
   m.set(0, 2, kInf);
   EXPECT_THROW(HeldKarpSolver().solve(m), std::invalid_argument);
+}
+
+struct TourConfig final : Configurable {
+  AntColonyOptions ant_colony;
+  void visit(OptionVisitor& v) override { v.section("ant_colony", ant_colony, "ant colony"); }
+};
+
+TEST(AntColonyOptions, AreDescribedOnceForYamlAndOverrides) {
+  TourConfig config;
+  const std::string yaml = configToYaml(config);
+  EXPECT_NE(yaml.find("q0"), std::string::npos);
+  EXPECT_NE(yaml.find("or_opt_neighbours"), std::string::npos);
+  applyConfigSetting(config, "ant_colony.ants=12");
+  applyConfigSetting(config, "ant_colony.local.or_opt_neighbours=0");
+  EXPECT_EQ(config.ant_colony.ants, 12);
+  EXPECT_EQ(config.ant_colony.local.or_opt_neighbours, 0);
+  EXPECT_ANY_THROW(applyConfigSetting(config, "ant_colony.q0=2"));
+  TourConfig reloaded;
+  applyConfigYaml(reloaded, configToYaml(config), "test");
+  EXPECT_EQ(reloaded.ant_colony.ants, 12);
 }
 
 }  // namespace
