@@ -13,6 +13,17 @@ int main(int argc, char** argv) {
   gvdx::cli::addExploreCommand(app, action);
   gvdx::cli::addEnvsCommand(app, action);
   gvdx::cli::addConfigCommand(app, action);
+  // CLI11 answers `gvdx nosuch --help` with the root help and exit 0; an unknown command is
+  // a usage error.
+  const auto known = [&](const char* name) {
+    for (const CLI::App* sub : app.get_subcommands({}))
+      if (sub->get_name() == name) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::cerr << "gvdx: unknown command '" << argv[1] << "' (see gvdx --help)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
