@@ -1,0 +1,230 @@
+// The simulator's parts: laser, mapper, robot, world, planner and navigator.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "gvdx/sim/laser.h"
+#include "gvdx/sim/mapper.h"
+#include "gvdx/sim/navigation.h"
+#include "gvdx/sim/robot.h"
+#include "gvdx/sim/world.h"
+#include "test_maps.h"
+
+namespace gvdx {
+namespace {
+
+// Reference range: march in tiny steps until a blocked cell.
+double marchedRange(const World& w, Point2 o, double a, double max_m) {
+  const double step = 1e-4;
+  for (double t = 0.0; t < max_m; t += step) {
+    const Point2 p{o.x + t * std::cos(a), o.y + t * std::sin(a)};
+    if (w.blocked(w.geometry().cellOf(p))) return t;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+OccupancyGrid randomClutter(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  OccupancyGrid map = testing::boxWorld(80, 60);
+  for (int k = 0; k < 60; ++k) {
+    const int x = 2 + int(rng() % 76), y = 2 + int(rng() % 56);
+    map.at({x, y}) = kOccupied;
+  }
+  return map;
+}
+
+TEST(Laser, RangesMatchAFineRayMarchOnClutteredMaps) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const OccupancyGrid map = randomClutter(seed);
+    const World world(map);
+    LaserOptions opt;
+    opt.beams = 181;
+    opt.range_max_m = 6.0;
+    const Laser laser(opt);
+    std::mt19937_64 rng(seed);
+    const Pose2 pose{1.05 + 0.37 * double(seed), 2.93, 0.3 * double(seed)};
+    ASSERT_FALSE(world.blocked(world.geometry().cellOf(pose.position())));
+    LaserScan scan;
+    laser.scan(world, pose, rng, scan);
+    for (int i = 0; i < opt.beams; ++i) {
+      const double a = pose.yaw + scan.angle_min + i * scan.angle_increment;
+      const double expect = marchedRange(world, pose.position(), a, opt.range_max_m);
+      if (std::isinf(expect)) {
+        EXPECT_TRUE(std::isinf(scan.ranges[std::size_t(i)])) << "beam " << i;
+      } else {
+        EXPECT_NEAR(scan.ranges[std::size_t(i)], expect, 2e-4) << "seed " << seed << " beam " << i;
+      }
+    }
+  }
+}
+
+TEST(Laser, BeamsSpanTheFieldOfView) {
+  LaserOptions opt;
+  EXPECT_NEAR(opt.angleMin(), -135.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(opt.angleMin() + (opt.beams - 1) * opt.angleIncrement(), 135.0 * M_PI / 180.0, 1e-12);
+}
+
+TEST(Laser, NoiseIsSeededAndOffByDefault) {
+  const World world(testing::twoRooms());
+  LaserOptions opt;
+  opt.noise_stddev_m = 0.02;
+  const Laser noisy(opt), clean{LaserOptions{}};
+  std::mt19937_64 a(5), b(5), c(6);
+  LaserScan sa, sb, sc, s0;
+  const Pose2 pose{2.0, 5.0, 0.0};
+  noisy.scan(world, pose, a, sa);
+  noisy.scan(world, pose, b, sb);
+  noisy.scan(world, pose, c, sc);
+  clean.scan(world, pose, a, s0);
+  EXPECT_EQ(sa.ranges, sb.ranges);
+  EXPECT_NE(sa.ranges, sc.ranges);
+  EXPECT_NE(sa.ranges, s0.ranges);
+}
+
+TEST(Mapper, MarksWallsOccupiedAndSpaceFreeAfterTwoScans) {
+  const OccupancyGrid truth = testing::boxWorld(60, 40);
+  const World world(truth);
+  const Laser laser(LaserOptions{});
+  LogOddsMapper mapper(truth.geometry(), MapperOptions{});
+  std::mt19937_64 rng(1);
+  LaserScan scan;
+  const Pose2 pose{3.0, 2.0, 0.0};
+  laser.scan(world, pose, rng, scan);
+  const MapUpdate& first = mapper.integrate(pose, scan);
+  EXPECT_FALSE(first.newly_occupied.empty());  // one hit suffices
+  EXPECT_EQ(mapper.map().at({40, 20}), kUnknown);  // one miss does not
+  mapper.integrate(pose, scan);
+  EXPECT_EQ(mapper.map().at({40, 20}), kFree);
+  EXPECT_EQ(mapper.map().at({59, 20}), kOccupied);  // the wall ahead
+  // No free ground-truth cell was ever marked occupied, and walls never free.
+  for (std::size_t i = 0; i < truth.data().size(); ++i) {
+    if (truth[i] == kFree) {
+      EXPECT_NE(mapper.map()[i], kOccupied) << i;
+    } else {
+      EXPECT_NE(mapper.map()[i], kFree) << i;
+    }
+  }
+}
+
+TEST(Mapper, EntropyStartsAtOneBitPerCellAndFalls) {
+  const OccupancyGrid truth = testing::boxWorld(30, 30);
+  LogOddsMapper mapper(truth.geometry(), MapperOptions{});
+  EXPECT_NEAR(mapper.entropyBits(), 900.0, 1e-6);
+  const World world(truth);
+  std::mt19937_64 rng(1);
+  LaserScan scan;
+  Laser(LaserOptions{}).scan(world, {1.5, 1.5, 0.7}, rng, scan);
+  const MapUpdate& u = mapper.integrate({1.5, 1.5, 0.7}, scan);
+  EXPECT_LT(mapper.entropyBits(), 900.0);
+  EXPECT_EQ(u.changed.size(), u.previous.size());
+  for (std::size_t i : u.changed) EXPECT_TRUE(u.box.contains(truth.geometry().cellAt(i)));
+}
+
+TEST(Robot, UnicycleRespectsLimitsAndIntegratesArcs) {
+  RobotOptions limits;
+  Pose2 p = integrateUnicycle({0, 0, 0}, {1.0, 0.0}, 1.0, limits);  // clamped to 0.3 m/s
+  EXPECT_NEAR(p.x, 0.3, 1e-12);
+  p = integrateUnicycle({0, 0, 0}, {0.0, 5.0}, 0.5, limits);  // clamped to 2 rad/s
+  EXPECT_NEAR(p.yaw, 1.0, 1e-12);
+  EXPECT_NEAR(p.x, 0.0, 1e-12);
+  // A quarter circle of radius v/w = 0.15 m.
+  p = integrateUnicycle({0, 0, 0}, {0.3, 2.0}, M_PI / 4.0, limits);
+  EXPECT_NEAR(p.x, 0.15, 1e-9);
+  EXPECT_NEAR(p.y, 0.15, 1e-9);
+  EXPECT_NEAR(p.yaw, M_PI / 2.0, 1e-9);
+}
+
+TEST(World, DiscCollisionIsExactAtTheWall) {
+  const World world(testing::boxWorld(20, 20));  // wall cells span [0, 0.1] m
+  EXPECT_TRUE(world.discCollides({0.27, 1.0}, 0.18));
+  EXPECT_FALSE(world.discCollides({0.29, 1.0}, 0.18));
+  EXPECT_TRUE(world.discCollides({-1.0, 1.0}, 0.18));  // outside the map blocks
+  EXPECT_EQ(largestClearancePose(testing::boxWorld(21, 21)).position(), (Point2{1.05, 1.05}));
+}
+
+TEST(GridPlanner, FindsAPathThroughTheDoorWithClearance) {
+  const OccupancyGrid map = testing::twoRooms();
+  GridPlanner planner(NavOptions{}, RobotOptions{});
+  planner.setMap(map, CellBox::of(map.geometry()));
+  auto path = planner.plan({2.0, 5.0}, {8.0, 5.0}, 0.3);
+  ASSERT_TRUE(path.has_value());
+  const World world(map);
+  for (Point2 p : *path) EXPECT_FALSE(world.discCollides(p, 0.27)) << p.x << "," << p.y;
+  EXPECT_LE(distance(path->back(), {8.0, 5.0}), 0.3);
+}
+
+TEST(GridPlanner, ReportsNoPathWhenTheDoorIsClosedOrTheGoalIsOutside) {
+  const OccupancyGrid closed = testing::boxWorld(100, 100, {{49, 0, 51, 100}});
+  GridPlanner planner(NavOptions{}, RobotOptions{});
+  planner.setMap(closed, CellBox::of(closed.geometry()));
+  EXPECT_FALSE(planner.plan({2.0, 5.0}, {8.0, 5.0}, 0.3).has_value());
+  EXPECT_FALSE(planner.plan({2.0, 5.0}, {80.0, 5.0}, 0.3).has_value());
+}
+
+TEST(GridPlanner, IncrementalClearanceEqualsAFullRecompute) {
+  OccupancyGrid map = testing::twoRooms();
+  GridPlanner incremental(NavOptions{}, RobotOptions{}), full(NavOptions{}, RobotOptions{});
+  incremental.setMap(map, CellBox::of(map.geometry()));
+  std::mt19937_64 rng(9);
+  for (int k = 0; k < 30; ++k) {
+    const Cell c{2 + int(rng() % 96), 2 + int(rng() % 96)};
+    map.at(c) = map.at(c) == kOccupied ? kFree : kOccupied;
+    incremental.setMap(map, CellBox{c.x, c.y, c.x + 1, c.y + 1});
+  }
+  full.setMap(map, CellBox::of(map.geometry()));
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x) ASSERT_EQ(incremental.passable({x, y}), full.passable({x, y}));
+  auto a = incremental.plan({2.0, 2.0}, {8.0, 8.0}, 0.3), b = full.plan({2.0, 2.0}, {8.0, 8.0}, 0.3);
+  ASSERT_EQ(a.has_value(), b.has_value());
+  if (a) {
+    EXPECT_EQ(a->size(), b->size());
+  }
+}
+
+TEST(Navigator, DrivesToAGoalAndTurnsToItsHeading) {
+  const OccupancyGrid map = testing::twoRooms();
+  const World world(map);
+  Navigator nav(NavOptions{}, RobotOptions{});
+  Pose2 pose{2.0, 5.0, 0.0};
+  nav.setGoal({8.0, 5.0}, M_PI / 2, map, pose, 0.0);
+  ASSERT_EQ(nav.state(), NavState::kActive);
+  double t = 0.0;
+  for (; t < 120.0 && nav.state() == NavState::kActive; t += 0.05) {
+    pose = integrateUnicycle(pose, nav.step(map, pose, t, 0.05), 0.05, RobotOptions{});
+    ASSERT_FALSE(world.discCollides(pose.position(), 0.18));
+  }
+  EXPECT_EQ(nav.state(), NavState::kReached);
+  EXPECT_LE(distance(pose.position(), {8.0, 5.0}), 0.3);
+  EXPECT_NEAR(wrapAngle(pose.yaw - M_PI / 2), 0.0, 0.2);
+}
+
+TEST(Navigator, FailsAnUnreachableGoal) {
+  const OccupancyGrid closed = testing::boxWorld(100, 100, {{49, 0, 51, 100}});
+  Navigator nav(NavOptions{}, RobotOptions{});
+  nav.setGoal({8.0, 5.0}, std::nullopt, closed, {2.0, 5.0, 0.0}, 0.0);
+  EXPECT_EQ(nav.state(), NavState::kFailed);
+}
+
+TEST(Navigator, ReplansWhenANewObstacleBlocksThePath) {
+  OccupancyGrid map = testing::twoRooms();
+  Navigator nav(NavOptions{}, RobotOptions{});
+  const Pose2 pose{2.0, 5.0, 0.0};
+  nav.setGoal({8.0, 5.0}, std::nullopt, map, pose, 0.0);
+  const int plans = nav.plans();
+  MapUpdate update;  // the door closes
+  for (int y = 45; y < 55; ++y)
+    for (int x = 49; x < 51; ++x) {
+      map.at({x, y}) = kOccupied;
+      update.newly_occupied.push_back(map.geometry().index({x, y}));
+      update.box.extend({x, y});
+    }
+  nav.onMapUpdate(update);
+  nav.step(map, pose, 0.1, 0.05);
+  EXPECT_GT(nav.plans(), plans);
+  EXPECT_EQ(nav.state(), NavState::kFailed);
+}
+
+}  // namespace
+}  // namespace gvdx
