@@ -36,9 +36,11 @@ bool ClassicFrontierExplorer::observe(const OccupancyGrid& map, const MapChange&
 
 Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profiler* profiler) {
   const OccupancyGrid& map = context.map;
-  if (context.previous_goal && (context.reason == DecisionReason::kGoalFailed ||
-                                context.reason == DecisionReason::kGoalReached))
-    blacklist_.add(map, *context.previous_goal);
+  if (context.previous_goal && context.reason == DecisionReason::kGoalFailed)
+    blacklist_.addFailedGoal(map, *context.previous_goal);
+  if (context.previous_goal && context.reason == DecisionReason::kGoalReached &&
+      !target_cells_.empty())  // observe() clears them once the frontier is seen
+    blacklist_.addUnresolvedFrontier(map, *context.previous_goal, target_centroid_);
 
   std::vector<Frontier> frontiers;
   {
@@ -50,7 +52,7 @@ Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profile
   double best_cost = std::numeric_limits<double>::infinity();
   picture_ = {};
   for (const Frontier& f : frontiers) {
-    if (blacklist_.contains(map, f.goal_m)) continue;
+    if (blacklist_.contains(map, f.goal_m, f.centroid_m)) continue;
     picture_.global_frontiers.push_back(f.goal_m);
     const double c = cost_(map, f, context.robot);
     if (c < best_cost) {
@@ -63,6 +65,7 @@ Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profile
     return Decision::finished();
   }
   target_cells_ = best->cells;
+  target_centroid_ = best->centroid_m;
   return Decision::goTo(best->goal_m, headingTowards(best->goal_m, best->centroid_m), name_);
 }
 

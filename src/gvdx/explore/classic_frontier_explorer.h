@@ -39,7 +39,8 @@ class ClassicFrontierExplorer : public Explorer {
   FrontierCost cost_;
   WavefrontFrontierDetector detector_;
   GoalBlacklist blacklist_;
-  std::vector<Cell> target_cells_;  // the frontier being driven to
+  std::vector<Cell> target_cells_;  // the frontier being driven to, until it is observed
+  Point2 target_centroid_;
   ExplorerPicture picture_;
 };
 

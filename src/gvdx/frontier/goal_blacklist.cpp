@@ -15,16 +15,27 @@ int GoalBlacklist::knownCellsAround(const OccupancyGrid& map, Point2 p) const {
   return known;
 }
 
-void GoalBlacklist::add(const OccupancyGrid& map, Point2 goal) {
-  for (Entry& e : entries_) {
-    if (distance(e.goal, goal) > radius_m_) continue;
-    e = {goal, knownCellsAround(map, goal), e.strikes + 1, true};
-    return;
-  }
-  entries_.push_back({goal, knownCellsAround(map, goal), 1, true});
+void GoalBlacklist::addFailedGoal(const OccupancyGrid& map, Point2 goal) {
+  add(map, goal, std::nullopt);
 }
 
-bool GoalBlacklist::contains(const OccupancyGrid& map, Point2 p) {
+void GoalBlacklist::addUnresolvedFrontier(const OccupancyGrid& map, Point2 goal,
+                                          Point2 centroid) {
+  add(map, goal, centroid);
+}
+
+void GoalBlacklist::add(const OccupancyGrid& map, Point2 goal, std::optional<Point2> centroid) {
+  for (Entry& e : entries_) {
+    if (distance(e.goal, goal) > radius_m_ || e.centroid.has_value() != centroid.has_value())
+      continue;
+    if (centroid && distance(*e.centroid, *centroid) > 2.0 * radius_m_) continue;
+    e = {goal, centroid, knownCellsAround(map, goal), e.strikes + 1, true};
+    return;
+  }
+  entries_.push_back({goal, centroid, knownCellsAround(map, goal), 1, true});
+}
+
+bool GoalBlacklist::contains(const OccupancyGrid& map, Point2 goal, Point2 centroid) {
   bool hit = false;
   for (Entry& e : entries_) {
     if (!e.active) continue;
@@ -33,7 +44,9 @@ bool GoalBlacklist::contains(const OccupancyGrid& map, Point2 p) {
       e.active = false;  // the map changed there: worth another try (strikes are kept)
       continue;
     }
-    hit = hit || distance(e.goal, p) <= radius_m_;
+    const bool near_goal = distance(e.goal, goal) <= radius_m_;
+    const bool same_frontier = !e.centroid || distance(*e.centroid, centroid) <= 2.0 * radius_m_;
+    hit = hit || (near_goal && same_frontier);
   }
   return hit;
 }

@@ -181,6 +181,7 @@ void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyG
   goal_ = goal;
   goal_yaw_ = yaw;
   arrived_ = false;
+  escape_until_s_ = -1.0;
   state_ = NavState::kActive;
   last_progress_time_s_ = time_s;
   best_remaining_m_ = std::numeric_limits<double>::infinity();
@@ -277,10 +278,16 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     return {};
   }
 
-  // Pure pursuit towards the first path point at least lookahead away.
-  std::size_t target = progress_;
-  while (target + 1 < path_.size() && distance(path_[target], here) < options_.lookahead_m)
-    ++target;
+  if (time_s < escape_until_s_) return escape(map, pose, dt_s);
+
+  // Pure pursuit towards the farthest path point within the lookahead that the robot can reach
+  // in a straight line without touching a known obstacle.
+  std::size_t target = std::min(progress_ + 1, path_.size() - 1);
+  for (std::size_t k = target; k < path_.size(); ++k) {
+    if (k > target && distance(path_[k], here) > options_.lookahead_m) break;
+    if (!segmentClear(map, here, path_[k])) break;
+    target = k;
+  }
   const Point2 to = path_[target] - here;
   const double error = wrapAngle(std::atan2(to.y, to.x) - pose.yaw);
   Twist cmd;
@@ -292,11 +299,49 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     cmd.linear_mps = robot_.max_linear_mps * std::min(1.0, 0.3 + 0.7 * slow_down);
     cmd.linear_mps = std::min(cmd.linear_mps, std::max(0.05, goal_dist));
   }
-  // Never drive into a known obstacle: stop, turn if asked, and plan again.
+  // Never drive into a known obstacle: back away from it for a moment, then plan again.
   if (cmd.linear_mps > 0.0 &&
       knownCollision(map, integrateUnicycle(pose, cmd, dt_s, robot_).position())) {
-    cmd.linear_mps = 0.0;
+    escape_until_s_ = time_s + kEscapeTime_s;
     replan_needed_ = true;
+    return escape(map, pose, dt_s);
+  }
+  return cmd;
+}
+
+bool Navigator::segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const {
+  const double step = 0.5 * map.geometry().resolution();
+  const int n = int(std::ceil(distance(a, b) / step));
+  for (int i = 1; i <= n; ++i)
+    if (knownCollision(map, a + (double(i) / n) * (b - a))) return false;
+  return true;
+}
+
+// Turns away from the known obstacles within reach and creeps off them: a disc robot can always
+// turn on the spot, and moving straight away from what it touches is safe.
+Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const {
+  const GridGeometry& g = map.geometry();
+  const Point2 here = pose.position();
+  const double reach = robot_.radius_m + 2.0 * g.resolution();
+  Point2 away{};
+  const Cell c = g.cellOf(here);
+  const int r = g.cellsCeil(reach);
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell n{c.x + dx, c.y + dy};
+      if (!g.contains(n) || map.at(n) < 65) continue;
+      const Point2 d = here - g.centerOf(n);
+      const double len = norm(d);
+      if (len > 1e-9 && len <= reach) away = away + (1.0 / (len * len)) * d;
+    }
+  if (norm(away) < 1e-9) return {};
+  const double error = wrapAngle(std::atan2(away.y, away.x) - pose.yaw);
+  Twist cmd{0.0, std::clamp(options_.heading_gain * error, -robot_.max_angular_rps,
+                            robot_.max_angular_rps)};
+  if (std::abs(error) < 0.3) {
+    cmd.linear_mps = 0.1;
+    if (knownCollision(map, integrateUnicycle(pose, cmd, dt_s, robot_).position()))
+      cmd.linear_mps = 0.0;
   }
   return cmd;
 }

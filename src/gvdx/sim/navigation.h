@@ -90,6 +90,10 @@ class Navigator {
   bool replan(const OccupancyGrid& map, Pose2 pose);
   void markPath(bool on);
   bool knownCollision(const OccupancyGrid& map, Point2 p) const;
+  bool segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const;
+  Twist escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const;
+
+  static constexpr double kEscapeTime_s = 1.0;
 
   NavOptions options_;
   RobotOptions robot_;
@@ -103,6 +107,7 @@ class Navigator {
   std::vector<std::int32_t> path_mark_;  // path point index + 1 for cells near the path
   GridGeometry marked_geometry_;
   bool replan_needed_ = false;
+  double escape_until_s_ = -1.0;
   CellBox dirty_;  // map changes the planner has not seen yet
   double best_remaining_m_ = 0.0;
   double last_progress_time_s_ = 0.0;
