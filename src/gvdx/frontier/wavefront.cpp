@@ -4,6 +4,7 @@
 #include <deque>
 
 #include "gvdx/grid/distance_transform.h"
+#include "gvdx/grid/traversability.h"
 
 namespace gvdx {
 namespace {
@@ -57,19 +58,34 @@ bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell ce
   return false;
 }
 
-// standing_ = free cells with clearance >= the inflation radius that the robot can reach from
-// its cell through such cells. Near a wall the robot's own cell may lack that clearance, so
-// free cells within one inflation diameter of it are let through too.
-void WavefrontFrontierDetector::computeStanding(const OccupancyGrid& map) {
+// standing_ = free cells outside the inflation that the robot can reach from its cell, moving
+// as the planner does (gvdx/grid/traversability.h).
+void WavefrontFrontierDetector::computeStanding(const OccupancyGrid& map, Cell robot) {
   const auto& g = map.geometry();
   std::vector<std::uint8_t> occupied(g.cellCount());
   for (std::size_t i = 0; i < occupied.size(); ++i) occupied[i] = map.isOccupied(g.cellAt(i));
   const auto d2 = squaredDistanceTransform(g, occupied);
-  const double need = footprint_.inflation_m / g.resolution();
-  const float need2 = float(need * need);
+  const Traversability rule(g, footprint_.radius_m, footprint_.inflation_m, robot);
+  auto passable = [&](Cell c) {
+    return g.contains(c) && (c == robot || map.isFree(c)) && rule.passable(c, d2[g.index(c)]);
+  };
   standing_.assign(g.cellCount(), 0);
-  for (std::size_t i = 0; i < d2.size(); ++i)
-    standing_[i] = d2[i] >= need2 && map.isFree(g.cellAt(i));
+  std::vector<std::uint8_t> reached(g.cellCount(), 0);
+  std::deque<Cell> queue{robot};
+  reached[g.index(robot)] = 1;
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    const std::size_t i = g.index(c);
+    standing_[i] = map.isFree(c) && !rule.inflated(d2[i]);
+    for (int k = 0; k < 8; ++k) {
+      const Cell n = c + kNeighbours8[k];
+      if (!passable(n) || reached[g.index(n)]) continue;
+      if (k >= 4 && (!passable({n.x, c.y}) || !passable({c.x, n.y}))) continue;  // no corner cut
+      reached[g.index(n)] = 1;
+      queue.push_back(n);
+    }
+  }
 }
 
 // Breadth-first from the frontier's cells through free space, at most goal_search_radius_m
@@ -107,24 +123,9 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
   std::vector<Frontier> out;
   const Cell robot = g.cellOf(robot_m);
   if (!g.contains(robot)) return out;
-  computeStanding(map);
+  computeStanding(map, robot);
   marks_.assign(g.cellCount(), 0);
   goal_marks_.assign(g.cellCount(), 0);
-
-  // Standing cells the robot can actually reach.
-  {
-    const double escape = 2.0 * footprint_.inflation_m / g.resolution();
-    std::vector<std::int32_t> reach(g.cellCount(), 0);
-    flood(
-        g, {robot}, reach, 1,
-        [&](Cell c) {
-          return standing_[g.index(c)] ||
-                 (map.isFree(c) && double(squaredNorm(c - robot)) <= escape * escape) ||
-                 c == robot;
-        },
-        [](Cell) { return true; });
-    for (std::size_t i = 0; i < reach.size(); ++i) standing_[i] = standing_[i] && reach[i];
-  }
 
   // Frontier cells connected to the robot through known free space.
   std::vector<Cell> frontier_cells;

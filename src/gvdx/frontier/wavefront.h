@@ -47,7 +47,7 @@ class WavefrontFrontierDetector {
   static bool isFrontierCell(const OccupancyGrid& map, Cell cell);
 
  private:
-  void computeStanding(const OccupancyGrid& map);
+  void computeStanding(const OccupancyGrid& map, Cell robot);
   bool findGoal(const OccupancyGrid& map, Frontier& frontier, std::int32_t stamp);
 
   Footprint footprint_;

@@ -8,6 +8,7 @@
 
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
+#include "gvdx/grid/traversability.h"
 
 namespace gvdx {
 
@@ -84,22 +85,16 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   const double res = g.resolution();
   const double inflation = options_.inflationRadius(robot_) / res;
   const double decay = std::max(options_.cost_decay_m / res, 1e-9);
-  const double robot_r = robot_.radius_m / res;
-  const double escape2 = std::pow(2.0 * inflation, 2.0);
   const double tol = tolerance_m / res;
   const bool astar = options_.planner == "astar";
+  const Traversability rule(g, robot_.radius_m, options_.inflationRadius(robot_), start);
 
-  // Near the start the robot may already sit inside the inflation: let it out through cells
-  // whose centre is at least one radius from any obstacle.
   auto cellCost = [&](Cell c) -> double {  // < 0: impassable
-    const double d2 = clearance2_[g.index(c)];
-    if (d2 >= inflation * inflation) {
-      const double d = std::sqrt(d2);
-      return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
-    }
-    if (squaredNorm(c - start) <= escape2 && d2 >= robot_r * robot_r)
-      return 1.0 + options_.cost_weight;
-    return c == start ? 1.0 + options_.cost_weight : -1.0;
+    const float d2 = clearance2_[g.index(c)];
+    if (!rule.passable(c, d2)) return -1.0;
+    if (rule.inflated(d2)) return 1.0 + options_.cost_weight;  // leaving the inflation
+    const double d = std::sqrt(double(d2));
+    return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
   };
   auto heuristic = [&](Cell c) {
     if (!astar) return 0.0;
@@ -278,7 +273,13 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     return {};
   }
 
-  if (time_s < escape_until_s_) return escape(map, pose, dt_s);
+  if (time_s < escape_until_s_) {  // backing off a known obstacle until clear of it
+    const GridGeometry& g = map.geometry();
+    if (discOverlaps(g, here, robot_.radius_m + kEscapeClearance_m,
+                     [&](Cell c) { return g.contains(c) && map.at(c) >= 65; }))
+      return escape(map, pose, dt_s);
+    escape_until_s_ = -1.0;
+  }
 
   // Pure pursuit towards the farthest path point within the lookahead that the robot can reach
   // in a straight line without touching a known obstacle.

@@ -93,7 +93,8 @@ class Navigator {
   bool segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const;
   Twist escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const;
 
-  static constexpr double kEscapeTime_s = 1.0;
+  static constexpr double kEscapeTime_s = 4.0;       // at most this long
+  static constexpr double kEscapeClearance_m = 0.05;  // until this far from what it touched
 
   NavOptions options_;
   RobotOptions robot_;
