@@ -12,18 +12,20 @@
 
 namespace gvdx {
 
-MapChoice chooseMap(const std::string& env, const std::string& map_file) {
+MapChoice chooseMap(const std::string& env, const std::string& map_file, std::size_t max_cells) {
+  MapLoadLimits limits;
+  limits.max_cells = max_cells;
   if (!env.empty() && !map_file.empty()) throw InputError("--env and --map exclude each other");
   MapChoice choice;
   if (!map_file.empty()) {
-    choice.grid = loadMap(map_file).grid;
+    choice.grid = loadMap(map_file, limits).grid;
     choice.map_file = map_file;
     choice.default_start = largestClearancePose(choice.grid);
     return choice;
   }
   const auto envs = loadEnvironmentList(defaultMapsDirectory());
   const EnvironmentInfo& info = env.empty() ? envs.front() : findEnvironment(envs, env);
-  choice.grid = loadMap(info.map_file).grid;
+  choice.grid = loadMap(info.map_file, limits).grid;
   choice.map_file = info.map_file;
   choice.env = info.name;
   choice.default_start = info.start;
@@ -32,7 +34,7 @@ MapChoice chooseMap(const std::string& env, const std::string& map_file) {
 
 ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig config,
                                   const std::function<void(double)>& progress) {
-  MapChoice map = chooseMap(request.env, request.map_file);
+  MapChoice map = chooseMap(request.env, request.map_file, std::size_t(config.sim.max_map_cells));
   RunSpec spec{request.method, request.start.value_or(map.default_start), request.seed,
                request.deterministic};
   Simulation sim(map.grid, config, spec);

@@ -21,7 +21,9 @@ struct MapChoice {
 };
 
 /// Exactly one of env and map_file may be non-empty; both empty: the default environment.
-MapChoice chooseMap(const std::string& env, const std::string& map_file);
+/// Maps with more than max_cells cells are refused (InputError) before they are read.
+MapChoice chooseMap(const std::string& env, const std::string& map_file,
+                    std::size_t max_cells = 100'000'000);
 
 struct ExplorationRequest {
   std::string env;       ///< built-in environment name, or empty

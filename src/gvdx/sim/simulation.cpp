@@ -14,6 +14,8 @@ void SimOptions::visit(OptionVisitor& v) {
   v.field("stuck_time_s", stuck_time_s, "stuck when nothing new was mapped for this long [s]",
           kPositive);
   v.field("curve_period_s", curve_period_s, "curves.csv sampling period [s]", kPositive);
+  v.field("max_map_cells", max_map_cells, "refuse ground-truth maps with more cells than this",
+          {1, 2'000'000'000});
   v.field("warmup_s", warmup_s, "the robot stands and scans this long before the first decision",
           kNonNegative);
 }
