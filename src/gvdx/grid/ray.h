@@ -39,3 +39,42 @@ double traverseRay(Point2 start, Point2 dir, double length, Visit&& visit) {
 }
 
 }  // namespace gvdx
+
+namespace gvdx {
+
+/// The same walk over linear cell indices, branch-free, for the hot loops of the laser and the
+/// mapper: index moves by 1 along x and by y_stride along y. The caller bounds the walk with
+/// cellsCrossed(), so the loop needs no distance test.
+class RayWalk {
+ public:
+  RayWalk(Point2 start, Point2 dir, long y_stride) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double fx = std::floor(start.x), fy = std::floor(start.y);
+    step_x_ = dir.x > 0 ? 1 : -1;
+    step_y_ = dir.y > 0 ? y_stride : -y_stride;
+    delta_x_ = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
+    delta_y_ = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
+    next_x_ = dir.x != 0.0 ? (dir.x > 0 ? fx + 1.0 - start.x : start.x - fx) * delta_x_ : kInf;
+    next_y_ = dir.y != 0.0 ? (dir.y > 0 ? fy + 1.0 - start.y : start.y - fy) * delta_y_ : kInf;
+  }
+  /// Steps into the next cell: updates index and returns the distance at which it is entered.
+  double advance(long& index) {
+    const bool along_x = next_x_ < next_y_;
+    const double t = along_x ? next_x_ : next_y_;
+    next_x_ += along_x ? delta_x_ : 0.0;
+    next_y_ += along_x ? 0.0 : delta_y_;
+    index += along_x ? step_x_ : step_y_;
+    return t;
+  }
+
+ private:
+  double next_x_, next_y_, delta_x_, delta_y_;
+  long step_x_, step_y_;
+};
+
+/// How many cell boundaries the segment from a to b crosses: the steps a RayWalk takes.
+inline long cellsCrossed(Point2 a, Point2 b) {
+  return long(std::abs(std::floor(b.x) - std::floor(a.x)) + std::abs(std::floor(b.y) - std::floor(a.y)));
+}
+
+}  // namespace gvdx

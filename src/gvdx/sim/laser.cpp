@@ -1,5 +1,7 @@
 #include "gvdx/sim/laser.h"
 
+#include "gvdx/grid/ray.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,60 +24,24 @@ double LaserOptions::angleIncrement() const {
   return beams > 1 ? fov_deg * std::numbers::pi / 180.0 / double(beams - 1) : 0.0;
 }
 
-// Sphere tracing on the ground-truth clearance, with an exact cell walk near obstacles. A point
-// in a cell of clearance D (cell centre to the nearest blocked cell centre) is at least
-// D - sqrt(2) from any blocked cell, so the ray may jump that far without missing one. Where
-// clearance is small, the walk visits every cell the ray pierces (Amanatides and Woo) until it
-// hits a blocked cell (clearance 0) or reaches open space again.
+// An exact walk through every cell the beam pierces (Amanatides and Woo) on the ground truth
+// padded with a blocked border, so the loop needs no bounds checks: the border stops every beam.
 double Laser::castRay(const World& world, Point2 origin_m, Point2 dir) const {
   const GridGeometry& g = world.geometry();
-  const float* clearance = world.paddedClearance().data();
-  const long stride = world.paddedWidth();
-  const Point2 start = g.toGrid(origin_m);
+  const std::uint8_t* blocked = world.paddedBlocked().data();
+  const Point2 start = g.toGrid(origin_m) + Point2{1.0, 1.0};  // padded grid coordinates
   const double range = options_.range_max_m / g.resolution();
-  constexpr double kSafety = 1.4143;  // sqrt(2), rounded up
-  constexpr double kJumpAbove = 2.5;  // clearance worth jumping from
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const int step_x = dir.x > 0 ? 1 : -1;
-  const int step_y = dir.y > 0 ? 1 : -1;
-  const double delta_x = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
-  const double delta_y = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
-  double t = 0.0;
-  while (t < range) {
-    const double px = start.x + t * dir.x, py = start.y + t * dir.y;
-    const int cx = int(std::floor(px)), cy = int(std::floor(py));
-    if (cx < -1 || cy < -1 || cx > g.width() || cy > g.height()) return t * g.resolution();
-    long index = long(cy + 1) * stride + long(cx + 1);
-    const double d = clearance[index];
-    if (d == 0.0) return t * g.resolution();
-    if (d > kJumpAbove) {
-      t += d - kSafety;
-      continue;
-    }
-    // Walk cell by cell from here.
-    double next_x = dir.x != 0.0 ? t + (dir.x > 0 ? (cx + 1 - px) : (px - cx)) * delta_x : kInf;
-    double next_y = dir.y != 0.0 ? t + (dir.y > 0 ? (cy + 1 - py) : (py - cy)) * delta_y : kInf;
-    while (true) {
-      double t_enter;
-      if (next_x < next_y) {
-        t_enter = next_x;
-        next_x += delta_x;
-        index += step_x;
-      } else {
-        t_enter = next_y;
-        next_y += delta_y;
-        index += step_y * stride;
-      }
-      if (t_enter >= range) return kInf;
-      const double dc = clearance[index];
-      if (dc == 0.0) return t_enter * g.resolution();
-      if (dc > kJumpAbove + 1.0) {  // open space again: jump from this cell
-        t = t_enter + dc - kSafety;
-        break;
-      }
-    }
+  if (start.x < 0.0 || start.y < 0.0 || start.x >= g.width() + 2.0 || start.y >= g.height() + 2.0)
+    return 0.0;
+  long index = long(std::floor(start.y)) * world.paddedWidth() + long(std::floor(start.x));
+  if (blocked[index]) return 0.0;
+  RayWalk walk(start, dir, world.paddedWidth());
+  const long steps = cellsCrossed(start, start + range * dir);
+  for (long k = 0; k < steps; ++k) {
+    const double t = walk.advance(index);
+    if (blocked[index]) return t * g.resolution();
   }
-  return kInf;
+  return std::numeric_limits<double>::infinity();
 }
 
 const std::vector<Point2>& BeamDirections::compute(const LaserScan& scan, double yaw) {

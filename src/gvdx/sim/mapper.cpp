@@ -1,5 +1,7 @@
 #include "gvdx/sim/mapper.h"
 
+#include "gvdx/grid/ray.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -26,8 +28,7 @@ void MapperOptions::visit(OptionVisitor& v) {
 LogOddsMapper::LogOddsMapper(const GridGeometry& geometry, MapperOptions options)
     : options_(options),
       map_(geometry, kUnknown),
-      logodds_(geometry.cellCount(), 0),
-      stamp_(geometry.cellCount(), 0),
+      cells_(geometry.cellCount()),
       hit_(toUnits(options.hit_logodds)),
       miss_(toUnits(options.miss_logodds)),
       lo_(toUnits(options.min_logodds)),
@@ -46,14 +47,14 @@ LogOddsMapper::LogOddsMapper(const GridGeometry& geometry, MapperOptions options
 }
 
 double LogOddsMapper::probability(Cell c) const {
-  return 1.0 / (1.0 + std::exp(-logodds_[map_.geometry().index(c)] / 100.0));
+  return 1.0 / (1.0 + std::exp(-cells_[map_.geometry().index(c)].logodds / 100.0));
 }
 
 void LogOddsMapper::update(std::size_t i, int delta) {
-  const int old_l = logodds_[i];
+  const int old_l = cells_[i].logodds;
   const int l = std::clamp(old_l + delta, lo_, hi_);
   if (l == old_l) return;
-  logodds_[i] = std::int16_t(l);
+  cells_[i].logodds = std::int16_t(l);
   entropy_millibits_ += entropy_table_[std::size_t(l - lo_)] - entropy_table_[std::size_t(old_l - lo_)];
   const std::int8_t v = l >= occ_thresh_ ? kOccupied : (l <= free_thresh_ ? kFree : kUnknown);
   if (v == map_[i]) return;
@@ -65,42 +66,29 @@ void LogOddsMapper::update(std::size_t i, int delta) {
 }
 
 // The cells the ray pierces before `length` (cells), each updated as a miss unless this scan
-// already updated it. The walk (Amanatides and Woo) is clipped to the map first, so the loop
-// needs no bounds checks.
+// already updated it. The walk is clipped to the map first, so it needs no bounds checks.
 void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   const GridGeometry& g = map_.geometry();
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.
   double t_exit = length - 1e-3;  // stop short of the hit cell
-  if (dir.x > 0) t_exit = std::min(t_exit, (g.width() - origin.x) / dir.x);
+  if (dir.x > 0) t_exit = std::min(t_exit, (g.width() - 1e-9 - origin.x) / dir.x);
   if (dir.x < 0) t_exit = std::min(t_exit, -origin.x / dir.x);
-  if (dir.y > 0) t_exit = std::min(t_exit, (g.height() - origin.y) / dir.y);
+  if (dir.y > 0) t_exit = std::min(t_exit, (g.height() - 1e-9 - origin.y) / dir.y);
   if (dir.y < 0) t_exit = std::min(t_exit, -origin.y / dir.y);
-  int cx = int(std::floor(origin.x)), cy = int(std::floor(origin.y));
+  const int cx = int(std::floor(origin.x)), cy = int(std::floor(origin.y));
   if (cx < 0 || cy < 0 || cx >= g.width() || cy >= g.height() || !(t_exit > 0.0)) return;
-  const long step_x = dir.x > 0 ? 1 : -1;
-  const long step_y = dir.y > 0 ? g.width() : -long(g.width());
-  const double delta_x = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
-  const double delta_y = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
-  double next_x = dir.x != 0.0 ? (dir.x > 0 ? (cx + 1 - origin.x) : (origin.x - cx)) * delta_x : kInf;
-  double next_y = dir.y != 0.0 ? (dir.y > 0 ? (cy + 1 - origin.y) : (origin.y - cy)) * delta_y : kInf;
   long index = long(cy) * g.width() + cx;
-  double t = 0.0;
-  while (t < t_exit) {
+  RayWalk walk(origin, dir, g.width());
+  const long steps = cellsCrossed(origin, origin + t_exit * dir);
+  for (long k = 0;; ++k) {
     const auto i = std::size_t(index);
-    if (logodds_[i] != lo_ && stamp_[i] != scan_id_) {  // saturated free: a miss changes nothing
-      stamp_[i] = scan_id_;
+    CellState& cell = cells_[i];
+    if (cell.logodds != lo_ && cell.stamp != scan_id_) {  // saturated free: a miss changes nothing
+      cell.stamp = scan_id_;
       update(i, miss_);
     }
-    if (next_x < next_y) {
-      t = next_x;
-      next_x += delta_x;
-      index += step_x;
-    } else {
-      t = next_y;
-      next_y += delta_y;
-      index += step_y;
-    }
+    if (k == steps) break;
+    walk.advance(index);
   }
 }
 
@@ -110,7 +98,7 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   update_.previous.clear();
   update_.newly_occupied.clear();
   if (++scan_id_ == 0) {  // wrapped: forget old stamps
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (CellState& c : cells_) c.stamp = 0;
     scan_id_ = 1;
   }
   const GridGeometry& g = map_.geometry();
@@ -129,8 +117,8 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
                  int(std::floor(origin.y + (r + kIntoSurface) * d.y))};
     if (!g.contains(c)) continue;
     const std::size_t i = g.index(c);
-    if (stamp_[i] == scan_id_) continue;
-    stamp_[i] = scan_id_;
+    if (cells_[i].stamp == scan_id_) continue;
+    cells_[i].stamp = scan_id_;
     update(i, hit_);
   }
   for (std::size_t b = 0; b < scan.ranges.size(); ++b)

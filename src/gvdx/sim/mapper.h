@@ -53,9 +53,14 @@ class LogOddsMapper {
 
   MapperOptions options_;
   OccupancyGrid map_;
-  std::vector<std::int16_t> logodds_;   // units of 0.01
-  std::vector<std::uint32_t> stamp_;    // the scan that last updated a cell
-  std::uint32_t scan_id_ = 0;
+  // Log-odds (units of 0.01) and the scan that last updated the cell, side by side so that the
+  // ray walks touch one cache line per cell.
+  struct CellState {
+    std::int16_t logodds = 0;
+    std::uint16_t stamp = 0;
+  };
+  std::vector<CellState> cells_;
+  std::uint16_t scan_id_ = 0;
   int hit_, miss_, lo_, hi_, occ_thresh_, free_thresh_;
   std::vector<std::int64_t> entropy_table_;  // millibits by log-odds - lo_
   std::int64_t entropy_millibits_ = 0;

@@ -22,11 +22,11 @@ World::World(const OccupancyGrid& truth) : geometry_(truth.geometry()) {
       float& d = clearance_[geometry_.index({x, y})];
       d = std::min(std::sqrt(d), edge);
     }
-  padded_clearance_.assign(std::size_t(paddedWidth()) * std::size_t(geometry_.height() + 2), 0.0f);
+  padded_blocked_.assign(std::size_t(paddedWidth()) * std::size_t(geometry_.height() + 2), 1);
   for (int y = 0; y < geometry_.height(); ++y)
     for (int x = 0; x < geometry_.width(); ++x)
-      padded_clearance_[std::size_t(y + 1) * std::size_t(paddedWidth()) + std::size_t(x + 1)] =
-          blocked_[geometry_.index({x, y})] ? 0.0f : clearance_[geometry_.index({x, y})];
+      padded_blocked_[std::size_t(y + 1) * std::size_t(paddedWidth()) + std::size_t(x + 1)] =
+          blocked_[geometry_.index({x, y})];
   coverage_mask_.assign(geometry_.cellCount(), 0);
 }
 

@@ -18,9 +18,9 @@ class World {
   bool blocked(Cell c) const { return !geometry_.contains(c) || blocked_[geometry_.index(c)]; }
   /// Distance in cells from c's centre to the nearest blocked cell centre (0 in a blocked cell).
   float clearanceCells(Cell c) const { return clearance_[geometry_.index(c)]; }
-  /// Clearance with a one-cell border of zeros around the map (blocked cells are 0 too), so
-  /// that ray walks need no bounds checks: cell (x, y) is at (y + 1) * paddedWidth() + x + 1.
-  const std::vector<float>& paddedClearance() const { return padded_clearance_; }
+  /// Blocked cells with a one-cell blocked border around the map, so that ray walks need no
+  /// bounds checks: cell (x, y) is at (y + 1) * paddedWidth() + x + 1.
+  const std::vector<std::uint8_t>& paddedBlocked() const { return padded_blocked_; }
   int paddedWidth() const { return geometry_.width() + 2; }
   /// Whether a disc at centre (world metres) overlaps any blocked cell: the exact test.
   bool discCollides(Point2 centre_m, double radius_m) const;
@@ -35,7 +35,7 @@ class World {
   GridGeometry geometry_;
   std::vector<std::uint8_t> blocked_;
   std::vector<float> clearance_;
-  std::vector<float> padded_clearance_;
+  std::vector<std::uint8_t> padded_blocked_;
   std::vector<std::uint8_t> coverage_mask_;
   std::size_t coverage_cells_ = 0;
 };
