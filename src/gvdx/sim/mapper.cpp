@@ -80,8 +80,12 @@ void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   long index = long(cy) * g.width() + cx;
   RayWalk walk(origin, dir, g.width());
   const long steps = cellsCrossed(origin, origin + t_exit * dir);
+  // The walk takes exactly the steps between the start and end cells, which both lie in the map;
+  // the index test keeps memory safe even if rounding ever disagreed with that count.
+  const auto cell_count = std::size_t(g.cellCount());
   for (long k = 0;; ++k) {
     const auto i = std::size_t(index);
+    if (i >= cell_count) break;
     CellState& cell = cells_[i];
     if (cell.logodds != lo_ && cell.stamp != scan_id_) {  // saturated free: a miss changes nothing
       cell.stamp = scan_id_;
