@@ -12,6 +12,7 @@ option(GVDX_WERROR "Treat warnings as errors" OFF)
 option(GVDX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GVDX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GVDX_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(GVDX_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -19,6 +20,14 @@ add_library(gvdx_warnings INTERFACE)
 target_compile_options(gvdx_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GVDX_WERROR}>:-Werror>)
 if(GVDX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GVDX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GVDX_FUZZ needs clang (libFuzzer): see fuzz/build.sh")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -30,6 +39,9 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(src/gvdx)
 add_subdirectory(apps/gvdx)
+if(GVDX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(GVDX_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@ function(gvdx_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module grid io gvd frontier tour explore sim viz bench cli)
+foreach(module grid io gvd frontier tour explore sim viz bench cli reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gvdx/grid/occupancy_grid.h"
+#include "gvdx/io/cli_parse.h"
 #include "gvdx/sim/simulation.h"
 
 namespace gvdx::cli {
@@ -20,10 +21,8 @@ struct ConfigArgs {
   RunConfig load() const;
 };
 
-/// Parses "a,b[,c...]" into exactly `count` finite numbers (or count - 1 when the last one may
-/// be omitted and defaults to 0). `what` names the option in errors.
-std::vector<double> parseNumbers(const std::string& text, std::size_t count, const char* what,
-                                 bool last_optional = false);
+/// Strict "a,b[,c]" number lists (gvdx/io/cli_parse.h, where fuzz/ reaches it too).
+using gvdx::parseNumbers;
 
 /// True when stderr is a terminal (progress lines are shown only there).
 bool stderrIsTerminal();

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   gvdx::cli::addExploreCommand(app, action);
   gvdx::cli::addEnvsCommand(app, action);
   gvdx::cli::addConfigCommand(app, action);
+  gvdx::cli::addSoakCommand(app, action);
   // CLI11 answers `gvdx nosuch --help` with the root help and exit 0; an unknown command is
   // a usage error.
   const auto known = [&](const char* name) {

@@ -85,8 +85,12 @@ void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   double next_x = dir.x != 0.0 ? (dir.x > 0 ? (cx + 1 - origin.x) : (origin.x - cx)) * delta_x : kInf;
   double next_y = dir.y != 0.0 ? (dir.y > 0 ? (cy + 1 - origin.y) : (origin.y - cy)) * delta_y : kInf;
   long index = long(cy) * g.width() + cx;
+  // The cell coordinates are tracked too: the accumulated crossing times can round below the
+  // clip time, and one step past the edge would write into the next row or outside the arrays
+  // (found by the soak with laser noise: tests/reliability/soak_regression_test.cpp).
+  const int dcx = dir.x > 0 ? 1 : -1, dcy = dir.y > 0 ? 1 : -1;
   double t = 0.0;
-  while (t < t_exit) {
+  while (t < t_exit && unsigned(cx) < unsigned(g.width()) && unsigned(cy) < unsigned(g.height())) {
     const auto i = std::size_t(index);
     if (logodds_[i] != lo_ && stamp_[i] != scan_id_) {  // saturated free: a miss changes nothing
       stamp_[i] = scan_id_;
@@ -96,10 +100,12 @@ void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
       t = next_x;
       next_x += delta_x;
       index += step_x;
+      cx += dcx;
     } else {
       t = next_y;
       next_y += delta_y;
       index += step_y;
+      cy += dcy;
     }
   }
 }

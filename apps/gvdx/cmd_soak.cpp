@@ -1,0 +1,154 @@
+// gvdx soak: every method over random floor plans x seeds x laser-noise levels
+// (docs/reliability.md).
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "gvdx/bench/soak.h"
+#include "gvdx/common/error.h"
+#include "gvdx/explore/registry.h"
+#include "gvdx/io/map_io.h"
+#include "gvdx/io/run_record.h"
+
+namespace gvdx::cli {
+namespace {
+
+struct SoakArgs {
+  SoakOptions options;
+  std::string methods = "all", noise = "0,0.02", out;
+  bool save_all_plans = false, quiet = false;
+  ConfigArgs config;
+};
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = std::min(s.find(',', start), s.size());
+    out.push_back(s.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
+// The plans of interesting runs as map files, with the command that reruns each run.
+void savePlans(const SoakReport& report, const RunConfig& base, const std::string& dir, bool all) {
+  std::set<int> wanted;
+  std::string commands;
+  for (const SoakRun& r : report.runs) {
+    const bool odd =
+        r.termination != "finished" || r.collisions > 0 || (r.allows99 && r.coverage < 0.99);
+    if (!all && !odd) continue;
+    wanted.insert(r.plan);
+    if (!odd) continue;
+    std::mt19937_64 rng(report.options.seed + std::uint64_t(r.plan));
+    const FloorPlanOptions fo =
+        randomFloorPlanOptions(rng, report.options.min_side_m, report.options.max_side_m);
+    const FloorPlan plan = generateFloorPlan(fo, report.options.seed + std::uint64_t(r.plan));
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "# %s: %s, coverage %.3f (bound %.3f)\ngvdx explore --map plans/plan-%d.yaml "
+                  "--method %s --start %.3f,%.3f,%.4f --seed %llu --deterministic --set "
+                  "laser.noise_stddev_m=%g --max-time %.0f\n",
+                  r.method.c_str(), r.termination.c_str(), r.coverage, r.bound, r.plan,
+                  r.method.c_str(), plan.start.x, plan.start.y, plan.start.yaw,
+                  static_cast<unsigned long long>(r.seed), r.noise_m, r.time_cap_s);
+    commands += line;
+  }
+  if (wanted.empty()) return;
+  std::filesystem::create_directories(dir + "/plans");
+  for (int p : wanted) {
+    std::mt19937_64 rng(report.options.seed + std::uint64_t(p));
+    const FloorPlanOptions fo =
+        randomFloorPlanOptions(rng, report.options.min_side_m, report.options.max_side_m);
+    const FloorPlan plan = generateFloorPlan(fo, report.options.seed + std::uint64_t(p));
+    saveMap(plan.grid, dir + "/plans/plan-" + std::to_string(p) + ".yaml");
+  }
+  if (!commands.empty()) writeTextFile(dir + "/rerun.sh", commands);
+  (void)base;
+}
+
+}  // namespace
+
+void addSoakCommand(CLI::App& root, Action& action) {
+  auto args = std::make_shared<SoakArgs>();
+  SoakOptions& o = args->options;
+  CLI::App* cmd = root.add_subcommand(
+      "soak", "run every method over random floor plans x seeds x laser-noise levels");
+  cmd->add_option("--maps", o.maps, "number of random floor plans")->capture_default_str();
+  cmd->add_option("--seeds", o.seeds, "runs per plan, method and noise level")
+      ->capture_default_str();
+  cmd->add_option("--noise", args->noise, "laser range noise levels [m], comma-separated")
+      ->capture_default_str();
+  cmd->add_option("--methods", args->methods, "all, or a comma-separated list")
+      ->capture_default_str();
+  cmd->add_option("--min-side", o.min_side_m, "smallest plan side [m]")->capture_default_str();
+  cmd->add_option("--max-side", o.max_side_m, "largest plan side [m]")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "plan i is generated from seed + i")->capture_default_str();
+  cmd->add_option("--jobs", o.jobs, "parallel runs")->capture_default_str();
+  cmd->add_option("--time-cap-base", o.time_cap_base_s,
+                  "time cap per run: this + per-m2 x plan area [simulated s]")
+      ->capture_default_str();
+  cmd->add_option("--time-cap-per-m2", o.time_cap_per_m2_s, "see --time-cap-base")
+      ->capture_default_str();
+  cmd->add_option("--budget", o.budget_s, "start no run after this many wall seconds (0: none)")
+      ->capture_default_str();
+  args->config.add(*cmd);
+  cmd->add_option("--out", args->out,
+                  "folder for soak.json, soak.md, and the plans of failed runs with rerun.sh");
+  cmd->add_flag("--save-plans", args->save_all_plans, "save every plan, not only failed runs'");
+  cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
+  cmd->callback([args, &action] {
+    action = [args] {
+      SoakOptions opt = args->options;
+      if (opt.maps < 1 || opt.maps > 1000000) throw InputError("--maps must be in [1, 1000000]");
+      if (opt.seeds < 1 || opt.seeds > 10000) throw InputError("--seeds must be in [1, 10000]");
+      if (opt.jobs < 1 || opt.jobs > 256) throw InputError("--jobs must be in [1, 256]");
+      if (!(opt.min_side_m >= 4.0 && opt.min_side_m <= opt.max_side_m && opt.max_side_m <= 500.0))
+        throw InputError("--min-side/--max-side must satisfy 4 <= min <= max <= 500");
+      if (!(opt.budget_s >= 0.0)) throw InputError("--budget must be >= 0");
+      if (!(opt.time_cap_base_s >= 0.0 && opt.time_cap_per_m2_s >= 0.0))
+        throw InputError("--time-cap-base and --time-cap-per-m2 must be >= 0");
+      opt.noise_levels.clear();
+      for (const auto& n : splitList(args->noise))
+        opt.noise_levels.push_back(parseNumbers(n, 1, "--noise")[0]);
+      if (args->methods != "all") opt.methods = splitList(args->methods);
+      const RunConfig config = args->config.load();
+      const bool show = !args->quiet && stderrIsTerminal();
+      SoakReport report = runSoak(opt, config, [&](int done, int total) {
+        if (show) std::fprintf(stderr, "\r  %d / %d runs", done, total);
+      });
+      if (show) std::fprintf(stderr, "\r%40s\r", "");
+      const std::string table = soakSummaryMarkdown(report);
+      if (!args->quiet) {
+        std::printf("%d of %d planned runs in %.0f s%s\n\n%s", int(report.runs.size()),
+                    report.planned_runs, report.wall_s,
+                    report.budget_hit ? " (wall budget reached)" : "", table.c_str());
+        for (const SoakRun& r : report.runs)
+          if (r.termination == "crash")
+            std::printf("crash: %s plan %d seed %llu: %s\n", r.method.c_str(), r.plan,
+                        static_cast<unsigned long long>(r.seed), r.error.c_str());
+      }
+      if (!args->out.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(args->out, ec);
+        if (ec) throw InputError(args->out + ": cannot create the output folder: " + ec.message());
+        writeTextFile(args->out + "/soak.json", soakJson(report).dump(1) + "\n");
+        writeTextFile(args->out + "/soak.md", table);
+        savePlans(report, config, args->out, args->save_all_plans);
+      }
+      bool bad = false;
+      for (const SoakRun& r : report.runs)
+        bad =
+            bad || r.collisions > 0 ||
+            (r.termination != "finished" && r.termination != "timeout" && r.termination != "stuck");
+      return bad ? 1 : 0;
+    };
+  });
+}
+
+}  // namespace gvdx::cli

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Runs each fuzz target for SECONDS (default 60) on its corpus, one after the other, and prints
+# one line per target with its executions. Usage: fuzz/run.sh [SECONDS] [TARGET...]
+# Crashes, leaks and sanitizer reports stop the target and leave the input in fuzz-out/<target>/;
+# the script then exits non-zero. Needs fuzz/build.sh first.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_map fuzz_config fuzz_set fuzz_start)
+status=0
+for t in "${targets[@]}"; do
+  bin=build-fuzz/bin/$t
+  [ -x "$bin" ] || { echo "$bin missing: run fuzz/build.sh" >&2; exit 2; }
+  work=build-fuzz/work/$t       # the corpus grows here (new coverage), seeds stay untouched
+  out=fuzz-out/$t               # crash-/leak-/timeout- inputs land here
+  mkdir -p "$work" "$out"
+  dict=(); [ -f "build-fuzz/corpus/$t.dict" ] && dict=(-dict="build-fuzz/corpus/$t.dict")
+  log=build-fuzz/$t.log
+  set +e
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    "$bin" "$work" "build-fuzz/corpus/$t" "${dict[@]}" -max_total_time="$seconds" \
+    -max_len=65536 -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$out/" \
+    -print_final_stats=1 >"$log" 2>&1
+  rc=$?
+  set -e
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  if [ $rc -eq 0 ]; then
+    echo "$t: ${execs:-?} executions in ${seconds} s (${rate:-?}/s), no crash, leak or sanitizer report"
+  else
+    echo "$t: FAILED (exit $rc) after ${execs:-?} executions; input in $out/, log $log" >&2
+    grep -m20 -E "ERROR|SUMMARY|runtime error|invariant|#[0-9]+ 0x" "$log" >&2 || true
+    status=1
+  fi
+done
+exit $status

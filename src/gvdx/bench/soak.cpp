@@ -1,0 +1,296 @@
+#include "gvdx/bench/soak.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "gvdx/common/error.h"
+#include "gvdx/explore/registry.h"
+
+namespace gvdx {
+namespace {
+
+struct PlanSlot {
+  std::once_flag once;
+  std::shared_ptr<const FloorPlan> plan;
+  CoverageBound bound;
+  std::string error;
+  std::atomic<int> remaining{0};  // runs still to use it; the plan is dropped at zero
+};
+
+struct Job {
+  int plan, seed_index, noise_index, method_index;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t k = std::size_t(std::clamp(q, 0.0, 1.0) * double(v.size() - 1) + 0.5);
+  return v[k];
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
+                   const std::function<void(int, int)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  SoakReport report;
+  report.options = options;
+  std::vector<std::string> methods = options.methods.empty() ? explorerNames() : options.methods;
+  for (const auto& m : methods) makeExplorer(m, base.explorer, base.footprint(), 1);  // names
+  if (options.maps < 0 || options.seeds < 1 || options.noise_levels.empty())
+    throw InputError("soak: need maps >= 0, seeds >= 1 and at least one noise level");
+  for (double n : options.noise_levels)
+    if (!(n >= 0.0 && n <= 1.0)) throw InputError("soak: noise levels must be in [0, 1] m");
+
+  std::vector<Job> jobs;
+  for (int p = 0; p < options.maps; ++p)
+    for (int s = 0; s < options.seeds; ++s)
+      for (int n = 0; n < int(options.noise_levels.size()); ++n)
+        for (int m = 0; m < int(methods.size()); ++m) jobs.push_back({p, s, n, m});
+  report.planned_runs = int(jobs.size());
+
+  std::vector<std::unique_ptr<PlanSlot>> slots;
+  for (int p = 0; p < options.maps; ++p) {
+    slots.push_back(std::make_unique<PlanSlot>());
+    slots.back()->remaining =
+        options.seeds * int(options.noise_levels.size()) * int(methods.size());
+  }
+  auto plan_of = [&](int p) -> PlanSlot& {
+    PlanSlot& slot = *slots[std::size_t(p)];
+    std::call_once(slot.once, [&] {
+      try {
+        const std::uint64_t plan_seed = options.seed + std::uint64_t(p);
+        std::mt19937_64 rng(plan_seed);
+        const FloorPlanOptions fo =
+            randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
+        auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
+        slot.bound = coverageBound(plan->grid, plan->start.position(), base.nav, base.robot,
+                                   0.9 * base.laser.range_max_m);
+        slot.plan = std::move(plan);
+      } catch (const std::exception& e) {
+        slot.error = e.what();
+      }
+    });
+    return slot;
+  };
+
+  std::vector<SoakRun> results(jobs.size());
+  std::vector<std::uint8_t> ran(jobs.size(), 0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::atomic<bool> budget_hit{false};
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t j = next.fetch_add(1);
+      if (j >= jobs.size()) return;
+      if (options.budget_s > 0 && elapsed() > options.budget_s) {
+        budget_hit = true;
+        return;
+      }
+      const Job& job = jobs[j];
+      PlanSlot& slot = plan_of(job.plan);
+      SoakRun& r = results[j];
+      r.method = methods[std::size_t(job.method_index)];
+      r.plan = job.plan;
+      r.noise_m = options.noise_levels[std::size_t(job.noise_index)];
+      r.seed =
+          options.seed * 1000003u + std::uint64_t(job.plan) * 1009u + std::uint64_t(job.seed_index);
+      std::shared_ptr<const FloorPlan> plan = slot.plan;
+      if (plan) {
+        const FloorPlanOptions& fo = plan->options;
+        r.style = floorPlanStyleName(fo.style);
+        r.width_m = fo.width_m;
+        r.height_m = fo.height_m;
+        r.bound = slot.bound.bound;
+        r.allows99 = slot.bound.allows(0.99);
+        RunConfig config = base;
+        config.laser.noise_stddev_m = r.noise_m;
+        if (options.time_cap_base_s > 0)
+          config.sim.max_time_s =
+              options.time_cap_base_s + options.time_cap_per_m2_s * fo.width_m * fo.height_m;
+        r.time_cap_s = config.sim.max_time_s;
+        try {
+          Simulation sim(plan->grid, config, {r.method, plan->start, r.seed, true});
+          const RunResult res = sim.run();
+          r.termination = res.termination;
+          r.coverage = res.coverage;
+          r.collisions = res.collisions;
+          r.goals_failed = res.goals_failed;
+          r.decisions = res.decisions;
+          r.time_s = res.time_s;
+          r.wall_s = res.wall_s;
+          auto it = res.profile.stages().find("decision");
+          if (it != res.profile.stages().end()) {
+            const SampleSummary s = summarize(it->second);
+            r.max_decision_ms = s.max;
+            r.p95_decision_ms = s.p95;
+          }
+        } catch (const std::exception& e) {
+          r.termination = "crash";
+          r.error = e.what();
+        } catch (...) {
+          r.termination = "crash";
+          r.error = "unknown exception";
+        }
+      } else {
+        r.termination = "crash";
+        r.error = "floor plan: " + slot.error;
+      }
+      ran[j] = 1;
+      if (--slot.remaining == 0) slot.plan.reset();
+      const int d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(d, int(jobs.size()));
+      }
+    }
+  };
+  const int threads = std::max(1, std::min(options.jobs, int(jobs.size())));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (std::size_t j = 0; j < jobs.size(); ++j)
+    if (ran[j]) report.runs.push_back(std::move(results[j]));
+  report.budget_hit = budget_hit;
+  report.wall_s = elapsed();
+  return report;
+}
+
+namespace {
+
+struct MethodSummary {
+  int runs = 0, finished = 0, timeout = 0, stuck = 0, crash = 0, collisions = 0, collision_runs = 0,
+      allows = 0, allows_reached = 0, early_finish = 0, max_goals_failed = 0;
+  std::vector<double> coverage, ratio, p95_ms;
+  double max_ms = 0;
+};
+
+std::map<std::string, MethodSummary> summarise(const SoakReport& report) {
+  std::map<std::string, MethodSummary> out;
+  for (const SoakRun& r : report.runs) {
+    MethodSummary& m = out[r.method];
+    ++m.runs;
+    m.finished += r.termination == "finished";
+    m.timeout += r.termination == "timeout";
+    m.stuck += r.termination == "stuck";
+    m.crash +=
+        r.termination != "finished" && r.termination != "timeout" && r.termination != "stuck";
+    m.collisions += r.collisions;
+    m.collision_runs += r.collisions > 0;
+    if (r.termination == "crash") continue;
+    m.coverage.push_back(r.coverage);
+    if (r.bound > 0) m.ratio.push_back(r.coverage / r.bound);
+    if (r.allows99) {
+      ++m.allows;
+      m.allows_reached += r.termination == "finished" && r.coverage >= 0.99;
+    }
+    // Finished although a good part of what it could see was still unmapped.
+    m.early_finish += r.termination == "finished" && r.coverage < std::min(0.99, r.bound - 0.02);
+    m.max_goals_failed = std::max(m.max_goals_failed, r.goals_failed);
+    m.p95_ms.push_back(r.p95_decision_ms);
+    m.max_ms = std::max(m.max_ms, r.max_decision_ms);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string soakSummaryMarkdown(const SoakReport& report) {
+  std::string s =
+      "| method | runs | finished | timeout | stuck | crash | collisions | coverage min / p5 / "
+      "median | coverage / bound p5 | map allows 0.99: runs, reached | finished early | max "
+      "goals failed | decision p95 (median run) / max ms |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, m] : summarise(report)) {
+    const double cmin =
+        m.coverage.empty() ? 0.0 : *std::min_element(m.coverage.begin(), m.coverage.end());
+    s += "| " + name + " | " + std::to_string(m.runs) + " | " + std::to_string(m.finished) + " | " +
+         std::to_string(m.timeout) + " | " + std::to_string(m.stuck) + " | " +
+         std::to_string(m.crash) + " | " + std::to_string(m.collisions) + " | " +
+         fmt("%.3f", cmin) + " / " + fmt("%.3f", quantile(m.coverage, 0.05)) + " / " +
+         fmt("%.3f", quantile(m.coverage, 0.5)) + " | " + fmt("%.3f", quantile(m.ratio, 0.05)) +
+         " | " + std::to_string(m.allows) + ", " + std::to_string(m.allows_reached) + " | " +
+         std::to_string(m.early_finish) + " | " + std::to_string(m.max_goals_failed) + " | " +
+         fmt("%.1f", quantile(m.p95_ms, 0.5)) + " / " + fmt("%.1f", m.max_ms) + " |\n";
+  }
+  return s;
+}
+
+nlohmann::json soakJson(const SoakReport& report) {
+  const SoakOptions& o = report.options;
+  nlohmann::json j;
+  j["options"] = {{"maps", o.maps},
+                  {"seeds", o.seeds},
+                  {"noise_levels", o.noise_levels},
+                  {"methods", o.methods},
+                  {"min_side_m", o.min_side_m},
+                  {"max_side_m", o.max_side_m},
+                  {"seed", o.seed},
+                  {"jobs", o.jobs},
+                  {"time_cap_base_s", o.time_cap_base_s},
+                  {"time_cap_per_m2_s", o.time_cap_per_m2_s},
+                  {"budget_s", o.budget_s}};
+  j["planned_runs"] = report.planned_runs;
+  j["budget_hit"] = report.budget_hit;
+  j["wall_s"] = report.wall_s;
+  nlohmann::json summary = nlohmann::json::object();
+  for (const auto& [name, m] : summarise(report))
+    summary[name] = {{"runs", m.runs},
+                     {"finished", m.finished},
+                     {"timeout", m.timeout},
+                     {"stuck", m.stuck},
+                     {"crash", m.crash},
+                     {"collisions", m.collisions},
+                     {"collision_runs", m.collision_runs},
+                     {"coverage_p5", quantile(m.coverage, 0.05)},
+                     {"coverage_median", quantile(m.coverage, 0.5)},
+                     {"allows99_runs", m.allows},
+                     {"allows99_reached", m.allows_reached},
+                     {"finished_early", m.early_finish},
+                     {"max_goals_failed", m.max_goals_failed},
+                     {"max_decision_ms", m.max_ms}};
+  j["summary"] = summary;
+  nlohmann::json runs = nlohmann::json::array();
+  for (const SoakRun& r : report.runs)
+    runs.push_back({{"method", r.method},
+                    {"plan", r.plan},
+                    {"style", r.style},
+                    {"width_m", r.width_m},
+                    {"height_m", r.height_m},
+                    {"seed", r.seed},
+                    {"noise_m", r.noise_m},
+                    {"termination", r.termination},
+                    {"error", r.error},
+                    {"coverage", r.coverage},
+                    {"bound", r.bound},
+                    {"allows99", r.allows99},
+                    {"collisions", r.collisions},
+                    {"goals_failed", r.goals_failed},
+                    {"decisions", r.decisions},
+                    {"time_s", r.time_s},
+                    {"time_cap_s", r.time_cap_s},
+                    {"wall_s", r.wall_s},
+                    {"p95_decision_ms", r.p95_decision_ms},
+                    {"max_decision_ms", r.max_decision_ms}});
+  j["runs"] = runs;
+  return j;
+}
+
+}  // namespace gvdx

@@ -1,0 +1,66 @@
+#pragma once
+// The soak: every method over N random floor plans x seeds x laser-noise levels, in parallel,
+// each run in-process with exceptions caught, and a per-method summary of how the runs ended.
+// `gvdx soak` runs it; tests/reliability runs a short version.
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "gvdx/sim/coverage_bound.h"
+#include "gvdx/sim/floor_plan.h"
+#include "gvdx/sim/simulation.h"
+
+namespace gvdx {
+
+struct SoakOptions {
+  int maps = 10;                                ///< random floor plans
+  int seeds = 1;                                ///< runs per plan, method and noise level
+  std::vector<double> noise_levels{0.0, 0.02};  ///< laser.noise_stddev_m values [m]
+  std::vector<std::string> methods;             ///< empty: all of explorerNames()
+  double min_side_m = 10.0, max_side_m = 60.0;
+  std::uint64_t seed = 1;  ///< plan i uses seed + i
+  int jobs = 1;            ///< worker threads
+  /// Time cap per run: base + per_m2 x plan area (0 base: the configuration's sim.max_time_s).
+  double time_cap_base_s = 600.0, time_cap_per_m2_s = 1.5;
+  /// Wall-clock budget: no run starts after this many seconds (0: none). Runs are ordered
+  /// plan by plan, method by method, so a cut leaves every method with about as many runs.
+  double budget_s = 0.0;
+};
+
+struct SoakRun {
+  std::string method;
+  int plan = 0;
+  std::string style;
+  double width_m = 0, height_m = 0;
+  std::uint64_t seed = 0;
+  double noise_m = 0;
+  std::string termination;  ///< finished | timeout | stuck | crash (an exception escaped)
+  std::string error;
+  double coverage = 0, bound = 0;
+  bool allows99 = false;  ///< the plan allows coverage >= 0.99 (coverage_bound.h)
+  int collisions = 0, goals_failed = 0, decisions = 0;
+  double time_s = 0, time_cap_s = 0, wall_s = 0, max_decision_ms = 0, p95_decision_ms = 0;
+};
+
+struct SoakReport {
+  SoakOptions options;
+  std::vector<SoakRun> runs;
+  int planned_runs = 0;  ///< runs the options asked for
+  bool budget_hit = false;
+  double wall_s = 0;
+};
+
+/// Runs the soak. progress (optional) is called after each run with runs done and planned;
+/// it may be called from any worker thread, one call at a time.
+SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
+                   const std::function<void(int, int)>& progress = {});
+
+/// The per-method table (Markdown): runs, finished, coverage quantiles, runs whose plan allows
+/// 0.99 and how many of them reached it, collisions, timeouts, stuck, crashes, decision times.
+std::string soakSummaryMarkdown(const SoakReport& report);
+nlohmann::json soakJson(const SoakReport& report);
+
+}  // namespace gvdx

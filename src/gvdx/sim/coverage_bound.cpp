@@ -1,0 +1,90 @@
+#include "gvdx/sim/coverage_bound.h"
+
+#include <cmath>
+#include <deque>
+#include <numbers>
+#include <vector>
+
+#include "gvdx/sim/world.h"
+
+namespace gvdx {
+
+CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
+                            const RobotOptions& robot, double sight_m) {
+  const GridGeometry& g = truth.geometry();
+  World world(truth);
+  CoverageBound out;
+  out.counted_cells = world.setCoverageStart(start);
+  if (out.counted_cells == 0) return out;
+
+  // The planner's own passability test on the ground truth (everything not free is an obstacle).
+  OccupancyGrid binary(g, kFree);
+  for (std::size_t i = 0; i < g.cellCount(); ++i)
+    if (world.blocked(g.cellAt(i))) binary[i] = kOccupied;
+  GridPlanner planner(nav, robot);
+  planner.setMap(binary, CellBox::of(g));
+
+  // Standable cells reachable from the start. The start itself may lie within the inflation
+  // (the simulator only asks that the disc be free): seed with the passable cells near it.
+  std::vector<std::uint8_t> standable(g.cellCount(), 0);
+  std::deque<Cell> queue;
+  const Cell s = g.cellOf(start);
+  const int r = int(std::ceil(nav.inflationRadius(robot) / g.resolution())) + 2;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell c{s.x + dx, s.y + dy};
+      if (g.contains(c) && world.countsForCoverage(g.index(c)) && planner.passable(c)) {
+        standable[g.index(c)] = 1;
+        queue.push_back(c);
+      }
+    }
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    ++out.standable_cells;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        if (!g.contains(n) || standable[g.index(n)] || !planner.passable(n) || world.blocked(n))
+          continue;
+        standable[g.index(n)] = 1;
+        queue.push_back(n);
+      }
+  }
+
+  // Observable: standable, or joined to a standable cell by a free straight ray.
+  constexpr int kRays = 360;
+  std::vector<Point2> dirs(kRays);
+  for (int k = 0; k < kRays; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kRays;
+    dirs[std::size_t(k)] = {0.5 * std::cos(a), 0.5 * std::sin(a)};  // half-cell steps
+  }
+  const int steps = int(std::ceil(2.0 * sight_m / g.resolution()));
+  for (std::size_t i = 0; i < g.cellCount(); ++i) {
+    if (!world.countsForCoverage(i)) continue;
+    if (standable[i]) {
+      ++out.observable_cells;
+      continue;
+    }
+    const Cell c = g.cellAt(i);
+    bool seen = false;
+    for (int k = 0; k < kRays && !seen; ++k) {
+      double x = c.x + 0.5, y = c.y + 0.5;
+      for (int n = 0; n < steps; ++n) {
+        x += dirs[std::size_t(k)].x;
+        y += dirs[std::size_t(k)].y;
+        const Cell m{int(std::floor(x)), int(std::floor(y))};
+        if (world.blocked(m)) break;
+        if (standable[g.index(m)]) {
+          seen = true;
+          break;
+        }
+      }
+    }
+    out.observable_cells += std::size_t(seen);
+  }
+  out.bound = double(out.observable_cells) / double(out.counted_cells);
+  return out;
+}
+
+}  // namespace gvdx

@@ -1,0 +1,37 @@
+#pragma once
+// How much of a ground truth a robot can possibly map from a start: the upper bound on
+// coverage that decides whether a run "could have reached 0.99".
+//
+// Coverage (DESIGN.md section 5) counts the ground-truth free cells 8-connected to the start.
+// Some of them the robot can never map: cells behind gaps narrower than the planner lets it
+// pass, pockets behind clutter, corners out of every line of sight. The bound is
+//   standable: free cells with the navigation's clearance (>= the inflation radius, the same
+//              test the planner uses) 8-connected to the start through such cells;
+//   observable: counted cells that are standable, or that a straight ray of at most
+//              `sight_m` through free cells joins to a standable cell (360 rays a cell, half-
+//              cell steps), since the laser sees them from there;
+//   bound = observable / counted.
+// A map "allows coverage >= 0.99" when bound >= 0.995 (a margin for the approximation).
+
+#include <cstddef>
+
+#include "gvdx/grid/geometry.h"
+#include "gvdx/grid/occupancy_grid.h"
+#include "gvdx/sim/navigation.h"
+#include "gvdx/sim/robot.h"
+
+namespace gvdx {
+
+struct CoverageBound {
+  std::size_t counted_cells = 0;     ///< what coverage divides by
+  std::size_t standable_cells = 0;   ///< reachable cells the robot can stand on
+  std::size_t observable_cells = 0;  ///< counted cells a laser can see from a standable cell
+  double bound = 1.0;                ///< observable / counted
+  bool allows(double coverage = 0.99) const { return bound >= coverage + 0.005; }
+};
+
+/// sight_m: the longest ray that counts (use somewhat less than the laser's range).
+CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
+                            const RobotOptions& robot, double sight_m);
+
+}  // namespace gvdx

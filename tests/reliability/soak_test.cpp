@@ -1,0 +1,131 @@
+// The generator and the soak behind `gvdx soak`, and CI's short soak.
+
+#include "gvdx/bench/soak.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "../sim/test_maps.h"
+#include "gvdx/common/error.h"
+#include "gvdx/explore/registry.h"
+#include "gvdx/sim/coverage_bound.h"
+#include "gvdx/sim/floor_plan.h"
+#include "gvdx/sim/world.h"
+
+namespace gvdx {
+namespace {
+
+TEST(FloorPlan, SameSeedGivesTheSamePlan) {
+  std::mt19937_64 a(11), b(11);
+  const FloorPlanOptions oa = randomFloorPlanOptions(a, 10, 60),
+                         ob = randomFloorPlanOptions(b, 10, 60);
+  EXPECT_EQ(generateFloorPlan(oa, 11).grid, generateFloorPlan(ob, 11).grid);
+  EXPECT_NE(generateFloorPlan(oa, 11).grid, generateFloorPlan(oa, 12).grid);
+}
+
+TEST(FloorPlan, EveryStyleGivesAClosedPlanWithAFreeStart) {
+  for (FloorPlanStyle style : {FloorPlanStyle::kRooms, FloorPlanStyle::kOffice,
+                               FloorPlanStyle::kMaze, FloorPlanStyle::kHall})
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      FloorPlanOptions o;
+      o.style = style;
+      o.width_m = 10.0 + 5.0 * double(seed);
+      o.height_m = 12.0;
+      const FloorPlan plan = generateFloorPlan(o, seed);
+      const GridGeometry& g = plan.grid.geometry();
+      EXPECT_EQ(g.width(), int(std::lround(o.width_m / o.resolution_m)));
+      for (int x = 0; x < g.width(); ++x) {
+        EXPECT_EQ(plan.grid.at({x, 0}), kOccupied);
+        EXPECT_EQ(plan.grid.at({x, g.height() - 1}), kOccupied);
+      }
+      for (int y = 0; y < g.height(); ++y) {
+        EXPECT_EQ(plan.grid.at({0, y}), kOccupied);
+        EXPECT_EQ(plan.grid.at({g.width() - 1, y}), kOccupied);
+      }
+      const World world(plan.grid);
+      EXPECT_FALSE(world.discCollides(plan.start.position(), 0.45))
+          << floorPlanStyleName(style) << " seed " << seed;
+    }
+}
+
+TEST(FloorPlan, DoorsConnectTheRoomsOfABuilding) {
+  // Without narrow doors and clutter, every room is reachable: the bound is (almost) 1.
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    FloorPlanOptions o;
+    o.style = seed % 2 ? FloorPlanStyle::kRooms : FloorPlanStyle::kOffice;
+    o.width_m = 30;
+    o.height_m = 20;
+    o.narrow_share = 0.0;
+    o.clutter_per_100m2 = 0.0;
+    const FloorPlan plan = generateFloorPlan(o, seed);
+    const CoverageBound b =
+        coverageBound(plan.grid, plan.start.position(), NavOptions{}, RobotOptions{}, 9.0);
+    EXPECT_GE(b.bound, 0.995) << "seed " << seed;
+  }
+}
+
+TEST(FloorPlan, HospitalPlanHasRoomsOffCorridors) {
+  const FloorPlan plan = generateFloorPlan(hospitalFloorPlanOptions(140, 60), 1);
+  EXPECT_EQ(plan.grid.width(), 1400);
+  EXPECT_EQ(plan.grid.height(), 600);
+  EXPECT_GT(plan.doors, 40);
+}
+
+TEST(FloorPlan, RejectsDegenerateOptions) {
+  FloorPlanOptions o;
+  o.width_m = 2.0;
+  EXPECT_THROW(generateFloorPlan(o, 1), InputError);
+  o = {};
+  o.resolution_m = 0.0;
+  EXPECT_THROW(generateFloorPlan(o, 1), InputError);
+  o = {};
+  o.door_min_m = 2.0;
+  o.door_max_m = 1.0;
+  EXPECT_THROW(generateFloorPlan(o, 1), InputError);
+}
+
+TEST(CoverageBound, GapNarrowerThanThePlannerAllowsLimitsTheBound) {
+  // Room B behind a 0.3 m gap: the robot can see into B only through the gap.
+  const OccupancyGrid truth = testing::boxWorld(100, 50, {{49, 0, 51, 22}, {49, 25, 51, 50}});
+  const CoverageBound b = coverageBound(truth, {2.5, 2.5}, NavOptions{}, RobotOptions{}, 9.0);
+  EXPECT_FALSE(b.allows());
+  EXPECT_LT(b.bound, 0.99);
+  EXPECT_GT(b.bound, 0.5);
+  // With a 1 m door everything is observable.
+  const CoverageBound open =
+      coverageBound(testing::twoRooms(), {2.0, 5.0}, NavOptions{}, RobotOptions{}, 9.0);
+  EXPECT_TRUE(open.allows());
+  EXPECT_DOUBLE_EQ(open.bound, 1.0);
+}
+
+// CI's short soak: every method, small plans, two noise levels. No crash, no collision, every
+// run ends with a stated termination.
+TEST(Soak, ShortSoakOfEveryMethodEndsCleanly) {
+  SoakOptions o;
+  o.maps = 4;
+  o.seeds = 1;
+  o.noise_levels = {0.0, 0.03};
+  o.min_side_m = 10.0;
+  o.max_side_m = 16.0;
+  o.jobs = 2;
+  o.seed = 100;
+  const SoakReport report = runSoak(o, RunConfig{});
+  ASSERT_EQ(int(report.runs.size()), 4 * 2 * int(explorerNames().size()));
+  std::set<std::string> methods;
+  for (const SoakRun& r : report.runs) {
+    methods.insert(r.method);
+    EXPECT_TRUE(r.termination == "finished" || r.termination == "timeout" ||
+                r.termination == "stuck")
+        << r.method << " plan " << r.plan << ": " << r.termination << " " << r.error;
+    EXPECT_EQ(r.collisions, 0) << r.method << " plan " << r.plan;
+    EXPECT_GE(r.bound, 0.0);
+    EXPECT_LE(r.coverage, 1.0);
+  }
+  EXPECT_EQ(methods.size(), explorerNames().size());
+  EXPECT_FALSE(soakSummaryMarkdown(report).empty());
+  EXPECT_EQ(soakJson(report)["runs"].size(), report.runs.size());
+}
+
+}  // namespace
+}  // namespace gvdx
