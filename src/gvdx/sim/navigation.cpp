@@ -8,6 +8,7 @@
 
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
+#include "gvdx/grid/traversability.h"
 
 namespace gvdx {
 
@@ -84,22 +85,16 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   const double res = g.resolution();
   const double inflation = options_.inflationRadius(robot_) / res;
   const double decay = std::max(options_.cost_decay_m / res, 1e-9);
-  const double robot_r = robot_.radius_m / res;
-  const double escape2 = std::pow(2.0 * inflation, 2.0);
   const double tol = tolerance_m / res;
   const bool astar = options_.planner == "astar";
+  const Traversability rule(g, robot_.radius_m, options_.inflationRadius(robot_), start);
 
-  // Near the start the robot may already sit inside the inflation: let it out through cells
-  // whose centre is at least one radius from any obstacle.
   auto cellCost = [&](Cell c) -> double {  // < 0: impassable
-    const double d2 = clearance2_[g.index(c)];
-    if (d2 >= inflation * inflation) {
-      const double d = std::sqrt(d2);
-      return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
-    }
-    if (squaredNorm(c - start) <= escape2 && d2 >= robot_r * robot_r)
-      return 1.0 + options_.cost_weight;
-    return c == start ? 1.0 + options_.cost_weight : -1.0;
+    const float d2 = clearance2_[g.index(c)];
+    if (!rule.passable(c, d2)) return -1.0;
+    if (rule.inflated(d2)) return 1.0 + options_.cost_weight;  // leaving the inflation
+    const double d = std::sqrt(double(d2));
+    return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
   };
   auto heuristic = [&](Cell c) {
     if (!astar) return 0.0;
@@ -181,6 +176,7 @@ void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyG
   goal_ = goal;
   goal_yaw_ = yaw;
   arrived_ = false;
+  escape_until_s_ = -1.0;
   state_ = NavState::kActive;
   last_progress_time_s_ = time_s;
   best_remaining_m_ = std::numeric_limits<double>::infinity();
@@ -277,10 +273,22 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     return {};
   }
 
-  // Pure pursuit towards the first path point at least lookahead away.
-  std::size_t target = progress_;
-  while (target + 1 < path_.size() && distance(path_[target], here) < options_.lookahead_m)
-    ++target;
+  if (time_s < escape_until_s_) {  // backing off a known obstacle until clear of it
+    const GridGeometry& g = map.geometry();
+    if (discOverlaps(g, here, robot_.radius_m + kEscapeClearance_m,
+                     [&](Cell c) { return g.contains(c) && map.at(c) >= 65; }))
+      return escape(map, pose, dt_s);
+    escape_until_s_ = -1.0;
+  }
+
+  // Pure pursuit towards the farthest path point within the lookahead that the robot can reach
+  // in a straight line without touching a known obstacle.
+  std::size_t target = std::min(progress_ + 1, path_.size() - 1);
+  for (std::size_t k = target; k < path_.size(); ++k) {
+    if (k > target && distance(path_[k], here) > options_.lookahead_m) break;
+    if (!segmentClear(map, here, path_[k])) break;
+    target = k;
+  }
   const Point2 to = path_[target] - here;
   const double error = wrapAngle(std::atan2(to.y, to.x) - pose.yaw);
   Twist cmd;
@@ -292,11 +300,49 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     cmd.linear_mps = robot_.max_linear_mps * std::min(1.0, 0.3 + 0.7 * slow_down);
     cmd.linear_mps = std::min(cmd.linear_mps, std::max(0.05, goal_dist));
   }
-  // Never drive into a known obstacle: stop, turn if asked, and plan again.
+  // Never drive into a known obstacle: back away from it for a moment, then plan again.
   if (cmd.linear_mps > 0.0 &&
       knownCollision(map, integrateUnicycle(pose, cmd, dt_s, robot_).position())) {
-    cmd.linear_mps = 0.0;
+    escape_until_s_ = time_s + kEscapeTime_s;
     replan_needed_ = true;
+    return escape(map, pose, dt_s);
+  }
+  return cmd;
+}
+
+bool Navigator::segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const {
+  const double step = 0.5 * map.geometry().resolution();
+  const int n = int(std::ceil(distance(a, b) / step));
+  for (int i = 1; i <= n; ++i)
+    if (knownCollision(map, a + (double(i) / n) * (b - a))) return false;
+  return true;
+}
+
+// Turns away from the known obstacles within reach and creeps off them: a disc robot can always
+// turn on the spot, and moving straight away from what it touches is safe.
+Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const {
+  const GridGeometry& g = map.geometry();
+  const Point2 here = pose.position();
+  const double reach = robot_.radius_m + 2.0 * g.resolution();
+  Point2 away{};
+  const Cell c = g.cellOf(here);
+  const int r = g.cellsCeil(reach);
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell n{c.x + dx, c.y + dy};
+      if (!g.contains(n) || map.at(n) < 65) continue;
+      const Point2 d = here - g.centerOf(n);
+      const double len = norm(d);
+      if (len > 1e-9 && len <= reach) away = away + (1.0 / (len * len)) * d;
+    }
+  if (norm(away) < 1e-9) return {};
+  const double error = wrapAngle(std::atan2(away.y, away.x) - pose.yaw);
+  Twist cmd{0.0, std::clamp(options_.heading_gain * error, -robot_.max_angular_rps,
+                            robot_.max_angular_rps)};
+  if (std::abs(error) < 0.3) {
+    cmd.linear_mps = 0.1;
+    if (knownCollision(map, integrateUnicycle(pose, cmd, dt_s, robot_).position()))
+      cmd.linear_mps = 0.0;
   }
   return cmd;
 }
