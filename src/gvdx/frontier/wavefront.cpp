@@ -58,13 +58,18 @@ bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell ce
   return false;
 }
 
-// standing_ = free cells outside the inflation that the robot can reach from its cell, moving
-// as the planner does (gvdx/grid/traversability.h).
+// standing_ = free cells at least the inflation radius from anything not free, that the robot
+// can reach from its cell moving as the planner does (gvdx/grid/traversability.h).
 void WavefrontFrontierDetector::computeStanding(const OccupancyGrid& map, Cell robot) {
   const auto& g = map.geometry();
   std::vector<std::uint8_t> occupied(g.cellCount());
   for (std::size_t i = 0; i < occupied.size(); ++i) occupied[i] = map.isOccupied(g.cellAt(i));
   const auto d2 = squaredDistanceTransform(g, occupied);
+  // A goal also keeps the inflation radius from unknown cells, which may hide a wall: it lies
+  // in known free space, a little back from the frontier it observes.
+  std::vector<std::uint8_t> not_free(g.cellCount());
+  for (std::size_t i = 0; i < not_free.size(); ++i) not_free[i] = !map.isFree(g.cellAt(i));
+  const auto d2_unknown = squaredDistanceTransform(g, not_free);
   const Traversability rule(g, footprint_.radius_m, footprint_.inflation_m, robot);
   auto passable = [&](Cell c) {
     return g.contains(c) && (c == robot || map.isFree(c)) && rule.passable(c, d2[g.index(c)]);
@@ -77,7 +82,7 @@ void WavefrontFrontierDetector::computeStanding(const OccupancyGrid& map, Cell r
     const Cell c = queue.front();
     queue.pop_front();
     const std::size_t i = g.index(c);
-    standing_[i] = map.isFree(c) && !rule.inflated(d2[i]);
+    standing_[i] = map.isFree(c) && !rule.inflated(d2_unknown[i]);
     for (int k = 0; k < 8; ++k) {
       const Cell n = c + kNeighbours8[k];
       if (!passable(n) || reached[g.index(n)]) continue;

@@ -2,8 +2,9 @@
 // Classic frontiers (Yamauchi 1997) found by a wavefront from the robot (Keidar and Kaminka's
 // WFD): free cells with an unknown 4-neighbour, reachable from the robot through known free
 // space, grouped 8-connected. Each frontier gets a goal: the cell nearest to it that the robot
-// can stand on (known free, clearance >= the inflation radius) and reach from its own cell.
-// Goals therefore never lie inside or beside a wall.
+// can stand on (known free, at least the inflation radius from occupied and from unknown cells,
+// which may hide a wall) and reach from its own cell. Goals therefore never lie inside or beside
+// a wall.
 
 #include <cstdint>
 #include <vector>
