@@ -39,4 +39,32 @@ inline OccupancyGrid twoRooms() {
   return boxWorld(100, 100, {{49, 0, 51, 45}, {49, 55, 51, 100}});
 }
 
+/// Three 3 x 3 m rooms in a row, each wall (0.2 m thick) pierced by one 1 m door, the doors at
+/// opposite ends so the robot must zig-zag: 92 x 32 cells at 0.1 m.
+inline OccupancyGrid roomsWithDoors() {
+  return boxWorld(92, 32, {{30, 0, 32, 20}, {60, 11, 62, 32}});
+}
+
+/// A 4 x 3 m room opening into a 1.2 m corridor that runs 5 m east and ends blind, with a 1.5 m
+/// dead-end spur going north half way: 92 x 50 cells at 0.1 m.
+inline OccupancyGrid corridorWithDeadEnd() {
+  return boxWorld(92, 50,
+                  {
+                      {40, 0, 42, 14},   // room's east wall, below the corridor mouth
+                      {40, 26, 42, 50},  // room's east wall, above it
+                      {42, 0, 92, 14},   // solid below the corridor
+                      {42, 26, 62, 50},  // solid above the corridor, west of the spur
+                      {74, 26, 92, 50},  // solid above the corridor, east of the spur
+                      {62, 41, 74, 50},  // the spur's blind end
+                  });
+}
+
+/// A 6 x 5 m hall with six 0.4 m square pillars in two rows: 62 x 52 cells at 0.1 m.
+inline OccupancyGrid hallWithPillars() {
+  std::vector<CellBox> pillars;
+  for (int row : {16, 32})
+    for (int col : {14, 29, 44}) pillars.push_back({col, row, col + 4, row + 4});
+  return boxWorld(62, 52, pillars);
+}
+
 }  // namespace gvdx::testing

@@ -1,1 +1,1 @@
-target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp registry.cpp)
+target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp registry.cpp rrt_explorer.cpp)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdx/frontier/information_gain.h"
+
 namespace gvdx {
 
 void ClassicFrontierOptions::visit(OptionVisitor& v) {
@@ -13,6 +15,11 @@ void ClassicFrontierOptions::visit(OptionVisitor& v) {
           "failures at one place before it is given up for good", {1, 1000});
   v.field("replan_on_frontier_gone", replan_on_frontier_gone,
           "choose a new goal as soon as the target frontier has been observed");
+  v.field("replan_period_s", replan_period_s,
+          "re-rank the frontiers this often while driving [s] (0: never)", kNonNegative);
+  v.field("progress_timeout_s", progress_timeout_s,
+          "blacklist a goal whose frontier came no closer for this long [s] (0: off)",
+          kNonNegative);
 }
 
 ClassicFrontierExplorer::ClassicFrontierExplorer(std::string name, Footprint footprint,
@@ -24,8 +31,11 @@ ClassicFrontierExplorer::ClassicFrontierExplorer(std::string name, Footprint foo
       blacklist_(options.blacklist_radius_m, options.blacklist_strikes) {}
 
 bool ClassicFrontierExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pose2,
-                                      double, Profiler*) {
+                                      double time_s, Profiler*) {
   if (change.geometry_changed) target_cells_.clear();
+  if (options_.replan_period_s > 0.0 && target_goal_ &&
+      time_s - last_decision_t_ >= options_.replan_period_s)
+    return true;
   if (!options_.replan_on_frontier_gone || target_cells_.empty()) return false;
   for (Cell c : target_cells_)
     if (map.geometry().contains(c) && WavefrontFrontierDetector::isFrontierCell(map, c))
@@ -46,24 +56,44 @@ Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profile
     frontiers = detector_.detect(map, context.robot.position());
   }
   ScopedStage stage(profiler, "assignment");
-  const Frontier* best = nullptr;
-  double best_cost = std::numeric_limits<double>::infinity();
-  picture_ = {};
-  for (const Frontier& f : frontiers) {
-    if (blacklist_.contains(map, f.goal_m)) continue;
-    picture_.global_frontiers.push_back(f.goal_m);
-    const double c = cost_(map, f, context.robot);
-    if (c < best_cost) {
-      best_cost = c;
-      best = &f;
+  last_decision_t_ = context.time_s;
+  const double now = context.time_s;
+  for (;;) {
+    const Frontier* best = nullptr;
+    double best_cost = std::numeric_limits<double>::infinity();
+    picture_ = {};
+    for (const Frontier& f : frontiers) {
+      if (blacklist_.contains(map, f.goal_m)) continue;
+      picture_.global_frontiers.push_back(f.goal_m);
+      const double c = cost_(map, f, context.robot);
+      if (c < best_cost) {
+        best_cost = c;
+        best = &f;
+      }
     }
+    if (!best) {
+      target_cells_.clear();
+      target_goal_.reset();
+      return Decision::finished();
+    }
+    const bool same_goal = target_goal_ && *target_goal_ == best->goal;
+    if (options_.progress_timeout_s > 0.0) {
+      // explore_lite's rule: progress is the chosen frontier coming closer to the robot.
+      if (!same_goal || best->min_distance_m < progress_distance_m_) {
+        last_progress_t_ = now;
+        progress_distance_m_ = best->min_distance_m;
+      }
+      if (now - last_progress_t_ > options_.progress_timeout_s) {
+        blacklist_.add(map, best->goal_m);
+        target_goal_.reset();
+        continue;  // choose among the others
+      }
+    }
+    target_cells_ = best->cells;
+    target_goal_ = best->goal;
+    if (same_goal && context.reason == DecisionReason::kRequested) return Decision::keepGoal();
+    return Decision::goTo(best->goal_m, headingTowards(best->goal_m, best->centroid_m), name_);
   }
-  if (!best) {
-    target_cells_.clear();
-    return Decision::finished();
-  }
-  target_cells_ = best->cells;
-  return Decision::goTo(best->goal_m, headingTowards(best->goal_m, best->centroid_m), name_);
 }
 
 std::optional<double> headingTowards(Point2 from, Point2 to) {
@@ -74,6 +104,36 @@ std::optional<double> headingTowards(Point2 from, Point2 to) {
 
 double nearestFrontierCost(const OccupancyGrid&, const Frontier& f, Pose2 robot) {
   return distance(f.goal_m, robot.position());
+}
+
+FrontierCost greedyFrontierCost(double information_radius_m) {
+  return [information_radius_m](const OccupancyGrid& map, const Frontier& f, Pose2 robot) {
+    // Gain dominates; the distance (far below one cell's worth) only breaks ties.
+    return -double(unknownCellsInDisc(map, f.goal_m, information_radius_m)) +
+           1e-6 * distance(f.goal_m, robot.position());
+  };
+}
+
+FrontierCost mexploreFrontierCost(double potential_scale, double gain_scale) {
+  return [potential_scale, gain_scale](const OccupancyGrid&, const Frontier& f, Pose2) {
+    return potential_scale * f.min_distance_m - gain_scale * f.size_m;
+  };
+}
+
+ClassicFrontierOptions MexploreOptions::defaults() {
+  ClassicFrontierOptions o;
+  o.frontier.min_size_m = 0.75;
+  o.replan_period_s = 1.0 / 0.33;
+  o.progress_timeout_s = 30.0;
+  o.replan_on_frontier_gone = false;  // explore_lite re-ranks on its timer only
+  return o;
+}
+
+void MexploreOptions::visit(OptionVisitor& v) {
+  classic.visit(v);
+  v.field("potential_scale", potential_scale, "weight of the frontier's distance [1/m]",
+          kNonNegative);
+  v.field("gain_scale", gain_scale, "weight of the frontier's size [1/m]", kNonNegative);
 }
 
 }  // namespace gvdx

@@ -3,6 +3,7 @@
 // nearest (Yamauchi 1997), greedy (Moorehead et al. 2001) and mexplore (explore_lite).
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "gvdx/explore/explorer.h"
@@ -13,9 +14,16 @@ namespace gvdx {
 
 struct ClassicFrontierOptions {
   FrontierOptions frontier;
-  double blacklist_radius_m = 0.5;    ///< a failed goal blocks goals this close to it
-  int blacklist_strikes = 3;          ///< failures at one place before it is given up for good
+  double blacklist_radius_m = 0.5;      ///< a failed goal blocks goals this close to it
+  int blacklist_strikes = 3;            ///< failures at one place before it is given up for good
   bool replan_on_frontier_gone = true;  ///< re-decide as soon as the target frontier is seen
+  /// Re-rank the frontiers this often while driving (explore_lite's 1 / planner_frequency);
+  /// the goal changes only when another frontier wins. 0: only on arrival, failure or when
+  /// the target frontier is gone.
+  double replan_period_s = 0.0;
+  /// Blacklist the goal when the target frontier's distance to the robot has not shrunk for
+  /// this long (explore_lite's progress_timeout). 0: off (the navigation's own timeout only).
+  double progress_timeout_s = 0.0;
   void visit(OptionVisitor& v);
 };
 
@@ -39,11 +47,35 @@ class ClassicFrontierExplorer : public Explorer {
   FrontierCost cost_;
   WavefrontFrontierDetector detector_;
   GoalBlacklist blacklist_;
-  std::vector<Cell> target_cells_;  // the frontier being driven to
+  std::vector<Cell> target_cells_;   // the frontier being driven to
+  std::optional<Cell> target_goal_;  // its goal
+  double last_decision_t_ = 0.0;
+  double last_progress_t_ = 0.0;      // when the target frontier last came closer
+  double progress_distance_m_ = 0.0;  // its distance then
   ExplorerPicture picture_;
 };
 
 /// Nearest: the frontier whose goal is closest to the robot in Euclidean distance.
 double nearestFrontierCost(const OccupancyGrid& map, const Frontier& f, Pose2 robot);
+
+/// Greedy (Moorehead et al. 2001): the frontier of largest information gain, the unknown cells
+/// within information_radius_m of its goal (unknownCellsInDisc); ties go to the nearer goal.
+FrontierCost greedyFrontierCost(double information_radius_m);
+
+/// explore_lite's frontier cost: potential_scale * distance - gain_scale * size, both in metres
+/// (distance: Euclidean, robot to the frontier's nearest cell; size: cells x resolution).
+/// explore_lite multiplies its distance, already in metres, by the resolution once more; gvdx
+/// does not (docs/baselines.md).
+FrontierCost mexploreFrontierCost(double potential_scale, double gain_scale);
+
+/// explore_lite (m-explore) as gvdx runs it: classic frontiers with its cost and defaults.
+struct MexploreOptions {
+  ClassicFrontierOptions classic = defaults();
+  double potential_scale = 3.0;  ///< explore.launch's potential_scale
+  double gain_scale = 1.0;       ///< explore.launch's gain_scale
+  void visit(OptionVisitor& v);
+  /// explore.launch: min_frontier_size 0.75 m, planner_frequency 0.33 Hz, progress_timeout 30 s.
+  static ClassicFrontierOptions defaults();
+};
 
 }  // namespace gvdx

@@ -5,19 +5,34 @@
 namespace gvdx {
 
 void ExplorerConfig::visit(OptionVisitor& v) {
+  v.field("information_radius_m", information_radius_m,
+          "radius of the information gain (unknown cells in a disc) every method uses [m]",
+          kPositive);
   v.section("nearest", nearest, "Nearest (Yamauchi 1997): closest frontier, Euclidean");
+  v.section("greedy", greedy, "Greedy (Moorehead et al. 2001): frontier of largest gain");
+  v.section("rrt", rrt, "Multi-RRT (Umari and Mukhopadhyay 2017, rrt_exploration)");
+  v.section("mexplore", mexplore, "explore_lite (m-explore): 3 distance - 1 size");
 }
 
 const std::vector<std::string>& explorerNames() {
-  static const std::vector<std::string> names = {"nearest"};
+  static const std::vector<std::string> names = {"nearest", "greedy", "rrt", "mexplore"};
   return names;
 }
 
 std::unique_ptr<Explorer> makeExplorer(const std::string& method, const ExplorerConfig& config,
-                                       Footprint footprint, std::uint64_t /*seed*/) {
+                                       Footprint footprint, std::uint64_t seed) {
   if (method == "nearest")
     return std::make_unique<ClassicFrontierExplorer>("nearest", footprint, config.nearest,
                                                      nearestFrontierCost);
+  if (method == "greedy")
+    return std::make_unique<ClassicFrontierExplorer>(
+        "greedy", footprint, config.greedy, greedyFrontierCost(config.information_radius_m));
+  if (method == "rrt")
+    return std::make_unique<RrtExplorer>(footprint, config.rrt, config.information_radius_m, seed);
+  if (method == "mexplore")
+    return std::make_unique<ClassicFrontierExplorer>(
+        "mexplore", footprint, config.mexplore.classic,
+        mexploreFrontierCost(config.mexplore.potential_scale, config.mexplore.gain_scale));
   std::string known;
   for (const auto& n : explorerNames()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown method '" + method + "' (known: " + known + ")");

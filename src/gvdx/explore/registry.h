@@ -8,12 +8,19 @@
 
 #include "gvdx/explore/classic_frontier_explorer.h"
 #include "gvdx/explore/explorer.h"
+#include "gvdx/explore/rrt_explorer.h"
+#include "gvdx/frontier/information_gain.h"
 
 namespace gvdx {
 
 /// The `explorer` section of the configuration: one subsection per method.
 struct ExplorerConfig {
+  /// The radius of the information gain every method measures (unknownCellsInDisc) [m].
+  double information_radius_m = kDefaultInformationRadiusM;
   ClassicFrontierOptions nearest;
+  ClassicFrontierOptions greedy;
+  RrtOptions rrt;
+  MexploreOptions mexplore;
   void visit(OptionVisitor& v);
 };
 

@@ -1,1 +1,1 @@
-target_sources(gvdx_core PRIVATE wavefront.cpp goal_blacklist.cpp)
+target_sources(gvdx_core PRIVATE wavefront.cpp goal_blacklist.cpp standing.cpp information_gain.cpp)

@@ -3,12 +3,10 @@
 #include <cmath>
 #include <deque>
 
-#include "gvdx/grid/distance_transform.h"
-
 namespace gvdx {
 namespace {
 
-constexpr Cell kNeighbours8[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+constexpr Cell kNeighbours8[8] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
                                   {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
 
 // Breadth-first flood (8-connected) over cells accepted by pass, from seeds. Each cell is
@@ -57,74 +55,13 @@ bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell ce
   return false;
 }
 
-// standing_ = free cells with clearance >= the inflation radius that the robot can reach from
-// its cell through such cells. Near a wall the robot's own cell may lack that clearance, so
-// free cells within one inflation diameter of it are let through too.
-void WavefrontFrontierDetector::computeStanding(const OccupancyGrid& map) {
-  const auto& g = map.geometry();
-  std::vector<std::uint8_t> occupied(g.cellCount());
-  for (std::size_t i = 0; i < occupied.size(); ++i) occupied[i] = map.isOccupied(g.cellAt(i));
-  const auto d2 = squaredDistanceTransform(g, occupied);
-  const double need = footprint_.inflation_m / g.resolution();
-  const float need2 = float(need * need);
-  standing_.assign(g.cellCount(), 0);
-  for (std::size_t i = 0; i < d2.size(); ++i)
-    standing_[i] = d2[i] >= need2 && map.isFree(g.cellAt(i));
-}
-
-// Breadth-first from the frontier's cells through free space, at most goal_search_radius_m
-// (in 8-connected steps) away: the first reachable standing cell is the goal.
-bool WavefrontFrontierDetector::findGoal(const OccupancyGrid& map, Frontier& f,
-                                         std::int32_t stamp) {
-  const auto& g = map.geometry();
-  const int max_steps = int(options_.goal_search_radius_m / g.resolution());
-  std::deque<std::pair<Cell, int>> queue;
-  for (Cell c : f.cells) {
-    goal_marks_[g.index(c)] = stamp;
-    queue.emplace_back(c, 0);
-  }
-  while (!queue.empty()) {
-    auto [c, steps] = queue.front();
-    queue.pop_front();
-    if (standing_[g.index(c)]) {
-      f.goal = c;
-      f.goal_m = g.centerOf(c);
-      return true;
-    }
-    if (steps >= max_steps) continue;
-    for (Cell d : kNeighbours8) {
-      Cell n = c + d;
-      if (!g.contains(n) || goal_marks_[g.index(n)] == stamp || !map.isFree(n)) continue;
-      goal_marks_[g.index(n)] = stamp;
-      queue.emplace_back(n, steps + 1);
-    }
-  }
-  return false;
-}
-
 std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map, Point2 robot_m) {
   const auto& g = map.geometry();
   std::vector<Frontier> out;
   const Cell robot = g.cellOf(robot_m);
   if (!g.contains(robot)) return out;
-  computeStanding(map);
+  standing_.compute(map, footprint_, robot_m);
   marks_.assign(g.cellCount(), 0);
-  goal_marks_.assign(g.cellCount(), 0);
-
-  // Standing cells the robot can actually reach.
-  {
-    const double escape = 2.0 * footprint_.inflation_m / g.resolution();
-    std::vector<std::int32_t> reach(g.cellCount(), 0);
-    flood(
-        g, {robot}, reach, 1,
-        [&](Cell c) {
-          return standing_[g.index(c)] ||
-                 (map.isFree(c) && double(squaredNorm(c - robot)) <= escape * escape) ||
-                 c == robot;
-        },
-        [](Cell) { return true; });
-    for (std::size_t i = 0; i < reach.size(); ++i) standing_[i] = standing_[i] && reach[i];
-  }
 
   // Frontier cells connected to the robot through known free space.
   std::vector<Cell> frontier_cells;
@@ -138,7 +75,7 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
   // Group them 8-connected, drop short ones, and give each a reachable goal.
   const std::size_t min_cells =
       std::max<std::size_t>(1, std::size_t(std::ceil(options_.min_size_m / g.resolution() - 1e-9)));
-  std::int32_t stamp = 1;
+  const int max_goal_steps = int(options_.goal_search_radius_m / g.resolution());
   for (Cell seed : frontier_cells) {
     if (marks_[g.index(seed)] == kFrontierGroup) continue;
     Frontier f;
@@ -149,7 +86,12 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
           return true;
         });
     if (f.cells.size() < min_cells) continue;
-    if (!findGoal(map, f, stamp++)) continue;  // nowhere to stand: seen through a narrow gap
+    // The goal: the first standing cell a search from the frontier's cells through free space
+    // meets within goal_search_radius_m (in 8-connected steps).
+    const auto goal = standing_.nearest(map, f.cells, max_goal_steps);
+    if (!goal) continue;  // nowhere to stand: seen through a narrow gap
+    f.goal = *goal;
+    f.goal_m = g.centerOf(*goal);
     Point2 sum{};
     f.min_distance_m = std::numeric_limits<double>::infinity();
     for (Cell c : f.cells) {

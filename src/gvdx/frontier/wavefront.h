@@ -9,19 +9,14 @@
 #include <vector>
 
 #include "gvdx/common/options.h"
+#include "gvdx/frontier/standing.h"
 #include "gvdx/grid/geometry.h"
 #include "gvdx/grid/occupancy_grid.h"
 
 namespace gvdx {
 
-/// The robot's footprint as the navigation sees it.
-struct Footprint {
-  double radius_m = 0.18;
-  double inflation_m = 0.25;  ///< radius + planner margin: the clearance a goal needs
-};
-
 struct FrontierOptions {
-  double min_size_m = 0.3;           ///< frontiers shorter than this (cells x resolution) are noise
+  double min_size_m = 0.3;  ///< frontiers shorter than this (cells x resolution) are noise
   double goal_search_radius_m = 1.0;  ///< how far from the frontier a standing cell may be
   void visit(OptionVisitor& v);
 };
@@ -47,14 +42,10 @@ class WavefrontFrontierDetector {
   static bool isFrontierCell(const OccupancyGrid& map, Cell cell);
 
  private:
-  void computeStanding(const OccupancyGrid& map);
-  bool findGoal(const OccupancyGrid& map, Frontier& frontier, std::int32_t stamp);
-
   Footprint footprint_;
   FrontierOptions options_;
-  std::vector<std::uint8_t> standing_;  // 1: reachable from the robot and safe to stand on
-  std::vector<std::int32_t> marks_;       // known-free and frontier-group flood marks
-  std::vector<std::int32_t> goal_marks_;  // goal searches, one stamp per frontier
+  StandingMap standing_;             // reachable from the robot and safe to stand on
+  std::vector<std::int32_t> marks_;  // known-free and frontier-group flood marks
 };
 
 }  // namespace gvdx

@@ -1,0 +1,44 @@
+#pragma once
+// Where the robot can stand: known free cells with clearance >= the footprint's inflation radius
+// that it can reach from its own cell through such cells. Every explorer snaps its goals to these
+// cells, so that no goal lies inside or beside a wall or in a pocket the robot cannot enter.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "gvdx/grid/geometry.h"
+#include "gvdx/grid/occupancy_grid.h"
+
+namespace gvdx {
+
+/// The robot's footprint as the navigation sees it.
+struct Footprint {
+  double radius_m = 0.18;
+  double inflation_m = 0.25;  ///< radius + planner margin: the clearance a goal needs
+};
+
+class StandingMap {
+ public:
+  /// Recomputes the standing cells of map for a robot at robot_m. Near a wall the robot's own
+  /// cell may lack the clearance, so free cells within one inflation diameter of it let the
+  /// robot out too.
+  void compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m);
+
+  bool standing(Cell c) const { return geometry_.contains(c) && standing_[geometry_.index(c)]; }
+  bool standing(std::size_t index) const { return standing_[index]; }
+
+  /// The first standing cell a breadth-first search (8-connected) from seeds meets within
+  /// max_steps steps, moving through free cells (and unknown ones too when through_unknown),
+  /// never through occupied ones. Nothing if there is none.
+  std::optional<Cell> nearest(const OccupancyGrid& map, const std::vector<Cell>& seeds,
+                              int max_steps, bool through_unknown = false);
+
+ private:
+  GridGeometry geometry_;
+  std::vector<std::uint8_t> standing_;
+  std::vector<std::int32_t> marks_;
+  std::int32_t stamp_ = 0;
+};
+
+}  // namespace gvdx

@@ -1,0 +1,1 @@
+gvdx_add_test(explore_tests all_methods_test.cpp explorer_parts_test.cpp)
