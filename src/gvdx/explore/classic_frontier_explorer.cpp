@@ -59,18 +59,31 @@ Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profile
   last_decision_t_ = context.time_s;
   const double now = context.time_s;
   for (;;) {
+    // The best frontier whose goal is not blacklisted; failing that, the best whose goal is
+    // blacklisted but not given up for good (a retry: the map may not have changed around a
+    // goal that failed for a passing reason), so exploration never stops while a frontier that
+    // might still be reached is left.
     const Frontier* best = nullptr;
+    const Frontier* retry = nullptr;
     double best_cost = std::numeric_limits<double>::infinity();
+    double retry_cost = best_cost;
     picture_ = {};
     for (const Frontier& f : frontiers) {
-      if (blacklist_.contains(map, f.goal_m)) continue;
-      picture_.global_frontiers.push_back(f.goal_m);
       const double c = cost_(map, f, context.robot);
+      if (blacklist_.contains(map, f.goal_m)) {
+        if (!blacklist_.permanentlyContains(f.goal_m) && c < retry_cost) {
+          retry_cost = c;
+          retry = &f;
+        }
+        continue;
+      }
+      picture_.global_frontiers.push_back(f.goal_m);
       if (c < best_cost) {
         best_cost = c;
         best = &f;
       }
     }
+    if (!best) best = retry;
     if (!best) {
       target_cells_.clear();
       target_goal_.reset();

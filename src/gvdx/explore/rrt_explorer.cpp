@@ -222,6 +222,7 @@ bool RrtExplorer::grow(RrtTree& tree, double eta_m, const OccupancyGrid& map) {
   if (outcome == Outcome::kObstacle) return false;
   if (outcome == Outcome::kUnknown) {
     points_.push_back(g.centerOf(hit));
+    ++stats_.detections;
     return true;
   }
   tree.add(next);
@@ -275,19 +276,26 @@ bool RrtExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
          time_s - last_decision_t_ >= options_.reassign_period_s;
 }
 
+// filter.py drops points where the global costmap exceeds 70 of 100: the lethal and inscribed
+// zone plus a few centimetres of inflation decay. Here: any occupied cell within the robot's
+// radius (the inscribed zone); the whole inflation radius would also drop the points in the
+// middle of a 0.9 m doorway, the only ones that lead through it.
 bool RrtExplorer::inflated(const OccupancyGrid& map, Point2 p) const {
   const GridGeometry& g = map.geometry();
-  return discOverlaps(g, p, footprint_.inflation_m,
+  return discOverlaps(g, p, footprint_.radius_m,
                       [&](Cell c) { return !g.contains(c) || map.isOccupied(c); });
 }
 
 void RrtExplorer::filter(const OccupancyGrid& map) {
+  ++stats_.filter_passes;
+  stats_.max_points_in = std::max(stats_.max_points_in, points_.size());
   std::vector<Point2> centres = meanShiftCentres(points_, options_.bandwidth_m);
   points_.clear();
   for (Point2 c : centres)
     if (!inflated(map, c) &&
         unknownAreaInDisc(map, c, 0.5 * info_radius_m_) >= options_.min_gain_m2)
       points_.push_back(c);
+  stats_.max_points_kept = std::max(stats_.max_points_kept, points_.size());
 }
 
 Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler) {
@@ -321,7 +329,7 @@ Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler)
     Cell goal;
     double revenue;
   };
-  std::optional<Candidate> best;
+  std::optional<Candidate> best, retry;
   if (fresh) {
     ScopedStage stage(profiler, "assignment");
     standing_.compute(map, footprint_, robot);
@@ -330,8 +338,10 @@ Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler)
     picture_ = {};
     for (Point2 p : points_) {
       const auto goal = standing_.nearest(map, {g.cellOf(p)}, max_steps, true);
-      if (!goal || blacklist_.contains(map, g.centerOf(*goal))) continue;
-      picture_.global_frontiers.push_back(p);
+      if (!goal) continue;
+      const bool blacklisted = blacklist_.contains(map, g.centerOf(*goal));
+      if (blacklisted && blacklist_.permanentlyContains(g.centerOf(*goal))) continue;
+      if (!blacklisted) picture_.global_frontiers.push_back(p);
       const double full = unknownAreaInDisc(map, p, info_radius_m_);
       // assigner.py's discount: the unknown area this point shares with the assigned one.
       double gain = full - cell_area * unknownCellsInBothDiscs(map, p, *assigned_, info_radius_m_);
@@ -340,8 +350,12 @@ Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler)
       if (busy_ && distance(p, *assigned_) < options_.hysteresis_radius_m)
         gain = full * options_.hysteresis_gain;
       const double revenue = options_.info_multiplier * gain - cost;
-      if (!best || revenue > best->revenue) best = Candidate{p, *goal, revenue};
+      auto& slot = blacklisted ? retry : best;
+      if (!slot || revenue > slot->revenue) slot = Candidate{p, *goal, revenue};
     }
+    // Blacklisted goals not yet given up for good are retried only when nothing else is left
+    // (as the classic frontier explorers do).
+    if (!best) best = retry;
   }
   had_candidates_ = best.has_value();
   if (!best) {

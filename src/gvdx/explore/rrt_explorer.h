@@ -6,7 +6,7 @@
 //    checked cell by cell on the current map: reaching an unknown cell yields a frontier point
 //    there, hitting an obstacle discards the sample, otherwise the new vertex joins the tree;
 //  - filter: mean-shift clustering of all points (flat kernel, bandwidth 0.3 m); only the
-//    cluster centres are kept, minus those in occupied or inflated space and those whose
+//    cluster centres are kept, minus those in occupied or inscribed space and those whose
 //    information gain within half the information radius is below 0.2 m^2;
 //  - assigner: revenue = info_multiplier * IG(information radius) * (hysteresis_gain within
 //    hysteresis_radius of the robot) - Euclidean distance; the highest revenue wins, and while
@@ -86,6 +86,15 @@ class RrtExplorer : public Explorer {
   const std::vector<Point2>& points() const { return points_; }
   std::size_t globalTreeSize() const { return global_.size(); }
 
+  /// How large the filter's work got: the bound the clustering keeps.
+  struct Stats {
+    std::size_t filter_passes = 0;
+    std::size_t max_points_in = 0;    ///< most points one filter pass clustered
+    std::size_t max_points_kept = 0;  ///< most centres one pass kept
+    std::size_t detections = 0;       ///< frontier points the detectors yielded
+  };
+  const Stats& stats() const { return stats_; }
+
  private:
   // One sample of a detector; true when it yielded a frontier point.
   bool grow(RrtTree& tree, double eta_m, const OccupancyGrid& map);
@@ -111,6 +120,7 @@ class RrtExplorer : public Explorer {
   StandingMap standing_;
   GoalBlacklist blacklist_;
   ExplorerPicture picture_;
+  Stats stats_;
 };
 
 }  // namespace gvdx

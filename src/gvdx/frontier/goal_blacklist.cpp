@@ -38,4 +38,10 @@ bool GoalBlacklist::contains(const OccupancyGrid& map, Point2 p) {
   return hit;
 }
 
+bool GoalBlacklist::permanentlyContains(Point2 p) const {
+  for (const Entry& e : entries_)
+    if (e.active && e.strikes >= max_strikes_ && distance(e.goal, p) <= radius_m_) return true;
+  return false;
+}
+
 }  // namespace gvdx

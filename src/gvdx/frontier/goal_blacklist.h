@@ -18,6 +18,8 @@ class GoalBlacklist {
   void add(const OccupancyGrid& map, Point2 goal);
   /// Whether p lies within radius of a live entry. Entries whose surroundings changed lapse.
   bool contains(const OccupancyGrid& map, Point2 p);
+  /// Whether p lies within radius of an entry that has been given up for good (max_strikes).
+  bool permanentlyContains(Point2 p) const;
   void clear() { entries_.clear(); }
   /// Number of places ever blacklisted (live or lapsed).
   std::size_t size() const { return entries_.size(); }
