@@ -1,0 +1,266 @@
+// gvdx sim node: the gvdx simulator as a ROS world for machines without Gazebo. It owns simulated
+// time (publishes /clock, runs real_time_factor times faster than the wall clock), the robot (tf
+// map -> odom -> base_link -> laser, /odom), the laser (/scan), the mapper standing in for SLAM
+// (map latched, map_updates) and the move_base action served by the gvdx navigation.
+//
+// Every message is stamped with the simulated time the node keeps itself; pacing uses wall
+// timers, so the node never waits on the /clock it publishes.
+
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <map_msgs/OccupancyGridUpdate.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "gvdx_ros/SimStatus.h"
+#include "gvdx_ros/conversions.h"
+#include "gvdx_ros/params.h"
+
+namespace gvdx_ros {
+namespace {
+
+using MoveBaseServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+
+template <class T>
+T param(const ros::NodeHandle& nh, const std::string& name, T fallback) {
+  T value;
+  return nh.getParam(name, value) ? value : fallback;
+}
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+      : nh_(nh),
+        pnh_(pnh),
+        map_frame_(param<std::string>(pnh, "map_frame", "map")),
+        odom_frame_(param<std::string>(pnh, "odom_frame", "odom")),
+        base_frame_(param<std::string>(pnh, "base_frame", "base_link")),
+        laser_frame_(param<std::string>(pnh, "laser_frame", "laser")),
+        real_time_factor_(param(pnh, "real_time_factor", 10.0)),
+        map_period_(1.0 / param(pnh, "map_rate", 2.0)),
+        full_map_period_(param(pnh, "full_map_period", 5.0)),
+        min_clock_subscribers_(param(pnh, "wait_for_clock_subscribers", 0)),
+        core_(SimCore::create(options(pnh))),
+        move_base_(nh_, "move_base", false) {
+    dt_ = options_.dt;
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
+    odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
+    map_update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 10);
+    status_pub_ = pnh_.advertise<SimStatus>("status", 1, /*latch=*/true);
+
+    geometry_msgs::TransformStamped laser;
+    laser.header.frame_id = base_frame_;
+    laser.child_frame_id = laser_frame_;
+    laser.transform = toTransformMsg({param(pnh, "laser_x", 0.0), 0.0, 0.0});
+    static_tf_.sendTransform(laser);
+
+    move_base_.registerGoalCallback([this] { onGoal(); });
+    move_base_.registerPreemptCallback([this] { onPreempt(); });
+    move_base_.start();
+
+    // real_time_factor <= 0: as fast as the CPU allows.
+    const double wall_period = real_time_factor_ > 0.0 ? dt_ / real_time_factor_ : 1e-4;
+    timer_ = nh_.createWallTimer(ros::WallDuration(wall_period),
+                                 [this](const ros::WallTimerEvent&) { step(); });
+    ROS_INFO("gvdx sim: dt %.3f s, real_time_factor %.1f, frames %s -> %s -> %s -> %s", dt_,
+             real_time_factor_, map_frame_.c_str(), odom_frame_.c_str(), base_frame_.c_str(),
+             laser_frame_.c_str());
+  }
+
+ private:
+  SimCore::Options options(const ros::NodeHandle& pnh) {
+    SimCore::Options& o = options_;
+    o.map_yaml = param<std::string>(pnh, "map", "");
+    o.room_width = param(pnh, "room_width", o.room_width);
+    o.room_height = param(pnh, "room_height", o.room_height);
+    o.resolution = param(pnh, "resolution", o.resolution);
+    o.has_start = pnh.hasParam("start_x") || pnh.hasParam("start_y");
+    o.start = {param(pnh, "start_x", 1.0), param(pnh, "start_y", 1.0),
+               param(pnh, "start_yaw", 0.0)};
+    o.dt = param(pnh, "dt", o.dt);
+    o.max_speed = param(pnh, "max_speed", o.max_speed);
+    o.max_turn_rate = param(pnh, "max_turn_rate", o.max_turn_rate);
+    o.goal_tolerance = param(pnh, "goal_tolerance", o.goal_tolerance);
+    o.scan_period = 1.0 / param(pnh, "scan_rate", 1.0 / o.scan_period);
+    o.laser_range = param(pnh, "laser_range", o.laser_range);
+    o.laser_fov = param(pnh, "laser_fov", o.laser_fov);
+    o.laser_rays = param(pnh, "laser_rays", o.laser_rays);
+    o.config = configFromParams(pnh);
+    return o;
+  }
+
+  // Simulated time starts at kTimeOffset so that no stamp is ever ros::Time(0) ("latest" in tf).
+  ros::Time now() const { return ros::Time(kTimeOffset + core_->time()); }
+
+  void onGoal() {
+    const auto goal = move_base_.acceptNewGoal();
+    if (!goal) return;
+    const auto& target = goal->target_pose;
+    const std::string& frame = target.header.frame_id;
+    if (!frame.empty() && frame != map_frame_ && frame != "/" + map_frame_) {
+      core_->cancelGoal();
+      move_base_.setAborted(move_base_msgs::MoveBaseResult(),
+                            "goal frame '" + frame + "' is not the map frame '" + map_frame_ + "'");
+      return;
+    }
+    core_->setGoal(toPose(target.pose));
+  }
+
+  void onPreempt() {
+    core_->cancelGoal();
+    move_base_.setPreempted();
+  }
+
+  void step() {
+    if (min_clock_subscribers_ > 0 &&
+        int(clock_pub_.getNumSubscribers()) < min_clock_subscribers_) {
+      ROS_INFO_THROTTLE(5.0, "gvdx sim: waiting for %d /clock subscribers (have %u)",
+                        min_clock_subscribers_, clock_pub_.getNumSubscribers());
+      return;
+    }
+    if (!started_) {
+      started_ = true;
+      wall_start_ = ros::WallTime::now();
+    }
+    const SimCore::Step s = core_->step();
+    if (move_base_.isActive()) {
+      if (s.goal == SimCore::GoalState::kSucceeded) {
+        move_base_.setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
+      } else if (s.goal == SimCore::GoalState::kAborted) {
+        move_base_.setAborted(move_base_msgs::MoveBaseResult(), s.goal_message);
+      } else {
+        move_base_msgs::MoveBaseFeedback feedback;
+        feedback.base_position.header.frame_id = map_frame_;
+        feedback.base_position.header.stamp = now();
+        feedback.base_position.pose = toPoseMsg(core_->pose());
+        move_base_.publishFeedback(feedback);
+      }
+    }
+
+    rosgraph_msgs::Clock clock;
+    clock.clock = now();
+    clock_pub_.publish(clock);
+    publishTf();
+    publishOdom();
+    if (s.scanned) publishScan();
+    if (due(last_map_, map_period_)) publishMap();
+    if (due(last_status_, 1.0)) publishStatus();
+  }
+
+  bool due(double& last, double period) {
+    if (core_->time() + 1e-9 < last + period) return false;
+    last = core_->time();
+    return true;
+  }
+
+  void publishTf() {
+    geometry_msgs::TransformStamped map_odom, odom_base;
+    map_odom.header.stamp = odom_base.header.stamp = now();
+    map_odom.header.frame_id = map_frame_;
+    map_odom.child_frame_id = odom_frame_;
+    map_odom.transform = toTransformMsg({});
+    odom_base.header.frame_id = odom_frame_;
+    odom_base.child_frame_id = base_frame_;
+    odom_base.transform = toTransformMsg(core_->pose());
+    tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{map_odom, odom_base});
+  }
+
+  void publishOdom() {
+    nav_msgs::Odometry odom;
+    odom.header.stamp = now();
+    odom.header.frame_id = odom_frame_;
+    odom.child_frame_id = base_frame_;
+    odom.pose.pose = toPoseMsg(core_->pose());
+    odom.twist.twist.linear.x = core_->velocity();
+    odom.twist.twist.angular.z = core_->turnRate();
+    odom_pub_.publish(odom);
+  }
+
+  void publishScan() {
+    const auto& s = core_->lastScan();
+    sensor_msgs::LaserScan scan;
+    scan.header.stamp = now();
+    scan.header.frame_id = laser_frame_;
+    scan.angle_min = float(s.angle_min);
+    scan.angle_increment = float(s.angle_increment);
+    scan.angle_max = float(s.angle_min + s.angle_increment * double(s.ranges.size() - 1));
+    scan.scan_time = float(options_.scan_period);
+    scan.range_min = float(s.range_min);
+    scan.range_max = float(s.range_max);
+    scan.ranges = s.ranges;
+    scan_pub_.publish(scan);
+  }
+
+  void publishMap() {
+    bool resized = false;
+    const Box changed = core_->takeChanged(resized);
+    const bool full = !map_published_ || resized || due(last_full_map_, full_map_period_);
+    if (!full && changed.empty()) return;
+    core_->copyMap(map_);
+    if (full) {
+      map_pub_.publish(toMsg(map_, map_frame_, now()));
+      map_published_ = true;
+    } else {
+      map_update_pub_.publish(toUpdateMsg(map_, changed, map_frame_, now()));
+    }
+  }
+
+  void publishStatus() {
+    const auto m = core_->metrics();
+    SimStatus status;
+    status.header.stamp = now();
+    status.sim_time = core_->time();
+    status.coverage = m.coverage;
+    status.path_length = m.path_length;
+    status.collisions = m.collisions;
+    const double wall = (ros::WallTime::now() - wall_start_).toSec();
+    status.real_time_factor = wall > 0.0 ? core_->time() / wall : 0.0;
+    status_pub_.publish(status);
+  }
+
+  static constexpr double kTimeOffset = 1.0;
+
+  ros::NodeHandle nh_, pnh_;
+  std::string map_frame_, odom_frame_, base_frame_, laser_frame_;
+  double real_time_factor_, map_period_, full_map_period_, dt_ = 0.05;
+  int min_clock_subscribers_;
+  SimCore::Options options_;
+  std::unique_ptr<SimCore> core_;
+  MoveBaseServer move_base_;
+  ros::Publisher clock_pub_, scan_pub_, odom_pub_, map_pub_, map_update_pub_, status_pub_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::WallTimer timer_;
+  ros::WallTime wall_start_;
+  double last_map_ = -1e9, last_full_map_ = 0.0, last_status_ = -1e9;
+  bool map_published_ = false, started_ = false;
+  Grid map_;
+};
+
+}  // namespace
+}  // namespace gvdx_ros
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim");
+  try {
+    gvdx_ros::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("gvdx sim: %s", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,126 @@
+#!/usr/bin/python3
+# rostest: the sim and explorer nodes publish their documented topics with the documented types,
+# offer their services, and the sim's move_base action reaches a goal. Run by test/topics.test.
+# (/usr/bin/python3 on purpose: ROS's python modules live in the system python only.)
+import math
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import rosgraph
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+
+PKG = "gvdx_ros"
+
+TOPICS = {
+    "/clock": "rosgraph_msgs/Clock",
+    "/tf": "tf2_msgs/TFMessage",
+    "/tf_static": "tf2_msgs/TFMessage",
+    "/scan": "sensor_msgs/LaserScan",
+    "/odom": "nav_msgs/Odometry",
+    "/map": "nav_msgs/OccupancyGrid",
+    "/map_updates": "map_msgs/OccupancyGridUpdate",
+    "/sim/status": "gvdx_ros/SimStatus",
+    "/explorer/status": "gvdx_ros/ExplorerStatus",
+    "/explorer/markers": "visualization_msgs/MarkerArray",
+    "/move_base/goal": "move_base_msgs/MoveBaseActionGoal",
+    "/move_base/result": "move_base_msgs/MoveBaseActionResult",
+    "/move_base/feedback": "move_base_msgs/MoveBaseActionFeedback",
+}
+SERVICES = ["/explorer/start", "/explorer/stop", "/explorer/resume"]
+
+
+def published_types():
+    master = rosgraph.Master("/topics_test")
+    return dict(master.getTopicTypes())
+
+
+class Topics(unittest.TestCase):
+    def test_01_topics_have_documented_types(self):
+        deadline = rospy.get_time() + 20.0
+        types = {}
+        while not rospy.is_shutdown():
+            types = published_types()
+            if all(t in types for t in TOPICS) or rospy.get_time() > deadline:
+                break
+            rospy.sleep(0.5)
+        for topic, expected in TOPICS.items():
+            self.assertIn(topic, types, "topic %s is not advertised" % topic)
+            self.assertEqual(types[topic], expected, "type of %s" % topic)
+
+    def test_02_messages_flow(self):
+        import rostopic
+        for topic in ["/clock", "/scan", "/odom", "/map", "/sim/status", "/explorer/status",
+                      "/explorer/markers"]:
+            cls, _, _ = rostopic.get_topic_class(topic)
+            msg = rospy.wait_for_message(topic, cls, timeout=20.0)
+            self.assertIsNotNone(msg, topic)
+        scan = rospy.wait_for_message("/scan", rostopic.get_topic_class("/scan")[0], 10.0)
+        self.assertEqual(scan.header.frame_id, "laser")
+        self.assertEqual(len(scan.ranges), 271)
+        grid = rospy.wait_for_message("/map", rostopic.get_topic_class("/map")[0], 10.0)
+        self.assertEqual(len(grid.data), grid.info.width * grid.info.height)
+        self.assertEqual(grid.header.frame_id, "map")
+
+    def test_03_sim_time_runs_faster_than_real_time(self):
+        from rosgraph_msgs.msg import Clock
+        rospy.wait_for_message("/clock", Clock, timeout=10.0)
+        wall0, sim0 = time.time(), rospy.get_time()
+        time.sleep(2.0)
+        factor = (rospy.get_time() - sim0) / (time.time() - wall0)
+        self.assertGreater(factor, 3.0, "simulated time ran only %.2fx real time" % factor)
+
+    def test_04_explorer_leaves_waiting_states(self):
+        from gvdx_ros.msg import ExplorerStatus
+        deadline = rospy.get_time() + 30.0
+        status = None
+        while rospy.get_time() < deadline and not rospy.is_shutdown():
+            status = rospy.wait_for_message("/explorer/status", ExplorerStatus, timeout=10.0)
+            if not status.state.startswith("waiting"):
+                break
+        self.assertIsNotNone(status)
+        self.assertFalse(status.state.startswith("waiting"), status.message)
+        self.assertEqual(status.method, "gvd")
+        self.assertGreater(status.known_fraction, 0.0)
+
+    def test_05_services(self):
+        from std_srvs.srv import Trigger
+        for name in SERVICES:
+            rospy.wait_for_service(name, timeout=10.0)
+        self.assertTrue(rospy.ServiceProxy("/explorer/stop", Trigger)().success)
+        self.assertTrue(rospy.ServiceProxy("/explorer/resume", Trigger)().success)
+
+    def test_06_move_base_reaches_goal(self):
+        from nav_msgs.msg import Odometry
+        client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(20.0)))
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = "map"
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose.position.x = 3.0
+        goal.target_pose.pose.position.y = 2.0
+        goal.target_pose.pose.orientation.w = 1.0
+        client.send_goal(goal)
+        self.assertTrue(client.wait_for_result(rospy.Duration(120.0)), "no result in 120 s sim")
+        self.assertEqual(client.get_state(), actionlib.GoalStatus.SUCCEEDED,
+                         client.get_goal_status_text())
+        odom = rospy.wait_for_message("/odom", Odometry, timeout=10.0)
+        p = odom.pose.pose.position
+        self.assertLess(math.hypot(p.x - 3.0, p.y - 2.0), 0.3)
+
+    def test_07_move_base_rejects_foreign_frames(self):
+        client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(20.0)))
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = "elsewhere"
+        goal.target_pose.pose.orientation.w = 1.0
+        client.send_goal(goal)
+        self.assertTrue(client.wait_for_result(rospy.Duration(30.0)))
+        self.assertEqual(client.get_state(), actionlib.GoalStatus.ABORTED)
+
+
+if __name__ == "__main__":
+    rospy.init_node("topics_test")
+    rostest.rosrun(PKG, "topics", Topics)
