@@ -39,7 +39,8 @@ add_subdirectory("${GVDX_ROOT}" gvdx EXCLUDE_FROM_ALL)
 set(_warn -Wall -Wextra -Wpedantic)
 
 # The bridge: C++20 over the core, no ROS.
-add_library(gvdx_ros_bridge STATIC src/bridge/sim_core.cpp src/bridge/config.cpp)
+add_library(gvdx_ros_bridge STATIC src/bridge/sim_core.cpp src/bridge/explorer_core.cpp
+                                   src/bridge/config.cpp)
 set_target_properties(gvdx_ros_bridge PROPERTIES CXX_STANDARD 20)
 target_include_directories(gvdx_ros_bridge PUBLIC include)
 target_link_libraries(gvdx_ros_bridge PRIVATE gvdx_io)

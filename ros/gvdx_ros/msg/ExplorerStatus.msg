@@ -24,7 +24,6 @@ uint32 goals_succeeded
 uint32 goals_aborted     # ABORTED / REJECTED by move_base
 uint32 goals_preempted   # cancelled by the explorer (replanned or stopped)
 uint32 goals_no_progress # cancelled because the robot made no progress
-uint32 blacklisted       # goals currently blacklisted
 
 float64 known_fraction   # known cells / all cells of the current map (the explorer's belief)
 float64 elapsed          # seconds (ROS time) since exploration started

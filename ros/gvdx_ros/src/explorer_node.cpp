@@ -3,6 +3,10 @@
 // from tf (map_frame -> base_frame), asks a gvdx Explorer (method by ~method) for goals and sends
 // them to move_base. Publishes ~status (gvdx_ros/ExplorerStatus, latched) and ~markers
 // (visualization_msgs/MarkerArray); services ~start, ~stop, ~resume (std_srvs/Trigger).
+//
+// move_base outcomes: SUCCEEDED -> goal reached; ABORTED or REJECTED -> goal failed (the
+// explorer blacklists it); PREEMPTED or RECALLED by someone else -> a new decision, no blame;
+// no progress for ~progress_timeout -> the goal is cancelled and counts as failed.
 
 #include <actionlib/client/simple_action_client.h>
 #include <map_msgs/OccupancyGridUpdate.h>
@@ -14,22 +18,36 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gvdx_ros/ExplorerStatus.h"
 #include "gvdx_ros/conversions.h"
+#include "gvdx_ros/params.h"
 
 namespace gvdx_ros {
 namespace {
 
 using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+using actionlib::SimpleClientGoalState;
 
 template <class T>
 T param(const ros::NodeHandle& nh, const std::string& name, T fallback) {
   T value;
   return nh.getParam(name, value) ? value : fallback;
+}
+
+ExplorerCore::Options coreOptions(const ros::NodeHandle& pnh) {
+  ExplorerCore::Options o;
+  o.method = param<std::string>(pnh, "method", "gvd");
+  o.seed = std::uint64_t(std::max(0, param(pnh, "seed", 1)));
+  o.config = configFromParams(pnh);
+  return o;
 }
 
 class ExplorerNode {
@@ -41,79 +59,150 @@ class ExplorerNode {
         map_frame_(param<std::string>(pnh, "map_frame", "map")),
         base_frame_(param<std::string>(pnh, "base_frame", "base_link")),
         running_(param(pnh, "autostart", true)),
+        return_to_start_(param(pnh, "return_to_start", false)),
+        progress_timeout_(param(pnh, "progress_timeout", 30.0)),
+        progress_min_(param(pnh, "progress_min", 0.1)),
+        core_(ExplorerCore::create(coreOptions(pnh))),
         tf_listener_(tf_),
         move_base_(nh_, param<std::string>(pnh, "move_base_action", "move_base"), false) {
     status_.method = method_;
     status_pub_ = pnh_.advertise<ExplorerStatus>("status", 1, /*latch=*/true);
     markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, /*latch=*/true);
     map_sub_ = nh_.subscribe("map", 1, &ExplorerNode::onMap, this);
-    update_sub_ = nh_.subscribe("map_updates", 10, &ExplorerNode::onMapUpdate, this);
+    update_sub_ = nh_.subscribe("map_updates", 20, &ExplorerNode::onMapUpdate, this);
     services_.push_back(pnh_.advertiseService("start", &ExplorerNode::onStart, this));
     services_.push_back(pnh_.advertiseService("stop", &ExplorerNode::onStop, this));
     services_.push_back(pnh_.advertiseService("resume", &ExplorerNode::onResume, this));
     setState(ExplorerStatus::WAITING_FOR_MAP,
              "waiting for the first map on " + map_sub_.getTopic());
-    timer_ = nh_.createTimer(ros::Duration(1.0 / param(pnh, "rate", 2.0)),
+    publishStatus();
+    timer_ = nh_.createTimer(ros::Duration(1.0 / param(pnh, "rate", 4.0)),
                              [this](const ros::TimerEvent&) { tick(); });
     ROS_INFO("gvdx explorer: method %s, frames %s -> %s", method_.c_str(), map_frame_.c_str(),
              base_frame_.c_str());
   }
 
  private:
+  double now() const { return ros::Time::now().toSec(); }
+
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     try {
-      grid_ = fromMsg(*msg);
-      map_stamp_ = msg->header.stamp;
+      if (core_->setMap(fromMsg(*msg), pose_, now())) requested_ = true;
+      ++maps_;
     } catch (const BridgeInputError& e) {
       ROS_ERROR_THROTTLE(5.0, "gvdx explorer: ignoring map: %s", e.what());
     }
   }
 
-  void onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
-    if (!grid_) return;  // a full map is needed first; the latched map will come
+  void onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& u) {
+    if (!core_->hasMap()) return;  // a full map is needed first; the latched map will come
     try {
-      applyUpdate(*msg, *grid_);
-      map_stamp_ = msg->header.stamp;
+      const Box box{u->x, u->y, u->x + int(u->width), u->y + int(u->height)};
+      if (core_->updateMap(box, u->data, pose_, now())) requested_ = true;
     } catch (const BridgeInputError& e) {
       ROS_ERROR_THROTTLE(5.0, "gvdx explorer: ignoring map update: %s", e.what());
     }
   }
 
   bool onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    cancelGoal();
     running_ = true;
-    started_ = false;  // a fresh exploration: clears the explorer's memory
+    finished_ = returning_ = false;
+    started_ = false;
+    pending_ = ExplorerCore::Reason::kStart;
     res.success = true;
     res.message = "exploration started";
     return true;
   }
   bool onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     running_ = false;
-    if (status_.has_goal) move_base_.cancelGoal();
-    status_.has_goal = false;
+    cancelGoal();
     setState(ExplorerStatus::STOPPED, "stopped by ~stop");
+    publishStatus();
     res.success = true;
     res.message = "exploration stopped";
     return true;
   }
   bool onResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     running_ = true;
+    if (!finished_) pending_ = ExplorerCore::Reason::kRequested;
     res.success = true;
-    res.message = "exploration resumed";
+    res.message = finished_ ? "exploration already finished (call ~start to explore again)"
+                            : "exploration resumed";
     return true;
   }
 
   std::optional<Pose> robotPose() {
     try {
-      const auto t = tf_.lookupTransform(map_frame_, base_frame_, ros::Time(0));
-      return toPose(t.transform);
+      return toPose(tf_.lookupTransform(map_frame_, base_frame_, ros::Time(0)).transform);
     } catch (const tf2::TransformException& e) {
       tf_error_ = e.what();
       return std::nullopt;
     }
   }
 
+  void cancelGoal() {
+    if (goal_active_) move_base_.cancelGoal();
+    goal_active_ = false;
+    status_.has_goal = false;
+  }
+
+  void sendGoal(const Pose& goal, bool has_yaw) {
+    if (goal_active_) ++status_.goals_preempted;
+    move_base_msgs::MoveBaseGoal g;
+    g.target_pose.header.frame_id = map_frame_;
+    g.target_pose.header.stamp = ros::Time::now();
+    g.target_pose.pose = toPoseMsg(has_yaw ? goal : Pose{goal.x, goal.y, 0.0});
+    if (!has_yaw) g.target_pose.pose.orientation = geometry_msgs::Quaternion();  // all zero: any
+    move_base_.sendGoal(g);
+    goal_ = goal;
+    goal_active_ = true;
+    has_previous_ = true;
+    status_.has_goal = true;
+    status_.goal = toPoseMsg(goal);
+    ++status_.goals_sent;
+    best_distance_ = std::hypot(goal.x - pose_.x, goal.y - pose_.y);
+    last_progress_ = now();
+  }
+
+  // Watches the active goal; sets pending_ when it ended.
+  void watchGoal() {
+    if (!goal_active_) return;
+    const auto state = move_base_.getState();
+    if (state == SimpleClientGoalState::SUCCEEDED) {
+      goal_active_ = false;
+      ++status_.goals_succeeded;
+      pending_ = ExplorerCore::Reason::kGoalReached;
+    } else if (state == SimpleClientGoalState::ABORTED ||
+               state == SimpleClientGoalState::REJECTED || state == SimpleClientGoalState::LOST) {
+      goal_active_ = false;
+      ++status_.goals_aborted;
+      pending_ = ExplorerCore::Reason::kGoalFailed;
+      ROS_INFO("gvdx explorer: move_base %s goal (%.2f, %.2f): %s", state.toString().c_str(),
+               goal_.x, goal_.y, state.getText().c_str());
+    } else if (state == SimpleClientGoalState::PREEMPTED ||
+               state == SimpleClientGoalState::RECALLED) {
+      goal_active_ = false;
+      ++status_.goals_preempted;
+      pending_ = ExplorerCore::Reason::kRequested;
+    } else {
+      const double d = std::hypot(goal_.x - pose_.x, goal_.y - pose_.y);
+      if (d < best_distance_ - progress_min_) {
+        best_distance_ = d;
+        last_progress_ = now();
+      } else if (now() - last_progress_ > progress_timeout_) {
+        ROS_INFO("gvdx explorer: no progress towards (%.2f, %.2f) for %.0f s: giving it up",
+                 goal_.x, goal_.y, progress_timeout_);
+        cancelGoal();
+        ++status_.goals_no_progress;
+        pending_ = ExplorerCore::Reason::kGoalFailed;
+      }
+    }
+    if (!goal_active_) status_.has_goal = false;
+  }
+
   void tick() {
-    if (!grid_) {
+    if (!core_->hasMap()) {
       setState(ExplorerStatus::WAITING_FOR_MAP,
                "waiting for the first map on " + map_sub_.getTopic());
       return publishStatus();
@@ -130,62 +219,138 @@ class ExplorerNode {
       return publishStatus();
     }
     if (!running_) {
-      setState(ExplorerStatus::STOPPED, status_.message);
+      setState(ExplorerStatus::STOPPED, "stopped (call ~resume or ~start)");
       return publishStatus();
     }
     if (!started_) {
       started_ = true;
-      start_time_ = ros::Time::now();
+      start_time_ = now();
+      start_pose_ = pose_;
+      pending_ = ExplorerCore::Reason::kStart;
     }
-    status_.elapsed = (ros::Time::now() - start_time_).toSec();
-    // The core Explorer (src/gvdx/explore) is not wired yet: the node idles with its plumbing up.
-    setState(ExplorerStatus::IDLE, "method '" + method_ + "' not available yet in this build");
-    publishStatus();
-    publishMarkers();
+    if (finished_) return publishStatus();
+    status_.elapsed = now() - start_time_;
+    watchGoal();
+    if (returning_) {
+      if (!goal_active_) {
+        returning_ = false;
+        finished_ = true;
+        setState(ExplorerStatus::FINISHED, "exploration finished, back at the start");
+      }
+      return publishAll();
+    }
+    if (requested_ && !pending_) pending_ = ExplorerCore::Reason::kRequested;
+    requested_ = false;
+    if (!pending_ && !goal_active_) pending_ = ExplorerCore::Reason::kGoalReached;
+    if (pending_) decide(*pending_);
+    publishAll();
+  }
+
+  void decide(ExplorerCore::Reason reason) {
+    pending_.reset();
+    const auto d = core_->decide(pose_, now(), reason, has_previous_, goal_);
+    ++decisions_;
+    using Kind = ExplorerCore::Decision::Kind;
+    if (d.kind == Kind::kGoal) {
+      sendGoal(d.goal, d.has_yaw);
+      setState(ExplorerStatus::EXPLORING, "goal (" + fmt(d.goal.x) + ", " + fmt(d.goal.y) + ")" +
+                                              (d.strategy.empty() ? "" : " by " + d.strategy));
+    } else if (d.kind == Kind::kFinished) {
+      cancelGoal();
+      if (return_to_start_) {
+        returning_ = true;
+        sendGoal(start_pose_, true);
+        setState(ExplorerStatus::RETURNING, "exploration finished, returning to the start");
+      } else {
+        finished_ = true;
+        setState(ExplorerStatus::FINISHED, "exploration finished: nothing reachable is left");
+      }
+    }
+    // kKeepGoal: the active goal stays; without one, the next tick asks again.
+  }
+
+  static std::string fmt(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
   }
 
   void setState(const std::string& state, const std::string& message) {
-    if (state != status_.state) {
-      ROS_INFO("gvdx explorer: %s (%s)", state.c_str(), message.c_str());
-    }
+    if (state != status_.state) ROS_INFO("gvdx explorer: %s: %s", state.c_str(), message.c_str());
     status_.state = state;
     status_.message = message;
+  }
+
+  void publishAll() {
+    publishStatus();
+    if (now() >= next_markers_) {
+      next_markers_ = now() + 1.0;
+      publishMarkers();
+    }
   }
 
   void publishStatus() {
     status_.header.stamp = ros::Time::now();
     status_.header.frame_id = map_frame_;
-    if (grid_ && !grid_->data.empty()) {
-      std::size_t known = 0;
-      for (auto v : grid_->data) known += v >= 0;
-      status_.known_fraction = double(known) / double(grid_->data.size());
-    }
+    status_.known_fraction = core_->knownFraction();
     status_pub_.publish(status_);
   }
 
+  visualization_msgs::Marker marker(const std::string& ns, int type, float r, float g, float b,
+                                    double scale) const {
+    visualization_msgs::Marker m;
+    m.header.frame_id = map_frame_;
+    m.header.stamp = ros::Time::now();
+    m.ns = ns;
+    m.id = 0;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = scale;
+    m.color.r = r;
+    m.color.g = g;
+    m.color.b = b;
+    m.color.a = 1.0f;
+    return m;
+  }
+
+  static void addPoints(visualization_msgs::Marker& m,
+                        const std::vector<ExplorerCore::Point>& points) {
+    for (const auto& p : points) {
+      geometry_msgs::Point q;
+      q.x = p.x;
+      q.y = p.y;
+      m.points.push_back(q);
+    }
+  }
+
   void publishMarkers() {
+    using visualization_msgs::Marker;
+    const auto picture = core_->picture();
     visualization_msgs::MarkerArray array;
-    visualization_msgs::Marker robot;
-    robot.header.frame_id = map_frame_;
-    robot.header.stamp = ros::Time::now();
-    robot.ns = "robot";
-    robot.id = 0;
-    robot.type = visualization_msgs::Marker::ARROW;
-    robot.action = visualization_msgs::Marker::ADD;
+    auto gvd = marker("gvd", Marker::POINTS, 0.2f, 0.4f, 1.0f, 0.05);
+    addPoints(gvd, picture.gvd);
+    auto local = marker("frontiers_local", Marker::SPHERE_LIST, 0.1f, 0.8f, 0.1f, 0.25);
+    addPoints(local, picture.local_frontiers);
+    auto global = marker("frontiers_global", Marker::SPHERE_LIST, 1.0f, 0.6f, 0.0f, 0.25);
+    addPoints(global, picture.global_frontiers);
+    auto tour = marker("tour", Marker::LINE_STRIP, 0.8f, 0.2f, 0.8f, 0.04);
+    addPoints(tour, picture.tour);
+    auto goal = marker("goal", Marker::SPHERE, 1.0f, 0.1f, 0.1f, 0.35);
+    goal.pose = toPoseMsg(goal_);
+    if (!status_.has_goal) goal.action = Marker::DELETE;
+    auto robot = marker("robot", Marker::ARROW, 0.1f, 0.4f, 1.0f, 0.08);
     robot.pose = toPoseMsg(pose_);
     robot.scale.x = 0.4;
-    robot.scale.y = robot.scale.z = 0.08;
-    robot.color.r = 0.1f;
-    robot.color.g = 0.4f;
-    robot.color.b = 1.0f;
-    robot.color.a = 1.0f;
-    array.markers.push_back(robot);
+    for (auto* m : {&gvd, &local, &global, &tour, &goal, &robot}) array.markers.push_back(*m);
     markers_pub_.publish(array);
   }
 
   ros::NodeHandle nh_, pnh_;
   std::string method_, map_frame_, base_frame_;
-  bool running_ = true, started_ = false;
+  bool running_ = true, return_to_start_ = false;
+  double progress_timeout_, progress_min_;
+  std::unique_ptr<ExplorerCore> core_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
   MoveBaseClient move_base_;
@@ -193,9 +358,13 @@ class ExplorerNode {
   ros::Subscriber map_sub_, update_sub_;
   std::vector<ros::ServiceServer> services_;
   ros::Timer timer_;
-  std::optional<Grid> grid_;
-  ros::Time map_stamp_, start_time_;
-  Pose pose_;
+
+  bool started_ = false, finished_ = false, returning_ = false, requested_ = false;
+  bool goal_active_ = false, has_previous_ = false;
+  std::optional<ExplorerCore::Reason> pending_;
+  Pose pose_, goal_, start_pose_;
+  double start_time_ = 0.0, best_distance_ = 0.0, last_progress_ = 0.0, next_markers_ = 0.0;
+  long decisions_ = 0, maps_ = 0;
   std::string tf_error_;
   ExplorerStatus status_;
 };

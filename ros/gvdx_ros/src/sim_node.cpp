@@ -12,13 +12,16 @@
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,7 +56,7 @@ class SimNode {
         min_clock_subscribers_(param(pnh, "wait_for_clock_subscribers", 0)),
         core_(SimCore::create(options(pnh))),
         move_base_(nh_, "move_base", false) {
-    dt_ = options_.dt;
+    dt_ = core_->dt();
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
@@ -64,7 +67,7 @@ class SimNode {
     geometry_msgs::TransformStamped laser;
     laser.header.frame_id = base_frame_;
     laser.child_frame_id = laser_frame_;
-    laser.transform = toTransformMsg({param(pnh, "laser_x", 0.0), 0.0, 0.0});
+    laser.transform = toTransformMsg({});  // the simulated laser sits at the robot centre
     static_tf_.sendTransform(laser);
 
     move_base_.registerGoalCallback([this] { onGoal(); });
@@ -75,29 +78,21 @@ class SimNode {
     const double wall_period = real_time_factor_ > 0.0 ? dt_ / real_time_factor_ : 1e-4;
     timer_ = nh_.createWallTimer(ros::WallDuration(wall_period),
                                  [this](const ros::WallTimerEvent&) { step(); });
+    path_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1);
     ROS_INFO("gvdx sim: dt %.3f s, real_time_factor %.1f, frames %s -> %s -> %s -> %s", dt_,
              real_time_factor_, map_frame_.c_str(), odom_frame_.c_str(), base_frame_.c_str(),
              laser_frame_.c_str());
   }
 
  private:
-  SimCore::Options options(const ros::NodeHandle& pnh) {
-    SimCore::Options& o = options_;
+  static SimCore::Options options(const ros::NodeHandle& pnh) {
+    SimCore::Options o;
+    o.env = param<std::string>(pnh, "env", "");
     o.map_yaml = param<std::string>(pnh, "map", "");
-    o.room_width = param(pnh, "room_width", o.room_width);
-    o.room_height = param(pnh, "room_height", o.room_height);
-    o.resolution = param(pnh, "resolution", o.resolution);
-    o.has_start = pnh.hasParam("start_x") || pnh.hasParam("start_y");
-    o.start = {param(pnh, "start_x", 1.0), param(pnh, "start_y", 1.0),
+    o.has_start = pnh.hasParam("start_x") || pnh.hasParam("start_y") || pnh.hasParam("start_yaw");
+    o.start = {param(pnh, "start_x", 0.0), param(pnh, "start_y", 0.0),
                param(pnh, "start_yaw", 0.0)};
-    o.dt = param(pnh, "dt", o.dt);
-    o.max_speed = param(pnh, "max_speed", o.max_speed);
-    o.max_turn_rate = param(pnh, "max_turn_rate", o.max_turn_rate);
-    o.goal_tolerance = param(pnh, "goal_tolerance", o.goal_tolerance);
-    o.scan_period = 1.0 / param(pnh, "scan_rate", 1.0 / o.scan_period);
-    o.laser_range = param(pnh, "laser_range", o.laser_range);
-    o.laser_fov = param(pnh, "laser_fov", o.laser_fov);
-    o.laser_rays = param(pnh, "laser_rays", o.laser_rays);
+    o.seed = std::uint64_t(std::max(0, param(pnh, "seed", 1)));
     o.config = configFromParams(pnh);
     return o;
   }
@@ -116,7 +111,10 @@ class SimNode {
                             "goal frame '" + frame + "' is not the map frame '" + map_frame_ + "'");
       return;
     }
-    core_->setGoal(toPose(target.pose));
+    const double qnorm = std::abs(target.pose.orientation.x) + std::abs(target.pose.orientation.y) +
+                         std::abs(target.pose.orientation.z) + std::abs(target.pose.orientation.w);
+    core_->setGoal(toPose(target.pose), /*use_yaw=*/qnorm > 0.0);
+    publishPlan();
   }
 
   void onPreempt() {
@@ -166,6 +164,19 @@ class SimNode {
     return true;
   }
 
+  void publishPlan() {
+    nav_msgs::Path path;
+    path.header.stamp = now();
+    path.header.frame_id = map_frame_;
+    for (const auto& p : core_->path()) {
+      geometry_msgs::PoseStamped ps;
+      ps.header = path.header;
+      ps.pose = toPoseMsg(p);
+      path.poses.push_back(ps);
+    }
+    path_pub_.publish(path);
+  }
+
   void publishTf() {
     geometry_msgs::TransformStamped map_odom, odom_base;
     map_odom.header.stamp = odom_base.header.stamp = now();
@@ -197,7 +208,7 @@ class SimNode {
     scan.angle_min = float(s.angle_min);
     scan.angle_increment = float(s.angle_increment);
     scan.angle_max = float(s.angle_min + s.angle_increment * double(s.ranges.size() - 1));
-    scan.scan_time = float(options_.scan_period);
+    scan.scan_time = float(s.period);
     scan.range_min = float(s.range_min);
     scan.range_max = float(s.range_max);
     scan.ranges = s.ranges;
@@ -205,9 +216,8 @@ class SimNode {
   }
 
   void publishMap() {
-    bool resized = false;
-    const Box changed = core_->takeChanged(resized);
-    const bool full = !map_published_ || resized || due(last_full_map_, full_map_period_);
+    const Box changed = core_->takeChanged();
+    const bool full = !map_published_ || due(last_full_map_, full_map_period_);
     if (!full && changed.empty()) return;
     core_->copyMap(map_);
     if (full) {
@@ -237,10 +247,10 @@ class SimNode {
   std::string map_frame_, odom_frame_, base_frame_, laser_frame_;
   double real_time_factor_, map_period_, full_map_period_, dt_ = 0.05;
   int min_clock_subscribers_;
-  SimCore::Options options_;
   std::unique_ptr<SimCore> core_;
   MoveBaseServer move_base_;
-  ros::Publisher clock_pub_, scan_pub_, odom_pub_, map_pub_, map_update_pub_, status_pub_;
+  ros::Publisher path_pub_, clock_pub_, scan_pub_, odom_pub_, map_pub_, map_update_pub_,
+      status_pub_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::WallTimer timer_;

@@ -53,59 +53,107 @@ class BridgeInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Every key of the core configuration tree, as "section.key" (nested: "explorer.gvd.delta").
+/// Every key of the core configuration tree (`gvdx config`), as "section.key" (nested:
+/// "explorer.nearest.min_frontier_cells").
 std::vector<std::string> configKeys();
 
-/// The ground-truth world, robot, laser, mapper and navigation, stepped by the sim node.
+/// The ground-truth world, robot, laser, log-odds mapper and navigation of the gvdx simulator,
+/// stepped by the sim node (which owns time and talks ROS). No explorer: goals come from outside.
 class SimCore {
  public:
   struct Options {
-    std::string map_yaml;  // a map_server YAML; empty: the placeholder room (until gvdx::sim)
-    double room_width = 8.0, room_height = 6.0, resolution = 0.1;  // placeholder room only
+    std::string env;       // a built-in environment (maps/envs.yaml); both empty: the default
+    std::string map_yaml;  // or a map_server YAML
     bool has_start = false;
-    Pose start;
-    double dt = 0.05;  // seconds per step
-    double max_speed = 0.3, max_turn_rate = 2.0, goal_tolerance = 0.15;
-    double scan_period = 0.1;
-    double laser_range = 10.0, laser_fov = 4.71238898038469, laser_range_min = 0.05;
-    int laser_rays = 271;
-    ConfigRequest config;
+    Pose start;  // default: the environment's start, or the free cell of largest clearance
+    std::uint64_t seed = 1;  // laser noise
+    ConfigRequest config;    // robot, laser, mapper, nav, sim sections
   };
   struct Scan {
     double angle_min = 0.0, angle_increment = 0.0, range_min = 0.0, range_max = 0.0;
-    std::vector<float> ranges;
+    double period = 0.0;        // seconds between scans
+    std::vector<float> ranges;  // +inf: no return within range_max (REP 117)
   };
   enum class GoalState { kNone, kActive, kSucceeded, kAborted };
   struct Step {
     GoalState goal = GoalState::kNone;
     std::string goal_message;  // why a goal was aborted
-    bool scanned = false;      // a scan was taken (and integrated) in this step
+    bool scanned = false;      // a scan was taken and integrated in this step
   };
   struct Metrics {
-    double coverage = 0.0;
+    double coverage = 0.0;  // against the ground truth (DESIGN.md section 5)
     double path_length = 0.0;
     unsigned collisions = 0;
   };
 
-  /// Throws BridgeInputError for bad options or an unreadable map.
+  /// Throws BridgeInputError for a bad configuration, map or start.
   static std::unique_ptr<SimCore> create(const Options& options);
   virtual ~SimCore() = default;
 
-  virtual void setGoal(const Pose& goal) = 0;
+  /// Plans to goal on the current map; an optional yaw is turned to on arrival.
+  virtual void setGoal(const Pose& goal, bool use_yaw) = 0;
   virtual void cancelGoal() = 0;
-  /// Advances the simulation by dt.
+  /// Advances the simulation by dt() seconds.
   virtual Step step() = 0;
 
+  virtual double dt() const = 0;
   virtual double time() const = 0;  // simulated seconds since the start
   virtual Pose pose() const = 0;
   virtual double velocity() const = 0;
   virtual double turnRate() const = 0;
   virtual const Scan& lastScan() const = 0;
+  virtual std::vector<Pose> path() const = 0;  // the navigation's current plan
   /// The mapper's current map.
   virtual void copyMap(Grid& out) const = 0;
-  /// Cells changed since the last call (empty: none); geometryChanged: the map was resized.
-  virtual Box takeChanged(bool& geometry_changed) = 0;
+  /// Cells changed since the last call (empty: none).
+  virtual Box takeChanged() = 0;
   virtual Metrics metrics() const = 0;
+  virtual double robotRadius() const = 0;
+};
+
+/// An exploration method of the core (gvd, nearest, ...) fed with maps from outside.
+class ExplorerCore {
+ public:
+  struct Options {
+    std::string method = "gvd";
+    std::uint64_t seed = 1;
+    ConfigRequest config;  // robot (footprint), nav (inflation), explorer sections
+  };
+  enum class Reason { kStart, kGoalReached, kGoalFailed, kRequested };
+  struct Decision {
+    enum class Kind { kGoal, kFinished, kKeepGoal };
+    Kind kind = Kind::kFinished;
+    Pose goal;  // valid for kGoal
+    bool has_yaw = false;
+    std::string strategy;
+    double wall_ms = 0.0;  // compute time of the decision
+  };
+  struct Point {
+    double x = 0.0, y = 0.0;
+  };
+  struct Picture {
+    std::vector<Point> gvd, local_frontiers, global_frontiers, tour;
+  };
+
+  /// The method names the core knows.
+  static std::vector<std::string> methods();
+  /// Throws BridgeInputError for an unknown method (naming the known ones) or a bad config.
+  static std::unique_ptr<ExplorerCore> create(const Options& options);
+  virtual ~ExplorerCore() = default;
+
+  /// A whole map (the first, a republished one, or one resized or moved). Returns true when the
+  /// explorer asks for a decision now.
+  virtual bool setMap(const Grid& grid, const Pose& robot, double time_s) = 0;
+  /// An update of box: data has box.width() * box.height() cells, row-major. Cells outside the
+  /// current map are ignored. Returns true when the explorer asks for a decision now.
+  virtual bool updateMap(const Box& box, const std::vector<std::int8_t>& data, const Pose& robot,
+                         double time_s) = 0;
+  virtual bool hasMap() const = 0;
+  /// Known cells / all cells of the current map.
+  virtual double knownFraction() const = 0;
+  virtual Decision decide(const Pose& robot, double time_s, Reason reason, bool has_previous,
+                          const Pose& previous_goal) = 0;
+  virtual Picture picture() const = 0;
 };
 
 }  // namespace gvdx_ros

@@ -3,9 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gvdx/common/error.h"
-#include "gvdx/common/options.h"
-#include "gvdx_ros/bridge.h"
+#include "bridge_internal.h"
 
 namespace gvdx_ros {
 namespace {
@@ -21,20 +19,25 @@ void collect(const nlohmann::json& j, const std::string& prefix, std::vector<std
   }
 }
 
-// The configuration tree of the whole system. Until the core has one root config (robot, laser,
-// mapper, nav, sim, explorer), it is empty: no keys, every setting is unknown.
-class RootConfig final : public gvdx::Configurable {
- public:
-  void visit(gvdx::OptionVisitor&) override {}
-};
-
 }  // namespace
 
 std::vector<std::string> configKeys() {
-  RootConfig root;
+  gvdx::RunConfig root;
   std::vector<std::string> keys;
   collect(gvdx::configToJson(root), "", keys);
   return keys;
 }
 
+namespace detail {
+
+gvdx::RunConfig makeConfig(const ConfigRequest& request) {
+  return translateErrors("configuration", [&] {
+    gvdx::RunConfig config;
+    if (!request.file.empty()) gvdx::applyConfigFile(config, request.file);
+    for (const auto& s : request.settings) gvdx::applyConfigSetting(config, s);
+    return config;
+  });
+}
+
+}  // namespace detail
 }  // namespace gvdx_ros

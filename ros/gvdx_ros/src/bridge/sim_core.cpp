@@ -1,67 +1,105 @@
-// SimCore over the core (C++20, no ROS headers). Until src/gvdx/sim lands it runs the placeholder
-// world; the interface is the one the real simulator will implement.
-#include <exception>
-#include <optional>
-#include <stdexcept>
+// SimCore over the gvdx simulator pieces (C++20, no ROS headers): the same world, laser, mapper,
+// navigation and unicycle as gvdx::Simulation, stepped one dt at a time by the sim node, with
+// goals from the move_base action instead of an explorer.
+#include <algorithm>
+#include <cmath>
+#include <random>
 
-#include "gvdx/common/error.h"
-#include "gvdx_ros/bridge.h"
-#include "placeholder_world.h"
+#include "bridge_internal.h"
+#include "gvdx/bench/exploration_run.h"
 
 namespace gvdx_ros {
 namespace {
 
-class PlaceholderSim final : public SimCore {
+using detail::fromCore;
+using detail::toCore;
+
+class CoreSim final : public SimCore {
  public:
-  explicit PlaceholderSim(const Options& o)
-      : o_(o), world_(o.room_width, o.room_height, o.resolution, start(o)) {
-    scan_.angle_min = -o.laser_fov / 2.0;
-    scan_.angle_increment = o.laser_fov / std::max(1, o.laser_rays - 1);
-    scan_.range_min = o.laser_range_min;
-    scan_.range_max = o.laser_range;
+  CoreSim(const gvdx::OccupancyGrid& truth, const gvdx::RunConfig& config, gvdx::Pose2 start,
+          std::uint64_t seed)
+      : config_(config),
+        world_(truth),
+        laser_(config.laser),
+        mapper_(truth.geometry(), config.mapper),
+        nav_(config.nav, config.robot),
+        rng_(seed),
+        pose_(start) {
+    if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.yaw))
+      throw gvdx::InputError("the start pose must be finite numbers");
+    if (!truth.geometry().contains(start.position()))
+      throw gvdx::InputError("the start pose is outside the map");
+    if (world_.discCollides(start.position(), config.robot.radius_m))
+      throw gvdx::InputError("the start pose puts the robot in or against an obstacle");
+    world_.setCoverageStart(start.position());
+    scan_every_ = std::max(1, int(std::lround(1.0 / (config.laser.rate_hz * config.sim.dt_s))));
+    scan_.angle_min = config.laser.angleMin();
+    scan_.angle_increment = config.laser.angleIncrement();
+    scan_.range_min = 0.0;
+    scan_.range_max = config.laser.range_max_m;
+    scan_.period = scan_every_ * config.sim.dt_s;
+    scanAndMap();
   }
 
-  void setGoal(const Pose& goal) override { goal_ = goal; }
-  void cancelGoal() override {
-    goal_.reset();
-    world_.stop();
+  void setGoal(const Pose& goal, bool use_yaw) override {
+    nav_.setGoal({goal.x, goal.y}, use_yaw ? std::optional<double>(goal.yaw) : std::nullopt,
+                 mapper_.map(), pose_, time_);
   }
+  void cancelGoal() override { nav_.cancel(); }
 
   Step step() override {
     Step s;
-    time_ += o_.dt;
-    if (goal_) {
-      s.goal = GoalState::kActive;
-      if (world_.driveToward({goal_->x, goal_->y}, o_.max_speed, o_.max_turn_rate, o_.dt,
-                             o_.goal_tolerance)) {
-        goal_.reset();
-        world_.stop();
-        s.goal = GoalState::kSucceeded;
-      }
+    const double dt = config_.sim.dt_s;
+    gvdx::Twist cmd;
+    if (nav_.state() == gvdx::NavState::kActive) cmd = nav_.step(mapper_.map(), pose_, time_, dt);
+    const gvdx::Pose2 next = gvdx::integrateUnicycle(pose_, cmd, dt, config_.robot);
+    velocity_ = turn_rate_ = 0.0;
+    if (world_.discCollides(next.position(), config_.robot.radius_m)) {
+      ++collisions_;  // a bug: the navigation drove into something it should have seen
     } else {
-      world_.stop();
+      const double d = gvdx::distance(pose_.position(), next.position());
+      path_m_ += d;
+      velocity_ = d / dt * (cmd.linear_mps < 0.0 ? -1.0 : 1.0);
+      turn_rate_ = gvdx::wrapAngle(next.yaw - pose_.yaw) / dt;
+      pose_ = next;
     }
-    if (time_ + 1e-9 >= last_scan_ + o_.scan_period) {
-      last_scan_ = time_;
-      gvdx::CellBox box;
-      scan_.ranges =
-          world_.scan(scan_.angle_min, scan_.angle_increment, o_.laser_rays, o_.laser_range, box);
-      changed_.unite(box);
+    time_ += dt;
+    if (++steps_ % scan_every_ == 0) {
+      scanAndMap();
       s.scanned = true;
+    }
+    switch (nav_.state()) {
+      case gvdx::NavState::kActive:
+        s.goal = GoalState::kActive;
+        break;
+      case gvdx::NavState::kReached:
+        s.goal = GoalState::kSucceeded;
+        nav_.cancel();
+        break;
+      case gvdx::NavState::kFailed:
+        s.goal = GoalState::kAborted;
+        s.goal_message = "no path to the goal, or no progress towards it";
+        nav_.cancel();
+        break;
+      case gvdx::NavState::kIdle:
+        break;
     }
     return s;
   }
 
+  double dt() const override { return config_.sim.dt_s; }
   double time() const override { return time_; }
-  Pose pose() const override {
-    const auto p = world_.pose();
-    return {p.x, p.y, p.yaw};
-  }
-  double velocity() const override { return world_.velocity(); }
-  double turnRate() const override { return world_.turnRate(); }
+  Pose pose() const override { return fromCore(pose_); }
+  double velocity() const override { return velocity_; }
+  double turnRate() const override { return turn_rate_; }
   const Scan& lastScan() const override { return scan_; }
+  std::vector<Pose> path() const override {
+    std::vector<Pose> out;
+    for (const auto& p : nav_.path()) out.push_back({p.x, p.y, 0.0});
+    return out;
+  }
   void copyMap(Grid& out) const override {
-    const auto& m = world_.map();
+    const auto& m = mapper_.map();
     out.width = m.width();
     out.height = m.height();
     out.resolution = m.geometry().resolution();
@@ -69,42 +107,61 @@ class PlaceholderSim final : public SimCore {
     out.origin_y = m.geometry().origin().y;
     out.data = m.data();
   }
-  Box takeChanged(bool& geometry_changed) override {
-    geometry_changed = false;
+  Box takeChanged() override {
     const Box b{changed_.x0, changed_.y0, changed_.x1, changed_.y1};
     changed_ = {};
     return b;
   }
-  Metrics metrics() const override { return {world_.coverage(), world_.pathLength(), 0}; }
+  Metrics metrics() const override {
+    const double c =
+        world_.coverageCells() ? double(covered_) / double(world_.coverageCells()) : 1.0;
+    return {c, path_m_, collisions_};
+  }
+  double robotRadius() const override { return config_.robot.radius_m; }
 
  private:
-  static gvdx::Pose2 start(const Options& o) {
-    return o.has_start ? gvdx::Pose2{o.start.x, o.start.y, o.start.yaw}
-                       : gvdx::Pose2{1.0, 1.0, 0.0};
+  void scanAndMap() {
+    laser_.scan(world_, pose_, rng_, laser_scan_);
+    scan_.ranges = laser_scan_.ranges;
+    const gvdx::MapUpdate& update = mapper_.integrate(pose_, laser_scan_);
+    for (std::size_t k = 0; k < update.changed.size(); ++k) {
+      const std::size_t i = update.changed[k];
+      if (!world_.countsForCoverage(i)) continue;
+      const bool was_free = update.previous[k] == gvdx::kFree;
+      const bool free = mapper_.map()[i] == gvdx::kFree;
+      covered_ += std::size_t(free && !was_free);
+      covered_ -= std::size_t(was_free && !free);
+    }
+    nav_.onMapUpdate(update);
+    changed_.unite(update.box);
   }
-  Options o_;
-  placeholder::World world_;
-  std::optional<Pose> goal_;
+
+  gvdx::RunConfig config_;
+  gvdx::World world_;
+  gvdx::Laser laser_;
+  gvdx::LogOddsMapper mapper_;
+  gvdx::Navigator nav_;
+  std::mt19937_64 rng_;
+  gvdx::Pose2 pose_;
+  gvdx::LaserScan laser_scan_;
   Scan scan_;
   gvdx::CellBox changed_;
-  double time_ = 0.0, last_scan_ = -1e9;
+  int scan_every_ = 1;
+  long steps_ = 0;
+  double time_ = 0.0, path_m_ = 0.0, velocity_ = 0.0, turn_rate_ = 0.0;
+  std::size_t covered_ = 0;
+  unsigned collisions_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<SimCore> SimCore::create(const Options& options) {
-  try {
-    if (!options.map_yaml.empty()) {
-      throw gvdx::InputError("sim: ~map (" + options.map_yaml +
-                             "): map files need the core simulator, not in this build yet");
-    }
-    if (!(options.dt > 0.0)) throw gvdx::InputError("sim: ~dt must be > 0");
-    return std::make_unique<PlaceholderSim>(options);
-  } catch (const gvdx::InputError& e) {
-    throw BridgeInputError(e.what());
-  } catch (const std::invalid_argument& e) {
-    throw BridgeInputError(std::string("sim: ") + e.what());
-  }
+std::unique_ptr<SimCore> SimCore::create(const Options& o) {
+  const gvdx::RunConfig config = detail::makeConfig(o.config);
+  return detail::translateErrors("sim", [&]() -> std::unique_ptr<SimCore> {
+    gvdx::MapChoice map = gvdx::chooseMap(o.env, o.map_yaml);
+    const gvdx::Pose2 start = o.has_start ? toCore(o.start) : map.default_start;
+    return std::make_unique<CoreSim>(map.grid, config, start, o.seed);
+  });
 }
 
 }  // namespace gvdx_ros

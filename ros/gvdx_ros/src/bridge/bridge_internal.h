@@ -1,0 +1,35 @@
+#pragma once
+// Shared by the bridge's translation units (C++20, core headers, never ROS headers).
+
+#include <stdexcept>
+
+#include "gvdx/common/error.h"
+#include "gvdx/grid/geometry.h"
+#include "gvdx/sim/simulation.h"
+#include "gvdx_ros/bridge.h"
+
+namespace gvdx_ros::detail {
+
+/// The full configuration tree with the request applied (file first, then settings).
+gvdx::RunConfig makeConfig(const ConfigRequest& request);
+
+inline gvdx::Pose2 toCore(const Pose& p) {
+  return {p.x, p.y, p.yaw};
+}
+inline Pose fromCore(const gvdx::Pose2& p) {
+  return {p.x, p.y, p.yaw};
+}
+
+/// Runs f, turning the core's input errors (and invalid arguments) into BridgeInputError.
+template <class F>
+auto translateErrors(const char* what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const gvdx::InputError& e) {
+    throw BridgeInputError(std::string(what) + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw BridgeInputError(std::string(what) + ": " + e.what());
+  }
+}
+
+}  // namespace gvdx_ros::detail
