@@ -74,4 +74,5 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   # Integration tests under a real master (rostest starts one on a free port).
   add_rostest(test/topics.test)
+  add_rostest(test/closed_loop.test)
 endif()

@@ -63,8 +63,7 @@ class ExplorerNode {
         progress_timeout_(param(pnh, "progress_timeout", 30.0)),
         progress_min_(param(pnh, "progress_min", 0.1)),
         core_(ExplorerCore::create(coreOptions(pnh))),
-        tf_listener_(tf_),
-        move_base_(nh_, param<std::string>(pnh, "move_base_action", "move_base"), false) {
+        tf_listener_(tf_) {
     status_.method = method_;
     status_pub_ = pnh_.advertise<ExplorerStatus>("status", 1, /*latch=*/true);
     markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, /*latch=*/true);
@@ -78,6 +77,10 @@ class ExplorerNode {
     publishStatus();
     timer_ = nh_.createTimer(ros::Duration(1.0 / param(pnh, "rate", 4.0)),
                              [this](const ros::TimerEvent&) { tick(); });
+    // Last: actionlib's client waits for a valid ROS time, which under simulated time comes
+    // only once a clock runs (the sim starts its clock when the map above has a subscriber).
+    move_base_ = std::make_unique<MoveBaseClient>(
+        nh_, param<std::string>(pnh, "move_base_action", "move_base"), false);
     ROS_INFO("gvdx explorer: method %s, frames %s -> %s", method_.c_str(), map_frame_.c_str(),
              base_frame_.c_str());
   }
@@ -142,7 +145,7 @@ class ExplorerNode {
   }
 
   void cancelGoal() {
-    if (goal_active_) move_base_.cancelGoal();
+    if (goal_active_) move_base_->cancelGoal();
     goal_active_ = false;
     status_.has_goal = false;
   }
@@ -154,7 +157,7 @@ class ExplorerNode {
     g.target_pose.header.stamp = ros::Time::now();
     g.target_pose.pose = toPoseMsg(has_yaw ? goal : Pose{goal.x, goal.y, 0.0});
     if (!has_yaw) g.target_pose.pose.orientation = geometry_msgs::Quaternion();  // all zero: any
-    move_base_.sendGoal(g);
+    move_base_->sendGoal(g);
     goal_ = goal;
     goal_active_ = true;
     has_previous_ = true;
@@ -168,7 +171,7 @@ class ExplorerNode {
   // Watches the active goal; sets pending_ when it ended.
   void watchGoal() {
     if (!goal_active_) return;
-    const auto state = move_base_.getState();
+    const auto state = move_base_->getState();
     if (state == SimpleClientGoalState::SUCCEEDED) {
       goal_active_ = false;
       ++status_.goals_succeeded;
@@ -202,6 +205,7 @@ class ExplorerNode {
   }
 
   void tick() {
+    if (!move_base_) return;
     if (!core_->hasMap()) {
       setState(ExplorerStatus::WAITING_FOR_MAP,
                "waiting for the first map on " + map_sub_.getTopic());
@@ -214,13 +218,13 @@ class ExplorerNode {
       return publishStatus();
     }
     pose_ = *pose;
-    if (!move_base_.isServerConnected()) {
+    if (!move_base_->isServerConnected()) {
       setState(ExplorerStatus::WAITING_FOR_MOVE_BASE, "waiting for the move_base action server");
       return publishStatus();
     }
     if (!running_) {
       setState(ExplorerStatus::STOPPED, "stopped (call ~resume or ~start)");
-      return publishStatus();
+      return publishAll();
     }
     if (!started_) {
       started_ = true;
@@ -228,7 +232,7 @@ class ExplorerNode {
       start_pose_ = pose_;
       pending_ = ExplorerCore::Reason::kStart;
     }
-    if (finished_) return publishStatus();
+    if (finished_) return publishAll();
     status_.elapsed = now() - start_time_;
     watchGoal();
     if (returning_) {
@@ -353,7 +357,7 @@ class ExplorerNode {
   std::unique_ptr<ExplorerCore> core_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
-  MoveBaseClient move_base_;
+  std::unique_ptr<MoveBaseClient> move_base_;
   ros::Publisher status_pub_, markers_pub_;
   ros::Subscriber map_sub_, update_sub_;
   std::vector<ros::ServiceServer> services_;

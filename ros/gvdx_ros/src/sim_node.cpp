@@ -53,7 +53,7 @@ class SimNode {
         real_time_factor_(param(pnh, "real_time_factor", 10.0)),
         map_period_(1.0 / param(pnh, "map_rate", 2.0)),
         full_map_period_(param(pnh, "full_map_period", 5.0)),
-        min_clock_subscribers_(param(pnh, "wait_for_clock_subscribers", 0)),
+        min_map_subscribers_(param(pnh, "wait_for_map_subscribers", 0)),
         core_(SimCore::create(options(pnh))),
         move_base_(nh_, "move_base", false) {
     dt_ = core_->dt();
@@ -123,10 +123,14 @@ class SimNode {
   }
 
   void step() {
-    if (min_clock_subscribers_ > 0 &&
-        int(clock_pub_.getNumSubscribers()) < min_clock_subscribers_) {
-      ROS_INFO_THROTTLE(5.0, "gvdx sim: waiting for %d /clock subscribers (have %u)",
-                        min_clock_subscribers_, clock_pub_.getNumSubscribers());
+    // Time stands still until the explorer (or whoever maps from us) listens.
+    if (!started_ && int(map_pub_.getNumSubscribers()) < min_map_subscribers_) {
+      rosgraph_msgs::Clock clock;  // a valid (non-zero) time for nodes that wait for one
+      clock.clock = now();
+      clock_pub_.publish(clock);
+      ROS_INFO_THROTTLE(5.0, "gvdx sim: waiting for %d subscribers of %s (have %u)",
+                        min_map_subscribers_, map_pub_.getTopic().c_str(),
+                        map_pub_.getNumSubscribers());
       return;
     }
     if (!started_) {
@@ -246,7 +250,7 @@ class SimNode {
   ros::NodeHandle nh_, pnh_;
   std::string map_frame_, odom_frame_, base_frame_, laser_frame_;
   double real_time_factor_, map_period_, full_map_period_, dt_ = 0.05;
-  int min_clock_subscribers_;
+  int min_map_subscribers_;
   std::unique_ptr<SimCore> core_;
   MoveBaseServer move_base_;
   ros::Publisher path_pub_, clock_pub_, scan_pub_, odom_pub_, map_pub_, map_update_pub_,

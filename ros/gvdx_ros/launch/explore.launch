@@ -1,0 +1,27 @@
+<launch>
+  <!-- The gvdx explorer alone, for a robot that already runs SLAM (gmapping, slam_toolbox,
+       cartographer) and move_base. Example:
+         roslaunch gvdx_ros explore.launch method:=gvd map_topic:=map base_frame:=base_footprint -->
+  <arg name="method" default="gvd"/>
+  <arg name="map_topic" default="map" doc="nav_msgs/OccupancyGrid (its _updates topic is used too)"/>
+  <arg name="map_frame" default="map"/>
+  <arg name="base_frame" default="base_link"/>
+  <arg name="move_base" default="move_base" doc="the move_base_msgs/MoveBaseAction server"/>
+  <arg name="return_to_start" default="false"/>
+  <arg name="autostart" default="true"/>
+  <arg name="progress_timeout" default="30.0" doc="seconds without progress before a goal is given up"/>
+  <arg name="config" default="" doc="a gvdx config YAML (robot radius, explorer options, ...)"/>
+
+  <node pkg="gvdx_ros" type="explorer" name="explorer" output="screen">
+    <remap from="map" to="$(arg map_topic)"/>
+    <remap from="map_updates" to="$(arg map_topic)_updates"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+    <param name="move_base_action" value="$(arg move_base)"/>
+    <param name="return_to_start" value="$(arg return_to_start)"/>
+    <param name="autostart" value="$(arg autostart)"/>
+    <param name="progress_timeout" value="$(arg progress_timeout)"/>
+    <param name="config" value="$(arg config)"/>
+  </node>
+</launch>

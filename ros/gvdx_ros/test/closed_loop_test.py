@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+# rostest: the explorer finishes exploring the sim's world, and the sim's ground-truth coverage
+# reaches ~min_coverage, with no collision and sim time faster than real time.
+import time
+import unittest
+
+import rospy
+import rostest
+from gvdx_ros.msg import ExplorerStatus, SimStatus
+
+PKG = "gvdx_ros"
+
+
+class ClosedLoop(unittest.TestCase):
+    def test_explores_to_completion(self):
+        min_coverage = rospy.get_param("~min_coverage", 0.95)
+        max_sim_time = rospy.get_param("~max_sim_time", 1800.0)
+        last = {}
+        rospy.Subscriber("/explorer/status", ExplorerStatus, lambda m: last.update(explorer=m))
+        rospy.Subscriber("/sim/status", SimStatus, lambda m: last.update(sim=m))
+        wall0 = time.time()
+        states = []
+        while not rospy.is_shutdown():
+            e, s = last.get("explorer"), last.get("sim")
+            if e is not None and (not states or states[-1] != e.state):
+                states.append(e.state)
+                rospy.loginfo("explorer: %s (%s)", e.state, e.message)
+            if e is not None and e.state in (ExplorerStatus.FINISHED, ExplorerStatus.FAILED):
+                break
+            if s is not None and s.sim_time > max_sim_time:
+                break
+            time.sleep(0.2)
+        time.sleep(1.5)  # one more sim status after the last scan
+        e, s = last["explorer"], last["sim"]
+        wall = time.time() - wall0
+        rospy.loginfo("closed loop: state %s, coverage %.3f, sim %.1f s, wall %.1f s (x%.1f), "
+                      "path %.1f m, goals %d sent / %d reached / %d aborted / %d no progress, "
+                      "collisions %d", e.state, s.coverage, s.sim_time, wall, s.real_time_factor,
+                      s.path_length, e.goals_sent, e.goals_succeeded, e.goals_aborted,
+                      e.goals_no_progress, s.collisions)
+        print("closed loop: state %s, coverage %.3f, sim %.1f s, wall %.1f s, path %.1f m, "
+              "goals %d/%d" % (e.state, s.coverage, s.sim_time, wall, s.path_length,
+                               e.goals_succeeded, e.goals_sent))
+        self.assertEqual(e.state, ExplorerStatus.FINISHED, "states %s: %s" % (states, e.message))
+        self.assertGreaterEqual(s.coverage, min_coverage)
+        self.assertEqual(s.collisions, 0)
+        self.assertGreater(s.real_time_factor, 1.0)
+        self.assertGreater(e.goals_sent, 0)
+
+
+if __name__ == "__main__":
+    rospy.init_node("closed_loop_test")
+    rostest.rosrun(PKG, "closed_loop", ClosedLoop)
