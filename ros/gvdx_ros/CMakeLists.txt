@@ -75,4 +75,6 @@ if(CATKIN_ENABLE_TESTING)
   # Integration tests under a real master (rostest starts one on a free port).
   add_rostest(test/topics.test)
   add_rostest(test/closed_loop.test)
+  add_rostest(test/robustness.test)
+  add_rostest(test/blacklist.test)
 endif()

@@ -11,6 +11,8 @@
   <arg name="return_to_start" default="false"/>
   <arg name="config" default="" doc="a gvdx config YAML applied to both nodes"/>
   <arg name="rviz" default="false"/>
+  <arg name="wait_for_map_subscribers" default="1"
+       doc="simulated time stands still until the map has this many subscribers"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -20,8 +22,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="config" value="$(arg config)"/>
-    <!-- time stands still until the explorer subscribes to the map -->
-    <param name="wait_for_map_subscribers" value="1"/>
+    <param name="wait_for_map_subscribers" value="$(arg wait_for_map_subscribers)"/>
   </node>
 
   <node pkg="gvdx_ros" type="explorer" name="explorer" output="screen" required="true">

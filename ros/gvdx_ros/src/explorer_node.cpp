@@ -62,6 +62,8 @@ class ExplorerNode {
         return_to_start_(param(pnh, "return_to_start", false)),
         progress_timeout_(param(pnh, "progress_timeout", 30.0)),
         progress_min_(param(pnh, "progress_min", 0.1)),
+        tf_timeout_(param(pnh, "tf_timeout", 2.0)),
+        warmup_(param(pnh, "warmup", 1.5)),
         core_(ExplorerCore::create(coreOptions(pnh))),
         tf_listener_(tf_) {
     status_.method = method_;
@@ -91,7 +93,7 @@ class ExplorerNode {
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     try {
       if (core_->setMap(fromMsg(*msg), pose_, now())) requested_ = true;
-      ++maps_;
+      if (maps_++ == 0) first_map_time_ = now();
     } catch (const BridgeInputError& e) {
       ROS_ERROR_THROTTLE(5.0, "gvdx explorer: ignoring map: %s", e.what());
     }
@@ -135,9 +137,18 @@ class ExplorerNode {
     return true;
   }
 
+  // The latest robot pose; nothing when tf has none or only one older than ~tf_timeout (tf
+  // keeps old transforms for seconds: without the age check a lost localisation would go
+  // unnoticed and the explorer would plan from a stale pose).
   std::optional<Pose> robotPose() {
     try {
-      return toPose(tf_.lookupTransform(map_frame_, base_frame_, ros::Time(0)).transform);
+      const auto t = tf_.lookupTransform(map_frame_, base_frame_, ros::Time(0));
+      const double age = (ros::Time::now() - t.header.stamp).toSec();
+      if (!t.header.stamp.isZero() && age > tf_timeout_) {
+        tf_error_ = "the latest transform is " + fmt(age) + " s old";
+        return std::nullopt;
+      }
+      return toPose(t.transform);
     } catch (const tf2::TransformException& e) {
       tf_error_ = e.what();
       return std::nullopt;
@@ -218,12 +229,21 @@ class ExplorerNode {
       return publishStatus();
     }
     pose_ = *pose;
+    if (status_.state == ExplorerStatus::WAITING_FOR_TF) {
+      last_progress_ = now();  // the time without a pose does not count against the goal
+    }
     if (!move_base_->isServerConnected()) {
       setState(ExplorerStatus::WAITING_FOR_MOVE_BASE, "waiting for the move_base action server");
       return publishStatus();
     }
     if (!running_) {
       setState(ExplorerStatus::STOPPED, "stopped (call ~resume or ~start)");
+      return publishAll();
+    }
+    if (!started_ && now() - first_map_time_ < warmup_) {
+      // A map of one or two scans may not show free space yet (log-odds need several hits):
+      // deciding on it could end the exploration before it began.
+      setState(ExplorerStatus::WAITING_FOR_MAP, "warming up: letting the map fill in");
       return publishAll();
     }
     if (!started_) {
@@ -353,7 +373,7 @@ class ExplorerNode {
   ros::NodeHandle nh_, pnh_;
   std::string method_, map_frame_, base_frame_;
   bool running_ = true, return_to_start_ = false;
-  double progress_timeout_, progress_min_;
+  double progress_timeout_, progress_min_, tf_timeout_, warmup_;
   std::unique_ptr<ExplorerCore> core_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
@@ -367,7 +387,8 @@ class ExplorerNode {
   bool goal_active_ = false, has_previous_ = false;
   std::optional<ExplorerCore::Reason> pending_;
   Pose pose_, goal_, start_pose_;
-  double start_time_ = 0.0, best_distance_ = 0.0, last_progress_ = 0.0, next_markers_ = 0.0;
+  double first_map_time_ = 0.0, start_time_ = 0.0, best_distance_ = 0.0, last_progress_ = 0.0,
+         next_markers_ = 0.0;
   long decisions_ = 0, maps_ = 0;
   std::string tf_error_;
   ExplorerStatus status_;

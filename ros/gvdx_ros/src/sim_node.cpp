@@ -25,6 +25,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gvdx_ros/SimStatus.h"
 #include "gvdx_ros/conversions.h"
@@ -57,6 +59,7 @@ class SimNode {
         core_(SimCore::create(options(pnh))),
         move_base_(nh_, "move_base", false) {
     dt_ = core_->dt();
+    readFaults();
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
@@ -97,6 +100,52 @@ class SimNode {
     return o;
   }
 
+  // Fault injection for tests and demos (all off by default): ~fault/abort_region [x0, y0, x1,
+  // y1] aborts every move_base goal inside the box, as a move_base that cannot plan there;
+  // ~fault/map_delay holds back map and map_updates for that many simulated seconds;
+  // ~fault/tf_gap [t0, t1] stops map -> odom in that window (lost localisation);
+  // ~fault/resize_at and ~fault/resize_pad grow the published map by pad cells on every side at
+  // that time, moving its origin, as a SLAM map that grows.
+  void readFaults() {
+    std::vector<double> v;
+    if (pnh_.getParam("fault/abort_region", v)) {
+      if (v.size() != 4) throw BridgeInputError("~fault/abort_region: expected [x0, y0, x1, y1]");
+      abort_region_ = v;
+    }
+    if (pnh_.getParam("fault/tf_gap", v)) {
+      if (v.size() != 2) throw BridgeInputError("~fault/tf_gap: expected [t0, t1]");
+      tf_gap_ = v;
+    }
+    map_delay_ = param(pnh_, "fault/map_delay", 0.0);
+    resize_at_ = param(pnh_, "fault/resize_at", -1.0);
+    resize_pad_ = std::max(0, param(pnh_, "fault/resize_pad", 0));
+  }
+
+  bool inAbortRegion(const Pose& p) const {
+    return abort_region_.size() == 4 && p.x >= abort_region_[0] && p.y >= abort_region_[1] &&
+           p.x <= abort_region_[2] && p.y <= abort_region_[3];
+  }
+
+  // The published map: the mapper's map, padded by pad_ cells after ~fault/resize_at.
+  int pad() const { return resize_at_ >= 0.0 && core_->time() >= resize_at_ ? resize_pad_ : 0; }
+
+  void copyPublishedMap(int pad) {
+    core_->copyMap(map_);
+    if (pad == 0) return;
+    Grid g;
+    g.width = map_.width + 2 * pad;
+    g.height = map_.height + 2 * pad;
+    g.resolution = map_.resolution;
+    g.origin_x = map_.origin_x - pad * map_.resolution;
+    g.origin_y = map_.origin_y - pad * map_.resolution;
+    g.data.assign(std::size_t(g.width) * std::size_t(g.height), -1);
+    for (int y = 0; y < map_.height; ++y) {
+      std::copy_n(map_.data.begin() + std::ptrdiff_t(y) * map_.width, map_.width,
+                  g.data.begin() + std::ptrdiff_t(y + pad) * g.width + pad);
+    }
+    map_ = std::move(g);
+  }
+
   // Simulated time starts at kTimeOffset so that no stamp is ever ros::Time(0) ("latest" in tf).
   ros::Time now() const { return ros::Time(kTimeOffset + core_->time()); }
 
@@ -109,6 +158,12 @@ class SimNode {
       core_->cancelGoal();
       move_base_.setAborted(move_base_msgs::MoveBaseResult(),
                             "goal frame '" + frame + "' is not the map frame '" + map_frame_ + "'");
+      return;
+    }
+    if (inAbortRegion(toPose(target.pose))) {
+      core_->cancelGoal();
+      move_base_.setAborted(move_base_msgs::MoveBaseResult(),
+                            "no plan: the goal is in ~fault/abort_region");
       return;
     }
     const double qnorm = std::abs(target.pose.orientation.x) + std::abs(target.pose.orientation.y) +
@@ -190,7 +245,12 @@ class SimNode {
     odom_base.header.frame_id = odom_frame_;
     odom_base.child_frame_id = base_frame_;
     odom_base.transform = toTransformMsg(core_->pose());
-    tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{map_odom, odom_base});
+    const double t = core_->time();
+    if (tf_gap_.size() == 2 && t >= tf_gap_[0] && t < tf_gap_[1]) {
+      tf_.sendTransform(odom_base);  // localisation lost: no map -> odom
+    } else {
+      tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{map_odom, odom_base});
+    }
   }
 
   void publishOdom() {
@@ -220,10 +280,15 @@ class SimNode {
   }
 
   void publishMap() {
-    const Box changed = core_->takeChanged();
-    const bool full = !map_published_ || due(last_full_map_, full_map_period_);
+    if (core_->time() < map_delay_) return;
+    const int pad = this->pad();
+    Box changed = core_->takeChanged();
+    const bool full =
+        !map_published_ || pad != published_pad_ || due(last_full_map_, full_map_period_);
     if (!full && changed.empty()) return;
-    core_->copyMap(map_);
+    copyPublishedMap(pad);
+    published_pad_ = pad;
+    changed = {changed.x0 + pad, changed.y0 + pad, changed.x1 + pad, changed.y1 + pad};
     if (full) {
       map_pub_.publish(toMsg(map_, map_frame_, now()));
       map_published_ = true;
@@ -261,6 +326,9 @@ class SimNode {
   ros::WallTime wall_start_;
   double last_map_ = -1e9, last_full_map_ = 0.0, last_status_ = -1e9;
   bool map_published_ = false, started_ = false;
+  std::vector<double> abort_region_, tf_gap_;
+  double map_delay_ = 0.0, resize_at_ = -1.0;
+  int resize_pad_ = 0, published_pad_ = 0;
   Grid map_;
 };
 

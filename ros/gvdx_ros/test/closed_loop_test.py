@@ -15,11 +15,16 @@ class ClosedLoop(unittest.TestCase):
     def test_explores_to_completion(self):
         min_coverage = rospy.get_param("~min_coverage", 0.95)
         max_sim_time = rospy.get_param("~max_sim_time", 1800.0)
+        expect_states = rospy.get_param("~expect_states", [])  # states that must occur
+        min_aborted = rospy.get_param("~min_aborted", 0)
+        expect_map_size = rospy.get_param("~expect_map_size", [])  # [width, height] at the end
+        from nav_msgs.msg import OccupancyGrid
+        rospy.Subscriber("/map", OccupancyGrid, lambda m: last.update(map=m.info))
         last = {}
+        states = []
         rospy.Subscriber("/explorer/status", ExplorerStatus, lambda m: last.update(explorer=m))
         rospy.Subscriber("/sim/status", SimStatus, lambda m: last.update(sim=m))
         wall0 = time.time()
-        states = []
         while not rospy.is_shutdown():
             e, s = last.get("explorer"), last.get("sim")
             if e is not None and (not states or states[-1] != e.state):
@@ -42,6 +47,12 @@ class ClosedLoop(unittest.TestCase):
               "goals %d/%d" % (e.state, s.coverage, s.sim_time, wall, s.path_length,
                                e.goals_succeeded, e.goals_sent))
         self.assertEqual(e.state, ExplorerStatus.FINISHED, "states %s: %s" % (states, e.message))
+        for state in expect_states:
+            self.assertIn(state, states)
+        self.assertGreaterEqual(e.goals_aborted, min_aborted)
+        if expect_map_size:
+            info = last["map"]
+            self.assertEqual([info.width, info.height], expect_map_size)
         self.assertGreaterEqual(s.coverage, min_coverage)
         self.assertEqual(s.collisions, 0)
         self.assertGreater(s.real_time_factor, 1.0)
