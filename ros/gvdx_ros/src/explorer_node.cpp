@@ -399,8 +399,11 @@ class ExplorerNode {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "explorer");
+  // The handles outlive the node: when the last one goes, ROS shuts down, and with it the
+  // logging that has to report why the node could not start.
+  ros::NodeHandle nh, pnh("~");
   try {
-    gvdx_ros::ExplorerNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    gvdx_ros::ExplorerNode node(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("gvdx explorer: %s", e.what());

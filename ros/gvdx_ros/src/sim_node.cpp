@@ -337,8 +337,11 @@ class SimNode {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "sim");
+  // The handles outlive the node: when the last one goes, ROS shuts down, and with it the
+  // logging that has to report why the node could not start.
+  ros::NodeHandle nh, pnh("~");
   try {
-    gvdx_ros::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    gvdx_ros::SimNode node(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("gvdx sim: %s", e.what());

@@ -18,7 +18,9 @@ class ClosedLoop(unittest.TestCase):
         expect_states = rospy.get_param("~expect_states", [])  # states that must occur
         min_aborted = rospy.get_param("~min_aborted", 0)
         expect_map_size = rospy.get_param("~expect_map_size", [])  # [width, height] at the end
-        from nav_msgs.msg import OccupancyGrid
+        expect_end_near = rospy.get_param("~expect_end_near", [])  # [x, y]: return_to_start
+        from nav_msgs.msg import OccupancyGrid, Odometry
+        rospy.Subscriber("/odom", Odometry, lambda m: last.update(odom=m.pose.pose.position))
         rospy.Subscriber("/map", OccupancyGrid, lambda m: last.update(map=m.info))
         last = {}
         states = []
@@ -50,6 +52,10 @@ class ClosedLoop(unittest.TestCase):
         for state in expect_states:
             self.assertIn(state, states)
         self.assertGreaterEqual(e.goals_aborted, min_aborted)
+        if expect_end_near:
+            p = last["odom"]
+            self.assertLess(((p.x - expect_end_near[0]) ** 2 + (p.y - expect_end_near[1]) ** 2)
+                            ** 0.5, 0.5, "the robot ended at (%.2f, %.2f)" % (p.x, p.y))
         if expect_map_size:
             info = last["map"]
             self.assertEqual([info.width, info.height], expect_map_size)

@@ -129,6 +129,32 @@ class Topics(unittest.TestCase):
         self.assertTrue(client.wait_for_result(rospy.Duration(30.0)))
         self.assertEqual(client.get_state(), actionlib.GoalStatus.ABORTED)
 
+    runs = 0
+
+    def _run_explorer(self, *args):
+        # a fresh node name each time: private parameters set on the command line stay on the
+        # parameter server after the node exits
+        import subprocess
+        import roslib.packages
+        exe = roslib.packages.find_node(PKG, "explorer")[0]
+        Topics.runs += 1
+        return subprocess.run([exe, "__name:=explorer_bad_input_%d" % Topics.runs] + list(args),
+                              capture_output=True, text=True, timeout=30)
+
+    def test_08_config_keys_are_private_parameters(self):
+        # a misspelt key is an error naming it (exit code 2), like in a config file
+        r = self._run_explorer("_method:=nearest", "_explorer/nearest/blacklist_strike:=2")
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("explorer/nearest/blacklist_strike", r.stdout + r.stderr)
+        # a value out of bounds is an error too
+        r = self._run_explorer("_method:=nearest", "_robot/radius_m:=-1.0")
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("radius_m", r.stdout + r.stderr)
+        # an unknown method names the known ones
+        r = self._run_explorer("_method:=no_such_method")
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("nearest", r.stdout + r.stderr)
+
 
 if __name__ == "__main__":
     rospy.init_node("topics_test")
