@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the ROS package ros/gvdx_ros (and the gvdx core it links) in a catkin workspace under
 # build-ros/, apart from the plain CMake build. Usage: ros/build.sh [--no-tests]
-# Environment: JOBS (default 2), GVDX_ROS_WS (default <repo>/build-ros), BUILD_TYPE (Release).
+# Environment: JOBS (default 2), GVDX_ROS_WS (default <repo>/build-ros), BUILD_TYPE (Release),
+# GVDX_WERROR (ON: warnings are errors, in the nodes and in the core).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 set +e; ros_state; state=$?; set -e
@@ -15,7 +16,8 @@ ln -sfn /usr/share/catkin/cmake/toplevel.cmake "$ws/src/CMakeLists.txt"
 ln -sfn "$GVDX_REPO/ros/gvdx_ros" "$ws/src/gvdx_ros"
 cmake -S "$ws/src" -B "$ws/build" -DCATKIN_DEVEL_PREFIX="$ws/devel" \
   -DCMAKE_INSTALL_PREFIX="$ws/install" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-  -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" -DCATKIN_ENABLE_TESTING=ON >"$ws/cmake.log" 2>&1 ||
+  -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" -DCATKIN_ENABLE_TESTING=ON \
+  -DGVDX_WERROR="${GVDX_WERROR:-ON}" >"$ws/cmake.log" 2>&1 ||
   { cat "$ws/cmake.log" >&2; exit 1; }
 cmake --build "$ws/build" -j "${JOBS:-2}"
 if [[ "${1:-}" != "--no-tests" ]]; then

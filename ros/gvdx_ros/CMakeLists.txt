@@ -37,6 +37,9 @@ set(GVDX_BUILD_BENCH OFF CACHE BOOL "" FORCE)
 add_subdirectory("${GVDX_ROOT}" gvdx EXCLUDE_FROM_ALL)
 
 set(_warn -Wall -Wextra -Wpedantic)
+if(GVDX_WERROR)  # the core's option, also honoured here (ros/build.sh turns it on)
+  list(APPEND _warn -Werror)
+endif()
 
 # The bridge: C++20 over the core, no ROS.
 add_library(gvdx_ros_bridge STATIC src/bridge/sim_core.cpp src/bridge/explorer_core.cpp
