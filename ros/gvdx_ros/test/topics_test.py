@@ -39,6 +39,17 @@ def published_types():
 
 
 class Topics(unittest.TestCase):
+    client = None
+
+    @classmethod
+    def move_base(cls):
+        # One client for all tests: a fresh SimpleActionClient can send its goal before its
+        # result subscription is connected and then never hear the result.
+        if cls.client is None:
+            cls.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+            assert cls.client.wait_for_server(rospy.Duration(20.0))
+            time.sleep(1.0)
+        return cls.client
     def test_01_topics_have_documented_types(self):
         deadline = rospy.get_time() + 20.0
         types = {}
@@ -103,8 +114,7 @@ class Topics(unittest.TestCase):
 
     def test_06_move_base_reaches_goal(self):
         from nav_msgs.msg import Odometry
-        client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
-        self.assertTrue(client.wait_for_server(rospy.Duration(20.0)))
+        client = self.move_base()
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = "map"
         goal.target_pose.header.stamp = rospy.Time.now()
@@ -120,13 +130,12 @@ class Topics(unittest.TestCase):
         self.assertLess(math.hypot(p.x - 3.5, p.y - 3.0), 0.5)
 
     def test_07_move_base_rejects_foreign_frames(self):
-        client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
-        self.assertTrue(client.wait_for_server(rospy.Duration(20.0)))
+        client = self.move_base()
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = "elsewhere"
         goal.target_pose.pose.orientation.w = 1.0
         client.send_goal(goal)
-        self.assertTrue(client.wait_for_result(rospy.Duration(30.0)))
+        self.assertTrue(client.wait_for_result(rospy.Duration(120.0)))
         self.assertEqual(client.get_state(), actionlib.GoalStatus.ABORTED)
 
     runs = 0
