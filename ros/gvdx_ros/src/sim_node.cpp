@@ -117,6 +117,10 @@ class SimNode {
       tf_gap_ = v;
     }
     map_delay_ = param(pnh_, "fault/map_delay", 0.0);
+    const auto values = param<std::string>(pnh_, "map_values", "trinary");
+    if (values != "trinary" && values != "probability")
+      throw BridgeInputError("~map_values: '" + values + "' is neither trinary nor probability");
+    probability_map_ = values == "probability";
     resize_at_ = param(pnh_, "fault/resize_at", -1.0);
     resize_pad_ = std::max(0, param(pnh_, "fault/resize_pad", 0));
   }
@@ -130,7 +134,7 @@ class SimNode {
   int pad() const { return resize_at_ >= 0.0 && core_->time() >= resize_at_ ? resize_pad_ : 0; }
 
   void copyPublishedMap(int pad) {
-    core_->copyMap(map_);
+    core_->copyMap(map_, probability_map_);
     if (pad == 0) return;
     Grid g;
     g.width = map_.width + 2 * pad;
@@ -329,6 +333,7 @@ class SimNode {
   std::vector<double> abort_region_, tf_gap_;
   double map_delay_ = 0.0, resize_at_ = -1.0;
   int resize_pad_ = 0, published_pad_ = 0;
+  bool probability_map_ = false;
   Grid map_;
 };
 

@@ -19,9 +19,24 @@ class ClosedLoop(unittest.TestCase):
         min_aborted = rospy.get_param("~min_aborted", 0)
         expect_map_size = rospy.get_param("~expect_map_size", [])  # [width, height] at the end
         expect_end_near = rospy.get_param("~expect_end_near", [])  # [x, y]: return_to_start
+        expect_markers = rospy.get_param("~expect_markers", [])  # namespaces that must fill
+        marker_points = {}
+
+        def on_markers(array):
+            for m in array.markers:
+                marker_points[m.ns] = max(marker_points.get(m.ns, 0), len(m.points))
+
+        from visualization_msgs.msg import MarkerArray
+        rospy.Subscriber("/explorer/markers", MarkerArray, on_markers)
         from nav_msgs.msg import OccupancyGrid, Odometry
         rospy.Subscriber("/odom", Odometry, lambda m: last.update(odom=m.pose.pose.position))
-        rospy.Subscriber("/map", OccupancyGrid, lambda m: last.update(map=m.info))
+        expect_probabilities = rospy.get_param("~expect_probabilities", False)
+
+        def on_map(m):
+            last["map"] = m.info
+            last["values"] = set(m.data)
+
+        rospy.Subscriber("/map", OccupancyGrid, on_map)
         last = {}
         states = []
         rospy.Subscriber("/explorer/status", ExplorerStatus, lambda m: last.update(explorer=m))
@@ -52,6 +67,10 @@ class ClosedLoop(unittest.TestCase):
         for state in expect_states:
             self.assertIn(state, states)
         self.assertGreaterEqual(e.goals_aborted, min_aborted)
+        if expect_probabilities:  # the map really was not trinary
+            self.assertTrue(last["values"] - {-1, 0, 100}, sorted(last["values"]))
+        for ns in expect_markers:
+            self.assertGreater(marker_points.get(ns, 0), 0, "no points in markers %s" % ns)
         if expect_end_near:
             p = last["odom"]
             self.assertLess(((p.x - expect_end_near[0]) ** 2 + (p.y - expect_end_near[1]) ** 2)

@@ -103,8 +103,9 @@ class SimCore {
   virtual double turnRate() const = 0;
   virtual const Scan& lastScan() const = 0;
   virtual std::vector<Pose> path() const = 0;  // the navigation's current plan
-  /// The mapper's current map.
-  virtual void copyMap(Grid& out) const = 0;
+  /// The mapper's current map: trinary (-1, 0, 100) as the core publishes it, or with
+  /// probabilities (0..100 for every observed cell, -1 never observed) as some SLAM systems do.
+  virtual void copyMap(Grid& out, bool probabilities = false) const = 0;
   /// Cells changed since the last call (empty: none).
   virtual Box takeChanged() = 0;
   virtual Metrics metrics() const = 0;

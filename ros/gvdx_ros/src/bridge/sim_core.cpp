@@ -98,7 +98,7 @@ class CoreSim final : public SimCore {
     for (const auto& p : nav_.path()) out.push_back({p.x, p.y, 0.0});
     return out;
   }
-  void copyMap(Grid& out) const override {
+  void copyMap(Grid& out, bool probabilities) const override {
     const auto& m = mapper_.map();
     out.width = m.width();
     out.height = m.height();
@@ -106,6 +106,11 @@ class CoreSim final : public SimCore {
     out.origin_x = m.geometry().origin().x;
     out.origin_y = m.geometry().origin().y;
     out.data = m.data();
+    if (!probabilities) return;
+    for (std::size_t i = 0; i < out.data.size(); ++i) {
+      const double p = mapper_.probability(m.geometry().cellAt(i));
+      out.data[i] = p == 0.5 ? gvdx::kUnknown : std::int8_t(std::lround(100.0 * p));
+    }
   }
   Box takeChanged() override {
     const Box b{changed_.x0, changed_.y0, changed_.x1, changed_.y1};
