@@ -75,6 +75,12 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(gvdx_ros_conversions_test gvdx_ros_common)
     target_compile_options(gvdx_ros_conversions_test PRIVATE ${_warn})
   endif()
+  # The bridge to the core: simulator and explorer without ROS.
+  catkin_add_gtest(gvdx_ros_bridge_test test/bridge_test.cpp)
+  if(TARGET gvdx_ros_bridge_test)
+    target_link_libraries(gvdx_ros_bridge_test gvdx_ros_bridge)
+    target_compile_options(gvdx_ros_bridge_test PRIVATE ${_warn})
+  endif()
   # Integration tests under a real master (rostest starts one on a free port).
   add_rostest(test/topics.test)
   add_rostest(test/closed_loop.test)
