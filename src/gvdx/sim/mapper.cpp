@@ -65,8 +65,14 @@ void LogOddsMapper::update(std::size_t i, int delta) {
   if (v == kOccupied) update_.newly_occupied.push_back(i);
 }
 
-// The cells the ray pierces before `length` (cells), each updated as a miss unless this scan
-// already updated it. The walk is clipped to the map first, so it needs no bounds checks.
+void LogOddsMapper::touch(std::size_t i) {
+  cells_[i].stamp = scan_id_;
+  cells_[i].hits = 0;
+  cells_[i].misses = 0;
+  touched_.push_back(i);
+}
+
+// Counts a miss in every cell the ray pierces before `length` (cells). The walk is clipped to the map first, so it needs no bounds checks.
 void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   const GridGeometry& g = map_.geometry();
   // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.
@@ -87,9 +93,11 @@ void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
     const auto i = std::size_t(index);
     if (i >= cell_count) break;
     CellState& cell = cells_[i];
-    if (cell.logodds != lo_ && cell.stamp != scan_id_) {  // saturated free: a miss changes nothing
-      cell.stamp = scan_id_;
-      update(i, miss_);
+    if (cell.stamp == scan_id_) {
+      cell.misses += cell.misses < 255;
+    } else if (cell.logodds != lo_) {  // saturated free and not hit: a miss changes nothing
+      touch(i);
+      cell.misses = 1;
     }
     if (k == steps) break;
     walk.advance(index);
@@ -101,6 +109,7 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   update_.changed.clear();
   update_.previous.clear();
   update_.newly_occupied.clear();
+  touched_.clear();
   if (++scan_id_ == 0) {  // wrapped: forget old stamps
     for (CellState& c : cells_) c.stamp = 0;
     scan_id_ = 1;
@@ -121,12 +130,15 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
                  int(std::floor(origin.y + (r + kIntoSurface) * d.y))};
     if (!g.contains(c)) continue;
     const std::size_t i = g.index(c);
-    if (cells_[i].stamp == scan_id_) continue;
-    cells_[i].stamp = scan_id_;
-    update(i, hit_);
+    if (cells_[i].stamp != scan_id_) touch(i);
+    cells_[i].hits += cells_[i].hits < 255;
   }
   for (std::size_t b = 0; b < scan.ranges.size(); ++b)
     integrateMisses(origin, dirs[b], std::min(double(scan.ranges[b]) / g.resolution(), range_max));
+  // One update per cell and scan: a hit where at least as many beams ended as passed through.
+  // Without noise a beam never passes through an occupied cell, so walls grazed by neighbouring
+  // beams stay; with noise a free cell that a few short beams end in stays free.
+  for (std::size_t i : touched_) update(i, cells_[i].hits >= cells_[i].misses ? hit_ : miss_);
   return update_;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Log-odds occupancy mapping with an inverse sensor model, standing in for SLAM with perfect
-// localisation. Each scan updates each cell at most once (hits before misses, as Cartographer
-// does), so the dense beams near the robot do not count one observation many times, and a wall
-// cell grazed by a neighbouring beam is not erased.
+// localisation. Each scan updates each cell at most once, so that the dense beams near the
+// robot do not count one observation many times: as a hit if at least as many of the scan's
+// beams ended in it as passed through it, else as a miss.
 //
 // Log-odds are kept as integers in units of 0.01 so that updates are exact and deterministic;
 // the published map holds 100 (occupied), 0 (free) or -1 (unknown) by the two thresholds.
@@ -58,8 +58,12 @@ class LogOddsMapper {
   struct CellState {
     std::int16_t logodds = 0;
     std::uint16_t stamp = 0;
+    std::uint8_t hits = 0, misses = 0;  // beams of the current scan
   };
+  void touch(std::size_t index);
+
   std::vector<CellState> cells_;
+  std::vector<std::size_t> touched_;  // cells the current scan updates
   std::uint16_t scan_id_ = 0;
   int hit_, miss_, lo_, hi_, occ_thresh_, free_thresh_;
   std::vector<std::int64_t> entropy_table_;  // millibits by log-odds - lo_
