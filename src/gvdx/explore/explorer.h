@@ -10,6 +10,9 @@
 //    kFinished when nothing reachable is left to explore. It is called at the start, when the
 //    previous goal was reached or failed, and when observe() asked for it. A goal must lie in
 //    known free space with clearance for the robot; the caller plans and drives to it.
+//  - kKeepGoal keeps the active goal; with no active goal it means "wait": the robot stands,
+//    and the explorer is asked again after a short while (sim.idle_retry_s) or when observe()
+//    asks, for methods whose frontiers take time to appear (the RRT detectors).
 //  - The explorer is told why it is asked (DecisionReason) and which goal failed, so it can
 //    blacklist unreachable goals. It keeps no reference to the map between calls.
 //  - Explorers are deterministic given their seed and inputs, and never print or do I/O.

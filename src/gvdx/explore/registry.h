@@ -18,7 +18,13 @@ struct ExplorerConfig {
   /// The radius of the information gain every method measures (unknownCellsInDisc) [m].
   double information_radius_m = kDefaultInformationRadiusM;
   ClassicFrontierOptions nearest;
-  ClassicFrontierOptions greedy;
+  /// Greedy keeps its goal until it is reached: re-ranking by gain whenever the target frontier
+  /// is observed sends it back and forth between frontiers of similar gain.
+  ClassicFrontierOptions greedy = [] {
+    ClassicFrontierOptions o;
+    o.replan_on_frontier_gone = false;
+    return o;
+  }();
   RrtOptions rrt;
   MexploreOptions mexplore;
   void visit(OptionVisitor& v);

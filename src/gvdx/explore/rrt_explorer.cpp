@@ -246,9 +246,12 @@ bool RrtExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
   } else {
     auto note = [&](std::size_t i) {
       dirty_ = true;
-      const std::uint8_t k = !map.isUnknown(g.cellAt(i));
-      if (k && !known_[i]) last_news_t_ = time_s;
-      known_[i] = k;
+      // News is a cell known for the first time: cells that noise flips back and forth
+      // between unknown and known must not keep postponing the end.
+      if (!map.isUnknown(g.cellAt(i)) && !known_[i]) {
+        last_news_t_ = time_s;
+        known_[i] = 1;
+      }
     };
     if (change.cells) {
       for (std::size_t i : *change.cells) note(i);

@@ -36,7 +36,7 @@ struct RrtOptions {
   double info_multiplier = 3.0;      ///< assigner.py's info_multiplier
   double hysteresis_radius_m = 3.0;  ///< assigner.py's hysteresis_radius
   double hysteresis_gain = 2.0;      ///< assigner.py's hysteresis_gain
-  double reassign_period_s = 0.5;    ///< assigner.py's delay_after_assignement (0: on arrival only)
+  double reassign_period_s = 0.0;    ///< assigner.py's delay_after_assignement (0: on arrival only)
   double finish_grace_s = 10.0;      ///< finished: no assignable point this long after the map grew
   double goal_search_radius_m = 1.0;  ///< how far from a point its standing goal may be
   double blacklist_radius_m = 0.5;

@@ -16,6 +16,8 @@ void SimOptions::visit(OptionVisitor& v) {
   v.field("curve_period_s", curve_period_s, "curves.csv sampling period [s]", kPositive);
   v.field("max_map_cells", max_map_cells, "refuse ground-truth maps with more cells than this",
           {1, 2'000'000'000});
+  v.field("idle_retry_s", idle_retry_s,
+          "an explorer that keeps no goal while idle is asked again after this [s]", kPositive);
   v.field("warmup_s", warmup_s, "the robot stands and scans this long before the first decision",
           kNonNegative);
 }
@@ -105,8 +107,10 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   double t = 0.0, motion_t = 0.0, next_curve = 0.0, next_progress = 0.0;
   double last_new_knowledge_t = 0.0;
   std::size_t known_before = 0;
-  std::optional<DecisionReason> pending = DecisionReason::kStart;
+  bool pending = true;  // a decision is due, for `reason`
+  DecisionReason reason = DecisionReason::kStart;
   std::optional<Point2> previous_goal;
+  std::optional<double> retry_at;  // when an explorer that chose to wait is asked again
   Pose2 last_traj = pose_;
   result.trajectory.push_back(pose_);
   scanAndMap(t, result);
@@ -133,13 +137,20 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       result.termination = "stuck";
       break;
     }
+    if (!pending && retry_at && t >= *retry_at) {
+      pending = true;
+      reason = DecisionReason::kRequested;
+      previous_goal.reset();
+    }
     if (explorer_asked_ && !pending) {
-      pending = DecisionReason::kRequested;
+      pending = true;
+      reason = DecisionReason::kRequested;
       previous_goal = nav_.goal();
     }
     explorer_asked_ = false;
     if (pending && t >= opt.warmup_s) {
-      DecisionContext ctx{mapper_.map(), pose_, t, *pending, previous_goal};
+      retry_at.reset();
+      DecisionContext ctx{mapper_.map(), pose_, t, reason, previous_goal};
       const auto start = std::chrono::steady_clock::now();
       const Decision d = explorer_->decide(ctx, &result.profile);
       const double ms = wallMsSince(start);
@@ -147,7 +158,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       ++result.decisions;
       if (!spec_.deterministic) t += ms / 1000.0;  // the robot stands still while it thinks
       if (!d.strategy.empty()) ++result.strategies[std::string(d.strategy)];
-      pending.reset();
+      pending = false;
       if (d.kind == Decision::Kind::kFinished) {
         result.termination = "finished";
         break;
@@ -156,7 +167,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
         result.goals.push_back(d.goal);
         nav_.setGoal(d.goal, d.goal_yaw, mapper_.map(), pose_, t);
       } else if (nav_.state() != NavState::kActive) {
-        pending = DecisionReason::kGoalReached;  // kept a goal that is no longer active
+        retry_at = t + opt.idle_retry_s;  // nothing to do yet: stand and ask again later
       }
     }
     const Twist cmd = nav_.step(mapper_.map(), pose_, t, dt);
@@ -176,12 +187,14 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
     if (step % scan_every == 0) scanAndMap(t, result);
     if (!pending && nav_.state() == NavState::kReached) {
       ++result.goals_reached;
-      pending = DecisionReason::kGoalReached;
+      pending = true;
+      reason = DecisionReason::kGoalReached;
       previous_goal = nav_.goal();
       nav_.cancel();
     } else if (!pending && nav_.state() == NavState::kFailed) {
       ++result.goals_failed;
-      pending = DecisionReason::kGoalFailed;
+      pending = true;
+      reason = DecisionReason::kGoalFailed;
       previous_goal = nav_.goal();
       nav_.cancel();
     }

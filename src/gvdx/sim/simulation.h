@@ -29,6 +29,7 @@ struct SimOptions {
   double stuck_time_s = 300.0;      ///< stuck when no cell became known for this long
   double curve_period_s = 1.0;      ///< curves.csv sampling
   double warmup_s = 0.5;            ///< the robot stands and scans this long before deciding
+  double idle_retry_s = 0.5;        ///< an explorer that waits is asked again after this
   int max_map_cells = 100'000'000;  ///< larger ground-truth maps are refused before loading
   void visit(OptionVisitor& v);
 };
