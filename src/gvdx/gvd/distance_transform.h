@@ -1,0 +1,95 @@
+#pragma once
+// Exact Euclidean distance transform with a nearest-obstacle (feature) index, on a binary grid.
+//
+// Separable and linear time: a column pass finds, for every cell, the nearest obstacle cell in its
+// column; a row pass (Meijster, Roerdink and Hesselink 2000) takes the lower envelope of the
+// parabolas (x - q)^2 + g(q)^2 of each row. All arithmetic is integer, so the result is exact.
+//
+// Ties are broken canonically, so that the feature of a cell is a function of the obstacle set
+// alone (not of the algorithm, the order of work, or which part of the map was recomputed): among
+// all obstacle cells at the minimal distance, the one with the smallest column wins, and within
+// that column the lower row. The incremental update relies on this to equal a rebuild exactly.
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace gvdx {
+
+inline constexpr std::int32_t kNoObstacle = -1;
+/// Squared distance of a cell when the grid has no obstacle cell at all.
+inline constexpr std::int32_t kInfiniteSqDistance = std::numeric_limits<std::int32_t>::max();
+
+/// Column pass over the whole grid: nearest_row[y * width + x] = row of the nearest obstacle cell
+/// in column x (ties: the lower row), or kNoObstacle. obstacle is row-major, 1 = obstacle.
+void nearestObstacleInColumns(const std::uint8_t* obstacle, int width, int height,
+                              std::int32_t* nearest_row);
+
+/// Recomputes the column pass of column x after the cells of rows [changed_lo, changed_hi] of that
+/// column changed. Writes only rows whose value can have changed, calls on_changed(y) for each row
+/// whose value did change, and returns nothing else.
+template <class OnChanged>
+void updateNearestObstacleInColumn(const std::uint8_t* obstacle, int width, int height, int x,
+                                   int changed_lo, int changed_hi, std::int32_t* nearest_row,
+                                   OnChanged&& on_changed);
+
+/// Row pass for one row. nearest_row_of_row points at the row's slice of the column pass. Writes
+/// sqdist (kInfiniteSqDistance where no obstacle exists) and the feature (fx, fy; kNoObstacle).
+class RowPass {
+ public:
+  void run(const std::int32_t* nearest_row_of_row, int y, int width, std::int32_t* sqdist,
+           std::int32_t* feature_x, std::int32_t* feature_y);
+
+ private:
+  std::vector<std::int32_t> s_, t_;
+  std::vector<std::int64_t> g2_;
+};
+
+/// The whole transform in one call (column pass, then every row).
+void exactFeatureTransform(const std::uint8_t* obstacle, int width, int height,
+                           std::vector<std::int32_t>& sqdist, std::vector<std::int32_t>& feature_x,
+                           std::vector<std::int32_t>& feature_y);
+
+// ---------------------------------------------------------------------------------------------
+
+template <class OnChanged>
+void updateNearestObstacleInColumn(const std::uint8_t* obstacle, int width, int height, int x,
+                                   int changed_lo, int changed_hi, std::int32_t* nearest_row,
+                                   OnChanged&& on_changed) {
+  const auto at = [&](int y) { return std::size_t(y) * std::size_t(width) + std::size_t(x); };
+  // Unchanged obstacles just outside the changed rows bound the rows that can change.
+  int lo = changed_lo - 1;
+  while (lo >= 0 && !obstacle[at(lo)]) --lo;
+  int hi = changed_hi + 1;
+  while (hi < height && !obstacle[at(hi)]) ++hi;
+  // Forward: nearest obstacle at or below; store it temporarily (rows lo+1 .. hi-1).
+  // Backward: nearest at or above, then choose (ties: lower row), exactly as the full pass.
+  int below = lo;  // -1 when none
+  thread_local std::vector<std::int32_t> tmp;
+  const int n = hi - lo - 1;
+  if (n <= 0) return;
+  if (int(tmp.size()) < n) tmp.resize(std::size_t(n));
+  for (int y = lo + 1; y < hi; ++y) {
+    if (obstacle[at(y)]) below = y;
+    tmp[std::size_t(y - lo - 1)] = below;
+  }
+  int above = hi < height ? hi : -1;
+  for (int y = hi - 1; y > lo; --y) {
+    if (obstacle[at(y)]) above = y;
+    const int b = tmp[std::size_t(y - lo - 1)];
+    int r;
+    if (b < 0)
+      r = above;
+    else if (above < 0)
+      r = b;
+    else
+      r = (y - b) <= (above - y) ? b : above;
+    std::int32_t& slot = nearest_row[at(y)];
+    if (slot != r) {
+      slot = r;
+      on_changed(y);
+    }
+  }
+}
+
+}  // namespace gvdx

@@ -1,0 +1,414 @@
+#include "gvdx/gvd/graph.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+namespace gvdx {
+
+namespace {
+
+// 8-neighbourhood, counter-clockwise from east; bit k of a mask is neighbour k.
+constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+
+struct CrossingTable {
+  std::array<std::uint8_t, 256> crossing{};  // 0 -> 1 transitions around the ring
+  CrossingTable() {
+    for (int m = 0; m < 256; ++m) {
+      int c = 0;
+      for (int k = 0; k < 8; ++k) c += !((m >> k) & 1) && ((m >> ((k + 1) & 7)) & 1);
+      crossing[std::size_t(m)] = std::uint8_t(c);
+    }
+  }
+};
+const CrossingTable kTable;
+
+constexpr std::int32_t kLine = -1;
+constexpr std::int32_t kVisited = -2;
+constexpr std::int32_t kNodeCell = -3;
+
+struct TopoNode {
+  std::int32_t rep = 0;  // representative cell (largest clearance)
+  double clearance = 0.0;
+  GvdNodeKind kind = GvdNodeKind::kEndpoint;
+  bool removed = false;
+};
+
+struct TopoEdge {
+  int a = 0, b = 0;
+  std::vector<std::int32_t> cells;
+  double length = 0.0;  // cells
+  bool removed = false;
+};
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[std::size_t(i)] != i) {
+    parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
+    i = parent[std::size_t(i)];
+  }
+  return i;
+}
+
+}  // namespace
+
+double GvdGraphInput::clearanceCells(std::size_t i) const {
+  if (sqdist) return std::sqrt(double(sqdist[i]));
+  return clearance_cells ? double(clearance_cells[i]) : 0.0;
+}
+
+int GvdGraph::nodeAtIndex(std::int32_t cell_index) const {
+  auto it = std::lower_bound(node_lookup_.begin(), node_lookup_.end(),
+                             std::pair<std::int32_t, std::int32_t>{cell_index, -1});
+  return it != node_lookup_.end() && it->first == cell_index ? it->second : -1;
+}
+
+std::vector<int> GvdGraph::nodesIn(const CellBox& box) const {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (box.contains(nodes_[i].cell)) out.push_back(int(i));
+  return out;
+}
+
+GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& options) {
+  GvdGraph graph;
+  const int w = in.geometry.width(), h = in.geometry.height();
+  const std::size_t n = in.geometry.cellCount();
+  if (n == 0 || !in.gvd) return graph;
+  if (label_.size() != n) label_.assign(n, 0);
+  const std::uint8_t* gvd = in.gvd;
+  std::int32_t* label = label_.data();
+
+  // 1. The diagram cells (word-at-a-time scan: the diagram is sparse).
+  std::vector<std::int32_t> cells;
+  {
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, gvd + i, 8);
+      if (!word) continue;
+      for (std::size_t k = 0; k < 8; ++k)
+        if (gvd[i + k]) cells.push_back(std::int32_t(i + k));
+    }
+    for (; i < n; ++i)
+      if (gvd[i]) cells.push_back(std::int32_t(i));
+  }
+  if (cells.empty()) return graph;
+
+  auto maskOf = [&](std::int32_t idx) {
+    const int x = idx % w, y = idx / w;
+    unsigned m = 0;
+    if (x > 0 && y > 0 && x + 1 < w && y + 1 < h) {
+      for (int k = 0; k < 8; ++k) m |= unsigned(gvd[idx + kDx[k] + kDy[k] * w] != 0) << k;
+    } else {
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kDx[k], ny = y + kDy[k];
+        if (nx >= 0 && ny >= 0 && nx < w && ny < h)
+          m |= unsigned(gvd[std::size_t(ny) * std::size_t(w) + std::size_t(nx)] != 0) << k;
+      }
+    }
+    return m;
+  };
+  auto forNeighbours = [&](std::int32_t idx, auto&& f) {
+    const int x = idx % w, y = idx / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      const std::int32_t j = ny * w + nx;
+      if (gvd[j]) f(j, k);
+    }
+  };
+
+  // 2. Node cells: crossing number >= 3 (junction) or <= 1 (end point, isolated cell).
+  for (std::int32_t c : cells) {
+    const unsigned cn = kTable.crossing[maskOf(c)];
+    label[c] = (cn >= 3 || cn <= 1) ? kNodeCell : kLine;
+    if (cn >= 3) label[c] = kNodeCell - 1;  // -4: junction node cell
+  }
+
+  // 3. Adjacent node cells form one node.
+  std::vector<TopoNode> tnodes;
+  std::vector<std::int32_t> cluster_cells;
+  std::vector<std::uint32_t> cluster_begin;
+  for (std::int32_t c : cells) {
+    if (label[c] > kNodeCell) continue;  // line cell or already clustered
+    const int k = int(tnodes.size());
+    TopoNode node;
+    node.rep = c;
+    node.clearance = in.clearanceCells(std::size_t(c));
+    bool junction = false;
+    cluster_begin.push_back(std::uint32_t(cluster_cells.size()));
+    std::size_t head = cluster_cells.size();
+    junction |= label[c] == kNodeCell - 1;
+    label[c] = k;
+    cluster_cells.push_back(c);
+    while (head < cluster_cells.size()) {
+      const std::int32_t cur = cluster_cells[head++];
+      const double cl = in.clearanceCells(std::size_t(cur));
+      if (cl > node.clearance) {
+        node.clearance = cl;
+        node.rep = cur;
+      }
+      forNeighbours(cur, [&](std::int32_t j, int) {
+        if (label[j] <= kNodeCell) {
+          junction |= label[j] == kNodeCell - 1;
+          label[j] = k;
+          cluster_cells.push_back(j);
+        }
+      });
+    }
+    const bool isolated = cluster_cells.size() - cluster_begin.back() == 1 && maskOf(c) == 0;
+    node.kind = junction   ? GvdNodeKind::kJunction
+                : isolated ? GvdNodeKind::kIsolated
+                           : GvdNodeKind::kEndpoint;
+    tnodes.push_back(node);
+  }
+  cluster_begin.push_back(std::uint32_t(cluster_cells.size()));
+
+  // 4. Trace the lines between nodes.
+  std::vector<TopoEdge> tedges;
+  auto adjacentTo = [&](std::int32_t idx, int k) {
+    bool found = false;
+    forNeighbours(idx, [&](std::int32_t j, int) { found |= label[j] == k; });
+    return found;
+  };
+  auto trace = [&](int k, std::int32_t first) {
+    TopoEdge e;
+    e.a = k;
+    label[first] = kVisited;
+    e.cells.push_back(first);
+    std::int32_t cur = first;
+    bool left_start = !adjacentTo(first, k);
+    for (;;) {
+      int end = -1;
+      forNeighbours(cur, [&](std::int32_t j, int) {
+        if (end < 0 && label[j] >= 0 && (label[j] != k || left_start)) end = label[j];
+      });
+      if (end >= 0) {
+        e.b = end;
+        break;
+      }
+      std::int32_t next4 = -1, next8 = -1;
+      forNeighbours(cur, [&](std::int32_t j, int dir) {
+        if (label[j] != kLine) return;
+        if (dir % 2 == 0 && next4 < 0) next4 = j;
+        if (dir % 2 == 1 && next8 < 0) next8 = j;
+      });
+      const std::int32_t next = next4 >= 0 ? next4 : next8;
+      if (next < 0) {  // dead end (the rest was traced already): make it a node
+        const int nk = int(tnodes.size());
+        TopoNode node;
+        node.rep = cur;
+        node.clearance = in.clearanceCells(std::size_t(cur));
+        node.kind = GvdNodeKind::kEndpoint;
+        tnodes.push_back(node);
+        label[cur] = nk;
+        e.cells.pop_back();
+        e.b = nk;
+        break;
+      }
+      label[next] = kVisited;
+      e.cells.push_back(next);
+      cur = next;
+      if (!left_start && !adjacentTo(cur, k)) left_start = true;
+    }
+    tedges.push_back(std::move(e));
+  };
+  const int clusters = int(tnodes.size());
+  for (int k = 0; k < clusters; ++k) {
+    for (std::uint32_t ci = cluster_begin[std::size_t(k)]; ci < cluster_begin[std::size_t(k) + 1];
+         ++ci) {
+      const std::int32_t s = cluster_cells[ci];
+      forNeighbours(s, [&](std::int32_t j, int) {
+        if (label[j] == kLine) trace(k, j);
+      });
+    }
+  }
+  // Closed loops without any node: cut them open at one cell.
+  for (std::int32_t c : cells) {
+    if (label[c] != kLine) continue;
+    const int k = int(tnodes.size());
+    TopoNode node;
+    node.rep = c;
+    node.clearance = in.clearanceCells(std::size_t(c));
+    node.kind = GvdNodeKind::kSampled;
+    tnodes.push_back(node);
+    label[c] = k;
+    forNeighbours(c, [&](std::int32_t j, int) {
+      if (label[j] == kLine) trace(k, j);
+    });
+  }
+
+  // Edge lengths (cells), from node a's cell through the interior cells to node b's cell.
+  auto step = [&](std::int32_t p, std::int32_t q) {
+    const double dx = p % w - q % w, dy = p / w - q / w;
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  for (TopoEdge& e : tedges) {
+    std::int32_t prev = tnodes[std::size_t(e.a)].rep;
+    double len = 0.0;
+    for (std::int32_t c : e.cells) {
+      len += step(prev, c);
+      prev = c;
+    }
+    e.length = len + step(prev, tnodes[std::size_t(e.b)].rep);
+    if (e.a == e.b && e.cells.size() < 6) e.removed = true;  // not a real loop
+  }
+
+  // 5. Spur pruning: never a branch that ends near unknown space.
+  std::vector<int> degree(tnodes.size(), 0);
+  for (const TopoEdge& e : tedges) {
+    if (e.removed) continue;
+    ++degree[std::size_t(e.a)];
+    ++degree[std::size_t(e.b)];
+  }
+  auto nearUnknown = [&](const TopoNode& node) {
+    if (!in.unknown) return false;
+    const double r = node.clearance + options.unknown_margin_cells;
+    const int ri = int(std::ceil(r));
+    const int x = node.rep % w, y = node.rep / w;
+    for (int dy = -ri; dy <= ri; ++dy) {
+      const int yy = y + dy;
+      if (yy < 0 || yy >= h) continue;
+      for (int dx = -ri; dx <= ri; ++dx) {
+        const int xx = x + dx;
+        if (xx < 0 || xx >= w || dx * dx + dy * dy > r * r) continue;
+        if (in.unknown[std::size_t(yy) * std::size_t(w) + std::size_t(xx)]) return true;
+      }
+    }
+    return false;
+  };
+  if (options.spur_factor > 0.0) {
+    for (TopoEdge& e : tedges) {
+      if (e.removed || e.a == e.b) continue;
+      for (int side = 0; side < 2; ++side) {
+        const int end = side ? e.b : e.a, base = side ? e.a : e.b;
+        TopoNode& en = tnodes[std::size_t(end)];
+        if (degree[std::size_t(end)] != 1 || degree[std::size_t(base)] < 3) continue;
+        if (e.length > options.spur_factor * tnodes[std::size_t(base)].clearance) continue;
+        if (nearUnknown(en)) continue;
+        e.removed = true;
+        en.removed = true;
+        --degree[std::size_t(base)];
+        --degree[std::size_t(end)];
+        break;
+      }
+    }
+  }
+
+  // 6. Final nodes: kept topological nodes, then nodes sampled along the edges.
+  const GridGeometry& geo = in.geometry;
+  const double res = geo.resolution();
+  std::vector<int> final_id(tnodes.size(), -1);
+  auto addNode = [&](std::int32_t cell, double clearance_cells, GvdNodeKind kind) {
+    GvdNode node;
+    node.cell = geo.cellAt(std::size_t(cell));
+    node.position = geo.centerOf(node.cell);
+    node.radius_m = clearance_cells * res;
+    node.kind = kind;
+    graph.nodes_.push_back(node);
+    return int(graph.nodes_.size()) - 1;
+  };
+  for (std::size_t k = 0; k < tnodes.size(); ++k) {
+    if (tnodes[k].removed) continue;
+    final_id[k] = addNode(tnodes[k].rep, tnodes[k].clearance, tnodes[k].kind);
+  }
+  const double spacing_cells = std::max(1.0, options.node_spacing_m / res);
+  std::vector<double> cum;
+  std::vector<std::pair<int, int>> short_pairs;  // parallel-edge artefacts
+  auto addEdge = [&](int a, int b, double len, double minc, std::uint32_t cb, std::uint32_t ce) {
+    GvdEdge e;
+    e.a = a;
+    e.b = b;
+    e.length_m = len * res;
+    e.min_clearance_m = minc * res;
+    e.cells_begin = cb;
+    e.cells_end = ce;
+    graph.edges_.push_back(e);
+  };
+  for (const TopoEdge& e : tedges) {
+    if (e.removed) continue;
+    const int fa = final_id[std::size_t(e.a)], fb = final_id[std::size_t(e.b)];
+    if (fa < 0 || fb < 0) continue;
+    if (e.length < 2.5 && e.a != e.b) {
+      const std::pair<int, int> key{std::min(fa, fb), std::max(fa, fb)};
+      if (std::find(short_pairs.begin(), short_pairs.end(), key) != short_pairs.end()) continue;
+      short_pairs.push_back(key);
+    }
+    const std::size_t m = e.cells.size();
+    cum.assign(m, 0.0);
+    std::int32_t prev = tnodes[std::size_t(e.a)].rep;
+    double acc = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      acc += step(prev, e.cells[i]);
+      cum[i] = acc;
+      prev = e.cells[i];
+    }
+    int pieces = std::max(1, int(std::ceil(e.length / spacing_cells - 1e-9)));
+    if (e.a == e.b) pieces = std::max(pieces, 3);
+    pieces = std::min<int>(pieces, int(m) + 1);
+    int from = fa;
+    double from_len = 0.0;
+    double minc = tnodes[std::size_t(e.a)].clearance;
+    std::uint32_t cb = std::uint32_t(graph.edge_cells_.size());
+    int made = 1;
+    for (std::size_t i = 0; i < m; ++i) {
+      const double cl = in.clearanceCells(std::size_t(e.cells[i]));
+      minc = std::min(minc, cl);
+      const double target = e.length * made / pieces;
+      if (made < pieces && cum[i] >= target) {
+        const int nid = addNode(e.cells[i], cl, GvdNodeKind::kSampled);
+        addEdge(from, nid, cum[i] - from_len, minc, cb, std::uint32_t(graph.edge_cells_.size()));
+        from = nid;
+        from_len = cum[i];
+        minc = cl;
+        cb = std::uint32_t(graph.edge_cells_.size());
+        ++made;
+        continue;
+      }
+      graph.edge_cells_.push_back(e.cells[i]);
+    }
+    minc = std::min(minc, tnodes[std::size_t(e.b)].clearance);
+    if (from == fb && cb == graph.edge_cells_.size()) continue;  // degenerate loop piece
+    addEdge(from, fb, e.length - from_len, minc, cb, std::uint32_t(graph.edge_cells_.size()));
+  }
+
+  // 7. Components, adjacency, cell lookup.
+  const std::size_t nn = graph.nodes_.size();
+  std::vector<int> parent(nn);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const GvdEdge& e : graph.edges_) {
+    const int ra = findRoot(parent, e.a), rb = findRoot(parent, e.b);
+    if (ra != rb) parent[std::size_t(ra)] = rb;
+  }
+  std::vector<int> comp_of_root(nn, -1);
+  int comps = 0;
+  for (std::size_t i = 0; i < nn; ++i) {
+    const int r = findRoot(parent, int(i));
+    if (comp_of_root[std::size_t(r)] < 0) comp_of_root[std::size_t(r)] = comps++;
+    graph.nodes_[i].component = comp_of_root[std::size_t(r)];
+  }
+  graph.components_ = comps;
+  graph.adj_begin_.assign(nn + 1, 0);
+  for (const GvdEdge& e : graph.edges_) {
+    ++graph.adj_begin_[std::size_t(e.a) + 1];
+    if (e.b != e.a) ++graph.adj_begin_[std::size_t(e.b) + 1];
+  }
+  for (std::size_t i = 0; i < nn; ++i) graph.adj_begin_[i + 1] += graph.adj_begin_[i];
+  graph.adj_.resize(graph.adj_begin_[nn]);
+  std::vector<std::uint32_t> fill(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
+  for (std::size_t ei = 0; ei < graph.edges_.size(); ++ei) {
+    const GvdEdge& e = graph.edges_[ei];
+    graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
+    if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
+  }
+  graph.node_lookup_.reserve(nn);
+  for (std::size_t i = 0; i < nn; ++i)
+    graph.node_lookup_.emplace_back(std::int32_t(geo.index(graph.nodes_[i].cell)), std::int32_t(i));
+  std::sort(graph.node_lookup_.begin(), graph.node_lookup_.end());
+  return graph;
+}
+
+}  // namespace gvdx

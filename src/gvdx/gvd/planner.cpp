@@ -1,0 +1,395 @@
+#include "gvdx/gvd/planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace gvdx {
+
+namespace {
+
+constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+constexpr double kSqrt2 = 1.4142135623730951;
+
+using HeapItem = std::pair<double, std::int32_t>;
+using MinHeap = std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>>;
+
+}  // namespace
+
+struct GvdPlanner::Attachment {
+  bool valid = false;
+  CellBox window;
+  std::vector<float> dist;             // cells, per window cell
+  std::vector<std::int32_t> parent;    // window index, -1 at the source
+  std::vector<std::pair<int, double>> nodes;  // (graph node, cost in cells)
+  double target_cost = kUnreachable;   // cells, when the target cell was reached directly
+  std::int32_t local(Cell c) const {
+    return (c.y - window.y0) * window.width() + (c.x - window.x0);
+  }
+  Cell global(std::int32_t li) const {
+    return {window.x0 + li % window.width(), window.y0 + li / window.width()};
+  }
+  /// Cells from the source to c (inclusive).
+  std::vector<Cell> cellsTo(Cell c) const {
+    std::vector<Cell> out;
+    for (std::int32_t li = local(c); li >= 0; li = parent[std::size_t(li)]) out.push_back(global(li));
+    std::reverse(out.begin(), out.end());
+    return out;
+  }
+};
+
+GvdPlanner::GvdPlanner(const Gvd& gvd, GvdPlannerOptions options)
+    : gvd_(gvd), options_(options) {
+  const double r = std::max(0.0, options_.robot_radius_m) / (gvd.empty() ? 1.0 : gvd.geometry().resolution());
+  min_sq_ = std::int64_t(std::ceil(r * r - 1e-9));
+}
+
+bool GvdPlanner::traversable(Cell c) const {
+  if (gvd_.empty() || !gvd_.geometry().contains(c) || gvd_.isObstacle(c)) return false;
+  const std::int32_t s = gvd_.sqDistance(c);
+  return s == kInfiniteSqDistance || std::int64_t(s) >= min_sq_;
+}
+
+bool GvdPlanner::segmentClear(Point2 a, Point2 b) const {
+  const GridGeometry& g = gvd_.geometry();
+  const Point2 ga = g.toGrid(a), gb = g.toGrid(b);
+  int x = int(std::floor(ga.x)), y = int(std::floor(ga.y));
+  const int ex = int(std::floor(gb.x)), ey = int(std::floor(gb.y));
+  const double dx = gb.x - ga.x, dy = gb.y - ga.y;
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double tdx = dx != 0 ? std::abs(1.0 / dx) : inf, tdy = dy != 0 ? std::abs(1.0 / dy) : inf;
+  double tx = dx != 0 ? (sx > 0 ? (x + 1 - ga.x) : (ga.x - x)) * tdx : inf;
+  double ty = dy != 0 ? (sy > 0 ? (y + 1 - ga.y) : (ga.y - y)) * tdy : inf;
+  for (int guard = 0; guard < 4 * (g.width() + g.height()) + 8; ++guard) {
+    if (!traversable({x, y})) return false;
+    if (x == ex && y == ey) return true;
+    if (std::abs(tx - ty) < 1e-12) {  // through a corner: both side cells count
+      if (!traversable({x + sx, y}) || !traversable({x, y + sy})) return false;
+      x += sx;
+      y += sy;
+      tx += tdx;
+      ty += tdy;
+    } else if (tx < ty) {
+      x += sx;
+      tx += tdx;
+    } else {
+      y += sy;
+      ty += tdy;
+    }
+    if (tx > 1.0 + tdx && ty > 1.0 + tdy) break;
+  }
+  return traversable({ex, ey}) && x == ex && y == ey;
+}
+
+GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
+  Attachment a;
+  const GridGeometry& g = gvd_.geometry();
+  if (!traversable(c)) return a;
+  const GvdGraph& graph = gvd_.graph();
+  const int r = std::max(1, g.cellsCeil(options_.connect_radius_m));
+  a.window = CellBox{c.x, c.y, c.x + 1, c.y + 1}.grown(r).clippedTo(g);
+  const std::size_t n = a.window.area();
+  a.dist.assign(n, std::numeric_limits<float>::infinity());
+  a.parent.assign(n, -1);
+  a.valid = true;
+  const double slack = 2.0 * std::max(1.0, gvd_.options().graph.node_spacing_m / g.resolution());
+  double first = kUnreachable;
+  MinHeap heap;
+  a.dist[std::size_t(a.local(c))] = 0.0f;
+  heap.push({0.0, a.local(c)});
+  const double radius_cells = double(r);
+  const double robot_r = options_.robot_radius_m;
+  while (!heap.empty()) {
+    const auto [d, li] = heap.top();
+    heap.pop();
+    if (d > a.dist[std::size_t(li)]) continue;
+    if (d > radius_cells || d > first + slack) break;
+    const Cell cell = a.global(li);
+    const int node = graph.nodeAtIndex(std::int32_t(g.index(cell)));
+    if (node >= 0 && graph.nodes()[std::size_t(node)].radius_m >= robot_r - 1e-12) {
+      a.nodes.emplace_back(node, d);
+      first = std::min(first, d);
+    }
+    if (target && cell == *target) a.target_cost = d;
+    for (int k = 0; k < 8; ++k) {
+      const Cell nb{cell.x + kDx[k], cell.y + kDy[k]};
+      if (!a.window.contains(nb) || !traversable(nb)) continue;
+      if (k % 2 == 1 && (!traversable({cell.x + kDx[k], cell.y}) || !traversable({cell.x, cell.y + kDy[k]})))
+        continue;  // no corner cutting
+      const double nd = d + (k % 2 ? kSqrt2 : 1.0);
+      const std::int32_t nl = a.local(nb);
+      if (nd < a.dist[std::size_t(nl)]) {
+        a.dist[std::size_t(nl)] = float(nd);
+        a.parent[std::size_t(nl)] = li;
+        heap.push({float(nd), nl});
+      }
+    }
+  }
+  return a;
+}
+
+std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
+                                              const std::vector<double>* goal_cost,
+                                              int* best_node) const {
+  const GvdGraph& graph = gvd_.graph();
+  const double res = gvd_.geometry().resolution();
+  const std::size_t nn = graph.nodeCount();
+  std::vector<double> dist(nn, kUnreachable);
+  if (pred_edge) pred_edge->assign(nn, -1);
+  MinHeap heap;
+  for (const auto& [node, cost] : from.nodes) {
+    const double d = cost * res;
+    if (d < dist[std::size_t(node)]) {
+      dist[std::size_t(node)] = d;
+      heap.push({d, node});
+    }
+  }
+  double best = kUnreachable;
+  if (best_node) *best_node = -1;
+  const double robot_r = options_.robot_radius_m - 1e-12;
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[std::size_t(u)]) continue;
+    if (goal_cost) {
+      if (d >= best) break;
+      const double gc = (*goal_cost)[std::size_t(u)];
+      if (d + gc < best) {
+        best = d + gc;
+        *best_node = u;
+      }
+    }
+    for (std::uint32_t ei : graph.incident(u)) {
+      const GvdEdge& e = graph.edges()[ei];
+      if (e.min_clearance_m < robot_r) continue;
+      const int v = graph.other(e, u);
+      const double nd = d + e.length_m;
+      if (nd < dist[std::size_t(v)]) {
+        dist[std::size_t(v)] = nd;
+        if (pred_edge) (*pred_edge)[std::size_t(v)] = int(ei);
+        heap.push({nd, v});
+      }
+    }
+  }
+  return dist;
+}
+
+void GvdPlanner::finish(GvdPath& path) const {
+  if (options_.smooth && path.points.size() > 2) {
+    std::vector<Point2> out{path.points.front()};
+    std::size_t i = 0;
+    const std::size_t n = path.points.size();
+    while (i + 1 < n) {
+      std::size_t j = i + 1;
+      // Farthest visible point ahead (bounded look-ahead keeps this linear in practice).
+      for (std::size_t k = i + 2; k < n && k <= i + 400; ++k)
+        if (segmentClear(path.points[i], path.points[k])) j = k;
+      out.push_back(path.points[j]);
+      i = j;
+    }
+    path.points = std::move(out);
+  }
+  path.length_m = 0.0;
+  for (std::size_t i = 1; i < path.points.size(); ++i)
+    path.length_m += distance(path.points[i - 1], path.points[i]);
+  path.success = true;
+}
+
+GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_pt) const {
+  GvdPath path;
+  const GridGeometry& g = gvd_.geometry();
+  const std::size_t n = g.cellCount();
+  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
+  std::vector<std::int32_t> parent(n, -1);
+  MinHeap heap;
+  auto h = [&](Cell c) {
+    const double dx = std::abs(c.x - goal.x), dy = std::abs(c.y - goal.y);
+    return std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+  };
+  const std::int32_t si = std::int32_t(g.index(s)), gi = std::int32_t(g.index(goal));
+  dist[std::size_t(si)] = 0.0f;
+  heap.push({h(s), si});
+  bool found = false;
+  while (!heap.empty()) {
+    const auto [f, ci] = heap.top();
+    heap.pop();
+    const Cell c = g.cellAt(std::size_t(ci));
+    const double d = dist[std::size_t(ci)];
+    if (f > d + h(c) + 1e-6) continue;
+    if (ci == gi) {
+      found = true;
+      break;
+    }
+    for (int k = 0; k < 8; ++k) {
+      const Cell nb{c.x + kDx[k], c.y + kDy[k]};
+      if (!traversable(nb)) continue;
+      if (k % 2 == 1 && (!traversable({c.x + kDx[k], c.y}) || !traversable({c.x, c.y + kDy[k]})))
+        continue;
+      const double nd = d + (k % 2 ? kSqrt2 : 1.0);
+      const std::size_t ni = g.index(nb);
+      if (nd < dist[ni] - 1e-6) {
+        dist[ni] = float(nd);
+        parent[ni] = ci;
+        heap.push({nd + h(nb), std::int32_t(ni)});
+      }
+    }
+  }
+  if (!found) {
+    path.failure = "no path: the goal is not reachable from the start";
+    return path;
+  }
+  std::vector<Point2> pts;
+  for (std::int32_t ci = gi; ci >= 0; ci = parent[std::size_t(ci)])
+    pts.push_back(g.centerOf(g.cellAt(std::size_t(ci))));
+  std::reverse(pts.begin(), pts.end());
+  pts.front() = start;
+  pts.back() = goal_pt;
+  path.points = std::move(pts);
+  path.via_free_space = true;
+  finish(path);
+  return path;
+}
+
+GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
+  GvdPath path;
+  if (gvd_.empty()) {
+    path.failure = "no path: the map is empty";
+    return path;
+  }
+  const GridGeometry& g = gvd_.geometry();
+  if (!std::isfinite(start.x) || !std::isfinite(start.y) || !g.contains(start)) {
+    path.failure = "no path: the start lies outside the map";
+    return path;
+  }
+  if (!std::isfinite(goal.x) || !std::isfinite(goal.y) || !g.contains(goal)) {
+    path.failure = "no path: the goal lies outside the map";
+    return path;
+  }
+  const Cell s = g.cellOf(start), t = g.cellOf(goal);
+  if (!traversable(s)) {
+    path.failure = "no path: the start is in an obstacle, unknown space or closer than the robot radius to one";
+    return path;
+  }
+  if (!traversable(t)) {
+    path.failure = "no path: the goal is in an obstacle, unknown space or closer than the robot radius to one";
+    return path;
+  }
+  const Attachment as = attach(s, &t);
+  const Attachment ag = attach(t, nullptr);
+  const GvdGraph& graph = gvd_.graph();
+  std::vector<double> goal_cost(graph.nodeCount(), kUnreachable);
+  const double res = g.resolution();
+  for (const auto& [node, cost] : ag.nodes) goal_cost[std::size_t(node)] = std::min(goal_cost[std::size_t(node)], cost * res);
+  std::vector<int> pred;
+  int best_node = -1;
+  const std::vector<double> dist = graphDijkstra(as, &pred, &goal_cost, &best_node);
+  const double graph_cost = best_node >= 0 ? dist[std::size_t(best_node)] + goal_cost[std::size_t(best_node)] : kUnreachable;
+  const double direct_cost = as.target_cost * res;
+  if (direct_cost <= graph_cost && std::isfinite(direct_cost)) {
+    std::vector<Cell> cells = as.cellsTo(t);
+    for (const Cell& c : cells) path.points.push_back(g.centerOf(c));
+  } else if (std::isfinite(graph_cost)) {
+    // Graph nodes from best_node back to an attached start node.
+    std::vector<int> edges_back;
+    int u = best_node;
+    while (pred[std::size_t(u)] >= 0) {
+      const int ei = pred[std::size_t(u)];
+      edges_back.push_back(ei);
+      u = graph.other(graph.edges()[std::size_t(ei)], u);
+    }
+    const int first_node = u;
+    for (const Cell& c : as.cellsTo(graph.nodes()[std::size_t(first_node)].cell))
+      path.points.push_back(g.centerOf(c));
+    int cur = first_node;
+    for (auto it = edges_back.rbegin(); it != edges_back.rend(); ++it) {
+      const GvdEdge& e = graph.edges()[std::size_t(*it)];
+      const auto cells = graph.edgeCells(e);
+      if (e.a == cur) {
+        for (std::int32_t ci : cells) path.points.push_back(g.centerOf(g.cellAt(std::size_t(ci))));
+      } else {
+        for (auto ci = cells.rbegin(); ci != cells.rend(); ++ci)
+          path.points.push_back(g.centerOf(g.cellAt(std::size_t(*ci))));
+      }
+      cur = graph.other(e, cur);
+      path.points.push_back(graph.nodes()[std::size_t(cur)].position);
+    }
+    std::vector<Cell> tail = ag.cellsTo(graph.nodes()[std::size_t(best_node)].cell);
+    for (auto c = tail.rbegin() + 1; c < tail.rend(); ++c) path.points.push_back(g.centerOf(*c));
+    if (tail.size() <= 1) {
+      // best_node is the goal cell itself: nothing to add.
+    }
+  } else if (options_.free_space_fallback) {
+    return freeSpacePath(s, t, start, goal);
+  } else {
+    path.failure = "no path on the GVD between start and goal";
+    return path;
+  }
+  if (path.points.empty()) path.points.push_back(g.centerOf(s));
+  path.points.front() = start;
+  if (path.points.size() == 1) path.points.push_back(goal);
+  else path.points.back() = goal;
+  finish(path);
+  return path;
+}
+
+std::vector<double> GvdPlanner::distancesToNodes(Point2 from) const {
+  const std::size_t nn = gvd_.empty() ? 0 : gvd_.graph().nodeCount();
+  if (nn == 0 || !gvd_.geometry().contains(from)) return std::vector<double>(nn, kUnreachable);
+  const Attachment a = attach(gvd_.geometry().cellOf(from), nullptr);
+  if (!a.valid) return std::vector<double>(nn, kUnreachable);
+  return graphDijkstra(a, nullptr, nullptr, nullptr);
+}
+
+std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>& to) const {
+  std::vector<double> out(to.size(), kUnreachable);
+  if (gvd_.empty() || !gvd_.geometry().contains(from)) return out;
+  const GridGeometry& g = gvd_.geometry();
+  const Cell s = g.cellOf(from);
+  const Attachment a = attach(s, nullptr);
+  if (!a.valid) return out;
+  const std::vector<double> d = graphDijkstra(a, nullptr, nullptr, nullptr);
+  for (std::size_t i = 0; i < to.size(); ++i) {
+    if (!g.contains(to[i])) continue;
+    const Cell t = g.cellOf(to[i]);
+    if (a.window.contains(t) && std::isfinite(a.dist[std::size_t(a.local(t))]))
+      out[i] = a.dist[std::size_t(a.local(t))] * g.resolution();
+    const Attachment at = attach(t, nullptr);
+    for (const auto& [node, cost] : at.nodes)
+      out[i] = std::min(out[i], d[std::size_t(node)] + cost * g.resolution());
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> GvdPlanner::distanceMatrix(const std::vector<Point2>& points) const {
+  const std::size_t m = points.size();
+  std::vector<std::vector<double>> out(m, std::vector<double>(m, kUnreachable));
+  if (gvd_.empty()) return out;
+  const GridGeometry& g = gvd_.geometry();
+  std::vector<Attachment> att;
+  att.reserve(m);
+  for (const Point2& p : points)
+    att.push_back(g.contains(p) ? attach(g.cellOf(p), nullptr) : Attachment{});
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!att[i].valid) continue;
+    out[i][i] = 0.0;
+    const std::vector<double> d = graphDijkstra(att[i], nullptr, nullptr, nullptr);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (j == i || !att[j].valid) continue;
+      const Cell t = g.cellOf(points[j]);
+      double best = kUnreachable;
+      if (att[i].window.contains(t) && std::isfinite(att[i].dist[std::size_t(att[i].local(t))]))
+        best = att[i].dist[std::size_t(att[i].local(t))] * g.resolution();
+      for (const auto& [node, cost] : att[j].nodes)
+        best = std::min(best, d[std::size_t(node)] + cost * g.resolution());
+      out[i][j] = best;
+    }
+  }
+  // Symmetrize (both directions are valid paths; keep the shorter).
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j) out[i][j] = out[j][i] = std::min(out[i][j], out[j][i]);
+  return out;
+}
+
+}  // namespace gvdx

@@ -1,0 +1,69 @@
+#include "gvdx/gvd/thinning.h"
+
+#include <array>
+
+namespace gvdx {
+
+namespace {
+
+constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+
+// Simple (8-connected foreground, 4-connected background: Yokoi's connectivity number == 1) and
+// not an end point (at least two neighbours): deleting such a cell keeps the topology.
+struct DeletableTable {
+  std::array<std::uint8_t, 256> deletable{};
+  DeletableTable() {
+    for (int m = 0; m < 256; ++m) {
+      auto xb = [&](int k) { return 1 - ((m >> (k & 7)) & 1); };  // complement, x1 = bit 0
+      int n8 = 0;
+      for (int k = 0; k < 8; k += 2) n8 += xb(k) - xb(k) * xb(k + 1) * xb(k + 2);
+      deletable[std::size_t(m)] = std::uint8_t(n8 == 1 && __builtin_popcount(unsigned(m)) >= 2);
+    }
+  }
+};
+const DeletableTable kDeletable;
+
+}  // namespace
+
+std::size_t thinSubfields(std::uint8_t* b, int bw, int bh, int ox, int oy, int passes) {
+  thread_local std::vector<std::int32_t> lists[4];
+  for (auto& l : lists) l.clear();
+  for (int by = 0; by < bh; ++by)
+    for (int bx = 0; bx < bw; ++bx)
+      if (b[by * bw + bx]) lists[((ox + bx) & 1) + 2 * ((oy + by) & 1)].push_back(by * bw + bx);
+  auto maskOf = [&](std::int32_t bi) {
+    const int bx = bi % bw, by = bi / bw;
+    unsigned m = 0;
+    if (bx > 0 && by > 0 && bx + 1 < bw && by + 1 < bh) {
+      for (int k = 0; k < 8; ++k) m |= unsigned(b[bi + kDx[k] + kDy[k] * bw]) << k;
+    } else {
+      for (int k = 0; k < 8; ++k) {
+        const int nx = bx + kDx[k], ny = by + kDy[k];
+        if (nx >= 0 && ny >= 0 && nx < bw && ny < bh) m |= unsigned(b[ny * bw + nx]) << k;
+      }
+    }
+    return m;
+  };
+  std::size_t total = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    std::size_t deleted = 0;
+    for (auto& list : lists) {
+      std::size_t keep = 0;
+      for (std::int32_t bi : list) {
+        if (kDeletable.deletable[maskOf(bi)]) {
+          b[bi] = 0;
+          ++deleted;
+        } else {
+          list[keep++] = bi;
+        }
+      }
+      list.resize(keep);
+    }
+    total += deleted;
+    if (deleted == 0) break;  // a pass that deletes nothing: later passes would not either
+  }
+  return total;
+}
+
+}  // namespace gvdx

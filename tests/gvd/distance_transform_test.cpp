@@ -1,0 +1,98 @@
+#include "gvdx/gvd/distance_transform.h"
+
+#include <gtest/gtest.h>
+
+#include "test_maps.h"
+
+namespace gvdx {
+namespace {
+
+// Brute force with the documented canonical tie-break: smallest column, then lowest row.
+void bruteForce(const std::vector<std::uint8_t>& obst, int w, int h, std::vector<std::int32_t>& sq,
+                std::vector<std::int32_t>& fx, std::vector<std::int32_t>& fy) {
+  const std::size_t n = std::size_t(w) * std::size_t(h);
+  sq.assign(n, kInfiniteSqDistance);
+  fx.assign(n, kNoObstacle);
+  fy.assign(n, kNoObstacle);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      for (int qx = 0; qx < w; ++qx)
+        for (int qy = 0; qy < h; ++qy) {
+          if (!obst[std::size_t(qy) * std::size_t(w) + std::size_t(qx)]) continue;
+          const std::int32_t d = (x - qx) * (x - qx) + (y - qy) * (y - qy);
+          if (d < sq[i]) {  // column-major scan order: first minimum = smallest column, lowest row
+            sq[i] = d;
+            fx[i] = qx;
+            fy[i] = qy;
+          }
+        }
+    }
+}
+
+std::vector<std::uint8_t> binary(const OccupancyGrid& g) {
+  std::vector<std::uint8_t> o(g.data().size());
+  for (std::size_t i = 0; i < o.size(); ++i) o[i] = g[i] != kFree;
+  return o;
+}
+
+TEST(DistanceTransform, EqualsBruteForceExactlyOnRandomMaps) {
+  const int sizes[][2] = {{1, 1}, {1, 17}, {23, 1}, {7, 5}, {31, 29}, {64, 40}, {50, 73}};
+  const double densities[] = {0.0005, 0.01, 0.05, 0.3, 0.9};
+  std::uint64_t seed = 1;
+  for (const auto& s : sizes)
+    for (double p : densities) {
+      const OccupancyGrid g = test::randomMap(s[0], s[1], p, p / 2, seed++);
+      const auto o = binary(g);
+      std::vector<std::int32_t> sq, fx, fy, bsq, bfx, bfy;
+      exactFeatureTransform(o.data(), s[0], s[1], sq, fx, fy);
+      bruteForce(o, s[0], s[1], bsq, bfx, bfy);
+      ASSERT_EQ(sq, bsq) << s[0] << "x" << s[1] << " p=" << p;
+      ASSERT_EQ(fx, bfx) << s[0] << "x" << s[1] << " p=" << p;
+      ASSERT_EQ(fy, bfy) << s[0] << "x" << s[1] << " p=" << p;
+    }
+}
+
+TEST(DistanceTransform, TiesAreCanonicalOnSymmetricMaps) {
+  // Obstacles in a symmetric pattern: many exact ties.
+  const int w = 21, h = 21;
+  std::vector<std::uint8_t> o(std::size_t(w * h), 0);
+  for (int k : {0, 10, 20})
+    for (int j : {0, 10, 20}) o[std::size_t(k * w + j)] = 1;
+  std::vector<std::int32_t> sq, fx, fy, bsq, bfx, bfy;
+  exactFeatureTransform(o.data(), w, h, sq, fx, fy);
+  bruteForce(o, w, h, bsq, bfx, bfy);
+  EXPECT_EQ(sq, bsq);
+  EXPECT_EQ(fx, bfx);
+  EXPECT_EQ(fy, bfy);
+}
+
+TEST(DistanceTransform, NoObstacleGivesInfinity) {
+  std::vector<std::uint8_t> o(12, 0);
+  std::vector<std::int32_t> sq, fx, fy;
+  exactFeatureTransform(o.data(), 4, 3, sq, fx, fy);
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    EXPECT_EQ(sq[i], kInfiniteSqDistance);
+    EXPECT_EQ(fx[i], kNoObstacle);
+  }
+  exactFeatureTransform(o.data(), 0, 0, sq, fx, fy);
+  EXPECT_TRUE(sq.empty());
+}
+
+TEST(DistanceTransform, ColumnSegmentUpdateEqualsFullColumnPass) {
+  OccupancyGrid g = test::randomMap(40, 60, 0.05, 0.0, 99);
+  auto o = binary(g);
+  std::vector<std::int32_t> nr(o.size()), ref(o.size());
+  nearestObstacleInColumns(o.data(), 40, 60, nr.data());
+  SeededRng rng(5);
+  for (int it = 0; it < 500; ++it) {
+    const int x = rng.uniform(0, 39), y0 = rng.uniform(0, 59), y1 = std::min(59, y0 + rng.uniform(0, 5));
+    for (int y = y0; y <= y1; ++y) o[std::size_t(y * 40 + x)] = rng.uniform01() < 0.5;
+    updateNearestObstacleInColumn(o.data(), 40, 60, x, y0, y1, nr.data(), [](int) {});
+    nearestObstacleInColumns(o.data(), 40, 60, ref.data());
+    ASSERT_EQ(nr, ref) << "iteration " << it;
+  }
+}
+
+}  // namespace
+}  // namespace gvdx
