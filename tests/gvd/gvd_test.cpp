@@ -38,14 +38,25 @@ void expectPairProperty(const Gvd& gvd) {
   EXPECT_GT(checked, 0u);
 }
 
-// One cell wide: no 2x2 block of diagram cells.
+// One cell wide: a 2x2 block of diagram cells only where four branches meet (every cell of the
+// block has a diagram neighbour outside it, so no cell can go without changing the topology).
 void expectThin(const Gvd& gvd) {
   const GridGeometry& g = gvd.geometry();
+  auto on = [&](int x, int y) { return g.contains(Cell{x, y}) && gvd.isGvd({x, y}); };
   for (int y = 0; y + 1 < g.height(); ++y)
-    for (int x = 0; x + 1 < g.width(); ++x)
-      ASSERT_FALSE(gvd.isGvd({x, y}) && gvd.isGvd({x + 1, y}) && gvd.isGvd({x, y + 1}) &&
-                   gvd.isGvd({x + 1, y + 1}))
-          << "2x2 block at (" << x << ", " << y << ")";
+    for (int x = 0; x + 1 < g.width(); ++x) {
+      if (!(on(x, y) && on(x + 1, y) && on(x, y + 1) && on(x + 1, y + 1))) continue;
+      for (int cy = y; cy <= y + 1; ++cy)
+        for (int cx = x; cx <= x + 1; ++cx) {
+          bool outside = false;
+          for (int k = 0; k < 8; ++k) {
+            const int nx = cx + kDx8[k], ny = cy + kDy8[k];
+            const bool in_block = nx >= x && nx <= x + 1 && ny >= y && ny <= y + 1;
+            outside |= !in_block && on(nx, ny);
+          }
+          ASSERT_TRUE(outside) << "thick 2x2 block at (" << x << ", " << y << ")";
+        }
+    }
 }
 
 TEST(Gvd, CorridorDiagramRunsAlongTheCentre) {

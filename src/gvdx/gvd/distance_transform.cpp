@@ -1,16 +1,9 @@
 #include "gvdx/gvd/distance_transform.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gvdx {
-
-namespace {
-
-std::int64_t floorDiv(std::int64_t a, std::int64_t b) {  // b > 0
-  return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
-
-}  // namespace
 
 void nearestObstacleInColumns(const std::uint8_t* obstacle, int width, int height,
                               std::int32_t* nearest_row) {
@@ -41,58 +34,54 @@ void nearestObstacleInColumns(const std::uint8_t* obstacle, int width, int heigh
 
 void RowPass::run(const std::int32_t* nr, int y, int width, std::int32_t* sqdist,
                   std::int32_t* feature_x, std::int32_t* feature_y) {
+  // Lower envelope of the parabolas f_b(x) = (x - b)^2 + g(b)^2, one per column b that has an
+  // obstacle, built left to right without divisions: parabola b (between a and u) leaves the
+  // envelope when the region where it is strictly lowest is empty, s(b, u) <= s(a, b) with
+  // s(a, b) = (F_b - F_a) / (2 (b - a)), F_b = g(b)^2 + b^2, compared by cross-multiplication.
+  // A parabola that is lowest only at isolated points is dominated there by a smaller column,
+  // so the scan below (advance only on a strict improvement) yields the canonical feature.
   const std::size_t w = std::size_t(width);
   if (s_.size() < w) {
     s_.resize(w);
-    t_.resize(w);
     g2_.resize(w);
   }
   std::int32_t* s = s_.data();
-  std::int32_t* t = t_.data();
-  std::int64_t* g2 = g2_.data();
-  int q = -1;
+  std::int64_t* F = g2_.data();  // F_b = g(b)^2 + b^2
+  int n = 0;
   for (int u = 0; u < width; ++u) {
-    if (nr[u] < 0) continue;
-    const std::int64_t g = y - nr[u];
-    g2[u] = g * g;
-    while (q >= 0) {
-      const std::int64_t tq = t[q], sq = s[q];
-      const std::int64_t fs = (tq - sq) * (tq - sq) + g2[sq];
-      const std::int64_t fu = (tq - u) * (tq - u) + g2[u];
-      if (fs > fu)
-        --q;
+    const std::int32_t r = nr[u];
+    if (r < 0) continue;
+    const std::int64_t fu = std::int64_t(y - r) * (y - r) + std::int64_t(u) * u;
+    F[u] = fu;
+    while (n >= 2) {
+      const std::int64_t a = s[n - 2], b = s[n - 1];
+      if ((fu - F[b]) * (b - a) <= (F[b] - F[a]) * (u - b))
+        --n;
       else
         break;
     }
-    if (q < 0) {
-      q = 0;
-      s[0] = u;
-      t[0] = 0;
-    } else {
-      const std::int64_t sq = s[q];
-      const std::int64_t num = std::int64_t(u) * u - sq * sq + g2[u] - g2[sq];
-      const std::int64_t sep = floorDiv(num, 2 * (u - sq));
-      const std::int64_t start = sep + 1;
-      if (start < width) {
-        ++q;
-        s[q] = u;
-        t[q] = std::int32_t(start);
-      }
-    }
+    s[n++] = u;
   }
-  if (q < 0) {
+  if (n == 0) {
     std::fill(sqdist, sqdist + w, kInfiniteSqDistance);
     std::fill(feature_x, feature_x + w, kNoObstacle);
     std::fill(feature_y, feature_y + w, kNoObstacle);
     return;
   }
-  for (int x = width - 1; x >= 0; --x) {
-    const std::int32_t sv = s[q];
-    const std::int64_t dx = x - sv;
-    sqdist[x] = std::int32_t(dx * dx + g2[sv]);
+  // f_b(x) = F_b - 2 b x + x^2: compare F_b - 2 b x only.
+  int k = 0;
+  for (int x = 0; x < width; ++x) {
+    while (k + 1 < n) {
+      const std::int64_t b0 = s[k], b1 = s[k + 1];
+      if (F[b1] - 2 * b1 * x < F[b0] - 2 * b0 * x)
+        ++k;
+      else
+        break;
+    }
+    const std::int32_t sv = s[k];
+    sqdist[x] = std::int32_t(F[sv] - 2 * std::int64_t(sv) * x + std::int64_t(x) * x);
     feature_x[x] = sv;
     feature_y[x] = nr[sv];
-    if (x == t[q]) --q;
   }
 }
 

@@ -41,7 +41,7 @@ class RowPass {
            std::int32_t* feature_x, std::int32_t* feature_y);
 
  private:
-  std::vector<std::int32_t> s_, t_;
+  std::vector<std::int32_t> s_;
   std::vector<std::int64_t> g2_;
 };
 

@@ -8,6 +8,9 @@
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "gvdx/common/error.h"
 
 namespace gvdx {
 
@@ -18,6 +21,8 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+
+constexpr int kMaxSide = 32767;  // squared distances fit 32 bits
 
 }  // namespace
 
@@ -37,12 +42,19 @@ double Gvd::clearance(Cell c) const {
 
 void Gvd::binarize(const OccupancyGrid& map, const CellBox& box) {
   const int w = geometry_.width();
+  const int free_max = options_.thresholds.free_max, occ_min = options_.thresholds.occupied_min;
   for (int y = box.y0; y < box.y1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    const std::int8_t* in = map.data().data() + o;
+    std::uint8_t* ob = obstacle_.data() + o;
+    std::uint8_t* un = unknown_.data() + o;
     for (int x = box.x0; x < box.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      const CellState s = options_.thresholds.classify(map[i]);
-      obstacle_[i] = s != CellState::kFree;
-      unknown_[i] = s == CellState::kUnknown;
+      const int v = in[x];
+      // Exactly OccupancyThresholds::classify, without branches.
+      const bool is_occ = (v >= 0) & (v >= occ_min);
+      const bool is_free = (v >= 0) & !is_occ & (v <= free_max);
+      ob[x] = !is_free;
+      un[x] = !is_free & !is_occ;
     }
   }
 }
@@ -64,6 +76,9 @@ void Gvd::build(const OccupancyGrid& map) {
   graph_dirty_ = true;
   timings_ = {};
   if (n == 0) return;
+  if (w > kMaxSide || h > kMaxSide)
+    throw InputError("map of " + std::to_string(w) + " x " + std::to_string(h) +
+                     " cells: the GVD supports at most " + std::to_string(kMaxSide) + " a side");
   binarize(map, CellBox::of(geometry_));
   nearestObstacleInColumns(obstacle_.data(), w, h, nearest_row_.data());
   for (int y = 0; y < h; ++y) {
@@ -80,37 +95,61 @@ void Gvd::build(const OccupancyGrid& map) {
 
 void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
   const int w = geometry_.width(), h = geometry_.height();
-  const std::int32_t minc = min_clearance_sq_, minsep = min_separation_sq_;
-  static constexpr int kQx[4] = {1, -1, 0, 0};
-  static constexpr int kQy[4] = {0, 0, 1, -1};
+  const std::int32_t minc = std::max<std::int32_t>(min_clearance_sq_, 1), minsep = min_separation_sq_;
+  const std::size_t bw = std::size_t(box.width());
+  if (changed) {
+    cand_old_.resize(box.area());
+    for (int y = box.y0; y < box.y1; ++y)
+      std::copy_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(box.x0), bw,
+                  cand_old_.data() + std::size_t(y - box.y0) * bw);
+  }
+  for (int y = box.y0; y < box.y1; ++y)
+    std::fill_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(box.x0), bw,
+                std::uint8_t(0));
+  const std::int32_t* sq = sqdist_.data();
+  const std::int32_t* fx = feature_x_.data();
+  const std::int32_t* fy = feature_y_.data();
+  std::uint8_t* cand = candidate_.data();
+  // Each 4-neighbour pair (p, q) once: when their nearest obstacles are separated, the one closer
+  // to the bisector (both on a tie) is a candidate, if its clearance is large enough.
+  auto pair = [&](std::size_t i, int x, int y, std::size_t j, int qx, int qy) {
+    const std::int32_t dp = sq[i], dq = sq[j];
+    if (dp == 0 || dq == 0 || dp == kInfiniteSqDistance) return;
+    const std::int32_t dx = fx[i] - fx[j], dy = fy[i] - fy[j];
+    if ((dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) || dx * dx + dy * dy < minsep) return;
+    const std::int32_t sp = (x - fx[j]) * (x - fx[j]) + (y - fy[j]) * (y - fy[j]) - dp;
+    const std::int32_t sqq = (qx - fx[i]) * (qx - fx[i]) + (qy - fy[i]) * (qy - fy[i]) - dq;
+    if (sp <= sqq && dp >= minc && box.contains({x, y})) cand[i] = 1;
+    if (sqq <= sp && dq >= minc && box.contains({qx, qy})) cand[j] = 1;
+  };
+  // East pairs.
+  const int ex0 = std::max(box.x0 - 1, 0), ex1 = std::min(box.x1, w - 1);
   for (int y = box.y0; y < box.y1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    for (int x = ex0; x < ex1; ++x) {
+      const std::size_t i = o + std::size_t(x);
+      const std::int32_t dx = fx[i] - fx[i + 1], dy = fy[i] - fy[i + 1];
+      if (dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) continue;  // the common case, fast
+      pair(i, x, y, i + 1, x + 1, y);
+    }
+  }
+  // North pairs.
+  const int ny0 = std::max(box.y0 - 1, 0), ny1 = std::min(box.y1, h - 1);
+  for (int y = ny0; y < ny1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
     for (int x = box.x0; x < box.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      std::uint8_t c = 0;
-      const std::int32_t dp = sqdist_[i];
-      if (!obstacle_[i] && dp >= minc && dp != kInfiniteSqDistance) {
-        const int px = feature_x_[i], py = feature_y_[i];
-        for (int k = 0; k < 4; ++k) {
-          const int qx = x + kQx[k], qy = y + kQy[k];
-          if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
-          const std::size_t j = std::size_t(qy) * std::size_t(w) + std::size_t(qx);
-          if (obstacle_[j]) continue;
-          const int ox = feature_x_[j], oy = feature_y_[j];
-          const int dx = px - ox, dy = py - oy;
-          if (std::max(std::abs(dx), std::abs(dy)) <= 1 || dx * dx + dy * dy < minsep) continue;
-          const std::int64_t sp = std::int64_t(x - ox) * (x - ox) + std::int64_t(y - oy) * (y - oy) - dp;
-          const std::int64_t sq = std::int64_t(qx - px) * (qx - px) +
-                                  std::int64_t(qy - py) * (qy - py) - sqdist_[j];
-          if (sp <= sq) {
-            c = 1;
-            break;
-          }
-        }
-      }
-      if (candidate_[i] != c) {
-        candidate_[i] = c;
-        if (changed) changed->extend({x, y});
-      }
+      const std::size_t i = o + std::size_t(x), j = i + std::size_t(w);
+      const std::int32_t dx = fx[i] - fx[j], dy = fy[i] - fy[j];
+      if (dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) continue;
+      pair(i, x, y, j, x, y + 1);
+    }
+  }
+  if (changed) {
+    for (int y = box.y0; y < box.y1; ++y) {
+      const std::uint8_t* now = cand + std::size_t(y) * std::size_t(w) + std::size_t(box.x0);
+      const std::uint8_t* old = cand_old_.data() + std::size_t(y - box.y0) * bw;
+      for (std::size_t x = 0; x < bw; ++x)
+        if (now[x] != old[x]) changed->extend({box.x0 + int(x), y});
     }
   }
 }
@@ -119,37 +158,43 @@ void Gvd::thin(const CellBox& write_box) {
   const int w = geometry_.width(), h = geometry_.height();
   const int reach = 4 * options_.thinning_passes;  // one cell per subiteration
   const CellBox whole = CellBox::of(geometry_);
-  const CellBox buf_box = write_box == whole ? whole : write_box.grown(reach).clippedTo(geometry_);
+  const bool all = write_box == whole;
+  const CellBox buf_box = all ? whole : write_box.grown(reach).clippedTo(geometry_);
   const int bw = buf_box.width(), bh = buf_box.height();
   if (bw <= 0 || bh <= 0) return;
-  thin_buf_.assign(std::size_t(bw) * std::size_t(bh), 0);
+  thin_buf_.resize(std::size_t(bw) * std::size_t(bh));
+  for (int y = buf_box.y0; y < buf_box.y1; ++y)
+    std::copy_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(buf_box.x0),
+                std::size_t(bw), thin_buf_.data() + std::size_t(y - buf_box.y0) * std::size_t(bw));
+  // Fill one-cell holes: a free non-candidate cell whose 4 neighbours are candidates (found from
+  // its west neighbour, a candidate).
+  const std::uint8_t* cand = candidate_.data();
   auto candAt = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h &&
-           candidate_[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+    return x >= 0 && y >= 0 && x < w && y < h && cand[std::size_t(y) * std::size_t(w) + std::size_t(x)];
   };
-  // Candidates with one-cell holes filled.
   for (int y = buf_box.y0; y < buf_box.y1; ++y) {
-    for (int x = buf_box.x0; x < buf_box.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      bool v = candidate_[i];
-      if (!v && !obstacle_[i])
-        v = candAt(x + 1, y) && candAt(x - 1, y) && candAt(x, y + 1) && candAt(x, y - 1);
-      if (v)
-        thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x - buf_box.x0)] = 1;
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    for (int x = buf_box.x0; x + 1 < buf_box.x1; ++x) {
+      if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] || obstacle_[o + std::size_t(x) + 1])
+        continue;
+      if (candAt(x + 2, y) && candAt(x + 1, y + 1) && candAt(x + 1, y - 1))
+        thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] = 1;
     }
   }
   thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
+  graph_dirty_ = true;
+  if (all) {
+    gvd_.swap(thin_buf_);
+    gvd_count_ = std::size_t(std::count(gvd_.begin(), gvd_.end(), std::uint8_t(1)));
+    return;
+  }
   const std::uint8_t* b = thin_buf_.data();
-  // Write back.
   for (int y = write_box.y0; y < write_box.y1; ++y) {
+    std::uint8_t* g = gvd_.data() + std::size_t(y) * std::size_t(w);
+    const std::uint8_t* src = b + std::size_t(y - buf_box.y0) * std::size_t(bw) - std::size_t(buf_box.x0);
     for (int x = write_box.x0; x < write_box.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      const std::uint8_t v = b[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x - buf_box.x0)];
-      if (gvd_[i] != v) {
-        gvd_count_ = gvd_count_ + v - gvd_[i];
-        gvd_[i] = v;
-        graph_dirty_ = true;
-      }
+      gvd_count_ = gvd_count_ + src[x] - g[x];
+      g[x] = src[x];
     }
   }
 }

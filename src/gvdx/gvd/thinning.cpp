@@ -1,6 +1,7 @@
 #include "gvdx/gvd/thinning.h"
 
 #include <array>
+#include <cstring>
 
 namespace gvdx {
 
@@ -29,9 +30,19 @@ const DeletableTable kDeletable;
 std::size_t thinSubfields(std::uint8_t* b, int bw, int bh, int ox, int oy, int passes) {
   thread_local std::vector<std::int32_t> lists[4];
   for (auto& l : lists) l.clear();
-  for (int by = 0; by < bh; ++by)
-    for (int bx = 0; bx < bw; ++bx)
-      if (b[by * bw + bx]) lists[((ox + bx) & 1) + 2 * ((oy + by) & 1)].push_back(by * bw + bx);
+  for (int by = 0; by < bh; ++by) {
+    const std::uint8_t* row = b + std::size_t(by) * std::size_t(bw);
+    int bx = 0;
+    for (; bx + 8 <= bw; bx += 8) {  // the candidates are sparse: skip empty words
+      std::uint64_t word;
+      std::memcpy(&word, row + bx, 8);
+      if (!word) continue;
+      for (int k = bx; k < bx + 8; ++k)
+        if (row[k]) lists[((ox + k) & 1) + 2 * ((oy + by) & 1)].push_back(by * bw + k);
+    }
+    for (; bx < bw; ++bx)
+      if (row[bx]) lists[((ox + bx) & 1) + 2 * ((oy + by) & 1)].push_back(by * bw + bx);
+  }
   auto maskOf = [&](std::int32_t bi) {
     const int bx = bi % bw, by = bi / bw;
     unsigned m = 0;

@@ -1,0 +1,180 @@
+// GVD engine microbenchmarks: exact build by stage, incremental update along an exploration
+// sequence vs a rebuild on the same sequence, the paper's pooling model, GVD path queries.
+// Maps: seeded building-like room maps (gvdx/gvd/synthetic.h) at 300x300 and 1000x1000.
+// Run: gvd_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+
+#include "gvdx/gvd/gvd.h"
+#include "gvdx/gvd/planner.h"
+#include "gvdx/gvd/pooling.h"
+#include "gvdx/gvd/synthetic.h"
+
+namespace {
+
+using namespace gvdx;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint64_t kSeed = 42;
+
+const OccupancyGrid& roomMap(int size) {
+  static std::map<int, OccupancyGrid> cache;
+  auto it = cache.find(size);
+  if (it == cache.end()) it = cache.emplace(size, makeRoomMap(size, size, kSeed)).first;
+  return it->second;
+}
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Exact full build: distance + Voronoi + graph.
+void BM_ExactFullBuild(benchmark::State& state) {
+  const OccupancyGrid& map = roomMap(int(state.range(0)));
+  Gvd gvd;
+  double dist = 0, voro = 0, graph = 0;
+  for (auto _ : state) {
+    gvd.build(map);
+    benchmark::DoNotOptimize(gvd.graph().nodeCount());
+    dist += gvd.timings().distance_ms;
+    voro += gvd.timings().voronoi_ms;
+    graph += gvd.timings().graph_ms;
+  }
+  const double n = double(state.iterations());
+  state.counters["distance_ms"] = dist / n;
+  state.counters["voronoi_ms"] = voro / n;
+  state.counters["graph_ms"] = graph / n;
+  state.counters["gvd_cells"] = double(gvd.gvdCellCount());
+  state.counters["nodes"] = double(gvd.graph().nodeCount());
+  state.counters["components"] = double(gvd.graph().componentCount());
+}
+BENCHMARK(BM_ExactFullBuild)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// The paper's pooling model, same maps (distance + Laplacian diagram + graph).
+void BM_PoolingFullBuild(benchmark::State& state) {
+  const OccupancyGrid& map = roomMap(int(state.range(0)));
+  PoolingGvd pooling;
+  for (auto _ : state) {
+    pooling.build(map);
+    benchmark::DoNotOptimize(pooling.graph().nodeCount());
+  }
+  state.counters["gvd_cells"] = double(pooling.gvdCellCount());
+  state.counters["components"] = double(pooling.graph().componentCount());
+}
+BENCHMARK(BM_PoolingFullBuild)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PoolingFullBuild)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// Exploration replay: a robot with a 6 m (60 cell) laser walking the map, a scan every 0.3 m.
+// Each iteration is one scan; the scan itself is not timed.
+struct Sequence {
+  explicit Sequence(int size) : truth(roomMap(size)) { restart(); }
+  void restart() {
+    replay = std::make_unique<ExplorationReplay>(truth, 60, 3);
+    gvd.build(replay->known());
+  }
+  CellBox next() {
+    CellBox box;
+    while (!replay->step(&box)) restart();
+    return box;
+  }
+  const OccupancyGrid& truth;
+  std::unique_ptr<ExplorationReplay> replay;
+  Gvd gvd;
+};
+
+void BM_IncrementalUpdate(benchmark::State& state) {
+  Sequence seq(int(state.range(0)));
+  const bool with_graph = state.range(1) != 0;
+  std::size_t rebuilds = 0;
+  for (auto _ : state) {
+    const CellBox box = seq.next();
+    const auto t0 = Clock::now();
+    const GvdUpdateStats st = seq.gvd.update(seq.replay->known(), box);
+    if (with_graph) benchmark::DoNotOptimize(seq.gvd.graph().nodeCount());
+    state.SetIterationTime(seconds(t0, Clock::now()));
+    rebuilds += st.full_rebuild;
+  }
+  state.counters["full_rebuilds"] = double(rebuilds);
+}
+BENCHMARK(BM_IncrementalUpdate)
+    ->ArgsProduct({{300, 1000}, {0, 1}})
+    ->ArgNames({"size", "graph"})
+    ->UseManualTime()
+    ->Iterations(400)
+    ->Unit(benchmark::kMillisecond);
+
+// The same sequence, rebuilt from scratch after every scan.
+void BM_RebuildOnSequence(benchmark::State& state) {
+  Sequence seq(int(state.range(0)));
+  const bool with_graph = state.range(1) != 0;
+  Gvd fresh;
+  for (auto _ : state) {
+    seq.next();
+    const auto t0 = Clock::now();
+    fresh.build(seq.replay->known());
+    if (with_graph) benchmark::DoNotOptimize(fresh.graph().nodeCount());
+    state.SetIterationTime(seconds(t0, Clock::now()));
+  }
+}
+BENCHMARK(BM_RebuildOnSequence)
+    ->ArgsProduct({{300, 1000}, {0, 1}})
+    ->ArgNames({"size", "graph"})
+    ->UseManualTime()
+    ->Iterations(400)
+    ->Unit(benchmark::kMillisecond);
+
+Point2 robotPosition(const Gvd& gvd) {
+  // The free cell of largest clearance (deterministic).
+  const GridGeometry& g = gvd.geometry();
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < g.cellCount(); ++i)
+    if (!gvd.obstacleMask()[i] && gvd.sqDistances()[i] > gvd.sqDistances()[best]) best = i;
+  return g.centerOf(g.cellAt(best));
+}
+
+// One-to-many: GVD path distance from the robot to every graph node.
+void BM_OneToMany(benchmark::State& state) {
+  Gvd gvd;
+  gvd.build(roomMap(int(state.range(0))));
+  GvdPlanner planner(gvd);
+  const Point2 from = robotPosition(gvd);
+  std::size_t reached = 0;
+  for (auto _ : state) {
+    const std::vector<double> d = planner.distancesToNodes(from);
+    reached = std::size_t(std::count_if(d.begin(), d.end(), [](double v) { return std::isfinite(v); }));
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["nodes"] = double(gvd.graph().nodeCount());
+  state.counters["reached"] = double(reached);
+}
+BENCHMARK(BM_OneToMany)->Arg(300)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+// Point-to-point GVD plan across the map.
+void BM_PlanGvd(benchmark::State& state) {
+  Gvd gvd;
+  const OccupancyGrid& map = roomMap(int(state.range(0)));
+  gvd.build(map);
+  GvdPlanner planner(gvd);
+  const Point2 a = robotPosition(gvd);
+  // The traversable cell farthest (straight line) from a.
+  Point2 b = a;
+  for (std::size_t i = 0; i < map.geometry().cellCount(); i += 7) {
+    const Cell c = map.geometry().cellAt(i);
+    const Point2 p = map.geometry().centerOf(c);
+    if (planner.traversable(c) && distance(p, a) > distance(b, a)) b = p;
+  }
+  double len = 0;
+  for (auto _ : state) {
+    const GvdPath p = planner.plan(a, b);
+    len = p.length_m;
+    benchmark::DoNotOptimize(p.points.data());
+  }
+  state.counters["length_m"] = len;
+}
+BENCHMARK(BM_PlanGvd)->Arg(300)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
