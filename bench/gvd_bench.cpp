@@ -178,3 +178,18 @@ void BM_PlanGvd(benchmark::State& state) {
 BENCHMARK(BM_PlanGvd)->Arg(300)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+namespace {
+// The exact distance transform alone (column pass + row pass).
+void BM_ExactDistanceOnly(benchmark::State& state) {
+  const gvdx::OccupancyGrid& map = roomMap(int(state.range(0)));
+  std::vector<std::uint8_t> o(map.data().size());
+  for (std::size_t i = 0; i < o.size(); ++i) o[i] = map[i] != gvdx::kFree;
+  std::vector<std::int32_t> sq, fx, fy;
+  for (auto _ : state) {
+    gvdx::exactFeatureTransform(o.data(), map.width(), map.height(), sq, fx, fy);
+    benchmark::DoNotOptimize(sq.data());
+  }
+}
+BENCHMARK(BM_ExactDistanceOnly)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+}  // namespace

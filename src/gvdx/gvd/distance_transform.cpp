@@ -45,22 +45,23 @@ void RowPass::run(const std::int32_t* nr, int y, int width, std::int32_t* sqdist
     s_.resize(w);
     g2_.resize(w);
   }
-  std::int32_t* s = s_.data();
-  std::int64_t* F = g2_.data();  // F_b = g(b)^2 + b^2
+  std::int32_t* s = s_.data();   // envelope columns
+  std::int64_t* F = g2_.data();  // and their F_b = g(b)^2 + b^2, stored alongside
   int n = 0;
   for (int u = 0; u < width; ++u) {
     const std::int32_t r = nr[u];
     if (r < 0) continue;
     const std::int64_t fu = std::int64_t(y - r) * (y - r) + std::int64_t(u) * u;
-    F[u] = fu;
     while (n >= 2) {
-      const std::int64_t a = s[n - 2], b = s[n - 1];
-      if ((fu - F[b]) * (b - a) <= (F[b] - F[a]) * (u - b))
+      const std::int64_t a = s[n - 2], b = s[n - 1], fa = F[n - 2], fb = F[n - 1];
+      if ((fu - fb) * (b - a) <= (fb - fa) * (u - b))
         --n;
       else
         break;
     }
-    s[n++] = u;
+    s[n] = u;
+    F[n] = fu;
+    ++n;
   }
   if (n == 0) {
     std::fill(sqdist, sqdist + w, kInfiniteSqDistance);
@@ -70,18 +71,21 @@ void RowPass::run(const std::int32_t* nr, int y, int width, std::int32_t* sqdist
   }
   // f_b(x) = F_b - 2 b x + x^2: compare F_b - 2 b x only.
   int k = 0;
+  std::int64_t b0 = s[0], f0 = F[0];
   for (int x = 0; x < width; ++x) {
     while (k + 1 < n) {
-      const std::int64_t b0 = s[k], b1 = s[k + 1];
-      if (F[b1] - 2 * b1 * x < F[b0] - 2 * b0 * x)
+      const std::int64_t b1 = s[k + 1], f1 = F[k + 1];
+      if (f1 - 2 * b1 * x < f0 - 2 * b0 * x) {
         ++k;
-      else
+        b0 = b1;
+        f0 = f1;
+      } else {
         break;
+      }
     }
-    const std::int32_t sv = s[k];
-    sqdist[x] = std::int32_t(F[sv] - 2 * std::int64_t(sv) * x + std::int64_t(x) * x);
-    feature_x[x] = sv;
-    feature_y[x] = nr[sv];
+    sqdist[x] = std::int32_t(f0 - 2 * b0 * x + std::int64_t(x) * x);
+    feature_x[x] = std::int32_t(b0);
+    feature_y[x] = nr[b0];
   }
 }
 

@@ -97,21 +97,24 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   }
   if (cells.empty()) return graph;
 
-  auto maskOf = [&](std::int32_t idx) {
-    const int x = idx % w, y = idx / w;
-    unsigned m = 0;
-    if (x > 0 && y > 0 && x + 1 < w && y + 1 < h) {
-      for (int k = 0; k < 8; ++k) m |= unsigned(gvd[idx + kDx[k] + kDy[k] * w] != 0) << k;
-    } else {
-      for (int k = 0; k < 8; ++k) {
-        const int nx = x + kDx[k], ny = y + kDy[k];
-        if (nx >= 0 && ny >= 0 && nx < w && ny < h)
-          m |= unsigned(gvd[std::size_t(ny) * std::size_t(w) + std::size_t(nx)] != 0) << k;
-      }
-    }
-    return m;
-  };
+  if (border_w_ != w || border_h_ != h) {
+    border_.assign(n, 0);
+    for (int x = 0; x < w; ++x) border_[std::size_t(x)] = border_[std::size_t(h - 1) * std::size_t(w) + std::size_t(x)] = 1;
+    for (int y = 0; y < h; ++y) border_[std::size_t(y) * std::size_t(w)] = border_[std::size_t(y) * std::size_t(w) + std::size_t(w - 1)] = 1;
+    border_w_ = w;
+    border_h_ = h;
+  }
+  const std::uint8_t* border = border_.data();
+  std::int32_t off[8];
+  for (int k = 0; k < 8; ++k) off[k] = kDx[k] + kDy[k] * w;
   auto forNeighbours = [&](std::int32_t idx, auto&& f) {
+    if (!border[idx]) {
+      for (int k = 0; k < 8; ++k) {
+        const std::int32_t j = idx + off[k];
+        if (gvd[j]) f(j, k);
+      }
+      return;
+    }
     const int x = idx % w, y = idx / w;
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
@@ -119,6 +122,11 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       const std::int32_t j = ny * w + nx;
       if (gvd[j]) f(j, k);
     }
+  };
+  auto maskOf = [&](std::int32_t idx) {
+    unsigned m = 0;
+    forNeighbours(idx, [&](std::int32_t, int k) { m |= 1u << k; });
+    return m;
   };
 
   // 2. Node cells: crossing number >= 3 (junction) or <= 1 (end point, isolated cell).
@@ -169,33 +177,38 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
 
   // 4. Trace the lines between nodes.
   std::vector<TopoEdge> tedges;
-  auto adjacentTo = [&](std::int32_t idx, int k) {
-    bool found = false;
-    forNeighbours(idx, [&](std::int32_t j, int) { found |= label[j] == k; });
-    return found;
-  };
   auto trace = [&](int k, std::int32_t first) {
     TopoEdge e;
     e.a = k;
     label[first] = kVisited;
     e.cells.push_back(first);
     std::int32_t cur = first;
-    bool left_start = !adjacentTo(first, k);
+    bool left_start = false;  // the line has been away from node k (so it may end there)
     for (;;) {
       int end = -1;
-      forNeighbours(cur, [&](std::int32_t j, int) {
-        if (end < 0 && label[j] >= 0 && (label[j] != k || left_start)) end = label[j];
+      bool adj_k = false;
+      std::int32_t next4 = -1, next8 = -1;
+      forNeighbours(cur, [&](std::int32_t j, int dir) {
+        const std::int32_t l = label[j];
+        if (l >= 0) {
+          if (l == k)
+            adj_k = true;
+          else if (end < 0)
+            end = l;
+        } else if (l == kLine) {
+          if (dir % 2 == 0) {
+            if (next4 < 0) next4 = j;
+          } else if (next8 < 0) {
+            next8 = j;
+          }
+        }
       });
+      left_start |= !adj_k;
+      if (end < 0 && adj_k && left_start) end = k;
       if (end >= 0) {
         e.b = end;
         break;
       }
-      std::int32_t next4 = -1, next8 = -1;
-      forNeighbours(cur, [&](std::int32_t j, int dir) {
-        if (label[j] != kLine) return;
-        if (dir % 2 == 0 && next4 < 0) next4 = j;
-        if (dir % 2 == 1 && next8 < 0) next8 = j;
-      });
       const std::int32_t next = next4 >= 0 ? next4 : next8;
       if (next < 0) {  // dead end (the rest was traced already): make it a node
         const int nk = int(tnodes.size());
@@ -212,7 +225,6 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       label[next] = kVisited;
       e.cells.push_back(next);
       cur = next;
-      if (!left_start && !adjacentTo(cur, k)) left_start = true;
     }
     tedges.push_back(std::move(e));
   };
@@ -243,6 +255,9 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
 
   // Edge lengths (cells), from node a's cell through the interior cells to node b's cell.
   auto step = [&](std::int32_t p, std::int32_t q) {
+    const std::int32_t d = q > p ? q - p : p - q;
+    if (d == 1 || d == w) return 1.0;
+    if (d == w + 1 || d == w - 1) return 1.4142135623730951;
     const double dx = p % w - q % w, dy = p / w - q / w;
     return std::sqrt(dx * dx + dy * dy);
   };

@@ -99,6 +99,8 @@ class GvdGraphBuilder {
 
  private:
   std::vector<std::int32_t> label_;
+  std::vector<std::uint8_t> border_;
+  int border_w_ = -1, border_h_ = -1;
 };
 
 }  // namespace gvdx

@@ -64,14 +64,15 @@ void Gvd::build(const OccupancyGrid& map) {
   geometry_ = map.geometry();
   const std::size_t n = geometry_.cellCount();
   const int w = geometry_.width(), h = geometry_.height();
-  obstacle_.assign(n, 0);
-  unknown_.assign(n, 0);
-  nearest_row_.assign(n, kNoObstacle);
-  sqdist_.assign(n, kInfiniteSqDistance);
-  feature_x_.assign(n, kNoObstacle);
-  feature_y_.assign(n, kNoObstacle);
-  candidate_.assign(n, 0);
-  gvd_.assign(n, 0);
+  // Every array is overwritten below: resize only (no clearing pass over the map).
+  obstacle_.resize(n);
+  unknown_.resize(n);
+  nearest_row_.resize(n);
+  sqdist_.resize(n);
+  feature_x_.resize(n);
+  feature_y_.resize(n);
+  candidate_.resize(n);
+  gvd_.resize(n);
   gvd_count_ = 0;
   graph_dirty_ = true;
   timings_ = {};
