@@ -54,11 +54,6 @@ int findRoot(std::vector<int>& parent, int i) {
 
 }  // namespace
 
-double GvdGraphInput::clearanceCells(std::size_t i) const {
-  if (sqdist) return std::sqrt(double(sqdist[i]));
-  return clearance_cells ? double(clearance_cells[i]) : 0.0;
-}
-
 int GvdGraph::nodeAtIndex(std::int32_t cell_index) const {
   auto it = std::lower_bound(node_lookup_.begin(), node_lookup_.end(),
                              std::pair<std::int32_t, std::int32_t>{cell_index, -1});
@@ -147,6 +142,7 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     node.rep = c;
     node.clearance = in.clearanceCells(std::size_t(c));
     bool junction = false;
+    double best_key = in.clearanceKey(std::size_t(c));
     cluster_begin.push_back(std::uint32_t(cluster_cells.size()));
     std::size_t head = cluster_cells.size();
     junction |= label[c] == kNodeCell - 1;
@@ -154,9 +150,9 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     cluster_cells.push_back(c);
     while (head < cluster_cells.size()) {
       const std::int32_t cur = cluster_cells[head++];
-      const double cl = in.clearanceCells(std::size_t(cur));
-      if (cl > node.clearance) {
-        node.clearance = cl;
+      const double key = in.clearanceKey(std::size_t(cur));
+      if (key > best_key) {
+        best_key = key;
         node.rep = cur;
       }
       forNeighbours(cur, [&](std::int32_t j, int) {
@@ -168,6 +164,7 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       });
     }
     const bool isolated = cluster_cells.size() - cluster_begin.back() == 1 && maskOf(c) == 0;
+    node.clearance = in.keyToCells(best_key);
     node.kind = junction   ? GvdNodeKind::kJunction
                 : isolated ? GvdNodeKind::kIsolated
                            : GvdNodeKind::kEndpoint;
@@ -279,19 +276,28 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     ++degree[std::size_t(e.a)];
     ++degree[std::size_t(e.b)];
   }
+  // Cells closer than the clearance are free by definition (unknown counts as obstacle), so only
+  // the annulus between clearance - 0.5 and clearance + margin is searched.
   auto nearUnknown = [&](const TopoNode& node) {
     if (!in.unknown) return false;
-    const double r = node.clearance + options.unknown_margin_cells;
-    const int ri = int(std::ceil(r));
+    const double R = node.clearance + options.unknown_margin_cells;
+    const double rin = std::max(0.0, node.clearance - 0.5);
+    const int ri = int(std::ceil(R));
     const int x = node.rep % w, y = node.rep / w;
+    auto check = [&](int yy, int xa, int xb) {
+      for (int xx = std::max(xa, 0); xx <= std::min(xb, w - 1); ++xx)
+        if (in.unknown[std::size_t(yy) * std::size_t(w) + std::size_t(xx)]) return true;
+      return false;
+    };
     for (int dy = -ri; dy <= ri; ++dy) {
       const int yy = y + dy;
       if (yy < 0 || yy >= h) continue;
-      for (int dx = -ri; dx <= ri; ++dx) {
-        const int xx = x + dx;
-        if (xx < 0 || xx >= w || dx * dx + dy * dy > r * r) continue;
-        if (in.unknown[std::size_t(yy) * std::size_t(w) + std::size_t(xx)]) return true;
-      }
+      const double o2 = R * R - double(dy) * dy;
+      if (o2 < 0) continue;
+      const int dxo = int(std::floor(std::sqrt(o2)));
+      const double i2 = rin * rin - double(dy) * dy;
+      const int dxi = i2 > 0 ? int(std::ceil(std::sqrt(i2))) - 1 : -1;
+      if (check(yy, x - dxo, x - dxi - 1) || check(yy, x + dxi + 1, x + dxo)) return true;
     }
     return false;
   };
@@ -366,28 +372,32 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     pieces = std::min<int>(pieces, int(m) + 1);
     int from = fa;
     double from_len = 0.0;
-    double minc = tnodes[std::size_t(e.a)].clearance;
     std::uint32_t cb = std::uint32_t(graph.edge_cells_.size());
     int made = 1;
+    // Bottleneck by the clearance key (squared distance when exact: no square roots per cell).
+    double minkey = in.clearanceKey(std::size_t(tnodes[std::size_t(e.a)].rep));
     for (std::size_t i = 0; i < m; ++i) {
-      const double cl = in.clearanceCells(std::size_t(e.cells[i]));
-      minc = std::min(minc, cl);
+      const double key = in.clearanceKey(std::size_t(e.cells[i]));
+      minkey = std::min(minkey, key);
       const double target = e.length * made / pieces;
       if (made < pieces && cum[i] >= target) {
+        const double cl = in.keyToCells(key);
         const int nid = addNode(e.cells[i], cl, GvdNodeKind::kSampled);
-        addEdge(from, nid, cum[i] - from_len, minc, cb, std::uint32_t(graph.edge_cells_.size()));
+        addEdge(from, nid, cum[i] - from_len, in.keyToCells(minkey), cb,
+                std::uint32_t(graph.edge_cells_.size()));
         from = nid;
         from_len = cum[i];
-        minc = cl;
+        minkey = key;
         cb = std::uint32_t(graph.edge_cells_.size());
         ++made;
         continue;
       }
       graph.edge_cells_.push_back(e.cells[i]);
     }
-    minc = std::min(minc, tnodes[std::size_t(e.b)].clearance);
+    minkey = std::min(minkey, in.clearanceKey(std::size_t(tnodes[std::size_t(e.b)].rep)));
     if (from == fb && cb == graph.edge_cells_.size()) continue;  // degenerate loop piece
-    addEdge(from, fb, e.length - from_len, minc, cb, std::uint32_t(graph.edge_cells_.size()));
+    addEdge(from, fb, e.length - from_len, in.keyToCells(minkey), cb,
+            std::uint32_t(graph.edge_cells_.size()));
   }
 
   // 7. Components, adjacency, cell lookup.

@@ -3,6 +3,7 @@
 // along its edges, each with its radius (clearance, metres); edges with length and bottleneck
 // clearance and the diagram cells they run through.
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -55,7 +56,14 @@ struct GvdGraphInput {
   const std::int32_t* sqdist = nullptr;          ///< squared clearance in cells, or
   const float* clearance_cells = nullptr;        ///< clearance in cells (one of the two)
   const std::uint8_t* unknown = nullptr;         ///< 1 = unknown cell (may be null)
-  double clearanceCells(std::size_t i) const;
+  double clearanceCells(std::size_t i) const { return keyToCells(clearanceKey(i)); }
+  /// A value monotone in the clearance (the squared distance when exact): cheap to compare.
+  double clearanceKey(std::size_t i) const {
+    if (sqdist) return double(sqdist[i]);
+    const double c = clearance_cells ? double(clearance_cells[i]) : 0.0;
+    return c * c;
+  }
+  double keyToCells(double key) const { return std::sqrt(key); }
 };
 
 class GvdGraph {
