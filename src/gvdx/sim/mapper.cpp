@@ -1,0 +1,141 @@
+#include "gvdx/sim/mapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <limits>
+
+namespace gvdx {
+namespace {
+
+int toUnits(double logodds) { return int(std::lround(logodds * 100.0)); }
+double logit(double p) { return std::log(p / (1.0 - p)); }
+
+}  // namespace
+
+void MapperOptions::visit(OptionVisitor& v) {
+  v.field("hit_logodds", hit_logodds, "log-odds added by a hit", {0.01, 10.0});
+  v.field("miss_logodds", miss_logodds, "log-odds added by a miss", {-10.0, -0.01});
+  v.field("min_logodds", min_logodds, "lower clamp", {-20.0, -0.01});
+  v.field("max_logodds", max_logodds, "upper clamp", {0.01, 20.0});
+  v.field("occupied_prob", occupied_prob, "published occupied at or above", {0.5, 0.999});
+  v.field("free_prob", free_prob, "published free at or below", {0.001, 0.5});
+}
+
+LogOddsMapper::LogOddsMapper(const GridGeometry& geometry, MapperOptions options)
+    : options_(options),
+      map_(geometry, kUnknown),
+      logodds_(geometry.cellCount(), 0),
+      stamp_(geometry.cellCount(), 0),
+      hit_(toUnits(options.hit_logodds)),
+      miss_(toUnits(options.miss_logodds)),
+      lo_(toUnits(options.min_logodds)),
+      hi_(toUnits(options.max_logodds)),
+      occ_thresh_(int(std::ceil(logit(options.occupied_prob) * 100.0 - 1e-9))),
+      free_thresh_(int(std::floor(logit(options.free_prob) * 100.0 + 1e-9))) {
+  if (lo_ >= free_thresh_ || hi_ < occ_thresh_)
+    throw std::invalid_argument("mapper clamps must lie beyond the publishing thresholds");
+  entropy_table_.resize(std::size_t(hi_ - lo_ + 1));
+  for (int l = lo_; l <= hi_; ++l) {
+    const double p = 1.0 / (1.0 + std::exp(-l / 100.0));
+    const double h = (p <= 0.0 || p >= 1.0) ? 0.0 : -(p * std::log2(p) + (1 - p) * std::log2(1 - p));
+    entropy_table_[std::size_t(l - lo_)] = std::llround(h * 1000.0);
+  }
+  entropy_millibits_ = std::int64_t(geometry.cellCount()) * entropy_table_[std::size_t(-lo_)];
+}
+
+double LogOddsMapper::probability(Cell c) const {
+  return 1.0 / (1.0 + std::exp(-logodds_[map_.geometry().index(c)] / 100.0));
+}
+
+void LogOddsMapper::update(std::size_t i, int delta) {
+  const int old_l = logodds_[i];
+  const int l = std::clamp(old_l + delta, lo_, hi_);
+  if (l == old_l) return;
+  logodds_[i] = std::int16_t(l);
+  entropy_millibits_ += entropy_table_[std::size_t(l - lo_)] - entropy_table_[std::size_t(old_l - lo_)];
+  const std::int8_t v = l >= occ_thresh_ ? kOccupied : (l <= free_thresh_ ? kFree : kUnknown);
+  if (v == map_[i]) return;
+  update_.previous.push_back(map_[i]);
+  map_[i] = v;
+  update_.changed.push_back(i);
+  update_.box.extend(map_.geometry().cellAt(i));
+  if (v == kOccupied) update_.newly_occupied.push_back(i);
+}
+
+// The cells the ray pierces before `length` (cells), each updated as a miss unless this scan
+// already updated it. The walk (Amanatides and Woo) is clipped to the map first, so the loop
+// needs no bounds checks.
+void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
+  const GridGeometry& g = map_.geometry();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.
+  double t_exit = length - 1e-3;  // stop short of the hit cell
+  if (dir.x > 0) t_exit = std::min(t_exit, (g.width() - origin.x) / dir.x);
+  if (dir.x < 0) t_exit = std::min(t_exit, -origin.x / dir.x);
+  if (dir.y > 0) t_exit = std::min(t_exit, (g.height() - origin.y) / dir.y);
+  if (dir.y < 0) t_exit = std::min(t_exit, -origin.y / dir.y);
+  int cx = int(std::floor(origin.x)), cy = int(std::floor(origin.y));
+  if (cx < 0 || cy < 0 || cx >= g.width() || cy >= g.height() || !(t_exit > 0.0)) return;
+  const long step_x = dir.x > 0 ? 1 : -1;
+  const long step_y = dir.y > 0 ? g.width() : -long(g.width());
+  const double delta_x = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
+  const double delta_y = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
+  double next_x = dir.x != 0.0 ? (dir.x > 0 ? (cx + 1 - origin.x) : (origin.x - cx)) * delta_x : kInf;
+  double next_y = dir.y != 0.0 ? (dir.y > 0 ? (cy + 1 - origin.y) : (origin.y - cy)) * delta_y : kInf;
+  long index = long(cy) * g.width() + cx;
+  double t = 0.0;
+  while (t < t_exit) {
+    const auto i = std::size_t(index);
+    if (logodds_[i] != lo_ && stamp_[i] != scan_id_) {  // saturated free: a miss changes nothing
+      stamp_[i] = scan_id_;
+      update(i, miss_);
+    }
+    if (next_x < next_y) {
+      t = next_x;
+      next_x += delta_x;
+      index += step_x;
+    } else {
+      t = next_y;
+      next_y += delta_y;
+      index += step_y;
+    }
+  }
+}
+
+const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
+  update_.box = {};
+  update_.changed.clear();
+  update_.previous.clear();
+  update_.newly_occupied.clear();
+  if (++scan_id_ == 0) {  // wrapped: forget old stamps
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    scan_id_ = 1;
+  }
+  const GridGeometry& g = map_.geometry();
+  const Point2 origin = g.toGrid(pose.position());
+  const double range_max = scan.range_max / g.resolution();
+  const std::vector<Point2>& dirs = directions_.compute(scan, pose.yaw);
+  // Hits first, then misses that skip cells already updated by this scan.
+  for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+    const double r = scan.ranges[b] / g.resolution();
+    if (!(r < range_max)) continue;
+    const Point2 d = dirs[b];
+    // Ranges arrive as float (as in sensor_msgs/LaserScan): step a little past the surface so
+    // that rounding never puts the hit in the free cell before it.
+    constexpr double kIntoSurface = 1e-3;  // cells
+    const Cell c{int(std::floor(origin.x + (r + kIntoSurface) * d.x)),
+                 int(std::floor(origin.y + (r + kIntoSurface) * d.y))};
+    if (!g.contains(c)) continue;
+    const std::size_t i = g.index(c);
+    if (stamp_[i] == scan_id_) continue;
+    stamp_[i] = scan_id_;
+    update(i, hit_);
+  }
+  for (std::size_t b = 0; b < scan.ranges.size(); ++b)
+    integrateMisses(origin, dirs[b], std::min(double(scan.ranges[b]) / g.resolution(), range_max));
+  return update_;
+}
+
+}  // namespace gvdx
