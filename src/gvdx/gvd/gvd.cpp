@@ -7,6 +7,7 @@
 #include <chrono>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -48,13 +49,16 @@ void Gvd::binarize(const OccupancyGrid& map, const CellBox& box) {
     const std::int8_t* in = map.data().data() + o;
     std::uint8_t* ob = obstacle_.data() + o;
     std::uint8_t* un = unknown_.data() + o;
+    const std::int8_t occ = std::int8_t(std::clamp(occ_min, 0, 127));
+    const std::int8_t fre = std::int8_t(std::clamp(free_max, -1, 127));
     for (int x = box.x0; x < box.x1; ++x) {
-      const int v = in[x];
-      // Exactly OccupancyThresholds::classify, without branches.
-      const bool is_occ = (v >= 0) & (v >= occ_min);
-      const bool is_free = (v >= 0) & !is_occ & (v <= free_max);
-      ob[x] = !is_free;
-      un[x] = !is_free & !is_occ;
+      const std::int8_t v = in[x];
+      // Exactly OccupancyThresholds::classify, without branches (8-bit lanes).
+      const std::uint8_t nonneg = v >= 0;
+      const std::uint8_t is_occ = nonneg & (v >= occ);
+      const std::uint8_t is_free = nonneg & (is_occ ^ 1) & (v <= fre);
+      ob[x] = is_free ^ 1;
+      un[x] = (is_free | is_occ) ^ 1;
     }
   }
 }
@@ -123,27 +127,49 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
     if (sp <= sqq && dp >= minc && box.contains({x, y})) cand[i] = 1;
     if (sqq <= sp && dq >= minc && box.contains({qx, qy})) cand[j] = 1;
   };
+  // The common case (neighbouring features adjacent) is rejected by a branch-free, vectorizable
+  // mask per row; only flagged pairs take the full test.
+  sep_mask_.resize(std::size_t(w) + 8);
+  std::uint8_t* mask = sep_mask_.data();
+  auto scanMask = [&](int xa, int xb, auto&& f) {
+    int x = xa;
+    for (; x + 8 <= xb; x += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, mask + x, 8);
+      if (!word) continue;
+      for (int k = x; k < x + 8; ++k)
+        if (mask[k]) f(k);
+    }
+    for (; x < xb; ++x)
+      if (mask[x]) f(x);
+  };
   // East pairs.
   const int ex0 = std::max(box.x0 - 1, 0), ex1 = std::min(box.x1, w - 1);
   for (int y = box.y0; y < box.y1; ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
+    const std::int32_t* rx = fx + o;
+    const std::int32_t* ry = fy + o;
     for (int x = ex0; x < ex1; ++x) {
-      const std::size_t i = o + std::size_t(x);
-      const std::int32_t dx = fx[i] - fx[i + 1], dy = fy[i] - fy[i + 1];
-      if (dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) continue;  // the common case, fast
-      pair(i, x, y, i + 1, x + 1, y);
+      const std::int32_t dx = rx[x] - rx[x + 1], dy = ry[x] - ry[x + 1];
+      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
     }
+    scanMask(ex0, ex1, [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
   }
   // North pairs.
   const int ny0 = std::max(box.y0 - 1, 0), ny1 = std::min(box.y1, h - 1);
   for (int y = ny0; y < ny1; ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
+    const std::int32_t* rx = fx + o;
+    const std::int32_t* ry = fy + o;
+    const std::int32_t* ux = fx + o + std::size_t(w);
+    const std::int32_t* uy = fy + o + std::size_t(w);
     for (int x = box.x0; x < box.x1; ++x) {
-      const std::size_t i = o + std::size_t(x), j = i + std::size_t(w);
-      const std::int32_t dx = fx[i] - fx[j], dy = fy[i] - fy[j];
-      if (dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) continue;
-      pair(i, x, y, j, x, y + 1);
+      const std::int32_t dx = rx[x] - ux[x], dy = ry[x] - uy[x];
+      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
     }
+    scanMask(box.x0, box.x1, [&](int x) {
+      pair(o + std::size_t(x), x, y, o + std::size_t(x) + std::size_t(w), x, y + 1);
+    });
   }
   if (changed) {
     for (int y = box.y0; y < box.y1; ++y) {

@@ -129,7 +129,7 @@ class Gvd {
   std::int32_t min_separation_sq_ = 4;
   RowPass row_pass_;
   std::vector<std::int32_t> row_sq_, row_fx_, row_fy_;
-  std::vector<std::uint8_t> thin_buf_, cand_old_;
+  std::vector<std::uint8_t> thin_buf_, cand_old_, sep_mask_;
 
   mutable GvdTimings timings_;
   mutable bool graph_dirty_ = true;
