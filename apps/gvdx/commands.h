@@ -13,5 +13,7 @@ using Action = std::function<int()>;
 void addEnvsCommand(CLI::App& root, Action& action);
 void addConfigCommand(CLI::App& root, Action& action);
 void addExploreCommand(CLI::App& root, Action& action);
+void addGvdCommand(CLI::App& root, Action& action);
+void addPlanCommand(CLI::App& root, Action& action);
 
 }  // namespace gvdx::cli

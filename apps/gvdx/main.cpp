@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   gvdx::cli::addExploreCommand(app, action);
   gvdx::cli::addEnvsCommand(app, action);
   gvdx::cli::addConfigCommand(app, action);
+  gvdx::cli::addGvdCommand(app, action);
+  gvdx::cli::addPlanCommand(app, action);
   // CLI11 answers `gvdx nosuch --help` with the root help and exit 0; an unknown command is
   // a usage error.
   const auto known = [&](const char* name) {

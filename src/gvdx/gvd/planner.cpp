@@ -244,6 +244,7 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
   for (std::int32_t ci = gi; ci >= 0; ci = parent[std::size_t(ci)])
     pts.push_back(g.centerOf(g.cellAt(std::size_t(ci))));
   std::reverse(pts.begin(), pts.end());
+  if (pts.size() == 1) pts.push_back(goal_pt);
   pts.front() = start;
   pts.back() = goal_pt;
   path.points = std::move(pts);
@@ -252,30 +253,47 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
   return path;
 }
 
-GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
-  GvdPath path;
+bool GvdPlanner::validate(Point2 start, Point2 goal, GvdPath& path) const {
   if (gvd_.empty()) {
     path.failure = "no path: the map is empty";
-    return path;
+    return false;
   }
   const GridGeometry& g = gvd_.geometry();
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !g.contains(start)) {
     path.failure = "no path: the start lies outside the map";
-    return path;
+    return false;
   }
   if (!std::isfinite(goal.x) || !std::isfinite(goal.y) || !g.contains(goal)) {
     path.failure = "no path: the goal lies outside the map";
-    return path;
+    return false;
   }
+  if (!traversable(g.cellOf(start))) {
+    path.failure =
+        "no path: the start is in an obstacle, unknown space or closer than the robot radius to one";
+    return false;
+  }
+  if (!traversable(g.cellOf(goal))) {
+    path.failure =
+        "no path: the goal is in an obstacle, unknown space or closer than the robot radius to one";
+    return false;
+  }
+  return true;
+}
+
+GvdPath GvdPlanner::planFreeSpace(Point2 start, Point2 goal) const {
+  GvdPath path;
+  if (!validate(start, goal, path)) return path;
+  const GridGeometry& g = gvd_.geometry();
+  path = freeSpacePath(g.cellOf(start), g.cellOf(goal), start, goal);
+  path.via_free_space = false;
+  return path;
+}
+
+GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
+  GvdPath path;
+  if (!validate(start, goal, path)) return path;
+  const GridGeometry& g = gvd_.geometry();
   const Cell s = g.cellOf(start), t = g.cellOf(goal);
-  if (!traversable(s)) {
-    path.failure = "no path: the start is in an obstacle, unknown space or closer than the robot radius to one";
-    return path;
-  }
-  if (!traversable(t)) {
-    path.failure = "no path: the goal is in an obstacle, unknown space or closer than the robot radius to one";
-    return path;
-  }
   const Attachment as = attach(s, &t);
   const Attachment ag = attach(t, nullptr);
   const GvdGraph& graph = gvd_.graph();

@@ -52,6 +52,9 @@ class GvdPlanner {
   explicit GvdPlanner(const Gvd& gvd, GvdPlannerOptions options = {});
 
   GvdPath plan(Point2 start, Point2 goal) const;
+  /// The baseline: exact 8-connected A* through traversable free space (no diagram), smoothed
+  /// like plan(). Same validity rules and failures as plan().
+  GvdPath planFreeSpace(Point2 start, Point2 goal) const;
   /// GVD path distance (metres) from `from` to every node of gvd.graph(); kUnreachable where none.
   std::vector<double> distancesToNodes(Point2 from) const;
   /// GVD path distances from `from` to each point of `to` (each connected as plan() does).
@@ -67,6 +70,7 @@ class GvdPlanner {
  private:
   struct Attachment;
   Attachment attach(Cell c, const Cell* target) const;
+  bool validate(Point2 start, Point2 goal, GvdPath& path) const;
   std::vector<double> graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
                                     const std::vector<double>* goal_cost, int* best_node) const;
   GvdPath freeSpacePath(Cell s, Cell g, Point2 start, Point2 goal) const;
