@@ -5,7 +5,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -13,6 +17,7 @@
 #include "gvdx/gvd/planner.h"
 #include "gvdx/gvd/pooling.h"
 #include "gvdx/gvd/synthetic.h"
+#include "gvdx/io/map_io.h"
 
 namespace {
 
@@ -68,10 +73,19 @@ void BM_PoolingFullBuild(benchmark::State& state) {
 BENCHMARK(BM_PoolingFullBuild)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoolingFullBuild)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(2);
 
-// Exploration replay: a robot with a 6 m (60 cell) laser walking the map, a scan every 0.3 m.
-// Each iteration is one scan; the scan itself is not timed.
+// Exploration replay: a robot with a 6 m (60 cell) laser walking the map depth first, a scan
+// every 0.3 m. Each iteration is one scan (the scan itself is not timed). phase: the percentage of
+// the walk done (untimed) before the timed scans start, so that both an early and a half-explored
+// map are measured.
 struct Sequence {
-  explicit Sequence(int size) : truth(roomMap(size)) { restart(); }
+  Sequence(int size, int phase_percent) : truth(roomMap(size)) {
+    restart();
+    const std::size_t skip = replay->scanCount() * std::size_t(phase_percent) / 100;
+    CellBox box;
+    for (std::size_t i = 0; i < skip; ++i) replay->step(&box);
+    gvd.build(replay->known());
+    (void)gvd.graph();
+  }
   void restart() {
     replay = std::make_unique<ExplorationReplay>(truth, 60, 3);
     gvd.build(replay->known());
@@ -87,9 +101,9 @@ struct Sequence {
 };
 
 void BM_IncrementalUpdate(benchmark::State& state) {
-  Sequence seq(int(state.range(0)));
+  Sequence seq(int(state.range(0)), int(state.range(2)));
   const bool with_graph = state.range(1) != 0;
-  std::size_t rebuilds = 0;
+  std::size_t rebuilds = 0, changed = 0;
   for (auto _ : state) {
     const CellBox box = seq.next();
     const auto t0 = Clock::now();
@@ -97,21 +111,24 @@ void BM_IncrementalUpdate(benchmark::State& state) {
     if (with_graph) benchmark::DoNotOptimize(seq.gvd.graph().nodeCount());
     state.SetIterationTime(seconds(t0, Clock::now()));
     rebuilds += st.full_rebuild;
+    changed += st.changed_cells;
   }
   state.counters["full_rebuilds"] = double(rebuilds);
+  state.counters["changed_cells"] = double(changed) / double(state.iterations());
 }
 BENCHMARK(BM_IncrementalUpdate)
-    ->ArgsProduct({{300, 1000}, {0, 1}})
-    ->ArgNames({"size", "graph"})
+    ->ArgsProduct({{300, 1000}, {0, 1}, {0, 50}})
+    ->ArgNames({"size", "graph", "phase"})
     ->UseManualTime()
     ->Iterations(400)
     ->Unit(benchmark::kMillisecond);
 
 // The same sequence, rebuilt from scratch after every scan.
 void BM_RebuildOnSequence(benchmark::State& state) {
-  Sequence seq(int(state.range(0)));
+  Sequence seq(int(state.range(0)), int(state.range(2)));
   const bool with_graph = state.range(1) != 0;
   Gvd fresh;
+  fresh.build(seq.replay->known());
   for (auto _ : state) {
     seq.next();
     const auto t0 = Clock::now();
@@ -121,10 +138,10 @@ void BM_RebuildOnSequence(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RebuildOnSequence)
-    ->ArgsProduct({{300, 1000}, {0, 1}})
-    ->ArgNames({"size", "graph"})
+    ->ArgsProduct({{300, 1000}, {0, 1}, {0, 50}})
+    ->ArgNames({"size", "graph", "phase"})
     ->UseManualTime()
-    ->Iterations(400)
+    ->Iterations(100)
     ->Unit(benchmark::kMillisecond);
 
 Point2 robotPosition(const Gvd& gvd) {
@@ -192,4 +209,67 @@ void BM_ExactDistanceOnly(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ExactDistanceOnly)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+}  // namespace
+
+// Real and built-in maps: /work/shared/maps/*.yaml (GVDX_SHARED_DIR) and maps/env-*.yaml.
+namespace {
+
+void BM_MapExact(benchmark::State& state, std::string path) {
+  const gvdx::LoadedMap m = gvdx::loadMap(path);
+  gvdx::Gvd gvd;
+  for (auto _ : state) {
+    gvd.build(m.grid);
+    benchmark::DoNotOptimize(gvd.graph().nodeCount());
+  }
+  state.counters["cells"] = double(m.grid.geometry().cellCount());
+  state.counters["gvd_cells"] = double(gvd.gvdCellCount());
+  state.counters["components"] = double(gvd.graph().componentCount());
+}
+
+void BM_MapPooling(benchmark::State& state, std::string path) {
+  const gvdx::LoadedMap m = gvdx::loadMap(path);
+  gvdx::PoolingGvd pooling;
+  for (auto _ : state) {
+    pooling.build(m.grid);
+    benchmark::DoNotOptimize(pooling.graph().nodeCount());
+  }
+  state.counters["components"] = double(pooling.graph().componentCount());
+}
+
+void BM_MapOneToMany(benchmark::State& state, std::string path) {
+  const gvdx::LoadedMap m = gvdx::loadMap(path);
+  gvdx::Gvd gvd;
+  gvd.build(m.grid);
+  gvdx::GvdPlanner planner(gvd);
+  const gvdx::Point2 from = robotPosition(gvd);
+  for (auto _ : state) benchmark::DoNotOptimize(planner.distancesToNodes(from).data());
+  state.counters["nodes"] = double(gvd.graph().nodeCount());
+}
+
+const int kRegistered = [] {
+  std::vector<std::string> maps;
+  namespace fs = std::filesystem;
+  // $GVDX_SHARED_DIR overrides the build-time shared folder (worktrees elsewhere).
+  const char* env = std::getenv("GVDX_SHARED_DIR");
+  const std::string shared = std::string(env ? env : GVDX_SHARED_DIR) + "/maps";
+  for (const std::string& dir : {shared, std::string(GVDX_SOURCE_DIR "/maps")}) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".yaml" && e.path().filename() != "envs.yaml")
+        maps.push_back(e.path().string());
+  }
+  std::sort(maps.begin(), maps.end());
+  for (const std::string& p : maps) {
+    const std::string name = fs::path(p).stem().string();
+    benchmark::RegisterBenchmark(("BM_MapExact/" + name).c_str(), BM_MapExact, p)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_MapPooling/" + name).c_str(), BM_MapPooling, p)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
+    benchmark::RegisterBenchmark(("BM_MapOneToMany/" + name).c_str(), BM_MapOneToMany, p)
+        ->Unit(benchmark::kMicrosecond);
+  }
+  return int(maps.size());
+}();
+
 }  // namespace

@@ -22,7 +22,7 @@ struct PlanArgs {
   std::string from, to;
   std::string planner = "gvd";
   int samples = 5000;
-  int repeat = 1;
+  int repeat = 5;
   double robot_radius = 0.18;
   std::uint64_t seed = 1;
   bool json = false;
@@ -47,11 +47,17 @@ int runPlan(const PlanArgs& a) {
   auto ms = [](Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   };
+  // The diagram (or, for the other planners, the clearance map) is built --repeat times; build_ms
+  // is the median (the first build of a process also pays for its memory).
   Gvd gvd;
-  const auto tb = Clock::now();
-  gvd.build(map);
-  if (a.planner == "gvd") (void)gvd.graph();
-  const double build_ms = ms(tb);
+  std::vector<double> builds;
+  for (int r = 0; r < a.repeat; ++r) {
+    const auto tb = Clock::now();
+    gvd.build(map);
+    if (a.planner == "gvd") (void)gvd.graph();
+    builds.push_back(ms(tb));
+  }
+  const double build_ms = median(builds);
   GvdPlannerOptions po;
   po.robot_radius_m = a.robot_radius;
   GvdPlanner planner(gvd, po);
@@ -124,7 +130,7 @@ void addPlanCommand(CLI::App& root, Action& action) {
   cmd->add_option("--planner", args->planner, "gvd (default), astar or informed-rrt")
       ->check(CLI::IsMember({"gvd", "astar", "informed-rrt"}));
   cmd->add_option("--samples", args->samples, "Informed RRT* iterations (default 5000)");
-  cmd->add_option("--repeat", args->repeat, "queries to take the median time over (default 1)");
+  cmd->add_option("--repeat", args->repeat, "builds and queries to take the median time over (default 5)");
   cmd->add_option("--robot-radius", args->robot_radius, "clearance the path keeps, m (default 0.18)");
   cmd->add_option("--seed", args->seed, "random seed for informed-rrt (default 1)");
   cmd->add_flag("--json", args->json, "print JSON");
