@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -162,7 +162,8 @@ void BM_OneToMany(benchmark::State& state) {
   std::size_t reached = 0;
   for (auto _ : state) {
     const std::vector<double> d = planner.distancesToNodes(from);
-    reached = std::size_t(std::count_if(d.begin(), d.end(), [](double v) { return std::isfinite(v); }));
+    reached =
+        std::size_t(std::count_if(d.begin(), d.end(), [](double v) { return std::isfinite(v); }));
     benchmark::DoNotOptimize(d.data());
   }
   state.counters["nodes"] = double(gvd.graph().nodeCount());

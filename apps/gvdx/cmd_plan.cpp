@@ -39,8 +39,7 @@ int runPlan(const PlanArgs& a) {
   const LoadedMap loaded = loadMap(a.map);
   const OccupancyGrid& map = loaded.grid;
   const GridGeometry& g = map.geometry();
-  if (!g.contains(start))
-    throw InputError("--from " + a.from + " lies outside the map " + a.map);
+  if (!g.contains(start)) throw InputError("--from " + a.from + " lies outside the map " + a.map);
   if (!g.contains(goal)) throw InputError("--to " + a.to + " lies outside the map " + a.map);
 
   using Clock = std::chrono::steady_clock;
@@ -62,9 +61,11 @@ int runPlan(const PlanArgs& a) {
   po.robot_radius_m = a.robot_radius;
   GvdPlanner planner(gvd, po);
   if (!planner.traversable(g.cellOf(start)))
-    throw InputError("--from " + a.from + " is in an obstacle, unknown space or within the robot radius of one");
+    throw InputError("--from " + a.from +
+                     " is in an obstacle, unknown space or within the robot radius of one");
   if (!planner.traversable(g.cellOf(goal)))
-    throw InputError("--to " + a.to + " is in an obstacle, unknown space or within the robot radius of one");
+    throw InputError("--to " + a.to +
+                     " is in an obstacle, unknown space or within the robot radius of one");
 
   std::vector<double> times;
   bool success = false;
@@ -81,7 +82,8 @@ int runPlan(const PlanArgs& a) {
       points = res.points;
       if (!success) failure = "no path found within " + std::to_string(a.samples) + " samples";
     } else {
-      const GvdPath p = a.planner == "gvd" ? planner.plan(start, goal) : planner.planFreeSpace(start, goal);
+      const GvdPath p =
+          a.planner == "gvd" ? planner.plan(start, goal) : planner.planFreeSpace(start, goal);
       times.push_back(ms(t0));
       success = p.success;
       length = p.length_m;
@@ -130,8 +132,10 @@ void addPlanCommand(CLI::App& root, Action& action) {
   cmd->add_option("--planner", args->planner, "gvd (default), astar or informed-rrt")
       ->check(CLI::IsMember({"gvd", "astar", "informed-rrt"}));
   cmd->add_option("--samples", args->samples, "Informed RRT* iterations (default 5000)");
-  cmd->add_option("--repeat", args->repeat, "builds and queries to take the median time over (default 5)");
-  cmd->add_option("--robot-radius", args->robot_radius, "clearance the path keeps, m (default 0.18)");
+  cmd->add_option("--repeat", args->repeat,
+                  "builds and queries to take the median time over (default 5)");
+  cmd->add_option("--robot-radius", args->robot_radius,
+                  "clearance the path keeps, m (default 0.18)");
   cmd->add_option("--seed", args->seed, "random seed for informed-rrt (default 1)");
   cmd->add_flag("--json", args->json, "print JSON");
   cmd->add_option("--out", args->out, "draw the path over the map (PNG)");

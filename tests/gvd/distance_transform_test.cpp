@@ -86,7 +86,8 @@ TEST(DistanceTransform, ColumnSegmentUpdateEqualsFullColumnPass) {
   nearestObstacleInColumns(o.data(), 40, 60, nr.data());
   SeededRng rng(5);
   for (int it = 0; it < 500; ++it) {
-    const int x = rng.uniform(0, 39), y0 = rng.uniform(0, 59), y1 = std::min(59, y0 + rng.uniform(0, 5));
+    const int x = rng.uniform(0, 39), y0 = rng.uniform(0, 59),
+              y1 = std::min(59, y0 + rng.uniform(0, 5));
     for (int y = y0; y <= y1; ++y) o[std::size_t(y * 40 + x)] = rng.uniform01() < 0.5;
     updateNearestObstacleInColumn(o.data(), 40, 60, x, y0, y1, nr.data(), [](int) {});
     nearestObstacleInColumns(o.data(), 40, 60, ref.data());

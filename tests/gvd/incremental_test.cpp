@@ -32,14 +32,16 @@ TEST(GvdIncremental, LongRandomEditSequencesEqualRebuild) {
       const int x = rng.uniform(0, map.width() - 1), y = rng.uniform(0, map.height() - 1);
       const int bw = kind < 7 ? rng.uniform(1, 3) : rng.uniform(4, 25);
       const int bh = kind < 7 ? rng.uniform(1, 3) : rng.uniform(4, 25);
-      const std::int8_t v = rng.uniform01() < 0.45 ? kOccupied : (rng.uniform01() < 0.7 ? kFree : kUnknown);
+      const std::int8_t v =
+          rng.uniform01() < 0.45 ? kOccupied : (rng.uniform01() < 0.7 ? kFree : kUnknown);
       for (int yy = y; yy < std::min(map.height(), y + bh); ++yy)
         for (int xx = x; xx < std::min(map.width(), x + bw); ++xx) {
           map.at({xx, yy}) = v;
           box.extend({xx, yy});
         }
       gvd.update(map, box);
-      if (it % 10 == 0 || it > 290) expectSame(gvd, map, "seed " + std::to_string(seed) + " edit " + std::to_string(it));
+      if (it % 10 == 0 || it > 290)
+        expectSame(gvd, map, "seed " + std::to_string(seed) + " edit " + std::to_string(it));
     }
   }
 }

@@ -39,7 +39,8 @@ TEST(GvdPlanner, PathsKeepClearanceAndNeverCrossObstacles) {
   SeededRng rng(3);
   int planned = 0;
   for (int it = 0; it < 400 && planned < 40; ++it) {
-    const Cell s{rng.uniform(0, 219), rng.uniform(0, 179)}, t{rng.uniform(0, 219), rng.uniform(0, 179)};
+    const Cell s{rng.uniform(0, 219), rng.uniform(0, 179)},
+        t{rng.uniform(0, 219), rng.uniform(0, 179)};
     if (!planner.traversable(s) || !planner.traversable(t)) continue;
     const GvdPath p = planner.plan(map.geometry().centerOf(s), map.geometry().centerOf(t));
     expectSafe(gvd, p, opt.robot_radius_m);

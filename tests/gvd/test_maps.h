@@ -8,7 +8,8 @@
 
 namespace gvdx::test {
 
-inline OccupancyGrid randomMap(int w, int h, double obstacle_p, double unknown_p, std::uint64_t seed) {
+inline OccupancyGrid randomMap(int w, int h, double obstacle_p, double unknown_p,
+                               std::uint64_t seed) {
   OccupancyGrid g(GridGeometry(w, h, 0.1), kFree);
   SeededRng rng(seed);
   for (std::size_t i = 0; i < g.data().size(); ++i) {

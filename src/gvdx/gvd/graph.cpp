@@ -94,8 +94,11 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
 
   if (border_w_ != w || border_h_ != h) {
     border_.assign(n, 0);
-    for (int x = 0; x < w; ++x) border_[std::size_t(x)] = border_[std::size_t(h - 1) * std::size_t(w) + std::size_t(x)] = 1;
-    for (int y = 0; y < h; ++y) border_[std::size_t(y) * std::size_t(w)] = border_[std::size_t(y) * std::size_t(w) + std::size_t(w - 1)] = 1;
+    for (int x = 0; x < w; ++x)
+      border_[std::size_t(x)] = border_[std::size_t(h - 1) * std::size_t(w) + std::size_t(x)] = 1;
+    for (int y = 0; y < h; ++y)
+      border_[std::size_t(y) * std::size_t(w)] =
+          border_[std::size_t(y) * std::size_t(w) + std::size_t(w - 1)] = 1;
     border_w_ = w;
     border_h_ = h;
   }

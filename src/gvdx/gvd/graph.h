@@ -52,10 +52,10 @@ struct GvdGraphOptions {
 /// What the graph builder reads: the diagram mask and the clearance of its cells.
 struct GvdGraphInput {
   GridGeometry geometry;
-  const std::uint8_t* gvd = nullptr;             ///< 1 = diagram cell
-  const std::int32_t* sqdist = nullptr;          ///< squared clearance in cells, or
-  const float* clearance_cells = nullptr;        ///< clearance in cells (one of the two)
-  const std::uint8_t* unknown = nullptr;         ///< 1 = unknown cell (may be null)
+  const std::uint8_t* gvd = nullptr;       ///< 1 = diagram cell
+  const std::int32_t* sqdist = nullptr;    ///< squared clearance in cells, or
+  const float* clearance_cells = nullptr;  ///< clearance in cells (one of the two)
+  const std::uint8_t* unknown = nullptr;   ///< 1 = unknown cell (may be null)
   double clearanceCells(std::size_t i) const { return keyToCells(clearanceKey(i)); }
   /// A value monotone in the clearance (the squared distance when exact): cheap to compare.
   double clearanceKey(std::size_t i) const {
@@ -77,8 +77,7 @@ class GvdGraph {
   long cycleRank() const { return long(edges_.size()) - long(nodes_.size()) + components_; }
   /// Edge indices incident to node i.
   std::span<const std::uint32_t> incident(int i) const {
-    return {adj_.data() + adj_begin_[std::size_t(i)],
-            adj_.data() + adj_begin_[std::size_t(i) + 1]};
+    return {adj_.data() + adj_begin_[std::size_t(i)], adj_.data() + adj_begin_[std::size_t(i) + 1]};
   }
   int other(const GvdEdge& e, int i) const { return e.a == i ? e.b : e.a; }
   /// Interior cells of edge e (cell indices), ordered from e.a to e.b.

@@ -1,7 +1,5 @@
 #include "gvdx/gvd/gvd.h"
 
-#include "gvdx/gvd/thinning.h"
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -12,6 +10,7 @@
 #include <string>
 
 #include "gvdx/common/error.h"
+#include "gvdx/gvd/thinning.h"
 
 namespace gvdx {
 
@@ -22,16 +21,15 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-
 constexpr int kMaxSide = 32767;  // squared distances fit 32 bits
 
 }  // namespace
 
 Gvd::Gvd(GvdOptions options) : options_(options) {
-  min_clearance_sq_ = std::int32_t(std::ceil(options_.min_clearance_cells *
-                                             options_.min_clearance_cells - 1e-9));
-  min_separation_sq_ = std::int32_t(std::ceil(options_.min_separation_cells *
-                                              options_.min_separation_cells - 1e-9));
+  min_clearance_sq_ =
+      std::int32_t(std::ceil(options_.min_clearance_cells * options_.min_clearance_cells - 1e-9));
+  min_separation_sq_ =
+      std::int32_t(std::ceil(options_.min_separation_cells * options_.min_separation_cells - 1e-9));
   options_.thinning_passes = std::clamp(options_.thinning_passes, 1, 16);
 }
 
@@ -51,7 +49,8 @@ void Gvd::binarize(const OccupancyGrid& map, const CellBox& box) {
     std::uint8_t* un = unknown_.data() + o;
     const std::int8_t occ = std::int8_t(std::clamp(occ_min, 0, 127));
     const std::int8_t fre = std::int8_t(std::clamp(free_max, -1, 127));
-    for (int x = box.x0; x < box.x1; ++x) {
+    const int x0 = box.x0, x1 = box.x1;  // locals: stores below cannot alias them
+    for (int x = x0; x < x1; ++x) {
       const std::int8_t v = in[x];
       // Exactly OccupancyThresholds::classify, without branches (8-bit lanes).
       const std::uint8_t nonneg = v >= 0;
@@ -100,7 +99,8 @@ void Gvd::build(const OccupancyGrid& map) {
 
 void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
   const int w = geometry_.width(), h = geometry_.height();
-  const std::int32_t minc = std::max<std::int32_t>(min_clearance_sq_, 1), minsep = min_separation_sq_;
+  const std::int32_t minc = std::max<std::int32_t>(min_clearance_sq_, 1),
+                     minsep = min_separation_sq_;
   const std::size_t bw = std::size_t(box.width());
   if (changed) {
     cand_old_.resize(box.area());
@@ -153,7 +153,8 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
       const std::int32_t dx = rx[x] - rx[x + 1], dy = ry[x] - ry[x + 1];
       mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
     }
-    scanMask(ex0, ex1, [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
+    scanMask(ex0, ex1,
+             [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
   }
   // North pairs.
   const int ny0 = std::max(box.y0 - 1, 0), ny1 = std::min(box.y1, h - 1);
@@ -163,7 +164,8 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
     const std::int32_t* ry = fy + o;
     const std::int32_t* ux = fx + o + std::size_t(w);
     const std::int32_t* uy = fy + o + std::size_t(w);
-    for (int x = box.x0; x < box.x1; ++x) {
+    const int x0 = box.x0, x1 = box.x1;
+    for (int x = x0; x < x1; ++x) {
       const std::int32_t dx = rx[x] - ux[x], dy = ry[x] - uy[x];
       mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
     }
@@ -197,15 +199,18 @@ void Gvd::thin(const CellBox& write_box) {
   // its west neighbour, a candidate).
   const std::uint8_t* cand = candidate_.data();
   auto candAt = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h && cand[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+    return x >= 0 && y >= 0 && x < w && y < h &&
+           cand[std::size_t(y) * std::size_t(w) + std::size_t(x)];
   };
   for (int y = buf_box.y0; y < buf_box.y1; ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
     for (int x = buf_box.x0; x + 1 < buf_box.x1; ++x) {
-      if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] || obstacle_[o + std::size_t(x) + 1])
+      if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] ||
+          obstacle_[o + std::size_t(x) + 1])
         continue;
       if (candAt(x + 2, y) && candAt(x + 1, y + 1) && candAt(x + 1, y - 1))
-        thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] = 1;
+        thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] =
+            1;
     }
   }
   thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
@@ -218,7 +223,8 @@ void Gvd::thin(const CellBox& write_box) {
   const std::uint8_t* b = thin_buf_.data();
   for (int y = write_box.y0; y < write_box.y1; ++y) {
     std::uint8_t* g = gvd_.data() + std::size_t(y) * std::size_t(w);
-    const std::uint8_t* src = b + std::size_t(y - buf_box.y0) * std::size_t(bw) - std::size_t(buf_box.x0);
+    const std::uint8_t* src =
+        b + std::size_t(y - buf_box.y0) * std::size_t(bw) - std::size_t(buf_box.x0);
     for (int x = write_box.x0; x < write_box.x1; ++x) {
       gvd_count_ = gvd_count_ + src[x] - g[x];
       g[x] = src[x];

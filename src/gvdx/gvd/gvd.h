@@ -68,10 +68,10 @@ struct GvdTimings {
 
 struct GvdUpdateStats {
   bool full_rebuild = false;
-  std::size_t changed_cells = 0;     ///< cells whose obstacle/free state changed
-  std::size_t rows_recomputed = 0;   ///< row passes re-run
-  CellBox distance_changed;          ///< cells whose distance or nearest obstacle changed
-  CellBox gvd_changed;               ///< cells whose diagram membership may have changed
+  std::size_t changed_cells = 0;    ///< cells whose obstacle/free state changed
+  std::size_t rows_recomputed = 0;  ///< row passes re-run
+  CellBox distance_changed;         ///< cells whose distance or nearest obstacle changed
+  CellBox gvd_changed;              ///< cells whose diagram membership may have changed
 };
 
 class Gvd {

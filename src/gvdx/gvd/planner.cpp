@@ -20,10 +20,10 @@ using MinHeap = std::priority_queue<HeapItem, std::vector<HeapItem>, std::greate
 struct GvdPlanner::Attachment {
   bool valid = false;
   CellBox window;
-  std::vector<float> dist;             // cells, per window cell
-  std::vector<std::int32_t> parent;    // window index, -1 at the source
+  std::vector<float> dist;                    // cells, per window cell
+  std::vector<std::int32_t> parent;           // window index, -1 at the source
   std::vector<std::pair<int, double>> nodes;  // (graph node, cost in cells)
-  double target_cost = kUnreachable;   // cells, when the target cell was reached directly
+  double target_cost = kUnreachable;          // cells, when the target cell was reached directly
   std::int32_t local(Cell c) const {
     return (c.y - window.y0) * window.width() + (c.x - window.x0);
   }
@@ -33,15 +33,16 @@ struct GvdPlanner::Attachment {
   /// Cells from the source to c (inclusive).
   std::vector<Cell> cellsTo(Cell c) const {
     std::vector<Cell> out;
-    for (std::int32_t li = local(c); li >= 0; li = parent[std::size_t(li)]) out.push_back(global(li));
+    for (std::int32_t li = local(c); li >= 0; li = parent[std::size_t(li)])
+      out.push_back(global(li));
     std::reverse(out.begin(), out.end());
     return out;
   }
 };
 
-GvdPlanner::GvdPlanner(const Gvd& gvd, GvdPlannerOptions options)
-    : gvd_(gvd), options_(options) {
-  const double r = std::max(0.0, options_.robot_radius_m) / (gvd.empty() ? 1.0 : gvd.geometry().resolution());
+GvdPlanner::GvdPlanner(const Gvd& gvd, GvdPlannerOptions options) : gvd_(gvd), options_(options) {
+  const double r =
+      std::max(0.0, options_.robot_radius_m) / (gvd.empty() ? 1.0 : gvd.geometry().resolution());
   min_sq_ = std::int64_t(std::ceil(r * r - 1e-9));
 }
 
@@ -116,7 +117,8 @@ GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
     for (int k = 0; k < 8; ++k) {
       const Cell nb{cell.x + kDx[k], cell.y + kDy[k]};
       if (!a.window.contains(nb) || !traversable(nb)) continue;
-      if (k % 2 == 1 && (!traversable({cell.x + kDx[k], cell.y}) || !traversable({cell.x, cell.y + kDy[k]})))
+      if (k % 2 == 1 &&
+          (!traversable({cell.x + kDx[k], cell.y}) || !traversable({cell.x, cell.y + kDy[k]})))
         continue;  // no corner cutting
       const double nd = d + (k % 2 ? kSqrt2 : 1.0);
       const std::int32_t nl = a.local(nb);
@@ -269,7 +271,8 @@ bool GvdPlanner::validate(Point2 start, Point2 goal, GvdPath& path) const {
   }
   if (!traversable(g.cellOf(start))) {
     path.failure =
-        "no path: the start is in an obstacle, unknown space or closer than the robot radius to one";
+        "no path: the start is in an obstacle, unknown space or closer than the robot radius to "
+        "one";
     return false;
   }
   if (!traversable(g.cellOf(goal))) {
@@ -299,11 +302,14 @@ GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
   const GvdGraph& graph = gvd_.graph();
   std::vector<double> goal_cost(graph.nodeCount(), kUnreachable);
   const double res = g.resolution();
-  for (const auto& [node, cost] : ag.nodes) goal_cost[std::size_t(node)] = std::min(goal_cost[std::size_t(node)], cost * res);
+  for (const auto& [node, cost] : ag.nodes)
+    goal_cost[std::size_t(node)] = std::min(goal_cost[std::size_t(node)], cost * res);
   std::vector<int> pred;
   int best_node = -1;
   const std::vector<double> dist = graphDijkstra(as, &pred, &goal_cost, &best_node);
-  const double graph_cost = best_node >= 0 ? dist[std::size_t(best_node)] + goal_cost[std::size_t(best_node)] : kUnreachable;
+  const double graph_cost = best_node >= 0
+                                ? dist[std::size_t(best_node)] + goal_cost[std::size_t(best_node)]
+                                : kUnreachable;
   const double direct_cost = as.target_cost * res;
   if (direct_cost <= graph_cost && std::isfinite(direct_cost)) {
     std::vector<Cell> cells = as.cellsTo(t);
@@ -346,8 +352,10 @@ GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
   }
   if (path.points.empty()) path.points.push_back(g.centerOf(s));
   path.points.front() = start;
-  if (path.points.size() == 1) path.points.push_back(goal);
-  else path.points.back() = goal;
+  if (path.points.size() == 1)
+    path.points.push_back(goal);
+  else
+    path.points.back() = goal;
   finish(path);
   return path;
 }
@@ -380,7 +388,8 @@ std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>
   return out;
 }
 
-std::vector<std::vector<double>> GvdPlanner::distanceMatrix(const std::vector<Point2>& points) const {
+std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
+    const std::vector<Point2>& points) const {
   const std::size_t m = points.size();
   std::vector<std::vector<double>> out(m, std::vector<double>(m, kUnreachable));
   if (gvd_.empty()) return out;

@@ -23,10 +23,10 @@
 namespace gvdx {
 
 struct GvdPlannerOptions {
-  double robot_radius_m = 0.18;    ///< clearance every path cell keeps (Turtlebot2, paper)
-  double connect_radius_m = 3.0;   ///< how far start/goal search free space for the diagram
-  bool smooth = true;              ///< line-of-sight shortcutting of the GVD path
-  bool free_space_fallback = true; ///< A* through free space when the diagram gives no path
+  double robot_radius_m = 0.18;     ///< clearance every path cell keeps (Turtlebot2, paper)
+  double connect_radius_m = 3.0;    ///< how far start/goal search free space for the diagram
+  bool smooth = true;               ///< line-of-sight shortcutting of the GVD path
+  bool free_space_fallback = true;  ///< A* through free space when the diagram gives no path
   void visit(OptionVisitor& v) {
     v.field("robot_radius_m", robot_radius_m, "clearance every path cell keeps (m)", kNonNegative);
     v.field("connect_radius_m", connect_radius_m,
@@ -39,10 +39,10 @@ struct GvdPlannerOptions {
 
 struct GvdPath {
   bool success = false;
-  std::string failure;           ///< why, when !success
-  std::vector<Point2> points;    ///< world metres, from start to goal
+  std::string failure;         ///< why, when !success
+  std::vector<Point2> points;  ///< world metres, from start to goal
   double length_m = 0.0;
-  bool via_free_space = false;   ///< the free-space fallback produced it
+  bool via_free_space = false;  ///< the free-space fallback produced it
 };
 
 class GvdPlanner {

@@ -31,7 +31,7 @@ int poolingDistance(const std::vector<std::uint8_t>& obstacle, int width, int he
     for (int x = 0; x < width; ++x)
       a[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)] =
           obstacle[std::size_t(y) * std::size_t(width) + std::size_t(x)] ? 0.0f
-                                                                        : -PoolingGvd::kUnreached;
+                                                                         : -PoolingGvd::kUnreached;
   int run = 0;
   for (int layer = 0; layer < layers; ++layer) {
     int changed = 0;

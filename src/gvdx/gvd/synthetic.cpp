@@ -20,7 +20,9 @@ int SeededRng::uniform(int lo, int hi) {
   return lo + int(next() % std::uint64_t(hi - lo + 1));
 }
 
-double SeededRng::uniform01() { return double(next() >> 11) * (1.0 / 9007199254740992.0); }
+double SeededRng::uniform01() {
+  return double(next() >> 11) * (1.0 / 9007199254740992.0);
+}
 
 namespace {
 
@@ -89,7 +91,8 @@ OccupancyGrid makeRoomMap(int width, int height, std::uint64_t seed, double reso
     if (rw < 24 || rh < 24) continue;
     const int items = rng.uniform(0, 2 + rw * rh / 2500);
     for (int i = 0; i < items; ++i) {
-      const int bw = rng.uniform(2, std::min(10, rw / 4)), bh = rng.uniform(2, std::min(10, rh / 4));
+      const int bw = rng.uniform(2, std::min(10, rw / 4)),
+                bh = rng.uniform(2, std::min(10, rh / 4));
       const int x = rng.uniform(r.x0 + 8, r.x1 - 8 - bw), y = rng.uniform(r.y0 + 8, r.y1 - 8 - bh);
       fillRect(g, x, y, x + bw, y + bh, kOccupied);
     }
@@ -112,8 +115,8 @@ ExplorationReplay::ExplorationReplay(const OccupancyGrid& truth, int scan_radius
     if (!obst[i] && (obst[best] || sq[i] > sq[best])) best = i;
   if (obst[best]) return;
   auto ok = [&](Cell c) {
-    return c.x >= 0 && c.y >= 0 && c.x < w && c.y < h &&
-           !obst[truth.geometry().index(c)] && sq[truth.geometry().index(c)] >= min_sq;
+    return c.x >= 0 && c.y >= 0 && c.x < w && c.y < h && !obst[truth.geometry().index(c)] &&
+           sq[truth.geometry().index(c)] >= min_sq;
   };
   auto segmentOk = [&](Cell a, Cell b) {
     const int n = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
