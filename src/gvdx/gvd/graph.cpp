@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <span>
 
 namespace gvdx {
 
@@ -39,7 +40,7 @@ struct TopoNode {
 
 struct TopoEdge {
   int a = 0, b = 0;
-  std::vector<std::int32_t> cells;
+  std::uint32_t begin = 0, end = 0;  // interior cells in the flat array tcells
   double length = 0.0;  // cells
   bool removed = false;
 };
@@ -177,11 +178,17 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
 
   // 4. Trace the lines between nodes.
   std::vector<TopoEdge> tedges;
+  std::vector<std::int32_t> tcells;  // all traced line cells, edge after edge
+  tcells.reserve(cells.size());
+  auto cellsOf = [&](const TopoEdge& e) {
+    return std::span<const std::int32_t>(tcells.data() + e.begin, tcells.data() + e.end);
+  };
   auto trace = [&](int k, std::int32_t first) {
     TopoEdge e;
     e.a = k;
     label[first] = kVisited;
-    e.cells.push_back(first);
+    e.begin = std::uint32_t(tcells.size());
+    tcells.push_back(first);
     std::int32_t cur = first;
     bool left_start = false;  // the line has been away from node k (so it may end there)
     for (;;) {
@@ -218,15 +225,16 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
         node.kind = GvdNodeKind::kEndpoint;
         tnodes.push_back(node);
         label[cur] = nk;
-        e.cells.pop_back();
+        tcells.pop_back();
         e.b = nk;
         break;
       }
       label[next] = kVisited;
-      e.cells.push_back(next);
+      tcells.push_back(next);
       cur = next;
     }
-    tedges.push_back(std::move(e));
+    e.end = std::uint32_t(tcells.size());
+    tedges.push_back(e);
   };
   const int clusters = int(tnodes.size());
   for (int k = 0; k < clusters; ++k) {
@@ -264,12 +272,12 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   for (TopoEdge& e : tedges) {
     std::int32_t prev = tnodes[std::size_t(e.a)].rep;
     double len = 0.0;
-    for (std::int32_t c : e.cells) {
+    for (std::int32_t c : cellsOf(e)) {
       len += step(prev, c);
       prev = c;
     }
     e.length = len + step(prev, tnodes[std::size_t(e.b)].rep);
-    if (e.a == e.b && e.cells.size() < 6) e.removed = true;  // not a real loop
+    if (e.a == e.b && e.end - e.begin < 6) e.removed = true;  // not a real loop
   }
 
   // 5. Spur pruning: never a branch that ends near unknown space.
@@ -361,14 +369,15 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       if (std::find(short_pairs.begin(), short_pairs.end(), key) != short_pairs.end()) continue;
       short_pairs.push_back(key);
     }
-    const std::size_t m = e.cells.size();
+    const std::span<const std::int32_t> ecells = cellsOf(e);
+    const std::size_t m = ecells.size();
     cum.assign(m, 0.0);
     std::int32_t prev = tnodes[std::size_t(e.a)].rep;
     double acc = 0.0;
     for (std::size_t i = 0; i < m; ++i) {
-      acc += step(prev, e.cells[i]);
+      acc += step(prev, ecells[i]);
       cum[i] = acc;
-      prev = e.cells[i];
+      prev = ecells[i];
     }
     int pieces = std::max(1, int(std::ceil(e.length / spacing_cells - 1e-9)));
     if (e.a == e.b) pieces = std::max(pieces, 3);
@@ -380,12 +389,12 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     // Bottleneck by the clearance key (squared distance when exact: no square roots per cell).
     double minkey = in.clearanceKey(std::size_t(tnodes[std::size_t(e.a)].rep));
     for (std::size_t i = 0; i < m; ++i) {
-      const double key = in.clearanceKey(std::size_t(e.cells[i]));
+      const double key = in.clearanceKey(std::size_t(ecells[i]));
       minkey = std::min(minkey, key);
       const double target = e.length * made / pieces;
       if (made < pieces && cum[i] >= target) {
         const double cl = in.keyToCells(key);
-        const int nid = addNode(e.cells[i], cl, GvdNodeKind::kSampled);
+        const int nid = addNode(ecells[i], cl, GvdNodeKind::kSampled);
         addEdge(from, nid, cum[i] - from_len, in.keyToCells(minkey), cb,
                 std::uint32_t(graph.edge_cells_.size()));
         from = nid;
@@ -395,7 +404,7 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
         ++made;
         continue;
       }
-      graph.edge_cells_.push_back(e.cells[i]);
+      graph.edge_cells_.push_back(ecells[i]);
     }
     minkey = std::min(minkey, in.clearanceKey(std::size_t(tnodes[std::size_t(e.b)].rep)));
     if (from == fb && cb == graph.edge_cells_.size()) continue;  // degenerate loop piece
