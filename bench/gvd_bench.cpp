@@ -274,3 +274,19 @@ const int kRegistered = [] {
 }();
 
 }  // namespace
+
+namespace {
+// The graph alone, from a built diagram.
+void BM_GraphOnly(benchmark::State& state) {
+  gvdx::Gvd gvd;
+  gvd.build(roomMap(int(state.range(0))));
+  gvdx::GvdGraphBuilder builder;
+  gvdx::GvdGraphInput in;
+  in.geometry = gvd.geometry();
+  in.gvd = gvd.gvdMask().data();
+  in.sqdist = gvd.sqDistances().data();
+  in.unknown = gvd.unknownMask().data();
+  for (auto _ : state) benchmark::DoNotOptimize(builder.build(in, gvd.options().graph).nodeCount());
+}
+BENCHMARK(BM_GraphOnly)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+}  // namespace

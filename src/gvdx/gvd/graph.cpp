@@ -41,7 +41,7 @@ struct TopoNode {
 struct TopoEdge {
   int a = 0, b = 0;
   std::uint32_t begin = 0, end = 0;  // interior cells in the flat array tcells
-  double length = 0.0;  // cells
+  double length = 0.0;               // cells
   bool removed = false;
 };
 
@@ -54,6 +54,21 @@ int findRoot(std::vector<int>& parent, int i) {
 }
 
 }  // namespace
+
+struct GvdGraphBuilder::Workspace {
+  std::vector<std::int32_t> cells, cluster_cells, tcells;
+  std::vector<std::uint32_t> cluster_begin, fill;
+  std::vector<TopoNode> tnodes;
+  std::vector<TopoEdge> tedges;
+  std::vector<int> degree, final_id, parent, comp_of_root;
+  std::vector<double> cum;
+  std::vector<std::pair<int, int>> short_pairs;
+};
+
+GvdGraphBuilder::GvdGraphBuilder() : ws_(std::make_unique<Workspace>()) {}
+GvdGraphBuilder::~GvdGraphBuilder() = default;
+GvdGraphBuilder::GvdGraphBuilder(GvdGraphBuilder&&) noexcept = default;
+GvdGraphBuilder& GvdGraphBuilder::operator=(GvdGraphBuilder&&) noexcept = default;
 
 int GvdGraph::nodeAtIndex(std::int32_t cell_index) const {
   auto it = std::lower_bound(node_lookup_.begin(), node_lookup_.end(),
@@ -68,8 +83,18 @@ std::vector<int> GvdGraph::nodesIn(const CellBox& box) const {
   return out;
 }
 
-GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& options) {
-  GvdGraph graph;
+GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& options,
+                                GvdGraph recycle) {
+  GvdGraph graph = std::move(recycle);
+  graph.nodes_.clear();
+  graph.edges_.clear();
+  graph.edge_cells_.clear();
+  graph.adj_begin_.clear();
+  graph.adj_.clear();
+  graph.node_lookup_.clear();
+  graph.components_ = 0;
+  if (!ws_) ws_ = std::make_unique<Workspace>();
+  Workspace& ws = *ws_;
   const int w = in.geometry.width(), h = in.geometry.height();
   const std::size_t n = in.geometry.cellCount();
   if (n == 0 || !in.gvd) return graph;
@@ -78,15 +103,19 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   std::int32_t* label = label_.data();
 
   // 1. The diagram cells (word-at-a-time scan: the diagram is sparse).
-  std::vector<std::int32_t> cells;
+  std::vector<std::int32_t>& cells = ws.cells;
+  cells.clear();
   {
     std::size_t i = 0;
     for (; i + 8 <= n; i += 8) {
       std::uint64_t word;
       std::memcpy(&word, gvd + i, 8);
-      if (!word) continue;
-      for (std::size_t k = 0; k < 8; ++k)
-        if (gvd[i + k]) cells.push_back(std::int32_t(i + k));
+      word &= 0x0101010101010101ull * 0xFFu;  // any non-zero byte
+      while (word) {  // bytes are 0/1: each set byte has exactly its low bit set
+        const int byte = __builtin_ctzll(word) >> 3;
+        cells.push_back(std::int32_t(i + std::size_t(byte)));
+        word &= ~(0xFFull << (8 * byte));
+      }
     }
     for (; i < n; ++i)
       if (gvd[i]) cells.push_back(std::int32_t(i));
@@ -136,9 +165,12 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   }
 
   // 3. Adjacent node cells form one node.
-  std::vector<TopoNode> tnodes;
-  std::vector<std::int32_t> cluster_cells;
-  std::vector<std::uint32_t> cluster_begin;
+  std::vector<TopoNode>& tnodes = ws.tnodes;
+  tnodes.clear();
+  std::vector<std::int32_t>& cluster_cells = ws.cluster_cells;
+  cluster_cells.clear();
+  std::vector<std::uint32_t>& cluster_begin = ws.cluster_begin;
+  cluster_begin.clear();
   for (std::int32_t c : cells) {
     if (label[c] > kNodeCell) continue;  // line cell or already clustered
     const int k = int(tnodes.size());
@@ -177,8 +209,10 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   cluster_begin.push_back(std::uint32_t(cluster_cells.size()));
 
   // 4. Trace the lines between nodes.
-  std::vector<TopoEdge> tedges;
-  std::vector<std::int32_t> tcells;  // all traced line cells, edge after edge
+  std::vector<TopoEdge>& tedges = ws.tedges;
+  tedges.clear();
+  std::vector<std::int32_t>& tcells = ws.tcells;  // all traced line cells, edge after edge
+  tcells.clear();
   tcells.reserve(cells.size());
   auto cellsOf = [&](const TopoEdge& e) {
     return std::span<const std::int32_t>(tcells.data() + e.begin, tcells.data() + e.end);
@@ -281,7 +315,8 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   }
 
   // 5. Spur pruning: never a branch that ends near unknown space.
-  std::vector<int> degree(tnodes.size(), 0);
+  std::vector<int>& degree = ws.degree;
+  degree.assign(tnodes.size(), 0);
   for (const TopoEdge& e : tedges) {
     if (e.removed) continue;
     ++degree[std::size_t(e.a)];
@@ -333,7 +368,8 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   // 6. Final nodes: kept topological nodes, then nodes sampled along the edges.
   const GridGeometry& geo = in.geometry;
   const double res = geo.resolution();
-  std::vector<int> final_id(tnodes.size(), -1);
+  std::vector<int>& final_id = ws.final_id;
+  final_id.assign(tnodes.size(), -1);
   auto addNode = [&](std::int32_t cell, double clearance_cells, GvdNodeKind kind) {
     GvdNode node;
     node.cell = geo.cellAt(std::size_t(cell));
@@ -348,8 +384,9 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     final_id[k] = addNode(tnodes[k].rep, tnodes[k].clearance, tnodes[k].kind);
   }
   const double spacing_cells = std::max(1.0, options.node_spacing_m / res);
-  std::vector<double> cum;
-  std::vector<std::pair<int, int>> short_pairs;  // parallel-edge artefacts
+  std::vector<double>& cum = ws.cum;
+  std::vector<std::pair<int, int>>& short_pairs = ws.short_pairs;  // parallel-edge artefacts
+  short_pairs.clear();
   auto addEdge = [&](int a, int b, double len, double minc, std::uint32_t cb, std::uint32_t ce) {
     GvdEdge e;
     e.a = a;
@@ -414,13 +451,15 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
 
   // 7. Components, adjacency, cell lookup.
   const std::size_t nn = graph.nodes_.size();
-  std::vector<int> parent(nn);
+  std::vector<int>& parent = ws.parent;
+  parent.resize(nn);
   std::iota(parent.begin(), parent.end(), 0);
   for (const GvdEdge& e : graph.edges_) {
     const int ra = findRoot(parent, e.a), rb = findRoot(parent, e.b);
     if (ra != rb) parent[std::size_t(ra)] = rb;
   }
-  std::vector<int> comp_of_root(nn, -1);
+  std::vector<int>& comp_of_root = ws.comp_of_root;
+  comp_of_root.assign(nn, -1);
   int comps = 0;
   for (std::size_t i = 0; i < nn; ++i) {
     const int r = findRoot(parent, int(i));
@@ -435,7 +474,8 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   }
   for (std::size_t i = 0; i < nn; ++i) graph.adj_begin_[i + 1] += graph.adj_begin_[i];
   graph.adj_.resize(graph.adj_begin_[nn]);
-  std::vector<std::uint32_t> fill(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
+  std::vector<std::uint32_t>& fill = ws.fill;
+  fill.assign(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
   for (std::size_t ei = 0; ei < graph.edges_.size(); ++ei) {
     const GvdEdge& e = graph.edges_[ei];
     graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);

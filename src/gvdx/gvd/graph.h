@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -102,9 +103,17 @@ class GvdGraph {
 /// Builds graphs; keeps its work arrays between builds (one per engine, not thread-safe).
 class GvdGraphBuilder {
  public:
-  GvdGraph build(const GvdGraphInput& in, const GvdGraphOptions& options);
+  GvdGraphBuilder();
+  ~GvdGraphBuilder();
+  GvdGraphBuilder(GvdGraphBuilder&&) noexcept;
+  GvdGraphBuilder& operator=(GvdGraphBuilder&&) noexcept;
+  /// `recycle`: a graph whose memory may be reused (pass the previous graph to avoid
+  /// allocating, and page-faulting, fresh arrays on every build).
+  GvdGraph build(const GvdGraphInput& in, const GvdGraphOptions& options, GvdGraph recycle = {});
 
  private:
+  struct Workspace;
+  std::unique_ptr<Workspace> ws_;
   std::vector<std::int32_t> label_;
   std::vector<std::uint8_t> border_;
   int border_w_ = -1, border_h_ = -1;

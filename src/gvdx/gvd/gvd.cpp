@@ -350,7 +350,7 @@ const GvdGraph& Gvd::graph() const {
     in.gvd = gvd_.data();
     in.sqdist = sqdist_.data();
     in.unknown = unknown_.data();
-    graph_ = graph_builder_.build(in, options_.graph);
+    graph_ = graph_builder_.build(in, options_.graph, std::move(graph_));
     graph_dirty_ = false;
     timings_.graph_ms = msSince(t0);
   }

@@ -154,7 +154,7 @@ const GvdGraph& PoolingGvd::graph() const {
     in.gvd = gvd_.data();
     in.clearance_cells = distance_.data();
     in.unknown = unknown_.data();
-    graph_ = builder_.build(in, options_.graph);
+    graph_ = builder_.build(in, options_.graph, std::move(graph_));
     graph_dirty_ = false;
     graph_ms_ = msSince(t0);
   }
