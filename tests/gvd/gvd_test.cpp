@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gvdx/common/error.h"
 #include "test_maps.h"
 
 namespace gvdx {
@@ -167,6 +168,40 @@ TEST(Gvd, BadInputGivesEmptyResults) {
   gvd.build(line);
   (void)gvd.graph();
   EXPECT_EQ(gvd.update(line, CellBox{-5, -5, 100, 100}).full_rebuild, true);
+}
+
+TEST(Gvd, UpdateToleratesBoxesOutsideTheMapAndUnbuiltEngines) {
+  Gvd fresh;
+  EXPECT_EQ(fresh.graph().nodeCount(), 0u);  // never built: empty, no crash
+  OccupancyGrid map = makeRoomMap(80, 60, 4);
+  EXPECT_TRUE(fresh.update(map, CellBox{0, 0, 1, 1}).full_rebuild);           // first call builds
+  EXPECT_FALSE(fresh.update(map, CellBox{-50, -50, -10, -10}).full_rebuild);  // outside: nothing
+  EXPECT_FALSE(fresh.update(map, CellBox{10, 10, 5, 5}).full_rebuild);        // empty box
+  map.at({40, 30}) = kOccupied;
+  fresh.update(map, CellBox{-100, 25, 45, 35});  // partly outside
+  Gvd ref;
+  ref.build(map);
+  EXPECT_EQ(fresh.gvdMask(), ref.gvdMask());
+  EXPECT_EQ(fresh.sqDistances(), ref.sqDistances());
+}
+
+TEST(Gvd, MinClearanceOneCellRepresentsTwoCellPassages) {
+  OccupancyGrid map = test::room(101, 41);
+  test::rect(map, 50, 0, 52, 41, kOccupied);
+  test::rect(map, 50, 20, 52, 22, kFree);  // 2 cells wide
+  Gvd strict;
+  strict.build(map);
+  EXPECT_GE(strict.graph().componentCount(), 2);
+  GvdOptions o;
+  o.min_clearance_cells = 1.0;
+  Gvd loose(o);
+  loose.build(map);
+  EXPECT_EQ(loose.graph().componentCount(), 1);
+}
+
+TEST(Gvd, MapsTooLargeForThirtyTwoBitDistancesAreRejected) {
+  Gvd gvd;
+  EXPECT_THROW(gvd.build(OccupancyGrid(GridGeometry(40000, 1, 0.1), kFree)), InputError);
 }
 
 }  // namespace
