@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -22,7 +23,6 @@
 namespace {
 
 using namespace gvdx;
-using Clock = std::chrono::steady_clock;
 
 constexpr std::uint64_t kSeed = 42;
 
@@ -33,9 +33,17 @@ const OccupancyGrid& roomMap(int size) {
   return it->second;
 }
 
-double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
+// Manual timings use this thread's CPU time: on a shared, overloaded host the wall clock mostly
+// measures the run queue. (Google Benchmark's own CPU column is the process CPU time.)
+struct CpuTime {
+  double s = 0.0;
+};
+CpuTime cpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return {double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec)};
 }
+double seconds(CpuTime a, CpuTime b) { return b.s - a.s; }
 
 // Exact full build: distance + Voronoi + graph.
 void BM_ExactFullBuild(benchmark::State& state) {
@@ -106,10 +114,10 @@ void BM_IncrementalUpdate(benchmark::State& state) {
   std::size_t rebuilds = 0, changed = 0;
   for (auto _ : state) {
     const CellBox box = seq.next();
-    const auto t0 = Clock::now();
+    const CpuTime t0 = cpuNow();
     const GvdUpdateStats st = seq.gvd.update(seq.replay->known(), box);
     if (with_graph) benchmark::DoNotOptimize(seq.gvd.graph().nodeCount());
-    state.SetIterationTime(seconds(t0, Clock::now()));
+    state.SetIterationTime(seconds(t0, cpuNow()));
     rebuilds += st.full_rebuild;
     changed += st.changed_cells;
   }
@@ -131,10 +139,10 @@ void BM_RebuildOnSequence(benchmark::State& state) {
   fresh.build(seq.replay->known());
   for (auto _ : state) {
     seq.next();
-    const auto t0 = Clock::now();
+    const CpuTime t0 = cpuNow();
     fresh.build(seq.replay->known());
     if (with_graph) benchmark::DoNotOptimize(fresh.graph().nodeCount());
-    state.SetIterationTime(seconds(t0, Clock::now()));
+    state.SetIterationTime(seconds(t0, cpuNow()));
   }
 }
 BENCHMARK(BM_RebuildOnSequence)

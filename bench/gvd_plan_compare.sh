@@ -22,8 +22,8 @@ echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for p in "${pairs[@]}"; do
   read -r map from to <<<"$p"
   [ -f "$map" ] || continue
-  g=$("$GVDX" plan --map "$map" --from "$from" --to "$to" --planner gvd --repeat 5 --json)
-  a=$("$GVDX" plan --map "$map" --from "$from" --to "$to" --planner astar --repeat 3 --json)
+  g=$("$GVDX" plan --map "$map" --from "$from" --to "$to" --planner gvd --repeat 5 --json || true)
+  a=$("$GVDX" plan --map "$map" --from "$from" --to "$to" --planner astar --repeat 3 --json || true)
   r2=$("$GVDX" plan --map "$map" --from "$from" --to "$to" --planner informed-rrt --samples 2000 --repeat 3 --json || true)
   r5=$("$GVDX" plan --map "$map" --from "$from" --to "$to" --planner informed-rrt --samples 5000 --repeat 3 --json || true)
   gl=$(echo "$g" | field length_m); gt=$(echo "$g" | field time_ms); gb=$(echo "$g" | field build_ms)

@@ -45,6 +45,9 @@ TEST(GvdPlanner, PathsKeepClearanceAndNeverCrossObstacles) {
     const GvdPath p = planner.plan(map.geometry().centerOf(s), map.geometry().centerOf(t));
     expectSafe(gvd, p, opt.robot_radius_m);
     EXPECT_FALSE(p.via_free_space);  // the room map is connected through wide doors
+    const GvdPath a = planner.planFreeSpace(p.points.front(), p.points.back());
+    expectSafe(gvd, a, opt.robot_radius_m);
+    EXPECT_LE(a.length_m, p.length_m * 1.25 + 0.3);
     EXPECT_GE(p.length_m + 1e-9, distance(p.points.front(), p.points.back()));
     ++planned;
   }

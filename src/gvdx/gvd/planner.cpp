@@ -203,7 +203,7 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
   GvdPath path;
   const GridGeometry& g = gvd_.geometry();
   const std::size_t n = g.cellCount();
-  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<std::int32_t> parent(n, -1);
   MinHeap heap;
   auto h = [&](Cell c) {
@@ -219,7 +219,7 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
     heap.pop();
     const Cell c = g.cellAt(std::size_t(ci));
     const double d = dist[std::size_t(ci)];
-    if (f > d + h(c) + 1e-6) continue;
+    if (f > d + h(c) + 1e-9) continue;  // stale entry
     if (ci == gi) {
       found = true;
       break;
@@ -231,8 +231,8 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
         continue;
       const double nd = d + (k % 2 ? kSqrt2 : 1.0);
       const std::size_t ni = g.index(nb);
-      if (nd < dist[ni] - 1e-6) {
-        dist[ni] = float(nd);
+      if (nd < dist[ni] - 1e-9) {
+        dist[ni] = nd;
         parent[ni] = ci;
         heap.push({nd + h(nb), std::int32_t(ni)});
       }
