@@ -33,8 +33,11 @@ for p in "${pairs[@]}"; do
   python3 - "$map" "$gl" "$gt" "$gb" "$al" "$at" "$r2l" "$r2t" "$r5l" "$r5t" <<'PY'
 import sys, os
 m, gl, gt, gb, al, at, r2l, r2t, r5l, r5t = sys.argv[1:]
-f = lambda s: float(s) if s else float('nan')
+f = lambda s: float(s) if s and float(s) > 0 else float('nan')  # 0 length: no path found
 gl, gt, gb, al, at, r2l, r2t, r5l, r5t = map(f, (gl, gt, gb, al, at, r2l, r2t, r5l, r5t))
-print(f"| {os.path.basename(m)[:-5]} | {gl:.2f} | {gt:.3f} | {gb:.2f} | {al:.2f} | {at:.1f} | {r2l:.2f} | {r2t:.0f} | {r5l:.2f} | {r5t:.0f} | {r5t/(gb+gt):.0f}x | {gl/r5l:.3f} |")
+n = lambda v, fmt: "no path" if v != v else format(v, fmt)
+ratio = r5t / (gb + gt) if gb == gb and gt == gt else float('nan')
+print(f"| {os.path.basename(m)[:-5]} | {n(gl, '.2f')} | {gt:.3f} | {gb:.2f} | {n(al, '.2f')} | {at:.1f} "
+      f"| {n(r2l, '.2f')} | {r2t:.0f} | {n(r5l, '.2f')} | {r5t:.0f} | {ratio:.0f}x | {n(gl / r5l, '.3f')} |")
 PY
 done

@@ -67,8 +67,9 @@ int runPlan(const PlanArgs& a) {
     throw InputError("--to " + a.to +
                      " is in an obstacle, unknown space or within the robot radius of one");
 
-  std::vector<double> times;
-  bool success = false;
+  // success: every query found a path; length: the median over the queries that did.
+  std::vector<double> times, lengths;
+  bool success = true;
   double length = 0.0;
   std::vector<Point2> points;
   std::string failure;
@@ -77,20 +78,27 @@ int runPlan(const PlanArgs& a) {
     if (a.planner == "informed-rrt") {
       const RrtResult res = planInformedRrt(planner, g, start, goal, a.samples, a.seed);
       times.push_back(ms(t0));
-      success = res.success;
-      length = res.length_m;
-      points = res.points;
-      if (!success) failure = "no path found within " + std::to_string(a.samples) + " samples";
+      success = success && res.success;
+      if (res.success) {
+        lengths.push_back(res.length_m);
+        points = res.points;
+      } else {
+        failure = "no path found within " + std::to_string(a.samples) + " samples";
+      }
     } else {
       const GvdPath p =
           a.planner == "gvd" ? planner.plan(start, goal) : planner.planFreeSpace(start, goal);
       times.push_back(ms(t0));
-      success = p.success;
-      length = p.length_m;
-      points = p.points;
-      failure = p.failure;
+      success = success && p.success;
+      if (p.success) {
+        lengths.push_back(p.length_m);
+        points = p.points;
+      } else {
+        failure = p.failure;
+      }
     }
   }
+  length = median(lengths);
   if (!a.out.empty()) {
     MapCanvas canvas(map, pictureScale(g));
     if (a.planner == "gvd") drawGvd(canvas, g, gvd.gvdMask(), gvd.graph());
