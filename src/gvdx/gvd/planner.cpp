@@ -188,9 +188,13 @@ void GvdPlanner::finish(GvdPath& path) const {
       const std::size_t n = pts.size();
       while (i + 1 < n) {
         std::size_t j = i + 1;
-        // Farthest visible point ahead (bounded look-ahead keeps this linear in practice).
-        for (std::size_t k = i + 2; k < n && k <= i + 400; ++k)
-          if (segmentClear(pts[i], pts[k])) j = k;
+        // Farthest visible point ahead, searched from the far end (bounded look-ahead): a
+        // blocked segment stops at its first blocked cell, so this is cheap in practice.
+        for (std::size_t k = std::min(n - 1, i + 400); k >= i + 2; --k)
+          if (segmentClear(pts[i], pts[k])) {
+            j = k;
+            break;
+          }
         out.push_back(pts[j]);
         i = j;
       }
