@@ -15,5 +15,6 @@ void addConfigCommand(CLI::App& root, Action& action);
 void addExploreCommand(CLI::App& root, Action& action);
 void addGvdCommand(CLI::App& root, Action& action);
 void addPlanCommand(CLI::App& root, Action& action);
+void addSoakCommand(CLI::App& root, Action& action);
 
 }  // namespace gvdx::cli
