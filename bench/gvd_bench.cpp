@@ -43,7 +43,9 @@ CpuTime cpuNow() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return {double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec)};
 }
-double seconds(CpuTime a, CpuTime b) { return b.s - a.s; }
+double seconds(CpuTime a, CpuTime b) {
+  return b.s - a.s;
+}
 
 // Exact full build: distance + Voronoi + graph.
 void BM_ExactFullBuild(benchmark::State& state) {
