@@ -28,6 +28,9 @@ void RrtOptions::visit(OptionVisitor& v) {
           {1.0, 1e6});
   v.field("reassign_period_s", reassign_period_s,
           "revisit the assignment this often while driving [s] (0: on arrival only)", kNonNegative);
+  v.field("switch_margin", switch_margin,
+          "while driving, revenue another point needs over the assigned one to take over",
+          kNonNegative);
   v.field("finish_grace_s", finish_grace_s,
           "finished when no assignable point is left this long after the map last grew [s]",
           kNonNegative);
@@ -329,7 +332,7 @@ Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler)
     Cell goal;
     double revenue;
   };
-  std::optional<Candidate> best, retry;
+  std::optional<Candidate> best, retry, current;
   if (fresh) {
     ScopedStage stage(profiler, "assignment");
     standing_.compute(map, footprint_, robot);
@@ -352,7 +355,13 @@ Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler)
       const double revenue = options_.info_multiplier * gain - cost;
       auto& slot = blacklisted ? retry : best;
       if (!slot || revenue > slot->revenue) slot = Candidate{p, *goal, revenue};
+      // The assigned point as this pass's clustering placed it (its nearest centre).
+      if (busy_ && !blacklisted && distance(p, *assigned_) <= options_.bandwidth_m &&
+          (!current || distance(p, *assigned_) < distance(current->point, *assigned_)))
+        current = Candidate{p, *goal, revenue};
     }
+    if (best && current && best->revenue < current->revenue + options_.switch_margin)
+      best = current;
     // Blacklisted goals not yet given up for good are retried only when nothing else is left
     // (as the classic frontier explorers do).
     if (!best) best = retry;

@@ -37,7 +37,10 @@ struct RrtOptions {
   double hysteresis_radius_m = 3.0;  ///< assigner.py's hysteresis_radius
   double hysteresis_gain = 2.0;      ///< assigner.py's hysteresis_gain
   double reassign_period_s = 0.5;    ///< assigner.py's delay_after_assignement (0: on arrival only)
-  double finish_grace_s = 10.0;      ///< finished: no assignable point this long after the map grew
+  /// While driving, another point must beat the assigned one's revenue by this much to take
+  /// over (gvdx's guard against goal ping-pong; 0: the original's plain maximum).
+  double switch_margin = 1.0;
+  double finish_grace_s = 10.0;  ///< finished: no assignable point this long after the map grew
   double goal_search_radius_m = 1.0;  ///< how far from a point its standing goal may be
   double blacklist_radius_m = 0.5;
   int blacklist_strikes = 3;
