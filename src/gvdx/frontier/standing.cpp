@@ -3,6 +3,7 @@
 #include <deque>
 
 #include "gvdx/grid/distance_transform.h"
+#include "gvdx/grid/traversability.h"
 
 namespace gvdx {
 namespace {
@@ -12,25 +13,25 @@ constexpr Cell kNeighbours8[8] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
 
 }  // namespace
 
+// Standing cells are free cells at least the inflation radius from anything not free (unknown
+// cells may hide a wall), reachable from the robot's cell moving as the planner does
+// (gvdx/grid/traversability.h): a goal the explorer finds here is one the planner can reach.
 void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m) {
   const GridGeometry& g = map.geometry();
   geometry_ = g;
-  std::vector<std::uint8_t> occupied(g.cellCount());
-  for (std::size_t i = 0; i < occupied.size(); ++i) occupied[i] = map.isOccupied(g.cellAt(i));
-  const auto d2 = squaredDistanceTransform(g, occupied);
-  const double need = footprint.inflation_m / g.resolution();
-  const float need2 = float(need * need);
-  std::vector<std::uint8_t> safe(g.cellCount());
-  for (std::size_t i = 0; i < d2.size(); ++i) safe[i] = d2[i] >= need2 && map.isFree(g.cellAt(i));
-
-  // Keep the safe cells the robot can reach from its cell.
   standing_.assign(g.cellCount(), 0);
   const Cell robot = g.cellOf(robot_m);
   if (!g.contains(robot)) return;
-  const double escape = 2.0 * need;
-  auto pass = [&](Cell c) {
-    return safe[g.index(c)] || c == robot ||
-           (map.isFree(c) && double(squaredNorm(c - robot)) <= escape * escape);
+  std::vector<std::uint8_t> occupied(g.cellCount()), not_free(g.cellCount());
+  for (std::size_t i = 0; i < occupied.size(); ++i) {
+    occupied[i] = map.isOccupied(g.cellAt(i));
+    not_free[i] = !map.isFree(g.cellAt(i));
+  }
+  const auto d2 = squaredDistanceTransform(g, occupied);
+  const auto d2_not_free = squaredDistanceTransform(g, not_free);
+  const Traversability rule(g, footprint.radius_m, footprint.inflation_m, robot);
+  auto passable = [&](Cell c) {
+    return g.contains(c) && (c == robot || map.isFree(c)) && rule.passable(c, d2[g.index(c)]);
   };
   std::vector<std::uint8_t> seen(g.cellCount(), 0);
   std::deque<Cell> queue{robot};
@@ -38,10 +39,12 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   while (!queue.empty()) {
     const Cell c = queue.front();
     queue.pop_front();
-    standing_[g.index(c)] = safe[g.index(c)];
-    for (Cell d : kNeighbours8) {
-      const Cell n = c + d;
-      if (!g.contains(n) || seen[g.index(n)] || !pass(n)) continue;
+    const std::size_t i = g.index(c);
+    standing_[i] = map.isFree(c) && !rule.inflated(d2_not_free[i]);
+    for (int k = 0; k < 8; ++k) {
+      const Cell n = c + kNeighbours8[k];
+      if (!passable(n) || seen[g.index(n)]) continue;
+      if (k >= 4 && (!passable({n.x, c.y}) || !passable({c.x, n.y}))) continue;  // no corner cut
       seen[g.index(n)] = 1;
       queue.push_back(n);
     }

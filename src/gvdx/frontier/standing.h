@@ -1,7 +1,8 @@
 #pragma once
-// Where the robot can stand: known free cells with clearance >= the footprint's inflation radius
-// that it can reach from its own cell through such cells. Every explorer snaps its goals to these
-// cells, so that no goal lies inside or beside a wall or in a pocket the robot cannot enter.
+// Where the robot can stand: known free cells at least the footprint's inflation radius from
+// occupied and unknown cells, that it can reach from its own cell moving as the planner does.
+// Every explorer snaps its goals to these cells, so that no goal lies inside or beside a wall or
+// in a pocket the robot cannot enter.
 
 #include <cstdint>
 #include <optional>
@@ -20,9 +21,8 @@ struct Footprint {
 
 class StandingMap {
  public:
-  /// Recomputes the standing cells of map for a robot at robot_m. Near a wall the robot's own
-  /// cell may lack the clearance, so free cells within one inflation diameter of it let the
-  /// robot out too.
+  /// Recomputes the standing cells of map for a robot at robot_m (see traversability.h for how
+  /// a robot already inside the inflation gets out).
   void compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m);
 
   bool standing(Cell c) const { return geometry_.contains(c) && standing_[geometry_.index(c)]; }
