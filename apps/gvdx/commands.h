@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 void addEnvsCommand(CLI::App& root, Action& action);
 void addConfigCommand(CLI::App& root, Action& action);
 void addExploreCommand(CLI::App& root, Action& action);
+void addBenchCommand(CLI::App& root, Action& action);
 
 }  // namespace gvdx::cli

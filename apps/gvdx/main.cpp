@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   gvdx::cli::Action action;
   gvdx::cli::addExploreCommand(app, action);
+  gvdx::cli::addBenchCommand(app, action);
   gvdx::cli::addEnvsCommand(app, action);
   gvdx::cli::addConfigCommand(app, action);
   // CLI11 answers `gvdx nosuch --help` with the root help and exit 0; an unknown command is

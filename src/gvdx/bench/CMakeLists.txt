@@ -1,1 +1,3 @@
-target_sources(gvdx_io PRIVATE exploration_run.cpp)
+find_package(Threads REQUIRED)
+target_sources(gvdx_io PRIVATE exploration_run.cpp benchmark.cpp bench_report.cpp reference_tour.cpp)
+target_link_libraries(gvdx_io PUBLIC Threads::Threads)

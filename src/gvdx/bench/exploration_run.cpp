@@ -1,6 +1,8 @@
 #include "gvdx/bench/exploration_run.h"
 
+#include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "gvdx/common/error.h"
 #include "gvdx/io/config.h"
@@ -32,7 +34,23 @@ MapChoice chooseMap(const std::string& env, const std::string& map_file) {
 
 ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig config,
                                   const std::function<void(double)>& progress) {
-  MapChoice map = chooseMap(request.env, request.map_file);
+  return runExplorationOn(chooseMap(request.env, request.map_file), request, std::move(config),
+                          progress);
+}
+
+std::string trajectoryCsv(const RunResult& result) {
+  std::string out = "x,y,yaw\n";
+  char line[96];
+  for (const Pose2& p : result.trajectory) {
+    std::snprintf(line, sizeof line, "%.3f,%.3f,%.4f\n", p.x, p.y, p.yaw);
+    out += line;
+  }
+  return out;
+}
+
+ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationRequest& request,
+                                    RunConfig config,
+                                    const std::function<void(double)>& progress) {
   RunSpec spec{request.method, request.start.value_or(map.default_start), request.seed,
                request.deterministic};
   Simulation sim(map.grid, config, spec);
@@ -45,9 +63,13 @@ ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig c
     std::filesystem::create_directories(request.out_dir, ec);
     if (ec) throw InputError(request.out_dir + ": cannot create the output folder: " + ec.message());
     const std::string dir = request.out_dir + "/";
-    writeTextFile(dir + "result.json", out.record.dump(2) + "\n");
     writeTextFile(dir + "curves.csv", curvesCsv(out.result));
+    writeTextFile(dir + "trajectory.csv", trajectoryCsv(out.result));
     writeRunPicture(dir + "trajectory.png", sim.mapper().map(), out.result, sim.explorer().picture());
+    // Last and atomic: a result.json on disk means the whole run's outputs are there.
+    writeTextFile(dir + "result.json.tmp", out.record.dump(2) + "\n");
+    std::filesystem::rename(dir + "result.json.tmp", dir + "result.json", ec);
+    if (ec) throw std::runtime_error(dir + "result.json: cannot write the file: " + ec.message());
   }
   return out;
 }

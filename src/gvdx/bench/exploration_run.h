@@ -39,7 +39,19 @@ struct ExplorationOutcome {
   nlohmann::json record;  ///< result.json
 };
 
+/// Chooses the map by request.env / request.map_file, then runs as below.
 ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig config,
                                   const std::function<void(double)>& progress = {});
+
+/// One run on a map already loaded (the bench loads each map once and shares it read-only
+/// between threads). request.env and request.map_file are ignored. With request.out_dir set it
+/// writes curves.csv, trajectory.csv (x,y,yaw), trajectory.png and, last and atomically (write
+/// then rename), result.json: a result.json on disk always belongs to a complete run.
+ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationRequest& request,
+                                    RunConfig config,
+                                    const std::function<void(double)>& progress = {});
+
+/// x,y,yaw: one row per trajectory sample.
+std::string trajectoryCsv(const RunResult& result);
 
 }  // namespace gvdx

@@ -1,0 +1,156 @@
+// gvdx bench: environments x methods x trials in parallel, with runs.csv, summary.json,
+// table.md, figures and one result.json per run (docs/bench.md). A thin front end over
+// gvdx/bench/benchmark.h and bench_report.h.
+
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "gvdx/bench/bench_report.h"
+#include "gvdx/bench/benchmark.h"
+#include "gvdx/common/error.h"
+
+#ifndef GVDX_GIT_REVISION
+#define GVDX_GIT_REVISION "unknown"
+#endif
+
+namespace gvdx::cli {
+namespace {
+
+struct BenchArgs {
+  std::string envs, maps, methods, out = "gvdx-bench", results_md;
+  int trials = 5, jobs = 0;
+  bool jobs_given = false;
+  std::uint64_t seed = 1;
+  bool deterministic = false, fresh = false, no_reference = false, quiet = false;
+  ConfigArgs config;
+};
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  if (text.empty()) return out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+std::string duration(double s) {
+  char buf[32];
+  const int t = int(s + 0.5);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%dh%02dm", t / 3600, t / 60 % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dm%02ds", t / 60, t % 60);
+  return buf;
+}
+
+std::string commandLine(const BenchArgs& a) {
+  std::string c = "gvdx bench";
+  if (!a.maps.empty()) c += " --maps " + a.maps;
+  if (!a.envs.empty()) c += " --envs " + a.envs;
+  if (!a.methods.empty()) c += " --methods " + a.methods;
+  c += " --trials " + std::to_string(a.trials);
+  if (a.jobs_given) c += " --jobs " + std::to_string(a.jobs);
+  c += " --seed " + std::to_string(a.seed);
+  if (a.deterministic) c += " --deterministic";
+  if (!a.config.config_file.empty()) c += " --config " + a.config.config_file;
+  for (const auto& s : a.config.settings) c += " --set " + s;
+  if (a.no_reference) c += " --no-reference";
+  c += " --out " + a.out;
+  return c;
+}
+
+double peakRssMb() {
+  rusage u{};
+  if (::getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
+  return double(u.ru_maxrss) / 1024.0;  // kilobytes on Linux
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& root, Action& action) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "bench", "benchmark: environments x methods x trials, with tables and figures");
+  cmd->add_option("--envs", args->envs, "built-in environments: all or NAME,... (default all)");
+  cmd->add_option("--maps", args->maps, "run every *.yaml map of this folder instead");
+  cmd->add_option("--methods", args->methods,
+                  "methods NAME,... (default: gvd,rrt,nearest,greedy,mexplore, those registered)");
+  cmd->add_option("--trials", args->trials, "trials per map and method (seeded starts, seeds)");
+  cmd->add_option("--jobs", args->jobs, "parallel runs (default: the number of cores)");
+  cmd->add_option("--out", args->out, "output folder (default gvdx-bench)");
+  cmd->add_option("--seed", args->seed, "base seed: trial k runs with seed + k");
+  cmd->add_flag("--deterministic", args->deterministic,
+                "charge no compute time to simulated time: reruns give identical rows");
+  args->config.add(*cmd);
+  cmd->add_flag("--fresh", args->fresh, "rerun everything, even runs already in --out");
+  cmd->add_flag("--no-reference", args->no_reference, "skip the full-knowledge reference tours");
+  cmd->add_option("--results-md", args->results_md,
+                  "also write this results page (docs/results.md) with its figures");
+  cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
+  cmd->callback([args, cmd, &action] {
+    args->jobs_given = cmd->count("--jobs") > 0;
+    action = [args] {
+      if (args->jobs_given && args->jobs < 1)
+        throw InputError("--jobs " + std::to_string(args->jobs) + ": must be at least 1");
+      BenchOptions o;
+      o.envs = splitList(args->envs);
+      o.maps_dir = args->maps;
+      if (!args->maps.empty() && args->maps.find_first_not_of(' ') == std::string::npos)
+        throw InputError("--maps: an empty folder name");
+      o.methods = splitList(args->methods);
+      o.trials = args->trials;
+      o.jobs = args->jobs_given ? args->jobs : 0;
+      o.seed = args->seed;
+      o.deterministic = args->deterministic;
+      o.out_dir = args->out;
+      if (o.out_dir.empty()) throw InputError("--out: an empty folder name");
+      o.resume = !args->fresh;
+      o.reference_tour = !args->no_reference;
+      o.gvdx_version = GVDX_VERSION;
+      o.git_revision = GVDX_GIT_REVISION;
+      o.command_line = commandLine(*args);
+      Benchmark bench(o, args->config.load());
+      const bool show = !args->quiet && stderrIsTerminal();
+      auto progress = [&](const BenchProgress& p) {
+        if (!show) return;
+        const int pct = p.total ? 100 * p.done / p.total : 100;
+        std::string last;
+        if (p.last) last = p.last->map + " " + p.last->method + " #" + std::to_string(p.last->trial);
+        std::fprintf(stderr, "\r  [%d/%d] %3d%%  %s elapsed  ETA %s  %-32s", p.done, p.total, pct,
+                     duration(p.elapsed_s).c_str(), duration(p.eta_s).c_str(), last.c_str());
+        std::fflush(stderr);
+      };
+      BenchResults results = bench.run(progress);
+      if (show) std::fprintf(stderr, "\r%100s\r", "");
+      nlohmann::json extra = {{"peak_rss_mb", peakRssMb()}};
+      writeBenchReports(results, extra);
+      if (!args->results_md.empty()) writeResultsMarkdown(results, args->results_md, extra);
+      const int errors = results.errors();
+      if (!args->quiet) {
+        int resumed = 0;
+        for (const auto& r : results.runs) resumed += r.resumed;
+        std::printf("%zu runs (%d resumed, %d errors) in %.1f s, peak memory %.0f MB\n",
+                    results.runs.size(), resumed, errors, results.wall_s, peakRssMb());
+        std::printf("  outputs in %s/: runs.csv summary.json table.md bench.log figures/ runs/\n",
+                    o.out_dir.c_str());
+        if (!args->results_md.empty()) std::printf("  results page %s\n", args->results_md.c_str());
+      }
+      for (const auto& r : results.runs)
+        if (!r.ok())
+          std::fprintf(stderr, "gvdx: %s %s trial %d failed: %s\n", r.map.c_str(),
+                       r.method.c_str(), r.trial, r.error.c_str());
+      return errors ? 1 : 0;
+    };
+  });
+}
+
+}  // namespace gvdx::cli

@@ -1,0 +1,720 @@
+#include "gvdx/bench/bench_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "gvdx/common/error.h"
+#include "gvdx/io/run_record.h"
+#include "gvdx/viz/chart.h"
+#include "gvdx/viz/image.h"
+#include "gvdx/viz/png.h"
+#include "gvdx/viz/svg.h"
+
+namespace gvdx {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string csvQuote(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::string optionalCell(const std::optional<double>& v) {
+  return v ? fmt("%.3f", *v) : std::string();
+}
+
+nlohmann::json optionalJson(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// The paper lists the baselines first and its own method last.
+std::vector<std::string> tableMethodOrder(const std::vector<std::string>& methods) {
+  std::vector<std::string> out;
+  for (const auto& m : methods)
+    if (m != "gvd") out.push_back(m);
+  if (std::find(methods.begin(), methods.end(), "gvd") != methods.end()) out.push_back("gvd");
+  return out;
+}
+
+bool isRealWorld(const BenchMap& m) { return m.env && (*m.env == "env-a" || *m.env == "env-b"); }
+
+std::string sizeText(const BenchMap& m) {
+  auto one = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", std::round(v * 10.0) / 10.0);
+    return std::string(buf);
+  };
+  return one(m.width_m) + "m x " + one(m.height_m) + "m";
+}
+
+const char* methodTitle(const std::string& m) {
+  if (m == "gvd") return "gvd (ours)";
+  if (m == "rrt") return "rrt (Multi-RRT)";
+  return m.c_str();
+}
+
+std::string pctText(const std::optional<double>& p) {
+  return p ? fmt("%.2f%%", *p) : std::string("-");
+}
+
+// A markdown table: rows of maps, one column a method; cell(map, method) gives the text.
+template <class Cell>
+std::string methodTable(const BenchResults& r, const std::vector<const BenchMap*>& maps,
+                        const std::vector<std::string>& methods, Cell cell) {
+  std::string out = "| Map | Size |";
+  for (const auto& m : methods) out += std::string(" ") + methodTitle(m) + " |";
+  out += "\n|---|---|";
+  for (std::size_t i = 0; i < methods.size(); ++i) out += "---|";
+  out += "\n";
+  for (const BenchMap* map : maps) {
+    out += "| " + map->name + " | " + sizeText(*map) + " |";
+    for (const auto& m : methods) {
+      out += ' ';  // appends, not " " + string: g++ 12 -Wrestrict false positive
+      out += cell(*map, m);
+      out += " |";
+    }
+    out += "\n";
+  }
+  (void)r;
+  return out;
+}
+
+struct TableSet {
+  std::string title;
+  std::vector<const BenchMap*> maps;
+};
+
+std::vector<TableSet> tableSets(const BenchResults& r) {
+  TableSet sim{"Table I: simulated environments", {}}, real{"Table II: real-world stand-ins", {}};
+  for (const BenchMap& m : r.maps) (isRealWorld(m) ? real : sim).maps.push_back(&m);
+  if (!r.options.maps_dir.empty()) sim.title = "Maps of " + r.options.maps_dir;
+  std::vector<TableSet> out;
+  if (!sim.maps.empty()) out.push_back(sim);
+  if (!real.maps.empty()) out.push_back(real);
+  return out;
+}
+
+std::string tablesMarkdown(const BenchResults& r, const char* heading) {
+  const std::vector<std::string> methods = tableMethodOrder(r.methods);
+  const bool have_gvd = std::find(methods.begin(), methods.end(), "gvd") != methods.end();
+  std::map<std::pair<std::string, std::string>, BenchCellStats> stats;
+  for (const BenchMap& m : r.maps)
+    for (const auto& method : methods) stats[{m.name, method}] = cellStats(r, m.name, method);
+  auto get = [&](const BenchMap& m, const std::string& method) -> const BenchCellStats& {
+    return stats.at({m.name, method});
+  };
+  auto meanCell = [&](bool time) {
+    return [&, time](const BenchMap& map, const std::string& method) -> std::string {
+      const BenchCellStats& s = get(map, method);
+      if (s.ok() == 0) return "-";
+      const double v = time ? s.time_mean : s.path_mean, sd = time ? s.time_std : s.path_std;
+      std::string text = fmt("%.2f", v) + " ± " + fmt("%.2f", sd);
+      if (method == "gvd") return "**" + text + "**";
+      if (have_gvd && get(map, "gvd").ok() > 0)
+        text += " (" + pctText(improvementPct(v, time ? get(map, "gvd").time_mean
+                                                       : get(map, "gvd").path_mean)) + ")";
+      return text;
+    };
+  };
+  std::string out;
+  for (const TableSet& set : tableSets(r)) {
+    out += std::string(heading) + " " + set.title + "\n\n";
+    out += "Time cost (s): mean ± std over the runs that did not error";
+    if (have_gvd) out += "; in parentheses the paper's improvement of gvd, (method - gvd) / method";
+    out += ".\n\n" + methodTable(r, set.maps, methods, meanCell(true)) + "\n";
+    out += "Path cost (m): mean ± std";
+    if (have_gvd) out += " (improvement of gvd)";
+    out += ".\n\n" + methodTable(r, set.maps, methods, meanCell(false)) + "\n";
+    out += "Path cost / full-knowledge reference tour (docs/bench.md): the reference is a lower "
+           "bound no explorer should expect to beat.\n\n";
+    out += "| Map | Reference tour (m) | Viewpoints | Covers |";
+    for (const auto& m : methods) out += std::string(" ") + methodTitle(m) + " |";
+    out += "\n|---|---|---|---|";
+    for (std::size_t i = 0; i < methods.size(); ++i) out += "---|";
+    out += "\n";
+    for (const BenchMap* map : set.maps) {
+      if (map->reference) {
+        out += "| " + map->name + " | " + fmt("%.2f", map->reference->length_m) + " | " +
+               std::to_string(map->reference->viewpoints.size()) + " | " +
+               fmt("%.3f", map->reference->covered) + " |";
+      } else {
+        out += "| " + map->name + " | - | - | - |";
+      }
+      for (const auto& m : methods) {
+        const BenchCellStats& s = get(*map, m);
+        out += ' ';
+        out += map->reference && s.ok() > 0 && map->reference->length_m > 0
+                   ? fmt("%.2f", s.path_mean / map->reference->length_m)
+                   : std::string("-");
+        out += " |";
+      }
+      out += "\n";
+    }
+    out += "\nMean final coverage.\n\n";
+    out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
+      const BenchCellStats& s = get(map, m);
+      return s.ok() ? fmt("%.3f", s.coverage_mean) : std::string("-");
+    });
+    out += "\nT90 / T99 (s): mean over the runs that reached 90 % / 99 % coverage (how many in "
+           "brackets when not all).\n\n";
+    out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
+      const BenchCellStats& s = get(map, m);
+      if (s.ok() == 0) return std::string("-");
+      auto one = [&](const std::optional<double>& v, int n) {
+        std::string t = v ? fmt("%.1f", *v) : std::string("-");
+        if (n != s.ok()) t += " [" + std::to_string(n) + "/" + std::to_string(s.ok()) + "]";
+        return t;
+      };
+      return one(s.t90_mean, s.t90_reached) + " / " + one(s.t99_mean, s.t99_reached);
+    });
+    out += "\nFailures: runs that did not finish (timeout, stuck) or errored, of all runs.\n\n";
+    out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
+      const BenchCellStats& s = get(map, m);
+      std::string t = std::to_string(s.failures()) + "/" + std::to_string(s.runs);
+      if (s.errors) t += " (" + std::to_string(s.errors) + " errors)";
+      return t;
+    });
+    out += "\n";
+  }
+  return out;
+}
+
+std::string headerMarkdown(const nlohmann::json& h) {
+  std::string out;
+  for (const char* key : {"gvdx_version", "git_revision", "compiler", "host", "date_utc", "command",
+                          "seed", "trials", "jobs", "deterministic", "config_hash", "wall_s",
+                          "peak_rss_mb"})
+    if (h.contains(key)) out += "- " + std::string(key) + ": `" + h[key].dump() + "`\n";
+  if (h.contains("seed_rule")) out += "- seeds: " + h["seed_rule"].get<std::string>() + "\n";
+  return out;
+}
+
+// ---------- figures ----------
+
+const BenchRun* firstOkRun(const BenchResults& r, const std::string& map,
+                           const std::string& method) {
+  for (const BenchRun& run : r.runs)
+    if (run.map == map && run.method == method && run.ok() && !run.trajectory.empty())
+      return &run;
+  return nullptr;
+}
+
+Rgb methodColor(const BenchResults& r, const std::string& method) {
+  const auto it = std::find(r.methods.begin(), r.methods.end(), method);
+  return colors::palette(std::size_t(it - r.methods.begin()));
+}
+
+// Occupied and unknown ground-truth cells as rectangles (runs of a row merged with identical
+// runs of the rows below), so that an SVG map stays small.
+struct CellRect {
+  int x0, x1, y0, y1;  ///< image rows (top = 0), half-open
+  bool occupied;
+};
+
+std::vector<CellRect> mapRects(const OccupancyGrid& grid) {
+  std::vector<CellRect> done;
+  std::map<std::tuple<int, int, bool>, CellRect> open;
+  const int w = grid.width(), h = grid.height();
+  for (int row = 0; row < h; ++row) {
+    const int y = h - 1 - row;  // image row 0 is the grid's top row
+    std::map<std::tuple<int, int, bool>, CellRect> next;
+    int x = 0;
+    while (x < w) {
+      const std::int8_t v = grid.at({x, y});
+      const bool free = v >= 0 && grid.isFree({x, y});
+      if (free) {
+        ++x;
+        continue;
+      }
+      const bool occ = v >= 0;
+      int e = x + 1;
+      while (e < w) {
+        const std::int8_t u = grid.at({e, y});
+        if ((u >= 0 && grid.isFree({e, y})) || (u >= 0) != occ) break;
+        ++e;
+      }
+      const auto key = std::make_tuple(x, e, occ);
+      auto it = open.find(key);
+      if (it != open.end()) {
+        CellRect rc = it->second;
+        rc.y1 = row + 1;
+        next[key] = rc;
+        open.erase(it);
+      } else {
+        next[key] = {x, e, row, row + 1, occ};
+      }
+      x = e;
+    }
+    for (auto& [k, rc] : open) done.push_back(rc);
+    open = std::move(next);
+  }
+  for (auto& [k, rc] : open) done.push_back(rc);
+  return done;
+}
+
+struct Panel {
+  std::string title;
+  std::vector<Point2> path;  ///< world metres
+  std::vector<Point2> markers;
+  Rgb color;
+  std::optional<Pose2> start;
+};
+
+void writeTrajectoryFigure(const BenchMap& map, const std::vector<Panel>& panels,
+                           const std::string& stem) {
+  const OccupancyGrid& grid = map.choice.grid;
+  const int longest = std::max(grid.width(), grid.height());
+  const int scale = std::clamp(320 / std::max(longest, 1), 1, 6);
+  const int pw = grid.width() * scale, ph = grid.height() * scale;
+  const int gap = 12, title_h = 18;
+  const int w = gap + int(panels.size()) * (pw + gap), h = title_h + ph + gap + 4;
+
+  Image img(w, h, colors::kWhite);
+  SvgDocument svg(w, h);
+  const std::vector<CellRect> rects = mapRects(grid);
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const Panel& p = panels[k];
+    const int ox = gap + int(k) * (pw + gap), oy = title_h;
+    MapCanvas canvas(grid, scale);
+    if (!p.path.empty()) canvas.polyline(p.path, p.color, 2.0);
+    for (Point2 m : p.markers) canvas.marker(m, 2.5, p.color);
+    if (p.start) canvas.pose(*p.start, 4.0, colors::kBlack);
+    for (int y = 0; y < ph; ++y)
+      for (int x = 0; x < pw; ++x) img.set(ox + x, oy + y, canvas.image().at(x, y));
+    img.text(ox, 5, p.title, colors::kBlack);
+
+    SvgStyle frame;
+    frame.stroke = "#999999";
+    frame.fill = "white";
+    svg.rect(ox, oy, pw, ph, frame);
+    for (const CellRect& rc : rects) {
+      SvgStyle s;
+      s.stroke = "none";
+      s.fill = rc.occupied ? "black" : svgColor(colors::kUnknown);
+      svg.rect(ox + rc.x0 * scale, oy + rc.y0 * scale, (rc.x1 - rc.x0) * scale,
+               (rc.y1 - rc.y0) * scale, s);
+    }
+    auto px = [&](Point2 world) {
+      const Point2 q = canvas.toPixel(world);
+      return Point2{q.x + ox, q.y + oy};
+    };
+    std::vector<Point2> line;
+    for (Point2 q : p.path) line.push_back(px(q));
+    SvgStyle s;
+    s.stroke = svgColor(p.color);
+    s.stroke_width = 1.5;
+    svg.polyline(line, s);
+    for (Point2 m : p.markers) {
+      SvgStyle ms;
+      ms.stroke = "none";
+      ms.fill = svgColor(p.color);
+      svg.circle(px(m), 2.5, ms);
+    }
+    if (p.start) {
+      SvgStyle ss;
+      ss.stroke = "none";
+      ss.fill = "black";
+      svg.circle(px(p.start->position()), 4.0, ss);
+    }
+    svg.text({double(ox), 13.0}, p.title, 12);
+  }
+  writePng(img, stem + ".png");
+  svg.write(stem + ".svg");
+}
+
+void writeChart(const std::vector<ChartSeries>& series, const ChartOptions& o,
+                const std::string& stem) {
+  writePng(lineChartImage(series, o), stem + ".png");
+  writeTextFile(stem + ".svg", lineChartSvg(series, o));
+}
+
+void writeBars(const BarChartData& data, const ChartOptions& o, const std::string& stem) {
+  writePng(barChartImage(data, o), stem + ".png");
+  writeTextFile(stem + ".svg", barChartSvg(data, o));
+}
+
+// The paper's Tables I and II (method -> env -> {time s, path m}).
+struct PaperRow {
+  const char* env;
+  double rrt_t, nearest_t, greedy_t, gvd_t, rrt_p, nearest_p, greedy_p, gvd_p;
+};
+constexpr PaperRow kPaper[] = {
+    {"env-1", 236.48, 224.01, 304.35, 195.11, 72.56, 71.26, 107.82, 70.25},
+    {"env-2", 156.56, 167.32, 151.48, 142.13, 50.14, 49.75, 52.27, 51.13},
+    {"env-3", 199.33, 217.27, 253.69, 154.30, 54.64, 67.05, 81.36, 56.31},
+    {"env-4", 323.19, 296.19, 385.77, 224.17, 96.62, 88.09, 123.98, 74.24},
+    {"env-5", 457.13, 496.29, 635.57, 388.29, 152.57, 161.38, 227.56, 142.83},
+    {"env-6", 1474.73, 1483.37, 1983.21, 1284.26, 536.65, 513.76, 774.50, 451.91},
+    {"env-a", 459, 506, 319.33, 211.33, 33.24, 35.41, 34.17, 31.52},
+    {"env-b", 581.33, 714, 637.67, 503, 188.39, 185.36, 176.48, 101.96},
+};
+
+std::optional<double> paperValue(const std::string& env, const std::string& method, bool time) {
+  for (const PaperRow& p : kPaper) {
+    if (env != p.env) continue;
+    if (method == "rrt") return time ? p.rrt_t : p.rrt_p;
+    if (method == "nearest") return time ? p.nearest_t : p.nearest_p;
+    if (method == "greedy") return time ? p.greedy_t : p.greedy_p;
+    if (method == "gvd") return time ? p.gvd_t : p.gvd_p;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string runsCsv(const BenchResults& results) {
+  std::string out = std::string(kRunsCsvHeader) + "\n";
+  for (const BenchRun& r : results.runs) {
+    std::string start;
+    if (r.start) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%.3f %.3f %.4f", r.start->x, r.start->y, r.start->yaw);
+      start = buf;
+    }
+    out += csvQuote(r.map) + "," + csvQuote(r.method) + "," + std::to_string(r.trial) + "," +
+           std::to_string(r.seed) + "," + start + "," + r.termination + ",";
+    if (r.ok()) {
+      out += fmt("%.3f", r.time_s) + "," + fmt("%.3f", r.path_m) + "," + fmt("%.5f", r.coverage) +
+             "," + optionalCell(r.t90_s) + "," + optionalCell(r.t95_s) + "," +
+             optionalCell(r.t99_s) + "," + std::to_string(r.decisions) + "," +
+             std::to_string(r.goals_failed) + "," + std::to_string(r.collisions) + "," +
+             fmt("%.3f", r.wall_s) + ",";
+    } else {
+      out += ",,,,,,,,,,";
+    }
+    out += csvQuote(r.error) + "\n";
+  }
+  return out;
+}
+
+BenchCellStats cellStats(const BenchResults& results, const std::string& map,
+                         const std::string& method) {
+  BenchCellStats s;
+  std::vector<double> times, paths;
+  double cov = 0, t90 = 0, t95 = 0, t99 = 0;
+  for (const BenchRun& r : results.runs) {
+    if (r.map != map || r.method != method) continue;
+    ++s.runs;
+    if (!r.ok()) {
+      ++s.errors;
+      continue;
+    }
+    s.finished += r.termination == "finished";
+    times.push_back(r.time_s);
+    paths.push_back(r.path_m);
+    cov += r.coverage;
+    if (r.t90_s) t90 += *r.t90_s, ++s.t90_reached;
+    if (r.t95_s) t95 += *r.t95_s, ++s.t95_reached;
+    if (r.t99_s) t99 += *r.t99_s, ++s.t99_reached;
+  }
+  auto meanStd = [](const std::vector<double>& v, double& mean, double& sd) {
+    mean = sd = 0.0;
+    if (v.empty()) return;
+    for (double x : v) mean += x;
+    mean /= double(v.size());
+    if (v.size() < 2) return;
+    for (double x : v) sd += (x - mean) * (x - mean);
+    sd = std::sqrt(sd / double(v.size() - 1));
+  };
+  meanStd(times, s.time_mean, s.time_std);
+  meanStd(paths, s.path_mean, s.path_std);
+  if (s.ok()) s.coverage_mean = cov / s.ok();
+  if (s.t90_reached) s.t90_mean = t90 / s.t90_reached;
+  if (s.t95_reached) s.t95_mean = t95 / s.t95_reached;
+  if (s.t99_reached) s.t99_mean = t99 / s.t99_reached;
+  return s;
+}
+
+std::optional<double> improvementPct(double method_value, double gvd_value) {
+  if (!(method_value > 0.0) || !std::isfinite(gvd_value)) return std::nullopt;
+  return (method_value - gvd_value) / method_value * 100.0;
+}
+
+nlohmann::json benchSummaryJson(const BenchResults& r) {
+  nlohmann::json j;
+  j["schema"] = "gvdx.bench/1";
+  j["header"] = r.header;
+  j["header"]["wall_s"] = r.wall_s;
+  j["runs_total"] = r.runs.size();
+  j["errors"] = r.errors();
+  nlohmann::json refs = nlohmann::json::object();
+  for (const BenchMap& m : r.maps)
+    if (m.reference) {
+      nlohmann::json vps = nlohmann::json::array();
+      for (Point2 p : m.reference->viewpoints) vps.push_back({p.x, p.y});
+      refs[m.name] = {{"length_m", m.reference->length_m},
+                      {"covered", m.reference->covered},
+                      {"viewpoints", vps},
+                      {"wall_s", m.reference->wall_s}};
+    }
+  j["reference_tours"] = refs;
+  nlohmann::json cells = nlohmann::json::array();
+  for (const BenchMap& m : r.maps)
+    for (const std::string& method : r.methods) {
+      const BenchCellStats s = cellStats(r, m.name, method);
+      nlohmann::json c = {{"env", m.name},      {"method", method},
+                          {"runs", s.runs},     {"errors", s.errors},
+                          {"finished", s.finished}, {"failures", s.failures()},
+                          {"time_mean_s", s.time_mean}, {"time_std_s", s.time_std},
+                          {"path_mean_m", s.path_mean}, {"path_std_m", s.path_std},
+                          {"coverage_mean", s.coverage_mean},
+                          {"t90_mean_s", optionalJson(s.t90_mean)},
+                          {"t95_mean_s", optionalJson(s.t95_mean)},
+                          {"t99_mean_s", optionalJson(s.t99_mean)},
+                          {"t90_reached", s.t90_reached}, {"t99_reached", s.t99_reached}};
+      if (m.reference && m.reference->length_m > 0 && s.ok())
+        c["path_over_reference"] = s.path_mean / m.reference->length_m;
+      if (method != "gvd" &&
+          std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end()) {
+        const BenchCellStats g = cellStats(r, m.name, "gvd");
+        if (g.ok() && s.ok()) {
+          c["gvd_time_improvement_pct"] = optionalJson(improvementPct(s.time_mean, g.time_mean));
+          c["gvd_path_improvement_pct"] = optionalJson(improvementPct(s.path_mean, g.path_mean));
+        }
+      }
+      cells.push_back(c);
+    }
+  j["cells"] = cells;
+  nlohmann::json runs = nlohmann::json::array();
+  for (const BenchRun& run : r.runs) {
+    nlohmann::json row = {{"env", run.map},
+                          {"method", run.method},
+                          {"trial", run.trial},
+                          {"seed", run.seed},
+                          {"termination", run.termination},
+                          {"result", benchRunDir(run.map, run.method, run.trial) + "/result.json"},
+                          {"resumed", run.resumed}};
+    if (run.start) row["start"] = {run.start->x, run.start->y, run.start->yaw};
+    if (run.ok()) {
+      row["time_s"] = run.time_s;
+      row["path_m"] = run.path_m;
+      row["coverage"] = run.coverage;
+      row["t90_s"] = optionalJson(run.t90_s);
+      row["t95_s"] = optionalJson(run.t95_s);
+      row["t99_s"] = optionalJson(run.t99_s);
+      row["decisions"] = run.decisions;
+      row["goals_failed"] = run.goals_failed;
+      row["collisions"] = run.collisions;
+      row["wall_s"] = run.wall_s;
+    } else {
+      row["error"] = run.error;
+    }
+    runs.push_back(row);
+  }
+  j["runs"] = runs;
+  return j;
+}
+
+std::string benchTableMarkdown(const BenchResults& r) {
+  std::string out = "# gvdx bench\n\n";
+  nlohmann::json h = r.header;
+  h["wall_s"] = r.wall_s;
+  out += headerMarkdown(h) + "\n";
+  out += tablesMarkdown(r, "##");
+  return out;
+}
+
+std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the folder: " + ec.message());
+  std::vector<std::string> files;
+  auto add = [&](const std::string& stem) {
+    files.push_back(stem + ".png");
+    files.push_back(stem + ".svg");
+  };
+  for (const BenchMap& map : r.maps) {
+    if (!map.load_error.empty()) continue;
+    // Fig. 8: one panel per method (its first trial that ran), plus the reference tour.
+    std::vector<Panel> panels;
+    std::vector<ChartSeries> entropy, coverage;
+    for (const std::string& method : r.methods) {
+      const BenchRun* run = firstOkRun(r, map.name, method);
+      Panel p;
+      p.color = methodColor(r, method);
+      p.title = method;
+      if (run) {
+        p.title += " trial " + std::to_string(run->trial) + ": " + fmt("%.0f m", run->path_m);
+        for (const Pose2& q : run->trajectory) p.path.push_back(q.position());
+        p.start = run->start;
+        ChartSeries e{method, {}, p.color}, c{method, {}, p.color};
+        for (const CurveSample& s : run->curves) {
+          e.points.push_back({s.t_s, s.entropy_bits});
+          c.points.push_back({s.t_s, s.coverage});
+        }
+        entropy.push_back(std::move(e));
+        coverage.push_back(std::move(c));
+      } else {
+        p.title += ": no run";
+      }
+      panels.push_back(std::move(p));
+    }
+    if (map.reference) {
+      Panel p;
+      p.title = "reference: " + fmt("%.0f m", map.reference->length_m);
+      p.color = {90, 90, 90};
+      p.path = map.reference->viewpoints;
+      p.markers = map.reference->viewpoints;
+      p.start = map.choice.default_start;
+      panels.push_back(std::move(p));
+    }
+    const std::string base = safeFileName(map.name);
+    writeTrajectoryFigure(map, panels, dir + "/trajectories-" + base);
+    add("trajectories-" + base);
+    if (!entropy.empty()) {
+      ChartOptions o;
+      o.title = map.name + ": map entropy";
+      o.x_label = "time [s]";
+      o.y_label = "entropy [bits]";
+      writeChart(entropy, o, dir + "/entropy-" + base);
+      add("entropy-" + base);
+      o.title = map.name + ": coverage";
+      o.y_label = "coverage";
+      o.y_min = 0.0;
+      o.y_max = 1.0;
+      writeChart(coverage, o, dir + "/coverage-" + base);
+      add("coverage-" + base);
+    }
+  }
+  // Fig. 10: mean time and path cost per map and method.
+  BarChartData time_bars, path_bars;
+  for (const BenchMap& m : r.maps) {
+    time_bars.categories.push_back(m.name);
+    path_bars.categories.push_back(m.name);
+  }
+  for (const std::string& method : r.methods) {
+    BarSeries t{method, {}, methodColor(r, method)}, p{method, {}, methodColor(r, method)};
+    for (const BenchMap& m : r.maps) {
+      const BenchCellStats s = cellStats(r, m.name, method);
+      t.values.push_back(s.ok() ? s.time_mean : std::nan(""));
+      p.values.push_back(s.ok() ? s.path_mean : std::nan(""));
+    }
+    time_bars.series.push_back(std::move(t));
+    path_bars.series.push_back(std::move(p));
+  }
+  ChartOptions o;
+  o.width = std::max(640, 90 * int(r.maps.size()) + 160);
+  o.title = "time cost";
+  o.y_label = "time [s]";
+  o.y_min = 0.0;
+  writeBars(time_bars, o, dir + "/time-cost");
+  add("time-cost");
+  o.title = "path cost";
+  o.y_label = "path [m]";
+  writeBars(path_bars, o, dir + "/path-cost");
+  add("path-cost");
+  return files;
+}
+
+void writeBenchReports(const BenchResults& r, const nlohmann::json& extra_header) {
+  if (r.options.out_dir.empty()) return;
+  BenchResults copy_header = r;  // cheap enough next to a bench; keeps r const
+  for (const auto& [k, v] : extra_header.items()) copy_header.header[k] = v;
+  const std::string dir = r.options.out_dir + "/";
+  writeTextFile(dir + "runs.csv", runsCsv(copy_header));
+  writeTextFile(dir + "summary.json", benchSummaryJson(copy_header).dump(2) + "\n");
+  std::string table = benchTableMarkdown(copy_header);
+  table += "## Figures\n\n";
+  for (const std::string& f : writeBenchFigures(copy_header, dir + "figures"))
+    if (f.ends_with(".png")) table += "![" + f + "](figures/" + f + ")\n";
+  writeTextFile(dir + "table.md", table);
+}
+
+void writeResultsMarkdown(const BenchResults& r, const std::string& path,
+                          const nlohmann::json& extra_header) {
+  const fs::path md(path);
+  const fs::path fig_dir = md.parent_path() / md.stem();
+  const std::string fig_rel = md.stem().string();
+  std::vector<std::string> figures = writeBenchFigures(r, fig_dir.string());
+  nlohmann::json h = r.header;
+  h["wall_s"] = r.wall_s;
+  for (const auto& [k, v] : extra_header.items()) h[k] = v;
+
+  std::string out =
+      "# gvdx results\n\n"
+      "Generated by `scripts/make_results.sh` (docs/bench.md): the default bench, every built-in "
+      "environment x every registered method x the trials below, then this page. Do not edit by "
+      "hand; rerun the script.\n\n";
+  out += headerMarkdown(h);
+  out += "- methods: ";
+  for (const auto& m : r.methods) out += "`" + m + "` ";
+  out += "\n\n";
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "The whole bench (%zu runs, %d errors) took %.1f s of wall-clock time with %d jobs.\n\n",
+                r.runs.size(), r.errors(), r.wall_s, r.options.jobs);
+  out += line;
+  out += tablesMarkdown(r, "##");
+
+  // The paper side by side.
+  const bool have_gvd = std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end();
+  out += "## The paper's improvements next to gvdx's\n\n";
+  out += "Improvement of gvd over each baseline, (method - gvd) / method, as the paper's Tables I "
+         "and II print it: paper / gvdx.\n\n";
+  std::vector<std::string> differ;
+  if (!have_gvd) {
+    out += "`gvd` was not among the methods run, so there is nothing to compare yet.\n\n";
+  } else {
+    out += "| Map | Cost |";
+    const std::vector<std::string> baselines = {"rrt", "nearest", "greedy"};
+    for (const auto& b : baselines) out += " " + b + " paper / gvdx |";
+    out += "\n|---|---|---|---|---|\n";
+    for (const BenchMap& m : r.maps) {
+      if (!m.env || !paperValue(*m.env, "gvd", true)) continue;
+      const BenchCellStats g = cellStats(r, m.name, "gvd");
+      for (bool time : {true, false}) {
+        out += "| " + m.name + " | " + (time ? "time" : "path") + " |";
+        for (const auto& b : baselines) {
+          const auto paper = improvementPct(*paperValue(*m.env, b, time),
+                                            *paperValue(*m.env, "gvd", time));
+          const BenchCellStats s = cellStats(r, m.name, b);
+          std::optional<double> ours;
+          if (s.ok() && g.ok())
+            ours = improvementPct(time ? s.time_mean : s.path_mean,
+                                  time ? g.time_mean : g.path_mean);
+          out += " " + pctText(paper) + " / " + pctText(ours) + " |";
+          if (paper && ours && ((*paper > 0) != (*ours > 0)))
+            differ.push_back(m.name + " " + (time ? "time" : "path") + " vs " + b + ": paper " +
+                             pctText(paper) + ", gvdx " + pctText(ours));
+        }
+        out += "\n";
+      }
+    }
+    out += "\n";
+    if (differ.empty()) {
+      out += "Every improvement gvdx measured has the sign the paper reports.\n\n";
+    } else {
+      out += "Where the sign differs from the paper's:\n\n";
+      for (const auto& d : differ) out += "- " + d + "\n";
+      out += "\n";
+    }
+  }
+  out +=
+      "Why numbers differ from the paper's at all: the paper ran Gazebo and real robots with "
+      "ROS move_base; gvdx runs its own simulator (DESIGN.md) on stand-in maps drawn from the "
+      "paper's descriptions (maps/generate_envs.py), with the same robot, laser and speeds. "
+      "Absolute times and paths therefore do not match; the comparison that carries over is the "
+      "ranking and the size of the differences between methods on the same maps, starts and "
+      "seeds. The reference-tour ratio shows how far each method is from a full-knowledge path.\n\n";
+  out += "## Figures\n\n";
+  for (const std::string& f : figures)
+    if (f.ends_with(".png")) out += "![" + f + "](" + fig_rel + "/" + f + ")\n";
+  writeTextFile(path, out);
+}
+
+}  // namespace gvdx

@@ -1,0 +1,57 @@
+#pragma once
+// The reports of a bench: runs.csv, summary.json, table.md (the paper's Tables I and II),
+// figures (the paper's Figs. 8, 9, 10 and coverage curves, PNG and SVG) and docs/results.md
+// with the paper's own numbers side by side.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gvdx/bench/benchmark.h"
+
+namespace gvdx {
+
+/// The runs.csv columns, in order; wall_s is the only wall-clock column.
+inline constexpr const char* kRunsCsvHeader =
+    "env,method,trial,seed,start,termination,time_s,path_m,coverage,t90,t95,t99,decisions,"
+    "goals_failed,collisions,wall_s,error";
+
+/// One row per run, in plan order. start is "x y yaw"; t90/t95/t99 empty when never reached;
+/// error CSV-quoted.
+std::string runsCsv(const BenchResults& results);
+
+/// Statistics of one (map, method) cell over the runs that did not error.
+struct BenchCellStats {
+  int runs = 0, errors = 0, finished = 0;
+  double time_mean = 0.0, time_std = 0.0, path_mean = 0.0, path_std = 0.0, coverage_mean = 0.0;
+  std::optional<double> t90_mean, t95_mean, t99_mean;  ///< over the runs that reached it
+  int t90_reached = 0, t95_reached = 0, t99_reached = 0;
+  int ok() const { return runs - errors; }
+  int failures() const { return runs - finished; }  ///< errors and unfinished runs
+};
+
+BenchCellStats cellStats(const BenchResults& results, const std::string& map,
+                         const std::string& method);
+
+/// The paper's percentage: how much less gvd needs than the method, (method - gvd) / method.
+std::optional<double> improvementPct(double method_value, double gvd_value);
+
+/// summary.json ("gvdx.bench/1"): header, reference tours, per-cell statistics, every run.
+nlohmann::json benchSummaryJson(const BenchResults& results);
+
+/// table.md: Table I (simulated environments) and Table II (env-a, env-b) layouts.
+std::string benchTableMarkdown(const BenchResults& results);
+
+/// Writes the figures into dir (created); returns the file names written (relative to dir).
+std::vector<std::string> writeBenchFigures(const BenchResults& results, const std::string& dir);
+
+/// Writes runs.csv, summary.json, table.md and figures/ into the bench's out_dir.
+void writeBenchReports(const BenchResults& results, const nlohmann::json& extra_header = {});
+
+/// docs/results.md: the tables, the figures (copied to FILE's folder / FILE's stem /), and the
+/// paper's Tables I and II improvements next to gvdx's, with the differences spelled out.
+void writeResultsMarkdown(const BenchResults& results, const std::string& path,
+                          const nlohmann::json& extra_header = {});
+
+}  // namespace gvdx

@@ -1,0 +1,158 @@
+#pragma once
+// The benchmark harness behind `gvdx bench`: maps x methods x trials, run in parallel threads,
+// every run written as runs/MAP/METHOD/trial-K/result.json the moment it ends, and a
+// machine-readable log (runs.csv, summary.json, bench.log) whose header names the version, git
+// revision, compiler, host, date, seeds and configuration, as OMPL's Benchmark does.
+//
+// Protocol (docs/bench.md):
+//  - Trial 0 starts at the map's default start (the environment's, or the free cell of largest
+//    clearance for a plain map). Trial k > 0 starts at a seeded random ground-truth free cell with
+//    at least `start_clearance_m` clearance that is reachable from the default start, with a
+//    seeded random heading. The start of trial k depends only on (seed, map name, k) and is the
+//    same for every method.
+//  - The run's seed (sensor noise, method randomness) is seed + k.
+//  - A run that throws is an error row (termination "error", the message in `error`); a map that
+//    fails to load gives one error row per run it would have had. The bench goes on.
+//  - Resume: a run whose result.json exists, parses, and matches the run (schema, map, method,
+//    seed, start, deterministic flag and the configuration's hash) is read back, not rerun.
+//
+// Threads share only read-only data (the loaded maps, the configuration); each run owns its
+// Simulation. Results land by index, so every output is in plan order whatever the timing.
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gvdx/bench/exploration_run.h"
+#include "gvdx/bench/reference_tour.h"
+#include "gvdx/sim/simulation.h"
+
+namespace gvdx {
+
+struct BenchOptions {
+  /// Built-in environment names; empty (and no maps_dir): every built-in environment.
+  std::vector<std::string> envs;
+  /// A folder whose *.yaml maps are run instead of the built-in environments.
+  std::string maps_dir;
+  /// Method names; empty: the paper's methods plus mexplore, those that are registered.
+  std::vector<std::string> methods;
+  int trials = 5;
+  /// Worker threads; 0: the number of cores.
+  int jobs = 0;
+  std::uint64_t seed = 1;
+  bool deterministic = false;
+  /// Where everything goes; empty: nowhere (tests).
+  std::string out_dir;
+  /// Read back finished runs found in out_dir instead of rerunning them.
+  bool resume = true;
+  /// Compute the full-knowledge reference tour of every map.
+  bool reference_tour = true;
+  double start_clearance_m = 0.5;
+  ReferenceTourOptions reference;
+
+  // The log header.
+  std::string gvdx_version;
+  std::string git_revision;
+  std::string command_line;
+};
+
+/// The methods run when none are given: gvd, rrt, nearest, greedy, mexplore, those registered.
+std::vector<std::string> defaultBenchMethods();
+
+/// One map of the bench, loaded once.
+struct BenchMap {
+  std::string name;  ///< environment name or the map file's stem
+  std::string map_file;
+  std::optional<std::string> env;
+  std::string load_error;  ///< non-empty: the map could not be loaded, its runs are error rows
+  MapChoice choice;        ///< the ground truth and default start
+  double width_m = 0.0, height_m = 0.0;
+  std::vector<Pose2> starts;  ///< one per trial
+  std::optional<ReferenceTour> reference;
+};
+
+/// One row of runs.csv.
+struct BenchRun {
+  std::string map;  ///< BenchMap::name
+  std::string method;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  std::optional<Pose2> start;
+  std::string termination;  ///< finished | timeout | stuck | error
+  double time_s = 0.0, path_m = 0.0, coverage = 0.0;
+  std::optional<double> t90_s, t95_s, t99_s;
+  int decisions = 0, goals_failed = 0, collisions = 0;
+  double wall_s = 0.0;
+  std::string error;
+  bool resumed = false;
+  std::vector<CurveSample> curves;  ///< for the figures
+  std::vector<Pose2> trajectory;
+  bool ok() const { return error.empty(); }
+};
+
+struct BenchProgress {
+  int done = 0, total = 0;
+  int resumed = 0, errors = 0;
+  double elapsed_s = 0.0;
+  double eta_s = 0.0;  ///< estimated seconds left (0 when unknown or done)
+  const BenchRun* last = nullptr;
+};
+
+struct BenchResults {
+  BenchOptions options;
+  std::vector<std::string> methods;
+  std::vector<BenchMap> maps;
+  std::vector<BenchRun> runs;  ///< plan order: map, method, trial
+  nlohmann::json header;       ///< the log header (summary.json "header")
+  double wall_s = 0.0;
+  int errors() const;
+};
+
+class Benchmark {
+ public:
+  /// Checks the options and loads the maps. Throws InputError (naming the option) for an unknown
+  /// environment or method, trials < 1, jobs < 0, a missing, unreadable or map-less maps folder,
+  /// or an output folder that cannot be created. A map that fails to load is no error here.
+  Benchmark(BenchOptions options, RunConfig config);
+
+  const std::vector<BenchMap>& maps() const { return maps_; }
+  const std::vector<std::string>& methods() const { return methods_; }
+  int totalRuns() const;
+  /// The configuration hash result.json files are matched against on resume.
+  const std::string& configHash() const { return config_hash_; }
+
+  /// Runs everything (reference tours first, then the runs, biggest maps first), writing each
+  /// run's outputs as it ends. progress is called from worker threads, one call at a time.
+  BenchResults run(const std::function<void(const BenchProgress&)>& progress = {});
+
+ private:
+  BenchOptions options_;
+  RunConfig config_;
+  std::string config_hash_;
+  std::vector<std::string> methods_;
+  std::vector<BenchMap> maps_;
+};
+
+/// Seeded start poses for trials 0..trials-1 (see the protocol above).
+std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
+                               const std::string& map_name, std::uint64_t seed, int trials,
+                               double clearance_m);
+
+/// FNV-1a 64 of the configuration's JSON text, as 16 hex digits.
+std::string configHash(const nlohmann::json& config);
+
+/// The "gvdx.bench/1" log header: version, revision, compiler, host, date, seeds, configuration.
+nlohmann::json benchHeader(const BenchOptions& options, const std::vector<std::string>& methods,
+                           const std::vector<BenchMap>& maps, const nlohmann::json& config,
+                           const std::string& config_hash);
+
+/// name with every character but letters, digits, '-', '_' and '.' replaced by '_'.
+std::string safeFileName(std::string name);
+
+/// Where run (map, method, trial) writes its outputs, relative to the bench folder.
+std::string benchRunDir(const std::string& map, const std::string& method, int trial);
+
+}  // namespace gvdx
