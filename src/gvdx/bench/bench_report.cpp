@@ -568,7 +568,7 @@ std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::str
       Panel p;
       p.title = "reference: " + fmt("%.0f m", map.reference->length_m);
       p.color = {90, 90, 90};
-      p.path = map.reference->viewpoints;
+      p.path = map.reference->path;
       p.markers = map.reference->viewpoints;
       p.start = map.choice.default_start;
       panels.push_back(std::move(p));

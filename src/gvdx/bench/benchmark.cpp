@@ -497,11 +497,11 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
         run.termination = "error";
         run.error = "unknown error";
       }
-      if (!run.ok() && writing) {
-        std::error_code ec;
-        fs::create_directories(dir, ec);
-        std::ofstream(dir / "error.txt") << run.error << "\n";
-      }
+    }
+    if (!run.ok() && writing) {
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      std::ofstream(dir / "error.txt") << run.error << "\n";
     }
     std::lock_guard lock(log_mutex);
     ++state.done;

@@ -52,6 +52,34 @@ std::vector<double> shortestPaths(const GridGeometry& g, const std::vector<std::
   return dist;
 }
 
+// Appends the cells of a shortest path to target, descending dist (from shortestPaths) from the
+// target back to its source, in source-to-target order.
+void appendPath(const GridGeometry& g, const std::vector<std::uint8_t>& passable,
+                const std::vector<double>& dist, std::size_t target, std::vector<Point2>& out) {
+  if (!std::isfinite(dist[target])) return;
+  std::vector<Point2> back;
+  std::size_t i = target;
+  while (dist[i] > 0.0 && back.size() <= g.cellCount()) {
+    back.push_back(g.centerOf(g.cellAt(i)));
+    const Cell c = g.cellAt(i);
+    std::size_t best = i;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        if ((!dx && !dy) || !g.contains(n)) continue;
+        const std::size_t j = g.index(n);
+        if (!passable[j] || (dx && dy && (!passable[g.index({c.x + dx, c.y})] ||
+                                          !passable[g.index({c.x, c.y + dy})])))
+          continue;
+        if (dist[j] < dist[best]) best = j;
+      }
+    if (best == i) break;
+    i = best;
+  }
+  back.push_back(g.centerOf(g.cellAt(i)));
+  out.insert(out.end(), back.rbegin(), back.rend());
+}
+
 }  // namespace
 
 ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunConfig& config,
@@ -169,6 +197,13 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
   out.length_m = tour.cost;
   for (int k : tour.order) out.viewpoints.push_back(g.centerOf(g.cellAt(candidates[chosen[std::size_t(k)]])));
   if (!out.viewpoints.empty()) out.viewpoints.front() = start.position();
+  for (std::size_t k = 1; k < tour.order.size(); ++k) {
+    const std::size_t from = candidates[chosen[std::size_t(tour.order[k - 1])]];
+    const std::size_t to = candidates[chosen[std::size_t(tour.order[k])]];
+    appendPath(g, standable, k == 1 && from == start_index ? from_start
+                                                           : shortestPaths(g, standable, from),
+               to, out.path);
+  }
   out.covered = targets ? double(covered) / double(targets) : 1.0;
   out.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -35,6 +35,7 @@ struct ReferenceTourOptions {
 struct ReferenceTour {
   double length_m = 0.0;
   std::vector<Point2> viewpoints;  ///< in tour order, the start first
+  std::vector<Point2> path;        ///< the cell centres the tour drives through, in order
   double covered = 0.0;            ///< fraction of the targets the viewpoints see
   double wall_s = 0.0;
 };

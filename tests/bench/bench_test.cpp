@@ -1,0 +1,301 @@
+// The bench harness: determinism, resume, error rows, bad input and the report layout.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../sim/test_maps.h"
+#include "gvdx/bench/bench_report.h"
+#include "gvdx/bench/benchmark.h"
+#include "gvdx/common/error.h"
+#include "gvdx/io/config.h"
+#include "gvdx/io/map_io.h"
+#include "gvdx/sim/world.h"
+
+namespace gvdx {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("gvdx_bench_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// runs.csv without its wall-clock column.
+std::string withoutWallClock(const std::string& csv) {
+  std::stringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::stringstream l(line);
+    std::string c;
+    while (std::getline(l, c, ',')) cols.push_back(c);
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (i != 15) out += cols[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+BenchOptions tinyBench(const fs::path& out) {
+  BenchOptions o;
+  o.envs = {"env-1"};
+  o.methods = {"nearest"};
+  o.trials = 2;
+  o.jobs = 2;
+  o.deterministic = true;
+  o.out_dir = out.string();
+  o.reference_tour = false;
+  return o;
+}
+
+BenchResults runAndReport(const BenchOptions& o, RunConfig config = {}) {
+  Benchmark bench(o, config);
+  BenchResults r = bench.run();
+  writeBenchReports(r);
+  return r;
+}
+
+TEST(Bench, DeterministicRerunGivesIdenticalRows) {
+  const fs::path a = scratch("det_a"), b = scratch("det_b");
+  const BenchResults ra = runAndReport(tinyBench(a));
+  const BenchResults rb = runAndReport(tinyBench(b));
+  ASSERT_EQ(ra.runs.size(), 2u);
+  for (const BenchRun& r : ra.runs) {
+    EXPECT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.termination, "finished");
+  }
+  const std::string csv_a = readFile(a / "runs.csv"), csv_b = readFile(b / "runs.csv");
+  EXPECT_EQ(csv_a.substr(0, csv_a.find('\n')), kRunsCsvHeader);
+  EXPECT_EQ(withoutWallClock(csv_a), withoutWallClock(csv_b));
+  // Trials differ in start and seed; the same start for every method.
+  EXPECT_NE(ra.runs[0].start->x, ra.runs[1].start->x);
+  EXPECT_EQ(ra.runs[0].seed + 1, ra.runs[1].seed);
+  for (const char* f : {"summary.json", "table.md", "bench.log", "figures/trajectories-env-1.png",
+                        "figures/trajectories-env-1.svg", "figures/entropy-env-1.png",
+                        "figures/coverage-env-1.svg", "figures/time-cost.png",
+                        "figures/path-cost.svg", "runs/env-1/nearest/trial-1/result.json"})
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Bench, ResumeSkipsFinishedRunsAndRerunsMissingOrStaleOnes) {
+  const fs::path out = scratch("resume");
+  const BenchResults first = runAndReport(tinyBench(out));
+  const std::string csv = readFile(out / "runs.csv");
+
+  const BenchResults again = runAndReport(tinyBench(out));
+  for (const BenchRun& r : again.runs) EXPECT_TRUE(r.resumed);
+  EXPECT_EQ(readFile(out / "runs.csv"), csv);  // wall_s read back too
+  EXPECT_FALSE(again.runs[0].curves.empty());
+  EXPECT_FALSE(again.runs[0].trajectory.empty());
+
+  fs::remove(out / "runs/env-1/nearest/trial-1/result.json");
+  std::ofstream(out / "runs/env-1/nearest/trial-0/result.json", std::ios::app) << "{broken";
+  const BenchResults partial = runAndReport(tinyBench(out));
+  EXPECT_FALSE(partial.runs[0].resumed);  // unparsable record: rerun
+  EXPECT_FALSE(partial.runs[1].resumed);
+  EXPECT_EQ(withoutWallClock(readFile(out / "runs.csv")), withoutWallClock(csv));
+
+  RunConfig changed;
+  applyConfigSetting(changed, "sim.stuck_time_s=250");
+  const BenchResults other = runAndReport(tinyBench(out), changed);
+  for (const BenchRun& r : other.runs) EXPECT_FALSE(r.resumed) << "another configuration";
+
+  BenchOptions fresh = tinyBench(out);
+  fresh.resume = false;
+  for (const BenchRun& r : runAndReport(fresh, changed).runs) EXPECT_FALSE(r.resumed);
+  fs::remove_all(out);
+}
+
+TEST(Bench, TrialStartsAreSeededReachableAndRoomy) {
+  const OccupancyGrid map = testing::twoRooms();
+  const Pose2 home{2.0, 2.0, 0.5};
+  const auto s1 = trialStarts(map, home, "two-rooms", 7, 6, 0.5);
+  const auto s2 = trialStarts(map, home, "two-rooms", 7, 6, 0.5);
+  const auto longer = trialStarts(map, home, "two-rooms", 7, 8, 0.5);
+  ASSERT_EQ(s1.size(), 6u);
+  EXPECT_EQ(s1, s2);
+  EXPECT_EQ(s1.front(), home);
+  for (std::size_t k = 0; k < s1.size(); ++k) EXPECT_EQ(longer[k], s1[k]) << "more trials keep";
+  World world(map);
+  world.setCoverageStart(home.position());
+  for (std::size_t k = 1; k < s1.size(); ++k) {
+    const Cell c = map.geometry().cellOf(s1[k].position());
+    EXPECT_GE(world.clearanceCells(c) * map.geometry().resolution(), 0.5);
+    EXPECT_TRUE(world.countsForCoverage(map.geometry().index(c)));
+    EXPECT_NE(s1[k], s1[k - 1]);
+  }
+  EXPECT_NE(trialStarts(map, home, "two-rooms", 8, 3, 0.5)[1], s1[1]) << "the seed matters";
+}
+
+TEST(Bench, BadInputIsAnInputErrorNamingTheOption) {
+  auto expectError = [](BenchOptions o, const std::string& needle) {
+    try {
+      Benchmark b(o, RunConfig{});
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  BenchOptions o = tinyBench({});
+  o.out_dir.clear();
+  BenchOptions bad = o;
+  bad.envs = {"env-1", "no-such-env"};
+  expectError(bad, "--envs");
+  bad = o;
+  bad.envs = {"env-1", "env-1"};
+  expectError(bad, "twice");
+  bad = o;
+  bad.methods = {"nearest", "no-such-method"};
+  expectError(bad, "no-such-method");
+  bad = o;
+  bad.trials = 0;
+  expectError(bad, "--trials");
+  bad = o;
+  bad.jobs = -1;
+  expectError(bad, "--jobs");
+
+  const fs::path empty = scratch("empty");
+  fs::create_directories(empty);
+  bad = o;
+  bad.envs.clear();
+  bad.maps_dir = empty.string();
+  expectError(bad, "no *.yaml");
+  bad.maps_dir = (empty / "missing").string();
+  expectError(bad, "no such folder");
+  std::ofstream(empty / "file.txt") << "x";
+  bad.maps_dir = (empty / "file.txt").string();
+  expectError(bad, "not a folder");
+  bad.envs = {"env-1"};
+  bad.maps_dir = empty.string();
+  expectError(bad, "exclude");
+  bad = o;
+  bad.out_dir = (empty / "file.txt" / "sub").string();
+  expectError(bad, "--out");
+  fs::remove_all(empty);
+}
+
+TEST(Bench, AMapThatFailsIsErrorRowsAndTheRestGoOn) {
+  const fs::path maps = scratch("maps"), out = scratch("maps_out");
+  fs::create_directories(maps);
+  const OccupancyGrid room = testing::boxWorld(40, 30);
+  saveMap(room, (maps / "a-room.yaml").string());
+  std::ofstream(maps / "b-broken.yaml") << "image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
+  OccupancyGrid solid(GridGeometry(20, 20, 0.1), kOccupied);
+  saveMap(solid, (maps / "c-solid.yaml").string());
+  saveMap(room, (maps / "d-room.yaml").string());
+  BenchOptions o = tinyBench(out);
+  o.envs.clear();
+  o.maps_dir = maps.string();
+  o.trials = 1;
+  o.reference_tour = true;
+  const BenchResults r = runAndReport(o);
+  ASSERT_EQ(r.runs.size(), 4u);
+  EXPECT_TRUE(r.runs[0].ok()) << r.runs[0].error;
+  EXPECT_FALSE(r.runs[1].ok());
+  EXPECT_NE(r.runs[1].error.find("missing.pgm"), std::string::npos) << r.runs[1].error;
+  EXPECT_FALSE(r.runs[2].ok());
+  EXPECT_NE(r.runs[2].error.find("no free cell"), std::string::npos) << r.runs[2].error;
+  EXPECT_TRUE(r.runs[3].ok()) << r.runs[3].error;
+  EXPECT_EQ(r.errors(), 2);
+  EXPECT_EQ(r.runs[1].termination, "error");
+  const std::string csv = readFile(out / "runs.csv");
+  EXPECT_NE(csv.find("b-broken,nearest,0,1,,error,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out / "runs/d-room/nearest/trial-0/result.json"));
+  EXPECT_TRUE(fs::exists(out / "runs/b-broken/nearest/trial-0/error.txt"));
+  const std::string table = readFile(out / "table.md");
+  EXPECT_NE(table.find("1/1 (1 errors)"), std::string::npos) << table;
+  fs::remove_all(maps);
+  fs::remove_all(out);
+}
+
+TEST(Bench, AnUnknownMethodAmongTheDefaultsIsLeftOut) {
+  for (const std::string& m : defaultBenchMethods())
+    EXPECT_TRUE(m == "gvd" || m == "rrt" || m == "nearest" || m == "greedy" || m == "mexplore");
+  EXPECT_FALSE(defaultBenchMethods().empty());
+}
+
+// A synthetic bench result for the report layout.
+BenchResults fakeResults() {
+  BenchResults r;
+  r.methods = {"gvd", "nearest"};
+  for (const char* env : {"env-1", "env-a"}) {
+    BenchMap m;
+    m.name = env;
+    m.env = env;
+    m.width_m = 10;
+    m.height_m = 10;
+    ReferenceTour t;
+    t.length_m = 50.0;
+    t.covered = 1.0;
+    m.reference = t;
+    r.maps.push_back(m);
+    for (const auto& method : r.methods)
+      for (int k = 0; k < 2; ++k) {
+        BenchRun run;
+        run.map = env;
+        run.method = method;
+        run.trial = k;
+        run.seed = 1 + k;
+        run.start = Pose2{1, 2, 0};
+        run.termination = "finished";
+        run.time_s = method == "gvd" ? 100.0 + 10 * k : 200.0 + 20 * k;
+        run.path_m = method == "gvd" ? 60.0 : 100.0;
+        run.coverage = 0.995;
+        run.t90_s = 50.0;
+        run.t99_s = 90.0;
+        r.runs.push_back(run);
+      }
+  }
+  r.runs.back().termination = "error";
+  r.runs.back().error = "boom, \"quoted\"";
+  return r;
+}
+
+TEST(BenchReport, TableFollowsThePapersLayoutAndPercentages) {
+  const BenchResults r = fakeResults();
+  EXPECT_NEAR(*improvementPct(236.48, 195.11), 17.49, 0.01);  // the paper's Env-1 Multi-RRT
+  const std::string t = benchTableMarkdown(r);
+  EXPECT_NE(t.find("Table I"), std::string::npos);
+  EXPECT_NE(t.find("Table II"), std::string::npos);
+  EXPECT_LT(t.find("| env-1 |"), t.find("Table II"));
+  EXPECT_GT(t.find("| env-a |"), t.find("Table II"));
+  // nearest: 210 s mean vs gvd 105 s: 50 %; path 100 vs 60: 40 %; gvd bold, last column.
+  EXPECT_NE(t.find("210.00 ± 14.14 (50.00%) | **105.00 ± 7.07** |"), std::string::npos) << t;
+  EXPECT_NE(t.find("100.00 ± 0.00 (40.00%)"), std::string::npos) << t;
+  EXPECT_NE(t.find("| nearest | gvd (ours) |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| env-1 | 50.00 | 0 | 1.000 | 2.00 | 1.20 |"), std::string::npos) << t;
+  EXPECT_NE(t.find("1/2 (1 errors)"), std::string::npos) << t;
+
+  const std::string csv = runsCsv(r);
+  EXPECT_NE(csv.find(",error,,,,,,,,,,,\"boom, \"\"quoted\"\"\"\n"), std::string::npos) << csv;
+  const nlohmann::json s = benchSummaryJson(r);
+  EXPECT_EQ(s["schema"], "gvdx.bench/1");
+  EXPECT_EQ(s["errors"], 1);
+  EXPECT_EQ(s["runs"].size(), r.runs.size());
+  bool found = false;
+  for (const auto& c : s["cells"])
+    if (c["env"] == "env-1" && c["method"] == "nearest") {
+      found = true;
+      EXPECT_NEAR(c["gvd_time_improvement_pct"].get<double>(), 50.0, 1e-9);
+      EXPECT_NEAR(c["path_over_reference"].get<double>(), 2.0, 1e-9);
+    }
+  EXPECT_TRUE(found);
+}
+
+}  // namespace
+}  // namespace gvdx
