@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Regenerates docs/results.md and its figures (docs/results/) from the default bench: every
+# built-in environment x every registered method of gvd, rrt, nearest, greedy, mexplore x 5
+# trials, seed 1, with compute time charged as in the paper (no --deterministic).
+# Resumable: rerun after an interruption and finished runs are read back (docs/bench.md).
+# Extra arguments go to gvdx bench (for example --jobs 2 or --fresh).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -x build/bin/gvdx ] || { cmake -S . -B build -DCMAKE_BUILD_TYPE=Release &&
+                           cmake --build build -j"$(nproc)" --target gvdx; }
+rm -rf docs/results
+build/bin/gvdx bench --out build/results-bench --results-md docs/results.md "$@"
