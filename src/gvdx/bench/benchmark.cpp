@@ -335,7 +335,7 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
       m.name = f.stem().string();
       m.map_file = f.string();
       try {
-        m.choice = chooseMap("", m.map_file);
+        m.choice = chooseMap("", m.map_file, std::size_t(config_.sim.max_map_cells));
         m.width_m = m.choice.grid.geometry().widthMetres();
         m.height_m = m.choice.grid.geometry().heightMetres();
       } catch (const std::exception& e) {
@@ -367,7 +367,9 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
       m.width_m = info.width_m;
       m.height_m = info.height_m;
       try {
-        m.choice.grid = loadMap(info.map_file).grid;
+        MapLoadLimits limits;
+        limits.max_cells = std::size_t(config_.sim.max_map_cells);
+        m.choice.grid = loadMap(info.map_file, limits).grid;
         m.choice.map_file = info.map_file;
         m.choice.env = info.name;
         m.choice.default_start = info.start;
