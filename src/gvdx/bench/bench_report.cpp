@@ -459,6 +459,7 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
       for (Point2 p : m.reference->viewpoints) vps.push_back({p.x, p.y});
       refs[m.name] = {{"length_m", m.reference->length_m},
                       {"covered", m.reference->covered},
+                      {"seeable", m.reference->seeable},
                       {"viewpoints", vps},
                       {"wall_s", m.reference->wall_s}};
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <queue>
 
@@ -93,8 +94,8 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
   const std::size_t targets = world.setCoverageStart(start.position());
 
   // Where the robot centre may stand, connected to the start.
-  const double min_clearance =
-      config.nav.inflationRadius(config.robot) / g.resolution() + 0.5;
+  // The robot's own radius, not the navigation's inflated one: narrow doors stay open.
+  const double min_clearance = config.robot.radius_m / g.resolution() + 0.5;
   std::vector<std::uint8_t> standable(g.cellCount(), 0);
   for (std::size_t i = 0; i < g.cellCount(); ++i) {
     const Cell c = g.cellAt(i);
@@ -123,19 +124,19 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
   const int rays = options.rays > 0
                        ? options.rays
                        : std::clamp(int(std::ceil(2.0 * std::numbers::pi * range_cells)), 64, 4096);
-  std::vector<std::vector<std::uint32_t>> views(candidates.size());
   std::vector<std::uint32_t> stamp(g.cellCount(), 0);
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const std::uint32_t mark = std::uint32_t(k + 1);
-    const Cell c = g.cellAt(candidates[k]);
+  std::uint32_t mark = 0;
+  auto viewFrom = [&](std::size_t cell) {
+    std::vector<std::uint32_t> view;
+    ++mark;
+    const Cell c = g.cellAt(cell);
     const double ox = c.x + 0.5, oy = c.y + 0.5;
-    std::vector<std::uint32_t>& view = views[k];
+    const int steps = int(range_cells * 2.0);
     for (int r = 0; r < rays; ++r) {
       const double a = 2.0 * std::numbers::pi * r / rays;
       const double dx = std::cos(a) * 0.5, dy = std::sin(a) * 0.5;
-      const int steps = int(range_cells * 2.0);
-      for (int s = 0; s <= steps; ++s) {
-        const Cell p{int(std::floor(ox + dx * s)), int(std::floor(oy + dy * s))};
+      for (int st = 0; st <= steps; ++st) {
+        const Cell p{int(std::floor(ox + dx * st)), int(std::floor(oy + dy * st))};
         if (!g.contains(p) || world.blocked(p)) break;
         const std::size_t i = g.index(p);
         if (stamp[i] == mark) continue;
@@ -143,10 +144,21 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
         if (world.countsForCoverage(i)) view.push_back(std::uint32_t(i));
       }
     }
-  }
+    return view;
+  };
+  std::vector<std::vector<std::uint32_t>> views(candidates.size());
+  for (std::size_t k = 0; k < candidates.size(); ++k) views[k] = viewFrom(candidates[k]);
+
+  // What any viewpoint can see: the most an explorer can map from where it fits.
+  std::vector<std::uint8_t> seen(g.cellCount(), 0);
+  std::size_t seeable = 0;
+  for (const auto& v : views)
+    for (std::uint32_t i : v)
+      if (!seen[i]) seen[i] = 1, ++seeable;
+  std::fill(seen.begin(), seen.end(), 0);
+  const double goal = options.coverage_target * double(seeable);
 
   // Greedy set cover from the start's view (lazy: gains only shrink).
-  std::vector<std::uint8_t> seen(g.cellCount(), 0);
   std::size_t covered = 0;
   auto take = [&](std::size_t k) {
     for (std::uint32_t i : views[k])
@@ -157,9 +169,8 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
   };
   std::vector<std::size_t> chosen{0};
   take(0);
-  const double goal = options.coverage_target * double(targets);
-  using Gain = std::pair<std::size_t, std::size_t>;  // (gain, -index for ties) as a max-heap
-  std::priority_queue<std::pair<std::size_t, std::size_t>> heap;
+  using Gain = std::pair<std::size_t, std::size_t>;  // (gain, reversed index for ties)
+  std::priority_queue<Gain> heap;
   for (std::size_t k = 1; k < candidates.size(); ++k)
     heap.push({views[k].size(), candidates.size() - k});
   while (double(covered) < goal && !heap.empty()) {
@@ -177,34 +188,94 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
     take(k);
   }
 
-  // Order the viewpoints: open path from the start through octile path costs.
+  // Path costs between the chosen viewpoints (distance fields cached for the paths).
   const int n = int(chosen.size());
-  CostMatrix costs(n);
-  for (int a = 0; a < n; ++a) {
-    const std::vector<double> d =
-        a == 0 ? from_start : shortestPaths(g, standable, candidates[chosen[std::size_t(a)]]);
+  std::vector<std::vector<double>> fields(static_cast<std::size_t>(n));
+  fields[0] = from_start;
+  for (int a = 1; a < n; ++a)
+    fields[std::size_t(a)] = shortestPaths(g, standable, candidates[chosen[std::size_t(a)]]);
+  CostMatrix full(n);
+  for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b)
-      if (a != b) costs.set(a, b, d[candidates[chosen[std::size_t(b)]]]);
-  }
-  Tour tour;
-  if (n <= 12) {
-    tour = HeldKarpSolver().solve(costs);
-  } else {
-    tour = AntColonySolver().solve(costs);
+      if (a != b) full.set(a, b, fields[std::size_t(a)][candidates[chosen[std::size_t(b)]]]);
+
+  // A tour of a subset (indices into chosen, 0 first): ordered, its path, what it sees on the
+  // way (views from path cells every sample_cells, cached) and at its viewpoints.
+  struct Plan {
+    std::vector<int> order;  ///< indices into chosen
+    double length = 0.0;
+    std::vector<Point2> path;
+    std::size_t covered = 0;
+  };
+  const int sample_cells = std::max(1, int(std::lround(1.0 / g.resolution())));
+  std::map<std::size_t, std::vector<std::uint32_t>> path_views;
+  auto plan = [&](const std::vector<int>& subset) {
+    const int m = int(subset.size());
+    CostMatrix costs(m);
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b)
+        if (a != b) costs.set(a, b, full.at(subset[std::size_t(a)], subset[std::size_t(b)]));
+    const Tour tour = m <= 12 ? HeldKarpSolver().solve(costs) : AntColonySolver().solve(costs);
+    Plan p;
+    p.length = tour.cost;
+    for (int k : tour.order) p.order.push_back(subset[std::size_t(k)]);
+    std::fill(seen.begin(), seen.end(), 0);
+    auto see = [&](const std::vector<std::uint32_t>& v) {
+      for (std::uint32_t i : v)
+        if (!seen[i]) seen[i] = 1, ++p.covered;
+    };
+    for (int k : p.order) see(views[chosen[std::size_t(k)]]);
+    for (std::size_t k = 1; k < p.order.size(); ++k) {
+      const std::size_t before = p.path.size();
+      appendPath(g, standable, fields[std::size_t(p.order[k - 1])],
+                 candidates[chosen[std::size_t(p.order[k])]], p.path);
+      for (std::size_t s = before; s < p.path.size(); s += std::size_t(sample_cells)) {
+        const std::size_t cell = g.index(g.cellOf(p.path[s]));
+        auto it = path_views.find(cell);
+        if (it == path_views.end()) it = path_views.emplace(cell, viewFrom(cell)).first;
+        see(it->second);
+      }
+    }
+    return p;
+  };
+
+  // Drop viewpoints the rest of the tour sees on its way: the largest detour first.
+  std::vector<int> subset(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) subset[std::size_t(k)] = k;
+  Plan best = plan(subset);
+  for (bool improved = true; improved && n > 1;) {
+    improved = false;
+    std::vector<std::pair<double, int>> detours;  // (saving, viewpoint) along best's order
+    for (std::size_t k = 1; k < best.order.size(); ++k) {
+      const int prev = best.order[k - 1], v = best.order[k];
+      const bool last = k + 1 == best.order.size();
+      const double saving =
+          last ? full.at(prev, v)
+               : full.at(prev, v) + full.at(v, best.order[k + 1]) - full.at(prev, best.order[k + 1]);
+      detours.push_back({saving, v});
+    }
+    std::sort(detours.begin(), detours.end(), std::greater<>());
+    for (const auto& [saving, v] : detours) {
+      std::vector<int> fewer;
+      for (int k : best.order)
+        if (k != v) fewer.push_back(k);
+      Plan p = plan(fewer);
+      if (double(p.covered) >= goal && p.length <= best.length) {
+        best = std::move(p);
+        improved = true;
+        break;
+      }
+    }
   }
 
   ReferenceTour out;
-  out.length_m = tour.cost;
-  for (int k : tour.order) out.viewpoints.push_back(g.centerOf(g.cellAt(candidates[chosen[std::size_t(k)]])));
+  out.length_m = best.length;
+  for (int k : best.order)
+    out.viewpoints.push_back(g.centerOf(g.cellAt(candidates[chosen[std::size_t(k)]])));
   if (!out.viewpoints.empty()) out.viewpoints.front() = start.position();
-  for (std::size_t k = 1; k < tour.order.size(); ++k) {
-    const std::size_t from = candidates[chosen[std::size_t(tour.order[k - 1])]];
-    const std::size_t to = candidates[chosen[std::size_t(tour.order[k])]];
-    appendPath(g, standable, k == 1 && from == start_index ? from_start
-                                                           : shortestPaths(g, standable, from),
-               to, out.path);
-  }
-  out.covered = targets ? double(covered) / double(targets) : 1.0;
+  out.path = std::move(best.path);
+  out.covered = targets ? double(best.covered) / double(targets) : 1.0;
+  out.seeable = targets ? double(seeable) / double(targets) : 1.0;
   out.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

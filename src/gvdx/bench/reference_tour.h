@@ -5,16 +5,20 @@
 // map in advance, sees 360 degrees from each viewpoint and stops at the coverage target.
 //
 //  1. Targets: ground-truth free cells 8-connected to the start (what coverage counts).
-//  2. Where the robot may stand: cells whose clearance is at least the navigation's inflation
-//     radius plus half a cell, 8-connected to the start cell through such cells.
+//  2. Where the robot may stand: cells whose clearance is at least the robot's radius plus half
+//     a cell, 8-connected to the start cell through such cells.
 //  3. Candidate viewpoints: those cells on a lattice of `spacing_m` (widened so that there are at
 //     most `max_candidates`), plus the start.
 //  4. Views: `rays` rays over 360 degrees out to the laser range, stopping at the first blocked
 //     cell; a target is seen when a ray passes through it.
-//  5. Greedy set cover from the start's view until `coverage_target` of the targets are seen
-//     (or nothing more can be seen).
-//  6. Path costs between viewpoints: 8-connected shortest paths (octile metric) through the cells
-//     of 2.; the ant colony orders the viewpoints as an open path from the start.
+//  5. Greedy set cover from the start's view until `coverage_target` of the seeable targets (those
+//     any candidate sees) are seen.
+//  6. Path costs between viewpoints: 8-connected shortest paths (octile metric, no corner
+//     cutting) through the cells of 2.; the tour solver (Held-Karp up to 12 viewpoints, else the
+//     ant colony) orders them as an open path from the start.
+//  7. Pruning: the tour also sees on its way (views from its path every metre). Viewpoints are
+//     dropped, largest detour first, while the reordered tour still sees the target and gets no
+//     longer.
 
 #include <string>
 #include <vector>
@@ -36,7 +40,8 @@ struct ReferenceTour {
   double length_m = 0.0;
   std::vector<Point2> viewpoints;  ///< in tour order, the start first
   std::vector<Point2> path;        ///< the cell centres the tour drives through, in order
-  double covered = 0.0;            ///< fraction of the targets the viewpoints see
+  double covered = 0.0;  ///< fraction of the targets the tour sees (viewpoints and on the way)
+  double seeable = 0.0;  ///< fraction of the targets visible from anywhere the robot fits
   double wall_s = 0.0;
 };
 
