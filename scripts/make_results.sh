@@ -3,7 +3,8 @@
 # built-in environment x every registered method of gvd, rrt, nearest, greedy, mexplore x 5
 # trials, seed 1, with compute time charged as in the paper (no --deterministic).
 # Resumable: rerun after an interruption and finished runs are read back (docs/bench.md).
-# Extra arguments go to gvdx bench (for example --jobs 2 or --fresh).
+# Extra arguments go to gvdx bench (for example --jobs 2, or --fresh for a clean timing: the page
+# states the wall time only when no run was read back).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/bin/gvdx ] || { cmake -S . -B build -DCMAKE_BUILD_TYPE=Release &&

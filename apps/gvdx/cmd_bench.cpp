@@ -36,7 +36,8 @@ std::vector<std::string> splitList(const std::string& text) {
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = text.find(',', start);
-    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    out.push_back(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }
@@ -66,6 +67,13 @@ std::string commandLine(const BenchArgs& a) {
   if (a.no_reference) c += " --no-reference";
   c += " --out " + a.out;
   return c;
+}
+
+double cpuSeconds() {
+  rusage u{};
+  if (::getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
 double peakRssMb() {
@@ -124,30 +132,32 @@ void addBenchCommand(CLI::App& root, Action& action) {
         if (!show) return;
         const int pct = p.total ? 100 * p.done / p.total : 100;
         std::string last;
-        if (p.last) last = p.last->map + " " + p.last->method + " #" + std::to_string(p.last->trial);
+        if (p.last)
+          last = p.last->map + " " + p.last->method + " #" + std::to_string(p.last->trial);
         std::fprintf(stderr, "\r  [%d/%d] %3d%%  %s elapsed  ETA %s  %-32s", p.done, p.total, pct,
                      duration(p.elapsed_s).c_str(), duration(p.eta_s).c_str(), last.c_str());
         std::fflush(stderr);
       };
       BenchResults results = bench.run(progress);
       if (show) std::fprintf(stderr, "\r%100s\r", "");
-      nlohmann::json extra = {{"peak_rss_mb", peakRssMb()}};
+      nlohmann::json extra = {{"peak_rss_mb", peakRssMb()}, {"cpu_s", cpuSeconds()}};
       writeBenchReports(results, extra);
       if (!args->results_md.empty()) writeResultsMarkdown(results, args->results_md, extra);
       const int errors = results.errors();
       if (!args->quiet) {
         int resumed = 0;
         for (const auto& r : results.runs) resumed += r.resumed;
-        std::printf("%zu runs (%d resumed, %d errors) in %.1f s, peak memory %.0f MB\n",
-                    results.runs.size(), resumed, errors, results.wall_s, peakRssMb());
+        std::printf(
+            "%zu runs (%d resumed, %d errors) in %.1f s (%.1f s CPU), peak memory %.0f MB\n",
+            results.runs.size(), resumed, errors, results.wall_s, cpuSeconds(), peakRssMb());
         std::printf("  outputs in %s/: runs.csv summary.json table.md bench.log figures/ runs/\n",
                     o.out_dir.c_str());
         if (!args->results_md.empty()) std::printf("  results page %s\n", args->results_md.c_str());
       }
       for (const auto& r : results.runs)
         if (!r.ok())
-          std::fprintf(stderr, "gvdx: %s %s trial %d failed: %s\n", r.map.c_str(),
-                       r.method.c_str(), r.trial, r.error.c_str());
+          std::fprintf(stderr, "gvdx: %s %s trial %d failed: %s\n", r.map.c_str(), r.method.c_str(),
+                       r.trial, r.error.c_str());
       return errors ? 1 : 0;
     };
   });

@@ -20,8 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("gvdx_bench_test_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("gvdx_bench_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }
@@ -83,10 +83,10 @@ TEST(Bench, DeterministicRerunGivesIdenticalRows) {
   // Trials differ in start and seed; the same start for every method.
   EXPECT_NE(ra.runs[0].start->x, ra.runs[1].start->x);
   EXPECT_EQ(ra.runs[0].seed + 1, ra.runs[1].seed);
-  for (const char* f : {"summary.json", "table.md", "bench.log", "figures/trajectories-env-1.png",
-                        "figures/trajectories-env-1.svg", "figures/entropy-env-1.png",
-                        "figures/coverage-env-1.svg", "figures/time-cost.png",
-                        "figures/path-cost.svg", "runs/env-1/nearest/trial-1/result.json"})
+  for (const char* f :
+       {"summary.json", "table.md", "bench.log", "figures/trajectories-env-1.png",
+        "figures/trajectories-env-1.svg", "figures/entropy-env-1.png", "figures/coverage-env-1.svg",
+        "figures/time-cost.png", "figures/path-cost.svg", "runs/env-1/nearest/trial-1/result.json"})
     EXPECT_TRUE(fs::exists(a / f)) << f;
   fs::remove_all(a);
   fs::remove_all(b);
@@ -194,7 +194,8 @@ TEST(Bench, AMapThatFailsIsErrorRowsAndTheRestGoOn) {
   fs::create_directories(maps);
   const OccupancyGrid room = testing::boxWorld(40, 30);
   saveMap(room, (maps / "a-room.yaml").string());
-  std::ofstream(maps / "b-broken.yaml") << "image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
+  std::ofstream(maps / "b-broken.yaml")
+      << "image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
   OccupancyGrid solid(GridGeometry(20, 20, 0.1), kOccupied);
   saveMap(solid, (maps / "c-solid.yaml").string());
   saveMap(room, (maps / "d-room.yaml").string());

@@ -1,9 +1,10 @@
 // The full-knowledge reference tour.
 
+#include "gvdx/bench/reference_tour.h"
+
 #include <gtest/gtest.h>
 
 #include "../sim/test_maps.h"
-#include "gvdx/bench/reference_tour.h"
 #include "gvdx/common/error.h"
 
 namespace gvdx {

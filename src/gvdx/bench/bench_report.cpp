@@ -51,7 +51,9 @@ std::vector<std::string> tableMethodOrder(const std::vector<std::string>& method
   return out;
 }
 
-bool isRealWorld(const BenchMap& m) { return m.env && (*m.env == "env-a" || *m.env == "env-b"); }
+bool isRealWorld(const BenchMap& m) {
+  return m.env && (*m.env == "env-a" || *m.env == "env-b");
+}
 
 std::string sizeText(const BenchMap& m) {
   auto one = [](double v) {
@@ -126,8 +128,10 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
       std::string text = fmt("%.2f", v) + " ± " + fmt("%.2f", sd);
       if (method == "gvd") return "**" + text + "**";
       if (have_gvd && get(map, "gvd").ok() > 0)
-        text += " (" + pctText(improvementPct(v, time ? get(map, "gvd").time_mean
-                                                       : get(map, "gvd").path_mean)) + ")";
+        text += " (" +
+                pctText(improvementPct(
+                    v, time ? get(map, "gvd").time_mean : get(map, "gvd").path_mean)) +
+                ")";
       return text;
     };
   };
@@ -140,8 +144,9 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
     out += "Path cost (m): mean ± std";
     if (have_gvd) out += " (improvement of gvd)";
     out += ".\n\n" + methodTable(r, set.maps, methods, meanCell(false)) + "\n";
-    out += "Path cost / full-knowledge reference tour (docs/bench.md): the reference is a lower "
-           "bound no explorer should expect to beat.\n\n";
+    out +=
+        "Path cost / full-knowledge reference tour (docs/bench.md): the reference is a lower "
+        "bound no explorer should expect to beat.\n\n";
     out += "| Map | Reference tour (m) | Viewpoints | Covers |";
     for (const auto& m : methods) out += std::string(" ") + methodTitle(m) + " |";
     out += "\n|---|---|---|---|";
@@ -170,8 +175,9 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
       const BenchCellStats& s = get(map, m);
       return s.ok() ? fmt("%.3f", s.coverage_mean) : std::string("-");
     });
-    out += "\nT90 / T99 (s): mean over the runs that reached 90 % / 99 % coverage (how many in "
-           "brackets when not all).\n\n";
+    out +=
+        "\nT90 / T99 (s): mean over the runs that reached 90 % / 99 % coverage (how many in "
+        "brackets when not all).\n\n";
     out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
       const BenchCellStats& s = get(map, m);
       if (s.ok() == 0) return std::string("-");
@@ -196,10 +202,15 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
 
 std::string headerMarkdown(const nlohmann::json& h) {
   std::string out;
-  for (const char* key : {"gvdx_version", "git_revision", "compiler", "host", "date_utc", "command",
-                          "seed", "trials", "jobs", "deterministic", "config_hash", "wall_s",
-                          "peak_rss_mb"})
-    if (h.contains(key)) out += "- " + std::string(key) + ": `" + h[key].dump() + "`\n";
+  for (const char* key :
+       {"gvdx_version", "git_revision", "compiler", "host", "date_utc", "command", "seed", "trials",
+        "jobs", "deterministic", "config_hash", "wall_s", "peak_rss_mb"})
+    if (h.contains(key)) {
+      const std::string v = h[key].is_number_float() ? fmt("%.1f", h[key].get<double>())
+                            : h[key].is_string()     ? h[key].get<std::string>()
+                                                     : h[key].dump();
+      out += "- " + std::string(key) + ": `" + v + "`\n";
+    }
   if (h.contains("seed_rule")) out += "- seeds: " + h["seed_rule"].get<std::string>() + "\n";
   return out;
 }
@@ -209,8 +220,7 @@ std::string headerMarkdown(const nlohmann::json& h) {
 const BenchRun* firstOkRun(const BenchResults& r, const std::string& map,
                            const std::string& method) {
   for (const BenchRun& run : r.runs)
-    if (run.map == map && run.method == method && run.ok() && !run.trajectory.empty())
-      return &run;
+    if (run.map == map && run.method == method && run.ok() && !run.trajectory.empty()) return &run;
   return nullptr;
 }
 
@@ -468,16 +478,22 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
   for (const BenchMap& m : r.maps)
     for (const std::string& method : r.methods) {
       const BenchCellStats s = cellStats(r, m.name, method);
-      nlohmann::json c = {{"env", m.name},      {"method", method},
-                          {"runs", s.runs},     {"errors", s.errors},
-                          {"finished", s.finished}, {"failures", s.failures()},
-                          {"time_mean_s", s.time_mean}, {"time_std_s", s.time_std},
-                          {"path_mean_m", s.path_mean}, {"path_std_m", s.path_std},
+      nlohmann::json c = {{"env", m.name},
+                          {"method", method},
+                          {"runs", s.runs},
+                          {"errors", s.errors},
+                          {"finished", s.finished},
+                          {"failures", s.failures()},
+                          {"time_mean_s", s.time_mean},
+                          {"time_std_s", s.time_std},
+                          {"path_mean_m", s.path_mean},
+                          {"path_std_m", s.path_std},
                           {"coverage_mean", s.coverage_mean},
                           {"t90_mean_s", optionalJson(s.t90_mean)},
                           {"t95_mean_s", optionalJson(s.t95_mean)},
                           {"t99_mean_s", optionalJson(s.t99_mean)},
-                          {"t90_reached", s.t90_reached}, {"t99_reached", s.t99_reached}};
+                          {"t90_reached", s.t90_reached},
+                          {"t99_reached", s.t99_reached}};
       if (m.reference && m.reference->length_m > 0 && s.ok())
         c["path_over_reference"] = s.path_mean / m.reference->length_m;
       if (method != "gvd" &&
@@ -655,22 +671,42 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
   out += "- methods: ";
   for (const auto& m : r.methods) out += "`" + m + "` ";
   out += "\n\n";
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "The whole bench (%zu runs, %d errors) took %.1f s of wall-clock time with %d jobs.\n\n",
-                r.runs.size(), r.errors(), r.wall_s, r.options.jobs);
+  int resumed = 0;
+  double run_wall = 0.0;
+  for (const BenchRun& run : r.runs) {
+    resumed += run.resumed;
+    run_wall += run.ok() ? run.wall_s : 0.0;
+  }
+  char line[512];
+  if (resumed == 0) {
+    std::snprintf(line, sizeof line,
+                  "Measured: the whole bench (%zu runs, %d errors) took %.1f s of wall-clock time "
+                  "with %d jobs on host `%s`; the runs' own wall times sum to %.1f s.\n\n",
+                  r.runs.size(), r.errors(), r.wall_s, r.options.jobs,
+                  r.header.value("host", "?").c_str(), run_wall);
+  } else {
+    std::snprintf(line, sizeof line,
+                  "%d of the %zu runs were read back from an earlier invocation (resume), so this "
+                  "invocation's %.1f s is not the bench's time; the runs' own wall times sum to "
+                  "%.1f s (rerun with --fresh for a timing).\n\n",
+                  resumed, r.runs.size(), r.wall_s, run_wall);
+  }
   out += line;
   out += tablesMarkdown(r, "##");
 
   // The paper side by side.
   const bool have_gvd = std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end();
   out += "## The paper's improvements next to gvdx's\n\n";
-  out += "Improvement of gvd over each baseline, (method - gvd) / method, as the paper's Tables I "
-         "and II print it: paper / gvdx.\n\n";
+  out +=
+      "Improvement of gvd over each baseline, (method - gvd) / method, as the paper's Tables I "
+      "and II print it: paper / gvdx.\n\n";
   std::vector<std::string> differ;
-  if (!have_gvd) {
-    out += "`gvd` was not among the methods run, so there is nothing to compare yet.\n\n";
-  } else {
+  int compared = 0;
+  if (!have_gvd)
+    out +=
+        "`gvd` was not among the methods run (not registered yet?): the gvdx column stays "
+        "empty until it is.\n\n";
+  {
     out += "| Map | Cost |";
     const std::vector<std::string> baselines = {"rrt", "nearest", "greedy"};
     for (const auto& b : baselines) out += " " + b + " paper / gvdx |";
@@ -681,14 +717,15 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
       for (bool time : {true, false}) {
         out += "| " + m.name + " | " + (time ? "time" : "path") + " |";
         for (const auto& b : baselines) {
-          const auto paper = improvementPct(*paperValue(*m.env, b, time),
-                                            *paperValue(*m.env, "gvd", time));
+          const auto paper =
+              improvementPct(*paperValue(*m.env, b, time), *paperValue(*m.env, "gvd", time));
           const BenchCellStats s = cellStats(r, m.name, b);
           std::optional<double> ours;
           if (s.ok() && g.ok())
-            ours = improvementPct(time ? s.time_mean : s.path_mean,
-                                  time ? g.time_mean : g.path_mean);
+            ours =
+                improvementPct(time ? s.time_mean : s.path_mean, time ? g.time_mean : g.path_mean);
           out += " " + pctText(paper) + " / " + pctText(ours) + " |";
+          compared += paper && ours;
           if (paper && ours && ((*paper > 0) != (*ours > 0)))
             differ.push_back(m.name + " " + (time ? "time" : "path") + " vs " + b + ": paper " +
                              pctText(paper) + ", gvdx " + pctText(ours));
@@ -697,7 +734,9 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
       }
     }
     out += "\n";
-    if (differ.empty()) {
+    if (compared == 0) {
+      out += "Nothing to compare yet: no map has both gvd and a baseline the paper ran.\n\n";
+    } else if (differ.empty()) {
       out += "Every improvement gvdx measured has the sign the paper reports.\n\n";
     } else {
       out += "Where the sign differs from the paper's:\n\n";
@@ -705,13 +744,34 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
       out += "\n";
     }
   }
+  out += "Absolute means, paper / gvdx (time s, path m):\n\n| Map | Cost |";
+  const std::vector<std::string> paper_methods = {"rrt", "nearest", "greedy", "gvd"};
+  for (const auto& m : paper_methods) out += std::string(" ") + methodTitle(m) + " |";
+  out += "\n|---|---|---|---|---|---|\n";
+  for (const BenchMap& m : r.maps) {
+    if (!m.env || !paperValue(*m.env, "gvd", true)) continue;
+    for (bool time : {true, false}) {
+      out += "| " + m.name + " | " + (time ? "time" : "path") + " |";
+      for (const auto& method : paper_methods) {
+        const BenchCellStats s = cellStats(r, m.name, method);
+        out += ' ';
+        out += fmt("%.2f", *paperValue(*m.env, method, time));
+        out += " / ";
+        out += s.ok() ? fmt("%.2f", time ? s.time_mean : s.path_mean) : std::string("-");
+        out += " |";
+      }
+      out += "\n";
+    }
+  }
+  out += "\n";
   out +=
       "Why numbers differ from the paper's at all: the paper ran Gazebo and real robots with "
       "ROS move_base; gvdx runs its own simulator (DESIGN.md) on stand-in maps drawn from the "
       "paper's descriptions (maps/generate_envs.py), with the same robot, laser and speeds. "
       "Absolute times and paths therefore do not match; the comparison that carries over is the "
       "ranking and the size of the differences between methods on the same maps, starts and "
-      "seeds. The reference-tour ratio shows how far each method is from a full-knowledge path.\n\n";
+      "seeds. The reference-tour ratio shows how far each method is from a full-knowledge "
+      "path.\n\n";
   out += "## Figures\n\n";
   for (const std::string& f : figures)
     if (f.ends_with(".png")) out += "![" + f + "](" + fig_rel + "/" + f + ")\n";

@@ -175,7 +175,8 @@ std::vector<std::string> splitNames(const std::vector<std::string>& names, const
   std::set<std::string> seen;
   for (const std::string& n : names) {
     if (n.empty()) throw InputError(std::string(what) + ": an empty name");
-    if (!seen.insert(n).second) throw InputError(std::string(what) + ": '" + n + "' is listed twice");
+    if (!seen.insert(n).second)
+      throw InputError(std::string(what) + ": '" + n + "' is listed twice");
     out.push_back(n);
   }
   return out;
@@ -188,11 +189,12 @@ std::string runLogLine(const BenchRun& r) {
                   r.method.c_str(), r.trial, static_cast<unsigned long long>(r.seed),
                   r.error.c_str());
   } else {
-    std::snprintf(buf, sizeof buf,
-                  "%s %s trial %d seed %llu: %s time %.1f s path %.1f m coverage %.3f wall %.2f s%s",
-                  r.map.c_str(), r.method.c_str(), r.trial, static_cast<unsigned long long>(r.seed),
-                  r.termination.c_str(), r.time_s, r.path_m, r.coverage, r.wall_s,
-                  r.resumed ? " (resumed)" : "");
+    std::snprintf(
+        buf, sizeof buf,
+        "%s %s trial %d seed %llu: %s time %.1f s path %.1f m coverage %.3f wall %.2f s%s",
+        r.map.c_str(), r.method.c_str(), r.trial, static_cast<unsigned long long>(r.seed),
+        r.termination.c_str(), r.time_s, r.path_m, r.coverage, r.wall_s,
+        r.resumed ? " (resumed)" : "");
   }
   return buf;
 }
@@ -214,7 +216,8 @@ std::string configHash(const nlohmann::json& config) {
 }
 
 std::string benchRunDir(const std::string& map, const std::string& method, int trial) {
-  return "runs/" + safeFileName(map) + "/" + safeFileName(method) + "/trial-" + std::to_string(trial);
+  return "runs/" + safeFileName(map) + "/" + safeFileName(method) + "/trial-" +
+         std::to_string(trial);
 }
 
 std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
@@ -269,8 +272,9 @@ nlohmann::json benchHeader(const BenchOptions& o, const std::vector<std::string>
           {"date_utc", utcNow()},
           {"command", o.command_line},
           {"seed", o.seed},
-          {"seed_rule", "run seed = seed + trial; trial 0 starts at the default start, trial k at "
-                        "a seeded random reachable free cell (start_clearance_m)"},
+          {"seed_rule",
+           "run seed = seed + trial; trial 0 starts at the default start, trial k at "
+           "a seeded random reachable free cell (start_clearance_m)"},
           {"trials", o.trials},
           {"jobs", o.jobs},
           {"deterministic", o.deterministic},
@@ -322,12 +326,16 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
       throw InputError("--maps " + options_.maps_dir + ": not a folder");
     std::vector<fs::path> files;
     fs::directory_iterator it(dir, ec);
-    if (ec) throw InputError("--maps " + options_.maps_dir + ": cannot read the folder: " + ec.message());
+    if (ec)
+      throw InputError("--maps " + options_.maps_dir + ": cannot read the folder: " + ec.message());
     for (; it != fs::directory_iterator(); it.increment(ec)) {
-      if (ec) throw InputError("--maps " + options_.maps_dir + ": cannot read the folder: " + ec.message());
+      if (ec)
+        throw InputError("--maps " + options_.maps_dir +
+                         ": cannot read the folder: " + ec.message());
       if (it->path().extension() == ".yaml") files.push_back(it->path());
     }
-    if (ec) throw InputError("--maps " + options_.maps_dir + ": cannot read the folder: " + ec.message());
+    if (ec)
+      throw InputError("--maps " + options_.maps_dir + ": cannot read the folder: " + ec.message());
     if (files.empty()) throw InputError("--maps " + options_.maps_dir + ": contains no *.yaml map");
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) {
@@ -531,14 +539,15 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
       }
       BenchMap& map = results.maps[std::size_t(task.map)];
       try {
-        map.reference = referenceTour(map.choice.grid, map.choice.default_start, config_,
-                                      options_.reference);
+        map.reference =
+            referenceTour(map.choice.grid, map.choice.default_start, config_, options_.reference);
       } catch (const std::exception& e) {
         std::lock_guard lock(log_mutex);
         if (writing) log << "# reference tour of " << map.name << " failed: " << e.what() << "\n";
       }
     }
   };
+  if (progress) progress(state);  // 0 of N: the terminal shows the bench has started
   const int threads = std::max(1, std::min<int>(options_.jobs, int(tasks.size())));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);

@@ -41,7 +41,8 @@ std::vector<double> shortestPaths(const GridGeometry& g, const std::vector<std::
         const std::size_t j = g.index(n);
         if (!passable[j]) continue;
         // No corner cutting: a diagonal step needs both side cells passable.
-        if (dx && dy && (!passable[g.index({c.x + dx, c.y})] || !passable[g.index({c.x, c.y + dy})]))
+        if (dx && dy &&
+            (!passable[g.index({c.x + dx, c.y})] || !passable[g.index({c.x, c.y + dy})]))
           continue;
         const double nd = d + (dx && dy ? diagonal : straight);
         if (nd < dist[j]) {
@@ -69,8 +70,9 @@ void appendPath(const GridGeometry& g, const std::vector<std::uint8_t>& passable
         const Cell n{c.x + dx, c.y + dy};
         if ((!dx && !dy) || !g.contains(n)) continue;
         const std::size_t j = g.index(n);
-        if (!passable[j] || (dx && dy && (!passable[g.index({c.x + dx, c.y})] ||
-                                          !passable[g.index({c.x, c.y + dy})])))
+        if (!passable[j] ||
+            (dx && dy &&
+             (!passable[g.index({c.x + dx, c.y})] || !passable[g.index({c.x, c.y + dy})])))
           continue;
         if (dist[j] < dist[best]) best = j;
       }
@@ -249,9 +251,9 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
     for (std::size_t k = 1; k < best.order.size(); ++k) {
       const int prev = best.order[k - 1], v = best.order[k];
       const bool last = k + 1 == best.order.size();
-      const double saving =
-          last ? full.at(prev, v)
-               : full.at(prev, v) + full.at(v, best.order[k + 1]) - full.at(prev, best.order[k + 1]);
+      const double saving = last ? full.at(prev, v)
+                                 : full.at(prev, v) + full.at(v, best.order[k + 1]) -
+                                       full.at(prev, best.order[k + 1]);
       detours.push_back({saving, v});
     }
     std::sort(detours.begin(), detours.end(), std::greater<>());
@@ -276,8 +278,7 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
   out.path = std::move(best.path);
   out.covered = targets ? double(best.covered) / double(targets) : 1.0;
   out.seeable = targets ? double(seeable) / double(targets) : 1.0;
-  out.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
 }
 
