@@ -128,14 +128,15 @@ void addBenchCommand(CLI::App& root, Action& action) {
       o.command_line = commandLine(*args);
       Benchmark bench(o, args->config.load());
       const bool show = !args->quiet && stderrIsTerminal();
+      std::string last;  // the run that ended last
       auto progress = [&](const BenchProgress& p) {
         if (!show) return;
         const int pct = p.total ? 100 * p.done / p.total : 100;
-        std::string last;
         if (p.last)
           last = p.last->map + " " + p.last->method + " #" + std::to_string(p.last->trial);
         std::fprintf(stderr, "\r  [%d/%d] %3d%%  %s elapsed  ETA %s  %-32s", p.done, p.total, pct,
-                     duration(p.elapsed_s).c_str(), duration(p.eta_s).c_str(), last.c_str());
+                     duration(p.elapsed_s).c_str(),
+                     p.done > p.resumed ? duration(p.eta_s).c_str() : "--", last.c_str());
         std::fflush(stderr);
       };
       BenchResults results = bench.run(progress);

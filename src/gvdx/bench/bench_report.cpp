@@ -203,8 +203,8 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
 std::string headerMarkdown(const nlohmann::json& h) {
   std::string out;
   for (const char* key :
-       {"gvdx_version", "git_revision", "compiler", "host", "date_utc", "command", "seed", "trials",
-        "jobs", "deterministic", "config_hash", "wall_s", "peak_rss_mb"})
+       {"gvdx_version", "git_revision", "compiler", "host", "date_utc", "load_average", "command",
+        "seed", "trials", "jobs", "deterministic", "config_hash", "wall_s", "cpu_s", "peak_rss_mb"})
     if (h.contains(key)) {
       const std::string v = h[key].is_number_float() ? fmt("%.1f", h[key].get<double>())
                             : h[key].is_string()     ? h[key].get<std::string>()
@@ -681,9 +681,11 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
   if (resumed == 0) {
     std::snprintf(line, sizeof line,
                   "Measured: the whole bench (%zu runs, %d errors) took %.1f s of wall-clock time "
-                  "with %d jobs on host `%s`; the runs' own wall times sum to %.1f s.\n\n",
+                  "with %d jobs on host `%s` (load average %.1f at the start), %.1f s of CPU; "
+                  "the runs' own wall times sum to %.1f s.\n\n",
                   r.runs.size(), r.errors(), r.wall_s, r.options.jobs,
-                  r.header.value("host", "?").c_str(), run_wall);
+                  r.header.value("host", "?").c_str(), r.header.value("load_average", -1.0),
+                  h.value("cpu_s", 0.0), run_wall);
   } else {
     std::snprintf(line, sizeof line,
                   "%d of the %zu runs were read back from an earlier invocation (resume), so this "

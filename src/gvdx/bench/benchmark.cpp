@@ -7,7 +7,9 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -71,6 +73,12 @@ std::string hostName() {
   char buf[256] = {};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
   return buf;
+}
+
+// The host's 1-minute load average when the bench starts: timings on a shared machine need it.
+double loadAverage() {
+  double load[1] = {0.0};
+  return ::getloadavg(load, 1) == 1 ? load[0] : -1.0;
 }
 
 std::string utcNow() {
@@ -270,6 +278,7 @@ nlohmann::json benchHeader(const BenchOptions& o, const std::vector<std::string>
           {"compiler", compilerName()},
           {"host", hostName()},
           {"date_utc", utcNow()},
+          {"load_average", loadAverage()},
           {"command", o.command_line},
           {"seed", o.seed},
           {"seed_rule",
@@ -474,6 +483,7 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
   BenchProgress state;
   state.total = int(results.runs.size());
   int executed = 0;
+  double eta_base = 0.0, eta_time = 0.0;  // the ETA at the last completion, and when
   std::atomic<std::size_t> next{0};
 
   auto doRun = [&](const Task& task) {
@@ -520,6 +530,8 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
     executed += !run.resumed && map.load_error.empty();
     state.elapsed_s = elapsed();
     state.eta_s = executed > 0 ? state.elapsed_s / executed * (state.total - state.done) : 0.0;
+    eta_base = state.eta_s;
+    eta_time = state.elapsed_s;
     state.last = &run;
     if (writing) {
       log << "[" << state.done << "/" << state.total << "] " << runLogLine(run) << "\n";
@@ -550,8 +562,29 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
   if (progress) progress(state);  // 0 of N: the terminal shows the bench has started
   const int threads = std::max(1, std::min<int>(options_.jobs, int(tasks.size())));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  std::atomic<int> running{threads};
+  std::condition_variable finished;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      worker();
+      std::lock_guard lock(log_mutex);
+      --running;
+      finished.notify_all();
+    });
+  // The calling thread only reports: a heartbeat every second, so that the elapsed time and
+  // ETA move on a terminal while long runs are still going.
+  {
+    std::unique_lock lock(log_mutex);
+    while (running > 0) {
+      finished.wait_for(lock, std::chrono::seconds(1));
+      if (running > 0 && progress) {
+        state.elapsed_s = elapsed();
+        state.eta_s = std::max(0.0, eta_base - (state.elapsed_s - eta_time));
+        state.last = nullptr;
+        progress(state);
+      }
+    }
+  }
   for (auto& t : pool) t.join();
 
   results.wall_s = elapsed();

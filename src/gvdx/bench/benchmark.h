@@ -124,8 +124,10 @@ class Benchmark {
   /// The configuration hash result.json files are matched against on resume.
   const std::string& configHash() const { return config_hash_; }
 
-  /// Runs everything (reference tours first, then the runs, biggest maps first), writing each
-  /// run's outputs as it ends. progress is called from worker threads, one call at a time.
+  /// Runs everything (reference tours first, then the runs, biggest maps first) on `jobs`
+  /// worker threads, writing each run's outputs as it ends. progress is called one call at a
+  /// time: after each run (from its worker, with `last` set) and once a second from the calling
+  /// thread (`last` null).
   BenchResults run(const std::function<void(const BenchProgress&)>& progress = {});
 
  private:

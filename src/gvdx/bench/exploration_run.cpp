@@ -52,8 +52,7 @@ std::string trajectoryCsv(const RunResult& result) {
 }
 
 ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationRequest& request,
-                                    RunConfig config,
-                                    const std::function<void(double)>& progress) {
+                                    RunConfig config, const std::function<void(double)>& progress) {
   RunSpec spec{request.method, request.start.value_or(map.default_start), request.seed,
                request.deterministic};
   Simulation sim(map.grid, config, spec);
@@ -64,11 +63,13 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
   if (!request.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(request.out_dir, ec);
-    if (ec) throw InputError(request.out_dir + ": cannot create the output folder: " + ec.message());
+    if (ec)
+      throw InputError(request.out_dir + ": cannot create the output folder: " + ec.message());
     const std::string dir = request.out_dir + "/";
     writeTextFile(dir + "curves.csv", curvesCsv(out.result));
     writeTextFile(dir + "trajectory.csv", trajectoryCsv(out.result));
-    writeRunPicture(dir + "trajectory.png", sim.mapper().map(), out.result, sim.explorer().picture());
+    writeRunPicture(dir + "trajectory.png", sim.mapper().map(), out.result,
+                    sim.explorer().picture());
     // Last and atomic: a result.json on disk means the whole run's outputs are there.
     writeTextFile(dir + "result.json.tmp", out.record.dump(2) + "\n");
     std::filesystem::rename(dir + "result.json.tmp", dir + "result.json", ec);
