@@ -71,7 +71,9 @@ BenchResults runAndReport(const BenchOptions& o, RunConfig config = {}) {
 TEST(Bench, DeterministicRerunGivesIdenticalRows) {
   const fs::path a = scratch("det_a"), b = scratch("det_b");
   const BenchResults ra = runAndReport(tinyBench(a));
-  const BenchResults rb = runAndReport(tinyBench(b));
+  BenchOptions serial = tinyBench(b);
+  serial.jobs = 1;  // one thread or two: the same rows
+  const BenchResults rb = runAndReport(serial);
   ASSERT_EQ(ra.runs.size(), 2u);
   for (const BenchRun& r : ra.runs) {
     EXPECT_TRUE(r.ok()) << r.error;
