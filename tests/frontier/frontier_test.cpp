@@ -84,31 +84,25 @@ TEST(GoalBlacklist, AFailedGoalIsBlockedUntilTheMapAroundItChanges) {
   OccupancyGrid map = testing::boxWorld(40, 40);
   map.at({20, 20}) = kUnknown;
   GoalBlacklist blacklist(0.5, 3);
-  blacklist.addFailedGoal(map, {2.0, 2.0});
-  EXPECT_TRUE(blacklist.contains(map, {2.1, 2.0}, {9.0, 9.0}));
-  EXPECT_FALSE(blacklist.contains(map, {2.8, 2.0}, {9.0, 9.0}));
+  blacklist.add(map, {2.0, 2.0});
+  EXPECT_TRUE(blacklist.contains(map, {2.1, 2.0}));
+  EXPECT_FALSE(blacklist.contains(map, {2.8, 2.0}));
   map.at({20, 20}) = kFree;  // a cell near the goal became known
-  EXPECT_FALSE(blacklist.contains(map, {2.0, 2.0}, {9.0, 9.0}));
+  EXPECT_FALSE(blacklist.contains(map, {2.0, 2.0}));
 }
 
 TEST(GoalBlacklist, GivesUpForGoodAfterRepeatedFailures) {
   OccupancyGrid map = testing::boxWorld(40, 40);
   GoalBlacklist blacklist(0.5, 2);
   map.at({20, 20}) = kUnknown;
-  blacklist.addFailedGoal(map, {2.0, 2.0});
+  blacklist.add(map, {2.0, 2.0});
+  EXPECT_FALSE(blacklist.permanentlyContains({2.0, 2.0}));
   map.at({20, 20}) = kFree;
-  EXPECT_FALSE(blacklist.contains(map, {2.0, 2.0}, {0, 0}));
-  blacklist.addFailedGoal(map, {2.0, 2.0});  // second strike: permanent
+  EXPECT_FALSE(blacklist.contains(map, {2.0, 2.0}));
+  blacklist.add(map, {2.0, 2.0});  // second strike: permanent
   map.at({21, 21}) = kUnknown;
-  EXPECT_TRUE(blacklist.contains(map, {2.0, 2.0}, {0, 0}));
-}
-
-TEST(GoalBlacklist, AnUnresolvedFrontierBlocksOnlyItself) {
-  const OccupancyGrid map = testing::boxWorld(40, 40);
-  GoalBlacklist blacklist(0.5, 3);
-  blacklist.addUnresolvedFrontier(map, {2.0, 2.0}, {2.5, 2.0});
-  EXPECT_TRUE(blacklist.contains(map, {2.0, 2.0}, {2.6, 2.1}));
-  EXPECT_FALSE(blacklist.contains(map, {2.0, 2.0}, {2.0, 3.8}));  // another frontier, same spot
+  EXPECT_TRUE(blacklist.contains(map, {2.0, 2.0}));
+  EXPECT_TRUE(blacklist.permanentlyContains({2.0, 2.0}));
 }
 
 }  // namespace
