@@ -14,6 +14,8 @@ void addEnvsCommand(CLI::App& root, Action& action);
 void addConfigCommand(CLI::App& root, Action& action);
 void addExploreCommand(CLI::App& root, Action& action);
 void addBenchCommand(CLI::App& root, Action& action);
+void addGvdCommand(CLI::App& root, Action& action);
+void addPlanCommand(CLI::App& root, Action& action);
 void addSoakCommand(CLI::App& root, Action& action);
 
 }  // namespace gvdx::cli
