@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   gvdx::cli::Action action;
   gvdx::cli::addExploreCommand(app, action);
+  gvdx::cli::addBenchCommand(app, action);
   gvdx::cli::addEnvsCommand(app, action);
   gvdx::cli::addConfigCommand(app, action);
   gvdx::cli::addGvdCommand(app, action);
