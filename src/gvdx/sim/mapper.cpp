@@ -135,10 +135,11 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   }
   for (std::size_t b = 0; b < scan.ranges.size(); ++b)
     integrateMisses(origin, dirs[b], std::min(double(scan.ranges[b]) / g.resolution(), range_max));
-  // One update per cell and scan: a hit where at least as many beams ended as passed through.
-  // Without noise a beam never passes through an occupied cell, so walls grazed by neighbouring
-  // beams stay; with noise a free cell that a few short beams end in stays free.
-  for (std::size_t i : touched_) update(i, cells_[i].hits >= cells_[i].misses ? hit_ : miss_);
+  // One update per cell and scan, a hit wherever a beam ended: a wall grazed by neighbouring
+  // beams stays a wall. (Voting hits against misses kept free cells beside walls free under
+  // range noise but let noisy beams open gaps in thin walls that the robot then drove into:
+  // the soak test counted collisions, so walls win.)
+  for (std::size_t i : touched_) update(i, cells_[i].hits > 0 ? hit_ : miss_);
   return update_;
 }
 

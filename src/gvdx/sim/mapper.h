@@ -1,8 +1,8 @@
 #pragma once
 // Log-odds occupancy mapping with an inverse sensor model, standing in for SLAM with perfect
 // localisation. Each scan updates each cell at most once, so that the dense beams near the
-// robot do not count one observation many times: as a hit if at least as many of the scan's
-// beams ended in it as passed through it, else as a miss.
+// robot do not count one observation many times: as a hit if any beam of the scan ended in it
+// (hits before misses, as Cartographer does), else as a miss.
 //
 // Log-odds are kept as integers in units of 0.01 so that updates are exact and deterministic;
 // the published map holds 100 (occupied), 0 (free) or -1 (unknown) by the two thresholds.
