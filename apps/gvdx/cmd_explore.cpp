@@ -13,7 +13,7 @@ namespace gvdx::cli {
 namespace {
 
 struct ExploreArgs {
-  std::string env, map, method = "nearest", start, out = "gvdx-out";
+  std::string env, map, method = "gvd", start, out = "gvdx-out";
   std::uint64_t seed = 1;
   bool deterministic = false, quiet = false;
   double max_time_s = 0.0;

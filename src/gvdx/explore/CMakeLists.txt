@@ -1,1 +1,2 @@
-target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp registry.cpp)
+target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp registry.cpp heuristic_frontiers.cpp
+                                 gvd_explorer.cpp)

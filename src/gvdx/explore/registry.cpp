@@ -5,16 +5,18 @@
 namespace gvdx {
 
 void ExplorerConfig::visit(OptionVisitor& v) {
+  v.section("gvd", gvd, "GVD-Exploration (Chen et al.): GVD frontiers, three strategies, ant-colony TSP");
   v.section("nearest", nearest, "Nearest (Yamauchi 1997): closest frontier, Euclidean");
 }
 
 const std::vector<std::string>& explorerNames() {
-  static const std::vector<std::string> names = {"nearest"};
+  static const std::vector<std::string> names = {"gvd", "nearest"};
   return names;
 }
 
 std::unique_ptr<Explorer> makeExplorer(const std::string& method, const ExplorerConfig& config,
-                                       Footprint footprint, std::uint64_t /*seed*/) {
+                                       Footprint footprint, std::uint64_t seed) {
+  if (method == "gvd") return std::make_unique<GvdExplorer>(footprint, config.gvd, seed);
   if (method == "nearest")
     return std::make_unique<ClassicFrontierExplorer>("nearest", footprint, config.nearest,
                                                      nearestFrontierCost);

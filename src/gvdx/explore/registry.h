@@ -8,11 +8,13 @@
 
 #include "gvdx/explore/classic_frontier_explorer.h"
 #include "gvdx/explore/explorer.h"
+#include "gvdx/explore/gvd_explorer.h"
 
 namespace gvdx {
 
 /// The `explorer` section of the configuration: one subsection per method.
 struct ExplorerConfig {
+  GvdExplorerOptions gvd;
   ClassicFrontierOptions nearest;
   void visit(OptionVisitor& v);
 };

@@ -1,0 +1,462 @@
+#include "gvdx/explore/gvd_explorer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "gvdx/gvd/planner.h"
+#include "gvdx/tour/tour.h"
+
+namespace gvdx {
+namespace {
+
+constexpr std::string_view kRealtime = "realtime_local";
+constexpr std::string_view kLocal = "local";
+constexpr std::string_view kGlobal = "global";
+constexpr std::string_view kFallback = "fallback";
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+AntColonyOptions seeded(AntColonyOptions o, std::uint64_t seed) {
+  o.seed = int((std::uint64_t(o.seed) + seed * 7919ULL) % 2147483647ULL);
+  return o;
+}
+
+// C = G - t I, t = 0 while G < lambda, else gamma (paper, Eq. 1 and 2).
+double assignmentCost(double g, double gain_m2, double lambda, double gamma) {
+  return g < lambda ? g : g - gamma * gain_m2;
+}
+
+}  // namespace
+
+void GvdExplorerOptions::visit(OptionVisitor& v) {
+  v.field("delta", delta, "Algorithm 1: a GVD node is a frontier with more than delta unknown cells",
+          {0, 1e6});
+  v.field("disc_margin_cells", disc_margin_cells,
+          "unknown cells (bordering free space) within node radius + this margin count [cells]",
+          {0.0, 100.0});
+  v.field("window_m", window_m, "M: side of the local window centred on the robot [m]", kPositive);
+  v.field("info_radius_m", info_radius_m, "information gain I: unknown cells within this radius [m]",
+          kPositive);
+  v.field("gamma", gamma, "weight of the information gain (per m^2 of unknown area) in C = G - t I",
+          kNonNegative);
+  v.field("lambda_realtime_m", lambda_realtime_m,
+          "real-time local strategy: gain ignored while G < lambda (paper: large) [m]", kNonNegative);
+  v.field("lambda_local_m", lambda_local_m, "local strategy: gain ignored while G < lambda (paper: 0)",
+          kNonNegative);
+  v.field("lambda_global_m", lambda_global_m,
+          "greedy global ordering (ablation): gain ignored while G < lambda [m]", kNonNegative);
+  v.field("min_gain_cells", min_gain_cells,
+          "frontiers with at most this many unknown cells in the gain radius have no gain", {0, 1e9});
+  v.field("match_radius_m", match_radius_m,
+          "a local frontier this close to a remembered one is the same frontier [m]", kPositive);
+  v.field("cluster_radius_m", cluster_radius_m, "global frontiers within this of a seed form a cluster [m]",
+          kNonNegative);
+  v.field("max_clusters", max_clusters, "at most this many clusters (largest gain first) in the TSP",
+          {1, 1000});
+  v.field("preempt", preempt, "new real-time local frontiers preempt local and global goals");
+  v.field("observe_period_s", observe_period_s,
+          "local extraction after scans at most this often (simulated time) [s]", kNonNegative);
+  v.field("replan_on_target_explored", replan_on_target_explored,
+          "choose a new goal as soon as the goal's frontier has been observed");
+  v.field("blacklist_radius_m", blacklist_radius_m, "a failed goal blocks goals this close [m]",
+          kPositive);
+  v.field("blacklist_strikes", blacklist_strikes,
+          "failures at one place before it is given up for good", {1, 1000});
+  v.field("fallback_to_wavefront", fallback_to_wavefront,
+          "when the GVD shows no frontier, use reachable classic frontiers before finishing");
+  v.field("path_cost", path_cost, "ablation: frontier path cost", {"gvd", "euclidean"});
+  v.field("global_order", global_order, "ablation: order of global clusters", {"tsp", "greedy"});
+  v.field("local_strategies", local_strategies,
+          "ablation: false runs the global strategy only");
+  v.field("frontiers", frontiers, "ablation: GVD heuristic frontiers or classic wavefront frontiers",
+          {"gvd", "wavefront"});
+  v.section("gvd", gvd, "the incremental GVD");
+  v.section("ant_colony", ant_colony, "the ant colony that orders global clusters");
+  v.section("wavefront", wavefront, "classic frontiers (fallback and ablation)");
+}
+
+GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::uint64_t seed)
+    : footprint_(footprint),
+      options_(options),
+      hf_{options.delta, options.disc_margin_cells},
+      gvd_(options.gvd),
+      detector_(footprint, options.wavefront),
+      blacklist_(options.blacklist_radius_m, options.blacklist_strikes),
+      colony_(seeded(options.ant_colony, seed)) {}
+
+void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler) {
+  ScopedStage stage(profiler, "gvd_update");
+  if (!gvd_valid_ || gvd_.geometry() != map.geometry() || !change || change->geometry_changed) {
+    gvd_.build(map);
+    gvd_valid_ = true;
+  } else if (!change->box.empty()) {
+    gvd_.update(map, change->box);
+  }
+  gvd_.graph();  // the lazy graph is rebuilt here, not inside decide()
+}
+
+std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGrid& map,
+                                                               Point2 robot) {
+  std::vector<HeuristicFrontier> out;
+  const double res = map.geometry().resolution();
+  for (const Frontier& f : detector_.detect(map, robot)) {
+    HeuristicFrontier h;
+    h.cell = f.goal;
+    h.position = f.goal_m;
+    h.look_at = f.centroid_m;
+    h.unknown = int(f.cells.size());
+    // The disc that reaches the frontier's cells from the goal: used to see it explored.
+    double reach = 0.0;
+    for (Cell c : f.cells) reach = std::max(reach, distance(map.geometry().centerOf(c), f.goal_m));
+    h.radius_m = std::max(footprint_.inflation_m, reach) + res;
+    out.push_back(h);
+  }
+  return out;
+}
+
+std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const OccupancyGrid& map, Point2 robot) {
+  if (options_.frontiers == "gvd") return localHeuristicFrontiers(gvd_, robot, options_.window_m, hf_);
+  std::vector<HeuristicFrontier> out;
+  const double h = 0.5 * options_.window_m;
+  for (const HeuristicFrontier& f : wavefrontFrontiers(map, robot))
+    if (std::abs(f.position.x - robot.x) <= h && std::abs(f.position.y - robot.y) <= h)
+      out.push_back(f);
+  return out;
+}
+
+std::vector<HeuristicFrontier> GvdExplorer::extractGlobal(const OccupancyGrid& map, Point2 robot) {
+  if (options_.frontiers == "gvd") return globalHeuristicFrontiers(gvd_, hf_);
+  return wavefrontFrontiers(map, robot);
+}
+
+int GvdExplorer::stampLocal(const std::vector<HeuristicFrontier>& local, double time_s) {
+  int created = 0;
+  const double r2 = options_.match_radius_m * options_.match_radius_m;
+  for (const HeuristicFrontier& f : local) {
+    int best = -1;
+    double best_d2 = r2;
+    for (std::size_t i = 0; i < records_.size(); ++i) {
+      const Point2 d = records_[i].position - f.position;
+      const double d2 = d.x * d.x + d.y * d.y;
+      if (d2 <= best_d2) {
+        best_d2 = d2;
+        best = int(i);
+      }
+    }
+    if (best >= 0) {
+      records_[std::size_t(best)].position = f.position;
+    } else {
+      records_.push_back({f.position, time_s, false});
+      ++created;
+    }
+  }
+  return created;
+}
+
+std::vector<double> GvdExplorer::pathCosts(Point2 robot,
+                                           const std::vector<HeuristicFrontier>& fs) const {
+  std::vector<double> out(fs.size(), kInf);
+  if (options_.path_cost == "euclidean") {
+    for (std::size_t i = 0; i < fs.size(); ++i) out[i] = distance(robot, fs[i].position);
+    return out;
+  }
+  if (gvd_.empty()) return out;
+  GvdPlannerOptions po;
+  po.robot_radius_m = footprint_.radius_m;
+  const GvdPlanner planner(gvd_, po);
+  // The robot's own cell may lack clearance (unknown cells right behind it at the start, or a
+  // wall it brushes): start from the nearest traversable cell within a metre instead.
+  const GridGeometry& g = gvd_.geometry();
+  Point2 anchor = robot;
+  double offset = 0.0;
+  const Cell rc = g.cellOf(robot);
+  if (g.contains(rc) && !planner.traversable(rc)) {
+    const int r = g.cellsCeil(1.0);
+    double best = kInf;
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const Cell c{rc.x + dx, rc.y + dy};
+        const double d2 = double(dx * dx + dy * dy);
+        if (d2 > double(r * r) || d2 >= best || !planner.traversable(c)) continue;
+        best = d2;
+        anchor = g.centerOf(c);
+      }
+    if (std::isfinite(best)) offset = distance(robot, anchor);
+  }
+  bool all_nodes = true;
+  for (const HeuristicFrontier& f : fs) all_nodes = all_nodes && f.node >= 0;
+  if (all_nodes) {
+    const std::vector<double> d = planner.distancesToNodes(anchor);
+    for (std::size_t i = 0; i < fs.size(); ++i)
+      if (std::size_t(fs[i].node) < d.size()) out[i] = d[std::size_t(fs[i].node)] + offset;
+  } else {
+    std::vector<Point2> pts;
+    for (const HeuristicFrontier& f : fs) pts.push_back(f.position);
+    out = planner.distances(anchor, pts);
+    for (double& x : out) x += offset;
+  }
+  return out;
+}
+
+bool GvdExplorer::targetExplored() const {
+  if (!target_ || gvd_.empty() || !gvd_.geometry().contains(target_->cell)) return false;
+  return countBoundaryUnknown(gvd_, target_->cell, target_->radius_cells,
+                              options_.disc_margin_cells) <= options_.delta;
+}
+
+bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot,
+                          double time_s, Profiler* profiler) {
+  syncGvd(map, &change, profiler);
+  if (!target_) return false;
+  if (options_.replan_on_target_explored && targetExplored()) return true;
+  if (!options_.preempt || !options_.local_strategies || target_->strategy == kRealtime) return false;
+  if (time_s - last_observe_extract_s_ < options_.observe_period_s) return false;
+  last_observe_extract_s_ = time_s;
+  ScopedStage stage(profiler, "observe_frontiers");
+  const std::size_t before = records_.size();
+  stampLocal(extractLocal(map, robot.position()), time_s);
+  bool ask = false;
+  for (std::size_t i = before; i < records_.size(); ++i) {
+    Record& r = records_[i];
+    if (distance(r.position, target_->goal) <= options_.match_radius_m) continue;
+    if (blacklist_.contains(map, r.position)) continue;
+    r.preempted = true;
+    ask = true;
+  }
+  return ask;
+}
+
+Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
+  const double res = gvd_.empty() ? 0.1 : gvd_.geometry().resolution();
+  target_ = Target{c.f.position, c.f.cell, c.f.radius_m / res, strategy};
+  return Decision::goTo(c.f.position, headingTowards(c.f.position, c.f.look_at), strategy);
+}
+
+Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
+                                     std::string_view strategy) {
+  // Cluster: seeds in decreasing gain, each absorbing the unassigned frontiers within the radius.
+  std::vector<std::size_t> order(candidates.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (candidates[a].gain_m2 != candidates[b].gain_m2) return candidates[a].gain_m2 > candidates[b].gain_m2;
+    return candidates[a].cost_m < candidates[b].cost_m;
+  });
+  std::vector<std::uint8_t> taken(candidates.size(), 0);
+  std::vector<std::size_t> reps;
+  for (std::size_t k : order) {
+    if (taken[k]) continue;
+    taken[k] = 1;
+    reps.push_back(k);
+    for (std::size_t j = 0; j < candidates.size(); ++j)
+      if (!taken[j] && distance(candidates[j].f.position, candidates[k].f.position) <=
+                           options_.cluster_radius_m)
+        taken[j] = 1;
+    if (int(reps.size()) >= options_.max_clusters) break;
+  }
+  tour_.clear();
+  std::size_t first = reps.front();
+  if (options_.global_order == "greedy" || reps.size() == 1) {
+    double best = kInf;
+    for (std::size_t k : reps) {
+      const double c = assignmentCost(candidates[k].cost_m, candidates[k].gain_m2,
+                                      options_.lambda_global_m, options_.gamma);
+      if (c < best) {
+        best = c;
+        first = k;
+      }
+    }
+    tour_ = {robot, candidates[first].f.position};
+  } else {
+    const int n = int(reps.size()) + 1;
+    CostMatrix costs(n);
+    std::vector<Point2> pts;
+    for (std::size_t k : reps) pts.push_back(candidates[k].f.position);
+    for (int j = 1; j < n; ++j) costs.set(0, j, candidates[reps[std::size_t(j - 1)]].cost_m);
+    if (options_.path_cost == "euclidean") {
+      for (int i = 1; i < n; ++i)
+        for (int j = 1; j < n; ++j)
+          if (i != j) costs.set(i, j, distance(pts[std::size_t(i - 1)], pts[std::size_t(j - 1)]));
+    } else {
+      GvdPlannerOptions po;
+      po.robot_radius_m = footprint_.radius_m;
+      const GvdPlanner planner(gvd_, po);
+      const auto m = planner.distanceMatrix(pts);
+      for (int i = 1; i < n; ++i)
+        for (int j = 1; j < n; ++j)
+          if (i != j) {
+            double d = m[std::size_t(i - 1)][std::size_t(j - 1)];
+            // Unreachable on the diagram (another component): the straight line, scaled, keeps the
+            // order sensible; the robot's own row decides reachability.
+            if (!std::isfinite(d)) d = 2.0 * distance(pts[std::size_t(i - 1)], pts[std::size_t(j - 1)]);
+            costs.set(i, j, d);
+          }
+    }
+    const Tour tour = colony_.solve(costs);
+    first = reps[std::size_t(tour.order[1] - 1)];
+    tour_.push_back(robot);
+    for (std::size_t k = 1; k < tour.order.size(); ++k)
+      tour_.push_back(pts[std::size_t(tour.order[k] - 1)]);
+  }
+  return goTo(candidates[first], strategy);
+}
+
+Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler) {
+  const OccupancyGrid& map = context.map;
+  const Point2 robot = context.robot.position();
+  const double t = context.time_s;
+  if (!gvd_valid_ || gvd_.geometry() != map.geometry()) syncGvd(map, nullptr, profiler);
+
+  if (context.previous_goal) {
+    if (context.reason == DecisionReason::kGoalFailed) blacklist_.add(map, *context.previous_goal);
+    // Reached, but its frontier is still there: the goal cannot observe it; do not come back
+    // until the map around it changed.
+    if (context.reason == DecisionReason::kGoalReached && target_ && !targetExplored())
+      blacklist_.add(map, *context.previous_goal);
+  }
+  target_.reset();
+
+  std::vector<HeuristicFrontier> local, global;
+  {
+    ScopedStage stage(profiler, "frontiers");
+    if (options_.local_strategies) local = extractLocal(map, robot);
+    global = extractGlobal(map, robot);
+    stampLocal(local, t);
+  }
+  ScopedStage stage(profiler, "assignment");
+
+  // Every frontier once: the local ones, then the global ones not already among them. A global
+  // frontier near a remembered (reserved) local record is that local frontier.
+  struct Item {
+    HeuristicFrontier f;
+    int record;
+    bool in_window;
+  };
+  std::vector<Item> items;
+  const double mr = options_.match_radius_m;
+  auto nearestRecord = [&](Point2 p) {
+    int best = -1;
+    double bd = mr;
+    for (std::size_t i = 0; i < records_.size(); ++i) {
+      const double d = distance(records_[i].position, p);
+      if (d <= bd) {
+        bd = d;
+        best = int(i);
+      }
+    }
+    return best;
+  };
+  for (const HeuristicFrontier& f : local) items.push_back({f, nearestRecord(f.position), true});
+  for (const HeuristicFrontier& f : global) {
+    bool dup = false;
+    for (const HeuristicFrontier& l : local) dup = dup || distance(l.position, f.position) <= mr;
+    if (dup) continue;
+    items.push_back({f, options_.local_strategies ? nearestRecord(f.position) : -1, false});
+  }
+  // Records without a frontier left are forgotten (no information gain: explored).
+  {
+    std::vector<int> remap(records_.size(), -1);
+    std::vector<Record> kept;
+    for (Item& it : items)
+      if (it.record >= 0) {
+        int& m = remap[std::size_t(it.record)];
+        if (m < 0) {
+          m = int(kept.size());
+          kept.push_back(records_[std::size_t(it.record)]);
+        }
+        it.record = m;
+      }
+    records_ = std::move(kept);
+  }
+
+  std::vector<HeuristicFrontier> fs;
+  for (const Item& it : items) fs.push_back(it.f);
+  const std::vector<double> g = pathCosts(robot, fs);
+  const double res = map.geometry().resolution();
+  sets_ = {};
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Item& it = items[i];
+    if (!std::isfinite(g[i])) continue;  // not reachable on the GVD
+    if (it.f.node >= 0 && it.f.radius_m < footprint_.inflation_m) continue;  // cannot stand there
+    if (blacklist_.contains(map, it.f.position)) continue;
+    Candidate c{it.f, g[i], unknownCellsWithin(gvd_, it.f.position, options_.info_radius_m) * res * res,
+                it.record};
+    const bool is_new = it.record >= 0 && records_[std::size_t(it.record)].first_seen > last_decision_s_;
+    if (it.in_window && is_new) {
+      sets_.current.push_back(c);  // just extracted: > delta unknown cells, no pruning
+      continue;
+    }
+    const bool has_gain = c.gain_m2 > options_.min_gain_cells * res * res;
+    if (!has_gain) continue;  // pruned before the local and global strategies (paper)
+    if (it.record >= 0) sets_.local.push_back(c);
+    else sets_.global.push_back(c);
+  }
+  last_decision_s_ = t;
+
+  auto best = [&](const std::vector<Candidate>& set, double lambda) {
+    std::size_t b = 0;
+    double bc = kInf;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const double c = assignmentCost(set[i].cost_m, set[i].gain_m2, lambda, options_.gamma);
+      if (c < bc) {
+        bc = c;
+        b = i;
+      }
+    }
+    return b;
+  };
+  if (!sets_.current.empty()) {
+    tour_.clear();
+    return goTo(sets_.current[best(sets_.current, options_.lambda_realtime_m)], kRealtime);
+  }
+  if (!sets_.local.empty()) {
+    tour_.clear();
+    return goTo(sets_.local[best(sets_.local, options_.lambda_local_m)], kLocal);
+  }
+  if (!sets_.global.empty()) return globalStrategy(sets_.global, robot, kGlobal);
+
+  // Fallback: classic frontiers the GVD does not show (narrow passages, low clearance).
+  tour_.clear();
+  if (options_.fallback_to_wavefront) {
+    std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot);
+    std::vector<HeuristicFrontier> open;
+    for (const HeuristicFrontier& f : classic)
+      if (!blacklist_.contains(map, f.position)) open.push_back(f);
+    if (!open.empty()) {
+      std::vector<double> cost = options_.path_cost == "euclidean"
+                                     ? std::vector<double>(open.size(), kInf)
+                                     : pathCosts(robot, open);
+      std::size_t b = 0;
+      double bc = kInf;
+      for (std::size_t i = 0; i < open.size(); ++i) {
+        // The wavefront already proved it reachable; the straight line ranks the ones the GVD
+        // cannot reach, after every one it can.
+        const double c = std::isfinite(cost[i]) ? cost[i] : 1e6 + distance(robot, open[i].position);
+        if (c < bc) {
+          bc = c;
+          b = i;
+        }
+      }
+      sets_.global.push_back({open[b], bc, 0.0, -1});
+      return goTo(sets_.global.back(), kFallback);
+    }
+  }
+  return Decision::finished();
+}
+
+ExplorerPicture GvdExplorer::picture() const {
+  ExplorerPicture p;
+  if (!gvd_.empty()) {
+    const auto& mask = gvd_.gvdMask();
+    for (std::size_t i = 0; i < mask.size(); ++i)
+      if (mask[i]) p.gvd_cells.push_back(gvd_.geometry().cellAt(i));
+  }
+  for (const Candidate& c : sets_.current) p.local_frontiers.push_back(c.f.position);
+  for (const Candidate& c : sets_.local) p.local_frontiers.push_back(c.f.position);
+  for (const Candidate& c : sets_.global) p.global_frontiers.push_back(c.f.position);
+  p.tour = tour_;
+  return p;
+}
+
+}  // namespace gvdx

@@ -1,0 +1,159 @@
+#pragma once
+// GVD-Exploration (Chen et al., sections III-B and III-C): heuristic frontiers fused on the
+// incrementally updated GVD (Algorithm 1, see heuristic_frontiers.h) and the multi-strategy
+// frontier assignment:
+//
+//  1. real-time local: the local frontiers extracted (in the M x M window around the robot) since
+//     the last decision, V_current; cost C = G - t I with lambda large, i.e. the GVD path
+//     distance G alone; nearest wins.
+//  2. local: the reserved local frontiers V_local (extracted at earlier timestamps and still
+//     frontiers); frontiers without information gain are dropped first; lambda = 0, so
+//     C = G - gamma I for every frontier.
+//  3. global: the global frontiers V_global (all GVD nodes, Algorithm 1) that are not local ones;
+//     those without gain are dropped, the rest clustered; an ant colony orders the clusters as
+//     an open path from the robot (the paper's virtual start with zero return costs); the robot
+//     goes to the first cluster of the best tour and keeps that goal until it is reached, fails,
+//     or is preempted by new real-time local frontiers.
+//  All three empty: finished, but only after the fallback below found nothing either.
+//
+// Timestamps. Every local extraction (at each decision and, throttled, after scans in observe())
+// is matched against the remembered local frontiers by position; an unmatched one is new and
+// stamped with the time it first appeared. V_current holds those first seen after the previous
+// decision, V_local the older ones. A record lives while the current GVD still has a heuristic
+// frontier (local or global extraction) within match_radius_m of it; the record then moves
+// there, so every goal is a node of the current diagram.
+//
+// Preemption (the paper: "once the local frontiers extracted, the robot will immediately choose
+// this strategy"): while a local, global or fallback goal is active, observe() asks for a
+// decision when a new local frontier appears. Any goal is also given up, by asking for a
+// decision, as soon as its own frontier has no unknown cells above delta left (it was observed
+// on the way).
+//
+// Robustness:
+//  - Goals are GVD nodes with radius (clearance to obstacles AND unknown cells) >= the footprint's
+//    inflation radius: known free and standable, and reachable on the GVD from the robot
+//    (finite GVD path distance). Nodes with less clearance are not goals.
+//  - A failed goal, or a goal reached whose frontier is still unexplored, is blacklisted
+//    (GoalBlacklist): not chosen again until the map around it changes, never more than
+//    blacklist_strikes times at one place.
+//  - Fallback: passages narrower than about 3 cells carry no diagram, and a frontier may lie
+//    where no node with enough clearance exists. When all three sets are empty, the classic
+//    wavefront frontiers (reachable through known free space, each with a standable goal) are
+//    searched; any that is not blacklisted becomes a global goal (strategy "fallback", the
+//    nearest by GVD path distance, by Euclidean distance where the GVD has none). The run ends
+//    `finished` only when that search finds nothing either.
+//
+// Ablations (config): path_cost euclidean (instead of GVD path distance), global_order greedy
+// (nearest cluster instead of the TSP), local_strategies false (global strategy only), frontiers
+// wavefront (classic frontiers, each standing goal as a node, instead of GVD frontiers).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gvdx/explore/explorer.h"
+#include "gvdx/explore/heuristic_frontiers.h"
+#include "gvdx/frontier/goal_blacklist.h"
+#include "gvdx/frontier/wavefront.h"
+#include "gvdx/gvd/gvd.h"
+#include "gvdx/tour/ant_colony.h"
+
+namespace gvdx {
+
+struct GvdExplorerOptions {
+  int delta = 3;                    ///< Algorithm 1: a frontier node needs > delta unknown cells
+  double disc_margin_cells = 2.0;   ///< disc boundary: unknown cells within r_i + this count
+  double window_m = 8.0;            ///< M: side of the local window centred on the robot
+  double info_radius_m = 1.0;       ///< I(x): unknown cells within this radius of a frontier
+  double gamma = 0.5;               ///< weight of I (per m^2 of unknown area) in C = G - t I
+  double lambda_realtime_m = 1e9;   ///< real-time local strategy: t = 0 while G < lambda
+  double lambda_local_m = 0.0;      ///< local strategy (paper: 0, gain always counts)
+  double lambda_global_m = 1e9;     ///< cluster representatives ranked by C with this lambda
+  int min_gain_cells = 4;           ///< frontiers with I <= this have no information gain
+  double match_radius_m = 1.0;      ///< a local frontier within this of a record is that record
+  double cluster_radius_m = 3.0;    ///< global frontiers within this of a seed form one cluster
+  int max_clusters = 40;            ///< the TSP sees at most this many clusters (by gain)
+  bool preempt = true;              ///< new real-time local frontiers preempt local/global goals
+  double observe_period_s = 0.3;    ///< local extraction in observe() at most this often
+  bool replan_on_target_explored = true;  ///< re-decide when the goal's frontier was observed
+  double blacklist_radius_m = 0.5;  ///< a failed goal blocks goals this close to it
+  int blacklist_strikes = 3;        ///< failures at one place before it is given up for good
+  bool fallback_to_wavefront = true;  ///< classic frontiers when the GVD shows none (see header)
+  // Ablations.
+  std::string path_cost = "gvd";        ///< gvd | euclidean
+  std::string global_order = "tsp";     ///< tsp | greedy
+  bool local_strategies = true;         ///< false: the global strategy only
+  std::string frontiers = "gvd";        ///< gvd | wavefront
+  GvdOptions gvd;
+  AntColonyOptions ant_colony;
+  FrontierOptions wavefront;  ///< classic frontiers (fallback and the wavefront ablation)
+  void visit(OptionVisitor& v);
+};
+
+class GvdExplorer : public Explorer {
+ public:
+  GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::uint64_t seed);
+
+  std::string_view name() const override { return "gvd"; }
+  bool observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot, double time_s,
+               Profiler* profiler) override;
+  Decision decide(const DecisionContext& context, Profiler* profiler) override;
+  ExplorerPicture picture() const override;
+
+  /// A frontier the assignment considered (for tests and pictures).
+  struct Candidate {
+    HeuristicFrontier f;
+    double cost_m = 0.0;   ///< G, the path distance from the robot
+    double gain_m2 = 0.0;  ///< I, as unknown area
+    int record = -1;       ///< index of its local record, -1 for a global frontier
+  };
+  struct Sets {
+    std::vector<Candidate> current, local, global;
+  };
+  /// The sets as the last decision saw them (after pruning).
+  const Sets& lastSets() const { return sets_; }
+  const Gvd& gvd() const { return gvd_; }
+
+ private:
+  struct Record {
+    Point2 position;
+    double first_seen = 0.0;
+    bool preempted = false;  // it already asked for one decision
+  };
+  struct Target {
+    Point2 goal;
+    Cell cell;
+    double radius_cells = 0.0;
+    std::string_view strategy;
+  };
+
+  void syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler);
+  std::vector<HeuristicFrontier> extractLocal(const OccupancyGrid& map, Point2 robot);
+  std::vector<HeuristicFrontier> extractGlobal(const OccupancyGrid& map, Point2 robot);
+  std::vector<HeuristicFrontier> wavefrontFrontiers(const OccupancyGrid& map, Point2 robot);
+  /// Matches local frontiers to records; returns how many records it created.
+  int stampLocal(const std::vector<HeuristicFrontier>& local, double time_s);
+  std::vector<double> pathCosts(Point2 robot, const std::vector<HeuristicFrontier>& fs) const;
+  bool targetExplored() const;
+  Decision goTo(const Candidate& c, std::string_view strategy);
+  Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
+                          std::string_view strategy);
+
+  Footprint footprint_;
+  GvdExplorerOptions options_;
+  HeuristicFrontierOptions hf_;
+  Gvd gvd_;
+  bool gvd_valid_ = false;
+  WavefrontFrontierDetector detector_;
+  GoalBlacklist blacklist_;
+  AntColonySolver colony_;
+  std::vector<Record> records_;
+  double last_decision_s_ = -1.0;
+  double last_observe_extract_s_ = -1e9;
+  std::optional<Target> target_;
+  Sets sets_;
+  std::vector<Point2> tour_;
+};
+
+}  // namespace gvdx

@@ -1,0 +1,130 @@
+#include "gvdx/explore/heuristic_frontiers.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gvdx {
+
+bool isBoundaryUnknown(const Gvd& gvd, Cell c) {
+  const GridGeometry& g = gvd.geometry();
+  if (!g.contains(c) || !gvd.isUnknown(c)) return false;
+  constexpr Cell k4[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (Cell d : k4) {
+    const Cell n = c + d;
+    if (g.contains(n) && gvd.isFree(n)) return true;
+  }
+  return false;
+}
+
+int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
+                         Point2* mean_m) {
+  const GridGeometry& g = gvd.geometry();
+  const double R = std::max(0.0, radius_cells) + std::max(0.0, margin_cells);
+  const double rin = std::max(0.0, radius_cells - 0.5);
+  const int ri = int(std::ceil(R));
+  int count = 0;
+  double sx = 0.0, sy = 0.0;
+  auto scan = [&](int y, int xa, int xb) {
+    for (int x = std::max(xa, 0); x <= std::min(xb, g.width() - 1); ++x) {
+      if (!isBoundaryUnknown(gvd, {x, y})) continue;
+      ++count;
+      sx += x;
+      sy += y;
+    }
+  };
+  for (int dy = -ri; dy <= ri; ++dy) {
+    const int y = cell.y + dy;
+    if (y < 0 || y >= g.height()) continue;
+    const double o2 = R * R - double(dy) * dy;
+    if (o2 < 0) continue;
+    const int dxo = int(std::floor(std::sqrt(o2) + 1e-9));
+    const double i2 = rin * rin - double(dy) * dy;
+    const int dxi = i2 > 0 ? int(std::ceil(std::sqrt(i2) - 1e-9)) - 1 : -1;  // inside: skipped
+    scan(y, cell.x - dxo, cell.x - dxi - 1);
+    scan(y, std::max(cell.x + dxi + 1, cell.x - dxi), cell.x + dxo);
+  }
+  if (mean_m && count > 0) *mean_m = g.centerOf({0, 0}) + g.resolution() * Point2{sx / count, sy / count};
+  return count;
+}
+
+std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std::vector<int>& nodes,
+                                                      const HeuristicFrontierOptions& options) {
+  std::vector<HeuristicFrontier> out;
+  if (gvd.empty() || nodes.empty()) return out;
+  const GvdGraph& graph = gvd.graph();
+  const GridGeometry& g = gvd.geometry();
+  const auto& all = graph.nodes();
+  std::vector<int> order = nodes;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const GvdNode& na = all[std::size_t(a)];
+    const GvdNode& nb = all[std::size_t(b)];
+    if (na.radius_m != nb.radius_m) return na.radius_m > nb.radius_m;
+    return g.index(na.cell) < g.index(nb.cell);
+  });
+  std::vector<std::uint8_t> removed(order.size(), 0);
+  const double res = g.resolution();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (removed[k]) continue;
+    removed[k] = 1;
+    const GvdNode& n = all[std::size_t(order[k])];
+    if (!std::isfinite(n.radius_m)) continue;
+    HeuristicFrontier f;
+    f.unknown = countBoundaryUnknown(gvd, n.cell, n.radius_m / res, options.disc_margin_cells,
+                                     &f.look_at);
+    if (f.unknown <= options.delta) continue;  // not a frontier: only this node is removed
+    f.node = order[k];
+    f.cell = n.cell;
+    f.position = n.position;
+    f.radius_m = n.radius_m;
+    const double r2 = n.radius_m * n.radius_m + 1e-12;
+    for (std::size_t j = k + 1; j < order.size(); ++j) {  // fuse the nodes within its radius
+      if (removed[j]) continue;
+      const Point2 d = all[std::size_t(order[j])].position - n.position;
+      if (d.x * d.x + d.y * d.y <= r2) removed[j] = 1;
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd, Point2 centre,
+                                                       double window_m,
+                                                       const HeuristicFrontierOptions& options) {
+  if (gvd.empty()) return {};
+  const GridGeometry& g = gvd.geometry();
+  const Cell c = g.cellOf(centre);
+  const int half = std::max(1, int(std::lround(0.5 * window_m / g.resolution())));
+  const CellBox box = CellBox{c.x - half, c.y - half, c.x + half + 1, c.y + half + 1}.clippedTo(g);
+  return fuseHeuristicFrontiers(gvd, gvd.graph().nodesIn(box), options);
+}
+
+std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
+                                                        const HeuristicFrontierOptions& options) {
+  if (gvd.empty()) return {};
+  std::vector<int> all(gvd.graph().nodeCount());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  return fuseHeuristicFrontiers(gvd, all, options);
+}
+
+int unknownCellsWithin(const Gvd& gvd, Point2 p, double radius_m) {
+  if (gvd.empty()) return 0;
+  const GridGeometry& g = gvd.geometry();
+  const Point2 gp = g.toGrid(p);
+  const double r = radius_m / g.resolution();
+  const double r2 = r * r;
+  int count = 0;
+  const int y0 = std::max(0, int(std::floor(gp.y - r))), y1 = std::min(g.height() - 1, int(std::floor(gp.y + r)));
+  const auto& unknown = gvd.unknownMask();
+  for (int y = y0; y <= y1; ++y) {
+    const double dy = y + 0.5 - gp.y;
+    const double o2 = r2 - dy * dy;
+    if (o2 < 0) continue;
+    const double o = std::sqrt(o2);
+    const int xa = std::max(0, int(std::ceil(gp.x - o - 0.5))), xb = std::min(g.width() - 1, int(std::floor(gp.x + o - 0.5)));
+    const std::size_t row = std::size_t(y) * std::size_t(g.width());
+    for (int x = xa; x <= xb; ++x) count += unknown[row + std::size_t(x)];
+  }
+  return count;
+}
+
+}  // namespace gvdx

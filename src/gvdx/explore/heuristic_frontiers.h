@@ -1,0 +1,73 @@
+#pragma once
+// Heuristic frontiers on the GVD (paper, section III-B, Algorithm 1).
+//
+// A GVD node G_i with radius r_i (its clearance: the distance to the nearest obstacle cell, where
+// unknown cells count as obstacles) is a heuristic frontier when more than delta unknown cells lie
+// within its radius. Fusion: take the nodes in decreasing radius; a node with more than delta
+// unknown cells is kept and every remaining node within its radius is removed; otherwise the node
+// alone is removed.
+//
+// The disc boundary. Every cell strictly closer than r_i to the node is free by construction (the
+// clearance is measured to unknown cells too), so "unknown cells within the radius" can only mean
+// the cells on the disc's boundary. We count the cells whose centre lies within r_i + margin
+// (margin = disc_margin_cells, default 2 cells: the closed disc grown by two cells) and that are
+// unknown AND 4-adjacent to a known free cell: the unknown side of a free/unknown boundary. The
+// adjacency rule keeps the count from crossing obstacles, as the paper intends: a laser maps a
+// wall as one cell of occupied hits with unknown space behind it, and those unknown cells border
+// only occupied or unknown cells, so a node beside a wall does not count what lies behind it.
+// Only the annulus [r_i - 0.5, r_i + margin] is scanned, so the cost per node is O(r_i * margin).
+//
+// No full-map pass: the local version reads the nodes of an M x M window, the global version all
+// nodes of the (incrementally maintained) GVD graph; both read only the cells of node discs.
+// Cell states are read from the Gvd's binarization (free / unknown / occupied), so the map the
+// Gvd was last built or updated with is the map these functions see.
+
+#include <vector>
+
+#include "gvdx/gvd/gvd.h"
+
+namespace gvdx {
+
+struct HeuristicFrontierOptions {
+  int delta = 3;                  ///< a node needs more than this many unknown cells (paper: delta)
+  double disc_margin_cells = 2.0;  ///< the disc boundary: cells within r_i + this are counted
+};
+
+/// One fused heuristic frontier: a GVD node.
+struct HeuristicFrontier {
+  int node = -1;          ///< index in the GVD graph it was extracted from (-1: not a GVD node)
+  Cell cell;              ///< the node's cell
+  Point2 position;        ///< the node's position (world metres): where the robot goes
+  double radius_m = 0.0;  ///< the node's radius (clearance)
+  int unknown = 0;        ///< unknown boundary cells within the disc (> delta)
+  Point2 look_at;         ///< mean of those cells: the direction to face on arrival
+};
+
+/// Unknown cells adjacent to known free space whose centres lie within radius_cells + margin of
+/// cell, scanning only the annulus from radius_cells - 0.5 outwards; optionally their mean.
+int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells,
+                         double margin_cells, Point2* mean_m = nullptr);
+
+/// Whether cell is unknown and has a free 4-neighbour.
+bool isBoundaryUnknown(const Gvd& gvd, Cell cell);
+
+/// Algorithm 1 on the given graph nodes (indices into gvd.graph().nodes()). Deterministic: ties
+/// in radius are broken by cell index. The output is ordered by decreasing radius.
+std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd,
+                                                      const std::vector<int>& nodes,
+                                                      const HeuristicFrontierOptions& options);
+
+/// The local version: nodes whose cell lies in the window_m x window_m square centred on centre.
+std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd,
+                                                       Point2 centre, double window_m,
+                                                       const HeuristicFrontierOptions& options);
+
+/// The global version: all nodes.
+std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
+                                                        const HeuristicFrontierOptions& options);
+
+/// Information gain I(x): unknown cells whose centres lie within radius_m of p (paper: "the
+/// number of unknown grids within a fixed radius centered on the frontier").
+int unknownCellsWithin(const Gvd& gvd, Point2 p, double radius_m);
+
+}  // namespace gvdx
