@@ -7,6 +7,12 @@
 
 #include "gvdx/gvd/planner.h"
 #include "gvdx/tour/tour.h"
+#ifdef GVDX_TRACE
+#include <cstdio>
+#define TRACE(...) std::fprintf(stderr, __VA_ARGS__)
+#else
+#define TRACE(...)
+#endif
 
 namespace gvdx {
 namespace {
@@ -60,6 +66,9 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "local extraction after scans at most this often (simulated time) [s]", kNonNegative);
   v.field("replan_on_target_explored", replan_on_target_explored,
           "choose a new goal as soon as the goal's frontier has been observed");
+  v.field("explored_margin_m", explored_margin_m,
+          "a goal is explored when its disc grown by this holds <= delta unknown boundary cells [m]",
+          kNonNegative);
   v.field("blacklist_radius_m", blacklist_radius_m, "a failed goal blocks goals this close [m]",
           kPositive);
   v.field("blacklist_strikes", blacklist_strikes,
@@ -202,15 +211,20 @@ std::vector<double> GvdExplorer::pathCosts(Point2 robot,
 
 bool GvdExplorer::targetExplored() const {
   if (!target_ || gvd_.empty() || !gvd_.geometry().contains(target_->cell)) return false;
-  return countBoundaryUnknown(gvd_, target_->cell, target_->radius_cells,
-                              options_.disc_margin_cells) <= options_.delta;
+  const double margin = std::max(options_.disc_margin_cells,
+                                 options_.explored_margin_m / gvd_.geometry().resolution());
+  return countBoundaryUnknown(gvd_, target_->cell, target_->radius_cells, margin, nullptr,
+                              target_->gvd_node) <= options_.delta;
 }
 
 bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot,
                           double time_s, Profiler* profiler) {
   syncGvd(map, &change, profiler);
   if (!target_) return false;
-  if (options_.replan_on_target_explored && targetExplored()) return true;
+  if (options_.replan_on_target_explored && targetExplored()) {
+    TRACE("t=%.1f target explored\n", time_s);
+    return true;
+  }
   if (!options_.preempt || !options_.local_strategies || target_->strategy == kRealtime) return false;
   if (time_s - last_observe_extract_s_ < options_.observe_period_s) return false;
   last_observe_extract_s_ = time_s;
@@ -225,12 +239,17 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
     r.preempted = true;
     ask = true;
   }
+  if (ask) {
+    TRACE("t=%.1f preempt\n", time_s);
+  }
   return ask;
 }
 
 Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   const double res = gvd_.empty() ? 0.1 : gvd_.geometry().resolution();
-  target_ = Target{c.f.position, c.f.cell, c.f.radius_m / res, strategy};
+  target_ = Target{c.f.position, c.f.cell, c.f.radius_m / res, c.f.node >= 0, strategy};
+  TRACE("  -> %.*s (%.2f, %.2f) r=%.2f G=%.2f I=%.2f unk=%d sets %zu/%zu/%zu\n", int(strategy.size()), strategy.data(),
+        c.f.position.x, c.f.position.y, c.f.radius_m, c.cost_m, c.gain_m2, c.f.unknown, sets_.current.size(), sets_.local.size(), sets_.global.size());
   return Decision::goTo(c.f.position, headingTowards(c.f.position, c.f.look_at), strategy);
 }
 
@@ -306,6 +325,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   const OccupancyGrid& map = context.map;
   const Point2 robot = context.robot.position();
   const double t = context.time_s;
+  TRACE("t=%.1f decide reason=%d robot (%.2f, %.2f)\n", t, int(context.reason), robot.x, robot.y);
   if (!gvd_valid_ || gvd_.geometry() != map.geometry()) syncGvd(map, nullptr, profiler);
 
   if (context.previous_goal) {

@@ -77,6 +77,10 @@ struct GvdExplorerOptions {
   bool preempt = true;              ///< new real-time local frontiers preempt local/global goals
   double observe_period_s = 0.3;    ///< local extraction in observe() at most this often
   bool replan_on_target_explored = true;  ///< re-decide when the goal's frontier was observed
+  /// The goal's frontier counts as observed when its disc grown by this margin holds no more than
+  /// delta unknown cells bordering free space (wider than the extraction margin, so a boundary
+  /// that merely moved a little is not taken for an explored one).
+  double explored_margin_m = 0.5;
   double blacklist_radius_m = 0.5;  ///< a failed goal blocks goals this close to it
   int blacklist_strikes = 3;        ///< failures at one place before it is given up for good
   bool fallback_to_wavefront = true;  ///< classic frontiers when the GVD shows none (see header)
@@ -125,6 +129,7 @@ class GvdExplorer : public Explorer {
     Point2 goal;
     Cell cell;
     double radius_cells = 0.0;
+    bool gvd_node = true;  // its disc is free by construction
     std::string_view strategy;
   };
 

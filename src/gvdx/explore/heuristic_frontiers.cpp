@@ -17,10 +17,10 @@ bool isBoundaryUnknown(const Gvd& gvd, Cell c) {
 }
 
 int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
-                         Point2* mean_m) {
+                         Point2* mean_m, bool clear_inside) {
   const GridGeometry& g = gvd.geometry();
   const double R = std::max(0.0, radius_cells) + std::max(0.0, margin_cells);
-  const double rin = std::max(0.0, radius_cells - 0.5);
+  const double rin = clear_inside ? std::max(0.0, radius_cells - 0.5) : 0.0;
   const int ri = int(std::ceil(R));
   int count = 0;
   double sx = 0.0, sy = 0.0;

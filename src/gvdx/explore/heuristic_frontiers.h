@@ -44,9 +44,10 @@ struct HeuristicFrontier {
 };
 
 /// Unknown cells adjacent to known free space whose centres lie within radius_cells + margin of
-/// cell, scanning only the annulus from radius_cells - 0.5 outwards; optionally their mean.
-int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells,
-                         double margin_cells, Point2* mean_m = nullptr);
+/// cell; optionally their mean. With clear_inside (a GVD node, whose disc is free by
+/// construction) only the annulus from radius_cells - 0.5 outwards is scanned.
+int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
+                         Point2* mean_m = nullptr, bool clear_inside = true);
 
 /// Whether cell is unknown and has a free 4-neighbour.
 bool isBoundaryUnknown(const Gvd& gvd, Cell cell);
