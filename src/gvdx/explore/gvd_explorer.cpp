@@ -66,6 +66,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "local extraction after scans at most this often (simulated time) [s]", kNonNegative);
   v.field("replan_on_target_explored", replan_on_target_explored,
           "choose a new goal as soon as the goal's frontier has been observed");
+  v.field("approach_max_m", approach_max_m,
+          "move the goal from the node towards its unknown cells by up to this, through standable "
+          "known free cells (0: the node itself) [m]",
+          kNonNegative);
   v.field("explored_margin_m", explored_margin_m,
           "a goal is explored when its disc grown by this holds <= delta unknown boundary cells [m]",
           kNonNegative);
@@ -116,6 +120,7 @@ std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGr
     h.position = f.goal_m;
     h.look_at = f.centroid_m;
     h.unknown = int(f.cells.size());
+    h.cells = f.cells;
     // The disc that reaches the frontier's cells from the goal: used to see it explored.
     double reach = 0.0;
     for (Cell c : f.cells) reach = std::max(reach, distance(map.geometry().centerOf(c), f.goal_m));
@@ -211,6 +216,15 @@ std::vector<double> GvdExplorer::pathCosts(Point2 robot,
 
 bool GvdExplorer::targetExplored() const {
   if (!target_ || gvd_.empty() || !gvd_.geometry().contains(target_->cell)) return false;
+  if (!target_->cells.empty()) {  // a classic frontier: as Nearest, until its cells are seen
+    for (Cell c : target_->cells)
+      if (gvd_.geometry().contains(c) && gvd_.isFree(c))
+        for (Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}}) {
+          const Cell n = c + d;
+          if (gvd_.geometry().contains(n) && gvd_.isUnknown(n)) return false;
+        }
+    return true;
+  }
   const double margin = std::max(options_.disc_margin_cells,
                                  options_.explored_margin_m / gvd_.geometry().resolution());
   return countBoundaryUnknown(gvd_, target_->cell, target_->radius_cells, margin, nullptr,
@@ -245,12 +259,45 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
   return ask;
 }
 
+bool GvdExplorer::standable(Cell c) const {
+  const GridGeometry& g = gvd_.geometry();
+  if (!g.contains(c) || !gvd_.isFree(c)) return false;
+  const double r = footprint_.inflation_m / g.resolution() + 1.0;
+  const int ri = int(std::ceil(r));
+  for (int dy = -ri; dy <= ri; ++dy)
+    for (int dx = -ri; dx <= ri; ++dx) {
+      if (double(dx * dx + dy * dy) > r * r) continue;
+      const Cell n{c.x + dx, c.y + dy};
+      if (!g.contains(n)) return false;
+      if (gvd_.isObstacle(n) && !gvd_.isUnknown(n)) return false;  // occupied
+    }
+  return true;
+}
+
+Point2 GvdExplorer::approach(const HeuristicFrontier& f) const {
+  if (options_.approach_max_m <= 0.0 || f.node < 0 || gvd_.empty()) return f.position;
+  const GridGeometry& g = gvd_.geometry();
+  const Point2 d = f.look_at - f.position;
+  const double len = norm(d);
+  if (len < 1e-6) return f.position;
+  const double step = 0.5 * g.resolution();
+  const double reach = std::min(options_.approach_max_m, len - g.resolution());
+  Point2 best = f.position;
+  for (double s = step; s <= reach; s += step) {
+    const Point2 p = f.position + (s / len) * d;
+    if (!standable(g.cellOf(p))) break;
+    best = g.centerOf(g.cellOf(p));
+  }
+  return best;
+}
+
 Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   const double res = gvd_.empty() ? 0.1 : gvd_.geometry().resolution();
-  target_ = Target{c.f.position, c.f.cell, c.f.radius_m / res, c.f.node >= 0, strategy};
+  const Point2 goal = approach(c.f);
+  target_ = Target{goal, c.f.cell, c.f.radius_m / res, c.f.node >= 0, c.f.cells, strategy};
   TRACE("  -> %.*s (%.2f, %.2f) r=%.2f G=%.2f I=%.2f unk=%d sets %zu/%zu/%zu\n", int(strategy.size()), strategy.data(),
         c.f.position.x, c.f.position.y, c.f.radius_m, c.cost_m, c.gain_m2, c.f.unknown, sets_.current.size(), sets_.local.size(), sets_.global.size());
-  return Decision::goTo(c.f.position, headingTowards(c.f.position, c.f.look_at), strategy);
+  return Decision::goTo(goal, headingTowards(goal, c.f.look_at), strategy);
 }
 
 Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,

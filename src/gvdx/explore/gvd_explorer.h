@@ -81,6 +81,10 @@ struct GvdExplorerOptions {
   /// delta unknown cells bordering free space (wider than the extraction margin, so a boundary
   /// that merely moved a little is not taken for an explored one).
   double explored_margin_m = 0.5;
+  /// The goal is the node moved towards the mean of its unknown cells by up to this distance,
+  /// over known free cells with no occupied cell within the inflation radius (+1 cell): the
+  /// robot looks through a doorway from the doorway, not from the corridor's centre line.
+  double approach_max_m = 1.0;
   double blacklist_radius_m = 0.5;  ///< a failed goal blocks goals this close to it
   int blacklist_strikes = 3;        ///< failures at one place before it is given up for good
   bool fallback_to_wavefront = true;  ///< classic frontiers when the GVD shows none (see header)
@@ -130,6 +134,7 @@ class GvdExplorer : public Explorer {
     Cell cell;
     double radius_cells = 0.0;
     bool gvd_node = true;  // its disc is free by construction
+    std::vector<Cell> cells;  // a classic frontier's cells: explored when none is one any more
     std::string_view strategy;
   };
 
@@ -142,6 +147,8 @@ class GvdExplorer : public Explorer {
   std::vector<double> pathCosts(Point2 robot, const std::vector<HeuristicFrontier>& fs) const;
   bool targetExplored() const;
   Decision goTo(const Candidate& c, std::string_view strategy);
+  bool standable(Cell c) const;
+  Point2 approach(const HeuristicFrontier& f) const;
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
 

@@ -41,6 +41,7 @@ struct HeuristicFrontier {
   double radius_m = 0.0;  ///< the node's radius (clearance)
   int unknown = 0;        ///< unknown boundary cells within the disc (> delta)
   Point2 look_at;         ///< mean of those cells: the direction to face on arrival
+  std::vector<Cell> cells;  ///< a classic frontier's cells (empty for GVD nodes)
 };
 
 /// Unknown cells adjacent to known free space whose centres lie within radius_cells + margin of
