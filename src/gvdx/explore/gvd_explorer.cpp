@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
 
 #include "gvdx/gvd/planner.h"
 #include "gvdx/tour/tour.h"
@@ -491,17 +492,18 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     for (const HeuristicFrontier& f : classic)
       if (!blacklist_.contains(map, f.position)) open.push_back(f);
     if (!open.empty()) {
-      std::vector<double> cost = options_.path_cost == "euclidean"
-                                     ? std::vector<double>(open.size(), kInf)
-                                     : pathCosts(robot, open);
+      // Ranked by the 8-connected path length through known free space from the robot (the
+      // wavefront's own reachability; the GVD often has no edge beside such a frontier).
+      const std::vector<float> free_dist = freeSpaceDistances(robot);
+      const GridGeometry& g = gvd_.geometry();
       std::size_t b = 0;
       double bc = kInf;
       for (std::size_t i = 0; i < open.size(); ++i) {
-        // The wavefront already proved it reachable; the straight line ranks the ones the GVD
-        // cannot reach, after every one it can.
-        const double c = std::isfinite(cost[i]) ? cost[i] : 1e6 + distance(robot, open[i].position);
-        if (c < bc) {
-          bc = c;
+        const Cell c = g.cellOf(open[i].position);
+        double d = g.contains(c) ? double(free_dist[g.index(c)]) * g.resolution() : kInf;
+        if (!std::isfinite(d)) d = 1e6 + distance(robot, open[i].position);
+        if (d < bc) {
+          bc = d;
           b = i;
         }
       }
@@ -510,6 +512,35 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     }
   }
   return Decision::finished();
+}
+
+std::vector<float> GvdExplorer::freeSpaceDistances(Point2 from) const {
+  const GridGeometry& g = gvd_.geometry();
+  std::vector<float> dist(g.cellCount(), std::numeric_limits<float>::infinity());
+  const Cell s = g.cellOf(from);
+  if (!g.contains(s)) return dist;
+  using Item = std::pair<float, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  dist[g.index(s)] = 0.0f;
+  heap.push({0.0f, std::int32_t(g.index(s))});
+  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!heap.empty()) {
+    const auto [d, i] = heap.top();
+    heap.pop();
+    if (d > dist[std::size_t(i)]) continue;
+    const Cell c = g.cellAt(std::size_t(i));
+    for (int k = 0; k < 8; ++k) {
+      const Cell n{c.x + kDx[k], c.y + kDy[k]};
+      if (!g.contains(n) || !gvd_.isFree(n)) continue;
+      const float nd = d + (k < 4 ? 1.0f : 1.41421356f);
+      float& dn = dist[g.index(n)];
+      if (nd < dn) {
+        dn = nd;
+        heap.push({nd, std::int32_t(g.index(n))});
+      }
+    }
+  }
+  return dist;
 }
 
 ExplorerPicture GvdExplorer::picture() const {

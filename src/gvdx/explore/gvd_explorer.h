@@ -62,7 +62,7 @@
 namespace gvdx {
 
 struct GvdExplorerOptions {
-  int delta = 3;                    ///< Algorithm 1: a frontier node needs > delta unknown cells
+  int delta = 8;                    ///< Algorithm 1: a frontier node needs > delta unknown cells
   double disc_margin_cells = 2.0;   ///< disc boundary: unknown cells within r_i + this count
   double window_m = 8.0;            ///< M: side of the local window centred on the robot
   double info_radius_m = 1.0;       ///< I(x): unknown cells within this radius of a frontier
@@ -148,6 +148,8 @@ class GvdExplorer : public Explorer {
   bool targetExplored() const;
   Decision goTo(const Candidate& c, std::string_view strategy);
   bool standable(Cell c) const;
+  /// Path length in cells from `from` through known free cells (8-connected), +inf elsewhere.
+  std::vector<float> freeSpaceDistances(Point2 from) const;
   Point2 approach(const HeuristicFrontier& f) const;
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
