@@ -448,7 +448,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     if (!std::isfinite(g[i])) continue;  // not reachable on the GVD
     if (it.f.node >= 0 && it.f.radius_m < footprint_.inflation_m) continue;  // cannot stand there
     if (blacklist_.contains(map, it.f.position)) continue;
-    Candidate c{it.f, g[i], unknownCellsWithin(gvd_, it.f.position, options_.info_radius_m) * res * res,
+    Candidate c{it.f, g[i], unknownCellsWithin(gvd_, it.f.look_at, options_.info_radius_m) * res * res,
                 it.record};
     const bool is_new = it.record >= 0 && records_[std::size_t(it.record)].first_seen > last_decision_s_;
     if (it.in_window && is_new) {

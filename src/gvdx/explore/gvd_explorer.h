@@ -65,7 +65,8 @@ struct GvdExplorerOptions {
   int delta = 8;                    ///< Algorithm 1: a frontier node needs > delta unknown cells
   double disc_margin_cells = 2.0;   ///< disc boundary: unknown cells within r_i + this count
   double window_m = 8.0;            ///< M: side of the local window centred on the robot
-  double info_radius_m = 1.0;       ///< I(x): unknown cells within this radius of a frontier
+  double info_radius_m = 1.0;       ///< I(x): unknown cells within this radius of the frontier's
+                                    ///< unknown boundary (the mean of the cells Algorithm 1 counted)
   double gamma = 0.5;               ///< weight of I (per m^2 of unknown area) in C = G - t I
   double lambda_realtime_m = 1e9;   ///< real-time local strategy: t = 0 while G < lambda
   double lambda_local_m = 0.0;      ///< local strategy (paper: 0, gain always counts)
@@ -85,7 +86,8 @@ struct GvdExplorerOptions {
   /// over known free cells with no occupied cell within the inflation radius (+1 cell): the
   /// robot looks through a doorway from the doorway, not from the corridor's centre line.
   double approach_max_m = 1.0;
-  double blacklist_radius_m = 0.5;  ///< a failed goal blocks goals this close to it
+  double blacklist_radius_m = 1.0;  ///< a failed goal blocks goals this close to it (frontier
+                                    ///< nodes shift by about a node spacing as the map grows)
   int blacklist_strikes = 3;        ///< failures at one place before it is given up for good
   bool fallback_to_wavefront = true;  ///< classic frontiers when the GVD shows none (see header)
   // Ablations.

@@ -54,32 +54,48 @@ std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std:
   const GvdGraph& graph = gvd.graph();
   const GridGeometry& g = gvd.geometry();
   const auto& all = graph.nodes();
-  std::vector<int> order = nodes;
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const GvdNode& na = all[std::size_t(a)];
-    const GvdNode& nb = all[std::size_t(b)];
+  const double res = g.resolution();
+  // Unknown counts first: equal radii are common on a GVD (a corridor of constant width), and
+  // among equal radii the node seeing the most unknown cells goes first.
+  struct Entry {
+    int node;
+    int unknown;
+    Point2 look_at;
+  };
+  std::vector<Entry> order;
+  order.reserve(nodes.size());
+  for (int i : nodes) {
+    const GvdNode& n = all[std::size_t(i)];
+    if (!std::isfinite(n.radius_m)) continue;
+    Entry e{i, 0, n.position};
+    e.unknown = countBoundaryUnknown(gvd, n.cell, n.radius_m / res, options.disc_margin_cells,
+                                     &e.look_at);
+    order.push_back(e);
+  }
+  std::sort(order.begin(), order.end(), [&](const Entry& a, const Entry& b) {
+    const GvdNode& na = all[std::size_t(a.node)];
+    const GvdNode& nb = all[std::size_t(b.node)];
     if (na.radius_m != nb.radius_m) return na.radius_m > nb.radius_m;
+    if (a.unknown != b.unknown) return a.unknown > b.unknown;
     return g.index(na.cell) < g.index(nb.cell);
   });
   std::vector<std::uint8_t> removed(order.size(), 0);
-  const double res = g.resolution();
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (removed[k]) continue;
     removed[k] = 1;
-    const GvdNode& n = all[std::size_t(order[k])];
-    if (!std::isfinite(n.radius_m)) continue;
+    if (order[k].unknown <= options.delta) continue;  // not a frontier: only this node is removed
+    const GvdNode& n = all[std::size_t(order[k].node)];
     HeuristicFrontier f;
-    f.unknown = countBoundaryUnknown(gvd, n.cell, n.radius_m / res, options.disc_margin_cells,
-                                     &f.look_at);
-    if (f.unknown <= options.delta) continue;  // not a frontier: only this node is removed
-    f.node = order[k];
+    f.unknown = order[k].unknown;
+    f.look_at = order[k].look_at;
+    f.node = order[k].node;
     f.cell = n.cell;
     f.position = n.position;
     f.radius_m = n.radius_m;
     const double r2 = n.radius_m * n.radius_m + 1e-12;
     for (std::size_t j = k + 1; j < order.size(); ++j) {  // fuse the nodes within its radius
       if (removed[j]) continue;
-      const Point2 d = all[std::size_t(order[j])].position - n.position;
+      const Point2 d = all[std::size_t(order[j].node)].position - n.position;
       if (d.x * d.x + d.y * d.y <= r2) removed[j] = 1;
     }
     out.push_back(f);

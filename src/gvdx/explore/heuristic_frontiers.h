@@ -53,8 +53,10 @@ int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double 
 /// Whether cell is unknown and has a free 4-neighbour.
 bool isBoundaryUnknown(const Gvd& gvd, Cell cell);
 
-/// Algorithm 1 on the given graph nodes (indices into gvd.graph().nodes()). Deterministic: ties
-/// in radius are broken by cell index. The output is ordered by decreasing radius.
+/// Algorithm 1 on the given graph nodes (indices into gvd.graph().nodes()). Deterministic: equal
+/// radii (common: a corridor of constant width) are ordered by decreasing unknown count, then by
+/// cell index, so the node facing an opening, not the first one in memory, represents it. The
+/// output is ordered by decreasing radius.
 std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd,
                                                       const std::vector<int>& nodes,
                                                       const HeuristicFrontierOptions& options);

@@ -1,0 +1,1 @@
+gvdx_add_test(explore_tests gvd_explorer_test.cpp)

@@ -1,0 +1,243 @@
+#include "gvdx/explore/gvd_explorer.h"
+
+#include <gtest/gtest.h>
+
+#include "../sim/test_maps.h"
+#include "gvdx/explore/heuristic_frontiers.h"
+#include "gvdx/sim/simulation.h"
+
+namespace gvdx {
+namespace {
+
+// A 20 m x 2.8 m corridor (rows 21..48 free, walls in rows 20 and 49, columns 0 and 199) with
+// unknown space above and below. A gap in a wall row (cells made unknown) is an opening onto
+// unknown space: a frontier. Closing it (cells made occupied) explores it.
+struct Corridor {
+  OccupancyGrid map{GridGeometry(200, 70, 0.1), kUnknown};
+  Corridor() {
+    for (int y = 20; y <= 49; ++y)
+      for (int x = 0; x < 200; ++x)
+        map.at({x, y}) = (y == 20 || y == 49 || x == 0 || x == 199) ? kOccupied : kFree;
+  }
+  void setGap(int x0, bool top, std::int8_t value) {
+    for (int x = x0; x < x0 + 10; ++x) map.at({x, top ? 49 : 20}) = value;
+  }
+  void open(int x0, bool top) { setGap(x0, top, kUnknown); }
+  void close(int x0, bool top) { setGap(x0, top, kOccupied); }
+};
+
+constexpr int kP1 = 28, kP2 = 45, kP3 = 150, kP4 = 10;  // gap starts (cells)
+
+GvdExplorerOptions sceneOptions() {
+  GvdExplorerOptions o;
+  o.delta = 3;
+  o.window_m = 8.0;
+  o.fallback_to_wavefront = true;
+  return o;
+}
+
+Footprint footprint() { return {0.18, 0.28}; }
+
+MapChange everything(const OccupancyGrid& map) { return {CellBox::of(map.geometry()), nullptr, false}; }
+
+Decision decideAt(GvdExplorer& e, const OccupancyGrid& map, Point2 robot, double t,
+                  DecisionReason reason, std::optional<Point2> previous = {}) {
+  e.observe(map, everything(map), {robot.x, robot.y, 0.0}, t, nullptr);
+  DecisionContext ctx{map, {robot.x, robot.y, 0.0}, t, reason, previous};
+  return e.decide(ctx, nullptr);
+}
+
+// --- Algorithm 1 ---------------------------------------------------------------------------
+
+TEST(HeuristicFrontiers, NodesNearOneBoundaryFuseIntoOneFrontier) {
+  Corridor c;
+  c.open(kP1, true);
+  Gvd gvd;
+  gvd.build(c.map);
+  HeuristicFrontierOptions o{3, 2.0};
+  // Several nodes see the opening on their own...
+  int seeing = 0;
+  for (const GvdNode& n : gvd.graph().nodes())
+    if (countBoundaryUnknown(gvd, n.cell, n.radius_m / 0.1, o.disc_margin_cells) > o.delta) ++seeing;
+  EXPECT_GE(seeing, 2);
+  // ...and fuse into one frontier, beside the opening.
+  const auto fs = globalHeuristicFrontiers(gvd, o);
+  ASSERT_EQ(fs.size(), 1u);
+  EXPECT_NEAR(fs[0].position.x, (kP1 + 5) * 0.1, 1.5);
+  EXPECT_GT(fs[0].look_at.y, fs[0].position.y);  // it faces the opening
+}
+
+TEST(HeuristicFrontiers, NodeWithDeltaOrFewerUnknownCellsIsDropped) {
+  Corridor c;
+  for (int x = kP1; x < kP1 + 3; ++x) c.map.at({x, 49}) = kUnknown;  // 3 unknown boundary cells
+  Gvd gvd;
+  gvd.build(c.map);
+  EXPECT_TRUE(globalHeuristicFrontiers(gvd, {3, 2.0}).empty());   // 3 <= delta
+  EXPECT_EQ(globalHeuristicFrontiers(gvd, {2, 2.0}).size(), 1u);  // 3 > delta
+}
+
+TEST(HeuristicFrontiers, UnknownBehindAWallDoesNotCount) {
+  Corridor c;  // everything beyond the walls is unknown, but only walls border the free space
+  Gvd gvd;
+  gvd.build(c.map);
+  EXPECT_TRUE(globalHeuristicFrontiers(gvd, {0, 2.0}).empty());
+}
+
+TEST(HeuristicFrontiers, LocalVersionSeesOnlyTheWindow) {
+  Corridor c;
+  c.open(kP1, true);
+  c.open(kP3, true);
+  Gvd gvd;
+  gvd.build(c.map);
+  HeuristicFrontierOptions o{3, 2.0};
+  EXPECT_EQ(globalHeuristicFrontiers(gvd, o).size(), 2u);
+  const auto local = localHeuristicFrontiers(gvd, {2.0, 3.5}, 8.0, o);
+  ASSERT_EQ(local.size(), 1u);
+  EXPECT_LT(local[0].position.x, 6.0);
+}
+
+// --- The strategies (paper, Fig. 5) ----------------------------------------------------------
+
+TEST(GvdExplorer, StrategiesRunInThePapersOrderAndEndFinished) {
+  Corridor c;
+  c.open(kP1, true);   // f_p1: near, in the window
+  c.open(kP2, false);  // f_p2: in the window, farther
+  c.open(kP3, true);   // f_p3: outside the window: global
+  GvdExplorer e(footprint(), sceneOptions(), 1);
+  const Point2 start{2.0, 3.5};
+
+  // (a) f_p1 and f_p2 are real-time local frontiers, f_p3 global: the nearest real-time one wins.
+  Decision d = decideAt(e, c.map, start, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "realtime_local");
+  EXPECT_NEAR(d.goal.x, (kP1 + 5) * 0.1, 1.0);
+  EXPECT_EQ(e.lastSets().current.size(), 2u);
+  EXPECT_EQ(e.lastSets().global.size(), 1u);
+
+  // (b) f_p1 explored, a new f_p4 appeared: f_p4 (real-time) before f_p2 (reserved).
+  c.close(kP1, true);
+  c.open(kP4, false);
+  const Point2 at_p1{(kP1 + 5) * 0.1, 3.5};
+  d = decideAt(e, c.map, at_p1, 2.0, DecisionReason::kGoalReached, d.goal);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "realtime_local");
+  EXPECT_NEAR(d.goal.x, (kP4 + 5) * 0.1, 1.0);
+  EXPECT_EQ(e.lastSets().current.size(), 1u);
+  EXPECT_EQ(e.lastSets().local.size(), 1u);
+
+  // No real-time frontier left: the reserved local one, f_p2.
+  c.close(kP4, false);
+  d = decideAt(e, c.map, {(kP4 + 5) * 0.1, 3.5}, 3.0, DecisionReason::kGoalReached, d.goal);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "local");
+  EXPECT_NEAR(d.goal.x, (kP2 + 5) * 0.1, 1.0);
+
+  // No local frontier left: the global one, f_p3, with a tour from the robot.
+  c.close(kP2, false);
+  d = decideAt(e, c.map, {(kP2 + 5) * 0.1, 3.5}, 4.0, DecisionReason::kGoalReached, d.goal);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "global");
+  EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.0);
+  EXPECT_FALSE(e.picture().tour.empty());
+
+  // All three sets empty (and no classic frontier either): finished.
+  c.close(kP3, true);
+  d = decideAt(e, c.map, {(kP3 + 5) * 0.1, 3.5}, 5.0, DecisionReason::kGoalReached, d.goal);
+  EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+}
+
+TEST(GvdExplorer, NewRealTimeFrontierPreemptsAGlobalGoal) {
+  Corridor c;
+  c.open(kP3, true);
+  GvdExplorer e(footprint(), sceneOptions(), 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.strategy, "global");
+  // Driving on, the robot discovers an opening beside it.
+  Pose2 robot{6.0, 3.5, 0.0};
+  c.open(60, false);
+  EXPECT_TRUE(e.observe(c.map, everything(c.map), robot, 2.0, nullptr));
+  DecisionContext ctx{c.map, robot, 2.0, DecisionReason::kRequested, d.goal};
+  d = e.decide(ctx, nullptr);
+  EXPECT_EQ(d.strategy, "realtime_local");
+  EXPECT_NEAR(d.goal.x, 6.5, 1.0);
+}
+
+TEST(GvdExplorer, FinishedOnAFullyKnownMap) {
+  Corridor c;
+  GvdExplorer e(footprint(), sceneOptions(), 1);
+  EXPECT_EQ(decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart).kind,
+            Decision::Kind::kFinished);
+}
+
+TEST(GvdExplorer, FailedGoalIsNotChosenAgainUntilTheMapAroundItChanges) {
+  Corridor c;
+  c.open(kP1, true);
+  c.open(kP2, false);
+  GvdExplorer e(footprint(), sceneOptions(), 1);
+  const Point2 start{2.0, 3.5};
+  const Decision first = decideAt(e, c.map, start, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(first.kind, Decision::Kind::kGoal);
+  // It failed: the other frontier is chosen, however often the explorer is asked.
+  Decision d = decideAt(e, c.map, start, 2.0, DecisionReason::kGoalFailed, first.goal);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_GT(distance(d.goal, first.goal), 1.0);
+  d = decideAt(e, c.map, start, 3.0, DecisionReason::kRequested, d.goal);
+  EXPECT_GT(distance(d.goal, first.goal), 1.0);
+  // The map around the failed goal changes (the opening widens): it may be chosen again.
+  for (int x = kP1 - 4; x < kP1; ++x) c.map.at({x, 49}) = kUnknown;
+  for (int x = kP1 - 4; x < kP1 + 14; ++x) c.map.at({x, 48}) = kUnknown;
+  d = decideAt(e, c.map, start, 4.0, DecisionReason::kRequested, d.goal);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_LT(distance(d.goal, first.goal), 1.0);
+}
+
+// --- Whole runs in the simulator -----------------------------------------------------------
+
+RunResult runGvd(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {
+  Simulation sim(truth, config, {"gvd", start, 1, true});
+  return sim.run();
+}
+
+TEST(GvdExploration, ExploresTwoRoomsCompletelyWithoutCollisions) {
+  const RunResult r = runGvd(testing::twoRooms(), {2.0, 5.0, 0.0});
+  EXPECT_EQ(r.termination, "finished");
+  EXPECT_GE(r.coverage, 0.99);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GT(r.strategies.count("realtime_local"), 0u);
+}
+
+TEST(GvdExploration, ExploresARoomBehindANarrowDoor) {
+  // A 0.7 m door: the GVD in it is thin; the run must still get through and finish.
+  const OccupancyGrid truth = testing::boxWorld(100, 60, {{49, 0, 51, 26}, {49, 33, 51, 60}});
+  const RunResult r = runGvd(truth, {2.0, 3.0, 0.0});
+  EXPECT_EQ(r.termination, "finished");
+  EXPECT_GE(r.coverage, 0.99);
+  EXPECT_EQ(r.collisions, 0);
+}
+
+TEST(GvdExploration, AblationsExploreToo) {
+  for (const char* key : {"euclidean", "greedy", "global_only", "wavefront"}) {
+    RunConfig config;
+    const std::string k = key;
+    if (k == "euclidean") config.explorer.gvd.path_cost = "euclidean";
+    if (k == "greedy") config.explorer.gvd.global_order = "greedy";
+    if (k == "global_only") config.explorer.gvd.local_strategies = false;
+    if (k == "wavefront") config.explorer.gvd.frontiers = "wavefront";
+    const RunResult r = runGvd(testing::twoRooms(), {2.0, 5.0, 0.0}, config);
+    EXPECT_EQ(r.termination, "finished") << key;
+    EXPECT_GE(r.coverage, 0.99) << key;
+    EXPECT_EQ(r.collisions, 0) << key;
+  }
+}
+
+TEST(GvdExploration, DeterministicRunsAreIdentical) {
+  const RunResult a = runGvd(testing::twoRooms(), {2.0, 5.0, 0.5});
+  const RunResult b = runGvd(testing::twoRooms(), {2.0, 5.0, 0.5});
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.path_m, b.path_m);
+  EXPECT_EQ(a.decisions, b.decisions);
+  EXPECT_EQ(a.strategies, b.strategies);
+}
+
+}  // namespace
+}  // namespace gvdx
