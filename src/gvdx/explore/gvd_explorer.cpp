@@ -8,12 +8,6 @@
 
 #include "gvdx/gvd/planner.h"
 #include "gvdx/tour/tour.h"
-#ifdef GVDX_TRACE
-#include <cstdio>
-#define TRACE(...) std::fprintf(stderr, __VA_ARGS__)
-#else
-#define TRACE(...)
-#endif
 
 namespace gvdx {
 namespace {
@@ -236,10 +230,7 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
                           double time_s, Profiler* profiler) {
   syncGvd(map, &change, profiler);
   if (!target_) return false;
-  if (options_.replan_on_target_explored && targetExplored()) {
-    TRACE("t=%.1f target explored\n", time_s);
-    return true;
-  }
+  if (options_.replan_on_target_explored && targetExplored()) return true;
   if (!options_.preempt || !options_.local_strategies || target_->strategy == kRealtime) return false;
   if (time_s - last_observe_extract_s_ < options_.observe_period_s) return false;
   last_observe_extract_s_ = time_s;
@@ -253,9 +244,6 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
     if (blacklist_.contains(map, r.position)) continue;
     r.preempted = true;
     ask = true;
-  }
-  if (ask) {
-    TRACE("t=%.1f preempt\n", time_s);
   }
   return ask;
 }
@@ -296,8 +284,6 @@ Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   const double res = gvd_.empty() ? 0.1 : gvd_.geometry().resolution();
   const Point2 goal = approach(c.f);
   target_ = Target{goal, c.f.cell, c.f.radius_m / res, c.f.node >= 0, c.f.cells, strategy};
-  TRACE("  -> %.*s (%.2f, %.2f) r=%.2f G=%.2f I=%.2f unk=%d sets %zu/%zu/%zu\n", int(strategy.size()), strategy.data(),
-        c.f.position.x, c.f.position.y, c.f.radius_m, c.cost_m, c.gain_m2, c.f.unknown, sets_.current.size(), sets_.local.size(), sets_.global.size());
   return Decision::goTo(goal, headingTowards(goal, c.f.look_at), strategy);
 }
 
@@ -373,7 +359,6 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   const OccupancyGrid& map = context.map;
   const Point2 robot = context.robot.position();
   const double t = context.time_s;
-  TRACE("t=%.1f decide reason=%d robot (%.2f, %.2f)\n", t, int(context.reason), robot.x, robot.y);
   if (!gvd_valid_ || gvd_.geometry() != map.geometry()) syncGvd(map, nullptr, profiler);
 
   if (context.previous_goal) {
