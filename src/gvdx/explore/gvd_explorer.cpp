@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <queue>
 
 #include "gvdx/gvd/planner.h"
 #include "gvdx/tour/tour.h"
@@ -500,28 +499,28 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
 }
 
 std::vector<float> GvdExplorer::freeSpaceDistances(Point2 from) const {
+  // Breadth-first (every 8-neighbour step counts 1): a ranking, not an exact length, at a
+  // fraction of a Dijkstra's cost over the whole free space.
   const GridGeometry& g = gvd_.geometry();
   std::vector<float> dist(g.cellCount(), std::numeric_limits<float>::infinity());
   const Cell s = g.cellOf(from);
   if (!g.contains(s)) return dist;
-  using Item = std::pair<float, std::int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  std::vector<std::int32_t> queue;
+  queue.reserve(g.cellCount() / 4);
   dist[g.index(s)] = 0.0f;
-  heap.push({0.0f, std::int32_t(g.index(s))});
+  queue.push_back(std::int32_t(g.index(s)));
   constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  while (!heap.empty()) {
-    const auto [d, i] = heap.top();
-    heap.pop();
-    if (d > dist[std::size_t(i)]) continue;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::int32_t i = queue[head];
     const Cell c = g.cellAt(std::size_t(i));
+    const float nd = dist[std::size_t(i)] + 1.0f;
     for (int k = 0; k < 8; ++k) {
       const Cell n{c.x + kDx[k], c.y + kDy[k]};
       if (!g.contains(n) || !gvd_.isFree(n)) continue;
-      const float nd = d + (k < 4 ? 1.0f : 1.41421356f);
       float& dn = dist[g.index(n)];
       if (nd < dn) {
         dn = nd;
-        heap.push({nd, std::int32_t(g.index(n))});
+        queue.push_back(std::int32_t(g.index(n)));
       }
     }
   }

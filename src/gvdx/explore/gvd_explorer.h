@@ -150,7 +150,7 @@ class GvdExplorer : public Explorer {
   bool targetExplored() const;
   Decision goTo(const Candidate& c, std::string_view strategy);
   bool standable(Cell c) const;
-  /// Path length in cells from `from` through known free cells (8-connected), +inf elsewhere.
+  /// 8-connected step count from `from` through known free cells, +inf elsewhere.
   std::vector<float> freeSpaceDistances(Point2 from) const;
   Point2 approach(const HeuristicFrontier& f) const;
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
