@@ -36,9 +36,13 @@ GvdExplorerOptions sceneOptions() {
   return o;
 }
 
-Footprint footprint() { return {0.18, 0.28}; }
+Footprint footprint() {
+  return {0.18, 0.28};
+}
 
-MapChange everything(const OccupancyGrid& map) { return {CellBox::of(map.geometry()), nullptr, false}; }
+MapChange everything(const OccupancyGrid& map) {
+  return {CellBox::of(map.geometry()), nullptr, false};
+}
 
 Decision decideAt(GvdExplorer& e, const OccupancyGrid& map, Point2 robot, double t,
                   DecisionReason reason, std::optional<Point2> previous = {}) {
@@ -58,7 +62,8 @@ TEST(HeuristicFrontiers, NodesNearOneBoundaryFuseIntoOneFrontier) {
   // Several nodes see the opening on their own...
   int seeing = 0;
   for (const GvdNode& n : gvd.graph().nodes())
-    if (countBoundaryUnknown(gvd, n.cell, n.radius_m / 0.1, o.disc_margin_cells) > o.delta) ++seeing;
+    if (countBoundaryUnknown(gvd, n.cell, n.radius_m / 0.1, o.disc_margin_cells) > o.delta)
+      ++seeing;
   EXPECT_GE(seeing, 2);
   // ...and fuse into one frontier, beside the opening.
   const auto fs = globalHeuristicFrontiers(gvd, o);

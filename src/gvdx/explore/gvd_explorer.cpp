@@ -31,30 +31,32 @@ double assignmentCost(double g, double gain_m2, double lambda, double gamma) {
 }  // namespace
 
 void GvdExplorerOptions::visit(OptionVisitor& v) {
-  v.field("delta", delta, "Algorithm 1: a GVD node is a frontier with more than delta unknown cells",
-          {0, 1e6});
+  v.field("delta", delta,
+          "Algorithm 1: a GVD node is a frontier with more than delta unknown cells", {0, 1e6});
   v.field("disc_margin_cells", disc_margin_cells,
           "unknown cells (bordering free space) within node radius + this margin count [cells]",
           {0.0, 100.0});
   v.field("window_m", window_m, "M: side of the local window centred on the robot [m]", kPositive);
-  v.field("info_radius_m", info_radius_m, "information gain I: unknown cells within this radius [m]",
-          kPositive);
+  v.field("info_radius_m", info_radius_m,
+          "information gain I: unknown cells within this radius [m]", kPositive);
   v.field("gamma", gamma, "weight of the information gain (per m^2 of unknown area) in C = G - t I",
           kNonNegative);
   v.field("lambda_realtime_m", lambda_realtime_m,
-          "real-time local strategy: gain ignored while G < lambda (paper: large) [m]", kNonNegative);
-  v.field("lambda_local_m", lambda_local_m, "local strategy: gain ignored while G < lambda (paper: 0)",
+          "real-time local strategy: gain ignored while G < lambda (paper: large) [m]",
           kNonNegative);
+  v.field("lambda_local_m", lambda_local_m,
+          "local strategy: gain ignored while G < lambda (paper: 0)", kNonNegative);
   v.field("lambda_global_m", lambda_global_m,
           "greedy global ordering (ablation): gain ignored while G < lambda [m]", kNonNegative);
   v.field("min_gain_cells", min_gain_cells,
-          "frontiers with at most this many unknown cells in the gain radius have no gain", {0, 1e9});
+          "frontiers with at most this many unknown cells in the gain radius have no gain",
+          {0, 1e9});
   v.field("match_radius_m", match_radius_m,
           "a local frontier this close to a remembered one is the same frontier [m]", kPositive);
-  v.field("cluster_radius_m", cluster_radius_m, "global frontiers within this of a seed form a cluster [m]",
-          kNonNegative);
-  v.field("max_clusters", max_clusters, "at most this many clusters (largest gain first) in the TSP",
-          {1, 1000});
+  v.field("cluster_radius_m", cluster_radius_m,
+          "global frontiers within this of a seed form a cluster [m]", kNonNegative);
+  v.field("max_clusters", max_clusters,
+          "at most this many clusters (largest gain first) in the TSP", {1, 1000});
   v.field("preempt", preempt, "new real-time local frontiers preempt local and global goals");
   v.field("observe_period_s", observe_period_s,
           "local extraction after scans at most this often (simulated time) [s]", kNonNegative);
@@ -64,9 +66,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "move the goal from the node towards its unknown cells by up to this, through standable "
           "known free cells (0: the node itself) [m]",
           kNonNegative);
-  v.field("explored_margin_m", explored_margin_m,
-          "a goal is explored when its disc grown by this holds <= delta unknown boundary cells [m]",
-          kNonNegative);
+  v.field(
+      "explored_margin_m", explored_margin_m,
+      "a goal is explored when its disc grown by this holds <= delta unknown boundary cells [m]",
+      kNonNegative);
   v.field("blacklist_radius_m", blacklist_radius_m, "a failed goal blocks goals this close [m]",
           kPositive);
   v.field("blacklist_strikes", blacklist_strikes,
@@ -75,10 +78,9 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "when the GVD shows no frontier, use reachable classic frontiers before finishing");
   v.field("path_cost", path_cost, "ablation: frontier path cost", {"gvd", "euclidean"});
   v.field("global_order", global_order, "ablation: order of global clusters", {"tsp", "greedy"});
-  v.field("local_strategies", local_strategies,
-          "ablation: false runs the global strategy only");
-  v.field("frontiers", frontiers, "ablation: GVD heuristic frontiers or classic wavefront frontiers",
-          {"gvd", "wavefront"});
+  v.field("local_strategies", local_strategies, "ablation: false runs the global strategy only");
+  v.field("frontiers", frontiers,
+          "ablation: GVD heuristic frontiers or classic wavefront frontiers", {"gvd", "wavefront"});
   v.section("gvd", gvd, "the incremental GVD");
   v.section("ant_colony", ant_colony, "the ant colony that orders global clusters");
   v.section("wavefront", wavefront, "classic frontiers (fallback and ablation)");
@@ -125,7 +127,8 @@ std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGr
 }
 
 std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const OccupancyGrid& map, Point2 robot) {
-  if (options_.frontiers == "gvd") return localHeuristicFrontiers(gvd_, robot, options_.window_m, hf_);
+  if (options_.frontiers == "gvd")
+    return localHeuristicFrontiers(gvd_, robot, options_.window_m, hf_);
   std::vector<HeuristicFrontier> out;
   const double h = 0.5 * options_.window_m;
   for (const HeuristicFrontier& f : wavefrontFrontiers(map, robot))
@@ -230,7 +233,8 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
   syncGvd(map, &change, profiler);
   if (!target_) return false;
   if (options_.replan_on_target_explored && targetExplored()) return true;
-  if (!options_.preempt || !options_.local_strategies || target_->strategy == kRealtime) return false;
+  if (!options_.preempt || !options_.local_strategies || target_->strategy == kRealtime)
+    return false;
   if (time_s - last_observe_extract_s_ < options_.observe_period_s) return false;
   last_observe_extract_s_ = time_s;
   ScopedStage stage(profiler, "observe_frontiers");
@@ -292,7 +296,8 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (candidates[a].gain_m2 != candidates[b].gain_m2) return candidates[a].gain_m2 > candidates[b].gain_m2;
+    if (candidates[a].gain_m2 != candidates[b].gain_m2)
+      return candidates[a].gain_m2 > candidates[b].gain_m2;
     return candidates[a].cost_m < candidates[b].cost_m;
   });
   std::vector<std::uint8_t> taken(candidates.size(), 0);
@@ -302,8 +307,8 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
     taken[k] = 1;
     reps.push_back(k);
     for (std::size_t j = 0; j < candidates.size(); ++j)
-      if (!taken[j] && distance(candidates[j].f.position, candidates[k].f.position) <=
-                           options_.cluster_radius_m)
+      if (!taken[j] &&
+          distance(candidates[j].f.position, candidates[k].f.position) <= options_.cluster_radius_m)
         taken[j] = 1;
     if (int(reps.size()) >= options_.max_clusters) break;
   }
@@ -341,7 +346,8 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
             double d = m[std::size_t(i - 1)][std::size_t(j - 1)];
             // Unreachable on the diagram (another component): the straight line, scaled, keeps the
             // order sensible; the robot's own row decides reachability.
-            if (!std::isfinite(d)) d = 2.0 * distance(pts[std::size_t(i - 1)], pts[std::size_t(j - 1)]);
+            if (!std::isfinite(d))
+              d = 2.0 * distance(pts[std::size_t(i - 1)], pts[std::size_t(j - 1)]);
             costs.set(i, j, d);
           }
     }
@@ -432,17 +438,21 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     if (!std::isfinite(g[i])) continue;  // not reachable on the GVD
     if (it.f.node >= 0 && it.f.radius_m < footprint_.inflation_m) continue;  // cannot stand there
     if (blacklist_.contains(map, it.f.position)) continue;
-    Candidate c{it.f, g[i], unknownCellsWithin(gvd_, it.f.look_at, options_.info_radius_m) * res * res,
+    Candidate c{it.f, g[i],
+                unknownCellsWithin(gvd_, it.f.look_at, options_.info_radius_m) * res * res,
                 it.record};
-    const bool is_new = it.record >= 0 && records_[std::size_t(it.record)].first_seen > last_decision_s_;
+    const bool is_new =
+        it.record >= 0 && records_[std::size_t(it.record)].first_seen > last_decision_s_;
     if (it.in_window && is_new) {
       sets_.current.push_back(c);  // just extracted: > delta unknown cells, no pruning
       continue;
     }
     const bool has_gain = c.gain_m2 > options_.min_gain_cells * res * res;
     if (!has_gain) continue;  // pruned before the local and global strategies (paper)
-    if (it.record >= 0) sets_.local.push_back(c);
-    else sets_.global.push_back(c);
+    if (it.record >= 0)
+      sets_.local.push_back(c);
+    else
+      sets_.global.push_back(c);
   }
   last_decision_s_ = t;
 

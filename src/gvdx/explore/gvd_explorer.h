@@ -62,21 +62,21 @@
 namespace gvdx {
 
 struct GvdExplorerOptions {
-  int delta = 8;                    ///< Algorithm 1: a frontier node needs > delta unknown cells
-  double disc_margin_cells = 2.0;   ///< disc boundary: unknown cells within r_i + this count
-  double window_m = 8.0;            ///< M: side of the local window centred on the robot
-  double info_radius_m = 1.0;       ///< I(x): unknown cells within this radius of the frontier's
-                                    ///< unknown boundary (the mean of the cells Algorithm 1 counted)
-  double gamma = 0.5;               ///< weight of I (per m^2 of unknown area) in C = G - t I
-  double lambda_realtime_m = 1e9;   ///< real-time local strategy: t = 0 while G < lambda
-  double lambda_local_m = 0.0;      ///< local strategy (paper: 0, gain always counts)
-  double lambda_global_m = 1e9;     ///< cluster representatives ranked by C with this lambda
-  int min_gain_cells = 4;           ///< frontiers with I <= this have no information gain
-  double match_radius_m = 1.0;      ///< a local frontier within this of a record is that record
-  double cluster_radius_m = 3.0;    ///< global frontiers within this of a seed form one cluster
-  int max_clusters = 40;            ///< the TSP sees at most this many clusters (by gain)
-  bool preempt = true;              ///< new real-time local frontiers preempt local/global goals
-  double observe_period_s = 0.3;    ///< local extraction in observe() at most this often
+  int delta = 8;                   ///< Algorithm 1: a frontier node needs > delta unknown cells
+  double disc_margin_cells = 2.0;  ///< disc boundary: unknown cells within r_i + this count
+  double window_m = 8.0;           ///< M: side of the local window centred on the robot
+  double info_radius_m = 1.0;      ///< I(x): unknown cells within this radius of the frontier's
+                                   ///< unknown boundary (the mean of the cells Algorithm 1 counted)
+  double gamma = 0.5;              ///< weight of I (per m^2 of unknown area) in C = G - t I
+  double lambda_realtime_m = 1e9;  ///< real-time local strategy: t = 0 while G < lambda
+  double lambda_local_m = 0.0;     ///< local strategy (paper: 0, gain always counts)
+  double lambda_global_m = 1e9;    ///< cluster representatives ranked by C with this lambda
+  int min_gain_cells = 4;          ///< frontiers with I <= this have no information gain
+  double match_radius_m = 1.0;     ///< a local frontier within this of a record is that record
+  double cluster_radius_m = 3.0;   ///< global frontiers within this of a seed form one cluster
+  int max_clusters = 40;           ///< the TSP sees at most this many clusters (by gain)
+  bool preempt = true;             ///< new real-time local frontiers preempt local/global goals
+  double observe_period_s = 0.3;   ///< local extraction in observe() at most this often
   bool replan_on_target_explored = true;  ///< re-decide when the goal's frontier was observed
   /// The goal's frontier counts as observed when its disc grown by this margin holds no more than
   /// delta unknown cells bordering free space (wider than the extraction margin, so a boundary
@@ -86,15 +86,15 @@ struct GvdExplorerOptions {
   /// over known free cells with no occupied cell within the inflation radius (+1 cell): the
   /// robot looks through a doorway from the doorway, not from the corridor's centre line.
   double approach_max_m = 1.0;
-  double blacklist_radius_m = 1.0;  ///< a failed goal blocks goals this close to it (frontier
-                                    ///< nodes shift by about a node spacing as the map grows)
-  int blacklist_strikes = 3;        ///< failures at one place before it is given up for good
+  double blacklist_radius_m = 1.0;    ///< a failed goal blocks goals this close to it (frontier
+                                      ///< nodes shift by about a node spacing as the map grows)
+  int blacklist_strikes = 3;          ///< failures at one place before it is given up for good
   bool fallback_to_wavefront = true;  ///< classic frontiers when the GVD shows none (see header)
   // Ablations.
-  std::string path_cost = "gvd";        ///< gvd | euclidean
-  std::string global_order = "tsp";     ///< tsp | greedy
-  bool local_strategies = true;         ///< false: the global strategy only
-  std::string frontiers = "gvd";        ///< gvd | wavefront
+  std::string path_cost = "gvd";     ///< gvd | euclidean
+  std::string global_order = "tsp";  ///< tsp | greedy
+  bool local_strategies = true;      ///< false: the global strategy only
+  std::string frontiers = "gvd";     ///< gvd | wavefront
   GvdOptions gvd;
   AntColonyOptions ant_colony;
   FrontierOptions wavefront;  ///< classic frontiers (fallback and the wavefront ablation)
@@ -135,7 +135,7 @@ class GvdExplorer : public Explorer {
     Point2 goal;
     Cell cell;
     double radius_cells = 0.0;
-    bool gvd_node = true;  // its disc is free by construction
+    bool gvd_node = true;     // its disc is free by construction
     std::vector<Cell> cells;  // a classic frontier's cells: explored when none is one any more
     std::string_view strategy;
   };

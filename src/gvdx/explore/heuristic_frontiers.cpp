@@ -43,7 +43,8 @@ int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double 
     scan(y, cell.x - dxo, cell.x - dxi - 1);
     scan(y, std::max(cell.x + dxi + 1, cell.x - dxi), cell.x + dxo);
   }
-  if (mean_m && count > 0) *mean_m = g.centerOf({0, 0}) + g.resolution() * Point2{sx / count, sy / count};
+  if (mean_m && count > 0)
+    *mean_m = g.centerOf({0, 0}) + g.resolution() * Point2{sx / count, sy / count};
   return count;
 }
 
@@ -68,8 +69,8 @@ std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std:
     const GvdNode& n = all[std::size_t(i)];
     if (!std::isfinite(n.radius_m)) continue;
     Entry e{i, 0, n.position};
-    e.unknown = countBoundaryUnknown(gvd, n.cell, n.radius_m / res, options.disc_margin_cells,
-                                     &e.look_at);
+    e.unknown =
+        countBoundaryUnknown(gvd, n.cell, n.radius_m / res, options.disc_margin_cells, &e.look_at);
     order.push_back(e);
   }
   std::sort(order.begin(), order.end(), [&](const Entry& a, const Entry& b) {
@@ -129,14 +130,16 @@ int unknownCellsWithin(const Gvd& gvd, Point2 p, double radius_m) {
   const double r = radius_m / g.resolution();
   const double r2 = r * r;
   int count = 0;
-  const int y0 = std::max(0, int(std::floor(gp.y - r))), y1 = std::min(g.height() - 1, int(std::floor(gp.y + r)));
+  const int y0 = std::max(0, int(std::floor(gp.y - r))),
+            y1 = std::min(g.height() - 1, int(std::floor(gp.y + r)));
   const auto& unknown = gvd.unknownMask();
   for (int y = y0; y <= y1; ++y) {
     const double dy = y + 0.5 - gp.y;
     const double o2 = r2 - dy * dy;
     if (o2 < 0) continue;
     const double o = std::sqrt(o2);
-    const int xa = std::max(0, int(std::ceil(gp.x - o - 0.5))), xb = std::min(g.width() - 1, int(std::floor(gp.x + o - 0.5)));
+    const int xa = std::max(0, int(std::ceil(gp.x - o - 0.5))),
+              xb = std::min(g.width() - 1, int(std::floor(gp.x + o - 0.5)));
     const std::size_t row = std::size_t(y) * std::size_t(g.width());
     for (int x = xa; x <= xb; ++x) count += unknown[row + std::size_t(x)];
   }

@@ -29,18 +29,18 @@
 namespace gvdx {
 
 struct HeuristicFrontierOptions {
-  int delta = 3;                  ///< a node needs more than this many unknown cells (paper: delta)
+  int delta = 3;  ///< a node needs more than this many unknown cells (paper: delta)
   double disc_margin_cells = 2.0;  ///< the disc boundary: cells within r_i + this are counted
 };
 
 /// One fused heuristic frontier: a GVD node.
 struct HeuristicFrontier {
-  int node = -1;          ///< index in the GVD graph it was extracted from (-1: not a GVD node)
-  Cell cell;              ///< the node's cell
-  Point2 position;        ///< the node's position (world metres): where the robot goes
-  double radius_m = 0.0;  ///< the node's radius (clearance)
-  int unknown = 0;        ///< unknown boundary cells within the disc (> delta)
-  Point2 look_at;         ///< mean of those cells: the direction to face on arrival
+  int node = -1;            ///< index in the GVD graph it was extracted from (-1: not a GVD node)
+  Cell cell;                ///< the node's cell
+  Point2 position;          ///< the node's position (world metres): where the robot goes
+  double radius_m = 0.0;    ///< the node's radius (clearance)
+  int unknown = 0;          ///< unknown boundary cells within the disc (> delta)
+  Point2 look_at;           ///< mean of those cells: the direction to face on arrival
   std::vector<Cell> cells;  ///< a classic frontier's cells (empty for GVD nodes)
 };
 
@@ -57,13 +57,12 @@ bool isBoundaryUnknown(const Gvd& gvd, Cell cell);
 /// radii (common: a corridor of constant width) are ordered by decreasing unknown count, then by
 /// cell index, so the node facing an opening, not the first one in memory, represents it. The
 /// output is ordered by decreasing radius.
-std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd,
-                                                      const std::vector<int>& nodes,
+std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std::vector<int>& nodes,
                                                       const HeuristicFrontierOptions& options);
 
 /// The local version: nodes whose cell lies in the window_m x window_m square centred on centre.
-std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd,
-                                                       Point2 centre, double window_m,
+std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd, Point2 centre,
+                                                       double window_m,
                                                        const HeuristicFrontierOptions& options);
 
 /// The global version: all nodes.

@@ -5,7 +5,8 @@
 namespace gvdx {
 
 void ExplorerConfig::visit(OptionVisitor& v) {
-  v.section("gvd", gvd, "GVD-Exploration (Chen et al.): GVD frontiers, three strategies, ant-colony TSP");
+  v.section("gvd", gvd,
+            "GVD-Exploration (Chen et al.): GVD frontiers, three strategies, ant-colony TSP");
   v.section("nearest", nearest, "Nearest (Yamauchi 1997): closest frontier, Euclidean");
 }
 
