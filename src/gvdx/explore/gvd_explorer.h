@@ -97,7 +97,11 @@ struct GvdExplorerOptions {
   std::string frontiers = "gvd";     ///< gvd | wavefront
   GvdOptions gvd;
   AntColonyOptions ant_colony;
-  FrontierOptions wavefront;  ///< classic frontiers (fallback and the wavefront ablation)
+  /// Classic frontiers (fallback and the wavefront ablation). min_size_m 0.5 (Nearest: 0.3): a
+  /// frontier shorter than the robot's inflated width (2 x 0.28 m) cannot lead it anywhere, and
+  /// chasing 3-4 cell pockets in wall corners at the end of a run cost env-3 23 s (111 -> 88 s)
+  /// and env-6 93 s at no coverage (1.0000 either way); 0.7 lost 0.1 % coverage.
+  FrontierOptions wavefront{0.5, 1.0};
   void visit(OptionVisitor& v);
 };
 
