@@ -39,11 +39,15 @@ TEST(GvdPlanner, PathsKeepClearanceAndNeverCrossObstacles) {
   SeededRng rng(3);
   int planned = 0;
   for (int it = 0; it < 400 && planned < 40; ++it) {
-    const Cell s{rng.uniform(0, 219), rng.uniform(0, 179)}, t{rng.uniform(0, 219), rng.uniform(0, 179)};
+    const Cell s{rng.uniform(0, 219), rng.uniform(0, 179)},
+        t{rng.uniform(0, 219), rng.uniform(0, 179)};
     if (!planner.traversable(s) || !planner.traversable(t)) continue;
     const GvdPath p = planner.plan(map.geometry().centerOf(s), map.geometry().centerOf(t));
     expectSafe(gvd, p, opt.robot_radius_m);
     EXPECT_FALSE(p.via_free_space);  // the room map is connected through wide doors
+    const GvdPath a = planner.planFreeSpace(p.points.front(), p.points.back());
+    expectSafe(gvd, a, opt.robot_radius_m);
+    EXPECT_LE(a.length_m, p.length_m * 1.25 + 0.3);
     EXPECT_GE(p.length_m + 1e-9, distance(p.points.front(), p.points.back()));
     ++planned;
   }

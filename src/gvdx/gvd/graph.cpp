@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <span>
 
 namespace gvdx {
 
@@ -39,8 +40,8 @@ struct TopoNode {
 
 struct TopoEdge {
   int a = 0, b = 0;
-  std::vector<std::int32_t> cells;
-  double length = 0.0;  // cells
+  std::uint32_t begin = 0, end = 0;  // interior cells in the flat array tcells
+  double length = 0.0;               // cells
   bool removed = false;
 };
 
@@ -53,6 +54,21 @@ int findRoot(std::vector<int>& parent, int i) {
 }
 
 }  // namespace
+
+struct GvdGraphBuilder::Workspace {
+  std::vector<std::int32_t> cells, cluster_cells, tcells;
+  std::vector<std::uint32_t> cluster_begin, fill;
+  std::vector<TopoNode> tnodes;
+  std::vector<TopoEdge> tedges;
+  std::vector<int> degree, final_id, parent, comp_of_root;
+  std::vector<double> cum;
+  std::vector<std::pair<int, int>> short_pairs;
+};
+
+GvdGraphBuilder::GvdGraphBuilder() : ws_(std::make_unique<Workspace>()) {}
+GvdGraphBuilder::~GvdGraphBuilder() = default;
+GvdGraphBuilder::GvdGraphBuilder(GvdGraphBuilder&&) noexcept = default;
+GvdGraphBuilder& GvdGraphBuilder::operator=(GvdGraphBuilder&&) noexcept = default;
 
 int GvdGraph::nodeAtIndex(std::int32_t cell_index) const {
   auto it = std::lower_bound(node_lookup_.begin(), node_lookup_.end(),
@@ -67,8 +83,18 @@ std::vector<int> GvdGraph::nodesIn(const CellBox& box) const {
   return out;
 }
 
-GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& options) {
-  GvdGraph graph;
+GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& options,
+                                GvdGraph recycle) {
+  GvdGraph graph = std::move(recycle);
+  graph.nodes_.clear();
+  graph.edges_.clear();
+  graph.edge_cells_.clear();
+  graph.adj_begin_.clear();
+  graph.adj_.clear();
+  graph.node_lookup_.clear();
+  graph.components_ = 0;
+  if (!ws_) ws_ = std::make_unique<Workspace>();
+  Workspace& ws = *ws_;
   const int w = in.geometry.width(), h = in.geometry.height();
   const std::size_t n = in.geometry.cellCount();
   if (n == 0 || !in.gvd) return graph;
@@ -77,15 +103,19 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   std::int32_t* label = label_.data();
 
   // 1. The diagram cells (word-at-a-time scan: the diagram is sparse).
-  std::vector<std::int32_t> cells;
+  std::vector<std::int32_t>& cells = ws.cells;
+  cells.clear();
   {
     std::size_t i = 0;
     for (; i + 8 <= n; i += 8) {
       std::uint64_t word;
       std::memcpy(&word, gvd + i, 8);
-      if (!word) continue;
-      for (std::size_t k = 0; k < 8; ++k)
-        if (gvd[i + k]) cells.push_back(std::int32_t(i + k));
+      word &= 0x0101010101010101ull * 0xFFu;  // any non-zero byte
+      while (word) {  // bytes are 0/1: each set byte has exactly its low bit set
+        const int byte = __builtin_ctzll(word) >> 3;
+        cells.push_back(std::int32_t(i + std::size_t(byte)));
+        word &= ~(0xFFull << (8 * byte));
+      }
     }
     for (; i < n; ++i)
       if (gvd[i]) cells.push_back(std::int32_t(i));
@@ -94,8 +124,11 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
 
   if (border_w_ != w || border_h_ != h) {
     border_.assign(n, 0);
-    for (int x = 0; x < w; ++x) border_[std::size_t(x)] = border_[std::size_t(h - 1) * std::size_t(w) + std::size_t(x)] = 1;
-    for (int y = 0; y < h; ++y) border_[std::size_t(y) * std::size_t(w)] = border_[std::size_t(y) * std::size_t(w) + std::size_t(w - 1)] = 1;
+    for (int x = 0; x < w; ++x)
+      border_[std::size_t(x)] = border_[std::size_t(h - 1) * std::size_t(w) + std::size_t(x)] = 1;
+    for (int y = 0; y < h; ++y)
+      border_[std::size_t(y) * std::size_t(w)] =
+          border_[std::size_t(y) * std::size_t(w) + std::size_t(w - 1)] = 1;
     border_w_ = w;
     border_h_ = h;
   }
@@ -132,9 +165,12 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   }
 
   // 3. Adjacent node cells form one node.
-  std::vector<TopoNode> tnodes;
-  std::vector<std::int32_t> cluster_cells;
-  std::vector<std::uint32_t> cluster_begin;
+  std::vector<TopoNode>& tnodes = ws.tnodes;
+  tnodes.clear();
+  std::vector<std::int32_t>& cluster_cells = ws.cluster_cells;
+  cluster_cells.clear();
+  std::vector<std::uint32_t>& cluster_begin = ws.cluster_begin;
+  cluster_begin.clear();
   for (std::int32_t c : cells) {
     if (label[c] > kNodeCell) continue;  // line cell or already clustered
     const int k = int(tnodes.size());
@@ -173,12 +209,20 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   cluster_begin.push_back(std::uint32_t(cluster_cells.size()));
 
   // 4. Trace the lines between nodes.
-  std::vector<TopoEdge> tedges;
+  std::vector<TopoEdge>& tedges = ws.tedges;
+  tedges.clear();
+  std::vector<std::int32_t>& tcells = ws.tcells;  // all traced line cells, edge after edge
+  tcells.clear();
+  tcells.reserve(cells.size());
+  auto cellsOf = [&](const TopoEdge& e) {
+    return std::span<const std::int32_t>(tcells.data() + e.begin, tcells.data() + e.end);
+  };
   auto trace = [&](int k, std::int32_t first) {
     TopoEdge e;
     e.a = k;
     label[first] = kVisited;
-    e.cells.push_back(first);
+    e.begin = std::uint32_t(tcells.size());
+    tcells.push_back(first);
     std::int32_t cur = first;
     bool left_start = false;  // the line has been away from node k (so it may end there)
     for (;;) {
@@ -215,15 +259,16 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
         node.kind = GvdNodeKind::kEndpoint;
         tnodes.push_back(node);
         label[cur] = nk;
-        e.cells.pop_back();
+        tcells.pop_back();
         e.b = nk;
         break;
       }
       label[next] = kVisited;
-      e.cells.push_back(next);
+      tcells.push_back(next);
       cur = next;
     }
-    tedges.push_back(std::move(e));
+    e.end = std::uint32_t(tcells.size());
+    tedges.push_back(e);
   };
   const int clusters = int(tnodes.size());
   for (int k = 0; k < clusters; ++k) {
@@ -261,16 +306,17 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   for (TopoEdge& e : tedges) {
     std::int32_t prev = tnodes[std::size_t(e.a)].rep;
     double len = 0.0;
-    for (std::int32_t c : e.cells) {
+    for (std::int32_t c : cellsOf(e)) {
       len += step(prev, c);
       prev = c;
     }
     e.length = len + step(prev, tnodes[std::size_t(e.b)].rep);
-    if (e.a == e.b && e.cells.size() < 6) e.removed = true;  // not a real loop
+    if (e.a == e.b && e.end - e.begin < 6) e.removed = true;  // not a real loop
   }
 
   // 5. Spur pruning: never a branch that ends near unknown space.
-  std::vector<int> degree(tnodes.size(), 0);
+  std::vector<int>& degree = ws.degree;
+  degree.assign(tnodes.size(), 0);
   for (const TopoEdge& e : tedges) {
     if (e.removed) continue;
     ++degree[std::size_t(e.a)];
@@ -322,7 +368,8 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   // 6. Final nodes: kept topological nodes, then nodes sampled along the edges.
   const GridGeometry& geo = in.geometry;
   const double res = geo.resolution();
-  std::vector<int> final_id(tnodes.size(), -1);
+  std::vector<int>& final_id = ws.final_id;
+  final_id.assign(tnodes.size(), -1);
   auto addNode = [&](std::int32_t cell, double clearance_cells, GvdNodeKind kind) {
     GvdNode node;
     node.cell = geo.cellAt(std::size_t(cell));
@@ -337,8 +384,9 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     final_id[k] = addNode(tnodes[k].rep, tnodes[k].clearance, tnodes[k].kind);
   }
   const double spacing_cells = std::max(1.0, options.node_spacing_m / res);
-  std::vector<double> cum;
-  std::vector<std::pair<int, int>> short_pairs;  // parallel-edge artefacts
+  std::vector<double>& cum = ws.cum;
+  std::vector<std::pair<int, int>>& short_pairs = ws.short_pairs;  // parallel-edge artefacts
+  short_pairs.clear();
   auto addEdge = [&](int a, int b, double len, double minc, std::uint32_t cb, std::uint32_t ce) {
     GvdEdge e;
     e.a = a;
@@ -358,14 +406,15 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       if (std::find(short_pairs.begin(), short_pairs.end(), key) != short_pairs.end()) continue;
       short_pairs.push_back(key);
     }
-    const std::size_t m = e.cells.size();
+    const std::span<const std::int32_t> ecells = cellsOf(e);
+    const std::size_t m = ecells.size();
     cum.assign(m, 0.0);
     std::int32_t prev = tnodes[std::size_t(e.a)].rep;
     double acc = 0.0;
     for (std::size_t i = 0; i < m; ++i) {
-      acc += step(prev, e.cells[i]);
+      acc += step(prev, ecells[i]);
       cum[i] = acc;
-      prev = e.cells[i];
+      prev = ecells[i];
     }
     int pieces = std::max(1, int(std::ceil(e.length / spacing_cells - 1e-9)));
     if (e.a == e.b) pieces = std::max(pieces, 3);
@@ -377,12 +426,12 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
     // Bottleneck by the clearance key (squared distance when exact: no square roots per cell).
     double minkey = in.clearanceKey(std::size_t(tnodes[std::size_t(e.a)].rep));
     for (std::size_t i = 0; i < m; ++i) {
-      const double key = in.clearanceKey(std::size_t(e.cells[i]));
+      const double key = in.clearanceKey(std::size_t(ecells[i]));
       minkey = std::min(minkey, key);
       const double target = e.length * made / pieces;
       if (made < pieces && cum[i] >= target) {
         const double cl = in.keyToCells(key);
-        const int nid = addNode(e.cells[i], cl, GvdNodeKind::kSampled);
+        const int nid = addNode(ecells[i], cl, GvdNodeKind::kSampled);
         addEdge(from, nid, cum[i] - from_len, in.keyToCells(minkey), cb,
                 std::uint32_t(graph.edge_cells_.size()));
         from = nid;
@@ -392,7 +441,7 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
         ++made;
         continue;
       }
-      graph.edge_cells_.push_back(e.cells[i]);
+      graph.edge_cells_.push_back(ecells[i]);
     }
     minkey = std::min(minkey, in.clearanceKey(std::size_t(tnodes[std::size_t(e.b)].rep)));
     if (from == fb && cb == graph.edge_cells_.size()) continue;  // degenerate loop piece
@@ -402,13 +451,15 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
 
   // 7. Components, adjacency, cell lookup.
   const std::size_t nn = graph.nodes_.size();
-  std::vector<int> parent(nn);
+  std::vector<int>& parent = ws.parent;
+  parent.resize(nn);
   std::iota(parent.begin(), parent.end(), 0);
   for (const GvdEdge& e : graph.edges_) {
     const int ra = findRoot(parent, e.a), rb = findRoot(parent, e.b);
     if (ra != rb) parent[std::size_t(ra)] = rb;
   }
-  std::vector<int> comp_of_root(nn, -1);
+  std::vector<int>& comp_of_root = ws.comp_of_root;
+  comp_of_root.assign(nn, -1);
   int comps = 0;
   for (std::size_t i = 0; i < nn; ++i) {
     const int r = findRoot(parent, int(i));
@@ -423,7 +474,8 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   }
   for (std::size_t i = 0; i < nn; ++i) graph.adj_begin_[i + 1] += graph.adj_begin_[i];
   graph.adj_.resize(graph.adj_begin_[nn]);
-  std::vector<std::uint32_t> fill(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
+  std::vector<std::uint32_t>& fill = ws.fill;
+  fill.assign(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
   for (std::size_t ei = 0; ei < graph.edges_.size(); ++ei) {
     const GvdEdge& e = graph.edges_[ei];
     graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);

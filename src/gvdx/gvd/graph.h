@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -52,10 +53,10 @@ struct GvdGraphOptions {
 /// What the graph builder reads: the diagram mask and the clearance of its cells.
 struct GvdGraphInput {
   GridGeometry geometry;
-  const std::uint8_t* gvd = nullptr;             ///< 1 = diagram cell
-  const std::int32_t* sqdist = nullptr;          ///< squared clearance in cells, or
-  const float* clearance_cells = nullptr;        ///< clearance in cells (one of the two)
-  const std::uint8_t* unknown = nullptr;         ///< 1 = unknown cell (may be null)
+  const std::uint8_t* gvd = nullptr;       ///< 1 = diagram cell
+  const std::int32_t* sqdist = nullptr;    ///< squared clearance in cells, or
+  const float* clearance_cells = nullptr;  ///< clearance in cells (one of the two)
+  const std::uint8_t* unknown = nullptr;   ///< 1 = unknown cell (may be null)
   double clearanceCells(std::size_t i) const { return keyToCells(clearanceKey(i)); }
   /// A value monotone in the clearance (the squared distance when exact): cheap to compare.
   double clearanceKey(std::size_t i) const {
@@ -77,8 +78,7 @@ class GvdGraph {
   long cycleRank() const { return long(edges_.size()) - long(nodes_.size()) + components_; }
   /// Edge indices incident to node i.
   std::span<const std::uint32_t> incident(int i) const {
-    return {adj_.data() + adj_begin_[std::size_t(i)],
-            adj_.data() + adj_begin_[std::size_t(i) + 1]};
+    return {adj_.data() + adj_begin_[std::size_t(i)], adj_.data() + adj_begin_[std::size_t(i) + 1]};
   }
   int other(const GvdEdge& e, int i) const { return e.a == i ? e.b : e.a; }
   /// Interior cells of edge e (cell indices), ordered from e.a to e.b.
@@ -103,9 +103,17 @@ class GvdGraph {
 /// Builds graphs; keeps its work arrays between builds (one per engine, not thread-safe).
 class GvdGraphBuilder {
  public:
-  GvdGraph build(const GvdGraphInput& in, const GvdGraphOptions& options);
+  GvdGraphBuilder();
+  ~GvdGraphBuilder();
+  GvdGraphBuilder(GvdGraphBuilder&&) noexcept;
+  GvdGraphBuilder& operator=(GvdGraphBuilder&&) noexcept;
+  /// `recycle`: a graph whose memory may be reused (pass the previous graph to avoid
+  /// allocating, and page-faulting, fresh arrays on every build).
+  GvdGraph build(const GvdGraphInput& in, const GvdGraphOptions& options, GvdGraph recycle = {});
 
  private:
+  struct Workspace;
+  std::unique_ptr<Workspace> ws_;
   std::vector<std::int32_t> label_;
   std::vector<std::uint8_t> border_;
   int border_w_ = -1, border_h_ = -1;

@@ -68,10 +68,10 @@ struct GvdTimings {
 
 struct GvdUpdateStats {
   bool full_rebuild = false;
-  std::size_t changed_cells = 0;     ///< cells whose obstacle/free state changed
-  std::size_t rows_recomputed = 0;   ///< row passes re-run
-  CellBox distance_changed;          ///< cells whose distance or nearest obstacle changed
-  CellBox gvd_changed;               ///< cells whose diagram membership may have changed
+  std::size_t changed_cells = 0;    ///< cells whose obstacle/free state changed
+  std::size_t rows_recomputed = 0;  ///< row passes re-run
+  CellBox distance_changed;         ///< cells whose distance or nearest obstacle changed
+  CellBox gvd_changed;              ///< cells whose diagram membership may have changed
 };
 
 class Gvd {
@@ -129,7 +129,7 @@ class Gvd {
   std::int32_t min_separation_sq_ = 4;
   RowPass row_pass_;
   std::vector<std::int32_t> row_sq_, row_fx_, row_fy_;
-  std::vector<std::uint8_t> thin_buf_, cand_old_;
+  std::vector<std::uint8_t> thin_buf_, cand_old_, sep_mask_;
 
   mutable GvdTimings timings_;
   mutable bool graph_dirty_ = true;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <queue>
 
+#include "gvdx/gvd/synthetic.h"
+
 namespace gvdx {
 
 namespace {
@@ -20,10 +22,10 @@ using MinHeap = std::priority_queue<HeapItem, std::vector<HeapItem>, std::greate
 struct GvdPlanner::Attachment {
   bool valid = false;
   CellBox window;
-  std::vector<float> dist;             // cells, per window cell
-  std::vector<std::int32_t> parent;    // window index, -1 at the source
+  std::vector<float> dist;                    // cells, per window cell
+  std::vector<std::int32_t> parent;           // window index, -1 at the source
   std::vector<std::pair<int, double>> nodes;  // (graph node, cost in cells)
-  double target_cost = kUnreachable;   // cells, when the target cell was reached directly
+  double target_cost = kUnreachable;          // cells, when the target cell was reached directly
   std::int32_t local(Cell c) const {
     return (c.y - window.y0) * window.width() + (c.x - window.x0);
   }
@@ -33,15 +35,16 @@ struct GvdPlanner::Attachment {
   /// Cells from the source to c (inclusive).
   std::vector<Cell> cellsTo(Cell c) const {
     std::vector<Cell> out;
-    for (std::int32_t li = local(c); li >= 0; li = parent[std::size_t(li)]) out.push_back(global(li));
+    for (std::int32_t li = local(c); li >= 0; li = parent[std::size_t(li)])
+      out.push_back(global(li));
     std::reverse(out.begin(), out.end());
     return out;
   }
 };
 
-GvdPlanner::GvdPlanner(const Gvd& gvd, GvdPlannerOptions options)
-    : gvd_(gvd), options_(options) {
-  const double r = std::max(0.0, options_.robot_radius_m) / (gvd.empty() ? 1.0 : gvd.geometry().resolution());
+GvdPlanner::GvdPlanner(const Gvd& gvd, GvdPlannerOptions options) : gvd_(gvd), options_(options) {
+  const double r =
+      std::max(0.0, options_.robot_radius_m) / (gvd.empty() ? 1.0 : gvd.geometry().resolution());
   min_sq_ = std::int64_t(std::ceil(r * r - 1e-9));
 }
 
@@ -116,7 +119,8 @@ GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
     for (int k = 0; k < 8; ++k) {
       const Cell nb{cell.x + kDx[k], cell.y + kDy[k]};
       if (!a.window.contains(nb) || !traversable(nb)) continue;
-      if (k % 2 == 1 && (!traversable({cell.x + kDx[k], cell.y}) || !traversable({cell.x, cell.y + kDy[k]})))
+      if (k % 2 == 1 &&
+          (!traversable({cell.x + kDx[k], cell.y}) || !traversable({cell.x, cell.y + kDy[k]})))
         continue;  // no corner cutting
       const double nd = d + (k % 2 ? kSqrt2 : 1.0);
       const std::int32_t nl = a.local(nb);
@@ -178,18 +182,84 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
 
 void GvdPlanner::finish(GvdPath& path) const {
   if (options_.smooth && path.points.size() > 2) {
-    std::vector<Point2> out{path.points.front()};
-    std::size_t i = 0;
-    const std::size_t n = path.points.size();
-    while (i + 1 < n) {
-      std::size_t j = i + 1;
-      // Farthest visible point ahead (bounded look-ahead keeps this linear in practice).
-      for (std::size_t k = i + 2; k < n && k <= i + 400; ++k)
-        if (segmentClear(path.points[i], path.points[k])) j = k;
-      out.push_back(path.points[j]);
-      i = j;
+    auto shortcut = [&](std::vector<Point2>& pts) {
+      std::vector<Point2> out{pts.front()};
+      std::size_t i = 0;
+      const std::size_t n = pts.size();
+      while (i + 1 < n) {
+        std::size_t j = i + 1;
+        // Farthest visible point ahead, searched from the far end (bounded look-ahead): a
+        // blocked segment stops at its first blocked cell, so this is cheap in practice.
+        for (std::size_t k = std::min(n - 1, i + 400); k >= i + 2; --k)
+          if (segmentClear(pts[i], pts[k])) {
+            j = k;
+            break;
+          }
+        out.push_back(pts[j]);
+        i = j;
+      }
+      pts = std::move(out);
+    };
+    shortcut(path.points);
+    // Pull each corner towards the chord of its neighbours as far as both segments stay clear:
+    // the GVD runs mid-way between obstacles, the shortest path hugs the inner corners.
+    std::vector<Point2>& pts = path.points;
+    for (int iter = 0; iter < 12 && pts.size() > 2; ++iter) {
+      for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+        const Point2 a = pts[i - 1], b = pts[i + 1], v = pts[i];
+        const Point2 ab = b - a;
+        const double l2 = ab.x * ab.x + ab.y * ab.y;
+        double u = l2 > 0 ? ((v.x - a.x) * ab.x + (v.y - a.y) * ab.y) / l2 : 0.0;
+        u = std::clamp(u, 0.0, 1.0);
+        const Point2 target = a + u * ab;
+        double lo = 0.0, hi = 1.0;
+        if (segmentClear(a, target) && segmentClear(target, b)) {
+          lo = 1.0;
+        } else {
+          for (int k = 0; k < 6; ++k) {
+            const double mid = 0.5 * (lo + hi);
+            const Point2 q = v + mid * (target - v);
+            if (segmentClear(a, q) && segmentClear(q, b))
+              lo = mid;
+            else
+              hi = mid;
+          }
+        }
+        pts[i] = v + lo * (target - v);
+      }
+      shortcut(pts);
     }
-    path.points = std::move(out);
+    // Partial shortcuts between points anywhere on the path (deterministic sampling): removes
+    // the detours the vertex moves cannot, e.g. a GVD junction off the straight way to a door.
+    SeededRng rng(0x5eedu);
+    std::vector<double> cum;
+    for (int k = 0; k < 300 && pts.size() > 2; ++k) {
+      cum.assign(pts.size(), 0.0);
+      for (std::size_t i = 1; i < pts.size(); ++i)
+        cum[i] = cum[i - 1] + distance(pts[i - 1], pts[i]);
+      const double total = cum.back();
+      double s1 = rng.uniform01() * total, s2 = rng.uniform01() * total;
+      if (s1 > s2) std::swap(s1, s2);
+      auto seg = [&](double sv) {
+        const std::size_t i =
+            std::size_t(std::upper_bound(cum.begin(), cum.end(), sv) - cum.begin());
+        return std::min(std::max<std::size_t>(i, 1), pts.size() - 1);  // segment (i-1, i)
+      };
+      const std::size_t i1 = seg(s1), i2 = seg(s2);
+      if (i1 == i2) continue;
+      auto at = [&](double sv, std::size_t i) {
+        const double l = cum[i] - cum[i - 1];
+        const double t = l > 0 ? (sv - cum[i - 1]) / l : 0.0;
+        return pts[i - 1] + t * (pts[i] - pts[i - 1]);
+      };
+      const Point2 p1 = at(s1, i1), p2 = at(s2, i2);
+      if (!segmentClear(p1, p2)) continue;
+      std::vector<Point2> out(pts.begin(), pts.begin() + std::ptrdiff_t(i1));
+      out.push_back(p1);
+      out.push_back(p2);
+      out.insert(out.end(), pts.begin() + std::ptrdiff_t(i2), pts.end());
+      pts = std::move(out);
+    }
   }
   path.length_m = 0.0;
   for (std::size_t i = 1; i < path.points.size(); ++i)
@@ -201,7 +271,7 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
   GvdPath path;
   const GridGeometry& g = gvd_.geometry();
   const std::size_t n = g.cellCount();
-  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<std::int32_t> parent(n, -1);
   MinHeap heap;
   auto h = [&](Cell c) {
@@ -217,7 +287,7 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
     heap.pop();
     const Cell c = g.cellAt(std::size_t(ci));
     const double d = dist[std::size_t(ci)];
-    if (f > d + h(c) + 1e-6) continue;
+    if (f > d + h(c) + 1e-9) continue;  // stale entry
     if (ci == gi) {
       found = true;
       break;
@@ -229,8 +299,8 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
         continue;
       const double nd = d + (k % 2 ? kSqrt2 : 1.0);
       const std::size_t ni = g.index(nb);
-      if (nd < dist[ni] - 1e-6) {
-        dist[ni] = float(nd);
+      if (nd < dist[ni] - 1e-9) {
+        dist[ni] = nd;
         parent[ni] = ci;
         heap.push({nd + h(nb), std::int32_t(ni)});
       }
@@ -244,6 +314,7 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
   for (std::int32_t ci = gi; ci >= 0; ci = parent[std::size_t(ci)])
     pts.push_back(g.centerOf(g.cellAt(std::size_t(ci))));
   std::reverse(pts.begin(), pts.end());
+  if (pts.size() == 1) pts.push_back(goal_pt);
   pts.front() = start;
   pts.back() = goal_pt;
   path.points = std::move(pts);
@@ -252,40 +323,61 @@ GvdPath GvdPlanner::freeSpacePath(Cell s, Cell goal, Point2 start, Point2 goal_p
   return path;
 }
 
-GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
-  GvdPath path;
+bool GvdPlanner::validate(Point2 start, Point2 goal, GvdPath& path) const {
   if (gvd_.empty()) {
     path.failure = "no path: the map is empty";
-    return path;
+    return false;
   }
   const GridGeometry& g = gvd_.geometry();
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !g.contains(start)) {
     path.failure = "no path: the start lies outside the map";
-    return path;
+    return false;
   }
   if (!std::isfinite(goal.x) || !std::isfinite(goal.y) || !g.contains(goal)) {
     path.failure = "no path: the goal lies outside the map";
-    return path;
+    return false;
   }
+  if (!traversable(g.cellOf(start))) {
+    path.failure =
+        "no path: the start is in an obstacle, unknown space or closer than the robot radius to "
+        "one";
+    return false;
+  }
+  if (!traversable(g.cellOf(goal))) {
+    path.failure =
+        "no path: the goal is in an obstacle, unknown space or closer than the robot radius to one";
+    return false;
+  }
+  return true;
+}
+
+GvdPath GvdPlanner::planFreeSpace(Point2 start, Point2 goal) const {
+  GvdPath path;
+  if (!validate(start, goal, path)) return path;
+  const GridGeometry& g = gvd_.geometry();
+  path = freeSpacePath(g.cellOf(start), g.cellOf(goal), start, goal);
+  path.via_free_space = false;
+  return path;
+}
+
+GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
+  GvdPath path;
+  if (!validate(start, goal, path)) return path;
+  const GridGeometry& g = gvd_.geometry();
   const Cell s = g.cellOf(start), t = g.cellOf(goal);
-  if (!traversable(s)) {
-    path.failure = "no path: the start is in an obstacle, unknown space or closer than the robot radius to one";
-    return path;
-  }
-  if (!traversable(t)) {
-    path.failure = "no path: the goal is in an obstacle, unknown space or closer than the robot radius to one";
-    return path;
-  }
   const Attachment as = attach(s, &t);
   const Attachment ag = attach(t, nullptr);
   const GvdGraph& graph = gvd_.graph();
   std::vector<double> goal_cost(graph.nodeCount(), kUnreachable);
   const double res = g.resolution();
-  for (const auto& [node, cost] : ag.nodes) goal_cost[std::size_t(node)] = std::min(goal_cost[std::size_t(node)], cost * res);
+  for (const auto& [node, cost] : ag.nodes)
+    goal_cost[std::size_t(node)] = std::min(goal_cost[std::size_t(node)], cost * res);
   std::vector<int> pred;
   int best_node = -1;
   const std::vector<double> dist = graphDijkstra(as, &pred, &goal_cost, &best_node);
-  const double graph_cost = best_node >= 0 ? dist[std::size_t(best_node)] + goal_cost[std::size_t(best_node)] : kUnreachable;
+  const double graph_cost = best_node >= 0
+                                ? dist[std::size_t(best_node)] + goal_cost[std::size_t(best_node)]
+                                : kUnreachable;
   const double direct_cost = as.target_cost * res;
   if (direct_cost <= graph_cost && std::isfinite(direct_cost)) {
     std::vector<Cell> cells = as.cellsTo(t);
@@ -328,8 +420,10 @@ GvdPath GvdPlanner::plan(Point2 start, Point2 goal) const {
   }
   if (path.points.empty()) path.points.push_back(g.centerOf(s));
   path.points.front() = start;
-  if (path.points.size() == 1) path.points.push_back(goal);
-  else path.points.back() = goal;
+  if (path.points.size() == 1)
+    path.points.push_back(goal);
+  else
+    path.points.back() = goal;
   finish(path);
   return path;
 }
@@ -362,7 +456,8 @@ std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>
   return out;
 }
 
-std::vector<std::vector<double>> GvdPlanner::distanceMatrix(const std::vector<Point2>& points) const {
+std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
+    const std::vector<Point2>& points) const {
   const std::size_t m = points.size();
   std::vector<std::vector<double>> out(m, std::vector<double>(m, kUnreachable));
   if (gvd_.empty()) return out;

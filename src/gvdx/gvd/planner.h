@@ -23,10 +23,10 @@
 namespace gvdx {
 
 struct GvdPlannerOptions {
-  double robot_radius_m = 0.18;    ///< clearance every path cell keeps (Turtlebot2, paper)
-  double connect_radius_m = 3.0;   ///< how far start/goal search free space for the diagram
-  bool smooth = true;              ///< line-of-sight shortcutting of the GVD path
-  bool free_space_fallback = true; ///< A* through free space when the diagram gives no path
+  double robot_radius_m = 0.18;     ///< clearance every path cell keeps (Turtlebot2, paper)
+  double connect_radius_m = 3.0;    ///< how far start/goal search free space for the diagram
+  bool smooth = true;               ///< line-of-sight shortcutting of the GVD path
+  bool free_space_fallback = true;  ///< A* through free space when the diagram gives no path
   void visit(OptionVisitor& v) {
     v.field("robot_radius_m", robot_radius_m, "clearance every path cell keeps (m)", kNonNegative);
     v.field("connect_radius_m", connect_radius_m,
@@ -39,10 +39,10 @@ struct GvdPlannerOptions {
 
 struct GvdPath {
   bool success = false;
-  std::string failure;           ///< why, when !success
-  std::vector<Point2> points;    ///< world metres, from start to goal
+  std::string failure;         ///< why, when !success
+  std::vector<Point2> points;  ///< world metres, from start to goal
   double length_m = 0.0;
-  bool via_free_space = false;   ///< the free-space fallback produced it
+  bool via_free_space = false;  ///< the free-space fallback produced it
 };
 
 class GvdPlanner {
@@ -52,6 +52,9 @@ class GvdPlanner {
   explicit GvdPlanner(const Gvd& gvd, GvdPlannerOptions options = {});
 
   GvdPath plan(Point2 start, Point2 goal) const;
+  /// The baseline: exact 8-connected A* through traversable free space (no diagram), smoothed
+  /// like plan(). Same validity rules and failures as plan().
+  GvdPath planFreeSpace(Point2 start, Point2 goal) const;
   /// GVD path distance (metres) from `from` to every node of gvd.graph(); kUnreachable where none.
   std::vector<double> distancesToNodes(Point2 from) const;
   /// GVD path distances from `from` to each point of `to` (each connected as plan() does).
@@ -67,6 +70,7 @@ class GvdPlanner {
  private:
   struct Attachment;
   Attachment attach(Cell c, const Cell* target) const;
+  bool validate(Point2 start, Point2 goal, GvdPath& path) const;
   std::vector<double> graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
                                     const std::vector<double>* goal_cost, int* best_node) const;
   GvdPath freeSpacePath(Cell s, Cell g, Point2 start, Point2 goal) const;
