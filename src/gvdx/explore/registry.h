@@ -8,6 +8,7 @@
 
 #include "gvdx/explore/classic_frontier_explorer.h"
 #include "gvdx/explore/explorer.h"
+#include "gvdx/explore/gvd_explorer.h"
 #include "gvdx/explore/rrt_explorer.h"
 #include "gvdx/frontier/information_gain.h"
 
@@ -15,6 +16,7 @@ namespace gvdx {
 
 /// The `explorer` section of the configuration: one subsection per method.
 struct ExplorerConfig {
+  GvdExplorerOptions gvd;
   /// The radius of the information gain every method measures (unknownCellsInDisc) [m].
   double information_radius_m = kDefaultInformationRadiusM;
   ClassicFrontierOptions nearest;
