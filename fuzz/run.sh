@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs each fuzz target for SECONDS (default 60) on its corpus, one after the other, and prints
 # one line per target with its executions. Usage: fuzz/run.sh [SECONDS] [TARGET...]
+# FUZZ_RUNS=N stops a target after N executions instead, if that comes first.
 # Crashes, leaks and sanitizer reports stop the target and leave the input in fuzz-out/<target>/;
 # the script then exits non-zero. Needs fuzz/build.sh first.
 set -euo pipefail
@@ -17,18 +18,21 @@ for t in "${targets[@]}"; do
   out=fuzz-out/$t               # crash-/leak-/timeout- inputs land here
   mkdir -p "$work" "$out"
   dict=(); [ -f "build-fuzz/corpus/$t.dict" ] && dict=(-dict="build-fuzz/corpus/$t.dict")
+  max_len=65536; [ "$t" = fuzz_map ] || max_len=4096  # text inputs: a config file is ~3 KB
+  runs=(); [ -n "${FUZZ_RUNS:-}" ] && runs=(-runs="$FUZZ_RUNS")
   log=build-fuzz/$t.log
   set +e
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$bin" "$work" "build-fuzz/corpus/$t" "${dict[@]}" -max_total_time="$seconds" \
-    -max_len=65536 -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$out/" \
+    "$bin" "$work" "build-fuzz/corpus/$t" "${dict[@]}" "${runs[@]}" -max_total_time="$seconds" \
+    -max_len=$max_len -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$out/" \
     -print_final_stats=1 >"$log" 2>&1
   rc=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   if [ $rc -eq 0 ]; then
-    echo "$t: ${execs:-?} executions in ${seconds} s (${rate:-?}/s), no crash, leak or sanitizer report"
+    secs=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
+    echo "$t: ${execs:-?} executions in ${secs:-$seconds} s (${rate:-?}/s), no crash, leak or sanitizer report"
   else
     echo "$t: FAILED (exit $rc) after ${execs:-?} executions; input in $out/, log $log" >&2
     grep -m20 -E "ERROR|SUMMARY|runtime error|invariant|#[0-9]+ 0x" "$log" >&2 || true

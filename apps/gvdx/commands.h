@@ -14,5 +14,6 @@ void addEnvsCommand(CLI::App& root, Action& action);
 void addConfigCommand(CLI::App& root, Action& action);
 void addExploreCommand(CLI::App& root, Action& action);
 void addSoakCommand(CLI::App& root, Action& action);
+void addFloorPlanCommand(CLI::App& root, Action& action);
 
 }  // namespace gvdx::cli

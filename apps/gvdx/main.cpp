@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   gvdx::cli::addEnvsCommand(app, action);
   gvdx::cli::addConfigCommand(app, action);
   gvdx::cli::addSoakCommand(app, action);
+  gvdx::cli::addFloorPlanCommand(app, action);
   // CLI11 answers `gvdx nosuch --help` with the root help and exit 0; an unknown command is
   // a usage error.
   const auto known = [&](const char* name) {

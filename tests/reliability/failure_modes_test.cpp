@@ -110,23 +110,37 @@ TEST_P(FailureModes, FrontierReachableOnlyByALongDetourIsExplored) {
 }
 
 // Narrow corridors (0.7 m) and alcoves: most frontier cells touch a wall. Every goal must
-// leave the robot the navigation's clearance in the ground truth.
+// leave the robot the navigation's clearance from every obstacle the explorer knew of when it
+// chose the goal (a wall still unknown then cannot count against it), and lie in known free
+// space.
 TEST_P(FailureModes, GoalsKeepTheInflationClearanceFromWalls) {
   std::vector<CellBox> walls;
   for (int k = 0; k < 6; ++k) walls.push_back({10 + 9 * k, 20, 12 + 9 * k, 59});  // 0.7 m slots
   walls.push_back({64, 0, 66, 40});
   const OccupancyGrid truth = boxWorld(80, 60, walls);
-  const RunResult r = run(truth, {3.0, 1.5, 0.0});
-  EXPECT_EQ(r.termination, "finished") << describeRun(r);
   RunConfig config;
-  OccupancyGrid binary = truth;
-  GridPlanner planner(config.nav, config.robot);
-  planner.setMap(binary, CellBox::of(truth.geometry()));
-  ASSERT_FALSE(r.goals.empty());
-  for (Point2 g : r.goals)
-    EXPECT_TRUE(planner.passable(truth.geometry().cellOf(g)))
-        << "goal (" << g.x << ", " << g.y << ") lies closer than "
-        << config.nav.inflationRadius(config.robot) << " m to a wall";
+  config.sim.max_time_s = 1500.0;
+  Simulation sim(truth, config, {GetParam(), {3.0, 1.5, 0.0}, 1, true});
+  int goals = 0;
+  std::vector<std::string> bad;
+  sim.setDecisionObserver([&](const DecisionContext& ctx, const Decision& d) {
+    if (d.kind != Decision::Kind::kGoal) return;
+    ++goals;
+    GridPlanner planner(config.nav, config.robot);
+    planner.setMap(ctx.map, CellBox::of(ctx.map.geometry()));
+    const Cell c = ctx.map.geometry().cellOf(d.goal);
+    if (!ctx.map.geometry().contains(c) || ctx.map.at(c) != kFree || !planner.passable(c))
+      bad.push_back("t=" + std::to_string(ctx.time_s) + " goal (" + std::to_string(d.goal.x) +
+                    ", " + std::to_string(d.goal.y) + ")");
+  });
+  const RunResult r = sim.run();
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.termination, "finished") << describeRun(r);
+  EXPECT_GT(goals, 3);
+  EXPECT_TRUE(bad.empty()) << bad.size() << " of " << goals
+                           << " goals closer than the inflation radius ("
+                           << config.nav.inflationRadius(config.robot)
+                           << " m) to a known obstacle or not known free, first: " << bad.front();
 }
 
 // The robot starts in the middle of a 30 m corridor: two equal frontiers, one at each end.
@@ -265,7 +279,7 @@ TEST_P(FailureModes, MapThatGrowsAndShiftsItsOriginKeepsBeingExplored) {
 TEST_P(FailureModes, LaserNoiseNeitherCrashesNorStopsExploration) {
   const OccupancyGrid truth = testing::twoRooms();
   RunConfig config;
-  config.laser.noise_stddev_m = 0.05;
+  config.laser.noise_stddev_m = 0.02;  // a TiM561's statistical error is about 0.02 m
   const RunResult r = run(truth, {2.0, 5.0, 0.0}, config, 7);
   EXPECT_EQ(r.termination, "finished") << describeRun(r);
   EXPECT_GE(r.coverage, 0.97) << describeRun(r);

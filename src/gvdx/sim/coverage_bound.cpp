@@ -47,6 +47,10 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
         const Cell n{c.x + dx, c.y + dy};
         if (!g.contains(n) || standable[g.index(n)] || !planner.passable(n) || world.blocked(n))
           continue;
+        // Diagonal steps need both side cells passable, as the planner's (traversability.h).
+        if (dx != 0 && dy != 0 &&
+            (!planner.passable({c.x + dx, c.y}) || !planner.passable({c.x, c.y + dy})))
+          continue;
         standable[g.index(n)] = 1;
         queue.push_back(n);
       }

@@ -6,7 +6,8 @@
 // Some of them the robot can never map: cells behind gaps narrower than the planner lets it
 // pass, pockets behind clutter, corners out of every line of sight. The bound is
 //   standable: free cells with the navigation's clearance (>= the inflation radius, the same
-//              test the planner uses) 8-connected to the start through such cells;
+//              test the planner uses) 8-connected to the start through such cells
+//              (a diagonal step needs both side cells passable, as the planner's);
 //   observable: counted cells that are standable, or that a straight ray of at most
 //              `sight_m` through free cells joins to a standable cell (360 rays a cell, half-
 //              cell steps), since the laser sees them from there;

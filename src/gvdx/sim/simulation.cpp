@@ -141,6 +141,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       const auto start = std::chrono::steady_clock::now();
       const Decision d = explorer_->decide(ctx, &result.profile);
       const double ms = wallMsSince(start);
+      if (decision_observer_) decision_observer_(ctx, d);
       result.profile.add("decision", ms);
       ++result.decisions;
       if (!spec_.deterministic) t += ms / 1000.0;  // the robot stands still while it thinks

@@ -78,6 +78,11 @@ class Simulation {
   /// Runs to termination. progress (optional) gets the simulated time now and then.
   RunResult run(const std::function<void(double)>& progress = {});
 
+  /// Called with every decision and the context it was made in (tests check goals against
+  /// the map the explorer saw).
+  using DecisionObserver = std::function<void(const DecisionContext&, const Decision&)>;
+  void setDecisionObserver(DecisionObserver observer) { decision_observer_ = std::move(observer); }
+
   const LogOddsMapper& mapper() const { return mapper_; }
   const Explorer& explorer() const { return *explorer_; }
   const World& world() const { return world_; }
@@ -99,6 +104,7 @@ class Simulation {
   std::size_t covered_ = 0;
   std::size_t known_ = 0;
   bool explorer_asked_ = false;
+  DecisionObserver decision_observer_;
 };
 
 }  // namespace gvdx

@@ -1,0 +1,3 @@
+laser:
+  noise_stddev_m: 0.02
+  beams: 360

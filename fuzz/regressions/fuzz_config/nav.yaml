@@ -1,0 +1,2 @@
+nav:
+  planner: dijkstra
