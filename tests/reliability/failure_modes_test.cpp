@@ -276,13 +276,27 @@ TEST_P(FailureModes, MapThatGrowsAndShiftsItsOriginKeepsBeingExplored) {
   EXPECT_GE(double(known) / double(reachable), 0.99);
 }
 
+// With range noise the mapper marks many free cells right in front of walls occupied (a hit
+// 2 cm short lands in the free cell), which coverage does not count; what the explorer must
+// not do is stop while cells are still unknown.
 TEST_P(FailureModes, LaserNoiseNeitherCrashesNorStopsExploration) {
   const OccupancyGrid truth = testing::twoRooms();
   RunConfig config;
   config.laser.noise_stddev_m = 0.02;  // a TiM561's statistical error is about 0.02 m
-  const RunResult r = run(truth, {2.0, 5.0, 0.0}, config, 7);
+  config.sim.max_time_s = 1500.0;
+  Simulation sim(truth, config, {GetParam(), {2.0, 5.0, 0.0}, 7, true});
+  const RunResult r = sim.run();
+  EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.termination, "finished") << describeRun(r);
-  EXPECT_GE(r.coverage, 0.97) << describeRun(r);
+  std::size_t counted = 0, unknown = 0;
+  for (std::size_t i = 0; i < truth.geometry().cellCount(); ++i)
+    if (sim.world().countsForCoverage(i)) {
+      ++counted;
+      unknown += sim.mapper().map()[i] == kUnknown;
+    }
+  EXPECT_LE(double(unknown), 0.01 * double(counted))
+      << unknown << " of " << counted << " reachable free cells still unknown; " << describeRun(r);
+  EXPECT_GE(r.coverage, 0.90) << describeRun(r);
 }
 
 // Single-cell posts (0.1 m, like chair legs) scattered through both rooms: the laser sees them
