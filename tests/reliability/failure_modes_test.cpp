@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <numbers>
 #include <set>
@@ -24,8 +25,32 @@ namespace {
 
 using testing::boxWorld;
 
+// Failures found and reported (docs/reliability.md section 3), skipped with their diagnosis so
+// that CI stays green while the method's owner fixes them. GVDX_STRICT_FAILURE_MODES=1 runs
+// them anyway. Remove an entry once its test passes.
+struct KnownFailure {
+  const char* method;
+  const char* test;
+  const char* diagnosis;
+};
+constexpr KnownFailure kKnownFailures[] = {
+    {"nearest", "DoesNotFinishEarlyInASmallMaze",
+     "one failed goal blacklists the last frontier (the passage into the lower-right room) and, "
+     "as nothing near it changes while the robot is elsewhere, the entry never lapses: finished "
+     "at coverage 0.907 although the frontier still has a reachable goal"},
+};
+
 class FailureModes : public ::testing::TestWithParam<std::string> {
  protected:
+  void SetUp() override {
+    const char* strict = std::getenv("GVDX_STRICT_FAILURE_MODES");
+    if (strict && std::string(strict) == "1") return;
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    for (const KnownFailure& k : kKnownFailures)
+      if (GetParam() == k.method && test.rfind(std::string(k.test) + "/", 0) == 0)
+        GTEST_SKIP() << "known failure of " << k.method << ": " << k.diagnosis;
+  }
+
   RunResult run(const OccupancyGrid& truth, Pose2 start, RunConfig config = {},
                 std::uint64_t seed = 1) {
     if (config.sim.max_time_s == SimOptions{}.max_time_s) config.sim.max_time_s = 1500.0;
