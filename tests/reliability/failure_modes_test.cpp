@@ -33,12 +33,9 @@ struct KnownFailure {
   const char* test;
   const char* diagnosis;
 };
-constexpr KnownFailure kKnownFailures[] = {
-    {"nearest", "DoesNotFinishEarlyInASmallMaze",
-     "one failed goal blacklists the last frontier (the passage into the lower-right room) and, "
-     "as nothing near it changes while the robot is elsewhere, the entry never lapses: finished "
-     "at coverage 0.907 although the frontier still has a reachable goal"},
-};
+// None at present. (nearest failed DoesNotFinishEarlyInASmallMaze until main's de9ba1e: one
+// failed goal blacklisted the last frontier, and nothing near it changed to lift the entry.)
+const std::vector<KnownFailure> kKnownFailures = {};
 
 class FailureModes : public ::testing::TestWithParam<std::string> {
  protected:
