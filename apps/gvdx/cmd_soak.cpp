@@ -36,7 +36,7 @@ std::vector<std::string> splitList(const std::string& s) {
 }
 
 // The plans of interesting runs as map files, with the command that reruns each run.
-void savePlans(const SoakReport& report, const RunConfig& base, const std::string& dir, bool all) {
+void savePlans(const SoakReport& report, const std::string& dir, bool all) {
   std::set<int> wanted;
   std::string commands;
   for (const SoakRun& r : report.runs) {
@@ -69,7 +69,6 @@ void savePlans(const SoakReport& report, const RunConfig& base, const std::strin
     saveMap(plan.grid, dir + "/plans/plan-" + std::to_string(p) + ".yaml");
   }
   if (!commands.empty()) writeTextFile(dir + "/rerun.sh", commands);
-  (void)base;
 }
 
 }  // namespace
@@ -139,7 +138,7 @@ void addSoakCommand(CLI::App& root, Action& action) {
         if (ec) throw InputError(args->out + ": cannot create the output folder: " + ec.message());
         writeTextFile(args->out + "/soak.json", soakJson(report).dump(1) + "\n");
         writeTextFile(args->out + "/soak.md", table);
-        savePlans(report, config, args->out, args->save_all_plans);
+        savePlans(report, args->out, args->save_all_plans);
       }
       bool bad = false;
       for (const SoakRun& r : report.runs)
