@@ -13,6 +13,8 @@ using Action = std::function<int()>;
 void addEnvsCommand(CLI::App& root, Action& action);
 void addConfigCommand(CLI::App& root, Action& action);
 void addExploreCommand(CLI::App& root, Action& action);
+void addGvdCommand(CLI::App& root, Action& action);
+void addPlanCommand(CLI::App& root, Action& action);
 void addSoakCommand(CLI::App& root, Action& action);
 void addFloorPlanCommand(CLI::App& root, Action& action);
 

@@ -8,12 +8,25 @@
 
 #include "gvdx/explore/classic_frontier_explorer.h"
 #include "gvdx/explore/explorer.h"
+#include "gvdx/explore/rrt_explorer.h"
+#include "gvdx/frontier/information_gain.h"
 
 namespace gvdx {
 
 /// The `explorer` section of the configuration: one subsection per method.
 struct ExplorerConfig {
+  /// The radius of the information gain every method measures (unknownCellsInDisc) [m].
+  double information_radius_m = kDefaultInformationRadiusM;
   ClassicFrontierOptions nearest;
+  /// Greedy keeps its goal until it is reached: re-ranking by gain whenever the target frontier
+  /// is observed sends it back and forth between frontiers of similar gain.
+  ClassicFrontierOptions greedy = [] {
+    ClassicFrontierOptions o;
+    o.replan_on_frontier_gone = false;
+    return o;
+  }();
+  RrtOptions rrt;
+  MexploreOptions mexplore;
   void visit(OptionVisitor& v);
 };
 

@@ -1,0 +1,360 @@
+#include "gvdx/gvd/gvd.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "gvdx/common/error.h"
+#include "gvdx/gvd/thinning.h"
+
+namespace gvdx {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+constexpr int kMaxSide = 32767;  // squared distances fit 32 bits
+
+}  // namespace
+
+Gvd::Gvd(GvdOptions options) : options_(options) {
+  min_clearance_sq_ =
+      std::int32_t(std::ceil(options_.min_clearance_cells * options_.min_clearance_cells - 1e-9));
+  min_separation_sq_ =
+      std::int32_t(std::ceil(options_.min_separation_cells * options_.min_separation_cells - 1e-9));
+  options_.thinning_passes = std::clamp(options_.thinning_passes, 1, 16);
+}
+
+double Gvd::clearance(Cell c) const {
+  const std::int32_t s = sqdist_[index(c)];
+  if (s == kInfiniteSqDistance) return std::numeric_limits<double>::infinity();
+  return std::sqrt(double(s)) * geometry_.resolution();
+}
+
+void Gvd::binarize(const OccupancyGrid& map, const CellBox& box) {
+  const int w = geometry_.width();
+  const int free_max = options_.thresholds.free_max, occ_min = options_.thresholds.occupied_min;
+  for (int y = box.y0; y < box.y1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    const std::int8_t* in = map.data().data() + o;
+    std::uint8_t* ob = obstacle_.data() + o;
+    std::uint8_t* un = unknown_.data() + o;
+    const std::int8_t occ = std::int8_t(std::clamp(occ_min, 0, 127));
+    const std::int8_t fre = std::int8_t(std::clamp(free_max, -1, 127));
+    const int x0 = box.x0, x1 = box.x1;  // locals: stores below cannot alias them
+    for (int x = x0; x < x1; ++x) {
+      const std::int8_t v = in[x];
+      // Exactly OccupancyThresholds::classify, without branches (8-bit lanes).
+      const std::uint8_t nonneg = v >= 0;
+      const std::uint8_t is_occ = nonneg & (v >= occ);
+      const std::uint8_t is_free = nonneg & (is_occ ^ 1) & (v <= fre);
+      ob[x] = is_free ^ 1;
+      un[x] = (is_free | is_occ) ^ 1;
+    }
+  }
+}
+
+void Gvd::build(const OccupancyGrid& map) {
+  const auto t0 = Clock::now();
+  geometry_ = map.geometry();
+  const std::size_t n = geometry_.cellCount();
+  const int w = geometry_.width(), h = geometry_.height();
+  // Every array is overwritten below: resize only (no clearing pass over the map).
+  obstacle_.resize(n);
+  unknown_.resize(n);
+  nearest_row_.resize(n);
+  sqdist_.resize(n);
+  feature_x_.resize(n);
+  feature_y_.resize(n);
+  candidate_.resize(n);
+  gvd_.resize(n);
+  gvd_count_ = 0;
+  graph_dirty_ = true;
+  timings_ = {};
+  if (n == 0) return;
+  if (w > kMaxSide || h > kMaxSide)
+    throw InputError("map of " + std::to_string(w) + " x " + std::to_string(h) +
+                     " cells: the GVD supports at most " + std::to_string(kMaxSide) + " a side");
+  binarize(map, CellBox::of(geometry_));
+  nearestObstacleInColumns(obstacle_.data(), w, h, nearest_row_.data());
+  for (int y = 0; y < h; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    row_pass_.run(nearest_row_.data() + o, y, w, sqdist_.data() + o, feature_x_.data() + o,
+                  feature_y_.data() + o);
+  }
+  const auto t1 = Clock::now();
+  timings_.distance_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  computeCandidates(CellBox::of(geometry_), nullptr);
+  thin(CellBox::of(geometry_));
+  timings_.voronoi_ms = msSince(t1);
+}
+
+void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
+  const int w = geometry_.width(), h = geometry_.height();
+  const std::int32_t minc = std::max<std::int32_t>(min_clearance_sq_, 1),
+                     minsep = min_separation_sq_;
+  const std::size_t bw = std::size_t(box.width());
+  if (changed) {
+    cand_old_.resize(box.area());
+    for (int y = box.y0; y < box.y1; ++y)
+      std::copy_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(box.x0), bw,
+                  cand_old_.data() + std::size_t(y - box.y0) * bw);
+  }
+  for (int y = box.y0; y < box.y1; ++y)
+    std::fill_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(box.x0), bw,
+                std::uint8_t(0));
+  const std::int32_t* sq = sqdist_.data();
+  const std::int32_t* fx = feature_x_.data();
+  const std::int32_t* fy = feature_y_.data();
+  std::uint8_t* cand = candidate_.data();
+  // Each 4-neighbour pair (p, q) once: when their nearest obstacles are separated, the one closer
+  // to the bisector (both on a tie) is a candidate, if its clearance is large enough.
+  auto pair = [&](std::size_t i, int x, int y, std::size_t j, int qx, int qy) {
+    const std::int32_t dp = sq[i], dq = sq[j];
+    if (dp == 0 || dq == 0 || dp == kInfiniteSqDistance) return;
+    const std::int32_t dx = fx[i] - fx[j], dy = fy[i] - fy[j];
+    if ((dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) || dx * dx + dy * dy < minsep) return;
+    const std::int32_t sp = (x - fx[j]) * (x - fx[j]) + (y - fy[j]) * (y - fy[j]) - dp;
+    const std::int32_t sqq = (qx - fx[i]) * (qx - fx[i]) + (qy - fy[i]) * (qy - fy[i]) - dq;
+    if (sp <= sqq && dp >= minc && box.contains({x, y})) cand[i] = 1;
+    if (sqq <= sp && dq >= minc && box.contains({qx, qy})) cand[j] = 1;
+  };
+  // The common case (neighbouring features adjacent) is rejected by a branch-free, vectorizable
+  // mask per row; only flagged pairs take the full test.
+  sep_mask_.resize(std::size_t(w) + 8);
+  std::uint8_t* mask = sep_mask_.data();
+  auto scanMask = [&](int xa, int xb, auto&& f) {
+    int x = xa;
+    for (; x + 8 <= xb; x += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, mask + x, 8);
+      if (!word) continue;
+      for (int k = x; k < x + 8; ++k)
+        if (mask[k]) f(k);
+    }
+    for (; x < xb; ++x)
+      if (mask[x]) f(x);
+  };
+  // East pairs.
+  const int ex0 = std::max(box.x0 - 1, 0), ex1 = std::min(box.x1, w - 1);
+  for (int y = box.y0; y < box.y1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    const std::int32_t* rx = fx + o;
+    const std::int32_t* ry = fy + o;
+    for (int x = ex0; x < ex1; ++x) {
+      const std::int32_t dx = rx[x] - rx[x + 1], dy = ry[x] - ry[x + 1];
+      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+    }
+    scanMask(ex0, ex1,
+             [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
+  }
+  // North pairs.
+  const int ny0 = std::max(box.y0 - 1, 0), ny1 = std::min(box.y1, h - 1);
+  for (int y = ny0; y < ny1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    const std::int32_t* rx = fx + o;
+    const std::int32_t* ry = fy + o;
+    const std::int32_t* ux = fx + o + std::size_t(w);
+    const std::int32_t* uy = fy + o + std::size_t(w);
+    const int x0 = box.x0, x1 = box.x1;
+    for (int x = x0; x < x1; ++x) {
+      const std::int32_t dx = rx[x] - ux[x], dy = ry[x] - uy[x];
+      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+    }
+    scanMask(box.x0, box.x1, [&](int x) {
+      pair(o + std::size_t(x), x, y, o + std::size_t(x) + std::size_t(w), x, y + 1);
+    });
+  }
+  if (changed) {
+    for (int y = box.y0; y < box.y1; ++y) {
+      const std::uint8_t* now = cand + std::size_t(y) * std::size_t(w) + std::size_t(box.x0);
+      const std::uint8_t* old = cand_old_.data() + std::size_t(y - box.y0) * bw;
+      for (std::size_t x = 0; x < bw; ++x)
+        if (now[x] != old[x]) changed->extend({box.x0 + int(x), y});
+    }
+  }
+}
+
+void Gvd::thin(const CellBox& write_box) {
+  const int w = geometry_.width(), h = geometry_.height();
+  const int reach = 4 * options_.thinning_passes;  // one cell per subiteration
+  const CellBox whole = CellBox::of(geometry_);
+  const bool all = write_box == whole;
+  const CellBox buf_box = all ? whole : write_box.grown(reach).clippedTo(geometry_);
+  const int bw = buf_box.width(), bh = buf_box.height();
+  if (bw <= 0 || bh <= 0) return;
+  thin_buf_.resize(std::size_t(bw) * std::size_t(bh));
+  for (int y = buf_box.y0; y < buf_box.y1; ++y)
+    std::copy_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(buf_box.x0),
+                std::size_t(bw), thin_buf_.data() + std::size_t(y - buf_box.y0) * std::size_t(bw));
+  // Fill one-cell holes: a free non-candidate cell whose 4 neighbours are candidates (found from
+  // its west neighbour, a candidate).
+  const std::uint8_t* cand = candidate_.data();
+  auto candAt = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h &&
+           cand[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+  };
+  for (int y = buf_box.y0; y < buf_box.y1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    for (int x = buf_box.x0; x + 1 < buf_box.x1; ++x) {
+      if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] ||
+          obstacle_[o + std::size_t(x) + 1])
+        continue;
+      if (candAt(x + 2, y) && candAt(x + 1, y + 1) && candAt(x + 1, y - 1))
+        thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] =
+            1;
+    }
+  }
+  thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
+  graph_dirty_ = true;
+  if (all) {
+    gvd_.swap(thin_buf_);
+    gvd_count_ = std::size_t(std::count(gvd_.begin(), gvd_.end(), std::uint8_t(1)));
+    return;
+  }
+  const std::uint8_t* b = thin_buf_.data();
+  for (int y = write_box.y0; y < write_box.y1; ++y) {
+    std::uint8_t* g = gvd_.data() + std::size_t(y) * std::size_t(w);
+    const std::uint8_t* src =
+        b + std::size_t(y - buf_box.y0) * std::size_t(bw) - std::size_t(buf_box.x0);
+    for (int x = write_box.x0; x < write_box.x1; ++x) {
+      gvd_count_ = gvd_count_ + src[x] - g[x];
+      g[x] = src[x];
+    }
+  }
+}
+
+GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
+  GvdUpdateStats stats;
+  if (!(map.geometry() == geometry_) || map.data().size() != geometry_.cellCount()) {
+    build(map);
+    stats.full_rebuild = true;
+    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
+    return stats;
+  }
+  const CellBox box = changed.clippedTo(geometry_);
+  if (box.empty()) return stats;
+  if (double(box.area()) > options_.full_rebuild_fraction * double(geometry_.cellCount())) {
+    build(map);
+    stats.full_rebuild = true;
+    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
+    return stats;
+  }
+  const auto t0 = Clock::now();
+  const int w = geometry_.width(), h = geometry_.height();
+  // 1. Which cells changed state.
+  std::vector<int> lo(std::size_t(box.width()), INT_MAX), hi(std::size_t(box.width()), -1);
+  CellBox cells_changed;
+  for (int y = box.y0; y < box.y1; ++y) {
+    for (int x = box.x0; x < box.x1; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      const CellState s = options_.thresholds.classify(map[i]);
+      const std::uint8_t unk = s == CellState::kUnknown;
+      if (unknown_[i] != unk) {
+        unknown_[i] = unk;
+        graph_dirty_ = true;  // pruning near unknown space may change
+      }
+      const std::uint8_t obs = s != CellState::kFree;
+      if (obstacle_[i] == obs) continue;
+      obstacle_[i] = obs;
+      ++stats.changed_cells;
+      cells_changed.extend({x, y});
+      int& l = lo[std::size_t(x - box.x0)];
+      int& u = hi[std::size_t(x - box.x0)];
+      l = std::min(l, y);
+      u = std::max(u, y);
+    }
+  }
+  if (stats.changed_cells == 0) {
+    timings_.distance_ms = msSince(t0);
+    timings_.voronoi_ms = 0.0;
+    return stats;
+  }
+  // 2. Column segments bounded by unchanged obstacles.
+  std::vector<std::uint8_t> row_dirty(std::size_t(h), 0);
+  int ymin = INT_MAX, ymax = -1;
+  for (int x = box.x0; x < box.x1; ++x) {
+    const int l = lo[std::size_t(x - box.x0)];
+    if (l == INT_MAX) continue;
+    updateNearestObstacleInColumn(obstacle_.data(), w, h, x, l, hi[std::size_t(x - box.x0)],
+                                  nearest_row_.data(), [&](int y) {
+                                    row_dirty[std::size_t(y)] = 1;
+                                    ymin = std::min(ymin, y);
+                                    ymax = std::max(ymax, y);
+                                  });
+  }
+  // 3. Row passes where the column data changed.
+  row_sq_.resize(std::size_t(w));
+  row_fx_.resize(std::size_t(w));
+  row_fy_.resize(std::size_t(w));
+  CellBox dist_changed;
+  for (int y = ymin; y <= ymax; ++y) {
+    if (!row_dirty[std::size_t(y)]) continue;
+    ++stats.rows_recomputed;
+    const std::size_t o = std::size_t(y) * std::size_t(w);
+    row_pass_.run(nearest_row_.data() + o, y, w, row_sq_.data(), row_fx_.data(), row_fy_.data());
+    int x0 = INT_MAX, x1 = -1;
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = o + std::size_t(x);
+      if (sqdist_[i] != row_sq_[std::size_t(x)] || feature_x_[i] != row_fx_[std::size_t(x)] ||
+          feature_y_[i] != row_fy_[std::size_t(x)]) {
+        sqdist_[i] = row_sq_[std::size_t(x)];
+        feature_x_[i] = row_fx_[std::size_t(x)];
+        feature_y_[i] = row_fy_[std::size_t(x)];
+        x0 = std::min(x0, x);
+        x1 = x;
+      }
+    }
+    if (x1 >= 0) {
+      dist_changed.extend({x0, y});
+      dist_changed.extend({x1, y});
+    }
+  }
+  // Cells whose obstacle state changed matter to the diagram even when their distance did not.
+  for (int x = box.x0; x < box.x1; ++x) {
+    const int l = lo[std::size_t(x - box.x0)];
+    if (l == INT_MAX) continue;
+    dist_changed.extend({x, l});
+    dist_changed.extend({x, hi[std::size_t(x - box.x0)]});
+  }
+  stats.distance_changed = dist_changed;
+  const auto t1 = Clock::now();
+  timings_.distance_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  // 4. Candidates, then thinning, in the boxes they can change.
+  CellBox cand_changed;
+  computeCandidates(dist_changed.grown(1).clippedTo(geometry_), &cand_changed);
+  // A changed obstacle cell changes hole filling around it too.
+  cand_changed.unite(cells_changed);
+  if (!cand_changed.empty()) {
+    const CellBox write = cand_changed.grown(1 + 4 * options_.thinning_passes).clippedTo(geometry_);
+    thin(write);
+    stats.gvd_changed = write;
+  }
+  timings_.voronoi_ms = msSince(t1);
+  return stats;
+}
+
+const GvdGraph& Gvd::graph() const {
+  if (graph_dirty_) {
+    const auto t0 = Clock::now();
+    GvdGraphInput in;
+    in.geometry = geometry_;
+    in.gvd = gvd_.data();
+    in.sqdist = sqdist_.data();
+    in.unknown = unknown_.data();
+    graph_ = graph_builder_.build(in, options_.graph, std::move(graph_));
+    graph_dirty_ = false;
+    timings_.graph_ms = msSince(t0);
+  }
+  return graph_;
+}
+
+}  // namespace gvdx
