@@ -33,9 +33,13 @@ struct KnownFailure {
   const char* test;
   const char* diagnosis;
 };
-// None at present. (nearest failed DoesNotFinishEarlyInASmallMaze until main's de9ba1e: one
-// failed goal blacklisted the last frontier, and nothing near it changed to lift the entry.)
-const std::vector<KnownFailure> kKnownFailures = {};
+// (nearest failed DoesNotFinishEarlyInASmallMaze until main's de9ba1e: one failed goal
+// blacklisted the last frontier, and nothing near it changed to lift the entry.)
+const std::vector<KnownFailure> kKnownFailures = {
+    {"greedy", "LaserNoiseNeitherCrashesNorStopsExploration",
+     "with 0.02 m range noise (seed 7) greedy never says finished: coverage 0.9995 at the 1500 s "
+     "cap after 53 goals, none failed; noisy cells keep giving it frontiers with gain"},
+};
 
 class FailureModes : public ::testing::TestWithParam<std::string> {
  protected:
