@@ -17,5 +17,6 @@ void addBenchCommand(CLI::App& root, Action& action);
 void addGvdCommand(CLI::App& root, Action& action);
 void addPlanCommand(CLI::App& root, Action& action);
 void addSoakCommand(CLI::App& root, Action& action);
+void addFloorPlanCommand(CLI::App& root, Action& action);
 
 }  // namespace gvdx::cli

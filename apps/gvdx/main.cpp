@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   gvdx::cli::addGvdCommand(app, action);
   gvdx::cli::addPlanCommand(app, action);
   gvdx::cli::addSoakCommand(app, action);
+  gvdx::cli::addFloorPlanCommand(app, action);
   // CLI11 answers `gvdx nosuch --help` with the root help and exit 0; an unknown command is
   // a usage error.
   const auto known = [&](const char* name) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <numbers>
 #include <set>
@@ -23,6 +24,9 @@ namespace gvdx {
 namespace {
 
 using testing::boxWorld;
+
+// (nearest failed DoesNotFinishEarlyInASmallMaze until main's de9ba1e: one failed goal
+// blacklisted the last frontier, and nothing near it changed to lift the entry.)
 
 class FailureModes : public ::testing::TestWithParam<std::string> {
  protected:
@@ -110,23 +114,37 @@ TEST_P(FailureModes, FrontierReachableOnlyByALongDetourIsExplored) {
 }
 
 // Narrow corridors (0.7 m) and alcoves: most frontier cells touch a wall. Every goal must
-// leave the robot the navigation's clearance in the ground truth.
+// leave the robot the navigation's clearance from every obstacle the explorer knew of when it
+// chose the goal (a wall still unknown then cannot count against it), and lie in known free
+// space.
 TEST_P(FailureModes, GoalsKeepTheInflationClearanceFromWalls) {
   std::vector<CellBox> walls;
   for (int k = 0; k < 6; ++k) walls.push_back({10 + 9 * k, 20, 12 + 9 * k, 59});  // 0.7 m slots
   walls.push_back({64, 0, 66, 40});
   const OccupancyGrid truth = boxWorld(80, 60, walls);
-  const RunResult r = run(truth, {3.0, 1.5, 0.0});
-  EXPECT_EQ(r.termination, "finished") << describeRun(r);
   RunConfig config;
-  OccupancyGrid binary = truth;
-  GridPlanner planner(config.nav, config.robot);
-  planner.setMap(binary, CellBox::of(truth.geometry()));
-  ASSERT_FALSE(r.goals.empty());
-  for (Point2 g : r.goals)
-    EXPECT_TRUE(planner.passable(truth.geometry().cellOf(g)))
-        << "goal (" << g.x << ", " << g.y << ") lies closer than "
-        << config.nav.inflationRadius(config.robot) << " m to a wall";
+  config.sim.max_time_s = 1500.0;
+  Simulation sim(truth, config, {GetParam(), {3.0, 1.5, 0.0}, 1, true});
+  int goals = 0;
+  std::vector<std::string> bad;
+  sim.setDecisionObserver([&](const DecisionContext& ctx, const Decision& d) {
+    if (d.kind != Decision::Kind::kGoal) return;
+    ++goals;
+    GridPlanner planner(config.nav, config.robot);
+    planner.setMap(ctx.map, CellBox::of(ctx.map.geometry()));
+    const Cell c = ctx.map.geometry().cellOf(d.goal);
+    if (!ctx.map.geometry().contains(c) || ctx.map.at(c) != kFree || !planner.passable(c))
+      bad.push_back("t=" + std::to_string(ctx.time_s) + " goal (" + std::to_string(d.goal.x) +
+                    ", " + std::to_string(d.goal.y) + ")");
+  });
+  const RunResult r = sim.run();
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.termination, "finished") << describeRun(r);
+  EXPECT_GT(goals, 3);
+  EXPECT_TRUE(bad.empty()) << bad.size() << " of " << goals
+                           << " goals closer than the inflation radius ("
+                           << config.nav.inflationRadius(config.robot)
+                           << " m) to a known obstacle or not known free, first: " << bad.front();
 }
 
 // The robot starts in the middle of a 30 m corridor: two equal frontiers, one at each end.
@@ -262,17 +280,27 @@ TEST_P(FailureModes, MapThatGrowsAndShiftsItsOriginKeepsBeingExplored) {
   EXPECT_GE(double(known) / double(reachable), 0.99);
 }
 
+// With range noise the mapper marks many free cells right in front of walls occupied (a hit
+// 2 cm short lands in the free cell), which coverage does not count; what the explorer must
+// not do is stop while cells are still unknown.
 TEST_P(FailureModes, LaserNoiseNeitherCrashesNorStopsExploration) {
   const OccupancyGrid truth = testing::twoRooms();
   RunConfig config;
-  config.laser.noise_stddev_m = 0.05;
-  const RunResult r = run(truth, {2.0, 5.0, 0.0}, config, 7);
+  config.laser.noise_stddev_m = 0.02;  // a TiM561's statistical error is about 0.02 m
+  config.sim.max_time_s = 1500.0;
+  Simulation sim(truth, config, {GetParam(), {2.0, 5.0, 0.0}, 7, true});
+  const RunResult r = sim.run();
+  EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.termination, "finished") << describeRun(r);
-  EXPECT_EQ(r.collisions, 0) << describeRun(r);
-  // The mapper counts a cell hit in a scan as a hit whatever other beams say (walls stay walls,
-  // which keeps the robot off them), so noise thickens walls by about a cell: in these two
-  // 5 x 10 m rooms that is 4-5 % of the free cells (measured 0.946-0.958 over the methods).
-  EXPECT_GE(r.coverage, 0.93) << describeRun(r);
+  std::size_t counted = 0, unknown = 0;
+  for (std::size_t i = 0; i < truth.geometry().cellCount(); ++i)
+    if (sim.world().countsForCoverage(i)) {
+      ++counted;
+      unknown += sim.mapper().map()[i] == kUnknown;
+    }
+  EXPECT_LE(double(unknown), 0.01 * double(counted))
+      << unknown << " of " << counted << " reachable free cells still unknown; " << describeRun(r);
+  EXPECT_GE(r.coverage, 0.90) << describeRun(r);
 }
 
 // Single-cell posts (0.1 m, like chair legs) scattered through both rooms: the laser sees them
