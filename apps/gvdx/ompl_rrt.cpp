@@ -28,6 +28,12 @@ bool haveOmpl() {
 RrtResult planInformedRrt(const GvdPlanner& planner, const GridGeometry& g, Point2 start,
                           Point2 goal, int samples, std::uint64_t seed) {
 #ifdef GVDX_HAVE_OMPL
+  // Start within the goal tolerance: solved without sampling (Informed RRT*'s prolate
+  // hyperspheroid is degenerate when its foci coincide, and OMPL throws).
+  const double tolerance = 0.5 * g.resolution();
+  if (distance(start, goal) <= tolerance && g.contains(start) &&
+      planner.traversable(g.cellOf(start)))
+    return {true, {start, goal}, distance(start, goal)};
   namespace ob = ompl::base;
   namespace og = ompl::geometric;
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -58,7 +64,7 @@ RrtResult planInformedRrt(const GvdPlanner& planner, const GridGeometry& g, Poin
   t[0] = goal.x;
   t[1] = goal.y;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(s, t, 0.5 * g.resolution());
+  pdef->setStartAndGoalStates(s, t, tolerance);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   auto rrt = std::make_shared<og::InformedRRTstar>(si);
   rrt->setProblemDefinition(pdef);
