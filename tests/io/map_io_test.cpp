@@ -377,7 +377,7 @@ fs::path sharedMaps() {
 
 TEST(SharedMaps, EveryMapLoadsWithItsSize) {
   fs::path maps = sharedMaps();
-  if (maps.empty()) GTEST_SKIP() << "shared maps not found";
+  ASSERT_FALSE(maps.empty()) << "the shared maps (../shared/maps beside the checkout) are missing";
   struct Expect {
     const char* name;
     int w, h;
