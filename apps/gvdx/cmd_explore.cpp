@@ -22,10 +22,10 @@ struct ExploreArgs {
 
 void printSummary(const ExplorationOutcome& o, const ExplorationRequest& req) {
   const RunResult& r = o.result;
-  std::printf("%s on %s: %s after %.1f s (%.1f s moving), path %.1f m, coverage %.3f\n",
-              req.method.c_str(), o.record["env"].is_null() ? req.map_file.c_str()
-                                                            : o.record["env"].get<std::string>().c_str(),
-              r.termination.c_str(), r.time_s, r.motion_time_s, r.path_m, r.coverage);
+  std::printf(
+      "%s on %s: %s after %.1f s (%.1f s moving), path %.1f m, coverage %.3f\n", req.method.c_str(),
+      o.record["env"].is_null() ? req.map_file.c_str() : o.record["env"].get<std::string>().c_str(),
+      r.termination.c_str(), r.time_s, r.motion_time_s, r.path_m, r.coverage);
   std::printf("  T90 %s  T99 %s  decisions %d  goals failed %d  collisions %d  speedup %.0fx\n",
               r.t90_s ? std::to_string(int(*r.t90_s)).c_str() : "-",
               r.t99_s ? std::to_string(int(*r.t99_s)).c_str() : "-", r.decisions, r.goals_failed,

@@ -43,7 +43,8 @@ TEST(TraverseRay, VisitsExactlyTheCellsTheSegmentCrosses) {
     });
     // Consecutive cells are 4-neighbours and every densely sampled point lies in a visited cell.
     for (std::size_t k = 1; k < visited.size(); ++k)
-      ASSERT_EQ(std::abs(visited[k].x - visited[k - 1].x) + std::abs(visited[k].y - visited[k - 1].y), 1);
+      ASSERT_EQ(
+          std::abs(visited[k].x - visited[k - 1].x) + std::abs(visited[k].y - visited[k - 1].y), 1);
     std::set<std::pair<int, int>> cells;
     for (Cell c : visited) cells.insert({c.x, c.y});
     for (double t = 0.0; t < length; t += 1e-3) {

@@ -93,7 +93,7 @@ TEST(Mapper, MarksWallsOccupiedAndSpaceFreeAfterTwoScans) {
   const Pose2 pose{3.0, 2.0, 0.0};
   laser.scan(world, pose, rng, scan);
   const MapUpdate& first = mapper.integrate(pose, scan);
-  EXPECT_FALSE(first.newly_occupied.empty());  // one hit suffices
+  EXPECT_FALSE(first.newly_occupied.empty());      // one hit suffices
   EXPECT_EQ(mapper.map().at({40, 20}), kUnknown);  // one miss does not
   mapper.integrate(pose, scan);
   EXPECT_EQ(mapper.map().at({40, 20}), kFree);
@@ -176,7 +176,8 @@ TEST(GridPlanner, IncrementalClearanceEqualsAFullRecompute) {
   full.setMap(map, CellBox::of(map.geometry()));
   for (int y = 0; y < 100; ++y)
     for (int x = 0; x < 100; ++x) ASSERT_EQ(incremental.passable({x, y}), full.passable({x, y}));
-  auto a = incremental.plan({2.0, 2.0}, {8.0, 8.0}, 0.3), b = full.plan({2.0, 2.0}, {8.0, 8.0}, 0.3);
+  auto a = incremental.plan({2.0, 2.0}, {8.0, 8.0}, 0.3),
+       b = full.plan({2.0, 2.0}, {8.0, 8.0}, 0.3);
   ASSERT_EQ(a.has_value(), b.has_value());
   if (a) {
     EXPECT_EQ(a->size(), b->size());

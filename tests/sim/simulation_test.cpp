@@ -40,8 +40,7 @@ TEST(Simulation, RejectsStartOutsideOrInObstacle) {
   EXPECT_THROW(Simulation(truth, config, {"nearest", {0.15, 5.0, 0.0}, 1, true}), InputError);
   EXPECT_THROW(Simulation(truth, config, {"nearest", {std::nan(""), 5.0, 0.0}, 1, true}),
                InputError);
-  EXPECT_THROW(Simulation(truth, config, {"no-such-method", {2.0, 5.0, 0.0}, 1, true}),
-               InputError);
+  EXPECT_THROW(Simulation(truth, config, {"no-such-method", {2.0, 5.0, 0.0}, 1, true}), InputError);
 }
 
 TEST(Simulation, TimeCapEndsTheRun) {

@@ -17,11 +17,21 @@ struct Point2 {
   friend bool operator==(const Point2&, const Point2&) = default;
 };
 
-inline Point2 operator+(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Point2 operator-(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Point2 operator*(double s, Point2 a) { return {s * a.x, s * a.y}; }
-inline double norm(Point2 a) { return std::hypot(a.x, a.y); }
-inline double distance(Point2 a, Point2 b) { return norm(a - b); }
+inline Point2 operator+(Point2 a, Point2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline Point2 operator-(Point2 a, Point2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline Point2 operator*(double s, Point2 a) {
+  return {s * a.x, s * a.y};
+}
+inline double norm(Point2 a) {
+  return std::hypot(a.x, a.y);
+}
+inline double distance(Point2 a, Point2 b) {
+  return norm(a - b);
+}
 
 /// A planar pose: position in metres, yaw in radians (counter-clockwise from +x).
 struct Pose2 {
@@ -41,9 +51,15 @@ struct Cell {
   friend bool operator==(const Cell&, const Cell&) = default;
 };
 
-inline Cell operator+(Cell a, Cell b) { return {a.x + b.x, a.y + b.y}; }
-inline Cell operator-(Cell a, Cell b) { return {a.x - b.x, a.y - b.y}; }
-inline int squaredNorm(Cell c) { return c.x * c.x + c.y * c.y; }
+inline Cell operator+(Cell a, Cell b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline Cell operator-(Cell a, Cell b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline int squaredNorm(Cell c) {
+  return c.x * c.x + c.y * c.y;
+}
 
 class GridGeometry {
  public:
@@ -61,7 +77,9 @@ class GridGeometry {
 
   bool contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
   bool contains(Point2 p) const { return contains(cellOf(p)); }
-  std::size_t index(Cell c) const { return std::size_t(c.y) * std::size_t(width_) + std::size_t(c.x); }
+  std::size_t index(Cell c) const {
+    return std::size_t(c.y) * std::size_t(width_) + std::size_t(c.x);
+  }
   Cell cellAt(std::size_t index) const {
     return {int(index % std::size_t(width_)), int(index / std::size_t(width_))};
   }

@@ -20,8 +20,10 @@ double traverseRay(Point2 start, Point2 dir, double length, Visit&& visit) {
   const int step_y = dir.y > 0 ? 1 : -1;
   const double delta_x = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
   const double delta_y = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
-  double next_x = dir.x != 0.0 ? (dir.x > 0 ? (c.x + 1 - start.x) : (start.x - c.x)) * delta_x : kInf;
-  double next_y = dir.y != 0.0 ? (dir.y > 0 ? (c.y + 1 - start.y) : (start.y - c.y)) * delta_y : kInf;
+  double next_x =
+      dir.x != 0.0 ? (dir.x > 0 ? (c.x + 1 - start.x) : (start.x - c.x)) * delta_x : kInf;
+  double next_y =
+      dir.y != 0.0 ? (dir.y > 0 ? (c.y + 1 - start.y) : (start.y - c.y)) * delta_y : kInf;
   double t = 0.0;
   while (t <= length) {
     if (!visit(c, t)) return t;
@@ -74,7 +76,8 @@ class RayWalk {
 
 /// How many cell boundaries the segment from a to b crosses: the steps a RayWalk takes.
 inline long cellsCrossed(Point2 a, Point2 b) {
-  return long(std::abs(std::floor(b.x) - std::floor(a.x)) + std::abs(std::floor(b.y) - std::floor(a.y)));
+  return long(std::abs(std::floor(b.x) - std::floor(a.x)) +
+              std::abs(std::floor(b.y) - std::floor(a.y)));
 }
 
 }  // namespace gvdx

@@ -17,7 +17,7 @@ struct RunIdentity {
   std::string map;                 ///< the ground-truth map file
   std::optional<std::string> env;  ///< built-in environment name, if any
   RunSpec spec;
-  nlohmann::json config;           ///< the effective configuration
+  nlohmann::json config;  ///< the effective configuration
 };
 
 nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& result);

@@ -1,12 +1,11 @@
 #include "gvdx/sim/laser.h"
 
-#include "gvdx/grid/ray.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include "gvdx/grid/ray.h"
 
 namespace gvdx {
 
@@ -18,7 +17,9 @@ void LaserOptions::visit(OptionVisitor& v) {
   v.field("noise_stddev_m", noise_stddev_m, "Gaussian range noise, 0 = off [m]", kNonNegative);
 }
 
-double LaserOptions::angleMin() const { return -0.5 * fov_deg * std::numbers::pi / 180.0; }
+double LaserOptions::angleMin() const {
+  return -0.5 * fov_deg * std::numbers::pi / 180.0;
+}
 
 double LaserOptions::angleIncrement() const {
   return beams > 1 ? fov_deg * std::numbers::pi / 180.0 / double(beams - 1) : 0.0;
@@ -58,7 +59,8 @@ const std::vector<Point2>& BeamDirections::compute(const LaserScan& scan, double
   const double c = std::cos(yaw), s = std::sin(yaw);
   rotated_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
-    rotated_[i] = {c * relative_[i].x - s * relative_[i].y, s * relative_[i].x + c * relative_[i].y};
+    rotated_[i] = {c * relative_[i].x - s * relative_[i].y,
+                   s * relative_[i].x + c * relative_[i].y};
   return rotated_;
 }
 

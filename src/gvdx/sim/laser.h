@@ -10,10 +10,10 @@
 namespace gvdx {
 
 struct LaserOptions {
-  double range_max_m = 10.0;  // (paper)
-  double fov_deg = 270.0;     // (paper)
-  int beams = 811;            // as a SICK TiM561 (the paper's sensor): 1/3 degree steps
-  double rate_hz = 15.0;      // as the TiM561
+  double range_max_m = 10.0;    // (paper)
+  double fov_deg = 270.0;       // (paper)
+  int beams = 811;              // as a SICK TiM561 (the paper's sensor): 1/3 degree steps
+  double rate_hz = 15.0;        // as the TiM561
   double noise_stddev_m = 0.0;  ///< Gaussian range noise; 0 = off
   void visit(OptionVisitor& v);
   double angleMin() const;

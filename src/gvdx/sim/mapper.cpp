@@ -1,18 +1,21 @@
 #include "gvdx/sim/mapper.h"
 
-#include "gvdx/grid/ray.h"
-
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
-#include <limits>
+#include "gvdx/grid/ray.h"
 
 namespace gvdx {
 namespace {
 
-int toUnits(double logodds) { return int(std::lround(logodds * 100.0)); }
-double logit(double p) { return std::log(p / (1.0 - p)); }
+int toUnits(double logodds) {
+  return int(std::lround(logodds * 100.0));
+}
+double logit(double p) {
+  return std::log(p / (1.0 - p));
+}
 
 }  // namespace
 
@@ -40,7 +43,8 @@ LogOddsMapper::LogOddsMapper(const GridGeometry& geometry, MapperOptions options
   entropy_table_.resize(std::size_t(hi_ - lo_ + 1));
   for (int l = lo_; l <= hi_; ++l) {
     const double p = 1.0 / (1.0 + std::exp(-l / 100.0));
-    const double h = (p <= 0.0 || p >= 1.0) ? 0.0 : -(p * std::log2(p) + (1 - p) * std::log2(1 - p));
+    const double h =
+        (p <= 0.0 || p >= 1.0) ? 0.0 : -(p * std::log2(p) + (1 - p) * std::log2(1 - p));
     entropy_table_[std::size_t(l - lo_)] = std::llround(h * 1000.0);
   }
   entropy_millibits_ = std::int64_t(geometry.cellCount()) * entropy_table_[std::size_t(-lo_)];
@@ -55,7 +59,8 @@ void LogOddsMapper::update(std::size_t i, int delta) {
   const int l = std::clamp(old_l + delta, lo_, hi_);
   if (l == old_l) return;
   cells_[i].logodds = std::int16_t(l);
-  entropy_millibits_ += entropy_table_[std::size_t(l - lo_)] - entropy_table_[std::size_t(old_l - lo_)];
+  entropy_millibits_ +=
+      entropy_table_[std::size_t(l - lo_)] - entropy_table_[std::size_t(old_l - lo_)];
   const std::int8_t v = l >= occ_thresh_ ? kOccupied : (l <= free_thresh_ ? kFree : kUnknown);
   if (v == map_[i]) return;
   update_.previous.push_back(map_[i]);
@@ -72,7 +77,8 @@ void LogOddsMapper::touch(std::size_t i) {
   touched_.push_back(i);
 }
 
-// Counts a miss in every cell the ray pierces before `length` (cells). The walk is clipped to the map first, so it needs no bounds checks.
+// Counts a miss in every cell the ray pierces before `length` (cells). The walk is clipped to the
+// map first, so it needs no bounds checks.
 void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   const GridGeometry& g = map_.geometry();
   // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.

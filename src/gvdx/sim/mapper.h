@@ -17,9 +17,9 @@
 namespace gvdx {
 
 struct MapperOptions {
-  double hit_logodds = 0.85;    // p = 0.7 per hit, as OctoMap
-  double miss_logodds = -0.4;   // p = 0.4 per miss, as OctoMap
-  double min_logodds = -2.0;    // clamp, so cells can change their mind
+  double hit_logodds = 0.85;   // p = 0.7 per hit, as OctoMap
+  double miss_logodds = -0.4;  // p = 0.4 per miss, as OctoMap
+  double min_logodds = -2.0;   // clamp, so cells can change their mind
   double max_logodds = 3.5;
   double occupied_prob = 0.65;  // published occupied at or above (map_server's default)
   double free_prob = 0.35;      // published free at or below: two misses, a cell seen twice
@@ -28,9 +28,9 @@ struct MapperOptions {
 
 /// What one scan changed in the published map.
 struct MapUpdate {
-  CellBox box;                          ///< bounding box of published changes
-  std::vector<std::size_t> changed;     ///< cells whose published value changed
-  std::vector<std::int8_t> previous;    ///< their values before this scan
+  CellBox box;                              ///< bounding box of published changes
+  std::vector<std::size_t> changed;         ///< cells whose published value changed
+  std::vector<std::int8_t> previous;        ///< their values before this scan
   std::vector<std::size_t> newly_occupied;  ///< the subset that became occupied
 };
 

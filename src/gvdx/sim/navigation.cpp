@@ -37,8 +37,9 @@ void NavOptions::visit(OptionVisitor& v) {
 // GridPlanner
 
 void GridPlanner::setMap(const OccupancyGrid& map, const CellBox& changed) {
-  const double cap = (options_.inflationRadius(robot_) + options_.cost_decay_m) /
-                         map.geometry().resolution() + 2.0;
+  const double cap =
+      (options_.inflationRadius(robot_) + options_.cost_decay_m) / map.geometry().resolution() +
+      2.0;
   if (!(geometry_ == map.geometry()) || clearance2_.size() != map.geometry().cellCount()) {
     geometry_ = map.geometry();
     cap2_ = float(cap * cap);
@@ -50,7 +51,8 @@ void GridPlanner::setMap(const OccupancyGrid& map, const CellBox& changed) {
     updateClearance(map, CellBox::of(geometry_));
     return;
   }
-  if (!changed.empty()) updateClearance(map, changed.grown(int(std::ceil(cap))).clippedTo(geometry_));
+  if (!changed.empty())
+    updateClearance(map, changed.grown(int(std::ceil(cap))).clippedTo(geometry_));
 }
 
 // Exact squared distances for the cells of region: the nearest occupied cell within the cap
@@ -120,7 +122,7 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   visited_[std::size_t(s)] = search_id_;
   open.emplace(heuristic(start), s);
   std::int32_t reached = -1;
-  static constexpr Cell kSteps[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+  static constexpr Cell kSteps[8] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
                                      {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
   while (!open.empty()) {
     auto [f, i] = open.top();
@@ -136,7 +138,8 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
       if (!g.contains(n)) continue;
       const double cost = cellCost(n);
       if (cost < 0.0) continue;
-      if (k >= 4 && (cellCost({c.x + kSteps[k].x, c.y}) < 0.0 || cellCost({c.x, c.y + kSteps[k].y}) < 0.0))
+      if (k >= 4 &&
+          (cellCost({c.x + kSteps[k].x, c.y}) < 0.0 || cellCost({c.x, c.y + kSteps[k].y}) < 0.0))
         continue;  // no cutting corners past impassable cells
       const double step = (k < 4 ? 1.0 : std::numbers::sqrt2) * cost;
       const auto ni = std::size_t(g.index(n));
@@ -249,8 +252,8 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
       state_ = NavState::kReached;
       return {};
     }
-    const double w = std::clamp(options_.heading_gain * error, -robot_.max_angular_rps,
-                                robot_.max_angular_rps);
+    const double w =
+        std::clamp(options_.heading_gain * error, -robot_.max_angular_rps, robot_.max_angular_rps);
     return {0.0, std::copysign(std::max(std::abs(w), 0.3), error)};
   }
   if ((replan_needed_ || path_.empty()) && !replan(map, pose)) {

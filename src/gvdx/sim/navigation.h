@@ -18,17 +18,17 @@
 namespace gvdx {
 
 struct NavOptions {
-  std::string planner = "astar";       ///< astar | dijkstra
-  double inflation_margin_m = 0.1;     ///< added to the robot radius for the lethal zone
-  double cost_decay_m = 0.5;           ///< beyond the inflation, extra cost fades over this
-  double cost_weight = 3.0;            ///< extra cost per metre right at the inflation edge
+  std::string planner = "astar";    ///< astar | dijkstra
+  double inflation_margin_m = 0.1;  ///< added to the robot radius for the lethal zone
+  double cost_decay_m = 0.5;        ///< beyond the inflation, extra cost fades over this
+  double cost_weight = 3.0;         ///< extra cost per metre right at the inflation edge
   double goal_tolerance_m = 0.3;
   double lookahead_m = 0.35;
-  double rotate_in_place_rad = 0.7;    ///< heading errors above this turn on the spot
-  double yaw_tolerance_rad = 0.2;      ///< goal heading reached within this
-  double heading_gain = 2.5;           ///< turn rate per radian of heading error
-  double progress_timeout_s = 20.0;    ///< fail a goal after this long without progress
-  double progress_min_m = 0.1;         ///< how much closer counts as progress
+  double rotate_in_place_rad = 0.7;  ///< heading errors above this turn on the spot
+  double yaw_tolerance_rad = 0.2;    ///< goal heading reached within this
+  double heading_gain = 2.5;         ///< turn rate per radian of heading error
+  double progress_timeout_s = 20.0;  ///< fail a goal after this long without progress
+  double progress_min_m = 0.1;       ///< how much closer counts as progress
   void visit(OptionVisitor& v);
   double inflationRadius(const RobotOptions& robot) const {
     return robot.radius_m + inflation_margin_m;
@@ -93,7 +93,7 @@ class Navigator {
   bool segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const;
   Twist escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const;
 
-  static constexpr double kEscapeTime_s = 4.0;       // at most this long
+  static constexpr double kEscapeTime_s = 4.0;        // at most this long
   static constexpr double kEscapeClearance_m = 0.05;  // until this far from what it touched
 
   NavOptions options_;
@@ -104,7 +104,7 @@ class Navigator {
   std::optional<double> goal_yaw_;
   bool arrived_ = false;  // at the goal position, turning to goal_yaw_
   std::vector<Point2> path_;
-  std::size_t progress_ = 0;          // index of the path point the robot is at
+  std::size_t progress_ = 0;             // index of the path point the robot is at
   std::vector<std::int32_t> path_mark_;  // path point index + 1 for cells near the path
   GridGeometry marked_geometry_;
   bool replan_needed_ = false;

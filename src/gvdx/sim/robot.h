@@ -7,9 +7,9 @@
 namespace gvdx {
 
 struct RobotOptions {
-  double radius_m = 0.18;         // Turtlebot2 (paper)
-  double max_linear_mps = 0.3;    // (paper)
-  double max_angular_rps = 2.0;   // (paper)
+  double radius_m = 0.18;        // Turtlebot2 (paper)
+  double max_linear_mps = 0.3;   // (paper)
+  double max_angular_rps = 2.0;  // (paper)
   void visit(OptionVisitor& v);
 };
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <deque>
 
+#include "gvdx/common/error.h"
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
-#include "gvdx/common/error.h"
 
 namespace gvdx {
 
@@ -69,8 +69,8 @@ Pose2 largestClearancePose(const OccupancyGrid& truth) {
   std::size_t best = g.cellCount();
   for (std::size_t i = 0; i < g.cellCount(); ++i) {
     const Cell c = g.cellAt(i);
-    if (!world.blocked(c) && (best == g.cellCount() || world.clearanceCells(c) >
-                                                          world.clearanceCells(g.cellAt(best))))
+    if (!world.blocked(c) &&
+        (best == g.cellCount() || world.clearanceCells(c) > world.clearanceCells(g.cellAt(best))))
       best = i;
   }
   if (best == g.cellCount()) throw InputError("the map has no free cell to start from");
