@@ -1,1 +1,1 @@
-gvdx_add_test(sim_tests simulation_test.cpp components_test.cpp)
+gvdx_add_test(sim_tests simulation_test.cpp simulated_robot_test.cpp components_test.cpp)

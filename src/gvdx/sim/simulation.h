@@ -11,40 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "gvdx/common/options.h"
 #include "gvdx/common/profiler.h"
 #include "gvdx/explore/explorer.h"
-#include "gvdx/explore/registry.h"
-#include "gvdx/sim/laser.h"
-#include "gvdx/sim/mapper.h"
-#include "gvdx/sim/navigation.h"
-#include "gvdx/sim/robot.h"
-#include "gvdx/sim/world.h"
+#include "gvdx/sim/run_config.h"
+#include "gvdx/sim/simulated_robot.h"
 
 namespace gvdx {
-
-struct SimOptions {
-  double dt_s = 1.0 / 30.0;         ///< integration step; the laser fires every round(1/(rate dt))
-  double max_time_s = 3600.0;       ///< time cap
-  double stuck_time_s = 300.0;      ///< stuck when no cell became known for this long
-  double curve_period_s = 1.0;      ///< curves.csv sampling
-  double warmup_s = 0.5;            ///< the robot stands and scans this long before deciding
-  double idle_retry_s = 0.5;        ///< an explorer that waits is asked again after this
-  int max_map_cells = 100'000'000;  ///< larger ground-truth maps are refused before loading
-  void visit(OptionVisitor& v);
-};
-
-/// The whole configuration tree (`gvdx config`).
-struct RunConfig final : Configurable {
-  RobotOptions robot;
-  LaserOptions laser;
-  MapperOptions mapper;
-  NavOptions nav;
-  SimOptions sim;
-  ExplorerConfig explorer;
-  void visit(OptionVisitor& v) override;
-  Footprint footprint() const { return {robot.radius_m, nav.inflationRadius(robot)}; }
-};
 
 struct CurveSample {
   double t_s, coverage, entropy_bits, path_m;
@@ -85,26 +57,17 @@ class Simulation {
   using DecisionObserver = std::function<void(const DecisionContext&, const Decision&)>;
   void setDecisionObserver(DecisionObserver observer) { decision_observer_ = std::move(observer); }
 
-  const LogOddsMapper& mapper() const { return mapper_; }
+  const LogOddsMapper& mapper() const { return robot_.mapper(); }
   const Explorer& explorer() const { return *explorer_; }
-  const World& world() const { return world_; }
+  const World& world() const { return robot_.world(); }
 
  private:
-  void scanAndMap(double time_s, RunResult& result);
-  double coverage() const;
+  void observeScan(RunResult& result);
 
   RunConfig config_;
   RunSpec spec_;
-  World world_;
-  Laser laser_;
-  LogOddsMapper mapper_;
-  Navigator nav_;
   std::unique_ptr<Explorer> explorer_;
-  std::mt19937_64 rng_;
-  Pose2 pose_;
-  LaserScan scan_;
-  std::size_t covered_ = 0;
-  std::size_t known_ = 0;
+  SimulatedRobot robot_;
   bool explorer_asked_ = false;
   DecisionObserver decision_observer_;
 };
