@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md and its figures (docs/results/) from the default bench: every
 # built-in environment x every registered method of gvd, rrt, nearest, greedy, mexplore x 5
-# trials, seed 1, with compute time charged as in the paper (no --deterministic).
+# trials, seed 1, with compute time charged as in the paper (no --deterministic), and the
+# path-planning experiment of Fig. 6 (10 start/goal pairs per map; planning table and figure).
 # Resumable: rerun after an interruption and finished runs are read back (docs/bench.md).
 # Extra arguments go to gvdx bench (for example --jobs 2, or --fresh for a clean timing: the page
 # states the wall time only when no run was read back).

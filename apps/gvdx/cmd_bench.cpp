@@ -23,7 +23,7 @@ namespace {
 
 struct BenchArgs {
   std::string envs, maps, methods, out = "gvdx-bench", results_md;
-  int trials = 5, jobs = 0;
+  int trials = 5, jobs = 0, planning_pairs = PlanningOptions{}.pairs;
   bool jobs_given = false;
   std::uint64_t seed = 1;
   bool deterministic = false, fresh = false, no_reference = false, quiet = false;
@@ -65,6 +65,7 @@ std::string commandLine(const BenchArgs& a) {
   if (!a.config.config_file.empty()) c += " --config " + a.config.config_file;
   for (const auto& s : a.config.settings) c += " --set " + s;
   if (a.no_reference) c += " --no-reference";
+  c += " --planning-pairs " + std::to_string(a.planning_pairs);
   c += " --out " + a.out;
   return c;
 }
@@ -101,6 +102,9 @@ void addBenchCommand(CLI::App& root, Action& action) {
   args->config.add(*cmd);
   cmd->add_flag("--fresh", args->fresh, "rerun everything, even runs already in --out");
   cmd->add_flag("--no-reference", args->no_reference, "skip the full-knowledge reference tours");
+  cmd->add_option("--planning-pairs", args->planning_pairs,
+                  "start/goal pairs per map for the path-planning experiment (Fig. 6; default " +
+                      std::to_string(args->planning_pairs) + ", 0: skip it)");
   cmd->add_option("--results-md", args->results_md,
                   "also write this results page (docs/results.md) with its figures");
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
@@ -123,6 +127,7 @@ void addBenchCommand(CLI::App& root, Action& action) {
       if (o.out_dir.empty()) throw InputError("--out: an empty folder name");
       o.resume = !args->fresh;
       o.reference_tour = !args->no_reference;
+      o.planning.pairs = args->planning_pairs;
       o.gvdx_version = GVDX_VERSION;
       o.git_revision = GVDX_GIT_REVISION;
       o.command_line = commandLine(*args);
@@ -144,21 +149,31 @@ void addBenchCommand(CLI::App& root, Action& action) {
       nlohmann::json extra = {{"peak_rss_mb", peakRssMb()}, {"cpu_s", cpuSeconds()}};
       writeBenchReports(results, extra);
       if (!args->results_md.empty()) writeResultsMarkdown(results, args->results_md, extra);
-      const int errors = results.errors();
+      const int errors = results.errors() + results.planningErrors();
       if (!args->quiet) {
         int resumed = 0;
         for (const auto& r : results.runs) resumed += r.resumed;
         std::printf(
             "%zu runs (%d resumed, %d errors) in %.1f s (%.1f s CPU), peak memory %.0f MB\n",
             results.runs.size(), resumed, errors, results.wall_s, cpuSeconds(), peakRssMb());
-        std::printf("  outputs in %s/: runs.csv summary.json table.md bench.log figures/ runs/\n",
-                    o.out_dir.c_str());
+        std::printf("  outputs in %s/: runs.csv%s summary.json table.md bench.log figures/ runs/\n",
+                    o.out_dir.c_str(), o.planning.pairs > 0 ? " planning.csv" : "");
         if (!args->results_md.empty()) std::printf("  results page %s\n", args->results_md.c_str());
       }
       for (const auto& r : results.runs)
         if (!r.ok())
           std::fprintf(stderr, "gvdx: %s %s trial %d failed: %s\n", r.map.c_str(), r.method.c_str(),
                        r.trial, r.error.c_str());
+      for (const auto& m : results.maps) {  // one line per map: its queries share the cause
+        int failed = 0;
+        for (const auto& r : m.planning.rows) failed += !r.ok();
+        for (const auto& r : m.planning.rows)
+          if (!r.ok()) {
+            std::fprintf(stderr, "gvdx: %s planning: %d queries failed: %s\n", m.name.c_str(),
+                         failed, r.error.c_str());
+            break;
+          }
+      }
       return errors ? 1 : 0;
     };
   });

@@ -10,8 +10,8 @@
 #include "gvd_common.h"
 #include "gvdx/common/error.h"
 #include "gvdx/gvd/planner.h"
+#include "gvdx/ompl/informed_rrt.h"
 #include "gvdx/viz/png.h"
-#include "ompl_rrt.h"
 
 namespace gvdx::cli {
 
@@ -33,6 +33,8 @@ int runPlan(const PlanArgs& a) {
   if (a.samples < 1) throw InputError("--samples must be >= 1");
   if (a.repeat < 1) throw InputError("--repeat must be >= 1");
   if (!(a.robot_radius >= 0.0)) throw InputError("--robot-radius must be >= 0");
+  if (a.planner == "informed-rrt" && !haveOmpl())
+    throw InputError("--planner informed-rrt: this gvdx was built without OMPL (libompl-dev)");
   const auto f = parseNumbers(a.from, 2, "--from");
   const auto t = parseNumbers(a.to, 2, "--to");
   const Point2 start{f[0], f[1]}, goal{t[0], t[1]};
@@ -74,10 +76,10 @@ int runPlan(const PlanArgs& a) {
   std::vector<Point2> points;
   std::string failure;
   for (int r = 0; r < a.repeat; ++r) {
-    const auto t0 = Clock::now();
     if (a.planner == "informed-rrt") {
+      // The query times itself (OMPL's setup and solve).
       const RrtResult res = planInformedRrt(planner, g, start, goal, a.samples, a.seed);
-      times.push_back(ms(t0));
+      times.push_back(res.time_ms);
       success = success && res.success;
       if (res.success) {
         lengths.push_back(res.length_m);
@@ -86,6 +88,7 @@ int runPlan(const PlanArgs& a) {
         failure = "no path found within " + std::to_string(a.samples) + " samples";
       }
     } else {
+      const auto t0 = Clock::now();
       const GvdPath p =
           a.planner == "gvd" ? planner.plan(start, goal) : planner.planFreeSpace(start, goal);
       times.push_back(ms(t0));

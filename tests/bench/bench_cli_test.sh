@@ -24,5 +24,37 @@ expect 2 "no \*.yaml" --maps "$tmp/empty" --methods nearest
 expect 2 "no such folder" --maps "$tmp/missing" --methods nearest
 expect 2 "exclude" --maps "$tmp/empty" --envs env-1 --methods nearest
 expect 2 "nosuch" --envs env-1 --methods nearest --set nosuch.key=1
+expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs -1
+expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs abc
+expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs 1.5
+# An unreadable folder: root reads every folder, so only a non-root user can check this.
+if [ "$(id -u)" != 0 ]; then
+  mkdir -p "$tmp/locked" && chmod 000 "$tmp/locked"
+  expect 2 "cannot read" --maps "$tmp/locked" --methods nearest
+  chmod 700 "$tmp/locked"
+fi
 [ -e "$tmp/out/runs.csv" ] && { echo "FAIL: bad input wrote runs.csv"; fail=1; }
+
+# A map that fails to load among good ones: exit 1, an error row (run and planning), the good
+# map's results all there.
+mkdir -p "$tmp/maps"
+{ printf 'P5\n30 20\n255\n'; python3 -c "
+import sys
+for y in range(20):
+  sys.stdout.buffer.write(bytes(0 if x in (0,29) or y in (0,19) else 254 for x in range(30)))"; } > "$tmp/maps/room.pgm"
+printf 'image: room.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' > "$tmp/maps/a-room.yaml"
+printf 'image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n' > "$tmp/maps/b-broken.yaml"
+"$gvdx" bench --maps "$tmp/maps" --methods nearest --trials 1 --planning-pairs 1 --deterministic \
+  --no-reference --quiet --out "$tmp/mixed" >"$tmp/stdout" 2>"$tmp/stderr"
+rc=$?
+if [ "$rc" != 1 ] || ! grep -q "missing.pgm" "$tmp/stderr" ||
+   ! grep -q "^b-broken,nearest,0,1,,error," "$tmp/mixed/runs.csv" ||
+   ! grep -q "^a-room,nearest,0,1,.*,finished," "$tmp/mixed/runs.csv" ||
+   ! grep -q "^a-room,0,1,.*,gvd,,1," "$tmp/mixed/planning.csv" ||
+   ! grep -q "^b-broken,0,.*missing.pgm" "$tmp/mixed/planning.csv" ||
+   [ ! -s "$tmp/mixed/runs/a-room/nearest/trial-0/result.json" ]; then
+  echo "FAIL: a broken map among good ones: exit $rc (want 1), stderr:"; cat "$tmp/stderr"
+  cat "$tmp/mixed/runs.csv" "$tmp/mixed/planning.csv"
+  fail=1
+fi
 exit $fail

@@ -5,14 +5,17 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "../sim/test_maps.h"
 #include "gvdx/bench/bench_report.h"
 #include "gvdx/bench/benchmark.h"
 #include "gvdx/common/error.h"
+#include "gvdx/gvd/gvd.h"
 #include "gvdx/io/config.h"
 #include "gvdx/io/map_io.h"
+#include "gvdx/ompl/informed_rrt.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {
@@ -58,6 +61,7 @@ BenchOptions tinyBench(const fs::path& out) {
   o.deterministic = true;
   o.out_dir = out.string();
   o.reference_tour = false;
+  o.planning.pairs = 0;  // the planning experiment has its own tests
   return o;
 }
 
@@ -170,6 +174,9 @@ TEST(Bench, BadInputIsAnInputErrorNamingTheOption) {
   bad = o;
   bad.jobs = -1;
   expectError(bad, "--jobs");
+  bad = o;
+  bad.planning.pairs = -1;
+  expectError(bad, "--planning-pairs");
 
   const fs::path empty = scratch("empty");
   fs::create_directories(empty);
@@ -206,6 +213,8 @@ TEST(Bench, AMapThatFailsIsErrorRowsAndTheRestGoOn) {
   o.maps_dir = maps.string();
   o.trials = 1;
   o.reference_tour = true;
+  o.planning.pairs = 1;
+  o.planning.rrt_samples = {300};
   const BenchResults r = runAndReport(o);
   ASSERT_EQ(r.runs.size(), 4u);
   EXPECT_TRUE(r.runs[0].ok()) << r.runs[0].error;
@@ -222,8 +231,123 @@ TEST(Bench, AMapThatFailsIsErrorRowsAndTheRestGoOn) {
   EXPECT_TRUE(fs::exists(out / "runs/b-broken/nearest/trial-0/error.txt"));
   const std::string table = readFile(out / "table.md");
   EXPECT_NE(table.find("1/1 (1 errors)"), std::string::npos) << table;
+  // The planning experiment: error rows for the broken and the solid map, the rooms plan.
+  const std::size_t planners = planningPlanners(o.planning).size();
+  ASSERT_EQ(r.planningRows().size(), 4 * planners);
+  EXPECT_EQ(r.planningErrors(), int(2 * planners));
+  for (const PlanningRow& row : r.planningRows()) {
+    const bool broken = row.map == "b-broken" || row.map == "c-solid";
+    EXPECT_EQ(row.ok(), !broken) << row.map << " " << row.planner << ": " << row.error;
+  }
+  EXPECT_NE(readFile(out / "planning.csv").find("b-broken,0,,,,,gvd,,,,,,,"), std::string::npos)
+      << readFile(out / "planning.csv");
   fs::remove_all(maps);
   fs::remove_all(out);
+}
+
+// planning.csv without its wall-clock columns (time_ms, build_ms).
+std::string withoutPlanningTimes(const std::string& csv) {
+  std::stringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::stringstream l(line);
+    std::string c;
+    for (int i = 0; std::getline(l, c, ','); ++i)
+      if (i != 10 && i != 11) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(Bench, PlanningExperimentIsSeededSaneDeterministicAndResumes) {
+  const fs::path maps = scratch("plan_maps"), a = scratch("plan_a"), b = scratch("plan_b");
+  fs::create_directories(maps);
+  const OccupancyGrid rooms = testing::roomsWithDoors();  // three rooms, doors at opposite ends
+  // Two maps (the names differ, so do the pairs): with two jobs their Informed RRT* queries
+  // compete for OMPL's seed generator.
+  saveMap(rooms, (maps / "rooms.yaml").string());
+  saveMap(rooms, (maps / "rooms-b.yaml").string());
+  BenchOptions o = tinyBench(a);
+  o.envs.clear();
+  o.maps_dir = maps.string();
+  o.trials = 1;
+  o.planning.pairs = 2;
+  const BenchResults ra = runAndReport(o);
+  BenchOptions serial = o;
+  serial.out_dir = b.string();
+  serial.jobs = 1;
+  runAndReport(serial);
+
+  const std::vector<std::string> planners = planningPlanners(o.planning);
+  ASSERT_EQ(planners.size(), haveOmpl() ? 4u : 2u);
+  const std::vector<PlanningRow> rows = ra.planningRows();
+  ASSERT_EQ(rows.size(), 2 * 2 * planners.size());
+  const std::string csv = readFile(a / "planning.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), kPlanningCsvHeader);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), long(rows.size()) + 1);
+  EXPECT_EQ(withoutPlanningTimes(csv), withoutPlanningTimes(readFile(b / "planning.csv")))
+      << "one thread or two: the same pairs, seeds and paths";
+
+  Gvd gvd;
+  gvd.build(rooms);
+  std::map<std::pair<std::string, int>, double> astar;  // (map, pair) -> A*'s length
+  for (const PlanningRow& r : rows)
+    if (r.planner == "astar") astar[{r.map, r.pair}] = r.length_m;
+  const std::size_t per_map = 2 * planners.size();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const PlanningRow& r = rows[i];
+    ASSERT_TRUE(r.ok()) << r.planner << ": " << r.error;
+    ASSERT_TRUE(r.query);
+    EXPECT_EQ(r.map, i < per_map ? "rooms-b" : "rooms");  // file order: "-" sorts before "."
+    EXPECT_EQ(r.pair, int(i % per_map / planners.size()));
+    EXPECT_EQ(r.planner, planners[i % planners.size()]);
+    EXPECT_EQ(r.query->seed, o.seed + std::uint64_t(r.pair));
+    for (Point2 p : {r.query->start, r.query->goal})
+      EXPECT_GE(gvd.clearance(rooms.geometry().cellOf(p)), o.planning.clearance_m);
+    EXPECT_NEAR(r.query->straight_m, distance(r.query->start, r.query->goal), 1e-9);
+    // At least a quarter of the candidates' diagonal apart (cells 0.5 m from walls: 8 x 2 m).
+    EXPECT_GT(r.query->straight_m, 2.0);
+    EXPECT_TRUE(r.success) << r.planner << " pair " << r.pair << " on a simple map";
+    EXPECT_GE(r.length_m, r.query->straight_m - 1e-9) << r.planner;
+    // A* is the shortest 8-connected path, smoothed: nothing sane is 1.5 times longer.
+    const double shortest = astar[{r.map, r.pair}];
+    EXPECT_LE(r.length_m, 1.5 * shortest) << r.planner;
+    EXPECT_GE(r.time_ms, 0.0);
+    EXPECT_EQ(r.build_ms.has_value(), r.planner == "gvd");
+  }
+  EXPECT_NE(rows[0].query->start, rows[planners.size()].query->start) << "pairs differ";
+  EXPECT_NE(rows[0].query->start, rows[per_map].query->start) << "maps' pairs differ";
+
+  const nlohmann::json summary = nlohmann::json::parse(readFile(a / "summary.json"));
+  ASSERT_TRUE(summary.contains("planning"));
+  EXPECT_EQ(summary["planning"]["rows"].size(), rows.size());
+  EXPECT_EQ(summary["planning"]["maps"][1]["pairs"].size(), 2u);
+  const std::string table = readFile(a / "table.md");
+  EXPECT_NE(table.find("Path planning (Fig. 6)"), std::string::npos);
+  EXPECT_NE(table.find("| rooms | **gvd** | 2/2 |"), std::string::npos) << table;
+  for (const char* f : {"figures/planning.png", "figures/planning.svg", "planning/rooms-b.json"})
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+
+  // Resume reads the experiment back (timings included); other pairs rerun it.
+  const BenchResults again = runAndReport(o);
+  EXPECT_TRUE(again.maps[0].planning.resumed);
+  EXPECT_TRUE(again.maps[1].planning.resumed);
+  EXPECT_EQ(readFile(a / "planning.csv"), csv);
+  BenchOptions more = o;
+  more.planning.pairs = 3;
+  const BenchResults other = runAndReport(more);
+  EXPECT_FALSE(other.maps[0].planning.resumed);
+  EXPECT_EQ(other.planningRows().size(), 2 * 3 * planners.size());
+
+  // Off: no planning outputs.
+  BenchOptions off = o;
+  off.out_dir = scratch("plan_off").string();
+  off.planning.pairs = 0;
+  const BenchResults none = runAndReport(off);
+  EXPECT_TRUE(none.planningRows().empty());
+  EXPECT_FALSE(fs::exists(fs::path(off.out_dir) / "planning.csv"));
+  EXPECT_EQ(readFile(fs::path(off.out_dir) / "table.md").find("Path planning"), std::string::npos);
+  for (const fs::path& p : {maps, a, b, fs::path(off.out_dir)}) fs::remove_all(p);
 }
 
 TEST(Bench, AnUnknownMethodAmongTheDefaultsIsLeftOut) {

@@ -281,5 +281,24 @@ TEST(Chart, BarChart) {
   EXPECT_GT(countPixels(img, colors::palette(1)), 100);
 }
 
+TEST(Chart, LogScaleBarsSpanDecades) {
+  BarChartData d;
+  d.categories = {"a", "b"};
+  d.series = {{"fast", {0.3, 0.5}, std::nullopt}, {"slow", {600, -1}, std::nullopt}};
+  ChartOptions o;
+  o.y_log = true;
+  const std::string svg = barChartSvg(d, o);
+  // Decade ticks from 0.1 to 1000; the non-positive value is not drawn (3 bars + 2 boxes).
+  for (const char* tick : {">0.1</text>", ">1</text>", ">10</text>", ">1000</text>"})
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  EXPECT_EQ(svg.find(">10000</text>"), std::string::npos);
+  EXPECT_EQ(countSubstr(svg, "<rect"), 5);
+  // On a log axis the small values still get visible bars.
+  Image img = barChartImage(d, o);
+  EXPECT_GT(countPixels(img, colors::palette(0)), 100);
+  o.y_max = 1e5;  // headroom, in values
+  EXPECT_NE(barChartSvg(d, o).find(">100000</text>"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gvdx

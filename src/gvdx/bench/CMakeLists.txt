@@ -1,4 +1,4 @@
 find_package(Threads REQUIRED)
-target_sources(gvdx_io PRIVATE exploration_run.cpp soak.cpp benchmark.cpp bench_report.cpp
+target_sources(gvdx_io PRIVATE exploration_run.cpp soak.cpp benchmark.cpp bench_report.cpp planning.cpp
                                reference_tour.cpp)
 target_link_libraries(gvdx_io PUBLIC Threads::Threads)

@@ -8,6 +8,7 @@
 
 #include "gvdx/common/error.h"
 #include "gvdx/io/run_record.h"
+#include "gvdx/ompl/informed_rrt.h"
 #include "gvdx/viz/chart.h"
 #include "gvdx/viz/image.h"
 #include "gvdx/viz/png.h"
@@ -455,6 +456,126 @@ std::optional<double> improvementPct(double method_value, double gvd_value) {
   return (method_value - gvd_value) / method_value * 100.0;
 }
 
+// ---------- the planning experiment (Fig. 6) ----------
+
+namespace {
+
+std::vector<std::string> planningPlannerList(const BenchResults& r) {
+  return r.options.planning.pairs > 0 ? planningPlanners(r.options.planning)
+                                      : std::vector<std::string>{};
+}
+
+std::string pointText(Point2 p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f %.3f", p.x, p.y);
+  return buf;
+}
+
+double medianOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+std::string planningCsv(const BenchResults& results) {
+  std::string out = std::string(kPlanningCsvHeader) + "\n";
+  for (const PlanningRow& r : results.planningRows()) {
+    out += csvQuote(r.map) + "," + std::to_string(r.pair) + ",";
+    if (r.query)
+      out += std::to_string(r.query->seed) + "," + pointText(r.query->start) + "," +
+             pointText(r.query->goal) + "," + fmt("%.3f", r.query->straight_m) + ",";
+    else
+      out += ",,,,";
+    out += r.planner + "," + (r.samples > 0 ? std::to_string(r.samples) : std::string()) + ",";
+    if (r.ok())
+      out += std::string(r.success ? "1" : "0") + "," +
+             (r.success ? fmt("%.3f", r.length_m) : std::string()) + "," + fmt("%.3f", r.time_ms) +
+             "," + (r.build_ms ? fmt("%.3f", *r.build_ms) : "") + "," +
+             (r.planner == "gvd" ? (r.via_free_space ? "1" : "0") : "") + ",";
+    else
+      out += ",,,,,";
+    out += csvQuote(r.error) + "\n";
+  }
+  return out;
+}
+
+PlanningCellStats planningStats(const BenchResults& results, const std::string& map,
+                                const std::string& planner) {
+  PlanningCellStats s;
+  const BenchMap* m = nullptr;
+  for (const BenchMap& candidate : results.maps)
+    if (candidate.name == map) m = &candidate;
+  if (!m) return s;
+  std::map<int, double> gvd_length;  // pair -> gvd's length, where it found a path
+  for (const PlanningRow& r : m->planning.rows)
+    if (r.planner == "gvd" && r.ok() && r.success) gvd_length[r.pair] = r.length_m;
+  std::vector<double> times;
+  double length_sum = 0.0, ratio_sum = 0.0;
+  for (const PlanningRow& r : m->planning.rows) {
+    if (r.planner != planner) continue;
+    ++s.queries;
+    if (!r.ok()) {
+      ++s.errors;
+      continue;
+    }
+    times.push_back(r.time_ms);
+    if (!r.success) continue;
+    ++s.successes;
+    length_sum += r.length_m;
+    const auto g = gvd_length.find(r.pair);
+    if (g != gvd_length.end() && g->second > 0) {
+      ratio_sum += r.length_m / g->second;
+      ++s.compared;
+    }
+  }
+  if (!times.empty()) s.time_median_ms = medianOf(times);
+  if (s.successes) s.length_mean_m = length_sum / s.successes;
+  if (s.compared) s.length_over_gvd = ratio_sum / s.compared;
+  if (planner == "gvd" && m->planning.build_ms) s.build_median_ms = m->planning.build_ms;
+  return s;
+}
+
+std::string planningMarkdown(const BenchResults& r, const char* heading) {
+  const std::vector<std::string> planners = planningPlannerList(r);
+  if (planners.empty()) return "";
+  const PlanningOptions& o = r.options.planning;
+  std::string out = std::string(heading) + " Path planning (Fig. 6)\n\n";
+  out += std::to_string(o.pairs) +
+         " seeded start/goal pairs per map (planning.csv has every pair and seed; "
+         "docs/bench.md), the same for every planner. GVD: the diagram is built once per map "
+         "(median of " +
+         std::to_string(o.build_repeats) +
+         " builds), then each pair is a query; astar: exact 8-connected grid A* through the same "
+         "traversable cells (the shortest-path reference); informed-rrt-N: OMPL's Informed RRT* "
+         "with exactly N iterations. Found: queries that found a path, of all pairs. Median "
+         "time over every query that ran (failed ones included). Length / gvd: mean over the "
+         "pairs both found of the path length over gvd's. Times are wall clock";
+  out += r.options.jobs > 1 ? ", taken while other runs of the bench share the CPU.\n\n" : ".\n\n";
+  if (!haveOmpl())
+    out += "This gvdx was built without OMPL (libompl-dev): no Informed RRT* rows.\n\n";
+  out +=
+      "| Map | Planner | Found | Median query (ms) | GVD build (ms) | Mean length (m) | Length / "
+      "gvd |\n|---|---|---|---|---|---|---|\n";
+  for (const BenchMap& m : r.maps)
+    for (const std::string& p : planners) {
+      const PlanningCellStats s = planningStats(r, m.name, p);
+      std::string found = std::to_string(s.successes) + "/" + std::to_string(s.queries);
+      if (s.errors) found += " (" + std::to_string(s.errors) + " errors)";
+      out += "| " + m.name + " | " + (p == "gvd" ? "**gvd**" : p) + " | " + found + " | " +
+             (s.time_median_ms ? fmt("%.3f", *s.time_median_ms) : "-") + " | " +
+             (s.build_median_ms ? fmt("%.3f", *s.build_median_ms) : "-") + " | " +
+             (s.length_mean_m ? fmt("%.2f", *s.length_mean_m) : "-") + " | ";
+      out += s.length_over_gvd ? fmt("%.3f", *s.length_over_gvd) : std::string("-");
+      if (s.length_over_gvd && s.compared != s.queries)
+        out += " [" + std::to_string(s.compared) + " pairs]";
+      out += " |\n";
+    }
+  out += "\n";
+  return out;
+}
+
 nlohmann::json benchSummaryJson(const BenchResults& r) {
   nlohmann::json j;
   j["schema"] = "gvdx.bench/1";
@@ -534,6 +655,50 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
     runs.push_back(row);
   }
   j["runs"] = runs;
+  const std::vector<std::string> planners = planningPlannerList(r);
+  if (!planners.empty()) {
+    nlohmann::json maps = nlohmann::json::array(), rows = nlohmann::json::array();
+    for (const BenchMap& m : r.maps) {
+      nlohmann::json pairs = nlohmann::json::array(), cells = nlohmann::json::array();
+      for (const PlanningPair& p : m.planning.pairs)
+        pairs.push_back({{"pair", p.index},
+                         {"seed", p.seed},
+                         {"start", {p.start.x, p.start.y}},
+                         {"goal", {p.goal.x, p.goal.y}},
+                         {"straight_m", p.straight_m}});
+      for (const std::string& p : planners) {
+        const PlanningCellStats s = planningStats(r, m.name, p);
+        cells.push_back({{"planner", p},
+                         {"queries", s.queries},
+                         {"errors", s.errors},
+                         {"successes", s.successes},
+                         {"time_median_ms", optionalJson(s.time_median_ms)},
+                         {"length_mean_m", optionalJson(s.length_mean_m)},
+                         {"length_over_gvd", optionalJson(s.length_over_gvd)},
+                         {"compared_pairs", s.compared}});
+      }
+      maps.push_back({{"env", m.name},
+                      {"gvd_build_ms", optionalJson(m.planning.build_ms)},
+                      {"resumed", m.planning.resumed},
+                      {"pairs", pairs},
+                      {"cells", cells}});
+      for (const PlanningRow& row : m.planning.rows) {
+        nlohmann::json jr = {{"env", row.map},           {"pair", row.pair},
+                             {"planner", row.planner},   {"success", row.success},
+                             {"length_m", row.length_m}, {"time_ms", row.time_ms}};
+        if (row.samples > 0) jr["samples"] = row.samples;
+        if (row.build_ms) jr["build_ms"] = *row.build_ms;
+        if (row.planner == "gvd") jr["via_free_space"] = row.via_free_space;
+        if (!row.ok()) jr["error"] = row.error;
+        rows.push_back(std::move(jr));
+      }
+    }
+    j["planning"] = {{"pairs_per_map", r.options.planning.pairs},
+                     {"planners", planners},
+                     {"errors", r.planningErrors()},
+                     {"maps", maps},
+                     {"rows", rows}};
+  }
   return j;
 }
 
@@ -543,6 +708,7 @@ std::string benchTableMarkdown(const BenchResults& r) {
   h["wall_s"] = r.wall_s;
   out += headerMarkdown(h) + "\n";
   out += tablesMarkdown(r, "##");
+  out += planningMarkdown(r, "##");
   return out;
 }
 
@@ -635,6 +801,44 @@ std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::str
   o.y_label = "path [m]";
   writeBars(path_bars, o, dir + "/path-cost");
   add("path-cost");
+  // Fig. 6 as bars: median query time per planner and map, on a log axis (GVD queries take
+  // fractions of a millisecond, Informed RRT* hundreds).
+  const std::vector<std::string> planners = planningPlannerList(r);
+  if (!planners.empty()) {
+    BarChartData bars;
+    for (const BenchMap& m : r.maps) bars.categories.push_back(m.name);
+    BarSeries total{"gvd build + query", {}, std::nullopt};
+    for (std::size_t i = 0; i < planners.size(); ++i) {
+      BarSeries b{planners[i], {}, colors::palette(i)};
+      for (const BenchMap& m : r.maps) {
+        const PlanningCellStats s = planningStats(r, m.name, planners[i]);
+        b.values.push_back(s.time_median_ms.value_or(std::nan("")));
+        if (planners[i] == "gvd")
+          total.values.push_back(s.time_median_ms && s.build_median_ms
+                                     ? *s.time_median_ms + *s.build_median_ms
+                                     : std::nan(""));
+      }
+      bars.series.push_back(std::move(b));
+      if (planners[i] == "gvd") {
+        total.color = colors::palette(planners.size());
+        bars.series.push_back(total);
+      }
+    }
+    ChartOptions po;
+    po.width = std::max(640, 110 * int(r.maps.size()) + 160);
+    po.height = 480;
+    // Two decades of headroom above the slowest planner keep the legend (top right) off the bars.
+    double slowest = 0.0;
+    for (const BarSeries& b : bars.series)
+      for (double v : b.values)
+        if (std::isfinite(v)) slowest = std::max(slowest, v);
+    if (slowest > 0) po.y_max = slowest * 100.0;
+    po.title = "path planning: median time per query";
+    po.y_label = "time [ms]";
+    po.y_log = true;
+    writeBars(bars, po, dir + "/planning");
+    add("planning");
+  }
   return files;
 }
 
@@ -645,6 +849,8 @@ void writeBenchReports(const BenchResults& r, const nlohmann::json& extra_header
   const std::string dir = r.options.out_dir + "/";
   writeTextFile(dir + "runs.csv", runsCsv(copy_header));
   writeTextFile(dir + "summary.json", benchSummaryJson(copy_header).dump(2) + "\n");
+  if (!planningPlannerList(copy_header).empty())
+    writeTextFile(dir + "planning.csv", planningCsv(copy_header));
   std::string table = benchTableMarkdown(copy_header);
   table += "## Figures\n\n";
   for (const std::string& f : writeBenchFigures(copy_header, dir + "figures"))
@@ -695,6 +901,12 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
   }
   out += line;
   out += tablesMarkdown(r, "##");
+  if (const std::string planning = planningMarkdown(r, "##"); !planning.empty())
+    out += planning +
+           "The paper's Fig. 6 (one start/goal pair on one map): GVD build 0.11 s and query "
+           "0.03 s; Informed RRT* found no path with 2000 samples and took 9.69 s with 5000. "
+           "Its absolute times are from its own machine and implementation; what carries over "
+           "is the ratio between the planners and whether 2000 samples suffice.\n\n";
 
   // The paper side by side.
   const bool have_gvd = std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end();

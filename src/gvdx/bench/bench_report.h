@@ -21,6 +21,30 @@ inline constexpr const char* kRunsCsvHeader =
 /// error CSV-quoted.
 std::string runsCsv(const BenchResults& results);
 
+/// The planning.csv columns (one row per map, pair and planner); time_ms and build_ms are the
+/// only wall-clock columns. start and goal are "x y"; samples empty for gvd and astar.
+inline constexpr const char* kPlanningCsvHeader =
+    "env,pair,seed,start,goal,straight_m,planner,samples,success,length_m,time_ms,build_ms,"
+    "via_free_space,error";
+
+std::string planningCsv(const BenchResults& results);
+
+/// One (map, planner) cell of the planning experiment.
+struct PlanningCellStats {
+  int queries = 0, errors = 0, successes = 0;
+  std::optional<double> time_median_ms;   ///< over the queries that ran, failed ones included
+  std::optional<double> length_mean_m;    ///< over the successes
+  std::optional<double> length_over_gvd;  ///< mean of length / gvd's length on the same pair
+  int compared = 0;                       ///< pairs both this planner and gvd solved
+  std::optional<double> build_median_ms;  ///< gvd: the map's GVD build
+};
+
+PlanningCellStats planningStats(const BenchResults& results, const std::string& map,
+                                const std::string& planner);
+
+/// The planning experiment's section of table.md and docs/results.md (empty when it is off).
+std::string planningMarkdown(const BenchResults& results, const char* heading);
+
 /// Statistics of one (map, method) cell over the runs that did not error.
 struct BenchCellStats {
   int runs = 0, errors = 0, finished = 0;

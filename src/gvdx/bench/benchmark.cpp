@@ -19,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "gvdx/bench/seeding.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
 #include "gvdx/io/config.h"
@@ -29,26 +30,6 @@
 
 namespace gvdx {
 namespace fs = std::filesystem;
-
-namespace {
-
-std::uint64_t splitMix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
-}  // namespace
 
 std::string safeFileName(std::string name) {
   for (char& c : name)
@@ -289,6 +270,18 @@ nlohmann::json benchHeader(const BenchOptions& o, const std::vector<std::string>
           {"deterministic", o.deterministic},
           {"start_clearance_m", o.start_clearance_m},
           {"methods", methods},
+          {"planning",
+           {{"pairs", o.planning.pairs},
+            {"planners",
+             o.planning.pairs > 0 ? planningPlanners(o.planning) : std::vector<std::string>{}},
+            {"rrt_samples", o.planning.rrt_samples},
+            {"clearance_m", o.planning.clearance_m},
+            {"min_distance_fraction", o.planning.min_distance_fraction},
+            {"build_repeats", o.planning.build_repeats},
+            {"seed_rule",
+             "pair k: start and goal drawn with SplitMix64 on seed ^ fnv1a(\"planning:\" + map) "
+             "and k among cells reachable for the robot with clearance_m; Informed RRT* seed = "
+             "seed + k"}}},
           {"maps", map_list},
           {"config_hash", config_hash},
           {"config", config}};
@@ -296,6 +289,20 @@ nlohmann::json benchHeader(const BenchOptions& o, const std::vector<std::string>
 
 int BenchResults::errors() const {
   return int(std::count_if(runs.begin(), runs.end(), [](const BenchRun& r) { return !r.ok(); }));
+}
+
+std::vector<PlanningRow> BenchResults::planningRows() const {
+  std::vector<PlanningRow> out;
+  for (const BenchMap& m : maps)
+    out.insert(out.end(), m.planning.rows.begin(), m.planning.rows.end());
+  return out;
+}
+
+int BenchResults::planningErrors() const {
+  int n = 0;
+  for (const BenchMap& m : maps)
+    for (const PlanningRow& r : m.planning.rows) n += !r.ok();
+  return n;
 }
 
 Benchmark::Benchmark(BenchOptions options, RunConfig config)
@@ -307,6 +314,14 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
   if (options_.jobs < 0)
     throw InputError("--jobs " + std::to_string(options_.jobs) + ": must be at least 1");
   if (options_.jobs == 0) options_.jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+  if (options_.planning.pairs < 0)
+    throw InputError("--planning-pairs " + std::to_string(options_.planning.pairs) +
+                     ": must be at least 0 (0: no planning experiment)");
+  if (options_.planning.pairs > 1000)
+    throw InputError("--planning-pairs " + std::to_string(options_.planning.pairs) +
+                     ": at most 1000");
+  for (int s : options_.planning.rrt_samples)
+    if (s < 1) throw InputError("planning: Informed RRT* samples must be at least 1");
   config_hash_ = gvdx::configHash(configToJson(config_));
 
   // Methods: given ones must all exist; the default list is whatever is registered.
@@ -462,13 +477,14 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
   // Tasks: reference tours first, then runs, biggest maps first (better balance across threads).
   struct Task {
     int map;
-    int run;  ///< -1: the map's reference tour
+    int run;  ///< -1: the map's reference tour, -2: its planning experiment
     std::size_t cells;
   };
+  constexpr int kReferenceTask = -1, kPlanningTask = -2;
   std::vector<Task> tasks;
   for (std::size_t i = 0; i < maps_.size(); ++i)
     if (options_.reference_tour && maps_[i].load_error.empty())
-      tasks.push_back({int(i), -1, maps_[i].choice.grid.geometry().cellCount()});
+      tasks.push_back({int(i), kReferenceTask, maps_[i].choice.grid.geometry().cellCount()});
   std::vector<Task> run_tasks;
   for (std::size_t r = 0; r < results.runs.size(); ++r) {
     const std::size_t m = r / (methods_.size() * std::size_t(options_.trials));
@@ -478,7 +494,28 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
                    [](const Task& a, const Task& b) { return a.cells > b.cells; });
   std::stable_sort(run_tasks.begin(), run_tasks.end(),
                    [](const Task& a, const Task& b) { return a.cells > b.cells; });
-  tasks.insert(tasks.end(), run_tasks.begin(), run_tasks.end());
+  // Planning experiments spread evenly among the runs: OMPL queries are serialised
+  // (informed_rrt.h), so two planning tasks side by side would leave a thread waiting.
+  std::vector<Task> planning_tasks;
+  for (std::size_t i = 0; i < maps_.size(); ++i) {
+    if (options_.planning.pairs <= 0) break;
+    if (maps_[i].load_error.empty())
+      planning_tasks.push_back(
+          {int(i), kPlanningTask, maps_[i].choice.grid.geometry().cellCount()});
+    else
+      results.maps[i].planning =
+          planningErrorRows(maps_[i].name, options_.planning, maps_[i].load_error);
+  }
+  std::stable_sort(planning_tasks.begin(), planning_tasks.end(),
+                   [](const Task& a, const Task& b) { return a.cells > b.cells; });
+  const std::size_t stride =
+      planning_tasks.empty() ? 0
+                             : std::max<std::size_t>(1, run_tasks.size() / planning_tasks.size());
+  for (std::size_t i = 0, p = 0; i < run_tasks.size() || p < planning_tasks.size(); ++i) {
+    if (p < planning_tasks.size() && (i >= run_tasks.size() || i % stride == 0))
+      tasks.push_back(planning_tasks[p++]);
+    if (i < run_tasks.size()) tasks.push_back(run_tasks[i]);
+  }
 
   BenchProgress state;
   state.total = int(results.runs.size());
@@ -540,6 +577,64 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
     if (progress) progress(state);
   };
 
+  // A map's planning experiment: read back planning/MAP.json when it matches, else run and write
+  // it (last and atomically, as result.json).
+  auto doPlanning = [&](const Task& task) {
+    BenchMap& map = results.maps[std::size_t(task.map)];
+    const nlohmann::json key = {{"schema", "gvdx.bench.planning/1"},
+                                {"name", map.name},
+                                {"map", map.map_file},
+                                {"seed", options_.seed},
+                                {"pairs", options_.planning.pairs},
+                                {"planners", planningPlanners(options_.planning)},
+                                {"clearance_m", options_.planning.clearance_m},
+                                {"min_distance_fraction", options_.planning.min_distance_fraction},
+                                {"build_repeats", options_.planning.build_repeats},
+                                {"config_hash", config_hash_}};
+    const fs::path file = out / "planning" / (safeFileName(map.name) + ".json");
+    std::optional<PlanningMapResult> back;
+    std::string write_error;
+    if (writing && options_.resume) {
+      try {
+        std::ifstream in(file);
+        if (in) back = planningFromRecord(nlohmann::json::parse(in), key);
+      } catch (const std::exception&) {
+        back.reset();  // unparsable: rerun
+      }
+    }
+    if (back) {
+      map.planning = std::move(*back);
+    } else {
+      try {
+        map.planning = runPlanningMap(map.choice.grid, map.choice.default_start.position(),
+                                      map.name, options_.seed, config_, options_.planning);
+      } catch (const std::exception& e) {
+        map.planning = planningErrorRows(map.name, options_.planning, e.what());
+      }
+      if (writing) {
+        std::error_code ec;
+        fs::create_directories(file.parent_path(), ec);
+        const std::string tmp = file.string() + ".tmp";
+        try {
+          writeTextFile(tmp, planningRecordJson(key, map.planning).dump(2) + "\n");
+          fs::rename(tmp, file, ec);
+        } catch (const std::exception& e) {
+          write_error = e.what();  // the rows still reach planning.csv; only resume loses them
+        }
+      }
+    }
+    std::lock_guard lock(log_mutex);
+    if (writing) {
+      int ok = 0, errors = 0;
+      for (const PlanningRow& r : map.planning.rows) ok += r.success, errors += !r.ok();
+      log << "# planning " << map.name << ": " << map.planning.rows.size() << " queries, " << ok
+          << " found a path, " << errors << " errors" << (map.planning.resumed ? " (resumed)" : "")
+          << "\n";
+      if (!write_error.empty()) log << "# planning " << map.name << ": " << write_error << "\n";
+      log.flush();
+    }
+  };
+
   auto worker = [&] {
     for (;;) {
       const std::size_t i = next.fetch_add(1);
@@ -547,6 +642,10 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
       const Task& task = tasks[i];
       if (task.run >= 0) {
         doRun(task);
+        continue;
+      }
+      if (task.run == kPlanningTask) {
+        doPlanning(task);
         continue;
       }
       BenchMap& map = results.maps[std::size_t(task.map)];

@@ -14,7 +14,8 @@
 //  - A run that throws is an error row (termination "error", the message in `error`); a map that
 //    fails to load gives one error row per run it would have had. The bench goes on.
 //  - Resume: a run whose result.json exists, parses, and matches the run (schema, map, method,
-//    seed, start, deterministic flag and the configuration's hash) is read back, not rerun.
+//    seed, start, deterministic flag and the configuration's hash) is read back, not rerun; so is
+//    a map's planning experiment whose planning/MAP.json matches (planning.h).
 //
 // Threads share only read-only data (the loaded maps, the configuration); each run owns its
 // Simulation. Results land by index, so every output is in plan order whatever the timing.
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "gvdx/bench/exploration_run.h"
+#include "gvdx/bench/planning.h"
 #include "gvdx/bench/reference_tour.h"
 #include "gvdx/sim/simulation.h"
 
@@ -52,6 +54,8 @@ struct BenchOptions {
   bool reference_tour = true;
   double start_clearance_m = 0.5;
   ReferenceTourOptions reference;
+  /// The path-planning experiment (Fig. 6); pairs 0 turns it off.
+  PlanningOptions planning;
 
   // The log header.
   std::string gvdx_version;
@@ -72,6 +76,7 @@ struct BenchMap {
   double width_m = 0.0, height_m = 0.0;
   std::vector<Pose2> starts;  ///< one per trial
   std::optional<ReferenceTour> reference;
+  PlanningMapResult planning;  ///< empty when the experiment is off
 };
 
 /// One row of runs.csv.
@@ -109,13 +114,17 @@ struct BenchResults {
   nlohmann::json header;       ///< the log header (summary.json "header")
   double wall_s = 0.0;
   int errors() const;
+  /// planning.csv's rows, in map order, and how many of them errored.
+  std::vector<PlanningRow> planningRows() const;
+  int planningErrors() const;
 };
 
 class Benchmark {
  public:
   /// Checks the options and loads the maps. Throws InputError (naming the option) for an unknown
-  /// environment or method, trials < 1, jobs < 0, a missing, unreadable or map-less maps folder,
-  /// or an output folder that cannot be created. A map that fails to load is no error here.
+  /// environment or method, trials < 1, jobs < 0, planning pairs < 0, a missing, unreadable or
+  /// map-less maps folder, or an output folder that cannot be created. A map that fails to load is
+  /// no error here.
   Benchmark(BenchOptions options, RunConfig config);
 
   const std::vector<BenchMap>& maps() const { return maps_; }
@@ -124,7 +133,8 @@ class Benchmark {
   /// The configuration hash result.json files are matched against on resume.
   const std::string& configHash() const { return config_hash_; }
 
-  /// Runs everything (reference tours first, then the runs, biggest maps first) on `jobs`
+  /// Runs everything (reference tours first, then the runs, biggest maps first, with the maps'
+  /// planning experiments spread among them) on `jobs`
   /// worker threads, writing each run's outputs as it ends. progress is called one call at a
   /// time: after each run (from its worker, with `last` set) and once a second from the calling
   /// thread (`last` null).

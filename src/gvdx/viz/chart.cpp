@@ -156,10 +156,33 @@ struct Frame {
 const Rgb kAxis{60, 60, 60};
 const Rgb kGridLine{225, 225, 225};
 
+// The plotted y of a value: log10 on a logarithmic axis (NaN for values <= 0, not drawn).
+double plotY(const ChartOptions& o, double v) {
+  if (!o.y_log) return v;
+  return v > 0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Whole decades covering a range of log10 values (and the positive fixed ends), every second or
+// fifth one when there are many.
+std::vector<double> decadeTicks(Range& yr, std::optional<double> fix_lo,
+                                std::optional<double> fix_hi) {
+  if (fix_lo && *fix_lo > 0) yr.add(std::log10(*fix_lo));
+  if (fix_hi && *fix_hi > 0) yr.add(std::log10(*fix_hi));
+  if (!(yr.lo <= yr.hi)) yr.lo = 0, yr.hi = 1;
+  yr.lo = std::floor(yr.lo + 1e-9);
+  yr.hi = std::max(yr.lo + 1, std::ceil(yr.hi - 1e-9));
+  const double span = yr.hi - yr.lo;
+  const double step = span > 20 ? 5 : span > 8 ? 2 : 1;
+  std::vector<double> out;
+  for (double t = yr.lo; t <= yr.hi + 1e-9; t += step) out.push_back(t);
+  return out;
+}
+
 Frame drawAxes(Painter& p, const ChartOptions& o, Range xr, Range yr, bool x_ticks) {
   Frame f{62, o.title.empty() ? 16.0 : 34.0, o.width - 16.0, o.height - 44.0, {}, {}};
   std::vector<double> xt = xr.finish(o.x_min, o.x_max);
-  std::vector<double> yt = yr.finish(o.y_min, o.y_max);
+  std::vector<double> yt =
+      o.y_log ? decadeTicks(yr, o.y_min, o.y_max) : yr.finish(o.y_min, o.y_max);
   f.x = xr;
   f.y = yr;
   const double ystep = yt.size() >= 2 ? yt[1] - yt[0] : 1.0;
@@ -167,7 +190,8 @@ Frame drawAxes(Painter& p, const ChartOptions& o, Range xr, Range yr, bool x_tic
     const double py = f.map({f.x.lo, t}).y;
     p.line({f.left, py}, {f.right, py}, kGridLine, 1);
     p.line({f.left - 4, py}, {f.left, py}, kAxis, 1);
-    p.text({f.left - 7, py}, tickLabel(t, ystep), kAxis, Anchor::kEnd);
+    const double value = o.y_log ? std::pow(10.0, t) : t;
+    p.text({f.left - 7, py}, tickLabel(value, o.y_log ? value : ystep), kAxis, Anchor::kEnd);
   }
   if (x_ticks) {
     const double xstep = xt.size() >= 2 ? xt[1] - xt[0] : 1.0;
@@ -205,7 +229,7 @@ void drawLegend(Painter& p, const Frame& f, const std::vector<std::pair<std::str
 void lineChart(Painter& p, const std::vector<ChartSeries>& series, const ChartOptions& o) {
   Range xr, yr;
   for (const auto& s : series) {
-    for (const auto& q : s.points) xr.add(q.x), yr.add(q.y);
+    for (const auto& q : s.points) xr.add(q.x), yr.add(plotY(o, q.y));
   }
   const Frame f = drawAxes(p, o, xr, yr, true);
   std::vector<std::pair<std::string, Rgb>> legend;
@@ -213,7 +237,8 @@ void lineChart(Painter& p, const std::vector<ChartSeries>& series, const ChartOp
     const Rgb c = series[i].color.value_or(colors::palette(i));
     std::vector<Point2> px;
     for (const auto& q : series[i].points) {
-      if (std::isfinite(q.x) && std::isfinite(q.y)) px.push_back(f.map(q));
+      const double y = plotY(o, q.y);
+      if (std::isfinite(q.x) && std::isfinite(y)) px.push_back(f.map({q.x, y}));
     }
     p.polyline(px, c, 2);
     legend.emplace_back(series[i].name, c);
@@ -225,9 +250,9 @@ void barChart(Painter& p, const BarChartData& d, const ChartOptions& o) {
   Range xr, yr;
   xr.add(0);
   xr.add(double(std::max<std::size_t>(d.categories.size(), 1)));
-  yr.add(0);
+  if (!o.y_log) yr.add(0);
   for (const auto& s : d.series) {
-    for (double v : s.values) yr.add(v);
+    for (double v : s.values) yr.add(plotY(o, v));
   }
   ChartOptions fixed = o;
   fixed.x_min = xr.lo;
@@ -236,13 +261,15 @@ void barChart(Painter& p, const BarChartData& d, const ChartOptions& o) {
   const std::size_t n = std::max<std::size_t>(d.series.size(), 1);
   const double group = (f.right - f.left) / double(std::max<std::size_t>(d.categories.size(), 1));
   const double bar = group * 0.8 / double(n);
-  const double zero = f.map({0, 0}).y;
+  const double zero = o.y_log ? f.bottom : f.map({0, 0}).y;
   for (std::size_t c = 0; c < d.categories.size(); ++c) {
     const double gx = f.left + group * double(c);
     p.text({gx + group / 2, f.bottom + 12}, d.categories[c], kAxis, Anchor::kMiddle);
     for (std::size_t s = 0; s < d.series.size(); ++s) {
-      if (c >= d.series[s].values.size() || !std::isfinite(d.series[s].values[c])) continue;
-      const double top = f.map({0, d.series[s].values[c]}).y;
+      if (c >= d.series[s].values.size()) continue;
+      const double v = plotY(o, d.series[s].values[c]);
+      if (!std::isfinite(v)) continue;
+      const double top = f.map({0, v}).y;
       p.rect(gx + group * 0.1 + bar * double(s), top, bar, zero - top,
              d.series[s].color.value_or(colors::palette(s)));
     }

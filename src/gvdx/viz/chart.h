@@ -36,6 +36,10 @@ struct ChartOptions {
   int height = 400;
   /// Axis ranges; unset: from the data, widened to whole ticks.
   std::optional<double> x_min, x_max, y_min, y_max;
+  /// Logarithmic y axis (ticks at powers of ten, bars rise from the axis bottom): for values
+  /// spanning decades. Values <= 0 are not drawn; y_min and y_max, when positive, widen the range
+  /// (rounded out to whole decades).
+  bool y_log = false;
 };
 
 /// About `target` round tick values (steps of 1, 2 or 5 times a power of ten) covering [lo, hi].
