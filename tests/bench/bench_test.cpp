@@ -328,6 +328,14 @@ TEST(Bench, PlanningExperimentIsSeededSaneDeterministicAndResumes) {
   for (const char* f : {"figures/planning.png", "figures/planning.svg", "planning/rooms-b.json"})
     EXPECT_TRUE(fs::exists(a / f)) << f;
 
+  // The results page has the section, the paper's Fig. 6 numbers and the figure.
+  writeResultsMarkdown(ra, (a / "results.md").string());
+  const std::string page = readFile(a / "results.md");
+  for (const char* needle :
+       {"Path planning (Fig. 6)", "The paper's Fig. 6", "(results/planning.png)"})
+    EXPECT_NE(page.find(needle), std::string::npos) << needle;
+  EXPECT_TRUE(fs::exists(a / "results/planning.svg"));
+
   // Resume reads the experiment back (timings included); other pairs rerun it.
   const BenchResults again = runAndReport(o);
   EXPECT_TRUE(again.maps[0].planning.resumed);

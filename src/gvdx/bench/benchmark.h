@@ -134,10 +134,10 @@ class Benchmark {
   const std::string& configHash() const { return config_hash_; }
 
   /// Runs everything (reference tours first, then the runs, biggest maps first, with the maps'
-  /// planning experiments spread among them) on `jobs`
-  /// worker threads, writing each run's outputs as it ends. progress is called one call at a
-  /// time: after each run (from its worker, with `last` set) and once a second from the calling
-  /// thread (`last` null).
+  /// planning experiments spread among them) on `jobs` worker threads, writing each run's
+  /// outputs as it ends. progress is called one call at a time: after each run (from its worker,
+  /// with `last` set) and once a second from the calling thread (`last` null); planning tasks
+  /// are not counted in it.
   BenchResults run(const std::function<void(const BenchProgress&)>& progress = {});
 
  private:
