@@ -154,6 +154,44 @@ BENCHMARK(BM_RebuildOnSequence)
     ->Iterations(100)
     ->Unit(benchmark::kMillisecond);
 
+// The graph alone along the same sequence: the local re-extraction (graph() after each update)
+// against a full extraction of the same diagram (the update itself is not timed in either).
+void BM_GraphOnSequence(benchmark::State& state) {
+  Sequence seq(int(state.range(0)), int(state.range(1)));
+  const bool local = state.range(2) != 0;
+  GvdGraphBuilder full;
+  GvdGraph recycled;
+  std::size_t retraced = 0, nodes = 0;
+  for (auto _ : state) {
+    const CellBox box = seq.next();
+    seq.gvd.update(seq.replay->known(), box);
+    if (!local) (void)seq.gvd.graph();  // keep the engine's own graph current too (untimed)
+    const CpuTime t0 = cpuNow();
+    if (local) {
+      nodes = seq.gvd.graph().nodeCount();
+    } else {
+      GvdGraphInput in;
+      in.geometry = seq.gvd.geometry();
+      in.gvd = seq.gvd.gvdMask().data();
+      in.sqdist = seq.gvd.sqDistances().data();
+      in.unknown = seq.gvd.unknownMask().data();
+      recycled = full.build(in, seq.gvd.options().graph, std::move(recycled));
+      nodes = recycled.nodeCount();
+    }
+    state.SetIterationTime(seconds(t0, cpuNow()));
+    retraced += local ? seq.gvd.graphStats().cells_retraced : full.lastStats().cells_retraced;
+  }
+  state.counters["cells_retraced"] = double(retraced) / double(state.iterations());
+  state.counters["gvd_cells"] = double(seq.gvd.gvdCellCount());
+  state.counters["nodes"] = double(nodes);
+}
+BENCHMARK(BM_GraphOnSequence)
+    ->ArgsProduct({{300, 1000}, {0, 50}, {1, 0}})
+    ->ArgNames({"size", "phase", "local"})
+    ->UseManualTime()
+    ->Iterations(300)
+    ->Unit(benchmark::kMillisecond);
+
 Point2 robotPosition(const Gvd& gvd) {
   // The free cell of largest clearance (deterministic).
   const GridGeometry& g = gvd.geometry();

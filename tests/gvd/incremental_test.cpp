@@ -1,10 +1,82 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <tuple>
+
 #include "gvdx/gvd/gvd.h"
 #include "test_maps.h"
 
 namespace gvdx {
 namespace {
+
+// A graph independent of the order of its nodes and edges: nodes by cell (every node has its own
+// cell), edges by their end cells with their interior cells oriented from the lower end cell, and
+// each node's component named by the lowest node cell in it.
+struct CanonicalGraph {
+  std::vector<std::tuple<std::int32_t, double, int, std::int32_t>>
+      nodes;  // cell, radius, kind, comp
+  std::vector<std::tuple<std::int32_t, std::int32_t, double, double, std::vector<std::int32_t>>>
+      edges;  // end cells, length, bottleneck, interior cells
+  int components = 0;
+  bool operator==(const CanonicalGraph&) const = default;
+};
+
+CanonicalGraph canonical(const GvdGraph& g, const GridGeometry& geo) {
+  CanonicalGraph c;
+  c.components = g.componentCount();
+  std::vector<std::int32_t> cell(g.nodeCount());
+  std::map<int, std::int32_t> comp_name;
+  for (std::size_t i = 0; i < g.nodeCount(); ++i) {
+    cell[i] = std::int32_t(geo.index(g.nodes()[i].cell));
+    auto [it, fresh] = comp_name.emplace(g.nodes()[i].component, cell[i]);
+    if (!fresh) it->second = std::min(it->second, cell[i]);
+  }
+  for (std::size_t i = 0; i < g.nodeCount(); ++i) {
+    const GvdNode& n = g.nodes()[i];
+    c.nodes.emplace_back(cell[i], n.radius_m, int(n.kind), comp_name[n.component]);
+  }
+  for (const GvdEdge& e : g.edges()) {
+    std::int32_t a = cell[std::size_t(e.a)], b = cell[std::size_t(e.b)];
+    const std::span<const std::int32_t> in = g.edgeCells(e);
+    std::vector<std::int32_t> cells(in.begin(), in.end());
+    if (b < a) {
+      std::swap(a, b);
+      std::reverse(cells.begin(), cells.end());
+    }
+    c.edges.emplace_back(a, b, e.length_m, e.min_clearance_m, std::move(cells));
+  }
+  std::sort(c.nodes.begin(), c.nodes.end());
+  std::sort(c.edges.begin(), c.edges.end());
+  return c;
+}
+
+// The graph's own consistency: incidence lists and the cell lookup match nodes and edges.
+void expectConsistent(const GvdGraph& g, const GridGeometry& geo, const std::string& where) {
+  std::size_t ends = 0;
+  for (std::size_t i = 0; i < g.nodeCount(); ++i) {
+    ASSERT_EQ(g.nodeAtIndex(std::int32_t(geo.index(g.nodes()[i].cell))), int(i)) << where;
+    for (std::uint32_t ei : g.incident(int(i))) {
+      const GvdEdge& e = g.edges()[ei];
+      ASSERT_TRUE(e.a == int(i) || e.b == int(i)) << where;
+      ++ends;
+    }
+  }
+  std::size_t expect = 0;
+  for (const GvdEdge& e : g.edges()) expect += e.a == e.b ? 1 : 2;
+  ASSERT_EQ(ends, expect) << where;
+}
+
+void expectSameGraph(const Gvd& inc, const Gvd& ref, const std::string& where) {
+  const CanonicalGraph a = canonical(inc.graph(), inc.geometry());
+  const CanonicalGraph b = canonical(ref.graph(), ref.geometry());
+  ASSERT_EQ(a.nodes.size(), b.nodes.size()) << where;
+  ASSERT_EQ(a.edges.size(), b.edges.size()) << where;
+  ASSERT_EQ(a.components, b.components) << where;
+  ASSERT_TRUE(a.nodes == b.nodes) << where;
+  ASSERT_TRUE(a.edges == b.edges) << where;
+  expectConsistent(inc.graph(), inc.geometry(), where);
+}
 
 void expectSame(const Gvd& inc, const OccupancyGrid& map, const std::string& where) {
   Gvd ref(inc.options());
@@ -16,8 +88,67 @@ void expectSame(const Gvd& inc, const OccupancyGrid& map, const std::string& whe
   ASSERT_EQ(inc.candidateMask(), ref.candidateMask()) << where;
   ASSERT_EQ(inc.gvdMask(), ref.gvdMask()) << where;
   ASSERT_EQ(inc.gvdCellCount(), ref.gvdCellCount()) << where;
-  ASSERT_EQ(inc.graph().nodeCount(), ref.graph().nodeCount()) << where;
-  ASSERT_EQ(inc.graph().edgeCount(), ref.graph().edgeCount()) << where;
+  expectSameGraph(inc, ref, where);
+}
+
+// A random occupy/free/unknown edit of a small or medium box.
+CellBox randomEdit(OccupancyGrid& map, SeededRng& rng) {
+  CellBox box;
+  const int kind = rng.uniform(0, 9);
+  const int x = rng.uniform(0, map.width() - 1), y = rng.uniform(0, map.height() - 1);
+  const int bw = kind < 7 ? rng.uniform(1, 3) : rng.uniform(4, 25);
+  const int bh = kind < 7 ? rng.uniform(1, 3) : rng.uniform(4, 25);
+  const std::int8_t v =
+      rng.uniform01() < 0.45 ? kOccupied : (rng.uniform01() < 0.7 ? kFree : kUnknown);
+  for (int yy = y; yy < std::min(map.height(), y + bh); ++yy)
+    for (int xx = x; xx < std::min(map.width(), x + bw); ++xx) {
+      map.at({xx, yy}) = v;
+      box.extend({xx, yy});
+    }
+  return box;
+}
+
+// The graph is brought up to date after every edit (the local re-extraction, never a full one
+// once built), and compared with a full extraction of a fresh engine.
+TEST(GvdIncremental, GraphUpdatedAfterEveryEditEqualsRebuild) {
+  for (std::uint64_t seed : {3, 4, 5}) {
+    OccupancyGrid map = makeRoomMap(160, 120, seed);
+    Gvd gvd;
+    gvd.build(map);
+    (void)gvd.graph();
+    SeededRng rng(seed * 131);
+    std::size_t local = 0;
+    for (int it = 0; it < 400; ++it) {
+      gvd.update(map, randomEdit(map, rng));
+      (void)gvd.graph();
+      local += !gvd.graphStats().full;
+      Gvd ref;
+      ref.build(map);
+      expectSameGraph(gvd, ref, "seed " + std::to_string(seed) + " edit " + std::to_string(it));
+    }
+    EXPECT_GT(local, 300u);  // the comparison above checked local re-extractions, mostly
+  }
+}
+
+// Unknown cells turning occupied change no distance, only the spur pruning near them.
+TEST(GvdIncremental, GraphFollowsUnknownCellsTurningOccupied) {
+  OccupancyGrid map = test::room(60, 40);
+  test::rect(map, 20, 10, 40, 30, kOccupied);
+  test::rect(map, 1, 1, 8, 39, kUnknown);
+  Gvd gvd;
+  gvd.build(map);
+  (void)gvd.graph();
+  for (int y = 1; y < 39; y += 3) {
+    CellBox box;
+    for (int x = 1; x < 8; ++x) {
+      map.at({x, y}) = kOccupied;
+      box.extend({x, y});
+    }
+    gvd.update(map, box);
+    Gvd ref;
+    ref.build(map);
+    expectSameGraph(gvd, ref, "row " + std::to_string(y));
+  }
 }
 
 TEST(GvdIncremental, LongRandomEditSequencesEqualRebuild) {
@@ -27,19 +158,7 @@ TEST(GvdIncremental, LongRandomEditSequencesEqualRebuild) {
     gvd.build(map);
     SeededRng rng(seed * 77);
     for (int it = 0; it < 300; ++it) {
-      CellBox box;
-      const int kind = rng.uniform(0, 9);
-      const int x = rng.uniform(0, map.width() - 1), y = rng.uniform(0, map.height() - 1);
-      const int bw = kind < 7 ? rng.uniform(1, 3) : rng.uniform(4, 25);
-      const int bh = kind < 7 ? rng.uniform(1, 3) : rng.uniform(4, 25);
-      const std::int8_t v =
-          rng.uniform01() < 0.45 ? kOccupied : (rng.uniform01() < 0.7 ? kFree : kUnknown);
-      for (int yy = y; yy < std::min(map.height(), y + bh); ++yy)
-        for (int xx = x; xx < std::min(map.width(), x + bw); ++xx) {
-          map.at({xx, yy}) = v;
-          box.extend({xx, yy});
-        }
-      gvd.update(map, box);
+      gvd.update(map, randomEdit(map, rng));
       if (it % 10 == 0 || it > 290)
         expectSame(gvd, map, "seed " + std::to_string(seed) + " edit " + std::to_string(it));
     }
@@ -56,7 +175,8 @@ TEST(GvdIncremental, ExplorationSequenceEqualsRebuild) {
   while (replay.step(&changed) && steps < 400) {
     const GvdUpdateStats st = gvd.update(replay.known(), changed);
     (void)st;
-    if (steps % 25 == 0) expectSame(gvd, replay.known(), "scan " + std::to_string(steps));
+    (void)gvd.graph();  // the graph follows every scan locally, as the explorer's does
+    if (steps % 5 == 0) expectSame(gvd, replay.known(), "scan " + std::to_string(steps));
     ++steps;
   }
   EXPECT_GT(steps, 50);

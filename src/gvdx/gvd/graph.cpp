@@ -27,23 +27,71 @@ struct CrossingTable {
 };
 const CrossingTable kTable;
 
-constexpr std::int32_t kLine = -1;
-constexpr std::int32_t kVisited = -2;
-constexpr std::int32_t kNodeCell = -3;
+// Cell labels. Diagram cells: a node id (>= 0) once clustered or made a node, else one of these;
+// cells outside the graph are kNone (update() relies on it to find the old graph's cells).
+constexpr std::int32_t kNone = -5;
+constexpr std::int32_t kLine = -1;          // line cell, not traced yet
+constexpr std::int32_t kVisited = -2;       // traced line cell: edge_of says which edge
+constexpr std::int32_t kNodeCell = -3;      // end point cell, not clustered yet
+constexpr std::int32_t kJunctionCell = -4;  // junction cell, not clustered yet
+bool unclustered(std::int32_t l) {
+  return l == kNodeCell || l == kJunctionCell;
+}
+
+// Cell kinds by crossing number (what the labels start from).
+enum : std::uint8_t { kNotGvd = 0, kKindLine = 1, kKindEnd = 2, kKindJunction = 3 };
+std::int32_t labelOfKind(std::uint8_t k) {
+  switch (k) {
+    case kKindLine:
+      return kLine;
+    case kKindEnd:
+      return kNodeCell;
+    case kKindJunction:
+      return kJunctionCell;
+    default:
+      return kNone;
+  }
+}
 
 struct TopoNode {
   std::int32_t rep = 0;  // representative cell (largest clearance)
   double clearance = 0.0;
+  std::uint32_t cells_begin = 0, cells_end = 0;  // in node_cells: breadth-first, lowest index first
   GvdNodeKind kind = GvdNodeKind::kEndpoint;
-  bool removed = false;
+  bool cluster = false;  // node cells (crossing number != 2); else a line cell made a node
+  bool alive = true;
+};
+
+// A piece of an edge between two consecutive nodes after sampling; from/to: kFromA, kToB or the
+// index of a sampled node of the edge.
+constexpr int kEndA = -1, kEndB = -2;
+struct Piece {
+  int from = kEndA, to = kEndB;
+  double length = 0.0, min_clearance = 0.0;      // cells
+  std::uint32_t cells_begin = 0, cells_end = 0;  // in piece_cells
+};
+struct Sample {
+  std::int32_t cell = 0;
+  double clearance = 0.0;  // cells
 };
 
 struct TopoEdge {
   int a = 0, b = 0;
-  std::uint32_t begin = 0, end = 0;  // interior cells in the flat array tcells
+  std::uint32_t begin = 0, end = 0;  // interior cells in tcells
   double length = 0.0;               // cells
-  bool removed = false;
+  std::uint64_t key = 0;             // launch order of the full extraction
+  std::uint32_t samples_begin = 0, samples_end = 0, pieces_begin = 0, pieces_end = 0;
+  bool alive = true;
+  bool tiny = false;  // a loop too short to be one: ignored, as if never traced
+  bool pruned = false;
 };
+
+// Launch order: phase 0 = from clusters (by lowest cell index, breadth-first position, direction),
+// phase 1 = loops cut open at their lowest cell index.
+std::uint64_t launchKey(int phase, std::int32_t origin, std::uint32_t position, int dir) {
+  return (std::uint64_t(phase) << 63) | (std::uint64_t(std::uint32_t(origin)) << 32) |
+         (std::uint64_t(position & 0x1FFFFFFFu) << 3) | std::uint64_t(dir);
+}
 
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[std::size_t(i)] != i) {
@@ -55,172 +103,163 @@ int findRoot(std::vector<int>& parent, int i) {
 
 }  // namespace
 
-struct GvdGraphBuilder::Workspace {
-  std::vector<std::int32_t> cells, cluster_cells, tcells;
-  std::vector<std::uint32_t> cluster_begin, fill;
-  std::vector<TopoNode> tnodes;
-  std::vector<TopoEdge> tedges;
-  std::vector<int> degree, final_id, parent, comp_of_root;
+struct GvdGraphBuilder::State {
+  // Persistent topology of the last graph.
+  GridGeometry geometry;
+  GvdGraphOptions options;
+  bool valid = false;
+  std::vector<std::int32_t> label, edge_of;
+  std::vector<std::uint8_t> kind, mark, border;
+  std::vector<TopoNode> nodes;
+  std::vector<TopoEdge> edges;
+  std::vector<std::int32_t> node_cells, tcells, piece_cells;
+  std::vector<Sample> samples;
+  std::vector<Piece> pieces;
+  std::size_t live_nodes = 0, live_edges = 0;
+  std::vector<std::uint32_t> inc_begin, inc;  // node -> incident live edges (CSR)
+  std::vector<int> degree;                    // live, non-tiny edge ends
+  // Scratch.
+  const GvdGraphInput* in = nullptr;
+  std::int32_t off[8] = {};
+  std::vector<std::int32_t> work, dirty;
+  std::vector<int> involved, bases, final_id, parent, comp_of_root;
+  std::vector<std::uint8_t> node_mark;
   std::vector<double> cum;
-  std::vector<std::pair<int, int>> short_pairs;
-};
+  std::vector<std::uint32_t> fill;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> short_edges;  // (node pair, key)
+  std::vector<std::uint8_t> drop;
 
-GvdGraphBuilder::GvdGraphBuilder() : ws_(std::make_unique<Workspace>()) {}
-GvdGraphBuilder::~GvdGraphBuilder() = default;
-GvdGraphBuilder::GvdGraphBuilder(GvdGraphBuilder&&) noexcept = default;
-GvdGraphBuilder& GvdGraphBuilder::operator=(GvdGraphBuilder&&) noexcept = default;
+  int w() const { return geometry.width(); }
+  int h() const { return geometry.height(); }
 
-int GvdGraph::nodeAtIndex(std::int32_t cell_index) const {
-  auto it = std::lower_bound(node_lookup_.begin(), node_lookup_.end(),
-                             std::pair<std::int32_t, std::int32_t>{cell_index, -1});
-  return it != node_lookup_.end() && it->first == cell_index ? it->second : -1;
-}
-
-std::vector<int> GvdGraph::nodesIn(const CellBox& box) const {
-  std::vector<int> out;
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (box.contains(nodes_[i].cell)) out.push_back(int(i));
-  return out;
-}
-
-GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& options,
-                                GvdGraph recycle) {
-  GvdGraph graph = std::move(recycle);
-  graph.nodes_.clear();
-  graph.edges_.clear();
-  graph.edge_cells_.clear();
-  graph.adj_begin_.clear();
-  graph.adj_.clear();
-  graph.node_lookup_.clear();
-  graph.components_ = 0;
-  if (!ws_) ws_ = std::make_unique<Workspace>();
-  Workspace& ws = *ws_;
-  const int w = in.geometry.width(), h = in.geometry.height();
-  const std::size_t n = in.geometry.cellCount();
-  if (n == 0 || !in.gvd) return graph;
-  if (label_.size() != n) label_.assign(n, 0);
-  const std::uint8_t* gvd = in.gvd;
-  std::int32_t* label = label_.data();
-
-  // 1. The diagram cells (word-at-a-time scan: the diagram is sparse).
-  std::vector<std::int32_t>& cells = ws.cells;
-  cells.clear();
-  {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, gvd + i, 8);
-      word &= 0x0101010101010101ull * 0xFFu;  // any non-zero byte
-      while (word) {  // bytes are 0/1: each set byte has exactly its low bit set
-        const int byte = __builtin_ctzll(word) >> 3;
-        cells.push_back(std::int32_t(i + std::size_t(byte)));
-        word &= ~(0xFFull << (8 * byte));
-      }
-    }
-    for (; i < n; ++i)
-      if (gvd[i]) cells.push_back(std::int32_t(i));
-  }
-  if (cells.empty()) return graph;
-
-  if (border_w_ != w || border_h_ != h) {
-    border_.assign(n, 0);
-    for (int x = 0; x < w; ++x)
-      border_[std::size_t(x)] = border_[std::size_t(h - 1) * std::size_t(w) + std::size_t(x)] = 1;
-    for (int y = 0; y < h; ++y)
-      border_[std::size_t(y) * std::size_t(w)] =
-          border_[std::size_t(y) * std::size_t(w) + std::size_t(w - 1)] = 1;
-    border_w_ = w;
-    border_h_ = h;
-  }
-  const std::uint8_t* border = border_.data();
-  std::int32_t off[8];
-  for (int k = 0; k < 8; ++k) off[k] = kDx[k] + kDy[k] * w;
-  auto forNeighbours = [&](std::int32_t idx, auto&& f) {
-    if (!border[idx]) {
+  template <class F>
+  void forNeighbours(std::int32_t idx, F&& f) const {
+    const std::uint8_t* gvd = in->gvd;
+    if (!border[std::size_t(idx)]) {
       for (int k = 0; k < 8; ++k) {
         const std::int32_t j = idx + off[k];
         if (gvd[j]) f(j, k);
       }
       return;
     }
-    const int x = idx % w, y = idx / w;
+    const int x = idx % w(), y = idx / w();
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      const std::int32_t j = ny * w + nx;
+      if (nx < 0 || ny < 0 || nx >= w() || ny >= h()) continue;
+      const std::int32_t j = ny * w() + nx;
       if (gvd[j]) f(j, k);
     }
-  };
-  auto maskOf = [&](std::int32_t idx) {
+  }
+  unsigned maskOf(std::int32_t idx) const {
     unsigned m = 0;
     forNeighbours(idx, [&](std::int32_t, int k) { m |= 1u << k; });
     return m;
-  };
-
-  // 2. Node cells: crossing number >= 3 (junction) or <= 1 (end point, isolated cell).
-  for (std::int32_t c : cells) {
-    const unsigned cn = kTable.crossing[maskOf(c)];
-    label[c] = (cn >= 3 || cn <= 1) ? kNodeCell : kLine;
-    if (cn >= 3) label[c] = kNodeCell - 1;  // -4: junction node cell
+  }
+  std::uint8_t kindOf(std::int32_t idx) const {
+    const unsigned cn = kTable.crossing[maskOf(idx)];
+    return cn >= 3 ? kKindJunction : cn <= 1 ? kKindEnd : kKindLine;
   }
 
-  // 3. Adjacent node cells form one node.
-  std::vector<TopoNode>& tnodes = ws.tnodes;
-  tnodes.clear();
-  std::vector<std::int32_t>& cluster_cells = ws.cluster_cells;
-  cluster_cells.clear();
-  std::vector<std::uint32_t>& cluster_begin = ws.cluster_begin;
-  cluster_begin.clear();
-  for (std::int32_t c : cells) {
-    if (label[c] > kNodeCell) continue;  // line cell or already clustered
-    const int k = int(tnodes.size());
+  // New geometry: every per-cell array afresh.
+  void reset(const GvdGraphInput& input, const GvdGraphOptions& opts) {
+    geometry = input.geometry;
+    options = opts;
+    const std::size_t n = geometry.cellCount();
+    label.assign(n, kNone);
+    edge_of.resize(n);
+    kind.assign(n, kNotGvd);
+    mark.assign(n, 0);
+    border.assign(n, 0);
+    const int W = w(), H = h();
+    for (int x = 0; x < W; ++x)
+      border[std::size_t(x)] = border[std::size_t(H - 1) * std::size_t(W) + std::size_t(x)] = 1;
+    for (int y = 0; y < H; ++y)
+      border[std::size_t(y) * std::size_t(W)] =
+          border[std::size_t(y) * std::size_t(W) + std::size_t(W - 1)] = 1;
+    for (int k = 0; k < 8; ++k) off[k] = kDx[k] + kDy[k] * W;
+    clearTopology();
+    valid = true;
+  }
+  void clearTopology() {
+    nodes.clear();
+    edges.clear();
+    node_cells.clear();
+    tcells.clear();
+    piece_cells.clear();
+    samples.clear();
+    pieces.clear();
+    live_nodes = live_edges = 0;
+  }
+
+  std::span<const std::int32_t> cellsOf(const TopoNode& v) const {
+    return {node_cells.data() + v.cells_begin, node_cells.data() + v.cells_end};
+  }
+  std::span<const std::int32_t> cellsOf(const TopoEdge& e) const {
+    return {tcells.data() + e.begin, tcells.data() + e.end};
+  }
+  std::span<const std::uint32_t> incident(int v) const {
+    return {inc.data() + inc_begin[std::size_t(v)], inc.data() + inc_begin[std::size_t(v) + 1]};
+  }
+
+  int addLineNode(std::int32_t cell, GvdNodeKind k) {
     TopoNode node;
+    node.rep = cell;
+    node.clearance = in->clearanceCells(std::size_t(cell));
+    node.kind = k;
+    node.cells_begin = std::uint32_t(node_cells.size());
+    node_cells.push_back(cell);
+    node.cells_end = std::uint32_t(node_cells.size());
+    nodes.push_back(node);
+    ++live_nodes;
+    label[std::size_t(cell)] = int(nodes.size()) - 1;
+    return int(nodes.size()) - 1;
+  }
+
+  // Adjacent unclustered node cells from c form one node (breadth first).
+  void cluster(std::int32_t c) {
+    const int k = int(nodes.size());
+    TopoNode node;
+    node.cluster = true;
     node.rep = c;
-    node.clearance = in.clearanceCells(std::size_t(c));
-    bool junction = false;
-    double best_key = in.clearanceKey(std::size_t(c));
-    cluster_begin.push_back(std::uint32_t(cluster_cells.size()));
-    std::size_t head = cluster_cells.size();
-    junction |= label[c] == kNodeCell - 1;
-    label[c] = k;
-    cluster_cells.push_back(c);
-    while (head < cluster_cells.size()) {
-      const std::int32_t cur = cluster_cells[head++];
-      const double key = in.clearanceKey(std::size_t(cur));
+    bool junction = label[std::size_t(c)] == kJunctionCell;
+    double best_key = in->clearanceKey(std::size_t(c));
+    node.cells_begin = std::uint32_t(node_cells.size());
+    std::size_t head = node_cells.size();
+    label[std::size_t(c)] = k;
+    node_cells.push_back(c);
+    while (head < node_cells.size()) {
+      const std::int32_t cur = node_cells[head++];
+      const double key = in->clearanceKey(std::size_t(cur));
       if (key > best_key) {
         best_key = key;
         node.rep = cur;
       }
       forNeighbours(cur, [&](std::int32_t j, int) {
-        if (label[j] <= kNodeCell) {
-          junction |= label[j] == kNodeCell - 1;
-          label[j] = k;
-          cluster_cells.push_back(j);
+        if (unclustered(label[std::size_t(j)])) {
+          junction |= label[std::size_t(j)] == kJunctionCell;
+          label[std::size_t(j)] = k;
+          node_cells.push_back(j);
         }
       });
     }
-    const bool isolated = cluster_cells.size() - cluster_begin.back() == 1 && maskOf(c) == 0;
-    node.clearance = in.keyToCells(best_key);
+    node.cells_end = std::uint32_t(node_cells.size());
+    const bool isolated = node.cells_end - node.cells_begin == 1 && maskOf(c) == 0;
+    node.clearance = in->keyToCells(best_key);
     node.kind = junction   ? GvdNodeKind::kJunction
                 : isolated ? GvdNodeKind::kIsolated
                            : GvdNodeKind::kEndpoint;
-    tnodes.push_back(node);
+    nodes.push_back(node);
+    ++live_nodes;
   }
-  cluster_begin.push_back(std::uint32_t(cluster_cells.size()));
 
-  // 4. Trace the lines between nodes.
-  std::vector<TopoEdge>& tedges = ws.tedges;
-  tedges.clear();
-  std::vector<std::int32_t>& tcells = ws.tcells;  // all traced line cells, edge after edge
-  tcells.clear();
-  tcells.reserve(cells.size());
-  auto cellsOf = [&](const TopoEdge& e) {
-    return std::span<const std::int32_t>(tcells.data() + e.begin, tcells.data() + e.end);
-  };
-  auto trace = [&](int k, std::int32_t first) {
+  // Traces the line from node k through its neighbour `first` to the next node.
+  void trace(int k, std::int32_t first, std::uint64_t key) {
     TopoEdge e;
     e.a = k;
-    label[first] = kVisited;
+    e.key = key;
+    const std::int32_t eid = std::int32_t(edges.size());
+    label[std::size_t(first)] = kVisited;
+    edge_of[std::size_t(first)] = eid;
     e.begin = std::uint32_t(tcells.size());
     tcells.push_back(first);
     std::int32_t cur = first;
@@ -230,7 +269,7 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       bool adj_k = false;
       std::int32_t next4 = -1, next8 = -1;
       forNeighbours(cur, [&](std::int32_t j, int dir) {
-        const std::int32_t l = label[j];
+        const std::int32_t l = label[std::size_t(j)];
         if (l >= 0) {
           if (l == k)
             adj_k = true;
@@ -252,92 +291,180 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       }
       const std::int32_t next = next4 >= 0 ? next4 : next8;
       if (next < 0) {  // dead end (the rest was traced already): make it a node
-        const int nk = int(tnodes.size());
-        TopoNode node;
-        node.rep = cur;
-        node.clearance = in.clearanceCells(std::size_t(cur));
-        node.kind = GvdNodeKind::kEndpoint;
-        tnodes.push_back(node);
-        label[cur] = nk;
         tcells.pop_back();
-        e.b = nk;
+        e.b = addLineNode(cur, GvdNodeKind::kEndpoint);
         break;
       }
-      label[next] = kVisited;
+      label[std::size_t(next)] = kVisited;
+      edge_of[std::size_t(next)] = eid;
       tcells.push_back(next);
       cur = next;
     }
     e.end = std::uint32_t(tcells.size());
-    tedges.push_back(e);
-  };
-  const int clusters = int(tnodes.size());
-  for (int k = 0; k < clusters; ++k) {
-    for (std::uint32_t ci = cluster_begin[std::size_t(k)]; ci < cluster_begin[std::size_t(k) + 1];
-         ++ci) {
-      const std::int32_t s = cluster_cells[ci];
-      forNeighbours(s, [&](std::int32_t j, int) {
-        if (label[j] == kLine) trace(k, j);
+    edges.push_back(e);
+    ++live_edges;
+  }
+
+  double step(std::int32_t p, std::int32_t q) const {
+    const int W = w();
+    const std::int32_t d = q > p ? q - p : p - q;
+    if (d == 1 || d == W) return 1.0;
+    if (d == W + 1 || d == W - 1) return 1.4142135623730951;
+    const double dx = p % W - q % W, dy = p / W - q / W;
+    return std::sqrt(dx * dx + dy * dy);
+  }
+
+  // Length, then the nodes sampled along the edge (split evenly, no piece longer than the spacing)
+  // and the pieces between them, with their bottleneck clearance.
+  void finishEdge(TopoEdge& e) {
+    const std::span<const std::int32_t> ecells = cellsOf(e);
+    const std::size_t m = ecells.size();
+    cum.assign(m, 0.0);
+    std::int32_t prev = nodes[std::size_t(e.a)].rep;
+    double acc = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      acc += step(prev, ecells[i]);
+      cum[i] = acc;
+      prev = ecells[i];
+    }
+    e.length = acc + step(prev, nodes[std::size_t(e.b)].rep);
+    e.tiny = e.a == e.b && m < 6;
+    e.samples_begin = e.samples_end = std::uint32_t(samples.size());
+    e.pieces_begin = e.pieces_end = std::uint32_t(pieces.size());
+    if (e.tiny) return;
+    const double spacing_cells = std::max(1.0, options.node_spacing_m / geometry.resolution());
+    int count = std::max(1, int(std::ceil(e.length / spacing_cells - 1e-9)));
+    if (e.a == e.b) count = std::max(count, 3);
+    count = std::min<int>(count, int(m) + 1);
+    int from = kEndA;
+    double from_len = 0.0;
+    std::uint32_t cb = std::uint32_t(piece_cells.size());
+    int made = 1;
+    // Bottleneck by the clearance key (squared distance when exact: no square roots per cell).
+    double minkey = in->clearanceKey(std::size_t(nodes[std::size_t(e.a)].rep));
+    for (std::size_t i = 0; i < m; ++i) {
+      const double key = in->clearanceKey(std::size_t(ecells[i]));
+      minkey = std::min(minkey, key);
+      const double target = e.length * made / count;
+      if (made < count && cum[i] >= target) {
+        const int sid = int(samples.size() - e.samples_begin);
+        samples.push_back({ecells[i], in->keyToCells(key)});
+        pieces.push_back({from, sid, cum[i] - from_len, in->keyToCells(minkey), cb,
+                          std::uint32_t(piece_cells.size())});
+        from = sid;
+        from_len = cum[i];
+        minkey = key;
+        cb = std::uint32_t(piece_cells.size());
+        ++made;
+        continue;
+      }
+      piece_cells.push_back(ecells[i]);
+    }
+    minkey = std::min(minkey, in->clearanceKey(std::size_t(nodes[std::size_t(e.b)].rep)));
+    const bool degenerate = from == kEndA && e.a == e.b && cb == piece_cells.size();
+    if (!degenerate)
+      pieces.push_back({from, kEndB, e.length - from_len, in->keyToCells(minkey), cb,
+                        std::uint32_t(piece_cells.size())});
+    e.samples_end = std::uint32_t(samples.size());
+    e.pieces_end = std::uint32_t(pieces.size());
+  }
+
+  // Clusters, traces and loop cuts for the dirty cells (sorted by index, labels reset to their
+  // kind); `clean` are the untouched clusters adjacent to dirty line cells, which launch again.
+  void extract(const std::vector<std::int32_t>& cells) {
+    const int first_node = int(nodes.size());
+    const std::size_t first_edge = edges.size();
+    for (std::int32_t c : cells)
+      if (unclustered(label[std::size_t(c)])) cluster(c);
+    involved.clear();
+    for (int k = first_node; k < int(nodes.size()); ++k) involved.push_back(k);
+    node_mark.assign(nodes.size(), 0);
+    for (std::int32_t c : cells) {
+      if (label[std::size_t(c)] != kLine) continue;
+      forNeighbours(c, [&](std::int32_t j, int) {
+        const std::int32_t l = label[std::size_t(j)];
+        if (l >= 0 && l < first_node && !node_mark[std::size_t(l)]) {
+          node_mark[std::size_t(l)] = 1;
+          involved.push_back(l);
+        }
       });
     }
-  }
-  // Closed loops without any node: cut them open at one cell.
-  for (std::int32_t c : cells) {
-    if (label[c] != kLine) continue;
-    const int k = int(tnodes.size());
-    TopoNode node;
-    node.rep = c;
-    node.clearance = in.clearanceCells(std::size_t(c));
-    node.kind = GvdNodeKind::kSampled;
-    tnodes.push_back(node);
-    label[c] = k;
-    forNeighbours(c, [&](std::int32_t j, int) {
-      if (label[j] == kLine) trace(k, j);
-    });
-  }
-
-  // Edge lengths (cells), from node a's cell through the interior cells to node b's cell.
-  auto step = [&](std::int32_t p, std::int32_t q) {
-    const std::int32_t d = q > p ? q - p : p - q;
-    if (d == 1 || d == w) return 1.0;
-    if (d == w + 1 || d == w - 1) return 1.4142135623730951;
-    const double dx = p % w - q % w, dy = p / w - q / w;
-    return std::sqrt(dx * dx + dy * dy);
-  };
-  for (TopoEdge& e : tedges) {
-    std::int32_t prev = tnodes[std::size_t(e.a)].rep;
-    double len = 0.0;
-    for (std::int32_t c : cellsOf(e)) {
-      len += step(prev, c);
-      prev = c;
+    if (involved.size() > std::size_t(int(nodes.size()) - first_node))
+      std::sort(involved.begin(), involved.end(), [&](int p, int q) {
+        return node_cells[nodes[std::size_t(p)].cells_begin] <
+               node_cells[nodes[std::size_t(q)].cells_begin];
+      });
+    for (int k : involved) {
+      const TopoNode& v = nodes[std::size_t(k)];
+      const std::int32_t seed = node_cells[v.cells_begin];
+      for (std::uint32_t ci = v.cells_begin; ci < v.cells_end; ++ci) {
+        const std::int32_t s = node_cells[ci];
+        forNeighbours(s, [&](std::int32_t j, int dir) {
+          if (label[std::size_t(j)] == kLine)
+            trace(k, j, launchKey(0, seed, ci - v.cells_begin, dir));
+        });
+      }
     }
-    e.length = len + step(prev, tnodes[std::size_t(e.b)].rep);
-    if (e.a == e.b && e.end - e.begin < 6) e.removed = true;  // not a real loop
+    // Closed loops without any node: cut them open at one cell.
+    for (std::int32_t c : cells) {
+      if (label[std::size_t(c)] != kLine) continue;
+      const int k = addLineNode(c, GvdNodeKind::kSampled);
+      forNeighbours(c, [&](std::int32_t j, int dir) {
+        if (label[std::size_t(j)] == kLine) trace(k, j, launchKey(1, c, 0, dir));
+      });
+    }
+    for (std::size_t e = first_edge; e < edges.size(); ++e) finishEdge(edges[e]);
   }
 
-  // 5. Spur pruning: never a branch that ends near unknown space.
-  std::vector<int>& degree = ws.degree;
-  degree.assign(tnodes.size(), 0);
-  for (const TopoEdge& e : tedges) {
-    if (e.removed) continue;
-    ++degree[std::size_t(e.a)];
-    ++degree[std::size_t(e.b)];
+  void buildIncidence() {
+    const std::size_t nn = nodes.size();
+    inc_begin.assign(nn + 1, 0);
+    degree.assign(nn, 0);
+    for (const TopoEdge& e : edges) {
+      if (!e.alive) continue;
+      ++inc_begin[std::size_t(e.a) + 1];
+      if (e.b != e.a) ++inc_begin[std::size_t(e.b) + 1];
+      if (!e.tiny) {
+        ++degree[std::size_t(e.a)];
+        ++degree[std::size_t(e.b)];
+      }
+    }
+    for (std::size_t i = 0; i < nn; ++i) inc_begin[i + 1] += inc_begin[i];
+    inc.resize(inc_begin[nn]);
+    fill.assign(inc_begin.begin(), inc_begin.end() - 1);
+    for (std::size_t ei = 0; ei < edges.size(); ++ei) {
+      const TopoEdge& e = edges[ei];
+      if (!e.alive) continue;
+      inc[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
+      if (e.b != e.a) inc[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
+    }
+    // Incident edges in launch order (already so after a full extraction).
+    for (std::size_t v = 0; v < nn; ++v) {
+      std::uint32_t* b = inc.data() + inc_begin[v];
+      std::uint32_t* e = inc.data() + inc_begin[v + 1];
+      for (std::uint32_t* p = b + 1; p < e; ++p)
+        for (std::uint32_t* q = p; q > b && edges[*(q - 1)].key > edges[*q].key; --q)
+          std::swap(*(q - 1), *q);
+    }
   }
+
   // Cells closer than the clearance are free by definition (unknown counts as obstacle), so only
   // the annulus between clearance - 0.5 and clearance + margin is searched.
-  auto nearUnknown = [&](const TopoNode& node) {
-    if (!in.unknown) return false;
+  bool nearUnknown(const TopoNode& node) const {
+    if (!in->unknown) return false;
+    const int W = w(), H = h();
     const double R = node.clearance + options.unknown_margin_cells;
     const double rin = std::max(0.0, node.clearance - 0.5);
     const int ri = int(std::ceil(R));
-    const int x = node.rep % w, y = node.rep / w;
+    const int x = node.rep % W, y = node.rep / W;
     auto check = [&](int yy, int xa, int xb) {
-      for (int xx = std::max(xa, 0); xx <= std::min(xb, w - 1); ++xx)
-        if (in.unknown[std::size_t(yy) * std::size_t(w) + std::size_t(xx)]) return true;
+      for (int xx = std::max(xa, 0); xx <= std::min(xb, W - 1); ++xx)
+        if (in->unknown[std::size_t(yy) * std::size_t(W) + std::size_t(xx)]) return true;
       return false;
     };
     for (int dy = -ri; dy <= ri; ++dy) {
       const int yy = y + dy;
-      if (yy < 0 || yy >= h) continue;
+      if (yy < 0 || yy >= H) continue;
       const double o2 = R * R - double(dy) * dy;
       if (o2 < 0) continue;
       const int dxo = int(std::floor(std::sqrt(o2)));
@@ -346,145 +473,377 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       if (check(yy, x - dxo, x - dxi - 1) || check(yy, x + dxi + 1, x + dxo)) return true;
     }
     return false;
-  };
-  if (options.spur_factor > 0.0) {
-    for (TopoEdge& e : tedges) {
-      if (e.removed || e.a == e.b) continue;
-      for (int side = 0; side < 2; ++side) {
-        const int end = side ? e.b : e.a, base = side ? e.a : e.b;
-        TopoNode& en = tnodes[std::size_t(end)];
-        if (degree[std::size_t(end)] != 1 || degree[std::size_t(base)] < 3) continue;
-        if (e.length > options.spur_factor * tnodes[std::size_t(base)].clearance) continue;
-        if (nearUnknown(en)) continue;
-        e.removed = true;
-        en.removed = true;
-        --degree[std::size_t(base)];
-        --degree[std::size_t(end)];
-        break;
+  }
+
+  // Spur pruning, never a branch that ends near unknown space. A spur (end point of degree 1 to a
+  // base of degree >= 3) is pruned when no longer than spur_factor * the base's radius; decisions
+  // at one base interact only through its degree, so each base is pruned on its own, its spurs in
+  // launch order (the order a full extraction meets them). node_mark flags `base_nodes`; a spur
+  // whose base is not among them keeps its decision (nothing it depends on changed).
+  int baseOf(const TopoEdge& e) const {
+    if (e.tiny || e.a == e.b) return -1;
+    const int da = degree[std::size_t(e.a)], db = degree[std::size_t(e.b)];
+    if (da == 1 && db >= 3) return e.b;
+    if (db == 1 && da >= 3) return e.a;
+    return -1;
+  }
+  void prune(const std::vector<int>& base_nodes) {
+    for (int b : base_nodes)
+      for (std::uint32_t ei : incident(b)) {
+        TopoEdge& e = edges[ei];
+        const int base = baseOf(e);
+        if (base < 0 || node_mark[std::size_t(base)]) e.pruned = false;
+      }
+    if (options.spur_factor <= 0.0) return;
+    for (int b : base_nodes) {
+      int deg = degree[std::size_t(b)];
+      if (deg < 3) continue;
+      const double max_len = options.spur_factor * nodes[std::size_t(b)].clearance;
+      for (std::uint32_t ei : incident(b)) {
+        if (deg < 3) break;
+        TopoEdge& e = edges[ei];
+        if (baseOf(e) != b || e.length > max_len) continue;
+        if (nearUnknown(nodes[std::size_t(e.a == b ? e.b : e.a)])) continue;
+        e.pruned = true;
+        --deg;
       }
     }
   }
 
-  // 6. Final nodes: kept topological nodes, then nodes sampled along the edges.
-  const GridGeometry& geo = in.geometry;
-  const double res = geo.resolution();
-  std::vector<int>& final_id = ws.final_id;
-  final_id.assign(tnodes.size(), -1);
-  auto addNode = [&](std::int32_t cell, double clearance_cells, GvdNodeKind kind) {
-    GvdNode node;
-    node.cell = geo.cellAt(std::size_t(cell));
-    node.position = geo.centerOf(node.cell);
-    node.radius_m = clearance_cells * res;
-    node.kind = kind;
-    graph.nodes_.push_back(node);
-    return int(graph.nodes_.size()) - 1;
-  };
-  for (std::size_t k = 0; k < tnodes.size(); ++k) {
-    if (tnodes[k].removed) continue;
-    final_id[k] = addNode(tnodes[k].rep, tnodes[k].clearance, tnodes[k].kind);
-  }
-  const double spacing_cells = std::max(1.0, options.node_spacing_m / res);
-  std::vector<double>& cum = ws.cum;
-  std::vector<std::pair<int, int>>& short_pairs = ws.short_pairs;  // parallel-edge artefacts
-  short_pairs.clear();
-  auto addEdge = [&](int a, int b, double len, double minc, std::uint32_t cb, std::uint32_t ce) {
-    GvdEdge e;
-    e.a = a;
-    e.b = b;
-    e.length_m = len * res;
-    e.min_clearance_m = minc * res;
-    e.cells_begin = cb;
-    e.cells_end = ce;
-    graph.edges_.push_back(e);
-  };
-  for (const TopoEdge& e : tedges) {
-    if (e.removed) continue;
-    const int fa = final_id[std::size_t(e.a)], fb = final_id[std::size_t(e.b)];
-    if (fa < 0 || fb < 0) continue;
-    if (e.length < 2.5 && e.a != e.b) {
-      const std::pair<int, int> key{std::min(fa, fb), std::max(fa, fb)};
-      if (std::find(short_pairs.begin(), short_pairs.end(), key) != short_pairs.end()) continue;
-      short_pairs.push_back(key);
+  // The final graph from the live topology: kept nodes, then per edge its sampled nodes and pieces.
+  void assemble(GvdGraph& graph) {
+    const double res = geometry.resolution();
+    final_id.assign(nodes.size(), -1);
+    auto addNode = [&](std::int32_t cell, double clearance_cells, GvdNodeKind k) {
+      GvdNode node;
+      node.cell = geometry.cellAt(std::size_t(cell));
+      node.position = geometry.centerOf(node.cell);
+      node.radius_m = clearance_cells * res;
+      node.kind = k;
+      graph.nodes_.push_back(node);
+      return int(graph.nodes_.size()) - 1;
+    };
+    // A pruned spur takes its end point (degree 1) with it.
+    drop.assign(nodes.size(), 0);
+    for (const TopoEdge& e : edges)
+      if (e.alive && e.pruned)
+        for (int v : {e.a, e.b})
+          if (degree[std::size_t(v)] == 1) drop[std::size_t(v)] = 1;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const TopoNode& v = nodes[k];
+      if (v.alive && !drop[k]) final_id[k] = addNode(v.rep, v.clearance, v.kind);
     }
-    const std::span<const std::int32_t> ecells = cellsOf(e);
-    const std::size_t m = ecells.size();
-    cum.assign(m, 0.0);
-    std::int32_t prev = tnodes[std::size_t(e.a)].rep;
-    double acc = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-      acc += step(prev, ecells[i]);
-      cum[i] = acc;
-      prev = ecells[i];
+    auto kept = [&](const TopoEdge& e) {
+      return e.alive && !e.tiny && !e.pruned && final_id[std::size_t(e.a)] >= 0 &&
+             final_id[std::size_t(e.b)] >= 0;
+    };
+    // Parallel short edges between the same two nodes are artefacts: keep the first launched.
+    short_edges.clear();
+    drop.assign(edges.size(), 0);
+    for (std::size_t ei = 0; ei < edges.size(); ++ei) {
+      const TopoEdge& e = edges[ei];
+      if (!kept(e) || e.length >= 2.5 || e.a == e.b) continue;
+      const std::uint64_t pair = (std::uint64_t(std::uint32_t(std::min(e.a, e.b))) << 32) |
+                                 std::uint32_t(std::max(e.a, e.b));
+      short_edges.emplace_back(pair, e.key);
     }
-    int pieces = std::max(1, int(std::ceil(e.length / spacing_cells - 1e-9)));
-    if (e.a == e.b) pieces = std::max(pieces, 3);
-    pieces = std::min<int>(pieces, int(m) + 1);
-    int from = fa;
-    double from_len = 0.0;
-    std::uint32_t cb = std::uint32_t(graph.edge_cells_.size());
-    int made = 1;
-    // Bottleneck by the clearance key (squared distance when exact: no square roots per cell).
-    double minkey = in.clearanceKey(std::size_t(tnodes[std::size_t(e.a)].rep));
-    for (std::size_t i = 0; i < m; ++i) {
-      const double key = in.clearanceKey(std::size_t(ecells[i]));
-      minkey = std::min(minkey, key);
-      const double target = e.length * made / pieces;
-      if (made < pieces && cum[i] >= target) {
-        const double cl = in.keyToCells(key);
-        const int nid = addNode(ecells[i], cl, GvdNodeKind::kSampled);
-        addEdge(from, nid, cum[i] - from_len, in.keyToCells(minkey), cb,
-                std::uint32_t(graph.edge_cells_.size()));
-        from = nid;
-        from_len = cum[i];
-        minkey = key;
-        cb = std::uint32_t(graph.edge_cells_.size());
-        ++made;
-        continue;
+    if (!short_edges.empty()) {
+      std::sort(short_edges.begin(), short_edges.end());
+      for (std::size_t ei = 0; ei < edges.size(); ++ei) {
+        const TopoEdge& e = edges[ei];
+        if (!kept(e) || e.length >= 2.5 || e.a == e.b) continue;
+        const std::uint64_t pair = (std::uint64_t(std::uint32_t(std::min(e.a, e.b))) << 32) |
+                                   std::uint32_t(std::max(e.a, e.b));
+        const auto first = std::lower_bound(short_edges.begin(), short_edges.end(),
+                                            std::pair<std::uint64_t, std::uint64_t>{pair, 0});
+        drop[ei] = first->second != e.key;
       }
-      graph.edge_cells_.push_back(ecells[i]);
     }
-    minkey = std::min(minkey, in.clearanceKey(std::size_t(tnodes[std::size_t(e.b)].rep)));
-    if (from == fb && cb == graph.edge_cells_.size()) continue;  // degenerate loop piece
-    addEdge(from, fb, e.length - from_len, in.keyToCells(minkey), cb,
-            std::uint32_t(graph.edge_cells_.size()));
+    for (std::size_t ei = 0; ei < edges.size(); ++ei) {
+      const TopoEdge& e = edges[ei];
+      if (!kept(e) || drop[ei]) continue;
+      const int fa = final_id[std::size_t(e.a)], fb = final_id[std::size_t(e.b)];
+      const int base = int(graph.nodes_.size());
+      for (std::uint32_t si = e.samples_begin; si < e.samples_end; ++si)
+        addNode(samples[si].cell, samples[si].clearance, GvdNodeKind::kSampled);
+      auto id = [&](int local) { return local == kEndA ? fa : local == kEndB ? fb : base + local; };
+      for (std::uint32_t pi = e.pieces_begin; pi < e.pieces_end; ++pi) {
+        const Piece& p = pieces[pi];
+        GvdEdge out;
+        out.a = id(p.from);
+        out.b = id(p.to);
+        out.length_m = p.length * res;
+        out.min_clearance_m = p.min_clearance * res;
+        out.cells_begin = std::uint32_t(graph.edge_cells_.size());
+        graph.edge_cells_.insert(graph.edge_cells_.end(), piece_cells.begin() + p.cells_begin,
+                                 piece_cells.begin() + p.cells_end);
+        out.cells_end = std::uint32_t(graph.edge_cells_.size());
+        graph.edges_.push_back(out);
+      }
+    }
+
+    // Components, adjacency, cell lookup.
+    const std::size_t nn = graph.nodes_.size();
+    parent.resize(nn);
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const GvdEdge& e : graph.edges_) {
+      const int ra = findRoot(parent, e.a), rb = findRoot(parent, e.b);
+      if (ra != rb) parent[std::size_t(ra)] = rb;
+    }
+    comp_of_root.assign(nn, -1);
+    int comps = 0;
+    for (std::size_t i = 0; i < nn; ++i) {
+      const int r = findRoot(parent, int(i));
+      if (comp_of_root[std::size_t(r)] < 0) comp_of_root[std::size_t(r)] = comps++;
+      graph.nodes_[i].component = comp_of_root[std::size_t(r)];
+    }
+    graph.components_ = comps;
+    graph.adj_begin_.assign(nn + 1, 0);
+    for (const GvdEdge& e : graph.edges_) {
+      ++graph.adj_begin_[std::size_t(e.a) + 1];
+      if (e.b != e.a) ++graph.adj_begin_[std::size_t(e.b) + 1];
+    }
+    for (std::size_t i = 0; i < nn; ++i) graph.adj_begin_[i + 1] += graph.adj_begin_[i];
+    graph.adj_.resize(graph.adj_begin_[nn]);
+    fill.assign(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
+    for (std::size_t ei = 0; ei < graph.edges_.size(); ++ei) {
+      const GvdEdge& e = graph.edges_[ei];
+      graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
+      if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
+    }
+    graph.node_lookup_.reserve(nn);
+    for (std::size_t i = 0; i < nn; ++i)
+      graph.node_lookup_.emplace_back(std::int32_t(geometry.index(graph.nodes_[i].cell)),
+                                      std::int32_t(i));
+    std::sort(graph.node_lookup_.begin(), graph.node_lookup_.end());
   }
 
-  // 7. Components, adjacency, cell lookup.
-  const std::size_t nn = graph.nodes_.size();
-  std::vector<int>& parent = ws.parent;
-  parent.resize(nn);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const GvdEdge& e : graph.edges_) {
-    const int ra = findRoot(parent, e.a), rb = findRoot(parent, e.b);
-    if (ra != rb) parent[std::size_t(ra)] = rb;
+  // Invalidation closure of update(): cells pushed here are re-extracted.
+  void push(std::int32_t c) {
+    if (mark[std::size_t(c)]) return;
+    mark[std::size_t(c)] = 1;
+    work.push_back(c);
+    dirty.push_back(c);
   }
-  std::vector<int>& comp_of_root = ws.comp_of_root;
-  comp_of_root.assign(nn, -1);
-  int comps = 0;
-  for (std::size_t i = 0; i < nn; ++i) {
-    const int r = findRoot(parent, int(i));
-    if (comp_of_root[std::size_t(r)] < 0) comp_of_root[std::size_t(r)] = comps++;
-    graph.nodes_[i].component = comp_of_root[std::size_t(r)];
+  void killEdge(std::int32_t ei) {
+    TopoEdge& e = edges[std::size_t(ei)];
+    if (!e.alive) return;
+    e.alive = false;
+    --live_edges;
+    for (std::int32_t c : cellsOf(e)) push(c);
+    for (int v : {e.a, e.b}) {
+      if (!nodes[std::size_t(v)].cluster)
+        killNode(v);  // a line cell made a node: part of the same line component
+      else
+        bases.push_back(v);  // a clean cluster that lost an edge: its spurs are pruned again
+    }
   }
-  graph.components_ = comps;
-  graph.adj_begin_.assign(nn + 1, 0);
-  for (const GvdEdge& e : graph.edges_) {
-    ++graph.adj_begin_[std::size_t(e.a) + 1];
-    if (e.b != e.a) ++graph.adj_begin_[std::size_t(e.b) + 1];
+  void killNode(int v) {
+    TopoNode& node = nodes[std::size_t(v)];
+    if (!node.alive) return;
+    node.alive = false;
+    --live_nodes;
+    for (std::int32_t c : cellsOf(node)) push(c);
+    if (std::size_t(v) + 1 < inc_begin.size())
+      for (std::uint32_t ei : incident(v)) killEdge(std::int32_t(ei));
   }
-  for (std::size_t i = 0; i < nn; ++i) graph.adj_begin_[i + 1] += graph.adj_begin_[i];
-  graph.adj_.resize(graph.adj_begin_[nn]);
-  std::vector<std::uint32_t>& fill = ws.fill;
-  fill.assign(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
-  for (std::size_t ei = 0; ei < graph.edges_.size(); ++ei) {
-    const GvdEdge& e = graph.edges_[ei];
-    graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
-    if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
+};
+
+GvdGraphBuilder::GvdGraphBuilder() : s_(std::make_unique<State>()) {}
+GvdGraphBuilder::~GvdGraphBuilder() = default;
+GvdGraphBuilder::GvdGraphBuilder(GvdGraphBuilder&&) noexcept = default;
+GvdGraphBuilder& GvdGraphBuilder::operator=(GvdGraphBuilder&&) noexcept = default;
+
+int GvdGraph::nodeAtIndex(std::int32_t cell_index) const {
+  auto it = std::lower_bound(node_lookup_.begin(), node_lookup_.end(),
+                             std::pair<std::int32_t, std::int32_t>{cell_index, -1});
+  return it != node_lookup_.end() && it->first == cell_index ? it->second : -1;
+}
+
+std::vector<int> GvdGraph::nodesIn(const CellBox& box) const {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (box.contains(nodes_[i].cell)) out.push_back(int(i));
+  return out;
+}
+
+GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& options,
+                                GvdGraph recycle) {
+  GvdGraph graph = std::move(recycle);
+  graph.clear();
+  if (!s_) s_ = std::make_unique<State>();
+  State& s = *s_;
+  stats_ = {};
+  stats_.full = true;
+  const std::size_t n = in.geometry.cellCount();
+  if (n == 0 || !in.gvd) {
+    s.valid = false;
+    return graph;
   }
-  graph.node_lookup_.reserve(nn);
-  for (std::size_t i = 0; i < nn; ++i)
-    graph.node_lookup_.emplace_back(std::int32_t(geo.index(graph.nodes_[i].cell)), std::int32_t(i));
-  std::sort(graph.node_lookup_.begin(), graph.node_lookup_.end());
+  s.in = &in;
+  if (!s.valid || !(s.geometry == in.geometry) || s.label.size() != n) {
+    s.reset(in, options);
+  } else {
+    // The old graph's cells leave it (cheaper than clearing the whole map).
+    for (const TopoNode& v : s.nodes)
+      if (v.alive)
+        for (std::int32_t c : s.cellsOf(v)) {
+          s.label[std::size_t(c)] = kNone;
+          s.kind[std::size_t(c)] = kNotGvd;
+        }
+    for (const TopoEdge& e : s.edges)
+      if (e.alive)
+        for (std::int32_t c : s.cellsOf(e)) {
+          s.label[std::size_t(c)] = kNone;
+          s.kind[std::size_t(c)] = kNotGvd;
+        }
+    s.options = options;
+    s.clearTopology();
+  }
+
+  // The diagram cells (word-at-a-time scan: the diagram is sparse), labelled by crossing number.
+  std::vector<std::int32_t>& cells = s.dirty;
+  cells.clear();
+  const std::uint8_t* gvd = in.gvd;
+  {
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, gvd + i, 8);
+      while (word) {  // bytes are 0/1: each set byte has exactly its low bit set
+        const int byte = __builtin_ctzll(word) >> 3;
+        cells.push_back(std::int32_t(i + std::size_t(byte)));
+        word &= ~(0xFFull << (8 * byte));
+      }
+    }
+    for (; i < n; ++i)
+      if (gvd[i]) cells.push_back(std::int32_t(i));
+  }
+  for (std::int32_t c : cells) {
+    const std::uint8_t k = s.kindOf(c);
+    s.kind[std::size_t(c)] = k;
+    s.label[std::size_t(c)] = labelOfKind(k);
+  }
+  stats_.cells_retraced = cells.size();
+  s.extract(cells);
+  s.buildIncidence();
+  s.bases.clear();
+  s.node_mark.assign(s.nodes.size(), 0);
+  for (std::size_t v = 0; v < s.nodes.size(); ++v)
+    if (s.degree[v] >= 3) {
+      s.bases.push_back(int(v));
+      s.node_mark[v] = 1;
+    }
+  s.prune(s.bases);
+  stats_.bases_repruned = s.bases.size();
+  s.assemble(graph);
+  s.in = nullptr;
+  return graph;
+}
+
+GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions& options,
+                                 const GvdGraphChange& change, GvdGraph recycle) {
+  if (!s_ || !s_->valid || !(s_->geometry == in.geometry) || !in.gvd ||
+      options.node_spacing_m != s_->options.node_spacing_m ||
+      options.spur_factor != s_->options.spur_factor ||
+      options.unknown_margin_cells != s_->options.unknown_margin_cells ||
+      // Dead topology accumulates in the pools: compact by a full extraction now and then.
+      s_->nodes.size() > 2 * s_->live_nodes + 4096 || s_->edges.size() > 2 * s_->live_edges + 4096)
+    return build(in, options, std::move(recycle));
+  State& s = *s_;
+  GvdGraph graph = std::move(recycle);
+  graph.clear();
+  stats_ = {};
+  s.in = &in;
+  const int w = s.w();
+  // 1. Crossing numbers change only next to cells whose membership changed.
+  const CellBox kinds = change.diagram.grown(1).clippedTo(s.geometry);
+  for (int y = kinds.y0; y < kinds.y1; ++y)
+    for (int x = kinds.x0; x < kinds.x1; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      s.kind[i] = in.gvd[i] ? s.kindOf(std::int32_t(i)) : std::uint8_t(kNotGvd);
+    }
+  // 2. Dirty closure: seeds are the old and new graph cells where the kinds or clearances changed.
+  CellBox seeds = kinds;
+  seeds.unite(change.clearance.clippedTo(s.geometry));
+  s.work.clear();
+  s.dirty.clear();
+  s.bases.clear();
+  for (int y = seeds.y0; y < seeds.y1; ++y)
+    for (int x = seeds.x0; x < seeds.x1; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      if (s.label[i] != kNone || s.kind[i] != kNotGvd) s.push(std::int32_t(i));
+    }
+  while (!s.work.empty()) {
+    const std::int32_t c = s.work.back();
+    s.work.pop_back();
+    const std::int32_t l = s.label[std::size_t(c)];
+    if (l >= 0)
+      s.killNode(l);
+    else if (l == kVisited)
+      s.killEdge(s.edge_of[std::size_t(c)]);
+    const std::uint8_t k = s.kind[std::size_t(c)];
+    if (k == kKindLine) {
+      // The whole line component.
+      s.forNeighbours(c, [&](std::int32_t j, int) {
+        if (s.kind[std::size_t(j)] == kKindLine) s.push(j);
+      });
+    } else if (k != kNotGvd) {
+      // The whole cluster and the line components it launches into.
+      s.forNeighbours(c, [&](std::int32_t j, int) { s.push(j); });
+    }
+  }
+  // 3. Re-extract the dirty cells, in index order, as a full extraction would meet them.
+  std::sort(s.dirty.begin(), s.dirty.end());
+  for (std::int32_t c : s.dirty) {
+    s.mark[std::size_t(c)] = 0;
+    s.label[std::size_t(c)] = labelOfKind(s.kind[std::size_t(c)]);
+  }
+  const int first_node = int(s.nodes.size());
+  const std::size_t first_edge = s.edges.size();
+  s.extract(s.dirty);
+  stats_.cells_retraced = s.dirty.size();
+  s.buildIncidence();
+  // 4. Spur pruning again at the bases whose spurs may have changed: ends of new or removed edges,
+  // end points near changed unknown cells, and every node one edge from those.
+  for (int v = first_node; v < int(s.nodes.size()); ++v) s.bases.push_back(v);
+  for (std::size_t e = first_edge; e < s.edges.size(); ++e) {
+    s.bases.push_back(s.edges[e].a);
+    s.bases.push_back(s.edges[e].b);
+  }
+  const CellBox unknown = change.unknown.clippedTo(s.geometry);
+  if (!unknown.empty() && in.unknown) {
+    for (std::size_t v = 0; v < s.nodes.size(); ++v) {
+      const TopoNode& node = s.nodes[v];
+      if (!node.alive || s.degree[v] != 1) continue;
+      const int x = node.rep % w, y = node.rep / w;
+      const int dx = std::max({unknown.x0 - x, 0, x - (unknown.x1 - 1)});
+      const int dy = std::max({unknown.y0 - y, 0, y - (unknown.y1 - 1)});
+      const double reach = node.clearance + s.options.unknown_margin_cells + 1.0;
+      if (double(dx) * dx + double(dy) * dy <= reach * reach) s.bases.push_back(int(v));
+    }
+  }
+  s.node_mark.assign(s.nodes.size(), 0);
+  std::size_t direct = s.bases.size();
+  for (std::size_t i = 0; i < direct; ++i) {
+    const int v = s.bases[i];
+    if (!s.nodes[std::size_t(v)].alive) continue;
+    for (std::uint32_t ei : s.incident(v)) {
+      const TopoEdge& e = s.edges[ei];
+      s.bases.push_back(e.a == v ? e.b : e.a);
+    }
+  }
+  std::size_t keep = 0;
+  for (int v : s.bases) {
+    if (!s.nodes[std::size_t(v)].alive || s.node_mark[std::size_t(v)]) continue;
+    s.node_mark[std::size_t(v)] = 1;
+    s.bases[keep++] = v;
+  }
+  s.bases.resize(keep);
+  s.prune(s.bases);
+  stats_.bases_repruned = s.bases.size();
+  s.assemble(graph);
+  s.in = nullptr;
   return graph;
 }
 

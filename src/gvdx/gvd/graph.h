@@ -92,6 +92,15 @@ class GvdGraph {
 
  private:
   friend class GvdGraphBuilder;
+  void clear() {
+    nodes_.clear();
+    edges_.clear();
+    edge_cells_.clear();
+    adj_begin_.clear();
+    adj_.clear();
+    node_lookup_.clear();
+    components_ = 0;
+  }
   std::vector<GvdNode> nodes_;
   std::vector<GvdEdge> edges_;
   std::vector<std::int32_t> edge_cells_;
@@ -100,23 +109,62 @@ class GvdGraph {
   int components_ = 0;
 };
 
-/// Builds graphs; keeps its work arrays between builds (one per engine, not thread-safe).
+/// Where the diagram's input changed since the graph was last built (half-open cell boxes).
+struct GvdGraphChange {
+  CellBox diagram;    ///< cells whose diagram membership may have changed
+  CellBox clearance;  ///< cells whose clearance (distance) changed
+  CellBox unknown;    ///< cells whose unknown flag changed (spur pruning reads them)
+  bool empty() const { return diagram.empty() && clearance.empty() && unknown.empty(); }
+  void unite(const GvdGraphChange& o) {
+    diagram.unite(o.diagram);
+    clearance.unite(o.clearance);
+    unknown.unite(o.unknown);
+  }
+};
+
+/// What the last build or update re-extracted.
+struct GvdGraphUpdateStats {
+  bool full = false;               ///< the whole graph was extracted
+  std::size_t cells_retraced = 0;  ///< diagram cells whose nodes and edges were re-extracted
+  std::size_t bases_repruned = 0;  ///< nodes whose spurs were pruned again
+};
+
+/// Builds graphs and keeps the topology (node cell clusters, traced lines) of the last one, so that
+/// update() re-extracts only the part of the graph the changed cells touch. One per engine, not
+/// thread-safe.
+///
+/// Locality (why update() equals build()): the graph is a function of units. A cluster (8-connected
+/// node cells) depends only on its cells. A line component (8-connected line cells, crossing number
+/// 2) is traced only by launches from its adjacent clusters, in the global order (cluster by its
+/// lowest cell index, then its breadth-first cell order, then direction), and loops left untraced
+/// are cut at their lowest cell index: all of that is local to the component and its adjacent
+/// clusters. Spur pruning is sequential per base node, in that same launch order. update()
+/// therefore invalidates every unit that has a cell in the changed boxes, closes the set (a dirty
+/// cluster makes its adjacent line components dirty; a dirty unit's old nodes and edges go), and
+/// re-runs the same extraction on it, with the clean adjacent clusters launching again in their
+/// original order. Nodes and edges come out in another order than build() gives (tests compare
+/// canonically).
 class GvdGraphBuilder {
  public:
   GvdGraphBuilder();
   ~GvdGraphBuilder();
   GvdGraphBuilder(GvdGraphBuilder&&) noexcept;
   GvdGraphBuilder& operator=(GvdGraphBuilder&&) noexcept;
-  /// `recycle`: a graph whose memory may be reused (pass the previous graph to avoid
-  /// allocating, and page-faulting, fresh arrays on every build).
+  /// Full extraction. `recycle`: a graph whose memory may be reused (pass the previous graph to
+  /// avoid allocating, and page-faulting, fresh arrays on every build).
   GvdGraph build(const GvdGraphInput& in, const GvdGraphOptions& options, GvdGraph recycle = {});
+  /// Local re-extraction after the input changed only inside `change` (relative to the input of the
+  /// last build/update). Falls back to build() on a new geometry or options, or when enough dead
+  /// topology has accumulated to be worth compacting. Same graph as build(in), up to the order of
+  /// nodes and edges.
+  GvdGraph update(const GvdGraphInput& in, const GvdGraphOptions& options,
+                  const GvdGraphChange& change, GvdGraph recycle = {});
+  const GvdGraphUpdateStats& lastStats() const { return stats_; }
 
  private:
-  struct Workspace;
-  std::unique_ptr<Workspace> ws_;
-  std::vector<std::int32_t> label_;
-  std::vector<std::uint8_t> border_;
-  int border_w_ = -1, border_h_ = -1;
+  struct State;
+  std::unique_ptr<State> s_;
+  GvdGraphUpdateStats stats_;
 };
 
 }  // namespace gvdx

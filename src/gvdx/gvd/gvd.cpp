@@ -77,7 +77,8 @@ void Gvd::build(const OccupancyGrid& map) {
   candidate_.resize(n);
   gvd_.resize(n);
   gvd_count_ = 0;
-  graph_dirty_ = true;
+  graph_full_ = true;
+  graph_change_ = {};
   timings_ = {};
   if (n == 0) return;
   if (w > kMaxSide || h > kMaxSide)
@@ -214,7 +215,7 @@ void Gvd::thin(const CellBox& write_box) {
     }
   }
   thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
-  graph_dirty_ = true;
+  graph_change_.diagram.unite(write_box);
   if (all) {
     gvd_.swap(thin_buf_);
     gvd_count_ = std::size_t(std::count(gvd_.begin(), gvd_.end(), std::uint8_t(1)));
@@ -260,7 +261,7 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
       const std::uint8_t unk = s == CellState::kUnknown;
       if (unknown_[i] != unk) {
         unknown_[i] = unk;
-        graph_dirty_ = true;  // pruning near unknown space may change
+        graph_change_.unknown.extend({x, y});  // pruning near unknown space may change
       }
       const std::uint8_t obs = s != CellState::kFree;
       if (obstacle_[i] == obs) continue;
@@ -326,6 +327,7 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
     dist_changed.extend({x, hi[std::size_t(x - box.x0)]});
   }
   stats.distance_changed = dist_changed;
+  graph_change_.clearance.unite(dist_changed);
   const auto t1 = Clock::now();
   timings_.distance_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   // 4. Candidates, then thinning, in the boxes they can change.
@@ -343,15 +345,18 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
 }
 
 const GvdGraph& Gvd::graph() const {
-  if (graph_dirty_) {
+  if (graph_full_ || !graph_change_.empty()) {
     const auto t0 = Clock::now();
     GvdGraphInput in;
     in.geometry = geometry_;
     in.gvd = gvd_.data();
     in.sqdist = sqdist_.data();
     in.unknown = unknown_.data();
-    graph_ = graph_builder_.build(in, options_.graph, std::move(graph_));
-    graph_dirty_ = false;
+    graph_ = graph_full_
+                 ? graph_builder_.build(in, options_.graph, std::move(graph_))
+                 : graph_builder_.update(in, options_.graph, graph_change_, std::move(graph_));
+    graph_full_ = false;
+    graph_change_ = {};
     timings_.graph_ms = msSince(t0);
   }
   return graph_;

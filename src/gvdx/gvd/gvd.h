@@ -109,8 +109,13 @@ class Gvd {
   const std::vector<std::uint8_t>& gvdMask() const { return gvd_; }
   const std::vector<std::uint8_t>& candidateMask() const { return candidate_; }
 
-  /// The graph of the current diagram, rebuilt lazily after a build/update changed the diagram.
+  /// The graph of the current diagram, brought up to date lazily: extracted in full after a
+  /// build(), re-extracted only where the diagram, clearances or unknown cells changed after
+  /// update()s (GvdGraphBuilder::update; same graph as a full extraction, up to the order of nodes
+  /// and edges).
   const GvdGraph& graph() const;
+  /// What the last graph() extraction did (full or local, how many diagram cells it re-traced).
+  const GvdGraphUpdateStats& graphStats() const { return graph_builder_.lastStats(); }
   const GvdTimings& timings() const { return timings_; }
 
  private:
@@ -132,7 +137,8 @@ class Gvd {
   std::vector<std::uint8_t> thin_buf_, cand_old_, sep_mask_;
 
   mutable GvdTimings timings_;
-  mutable bool graph_dirty_ = true;
+  mutable bool graph_full_ = true;       // the next graph() extracts the whole graph
+  mutable GvdGraphChange graph_change_;  // else: what changed since the last graph()
   mutable GvdGraph graph_;
   mutable GvdGraphBuilder graph_builder_;
 };
