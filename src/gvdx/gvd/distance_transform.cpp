@@ -32,8 +32,9 @@ void nearestObstacleInColumns(const std::uint8_t* obstacle, int width, int heigh
   }
 }
 
-void RowPass::run(const std::int32_t* nr, int y, int width, std::int32_t* sqdist,
-                  std::int32_t* feature_x, std::int32_t* feature_y) {
+void RowPass::run(const std::int32_t* __restrict nr, int y, int width,
+                  std::int32_t* __restrict sqdist, std::int32_t* __restrict feature_x,
+                  std::int32_t* __restrict feature_y) {
   // Lower envelope of the parabolas f_b(x) = (x - b)^2 + g(b)^2, one per column b that has an
   // obstacle, built left to right without divisions: parabola b (between a and u) leaves the
   // envelope when the region where it is strictly lowest is empty, s(b, u) <= s(a, b) with
@@ -47,21 +48,30 @@ void RowPass::run(const std::int32_t* nr, int y, int width, std::int32_t* sqdist
   }
   std::int32_t* s = s_.data();   // envelope columns
   std::int64_t* F = g2_.data();  // and their F_b = g(b)^2 + b^2, stored alongside
+  // The top two entries live in registers: each test would otherwise wait on the store of the
+  // entry pushed just before it.
   int n = 0;
+  std::int64_t tb = 0, tf = 0, pb = 0, pf = 0;  // top entry, and the one below it when n >= 2
   for (int u = 0; u < width; ++u) {
     const std::int32_t r = nr[u];
     if (r < 0) continue;
     const std::int64_t fu = std::int64_t(y - r) * (y - r) + std::int64_t(u) * u;
-    while (n >= 2) {
-      const std::int64_t a = s[n - 2], b = s[n - 1], fa = F[n - 2], fb = F[n - 1];
-      if ((fu - fb) * (b - a) <= (fb - fa) * (u - b))
-        --n;
-      else
-        break;
+    while (n >= 2 && (fu - tf) * (tb - pb) <= (tf - pf) * (u - tb)) {
+      --n;
+      tb = pb;
+      tf = pf;
+      if (n >= 2) {
+        pb = s[n - 2];
+        pf = F[n - 2];
+      }
     }
     s[n] = u;
     F[n] = fu;
     ++n;
+    pb = tb;
+    pf = tf;
+    tb = u;
+    tf = fu;
   }
   if (n == 0) {
     std::fill(sqdist, sqdist + w, kInfiniteSqDistance);
@@ -69,23 +79,26 @@ void RowPass::run(const std::int32_t* nr, int y, int width, std::int32_t* sqdist
     std::fill(feature_y, feature_y + w, kNoObstacle);
     return;
   }
-  // f_b(x) = F_b - 2 b x + x^2: compare F_b - 2 b x only.
-  int k = 0;
-  std::int64_t b0 = s[0], f0 = F[0];
-  for (int x = 0; x < width; ++x) {
-    while (k + 1 < n) {
-      const std::int64_t b1 = s[k + 1], f1 = F[k + 1];
-      if (f1 - 2 * b1 * x < f0 - 2 * b0 * x) {
-        ++k;
-        b0 = b1;
-        f0 = f1;
-      } else {
-        break;
-      }
+  // f_b(x) = F_b - 2 b x + x^2. Entry k + 1 takes over from entry k at the first x where it is
+  // strictly lower (on a tie the smaller column stays: the canonical feature):
+  // F_1 - 2 b_1 x < F_0 - 2 b_0 x  <=>  x > (F_1 - F_0) / (2 (b_1 - b_0)), b_1 > b_0. The envelope
+  // is then written run by run (one division per entry instead of an unpredictable test per cell).
+  int x = 0;
+  for (int k = 0; k < n; ++k) {
+    int x_end = width;
+    if (k + 1 < n) {
+      const std::int64_t num = F[k + 1] - F[k], den = 2 * std::int64_t(s[k + 1] - s[k]);
+      std::int64_t q = num / den;
+      if (num % den != 0 && num < 0) --q;  // floor
+      x_end = int(std::clamp<std::int64_t>(q + 1, 0, width));
     }
-    sqdist[x] = std::int32_t(f0 - 2 * b0 * x + std::int64_t(x) * x);
-    feature_x[x] = std::int32_t(b0);
-    feature_y[x] = nr[b0];
+    const std::int64_t b = s[k], f = F[k];
+    const std::int32_t by = nr[b];
+    for (; x < x_end; ++x) {
+      sqdist[x] = std::int32_t(f - 2 * b * x + std::int64_t(x) * x);
+      feature_x[x] = std::int32_t(b);
+      feature_y[x] = by;
+    }
   }
 }
 

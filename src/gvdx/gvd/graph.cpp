@@ -68,7 +68,7 @@ constexpr int kEndA = -1, kEndB = -2;
 struct Piece {
   int from = kEndA, to = kEndB;
   double length = 0.0, min_clearance = 0.0;      // cells
-  std::uint32_t cells_begin = 0, cells_end = 0;  // in piece_cells
+  std::uint32_t cells_begin = 0, cells_end = 0;  // in tcells (the edge's cells between samples)
 };
 struct Sample {
   std::int32_t cell = 0;
@@ -109,10 +109,10 @@ struct GvdGraphBuilder::State {
   GvdGraphOptions options;
   bool valid = false;
   std::vector<std::int32_t> label, edge_of;
-  std::vector<std::uint8_t> kind, mark, border;
+  std::vector<std::uint8_t> kind, mark, border;  // kind: valid on diagram cells only
   std::vector<TopoNode> nodes;
   std::vector<TopoEdge> edges;
-  std::vector<std::int32_t> node_cells, tcells, piece_cells;
+  std::vector<std::int32_t> node_cells, tcells;
   std::vector<Sample> samples;
   std::vector<Piece> pieces;
   std::size_t live_nodes = 0, live_edges = 0;
@@ -136,9 +136,13 @@ struct GvdGraphBuilder::State {
   void forNeighbours(std::int32_t idx, F&& f) const {
     const std::uint8_t* gvd = in->gvd;
     if (!border[std::size_t(idx)]) {
-      for (int k = 0; k < 8; ++k) {
-        const std::int32_t j = idx + off[k];
-        if (gvd[j]) f(j, k);
+      // The neighbour mask without branches, then its set bits in direction order (the diagram
+      // is thin: two or three of them, where a test per direction would mispredict).
+      unsigned m = 0;
+      for (int k = 0; k < 8; ++k) m |= unsigned(gvd[idx + off[k]]) << k;
+      for (; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        f(idx + off[k], k);
       }
       return;
     }
@@ -152,6 +156,10 @@ struct GvdGraphBuilder::State {
   }
   unsigned maskOf(std::int32_t idx) const {
     unsigned m = 0;
+    if (!border[std::size_t(idx)]) {  // branch-free: the neighbours are 0/1 bytes
+      for (int k = 0; k < 8; ++k) m |= unsigned(in->gvd[idx + off[k]]) << k;
+      return m;
+    }
     forNeighbours(idx, [&](std::int32_t, int k) { m |= 1u << k; });
     return m;
   }
@@ -185,7 +193,6 @@ struct GvdGraphBuilder::State {
     edges.clear();
     node_cells.clear();
     tcells.clear();
-    piece_cells.clear();
     samples.clear();
     pieces.clear();
     live_nodes = live_edges = 0;
@@ -319,7 +326,7 @@ struct GvdGraphBuilder::State {
   void finishEdge(TopoEdge& e) {
     const std::span<const std::int32_t> ecells = cellsOf(e);
     const std::size_t m = ecells.size();
-    cum.assign(m, 0.0);
+    cum.resize(m);
     std::int32_t prev = nodes[std::size_t(e.a)].rep;
     double acc = 0.0;
     for (std::size_t i = 0; i < m; ++i) {
@@ -338,7 +345,7 @@ struct GvdGraphBuilder::State {
     count = std::min<int>(count, int(m) + 1);
     int from = kEndA;
     double from_len = 0.0;
-    std::uint32_t cb = std::uint32_t(piece_cells.size());
+    std::uint32_t cb = e.begin;  // the current piece's first cell in tcells
     int made = 1;
     // Bottleneck by the clearance key (squared distance when exact: no square roots per cell).
     double minkey = in->clearanceKey(std::size_t(nodes[std::size_t(e.a)].rep));
@@ -348,23 +355,20 @@ struct GvdGraphBuilder::State {
       const double target = e.length * made / count;
       if (made < count && cum[i] >= target) {
         const int sid = int(samples.size() - e.samples_begin);
+        const std::uint32_t at = e.begin + std::uint32_t(i);
         samples.push_back({ecells[i], in->keyToCells(key)});
-        pieces.push_back({from, sid, cum[i] - from_len, in->keyToCells(minkey), cb,
-                          std::uint32_t(piece_cells.size())});
+        pieces.push_back({from, sid, cum[i] - from_len, in->keyToCells(minkey), cb, at});
         from = sid;
         from_len = cum[i];
         minkey = key;
-        cb = std::uint32_t(piece_cells.size());
+        cb = at + 1;
         ++made;
-        continue;
       }
-      piece_cells.push_back(ecells[i]);
     }
     minkey = std::min(minkey, in->clearanceKey(std::size_t(nodes[std::size_t(e.b)].rep)));
-    const bool degenerate = from == kEndA && e.a == e.b && cb == piece_cells.size();
+    const bool degenerate = from == kEndA && e.a == e.b && cb == e.end;
     if (!degenerate)
-      pieces.push_back({from, kEndB, e.length - from_len, in->keyToCells(minkey), cb,
-                        std::uint32_t(piece_cells.size())});
+      pieces.push_back({from, kEndB, e.length - from_len, in->keyToCells(minkey), cb, e.end});
     e.samples_end = std::uint32_t(samples.size());
     e.pieces_end = std::uint32_t(pieces.size());
   }
@@ -575,8 +579,8 @@ struct GvdGraphBuilder::State {
         out.length_m = p.length * res;
         out.min_clearance_m = p.min_clearance * res;
         out.cells_begin = std::uint32_t(graph.edge_cells_.size());
-        graph.edge_cells_.insert(graph.edge_cells_.end(), piece_cells.begin() + p.cells_begin,
-                                 piece_cells.begin() + p.cells_end);
+        graph.edge_cells_.insert(graph.edge_cells_.end(), tcells.begin() + p.cells_begin,
+                                 tcells.begin() + p.cells_end);
         out.cells_end = std::uint32_t(graph.edge_cells_.size());
         graph.edges_.push_back(out);
       }
@@ -684,19 +688,10 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   if (!s.valid || !(s.geometry == in.geometry) || s.label.size() != n) {
     s.reset(in, options);
   } else {
-    // The old graph's cells leave it (cheaper than clearing the whole map).
-    for (const TopoNode& v : s.nodes)
-      if (v.alive)
-        for (std::int32_t c : s.cellsOf(v)) {
-          s.label[std::size_t(c)] = kNone;
-          s.kind[std::size_t(c)] = kNotGvd;
-        }
-    for (const TopoEdge& e : s.edges)
-      if (e.alive)
-        for (std::int32_t c : s.cellsOf(e)) {
-          s.label[std::size_t(c)] = kNone;
-          s.kind[std::size_t(c)] = kNotGvd;
-        }
+    // The old graph's cells leave it (cheaper than clearing the whole map; dead topology's cells
+    // are cleared too, harmlessly). `kind` is read only where the diagram is: never cleared.
+    for (std::int32_t c : s.node_cells) s.label[std::size_t(c)] = kNone;
+    for (std::int32_t c : s.tcells) s.label[std::size_t(c)] = kNone;
     s.options = options;
     s.clearTopology();
   }
@@ -772,7 +767,7 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   for (int y = seeds.y0; y < seeds.y1; ++y)
     for (int x = seeds.x0; x < seeds.x1; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      if (s.label[i] != kNone || s.kind[i] != kNotGvd) s.push(std::int32_t(i));
+      if (s.label[i] != kNone || in.gvd[i]) s.push(std::int32_t(i));
     }
   while (!s.work.empty()) {
     const std::int32_t c = s.work.back();
@@ -782,7 +777,7 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
       s.killNode(l);
     else if (l == kVisited)
       s.killEdge(s.edge_of[std::size_t(c)]);
-    const std::uint8_t k = s.kind[std::size_t(c)];
+    const std::uint8_t k = in.gvd[c] ? s.kind[std::size_t(c)] : std::uint8_t(kNotGvd);
     if (k == kKindLine) {
       // The whole line component.
       s.forNeighbours(c, [&](std::int32_t j, int) {
@@ -797,7 +792,7 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   std::sort(s.dirty.begin(), s.dirty.end());
   for (std::int32_t c : s.dirty) {
     s.mark[std::size_t(c)] = 0;
-    s.label[std::size_t(c)] = labelOfKind(s.kind[std::size_t(c)]);
+    s.label[std::size_t(c)] = in.gvd[c] ? labelOfKind(s.kind[std::size_t(c)]) : kNone;
   }
   const int first_node = int(s.nodes.size());
   const std::size_t first_edge = s.edges.size();

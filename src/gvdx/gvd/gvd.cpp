@@ -205,14 +205,22 @@ void Gvd::thin(const CellBox& write_box) {
   };
   for (int y = buf_box.y0; y < buf_box.y1; ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
-    for (int x = buf_box.x0; x + 1 < buf_box.x1; ++x) {
+    auto test = [&](int x) {
       if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] ||
           obstacle_[o + std::size_t(x) + 1])
-        continue;
+        return;
       if (candAt(x + 2, y) && candAt(x + 1, y + 1) && candAt(x + 1, y - 1))
         thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] =
             1;
+    };
+    int x = buf_box.x0;
+    for (; x + 8 < buf_box.x1; x += 8) {  // candidates are sparse: skip words without any
+      std::uint64_t word;
+      std::memcpy(&word, cand + o + std::size_t(x), 8);
+      if (!word) continue;
+      for (int k = x; k < x + 8; ++k) test(k);
     }
+    for (; x + 1 < buf_box.x1; ++x) test(x);
   }
   thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
   graph_change_.diagram.unite(write_box);

@@ -28,49 +28,64 @@ const DeletableTable kDeletable;
 }  // namespace
 
 std::size_t thinSubfields(std::uint8_t* b, int bw, int bh, int ox, int oy, int passes) {
-  thread_local std::vector<std::int32_t> lists[4];
-  for (auto& l : lists) l.clear();
+  // One list per subfield, interior cells (all 8 neighbours inside the buffer: no bounds test)
+  // apart from the cells on the buffer's edge. The order within a subfield does not matter (its
+  // cells are never 8-adjacent).
+  thread_local std::vector<std::int32_t> inner[4], edge[4];
+  for (auto& l : inner) l.clear();
+  for (auto& l : edge) l.clear();
   for (int by = 0; by < bh; ++by) {
     const std::uint8_t* row = b + std::size_t(by) * std::size_t(bw);
+    const bool edge_row = by == 0 || by + 1 == bh;
+    auto add = [&](int bx) {
+      const int sub = ((ox + bx) & 1) + 2 * ((oy + by) & 1);
+      (edge_row || bx == 0 || bx + 1 == bw ? edge : inner)[sub].push_back(by * bw + bx);
+    };
     int bx = 0;
     for (; bx + 8 <= bw; bx += 8) {  // the candidates are sparse: skip empty words
       std::uint64_t word;
       std::memcpy(&word, row + bx, 8);
       if (!word) continue;
       for (int k = bx; k < bx + 8; ++k)
-        if (row[k]) lists[((ox + k) & 1) + 2 * ((oy + by) & 1)].push_back(by * bw + k);
+        if (row[k]) add(k);
     }
     for (; bx < bw; ++bx)
-      if (row[bx]) lists[((ox + bx) & 1) + 2 * ((oy + by) & 1)].push_back(by * bw + bx);
+      if (row[bx]) add(bx);
   }
-  auto maskOf = [&](std::int32_t bi) {
+  std::int32_t off[8];
+  for (int k = 0; k < 8; ++k) off[k] = kDx[k] + kDy[k] * bw;
+  auto innerMask = [&](std::int32_t bi) {
+    unsigned m = 0;
+    for (int k = 0; k < 8; ++k) m |= unsigned(b[bi + off[k]]) << k;
+    return m;
+  };
+  auto edgeMask = [&](std::int32_t bi) {
     const int bx = bi % bw, by = bi / bw;
     unsigned m = 0;
-    if (bx > 0 && by > 0 && bx + 1 < bw && by + 1 < bh) {
-      for (int k = 0; k < 8; ++k) m |= unsigned(b[bi + kDx[k] + kDy[k] * bw]) << k;
-    } else {
-      for (int k = 0; k < 8; ++k) {
-        const int nx = bx + kDx[k], ny = by + kDy[k];
-        if (nx >= 0 && ny >= 0 && nx < bw && ny < bh) m |= unsigned(b[ny * bw + nx]) << k;
-      }
+    for (int k = 0; k < 8; ++k) {
+      const int nx = bx + kDx[k], ny = by + kDy[k];
+      if (nx >= 0 && ny >= 0 && nx < bw && ny < bh) m |= unsigned(b[ny * bw + nx]) << k;
     }
     return m;
+  };
+  auto sweep = [&](std::vector<std::int32_t>& list, auto&& mask_of) {
+    std::size_t keep = 0, deleted = 0;
+    for (std::int32_t bi : list) {
+      if (kDeletable.deletable[mask_of(bi)]) {
+        b[bi] = 0;
+        ++deleted;
+      } else {
+        list[keep++] = bi;
+      }
+    }
+    list.resize(keep);
+    return deleted;
   };
   std::size_t total = 0;
   for (int pass = 0; pass < passes; ++pass) {
     std::size_t deleted = 0;
-    for (auto& list : lists) {
-      std::size_t keep = 0;
-      for (std::int32_t bi : list) {
-        if (kDeletable.deletable[maskOf(bi)]) {
-          b[bi] = 0;
-          ++deleted;
-        } else {
-          list[keep++] = bi;
-        }
-      }
-      list.resize(keep);
-    }
+    for (int sub = 0; sub < 4; ++sub)
+      deleted += sweep(inner[sub], innerMask) + sweep(edge[sub], edgeMask);
     total += deleted;
     if (deleted == 0) break;  // a pass that deletes nothing: later passes would not either
   }
