@@ -144,35 +144,34 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
     for (; x < xb; ++x)
       if (mask[x]) f(x);
   };
-  // East pairs.
+  // East pairs of row y and north pairs between rows y and y + 1 in one sweep, while row y is in
+  // cache (pair() only sets flags: the order does not matter).
   const int ex0 = std::max(box.x0 - 1, 0), ex1 = std::min(box.x1, w - 1);
-  for (int y = box.y0; y < box.y1; ++y) {
-    const std::size_t o = std::size_t(y) * std::size_t(w);
-    const std::int32_t* rx = fx + o;
-    const std::int32_t* ry = fy + o;
-    for (int x = ex0; x < ex1; ++x) {
-      const std::int32_t dx = rx[x] - rx[x + 1], dy = ry[x] - ry[x + 1];
-      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
-    }
-    scanMask(ex0, ex1,
-             [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
-  }
-  // North pairs.
   const int ny0 = std::max(box.y0 - 1, 0), ny1 = std::min(box.y1, h - 1);
-  for (int y = ny0; y < ny1; ++y) {
+  for (int y = std::min(box.y0, ny0); y < std::max(box.y1, ny1); ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
     const std::int32_t* rx = fx + o;
     const std::int32_t* ry = fy + o;
-    const std::int32_t* ux = fx + o + std::size_t(w);
-    const std::int32_t* uy = fy + o + std::size_t(w);
-    const int x0 = box.x0, x1 = box.x1;
-    for (int x = x0; x < x1; ++x) {
-      const std::int32_t dx = rx[x] - ux[x], dy = ry[x] - uy[x];
-      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+    if (y >= box.y0 && y < box.y1) {
+      for (int x = ex0; x < ex1; ++x) {
+        const std::int32_t dx = rx[x] - rx[x + 1], dy = ry[x] - ry[x + 1];
+        mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+      }
+      scanMask(ex0, ex1,
+               [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
     }
-    scanMask(box.x0, box.x1, [&](int x) {
-      pair(o + std::size_t(x), x, y, o + std::size_t(x) + std::size_t(w), x, y + 1);
-    });
+    if (y >= ny0 && y < ny1) {
+      const std::int32_t* ux = fx + o + std::size_t(w);
+      const std::int32_t* uy = fy + o + std::size_t(w);
+      const int x0 = box.x0, x1 = box.x1;
+      for (int x = x0; x < x1; ++x) {
+        const std::int32_t dx = rx[x] - ux[x], dy = ry[x] - uy[x];
+        mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+      }
+      scanMask(box.x0, box.x1, [&](int x) {
+        pair(o + std::size_t(x), x, y, o + std::size_t(x) + std::size_t(w), x, y + 1);
+      });
+    }
   }
   if (changed) {
     for (int y = box.y0; y < box.y1; ++y) {
