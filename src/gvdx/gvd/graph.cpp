@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <span>
 
@@ -128,6 +129,7 @@ struct GvdGraphBuilder::State {
   std::vector<std::uint32_t> fill;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> short_edges;  // (node pair, key)
   std::vector<std::uint8_t> drop;
+  std::vector<std::pair<std::int32_t, std::int32_t>> lookup_tmp;
 
   int w() const { return geometry.width(); }
   int h() const { return geometry.height(); }
@@ -349,11 +351,11 @@ struct GvdGraphBuilder::State {
     int made = 1;
     // Bottleneck by the clearance key (squared distance when exact: no square roots per cell).
     double minkey = in->clearanceKey(std::size_t(nodes[std::size_t(e.a)].rep));
+    double target = count > 1 ? e.length * made / count : std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < m; ++i) {
       const double key = in->clearanceKey(std::size_t(ecells[i]));
       minkey = std::min(minkey, key);
-      const double target = e.length * made / count;
-      if (made < count && cum[i] >= target) {
+      if (cum[i] >= target) {
         const int sid = int(samples.size() - e.samples_begin);
         const std::uint32_t at = e.begin + std::uint32_t(i);
         samples.push_back({ecells[i], in->keyToCells(key)});
@@ -363,6 +365,7 @@ struct GvdGraphBuilder::State {
         minkey = key;
         cb = at + 1;
         ++made;
+        target = made < count ? e.length * made / count : std::numeric_limits<double>::infinity();
       }
     }
     minkey = std::min(minkey, in->clearanceKey(std::size_t(nodes[std::size_t(e.b)].rep)));
@@ -384,6 +387,7 @@ struct GvdGraphBuilder::State {
     for (int k = first_node; k < int(nodes.size()); ++k) involved.push_back(k);
     node_mark.assign(nodes.size(), 0);
     for (std::int32_t c : cells) {
+      if (first_node == 0) break;  // a full extraction: no clean cluster exists
       if (label[std::size_t(c)] != kLine) continue;
       forNeighbours(c, [&](std::int32_t j, int) {
         const std::int32_t l = label[std::size_t(j)];
@@ -615,11 +619,21 @@ struct GvdGraphBuilder::State {
       graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
       if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
     }
-    graph.node_lookup_.reserve(nn);
+    // Cell lookup, sorted by cell index: least-significant-digit radix sort, 3 x 11 bits (cell
+    // indices are below 2^30; each node has its own cell, so the order is total).
+    auto& lookup = graph.node_lookup_;
+    lookup.resize(nn);
+    lookup_tmp.resize(nn);
     for (std::size_t i = 0; i < nn; ++i)
-      graph.node_lookup_.emplace_back(std::int32_t(geometry.index(graph.nodes_[i].cell)),
-                                      std::int32_t(i));
-    std::sort(graph.node_lookup_.begin(), graph.node_lookup_.end());
+      lookup[i] = {std::int32_t(geometry.index(graph.nodes_[i].cell)), std::int32_t(i)};
+    for (int shift = 0; shift < 33; shift += 11) {
+      std::array<std::uint32_t, 2049> count{};
+      for (const auto& p : lookup) ++count[((std::uint32_t(p.first) >> shift) & 2047u) + 1];
+      for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+      for (const auto& p : lookup)
+        lookup_tmp[count[(std::uint32_t(p.first) >> shift) & 2047u]++] = p;
+      lookup.swap(lookup_tmp);
+    }
   }
 
   // Invalidation closure of update(): cells pushed here are re-extracted.
