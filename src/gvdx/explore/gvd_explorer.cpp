@@ -103,7 +103,7 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
   } else if (!change->box.empty()) {
     gvd_.update(map, change->box);
   }
-  gvd_.graph();  // the lazy graph is rebuilt here, not inside decide()
+  gvd_.graph();  // the lazy graph is brought up to date here, not inside decide()
 }
 
 std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGrid& map,
