@@ -377,7 +377,8 @@ struct GvdGraphBuilder::State {
   }
 
   // Clusters, traces and loop cuts for the dirty cells (sorted by index, labels reset to their
-  // kind); `clean` are the untouched clusters adjacent to dirty line cells, which launch again.
+  // kind). The untouched clusters adjacent to dirty line cells launch again too, from their
+  // original breadth-first positions, so that every launch keeps its key.
   void extract(const std::vector<std::int32_t>& cells) {
     const int first_node = int(nodes.size());
     const std::size_t first_edge = edges.size();
