@@ -77,7 +77,8 @@ void Gvd::build(const OccupancyGrid& map) {
   candidate_.resize(n);
   gvd_.resize(n);
   gvd_count_ = 0;
-  graph_dirty_ = true;
+  graph_full_ = true;
+  graph_change_ = {};
   timings_ = {};
   if (n == 0) return;
   if (w > kMaxSide || h > kMaxSide)
@@ -143,35 +144,34 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
     for (; x < xb; ++x)
       if (mask[x]) f(x);
   };
-  // East pairs.
+  // East pairs of row y and north pairs between rows y and y + 1 in one sweep, while row y is in
+  // cache (pair() only sets flags: the order does not matter).
   const int ex0 = std::max(box.x0 - 1, 0), ex1 = std::min(box.x1, w - 1);
-  for (int y = box.y0; y < box.y1; ++y) {
-    const std::size_t o = std::size_t(y) * std::size_t(w);
-    const std::int32_t* rx = fx + o;
-    const std::int32_t* ry = fy + o;
-    for (int x = ex0; x < ex1; ++x) {
-      const std::int32_t dx = rx[x] - rx[x + 1], dy = ry[x] - ry[x + 1];
-      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
-    }
-    scanMask(ex0, ex1,
-             [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
-  }
-  // North pairs.
   const int ny0 = std::max(box.y0 - 1, 0), ny1 = std::min(box.y1, h - 1);
-  for (int y = ny0; y < ny1; ++y) {
+  for (int y = std::min(box.y0, ny0); y < std::max(box.y1, ny1); ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
     const std::int32_t* rx = fx + o;
     const std::int32_t* ry = fy + o;
-    const std::int32_t* ux = fx + o + std::size_t(w);
-    const std::int32_t* uy = fy + o + std::size_t(w);
-    const int x0 = box.x0, x1 = box.x1;
-    for (int x = x0; x < x1; ++x) {
-      const std::int32_t dx = rx[x] - ux[x], dy = ry[x] - uy[x];
-      mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+    if (y >= box.y0 && y < box.y1) {
+      for (int x = ex0; x < ex1; ++x) {
+        const std::int32_t dx = rx[x] - rx[x + 1], dy = ry[x] - ry[x + 1];
+        mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+      }
+      scanMask(ex0, ex1,
+               [&](int x) { pair(o + std::size_t(x), x, y, o + std::size_t(x) + 1, x + 1, y); });
     }
-    scanMask(box.x0, box.x1, [&](int x) {
-      pair(o + std::size_t(x), x, y, o + std::size_t(x) + std::size_t(w), x, y + 1);
-    });
+    if (y >= ny0 && y < ny1) {
+      const std::int32_t* ux = fx + o + std::size_t(w);
+      const std::int32_t* uy = fy + o + std::size_t(w);
+      const int x0 = box.x0, x1 = box.x1;
+      for (int x = x0; x < x1; ++x) {
+        const std::int32_t dx = rx[x] - ux[x], dy = ry[x] - uy[x];
+        mask[x] = std::uint8_t((std::uint32_t(dx + 1) > 2u) | (std::uint32_t(dy + 1) > 2u));
+      }
+      scanMask(box.x0, box.x1, [&](int x) {
+        pair(o + std::size_t(x), x, y, o + std::size_t(x) + std::size_t(w), x, y + 1);
+      });
+    }
   }
   if (changed) {
     for (int y = box.y0; y < box.y1; ++y) {
@@ -204,17 +204,25 @@ void Gvd::thin(const CellBox& write_box) {
   };
   for (int y = buf_box.y0; y < buf_box.y1; ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
-    for (int x = buf_box.x0; x + 1 < buf_box.x1; ++x) {
+    auto test = [&](int x) {
       if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] ||
           obstacle_[o + std::size_t(x) + 1])
-        continue;
+        return;
       if (candAt(x + 2, y) && candAt(x + 1, y + 1) && candAt(x + 1, y - 1))
         thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] =
             1;
+    };
+    int x = buf_box.x0;
+    for (; x + 8 < buf_box.x1; x += 8) {  // candidates are sparse: skip words without any
+      std::uint64_t word;
+      std::memcpy(&word, cand + o + std::size_t(x), 8);
+      if (!word) continue;
+      for (int k = x; k < x + 8; ++k) test(k);
     }
+    for (; x + 1 < buf_box.x1; ++x) test(x);
   }
   thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
-  graph_dirty_ = true;
+  graph_change_.diagram.unite(write_box);
   if (all) {
     gvd_.swap(thin_buf_);
     gvd_count_ = std::size_t(std::count(gvd_.begin(), gvd_.end(), std::uint8_t(1)));
@@ -260,7 +268,7 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
       const std::uint8_t unk = s == CellState::kUnknown;
       if (unknown_[i] != unk) {
         unknown_[i] = unk;
-        graph_dirty_ = true;  // pruning near unknown space may change
+        graph_change_.unknown.extend({x, y});  // pruning near unknown space may change
       }
       const std::uint8_t obs = s != CellState::kFree;
       if (obstacle_[i] == obs) continue;
@@ -326,6 +334,7 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
     dist_changed.extend({x, hi[std::size_t(x - box.x0)]});
   }
   stats.distance_changed = dist_changed;
+  graph_change_.clearance.unite(dist_changed);
   const auto t1 = Clock::now();
   timings_.distance_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   // 4. Candidates, then thinning, in the boxes they can change.
@@ -343,15 +352,18 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
 }
 
 const GvdGraph& Gvd::graph() const {
-  if (graph_dirty_) {
+  if (graph_full_ || !graph_change_.empty()) {
     const auto t0 = Clock::now();
     GvdGraphInput in;
     in.geometry = geometry_;
     in.gvd = gvd_.data();
     in.sqdist = sqdist_.data();
     in.unknown = unknown_.data();
-    graph_ = graph_builder_.build(in, options_.graph, std::move(graph_));
-    graph_dirty_ = false;
+    graph_ = graph_full_
+                 ? graph_builder_.build(in, options_.graph, std::move(graph_))
+                 : graph_builder_.update(in, options_.graph, graph_change_, std::move(graph_));
+    graph_full_ = false;
+    graph_change_ = {};
     timings_.graph_ms = msSince(t0);
   }
   return graph_;
