@@ -16,36 +16,69 @@ constexpr Cell kNeighbours8[8] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
 // Standing cells are free cells at least the inflation radius from anything not free (unknown
 // cells may hide a wall), reachable from the robot's cell moving as the planner does
 // (gvdx/grid/traversability.h): a goal the explorer finds here is one the planner can reach.
+//
+// Only the box around the known cells (and the robot) can hold standing or passable cells, so
+// the work is bounded to it: the distance transforms run on it grown by one cell, whose ring is
+// all unknown. That gives every cell of the box its exact distances: every occupied cell lies in
+// the box, and any not-free cell beyond the ring is farther from a box cell than the ring cell
+// on the way to it (no farther along either axis, nearer along one).
 void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m) {
   const GridGeometry& g = map.geometry();
   geometry_ = g;
   standing_.assign(g.cellCount(), 0);
   const Cell robot = g.cellOf(robot_m);
   if (!g.contains(robot)) return;
-  std::vector<std::uint8_t> occupied(g.cellCount()), not_free(g.cellCount());
-  for (std::size_t i = 0; i < occupied.size(); ++i) {
-    occupied[i] = map.isOccupied(g.cellAt(i));
-    not_free[i] = !map.isFree(g.cellAt(i));
+  const OccupancyThresholds classes;
+  CellBox known{robot.x, robot.y, robot.x + 1, robot.y + 1};
+  for (int y = 0; y < g.height(); ++y) {
+    const std::int8_t* row = map.data().data() + std::size_t(y) * std::size_t(g.width());
+    int x0 = 0, x1 = g.width();
+    while (x0 < x1 && classes.classify(row[x0]) == CellState::kUnknown) ++x0;
+    while (x1 > x0 && classes.classify(row[x1 - 1]) == CellState::kUnknown) --x1;
+    if (x0 < x1) known.unite({x0, y, x1, y + 1});
   }
-  const auto d2 = squaredDistanceTransform(g, occupied);
-  const auto d2_not_free = squaredDistanceTransform(g, not_free);
+  const CellBox box = known.grown(1).clippedTo(g);
+  // Distances over box; the flood also reads passable, laid out over box with a zero border so
+  // that it needs no bounds checks.
+  const int bw = box.width(), bh = box.height(), pw = bw + 2;
+  const GridGeometry sub(bw, bh, g.resolution());
+  std::vector<std::uint8_t> occupied(sub.cellCount()), not_free(sub.cellCount());
+  for (int y = 0; y < bh; ++y)
+    for (int x = 0; x < bw; ++x) {
+      const CellState state = classes.classify(map.at({box.x0 + x, box.y0 + y}));
+      occupied[sub.index({x, y})] = state == CellState::kOccupied;
+      not_free[sub.index({x, y})] = state != CellState::kFree;
+    }
+  const auto d2 = squaredDistanceTransform(sub, occupied);
+  const auto d2_not_free = squaredDistanceTransform(sub, not_free);
   const Traversability rule(g, footprint.radius_m, footprint.inflation_m, robot);
-  auto passable = [&](Cell c) {
-    return g.contains(c) && (c == robot || map.isFree(c)) && rule.passable(c, d2[g.index(c)]);
-  };
-  std::vector<std::uint8_t> seen(g.cellCount(), 0);
-  std::deque<Cell> queue{robot};
-  seen[g.index(robot)] = 1;
-  while (!queue.empty()) {
-    const Cell c = queue.front();
-    queue.pop_front();
-    const std::size_t i = g.index(c);
-    standing_[i] = map.isFree(c) && !rule.inflated(d2_not_free[i]);
+  std::vector<std::uint8_t> passable(std::size_t(pw) * std::size_t(bh + 2), 0);
+  for (int y = 0; y < bh; ++y)
+    for (int x = 0; x < bw; ++x) {
+      const Cell c{box.x0 + x, box.y0 + y};
+      const std::size_t i = sub.index({x, y});
+      passable[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)] =
+          (c == robot || !not_free[i]) && rule.passable(c, d2[i]);
+    }
+  const long offsets[8] = {1, -1, pw, -pw, pw + 1, -pw + 1, pw - 1, -pw - 1};
+  const long side_x[8] = {0, 0, 0, 0, 1, 1, -1, -1};      // the side cells a diagonal move
+  const long side_y[8] = {0, 0, 0, 0, pw, -pw, pw, -pw};  // squeezes between
+  auto padded = [&](Cell c) { return long(c.y - box.y0 + 1) * pw + long(c.x - box.x0 + 1); };
+  std::vector<std::uint8_t> seen(passable.size(), 0);
+  std::vector<long> queue{padded(robot)};  // breadth-first order is irrelevant: reachability
+  seen[std::size_t(queue[0])] = 1;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const long c = queue[head];
+    const int x = int(c % pw) - 1, y = int(c / pw) - 1;
+    const std::size_t i = sub.index({x, y});
+    standing_[g.index({box.x0 + x, box.y0 + y})] = !not_free[i] && !rule.inflated(d2_not_free[i]);
     for (int k = 0; k < 8; ++k) {
-      const Cell n = c + kNeighbours8[k];
-      if (!passable(n) || seen[g.index(n)]) continue;
-      if (k >= 4 && (!passable({n.x, c.y}) || !passable({c.x, n.y}))) continue;  // no corner cut
-      seen[g.index(n)] = 1;
+      const long n = c + offsets[k];
+      if (!passable[std::size_t(n)] || seen[std::size_t(n)]) continue;
+      if (k >= 4 && (!passable[std::size_t(c + side_x[k])] ||  // no corner cut
+                     !passable[std::size_t(c + side_y[k])]))
+        continue;
+      seen[std::size_t(n)] = 1;
       queue.push_back(n);
     }
   }

@@ -1,0 +1,130 @@
+// StandingMap bounds its work to the box around the known cells; it must give exactly what the
+// plain computation over the whole map gives (the reference below, the original algorithm).
+
+#include "gvdx/frontier/standing.h"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <random>
+
+#include "../sim/test_maps.h"
+#include "gvdx/grid/distance_transform.h"
+#include "gvdx/grid/traversability.h"
+#include "gvdx/sim/laser.h"
+#include "gvdx/sim/mapper.h"
+#include "gvdx/sim/world.h"
+
+namespace gvdx {
+namespace {
+
+// Distance transforms over the whole map, then a breadth-first flood from the robot.
+std::vector<std::uint8_t> referenceStanding(const OccupancyGrid& map, const Footprint& fp,
+                                            Point2 robot_m) {
+  const GridGeometry& g = map.geometry();
+  std::vector<std::uint8_t> standing(g.cellCount(), 0);
+  const Cell robot = g.cellOf(robot_m);
+  if (!g.contains(robot)) return standing;
+  std::vector<std::uint8_t> occupied(g.cellCount()), not_free(g.cellCount());
+  for (std::size_t i = 0; i < occupied.size(); ++i) {
+    occupied[i] = map.isOccupied(g.cellAt(i));
+    not_free[i] = !map.isFree(g.cellAt(i));
+  }
+  const auto d2 = squaredDistanceTransform(g, occupied);
+  const auto d2_not_free = squaredDistanceTransform(g, not_free);
+  const Traversability rule(g, fp.radius_m, fp.inflation_m, robot);
+  auto passable = [&](Cell c) {
+    return g.contains(c) && (c == robot || map.isFree(c)) && rule.passable(c, d2[g.index(c)]);
+  };
+  const Cell moves[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+  std::vector<std::uint8_t> seen(g.cellCount(), 0);
+  std::deque<Cell> queue{robot};
+  seen[g.index(robot)] = 1;
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    standing[g.index(c)] = map.isFree(c) && !rule.inflated(d2_not_free[g.index(c)]);
+    for (int k = 0; k < 8; ++k) {
+      const Cell n = c + moves[k];
+      if (!passable(n) || seen[g.index(n)]) continue;
+      if (k >= 4 && (!passable({n.x, c.y}) || !passable({c.x, n.y}))) continue;
+      seen[g.index(n)] = 1;
+      queue.push_back(n);
+    }
+  }
+  return standing;
+}
+
+// Compares cell by cell; returns how many cells stand, so callers can check the case was live.
+std::size_t expectSameAsReference(const OccupancyGrid& map, const Footprint& fp, Point2 robot_m,
+                                  const std::string& what) {
+  StandingMap bounded;
+  bounded.compute(map, fp, robot_m);
+  const auto expect = referenceStanding(map, fp, robot_m);
+  std::size_t differ = 0, standing = 0;
+  for (std::size_t i = 0; i < expect.size(); ++i) {
+    differ += bounded.standing(i) != bool(expect[i]);
+    standing += expect[i];
+  }
+  EXPECT_EQ(differ, 0u) << what;
+  return standing;
+}
+
+// Random edits: rectangles of random cell values (unknown, free, occupied, and the uncertain
+// values in between), anywhere including the map edges.
+TEST(StandingMap, BoundedComputationEqualsTheWholeMapAfterRandomEdits) {
+  std::mt19937_64 rng(11);
+  const Footprint fp{0.18, 0.25};
+  const std::int8_t values[] = {kUnknown, kUnknown, kFree, kFree, kFree, kOccupied, 10, 30, 70};
+  std::size_t live = 0;
+  for (int run = 0; run < 6; ++run) {
+    const int w = 40 + int(rng() % 60), h = 30 + int(rng() % 60);
+    OccupancyGrid map(GridGeometry(w, h, 0.05), kUnknown);
+    for (int edit = 0; edit < 60; ++edit) {
+      const int x0 = int(rng() % unsigned(w)), y0 = int(rng() % unsigned(h));
+      const int x1 = std::min(w, x0 + 1 + int(rng() % 25)),
+                y1 = std::min(h, y0 + 1 + int(rng() % 25));
+      const std::int8_t v = values[rng() % std::size(values)];
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) map.at({x, y}) = v;
+      // Mostly on a free cell (a few tries), else wherever the last try fell.
+      Cell robot;
+      for (int tries = 0; tries < 20; ++tries) {
+        robot = {int(rng() % unsigned(w)), int(rng() % unsigned(h))};
+        if (map.isFree(robot)) break;
+      }
+      const Point2 robot_m = map.geometry().centerOf(robot);
+      live +=
+          expectSameAsReference(map, fp, robot_m,
+                                "run " + std::to_string(run) + " edit " + std::to_string(edit)) > 0;
+    }
+  }
+  EXPECT_GT(live, 100u);  // most cases had standing cells to compare
+}
+
+// Maps as exploration builds them: the simulator's laser and mapper, scan by scan, on rooms
+// with doors, the robot where it scanned from.
+TEST(StandingMap, BoundedComputationEqualsTheWholeMapAsAMapIsBuilt) {
+  const OccupancyGrid truth = testing::roomsWithDoors();
+  const World world(truth);
+  const Laser laser(LaserOptions{});
+  LogOddsMapper mapper(truth.geometry(), MapperOptions{});
+  std::mt19937_64 rng(5);
+  const GridGeometry& g = truth.geometry();
+  LaserScan scan;
+  std::size_t live = 0;
+  for (int k = 0; k < 80; ++k) {
+    Cell c;
+    do c = {int(rng() % unsigned(g.width())), int(rng() % unsigned(g.height()))};
+    while (world.blocked(c));
+    const Point2 p = g.centerOf(c);
+    const Pose2 pose{p.x, p.y, double(rng() % 628) / 100.0};
+    laser.scan(world, pose, rng, scan);
+    mapper.integrate(pose, scan);
+    live += expectSameAsReference(mapper.map(), Footprint{}, p, "scan " + std::to_string(k)) > 0;
+  }
+  EXPECT_GT(live, 40u);
+}
+
+}  // namespace
+}  // namespace gvdx
