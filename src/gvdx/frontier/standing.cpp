@@ -42,17 +42,23 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   // that it needs no bounds checks.
   const int bw = box.width(), bh = box.height(), pw = bw + 2;
   const GridGeometry sub(bw, bh, g.resolution());
-  std::vector<std::uint8_t> occupied(sub.cellCount()), not_free(sub.cellCount());
+  std::vector<std::uint8_t>& occupied = occupied_;
+  std::vector<std::uint8_t>& not_free = not_free_;
+  occupied.resize(sub.cellCount());
+  not_free.resize(sub.cellCount());
   for (int y = 0; y < bh; ++y)
     for (int x = 0; x < bw; ++x) {
       const CellState state = classes.classify(map.at({box.x0 + x, box.y0 + y}));
       occupied[sub.index({x, y})] = state == CellState::kOccupied;
       not_free[sub.index({x, y})] = state != CellState::kFree;
     }
-  const auto d2 = squaredDistanceTransform(sub, occupied);
-  const auto d2_not_free = squaredDistanceTransform(sub, not_free);
+  squaredDistanceTransform(sub, occupied, d2_);
+  squaredDistanceTransform(sub, not_free, d2_not_free_);
+  const std::vector<float>& d2 = d2_;
+  const std::vector<float>& d2_not_free = d2_not_free_;
   const Traversability rule(g, footprint.radius_m, footprint.inflation_m, robot);
-  std::vector<std::uint8_t> passable(std::size_t(pw) * std::size_t(bh + 2), 0);
+  std::vector<std::uint8_t>& passable = passable_;
+  passable.assign(std::size_t(pw) * std::size_t(bh + 2), 0);
   for (int y = 0; y < bh; ++y)
     for (int x = 0; x < bw; ++x) {
       const Cell c{box.x0 + x, box.y0 + y};
@@ -64,8 +70,10 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   const long side_x[8] = {0, 0, 0, 0, 1, 1, -1, -1};      // the side cells a diagonal move
   const long side_y[8] = {0, 0, 0, 0, pw, -pw, pw, -pw};  // squeezes between
   auto padded = [&](Cell c) { return long(c.y - box.y0 + 1) * pw + long(c.x - box.x0 + 1); };
-  std::vector<std::uint8_t> seen(passable.size(), 0);
-  std::vector<long> queue{padded(robot)};  // breadth-first order is irrelevant: reachability
+  std::vector<std::uint8_t>& seen = seen_;
+  seen.assign(passable.size(), 0);
+  std::vector<long>& queue = queue_;  // breadth-first order is irrelevant: reachability
+  queue.assign(1, padded(robot));
   seen[std::size_t(queue[0])] = 1;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const long c = queue[head];

@@ -49,9 +49,16 @@ void transform1d(const float* f, float* d, int n, std::vector<int>& v, std::vect
 
 std::vector<float> squaredDistanceTransform(const GridGeometry& g,
                                             const std::vector<std::uint8_t>& sources) {
+  std::vector<float> out;
+  squaredDistanceTransform(g, sources, out);
+  return out;
+}
+
+void squaredDistanceTransform(const GridGeometry& g, const std::vector<std::uint8_t>& sources,
+                              std::vector<float>& out) {
   const int w = g.width(), h = g.height();
-  std::vector<float> out(g.cellCount(), kInf);
-  if (w == 0 || h == 0) return out;
+  out.assign(g.cellCount(), kInf);
+  if (w == 0 || h == 0) return;
   const int n = std::max(w, h);
   std::vector<int> v(n + 1);
   std::vector<double> z(n + 2);
@@ -68,7 +75,6 @@ std::vector<float> squaredDistanceTransform(const GridGeometry& g,
     transform1d(row, d.data(), w, v, z);
     std::copy(d.begin(), d.begin() + w, row);
   }
-  return out;
 }
 
 }  // namespace gvdx

@@ -13,5 +13,9 @@ namespace gvdx {
 /// with no source at all every value is +infinity.
 std::vector<float> squaredDistanceTransform(const GridGeometry& g,
                                             const std::vector<std::uint8_t>& sources);
+/// The same into out, reusing its memory: callers that transform every decision avoid
+/// reallocating (and page-faulting in) a fresh map-sized buffer each time.
+void squaredDistanceTransform(const GridGeometry& g, const std::vector<std::uint8_t>& sources,
+                              std::vector<float>& out);
 
 }  // namespace gvdx
