@@ -74,7 +74,7 @@ void LogOddsMapper::touch(std::size_t i) {
   cells_[i].stamp = scan_id_;
   cells_[i].hits = 0;
   cells_[i].misses = 0;
-  touched_.push_back(i);
+  touched_[touched_count_++] = i;
 }
 
 // Counts a miss in every cell the ray pierces before `length` (cells). The walk is clipped to the
@@ -94,20 +94,29 @@ void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   const long steps = cellsCrossed(origin, origin + t_exit * dir);
   // The walk takes exactly the steps between the start and end cells, which both lie in the map;
   // the index test keeps memory safe even if rounding ever disagreed with that count.
+  // Members copied into locals: the cell writes (16-bit) could alias them, which made the
+  // compiler reload them every cell.
   const auto cell_count = std::size_t(g.cellCount());
+  const std::uint16_t id = scan_id_;
+  const int lo = lo_;
+  std::size_t* touched = touched_.data();
+  std::size_t count = touched_count_;
   for (long k = 0;; ++k) {
     const auto i = std::size_t(index);
     if (i >= cell_count) break;
     CellState& cell = cells_[i];
-    if (cell.stamp == scan_id_) {
+    if (cell.stamp == id) {
       cell.misses += cell.misses < 255;
-    } else if (cell.logodds != lo_) {  // saturated free and not hit: a miss changes nothing
-      touch(i);
+    } else if (cell.logodds != lo) {  // saturated free and not hit: a miss changes nothing
+      cell.stamp = id;                // as touch()
+      cell.hits = 0;
       cell.misses = 1;
+      touched[count++] = i;
     }
     if (k == steps) break;
     walk.advance(index);
   }
+  touched_count_ = count;
 }
 
 const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
@@ -115,7 +124,7 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   update_.changed.clear();
   update_.previous.clear();
   update_.newly_occupied.clear();
-  touched_.clear();
+  touched_count_ = 0;
   if (++scan_id_ == 0) {  // wrapped: forget old stamps
     for (CellState& c : cells_) c.stamp = 0;
     scan_id_ = 1;
@@ -124,6 +133,12 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   const Point2 origin = g.toGrid(pose.position());
   const double range_max = scan.range_max / g.resolution();
   const std::vector<Point2>& dirs = directions_.compute(scan, pose.yaw);
+  // Room for every cell this scan can touch, so that the walks append without a capacity test:
+  // each cell once at most, and each beam its hit and the cells its walk crosses (at most
+  // 2 range + 2) plus the first.
+  const double per_beam = 2.0 * std::ceil(range_max) + 4.0;
+  touched_.resize(
+      std::size_t(std::min(double(g.cellCount()), double(scan.ranges.size()) * per_beam)));
   // Hits first, then misses that skip cells already updated by this scan.
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double r = scan.ranges[b] / g.resolution();
@@ -145,7 +160,10 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   // beams stays a wall. (Voting hits against misses kept free cells beside walls free under
   // range noise but let noisy beams open gaps in thin walls that the robot then drove into:
   // the soak test counted collisions, so walls win.)
-  for (std::size_t i : touched_) update(i, cells_[i].hits > 0 ? hit_ : miss_);
+  for (std::size_t k = 0; k < touched_count_; ++k) {
+    const std::size_t i = touched_[k];
+    update(i, cells_[i].hits > 0 ? hit_ : miss_);
+  }
   return update_;
 }
 

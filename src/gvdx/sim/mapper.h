@@ -63,7 +63,8 @@ class LogOddsMapper {
   void touch(std::size_t index);
 
   std::vector<CellState> cells_;
-  std::vector<std::size_t> touched_;  // cells the current scan updates
+  std::vector<std::size_t> touched_;  // cells the current scan updates: the first touched_count_
+  std::size_t touched_count_ = 0;
   std::uint16_t scan_id_ = 0;
   int hit_, miss_, lo_, hi_, occ_thresh_, free_thresh_;
   std::vector<std::int64_t> entropy_table_;  // millibits by log-odds - lo_
