@@ -103,12 +103,21 @@ TEST(HeuristicFrontiers, LocalVersionSeesOnlyTheWindow) {
 
 // --- The strategies (paper, Fig. 5) ----------------------------------------------------------
 
+// The paper's Fig. 5 read literally: V_current holds only the frontiers first extracted since the
+// previous decision, and no pocket step.
+GvdExplorerOptions papersFig5Options() {
+  GvdExplorerOptions o = sceneOptions();
+  o.realtime_frontiers = "new";
+  o.pocket_window_m = 0.0;
+  return o;
+}
+
 TEST(GvdExplorer, StrategiesRunInThePapersOrderAndEndFinished) {
   Corridor c;
   c.open(kP1, true);   // f_p1: near, in the window
   c.open(kP2, false);  // f_p2: in the window, farther
   c.open(kP3, true);   // f_p3: outside the window: global
-  GvdExplorer e(footprint(), sceneOptions(), 1);
+  GvdExplorer e(footprint(), papersFig5Options(), 1);
   const Point2 start{2.0, 3.5};
 
   // (a) f_p1 and f_p2 are real-time local frontiers, f_p3 global: the nearest real-time one wins.
@@ -149,6 +158,51 @@ TEST(GvdExplorer, StrategiesRunInThePapersOrderAndEndFinished) {
   c.close(kP3, true);
   d = decideAt(e, c.map, {(kP3 + 5) * 0.1, 3.5}, 5.0, DecisionReason::kGoalReached, d.goal);
   EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+}
+
+TEST(GvdExplorer, WindowModeTakesTheNearestFrontierOfTheCurrentExtraction) {
+  // realtime_frontiers = window (the default): every frontier of the current local extraction
+  // is real-time, so an older one nearby wins over a new one farther away.
+  Corridor c;
+  c.open(kP1, true);
+  GvdExplorer e(footprint(), sceneOptions(), 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.strategy, "realtime_local");
+  // Asked again at x = 5 m (1.7 m past it), a new opening has appeared at x = 8.5 m (3.5 m on).
+  c.open(80, false);
+  d = decideAt(e, c.map, {5.0, 3.5}, 2.0, DecisionReason::kRequested, d.goal);
+  ASSERT_EQ(d.strategy, "realtime_local");
+  EXPECT_EQ(e.lastSets().current.size(), 2u);
+  EXPECT_NEAR(d.goal.x, (kP1 + 5) * 0.1, 1.0);
+  // Read literally ("new"), the new opening wins although it is no nearer.
+  GvdExplorer literal(footprint(), papersFig5Options(), 1);
+  c.close(80, false);
+  d = decideAt(literal, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  c.open(80, false);
+  d = decideAt(literal, c.map, {5.0, 3.5}, 2.0, DecisionReason::kRequested, d.goal);
+  EXPECT_EQ(d.strategy, "realtime_local");
+  EXPECT_NEAR(d.goal.x, 8.5, 1.0);
+}
+
+TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
+  // A 0.6 m gap holds 6 unknown boundary cells: no GVD frontier with delta 8, but a classic
+  // frontier (>= 0.5 m). The only GVD frontier is 12 m away (global).
+  Corridor c;
+  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  c.open(kP3, true);
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "pocket");
+  EXPECT_NEAR(d.goal.x, 3.3, 0.6);
+  // Without the pocket step the robot leaves for the far frontier first.
+  o.pocket_window_m = 0.0;
+  GvdExplorer no_pockets(footprint(), o, 1);
+  d = decideAt(no_pockets, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  EXPECT_EQ(d.strategy, "global");
+  EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.5);
 }
 
 TEST(GvdExplorer, NewRealTimeFrontierPreemptsAGlobalGoal) {

@@ -56,6 +56,18 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
   RunSpec spec{request.method, request.start.value_or(map.default_start), request.seed,
                request.deterministic};
   Simulation sim(map.grid, config, spec);
+  // Every decision with its context: why it was asked, where the robot stood, what it chose.
+  std::string decisions = "time_s,reason,robot_x,robot_y,kind,goal_x,goal_y,strategy\n";
+  if (!request.out_dir.empty())
+    sim.setDecisionObserver([&decisions](const DecisionContext& ctx, const Decision& d) {
+      static constexpr const char* kReasons[] = {"start", "reached", "failed", "requested"};
+      static constexpr const char* kKinds[] = {"goal", "finished", "keep"};
+      char line[192];
+      std::snprintf(line, sizeof line, "%.2f,%s,%.3f,%.3f,%s,%.3f,%.3f,%.*s\n", ctx.time_s,
+                    kReasons[int(ctx.reason)], ctx.robot.x, ctx.robot.y, kKinds[int(d.kind)],
+                    d.goal.x, d.goal.y, int(d.strategy.size()), d.strategy.data());
+      decisions += line;
+    });
   ExplorationOutcome out;
   out.result = sim.run(progress);
   RunIdentity id{request.gvdx_version, map.map_file, map.env, spec, configToJson(config)};
@@ -68,6 +80,7 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
     const std::string dir = request.out_dir + "/";
     writeTextFile(dir + "curves.csv", curvesCsv(out.result));
     writeTextFile(dir + "trajectory.csv", trajectoryCsv(out.result));
+    writeTextFile(dir + "decisions.csv", decisions);
     writeRunPicture(dir + "trajectory.png", sim.mapper().map(), out.result,
                     sim.explorer().picture());
     // Last and atomic: a result.json on disk means the whole run's outputs are there.

@@ -14,6 +14,7 @@ namespace {
 constexpr std::string_view kRealtime = "realtime_local";
 constexpr std::string_view kLocal = "local";
 constexpr std::string_view kGlobal = "global";
+constexpr std::string_view kPocket = "pocket";
 constexpr std::string_view kFallback = "fallback";
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -57,6 +58,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "global frontiers within this of a seed form a cluster [m]", kNonNegative);
   v.field("max_clusters", max_clusters,
           "at most this many clusters (largest gain first) in the TSP", {1, 1000});
+  v.field("realtime_frontiers", realtime_frontiers,
+          "V_current: the whole current local extraction (window) or only the frontiers first "
+          "extracted since the previous decision (new)",
+          {"window", "new"});
   v.field("preempt", preempt, "new real-time local frontiers preempt local and global goals");
   v.field("observe_period_s", observe_period_s,
           "local extraction after scans at most this often (simulated time) [s]", kNonNegative);
@@ -76,6 +81,14 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "failures at one place before it is given up for good", {1, 1000});
   v.field("fallback_to_wavefront", fallback_to_wavefront,
           "when the GVD shows no frontier, use reachable classic frontiers before finishing");
+  v.field("pocket_window_m", pocket_window_m,
+          "with no real-time local frontier, visit the classic frontiers in this square around "
+          "the robot before the local and global strategies (0: off) [m]",
+          kNonNegative);
+  v.field("fallback_order", fallback_order,
+          "order of the fallback's classic frontiers: an ant-colony open tour from the robot "
+          "(tsp) or the nearest first (nearest)",
+          {"tsp", "nearest"});
   v.field("path_cost", path_cost, "ablation: frontier path cost", {"gvd", "euclidean"});
   v.field("global_order", global_order, "ablation: order of global clusters", {"tsp", "greedy"});
   v.field("local_strategies", local_strategies, "ablation: false runs the global strategy only");
@@ -107,12 +120,32 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
 }
 
 std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGrid& map,
-                                                               Point2 robot) {
+                                                               Point2 robot, double window_m) {
   std::vector<HeuristicFrontier> out;
-  const double res = map.geometry().resolution();
-  for (const Frontier& f : detector_.detect(map, robot)) {
+  const GridGeometry& g = map.geometry();
+  const double res = g.resolution();
+  // The window: a copy of the map's cells there (same resolution, origin moved), so the
+  // wavefront costs the window's area, not the map's. Cells beyond its edge do not exist for
+  // the detector, so the edge makes no frontier; reachability is judged inside the window.
+  CellBox box = CellBox::of(g);
+  OccupancyGrid crop;
+  const OccupancyGrid* searched = &map;
+  if (window_m > 0.0) {
+    const Cell c = g.cellOf(robot);
+    const int half = std::max(1, int(std::lround(0.5 * window_m / res)));
+    box = CellBox{c.x - half, c.y - half, c.x + half + 1, c.y + half + 1}.clippedTo(g);
+    if (box.empty()) return out;
+    crop = OccupancyGrid(GridGeometry(box.width(), box.height(), res,
+                                      g.origin() + res * Point2{double(box.x0), double(box.y0)}));
+    for (int y = box.y0; y < box.y1; ++y)
+      for (int x = box.x0; x < box.x1; ++x) crop.at({x - box.x0, y - box.y0}) = map.at({x, y});
+    searched = &crop;
+  }
+  const Cell shift{box.x0, box.y0};
+  for (Frontier& f : detector_.detect(*searched, robot)) {
+    for (Cell& c : f.cells) c = c + shift;
     HeuristicFrontier h;
-    h.cell = f.goal;
+    h.cell = f.goal + shift;
     h.position = f.goal_m;
     h.look_at = f.centroid_m;
     h.unknown = int(f.cells.size());
@@ -443,7 +476,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
                 it.record};
     const bool is_new =
         it.record >= 0 && records_[std::size_t(it.record)].first_seen > last_decision_s_;
-    if (it.in_window && is_new) {
+    if (it.in_window && (is_new || options_.realtime_frontiers == "window")) {
       sets_.current.push_back(c);  // just extracted: > delta unknown cells, no pruning
       continue;
     }
@@ -472,6 +505,22 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     tour_.clear();
     return goTo(sets_.current[best(sets_.current, options_.lambda_realtime_m)], kRealtime);
   }
+  // Pockets in the window the GVD does not show (see the options): before leaving the area.
+  if (options_.pocket_window_m > 0.0 && options_.frontiers == "gvd") {
+    ScopedStage pockets(profiler, "pockets");
+    const Candidate* nearest = nullptr;
+    std::vector<Candidate> open;
+    for (const HeuristicFrontier& f : wavefrontFrontiers(map, robot, options_.pocket_window_m))
+      if (!blacklist_.contains(map, f.position))
+        open.push_back({f, distance(robot, f.position), 0.0, -1});
+    for (const Candidate& c : open)
+      if (!nearest || c.cost_m < nearest->cost_m) nearest = &c;
+    if (nearest) {
+      tour_.clear();
+      sets_.local.push_back(*nearest);
+      return goTo(sets_.local.back(), kPocket);
+    }
+  }
   if (!sets_.local.empty()) {
     tour_.clear();
     return goTo(sets_.local[best(sets_.local, options_.lambda_local_m)], kLocal);
@@ -490,19 +539,20 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
       // wavefront's own reachability; the GVD often has no edge beside such a frontier).
       const std::vector<float> free_dist = freeSpaceDistances(robot);
       const GridGeometry& g = gvd_.geometry();
-      std::size_t b = 0;
-      double bc = kInf;
-      for (std::size_t i = 0; i < open.size(); ++i) {
-        const Cell c = g.cellOf(open[i].position);
-        double d = g.contains(c) ? double(free_dist[g.index(c)]) * g.resolution() : kInf;
-        if (!std::isfinite(d)) d = 1e6 + distance(robot, open[i].position);
-        if (d < bc) {
-          bc = d;
-          b = i;
-        }
+      const double res = g.resolution();
+      for (const HeuristicFrontier& f : open) {
+        const Cell c = g.cellOf(f.position);
+        double d = g.contains(c) ? double(free_dist[g.index(c)]) * res : kInf;
+        if (!std::isfinite(d)) d = 1e6 + distance(robot, f.position);
+        sets_.global.push_back({f, d, double(f.cells.size()) * res * res, -1});
       }
-      sets_.global.push_back({open[b], bc, 0.0, -1});
-      return goTo(sets_.global.back(), kFallback);
+      // The pockets left at the end lie scattered over the map: ordered as the global
+      // strategy orders clusters (an open-path tour from the robot), or the nearest first.
+      if (options_.fallback_order == "tsp") return globalStrategy(sets_.global, robot, kFallback);
+      std::size_t b = 0;
+      for (std::size_t i = 1; i < sets_.global.size(); ++i)
+        if (sets_.global[i].cost_m < sets_.global[b].cost_m) b = i;
+      return goTo(sets_.global[b], kFallback);
     }
   }
   return Decision::finished();

@@ -75,8 +75,12 @@ struct GvdExplorerOptions {
   double match_radius_m = 1.0;     ///< a local frontier within this of a record is that record
   double cluster_radius_m = 3.0;   ///< global frontiers within this of a seed form one cluster
   int max_clusters = 40;           ///< the TSP sees at most this many clusters (by gain)
-  bool preempt = true;             ///< new real-time local frontiers preempt local/global goals
-  double observe_period_s = 0.3;   ///< local extraction in observe() at most this often
+  /// V_current, the real-time local frontiers: "window" = the whole current local extraction
+  /// (every frontier in the M x M window at this timestamp), "new" = only those first extracted
+  /// since the previous decision. See docs/method.md.
+  std::string realtime_frontiers = "window";
+  bool preempt = true;            ///< new real-time local frontiers preempt local/global goals
+  double observe_period_s = 0.3;  ///< local extraction in observe() at most this often
   bool replan_on_target_explored = true;  ///< re-decide when the goal's frontier was observed
   /// The goal's frontier counts as observed when its disc grown by this margin holds no more than
   /// delta unknown cells bordering free space (wider than the extraction margin, so a boundary
@@ -90,6 +94,14 @@ struct GvdExplorerOptions {
                                       ///< nodes shift by about a node spacing as the map grows)
   int blacklist_strikes = 3;          ///< failures at one place before it is given up for good
   bool fallback_to_wavefront = true;  ///< classic frontiers when the GVD shows none (see header)
+  /// Pockets: when V_current is empty, the classic frontiers (wavefront.min_size_m and up) in
+  /// a pocket_window_m square around the robot, which the GVD does not show, are visited (the
+  /// nearest first) before the robot leaves for a reserved or global frontier; 0: off (then they
+  /// wait for the fallback, at the end of the run).
+  double pocket_window_m = 4.0;
+  /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
+  /// nearest by free-space step count).
+  std::string fallback_order = "tsp";
   // Ablations.
   std::string path_cost = "gvd";     ///< gvd | euclidean
   std::string global_order = "tsp";  ///< tsp | greedy
@@ -147,7 +159,10 @@ class GvdExplorer : public Explorer {
   void syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler);
   std::vector<HeuristicFrontier> extractLocal(const OccupancyGrid& map, Point2 robot);
   std::vector<HeuristicFrontier> extractGlobal(const OccupancyGrid& map, Point2 robot);
-  std::vector<HeuristicFrontier> wavefrontFrontiers(const OccupancyGrid& map, Point2 robot);
+  /// Classic frontiers reachable from robot, over the whole map or (window_m > 0) over the
+  /// window_m x window_m square around it only.
+  std::vector<HeuristicFrontier> wavefrontFrontiers(const OccupancyGrid& map, Point2 robot,
+                                                    double window_m = 0.0);
   /// Matches local frontiers to records; returns how many records it created.
   int stampLocal(const std::vector<HeuristicFrontier>& local, double time_s);
   std::vector<double> pathCosts(Point2 robot, const std::vector<HeuristicFrontier>& fs) const;
