@@ -3,9 +3,13 @@
 // incrementally updated GVD (Algorithm 1, see heuristic_frontiers.h) and the multi-strategy
 // frontier assignment:
 //
-//  1. real-time local: the local frontiers extracted (in the M x M window around the robot) since
-//     the last decision, V_current; cost C = G - t I with lambda large, i.e. the GVD path
-//     distance G alone; nearest wins.
+//  1. real-time local: V_current, the local frontiers of the current extraction (in the M x M
+//     window around the robot; realtime_frontiers = new: only those extracted since the last
+//     decision); cost C = G - t I with lambda large, i.e. the GVD path distance G alone; nearest
+//     wins.
+//     Pockets (not in the paper): with V_current empty, the classic frontiers the GVD does not
+//     show in the pocket_window_m square around the robot, nearest first, before the robot
+//     leaves the area (otherwise they are left for the fallback at the end of the run).
 //  2. local: the reserved local frontiers V_local (extracted at earlier timestamps and still
 //     frontiers); frontiers without information gain are dropped first; lambda = 0, so
 //     C = G - gamma I for every frontier.
@@ -62,7 +66,7 @@
 namespace gvdx {
 
 struct GvdExplorerOptions {
-  int delta = 8;                   ///< Algorithm 1: a frontier node needs > delta unknown cells
+  int delta = 5;                   ///< Algorithm 1: a frontier node needs > delta unknown cells
   double disc_margin_cells = 2.0;  ///< disc boundary: unknown cells within r_i + this count
   double window_m = 8.0;           ///< M: side of the local window centred on the robot
   double info_radius_m = 1.0;      ///< I(x): unknown cells within this radius of the frontier's
@@ -98,10 +102,10 @@ struct GvdExplorerOptions {
   /// a pocket_window_m square around the robot, which the GVD does not show, are visited (the
   /// nearest first) before the robot leaves for a reserved or global frontier; 0: off (then they
   /// wait for the fallback, at the end of the run).
-  double pocket_window_m = 4.0;
+  double pocket_window_m = 8.0;
   /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
   /// nearest by free-space step count).
-  std::string fallback_order = "tsp";
+  std::string fallback_order = "nearest";
   // Ablations.
   std::string path_cost = "gvd";     ///< gvd | euclidean
   std::string global_order = "tsp";  ///< tsp | greedy
