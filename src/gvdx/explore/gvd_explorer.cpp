@@ -534,11 +534,6 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     std::vector<HeuristicFrontier> open;
     for (const HeuristicFrontier& f : classic)
       if (!blacklist_.contains(map, f.position)) open.push_back(f);
-    // None left but blacklisted ones: retry those not given up for good (as Nearest does), so
-    // one failure at the last frontier, with nothing near it changing, does not end the run.
-    if (open.empty())
-      for (const HeuristicFrontier& f : classic)
-        if (!blacklist_.permanentlyContains(f.position)) open.push_back(f);
     if (!open.empty()) {
       // Ranked by the 8-connected path length through known free space from the robot (the
       // wavefront's own reachability; the GVD often has no edge beside such a frontier).

@@ -66,7 +66,7 @@
 namespace gvdx {
 
 struct GvdExplorerOptions {
-  int delta = 5;                   ///< Algorithm 1: a frontier node needs > delta unknown cells
+  int delta = 8;                   ///< Algorithm 1: a frontier node needs > delta unknown cells
   double disc_margin_cells = 2.0;  ///< disc boundary: unknown cells within r_i + this count
   double window_m = 8.0;           ///< M: side of the local window centred on the robot
   double info_radius_m = 1.0;      ///< I(x): unknown cells within this radius of the frontier's
