@@ -12,3 +12,8 @@ cd "$(dirname "$0")/.."
                            cmake --build build -j"$(nproc)" --target gvdx; }
 rm -rf docs/results
 build/bin/gvdx bench --out build/results-bench --results-md docs/results.md "$@"
+# The discussion of where gvdx differs from the paper is written by hand against a given run
+# (docs/results-discussion.md names the revision it discusses); the page links to it.
+if [ -f docs/results-discussion.md ]; then
+  printf '\n## Discussion\n\nWhere and why these numbers differ from the paper'"'"'s, written by hand for the run above: [results-discussion.md](results-discussion.md).\n' >> docs/results.md
+fi
