@@ -227,5 +227,103 @@ TEST(Navigator, ReplansWhenANewObstacleBlocksThePath) {
   EXPECT_EQ(nav.state(), NavState::kFailed);
 }
 
+// Marks cells occupied in map and tells the navigator, as a scan that just saw them would.
+void reveal(Navigator& nav, OccupancyGrid& map, const std::vector<Cell>& cells) {
+  MapUpdate update;
+  for (Cell c : cells) {
+    map.at(c) = kOccupied;
+    update.newly_occupied.push_back(map.geometry().index(c));
+    update.box.extend(c);
+  }
+  nav.onMapUpdate(update);
+}
+
+double pathLength_m(const std::vector<Point2>& path) {
+  double length_m = 0.0;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) length_m += distance(path[k], path[k + 1]);
+  return length_m;
+}
+
+// The goal lies behind a wall the robot only sees on approach (unknown, hence planned through,
+// until then): the replan onto the detour through the far gap is far longer than what was left,
+// so measured against the old plan the robot could not look closer within the timeout, although
+// it drives steadily along the new one.
+TEST(Navigator, ReachesAGoalWhenANewlySeenWallForcesALongerDetour) {
+  const CellBox wall{39, 0, 41, 70};  // 8 m tall map, the gap at the top (y 7.0 to 7.9 m)
+  const World world(testing::boxWorld(100, 80, {wall}));
+  OccupancyGrid map = testing::boxWorld(100, 80);
+  std::vector<Cell> wall_cells;
+  for (int y = wall.y0; y < wall.y1; ++y)
+    for (int x = wall.x0; x < wall.x1; ++x) {
+      map.at({x, y}) = kUnknown;
+      wall_cells.push_back({x, y});
+    }
+  const NavOptions options;
+  const RobotOptions robot;
+  Navigator nav(options, robot);
+  Pose2 pose{2.0, 1.0, 0.0};
+  const Point2 goal{5.0, 1.0};
+  nav.setGoal(goal, std::nullopt, map, pose, 0.0);
+  ASSERT_EQ(nav.state(), NavState::kActive);
+  bool seen = false;
+  for (double t = 0.0; t < 120.0 && nav.state() == NavState::kActive; t += 0.05) {
+    if (!seen && pose.x >= 2.9) {  // 1 m from the wall
+      const double remaining_m =
+          pathLength_m(nav.path()) - distance(nav.path().front(), pose.position());
+      reveal(nav, map, wall_cells);
+      seen = true;
+      nav.step(map, pose, t, 0.0);  // replans
+      // The scenario only tests something if the old reference is out of reach in time.
+      ASSERT_GT(pathLength_m(nav.path()) - remaining_m,
+                options.progress_timeout_s * robot.max_linear_mps);
+    }
+    pose = integrateUnicycle(pose, nav.step(map, pose, t, 0.05), 0.05, robot);
+    ASSERT_FALSE(world.discCollides(pose.position(), robot.radius_m));
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(nav.state(), NavState::kReached);
+  EXPECT_LE(distance(pose.position(), goal), options.goal_tolerance_m);
+}
+
+// The protection the progress timeout exists for: a robot that does not move, or one that is
+// driven back as far as it advanced while its path keeps being replanned, fails once the timeout
+// has passed since it last got closer.
+TEST(Navigator, FailsAfterTheTimeoutWhenStuckOrOscillating) {
+  const NavOptions options;
+  const RobotOptions robot;
+  const Pose2 start{2.0, 5.0, 0.0};
+  const Point2 goal{8.0, 5.0};
+  {  // stuck: the wheels turn but the robot stays put
+    const OccupancyGrid map = testing::boxWorld(100, 100);
+    Navigator nav(options, robot);
+    nav.setGoal(goal, std::nullopt, map, start, 0.0);
+    double t = 0.0;
+    for (; t < 60.0 && nav.state() == NavState::kActive; t += 0.05) nav.step(map, start, t, 0.05);
+    EXPECT_EQ(nav.state(), NavState::kFailed);
+    EXPECT_NEAR(t, options.progress_timeout_s, 0.2);
+  }
+  {  // oscillating: every 3 s back to the start, and an obstacle on the path forces a replan
+    OccupancyGrid map = testing::boxWorld(100, 100);
+    Navigator nav(options, robot);
+    nav.setGoal(goal, std::nullopt, map, start, 0.0);
+    Pose2 pose = start;
+    const double period_s = 3.0;
+    double t = 0.0, next_reset_s = period_s;
+    for (; t < 120.0 && nav.state() == NavState::kActive; t += 0.05) {
+      if (t >= next_reset_s) {
+        next_reset_s += period_s;
+        pose = start;
+        const std::vector<Point2>& path = nav.path();
+        reveal(nav, map, {map.geometry().cellOf(path[2 * path.size() / 3])});
+      }
+      pose = integrateUnicycle(pose, nav.step(map, pose, t, 0.05), 0.05, robot);
+    }
+    EXPECT_EQ(nav.state(), NavState::kFailed);
+    EXPECT_GT(nav.plans(), 5);  // replanned on every cycle
+    // The last progress was made in the first cycle.
+    EXPECT_LE(t, period_s + options.progress_timeout_s + 0.2);
+  }
+}
+
 }  // namespace
 }  // namespace gvdx

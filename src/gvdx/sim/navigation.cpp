@@ -187,6 +187,8 @@ void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyG
 }
 
 bool Navigator::replan(const OccupancyGrid& map, Pose2 pose) {
+  const bool had_path = !path_.empty();
+  const double old_remaining_m = had_path ? remainingAlongPath(pose.position()) : 0.0;
   markPath(false);
   ++plans_;
   planner_.setMap(map, dirty_);
@@ -200,7 +202,23 @@ bool Navigator::replan(const OccupancyGrid& map, Pose2 pose) {
   path_ = std::move(*path);
   progress_ = 0;
   markPath(true);
+  // Progress is measured along the current plan (as move_base does): the best remaining length
+  // moves with the change in length of what is left, so a longer detour does not look like a lack
+  // of progress. The timer is left alone and a robot that had fallen back keeps its deficit, so
+  // one that oscillates, replanning as it goes, still fails after the timeout.
+  if (had_path) best_remaining_m_ += remainingAlongPath(pose.position()) - old_remaining_m;
   return true;
+}
+
+double Navigator::remainingAlongPath(Point2 here) {
+  // The robot is at the nearest point among the next few; it never moves back along the path.
+  const std::size_t window = std::min(path_.size(), progress_ + 20);
+  for (std::size_t k = progress_ + 1; k < window; ++k)
+    if (distance(path_[k], here) < distance(path_[progress_], here)) progress_ = k;
+  double remaining_m = distance(here, path_[std::min(progress_ + 1, path_.size() - 1)]);
+  for (std::size_t k = progress_ + 1; k + 1 < path_.size(); ++k)
+    remaining_m += distance(path_[k], path_[k + 1]);
+  return remaining_m;
 }
 
 // Stamps (or clears) every cell within the inflation radius of the path with the index of the
@@ -260,13 +278,7 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     state_ = NavState::kFailed;
     return {};
   }
-  // Progress along the path: the nearest point among the next few.
-  const std::size_t window = std::min(path_.size(), progress_ + 20);
-  for (std::size_t k = progress_ + 1; k < window; ++k)
-    if (distance(path_[k], here) < distance(path_[progress_], here)) progress_ = k;
-  double remaining = distance(here, path_[std::min(progress_ + 1, path_.size() - 1)]);
-  for (std::size_t k = progress_ + 1; k + 1 < path_.size(); ++k)
-    remaining += distance(path_[k], path_[k + 1]);
+  const double remaining = remainingAlongPath(here);
   if (remaining < best_remaining_m_ - options_.progress_min_m) {
     best_remaining_m_ = remaining;
     last_progress_time_s_ = time_s;

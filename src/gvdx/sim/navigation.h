@@ -88,6 +88,8 @@ class Navigator {
 
  private:
   bool replan(const OccupancyGrid& map, Pose2 pose);
+  /// Length of the path left from here; advances progress_.
+  double remainingAlongPath(Point2 here);
   void markPath(bool on);
   bool knownCollision(const OccupancyGrid& map, Point2 p) const;
   bool segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const;
@@ -109,8 +111,8 @@ class Navigator {
   GridGeometry marked_geometry_;
   bool replan_needed_ = false;
   double escape_until_s_ = -1.0;
-  CellBox dirty_;  // map changes the planner has not seen yet
-  double best_remaining_m_ = 0.0;
+  CellBox dirty_;                  // map changes the planner has not seen yet
+  double best_remaining_m_ = 0.0;  // shortest remaining length, along the current plan
   double last_progress_time_s_ = 0.0;
   int plans_ = 0;
 };
