@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -146,6 +147,22 @@ TEST(Bench, TrialStartsAreSeededReachableAndRoomy) {
     EXPECT_NE(s1[k], s1[k - 1]);
   }
   EXPECT_NE(trialStarts(map, home, "two-rooms", 8, 3, 0.5)[1], s1[1]) << "the seed matters";
+}
+
+TEST(Bench, TrialStartsAreExactlyThePosesRunsCsvPrints) {
+  // The printed start must parse back to the very same doubles: `gvdx explore --start` with
+  // it has to rerun the bench's run, and a start 1 ulp off is a different run.
+  const OccupancyGrid map = testing::twoRooms();
+  const auto starts = trialStarts(map, {2.0, 2.0, 0.5}, "two-rooms", 3, 12, 0.3);
+  for (const Pose2& s : starts) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%.3f %.3f %.4f", s.x, s.y, s.yaw);
+    double x = 0, y = 0, yaw = 0;
+    ASSERT_EQ(std::sscanf(text, "%lf %lf %lf", &x, &y, &yaw), 3);
+    EXPECT_EQ(x, s.x) << text;
+    EXPECT_EQ(y, s.y) << text;
+    EXPECT_EQ(yaw, s.yaw) << text;
+  }
 }
 
 TEST(Bench, BadInputIsAnInputErrorNamingTheOption) {

@@ -233,8 +233,12 @@ std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
     std::uint64_t state = base + 0x632BE59BD9B4E019ull * std::uint64_t(k);
     const std::size_t i = candidates[splitMix64(state) % candidates.size()];
     const double yaw = (double(splitMix64(state) >> 11) * 0x1.0p-53 * 2.0 - 1.0) * std::numbers::pi;
+    // Rounded to what runs.csv prints (mm, 1e-4 rad), so that `gvdx explore --start` with the
+    // printed pose reruns the very same run: a start 1 ulp off makes a different run.
     const Point2 p = g.centerOf(g.cellAt(i));
-    starts.push_back({p.x, p.y, yaw});
+    // (k / 10^n is the double nearest to the decimal, as parsing the printed text gives.)
+    auto rounded = [](double v, double per_unit) { return std::round(v * per_unit) / per_unit; };
+    starts.push_back({rounded(p.x, 1e3), rounded(p.y, 1e3), rounded(yaw, 1e4)});
   }
   return starts;
 }
