@@ -404,13 +404,15 @@ struct GvdGraphBuilder::State {
                node_cells[nodes[std::size_t(q)].cells_begin];
       });
     for (int k : involved) {
-      const TopoNode& v = nodes[std::size_t(k)];
-      const std::int32_t seed = node_cells[v.cells_begin];
-      for (std::uint32_t ci = v.cells_begin; ci < v.cells_end; ++ci) {
+      // By value: trace() appends nodes, which may move the vector and leave a reference dangling.
+      const std::uint32_t cells_begin = nodes[std::size_t(k)].cells_begin;
+      const std::uint32_t cells_end = nodes[std::size_t(k)].cells_end;
+      const std::int32_t seed = node_cells[cells_begin];
+      for (std::uint32_t ci = cells_begin; ci < cells_end; ++ci) {
         const std::int32_t s = node_cells[ci];
         forNeighbours(s, [&](std::int32_t j, int dir) {
           if (label[std::size_t(j)] == kLine)
-            trace(k, j, launchKey(0, seed, ci - v.cells_begin, dir));
+            trace(k, j, launchKey(0, seed, ci - cells_begin, dir));
         });
       }
     }
