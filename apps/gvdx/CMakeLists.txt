@@ -2,13 +2,14 @@
 file(GLOB gvdx_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(gvdx ${gvdx_cli_sources})
 target_link_libraries(gvdx PRIVATE gvdx_core gvdx_io gvdx_ompl CLI11::CLI11 gvdx_warnings)
-# The git revision at configure time, for the bench's log header.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE GVDX_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE gvdx_git_result)
-if(NOT gvdx_git_result EQUAL 0 OR GVDX_GIT_REVISION STREQUAL "")
-  set(GVDX_GIT_REVISION "unknown")
-endif()
+# The git revision of every build, for the bench's log header (cmake/git_revision.cmake).
+set(gvdx_revision_header ${CMAKE_CURRENT_BINARY_DIR}/generated/gvdx_git_revision.h)
+add_custom_target(gvdx_git_revision
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${gvdx_revision_header}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+                  BYPRODUCTS ${gvdx_revision_header}
+                  COMMENT "git revision" VERBATIM)
+add_dependencies(gvdx gvdx_git_revision)
+target_include_directories(gvdx PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(gvdx PRIVATE GVDX_VERSION="${PROJECT_VERSION}"
-                                        GVDX_GIT_REVISION="${GVDX_GIT_REVISION}"
                                         GVDX_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")

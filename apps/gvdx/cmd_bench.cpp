@@ -13,10 +13,7 @@
 #include "gvdx/bench/bench_report.h"
 #include "gvdx/bench/benchmark.h"
 #include "gvdx/common/error.h"
-
-#ifndef GVDX_GIT_REVISION
-#define GVDX_GIT_REVISION "unknown"
-#endif
+#include "gvdx_git_revision.h"  // generated at every build: apps/gvdx/CMakeLists.txt
 
 namespace gvdx::cli {
 namespace {
