@@ -22,6 +22,8 @@ expect 2 "--jobs" --envs env-1 --methods nearest --jobs 0
 expect 2 "--trials" --envs env-1 --methods nearest --trials abc
 expect 2 "no \*.yaml" --maps "$tmp/empty" --methods nearest
 expect 2 "no such folder" --maps "$tmp/missing" --methods nearest
+printf 'x' >"$tmp/a-file"
+expect 2 "not a folder" --maps "$tmp/a-file" --methods nearest
 expect 2 "exclude" --maps "$tmp/empty" --envs env-1 --methods nearest
 expect 2 "nosuch" --envs env-1 --methods nearest --set nosuch.key=1
 expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs -1
