@@ -155,10 +155,9 @@ TEST(Bench, TrialStartsAreExactlyThePosesRunsCsvPrints) {
   const OccupancyGrid map = testing::twoRooms();
   const auto starts = trialStarts(map, {2.0, 2.0, 0.5}, "two-rooms", 3, 12, 0.3);
   for (const Pose2& s : starts) {
-    char text[96];
-    std::snprintf(text, sizeof text, "%.3f %.3f %.4f", s.x, s.y, s.yaw);
+    const std::string text = benchStartText(s);
     double x = 0, y = 0, yaw = 0;
-    ASSERT_EQ(std::sscanf(text, "%lf %lf %lf", &x, &y, &yaw), 3);
+    ASSERT_EQ(std::sscanf(text.c_str(), "%lf %lf %lf", &x, &y, &yaw), 3);
     EXPECT_EQ(x, s.x) << text;
     EXPECT_EQ(y, s.y) << text;
     EXPECT_EQ(yaw, s.yaw) << text;

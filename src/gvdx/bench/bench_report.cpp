@@ -391,12 +391,7 @@ std::optional<double> paperValue(const std::string& env, const std::string& meth
 std::string runsCsv(const BenchResults& results) {
   std::string out = std::string(kRunsCsvHeader) + "\n";
   for (const BenchRun& r : results.runs) {
-    std::string start;
-    if (r.start) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "%.3f %.3f %.4f", r.start->x, r.start->y, r.start->yaw);
-      start = buf;
-    }
+    const std::string start = r.start ? benchStartText(*r.start) : std::string();
     out += csvQuote(r.map) + "," + csvQuote(r.method) + "," + std::to_string(r.trial) + "," +
            std::to_string(r.seed) + "," + start + "," + r.termination + ",";
     if (r.ok()) {

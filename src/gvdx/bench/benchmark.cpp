@@ -209,6 +209,12 @@ std::string benchRunDir(const std::string& map, const std::string& method, int t
          std::to_string(trial);
 }
 
+std::string benchStartText(Pose2 start) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.3f %.3f %.4f", start.x, start.y, start.yaw);
+  return text;
+}
+
 std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
                                const std::string& map_name, std::uint64_t seed, int trials,
                                double clearance_m) {
@@ -233,8 +239,7 @@ std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
     std::uint64_t state = base + 0x632BE59BD9B4E019ull * std::uint64_t(k);
     const std::size_t i = candidates[splitMix64(state) % candidates.size()];
     const double yaw = (double(splitMix64(state) >> 11) * 0x1.0p-53 * 2.0 - 1.0) * std::numbers::pi;
-    // Rounded to what runs.csv prints (mm, 1e-4 rad), so that `gvdx explore --start` with the
-    // printed pose reruns the very same run: a start 1 ulp off makes a different run.
+    // Rounded to what benchStartText prints: a start 1 ulp off makes a different run.
     const Point2 p = g.centerOf(g.cellAt(i));
     // (k / 10^n is the double nearest to the decimal, as parsing the printed text gives.)
     auto rounded = [](double v, double per_unit) { return std::round(v * per_unit) / per_unit; };

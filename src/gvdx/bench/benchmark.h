@@ -148,6 +148,10 @@ class Benchmark {
   std::vector<BenchMap> maps_;
 };
 
+/// A start pose as runs.csv prints it, "x y yaw" (mm, 1e-4 rad). Random trial starts are rounded
+/// to exactly this, so the printed pose passed to `gvdx explore --start` reruns the very run.
+std::string benchStartText(Pose2 start);
+
 /// Seeded start poses for trials 0..trials-1 (see the protocol above).
 std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
                                const std::string& map_name, std::uint64_t seed, int trials,

@@ -38,6 +38,7 @@ class SimulatedRobot {
   const LaserScan& lastScan() const { return scan_; }
   const MapUpdate& lastUpdate() const { return *last_update_; }
 
+  const RobotOptions& robot() const { return robot_; }
   double dt_s() const { return dt_s_; }
   double scanPeriod_s() const { return scan_every_steps_ * dt_s_; }
   double time_s() const { return time_s_; }

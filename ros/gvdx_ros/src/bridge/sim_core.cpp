@@ -16,7 +16,7 @@ class CoreSim final : public SimCore {
  public:
   CoreSim(const gvdx::OccupancyGrid& truth, const gvdx::RunConfig& config, gvdx::Pose2 start,
           std::uint64_t seed)
-      : robot_(truth, config, start, seed), robot_radius_m_(config.robot.radius_m) {
+      : robot_(truth, config, start, seed) {
     const gvdx::LaserOptions& laser = config.laser;
     scan_.angle_min = laser.angleMin();
     scan_.angle_increment = laser.angleIncrement();
@@ -90,7 +90,7 @@ class CoreSim final : public SimCore {
   Metrics metrics() const override {
     return {robot_.coverage(), robot_.path_m(), unsigned(robot_.collisions())};
   }
-  double robotRadius() const override { return robot_radius_m_; }
+  double robotRadius() const override { return robot_.robot().radius_m; }
 
  private:
   // The scan message and the changed box follow the robot's latest scan.
@@ -100,7 +100,6 @@ class CoreSim final : public SimCore {
   }
 
   gvdx::SimulatedRobot robot_;
-  double robot_radius_m_;
   Scan scan_;
   gvdx::CellBox changed_;
 };
