@@ -282,16 +282,19 @@ TEST_P(FailureModes, MapThatGrowsAndShiftsItsOriginKeepsBeingExplored) {
 
 // With range noise the mapper marks many free cells right in front of walls occupied (a hit
 // 2 cm short lands in the free cell), which coverage does not count; what the explorer must
-// not do is stop while cells are still unknown.
+// not do is stop while cells are still unknown, nor chase frontiers that flicker beside walls
+// (before the mapper's hysteresis, nearest decided three times as often as without noise).
 TEST_P(FailureModes, LaserNoiseNeitherCrashesNorStopsExploration) {
   const OccupancyGrid truth = testing::twoRooms();
   RunConfig config;
-  config.laser.noise_stddev_m = 0.02;  // a TiM561's statistical error is about 0.02 m
   config.sim.max_time_s = 1500.0;
+  const RunResult clean = run(truth, {2.0, 5.0, 0.0}, config, 7);
+  config.laser.noise_stddev_m = 0.02;  // a TiM561's statistical error is about 0.02 m
   Simulation sim(truth, config, {GetParam(), {2.0, 5.0, 0.0}, 7, true});
   const RunResult r = sim.run();
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.termination, "finished") << describeRun(r);
+  EXPECT_LE(r.decisions, clean.decisions * 3 / 2 + 5) << "without noise " << clean.decisions;
   std::size_t counted = 0, unknown = 0;
   for (std::size_t i = 0; i < truth.geometry().cellCount(); ++i)
     if (sim.world().countsForCoverage(i)) {

@@ -108,6 +108,43 @@ TEST(Mapper, MarksWallsOccupiedAndSpaceFreeAfterTwoScans) {
   }
 }
 
+// One beam along +x from (1.05, 2.05) that ends in cell (20, 20) when range_m is 1.0 and
+// passes through it when 2.0: a cell that a noisy range sometimes hits and sometimes misses.
+LaserScan oneBeam(double range_m) {
+  LaserScan scan;
+  scan.range_max = 10.0;
+  scan.ranges = {float(range_m)};
+  return scan;
+}
+
+// Log-odds in 0.01 units: a hit gives 85 (occupied at >= 62), then misses of -40 give 45, 5,
+// -35 (all inside the band) and -75 (free at <= -62).
+std::vector<std::int8_t> publishedAfterHitThenMisses(bool hysteresis) {
+  const GridGeometry geometry(60, 40, 0.1);
+  MapperOptions options;
+  options.hysteresis = hysteresis;
+  LogOddsMapper mapper(geometry, options);
+  const Pose2 pose{1.05, 2.05, 0.0};
+  std::vector<std::int8_t> published;
+  mapper.integrate(pose, oneBeam(1.0));
+  published.push_back(mapper.map().at({20, 20}));
+  for (int k = 0; k < 4; ++k) {
+    mapper.integrate(pose, oneBeam(2.0));
+    published.push_back(mapper.map().at({20, 20}));
+  }
+  return published;
+}
+
+TEST(Mapper, ACellBetweenTheThresholdsKeepsItsLastClass) {
+  EXPECT_EQ(publishedAfterHitThenMisses(true),
+            (std::vector<std::int8_t>{kOccupied, kOccupied, kOccupied, kOccupied, kFree}));
+}
+
+TEST(Mapper, WithoutHysteresisACellBetweenTheThresholdsIsUnknown) {
+  EXPECT_EQ(publishedAfterHitThenMisses(false),
+            (std::vector<std::int8_t>{kOccupied, kUnknown, kUnknown, kUnknown, kFree}));
+}
+
 TEST(Mapper, EntropyStartsAtOneBitPerCellAndFalls) {
   const OccupancyGrid truth = testing::boxWorld(30, 30);
   LogOddsMapper mapper(truth.geometry(), MapperOptions{});

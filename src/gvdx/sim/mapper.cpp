@@ -26,6 +26,8 @@ void MapperOptions::visit(OptionVisitor& v) {
   v.field("max_logodds", max_logodds, "upper clamp", {0.01, 20.0});
   v.field("occupied_prob", occupied_prob, "published occupied at or above", {0.5, 0.999});
   v.field("free_prob", free_prob, "published free at or below", {0.001, 0.5});
+  v.field("hysteresis", hysteresis,
+          "a cell between the thresholds keeps its last published class (false: unknown)");
 }
 
 LogOddsMapper::LogOddsMapper(const GridGeometry& geometry, MapperOptions options)
@@ -61,7 +63,8 @@ void LogOddsMapper::update(std::size_t i, int delta) {
   cells_[i].logodds = std::int16_t(l);
   entropy_millibits_ +=
       entropy_table_[std::size_t(l - lo_)] - entropy_table_[std::size_t(old_l - lo_)];
-  const std::int8_t v = l >= occ_thresh_ ? kOccupied : (l <= free_thresh_ ? kFree : kUnknown);
+  const std::int8_t in_band = options_.hysteresis ? map_[i] : kUnknown;
+  const std::int8_t v = l >= occ_thresh_ ? kOccupied : (l <= free_thresh_ ? kFree : in_band);
   if (v == map_[i]) return;
   update_.previous.push_back(map_[i]);
   map_[i] = v;

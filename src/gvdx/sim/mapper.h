@@ -5,7 +5,12 @@
 // (hits before misses, as Cartographer does), else as a miss.
 //
 // Log-odds are kept as integers in units of 0.01 so that updates are exact and deterministic;
-// the published map holds 100 (occupied), 0 (free) or -1 (unknown) by the two thresholds.
+// the published map holds 100 (occupied), 0 (free) or -1 (unknown) by the two thresholds, with
+// hysteresis: a cell between them keeps the class it last had. Under range noise the first free
+// cell in front of a wall is hit by about half the beams that reach it, so its log-odds wander
+// inside the band; without hysteresis it kept dropping back to unknown, and every explorer saw a
+// frontier beside every wall (nearest on Env-6 with 0.02 m noise made 4908 decisions and reached
+// 11 goals in an hour).
 
 #include <cstdint>
 #include <vector>
@@ -23,6 +28,7 @@ struct MapperOptions {
   double max_logodds = 3.5;
   double occupied_prob = 0.65;  // published occupied at or above (map_server's default)
   double free_prob = 0.35;      // published free at or below: two misses, a cell seen twice
+  bool hysteresis = true;       // between the thresholds keep the last class (false: unknown)
   void visit(OptionVisitor& v);
 };
 
