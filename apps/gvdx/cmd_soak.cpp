@@ -41,7 +41,7 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
   std::string commands;
   for (const SoakRun& r : report.runs) {
     const bool odd =
-        r.termination != "finished" || r.collisions > 0 || (r.allows99 && r.coverage < 0.99);
+        r.termination != "finished" || r.collisions > 0 || (r.allows99 && r.completeness() < 0.99);
     if (!all && !odd) continue;
     wanted.insert(r.plan);
     if (!odd) continue;

@@ -121,6 +121,8 @@ TEST(Soak, ShortSoakOfEveryMethodEndsCleanly) {
     EXPECT_EQ(r.collisions, 0) << r.method << " plan " << r.plan;
     EXPECT_GE(r.bound, 0.0);
     EXPECT_LE(r.coverage, 1.0);
+    EXPECT_LE(r.coverage, r.known_coverage);  // a cell mapped free is known
+    EXPECT_LE(r.known_coverage, 1.0);
   }
   EXPECT_EQ(methods.size(), explorerNames().size());
   EXPECT_FALSE(soakSummaryMarkdown(report).empty());

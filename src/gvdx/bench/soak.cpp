@@ -40,6 +40,17 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+double knownCoverage(const Simulation& sim) {
+  std::size_t counted = 0, known = 0;
+  const OccupancyGrid& map = sim.mapper().map();
+  for (std::size_t i = 0; i < map.data().size(); ++i)
+    if (sim.world().countsForCoverage(i)) {
+      ++counted;
+      known += map[i] != kUnknown;
+    }
+  return counted ? double(known) / double(counted) : 1.0;
+}
+
 }  // namespace
 
 SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
@@ -130,6 +141,7 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
           const RunResult res = sim.run();
           r.termination = res.termination;
           r.coverage = res.coverage;
+          r.known_coverage = knownCoverage(sim);
           r.collisions = res.collisions;
           r.goals_failed = res.goals_failed;
           r.decisions = res.decisions;
@@ -196,13 +208,14 @@ std::map<std::string, MethodSummary> summarise(const SoakReport& report) {
     m.collision_runs += r.collisions > 0;
     if (r.termination == "crash") continue;
     m.coverage.push_back(r.coverage);
-    if (r.bound > 0) m.ratio.push_back(r.coverage / r.bound);
+    if (r.bound > 0) m.ratio.push_back(r.completeness() / r.bound);
     if (r.allows99) {
       ++m.allows;
-      m.allows_reached += r.termination == "finished" && r.coverage >= 0.99;
+      m.allows_reached += r.termination == "finished" && r.completeness() >= 0.99;
     }
     // Finished although a good part of what it could see was still unmapped.
-    m.early_finish += r.termination == "finished" && r.coverage < std::min(0.99, r.bound - 0.02);
+    m.early_finish +=
+        r.termination == "finished" && r.completeness() < std::min(0.99, r.bound - 0.02);
     m.max_goals_failed = std::max(m.max_goals_failed, r.goals_failed);
     m.p95_ms.push_back(r.p95_decision_ms);
     m.max_ms = std::max(m.max_ms, r.max_decision_ms);
@@ -215,7 +228,7 @@ std::map<std::string, MethodSummary> summarise(const SoakReport& report) {
 std::string soakSummaryMarkdown(const SoakReport& report) {
   std::string s =
       "| method | runs | finished | timeout | stuck | crash | collisions | coverage min / p5 / "
-      "median | coverage / bound p5 | map allows 0.99: runs, reached | finished early | max "
+      "median | completeness / bound p5 | map allows 0.99: runs, reached | finished early | max "
       "goals failed | decision p95 (median run) / max ms |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, m] : summarise(report)) {
@@ -279,6 +292,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                     {"termination", r.termination},
                     {"error", r.error},
                     {"coverage", r.coverage},
+                    {"known_coverage", r.known_coverage},
                     {"bound", r.bound},
                     {"allows99", r.allows99},
                     {"collisions", r.collisions},

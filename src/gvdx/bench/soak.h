@@ -40,7 +40,13 @@ struct SoakRun {
   std::string termination;  ///< finished | timeout | stuck | crash (an exception escaped)
   std::string error;
   double coverage = 0, bound = 0;
+  /// Counted cells the final map knows (free or occupied) / counted cells. Under range noise
+  /// the free cells in front of walls end up occupied (docs/simulator.md), so coverage, which
+  /// counts cells mapped free, cannot reach 0.99 there; this is what the explorer controls.
+  double known_coverage = 0;
   bool allows99 = false;  ///< the plan allows coverage >= 0.99 (coverage_bound.h)
+  /// What "reached 0.99" is judged on: coverage without noise, known_coverage with it.
+  double completeness() const { return noise_m > 0.0 ? known_coverage : coverage; }
   int collisions = 0, goals_failed = 0, decisions = 0;
   double time_s = 0, time_cap_s = 0, wall_s = 0, max_decision_ms = 0, p95_decision_ms = 0;
 };
