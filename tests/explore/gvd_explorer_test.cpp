@@ -250,6 +250,28 @@ TEST(GvdExplorer, FailedGoalIsNotChosenAgainUntilTheMapAroundItChanges) {
   EXPECT_LT(distance(d.goal, first.goal), 1.0);
 }
 
+// The goal stands up to approach_max_m from its frontier's node, further than the blacklist
+// radius here: the failed frontier must still not be chosen again (it was, at every step, on
+// turtlebot3_house_native).
+TEST(GvdExplorer, FailedGoalFarFromItsFrontierIsNotChosenAgain) {
+  Corridor c;
+  c.open(kP1, true);
+  c.open(kP2, false);
+  GvdExplorerOptions options = sceneOptions();
+  options.approach_max_m = 2.0;
+  options.blacklist_radius_m = 0.5;
+  GvdExplorer e(footprint(), options, 1);
+  const Point2 start{2.0, 3.5};
+  const Decision first = decideAt(e, c.map, start, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(first.kind, Decision::Kind::kGoal);
+  Decision d = decideAt(e, c.map, start, 2.0, DecisionReason::kGoalFailed, first.goal);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+    EXPECT_GT(distance(d.goal, first.goal), 1.0) << "decision " << k;
+    d = decideAt(e, c.map, start, 3.0 + k, DecisionReason::kRequested, d.goal);
+  }
+}
+
 // --- Whole runs in the simulator -----------------------------------------------------------
 
 RunResult runGvd(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {

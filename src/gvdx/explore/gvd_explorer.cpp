@@ -319,7 +319,8 @@ Point2 GvdExplorer::approach(const HeuristicFrontier& f) const {
 Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   const double res = gvd_.empty() ? 0.1 : gvd_.geometry().resolution();
   const Point2 goal = approach(c.f);
-  target_ = Target{goal, c.f.cell, c.f.radius_m / res, c.f.node >= 0, c.f.cells, strategy};
+  target_ =
+      Target{goal, c.f.position, c.f.cell, c.f.radius_m / res, c.f.node >= 0, c.f.cells, strategy};
   return Decision::goTo(goal, headingTowards(goal, c.f.look_at), strategy);
 }
 
@@ -400,11 +401,15 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   if (!gvd_valid_ || gvd_.geometry() != map.geometry()) syncGvd(map, nullptr, profiler);
 
   if (context.previous_goal) {
-    if (context.reason == DecisionReason::kGoalFailed) blacklist_.add(map, *context.previous_goal);
+    // Frontiers are checked against the blacklist by their position, and the goal can stand up
+    // to approach_max_m from it: blacklisting the goal let the same frontier be chosen again
+    // and fail at once, thousands of times (turtlebot3_house_native, 9009 failed goals).
+    const Point2 failed = target_ ? target_->frontier : *context.previous_goal;
+    if (context.reason == DecisionReason::kGoalFailed) blacklist_.add(map, failed);
     // Reached, but its frontier is still there: the goal cannot observe it; do not come back
     // until the map around it changed.
     if (context.reason == DecisionReason::kGoalReached && target_ && !targetExplored())
-      blacklist_.add(map, *context.previous_goal);
+      blacklist_.add(map, failed);
   }
   target_.reset();
 

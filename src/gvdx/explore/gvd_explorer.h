@@ -153,6 +153,7 @@ class GvdExplorer : public Explorer {
   };
   struct Target {
     Point2 goal;
+    Point2 frontier;  // the frontier's position: what the blacklist is checked against
     Cell cell;
     double radius_cells = 0.0;
     bool gvd_node = true;     // its disc is free by construction
