@@ -272,6 +272,23 @@ TEST(GvdExplorer, FailedGoalFarFromItsFrontierIsNotChosenAgain) {
   }
 }
 
+// A wall across the corridor at x = 10 m with a 0.4 m gap: wide enough for the 0.36 m robot's
+// body, narrower than the navigation's 0.56 m (2 x inflation). The only frontier lies behind it,
+// so it is unreachable for navigation, and the GVD path cost must say so (it used the robot's
+// radius: the frontier was chosen, failed at once, and was chosen again).
+TEST(GvdExplorer, FrontierBehindAGapNarrowerThanTheInflationIsNotAGoal) {
+  Corridor c;
+  for (int y = 21; y <= 48; ++y)
+    if (y < 33 || y > 36) c.map.at({100, y}) = kOccupied;
+  c.open(kP3, true);
+  GvdExplorerOptions options = sceneOptions();
+  options.fallback_to_wavefront = false;  // the classic frontiers would find it through the gap
+  options.pocket_window_m = 0.0;
+  GvdExplorer e(footprint(), options, 1);
+  const Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  EXPECT_EQ(d.kind, Decision::Kind::kFinished) << d.goal.x << ", " << d.goal.y;
+}
+
 // --- Whole runs in the simulator -----------------------------------------------------------
 
 RunResult runGvd(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {

@@ -199,6 +199,12 @@ int GvdExplorer::stampLocal(const std::vector<HeuristicFrontier>& local, double 
   return created;
 }
 
+GvdPlanner GvdExplorer::navigablePlanner() const {
+  GvdPlannerOptions po;
+  po.robot_radius_m = footprint_.inflation_m;
+  return GvdPlanner(gvd_, po);
+}
+
 std::vector<double> GvdExplorer::pathCosts(Point2 robot,
                                            const std::vector<HeuristicFrontier>& fs) const {
   std::vector<double> out(fs.size(), kInf);
@@ -207,9 +213,7 @@ std::vector<double> GvdExplorer::pathCosts(Point2 robot,
     return out;
   }
   if (gvd_.empty()) return out;
-  GvdPlannerOptions po;
-  po.robot_radius_m = footprint_.radius_m;
-  const GvdPlanner planner(gvd_, po);
+  const GvdPlanner planner = navigablePlanner();
   // The robot's own cell may lack clearance (unknown cells right behind it at the start, or a
   // wall it brushes): start from the nearest traversable cell within a metre instead.
   const GridGeometry& g = gvd_.geometry();
@@ -370,9 +374,7 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
         for (int j = 1; j < n; ++j)
           if (i != j) costs.set(i, j, distance(pts[std::size_t(i - 1)], pts[std::size_t(j - 1)]));
     } else {
-      GvdPlannerOptions po;
-      po.robot_radius_m = footprint_.radius_m;
-      const GvdPlanner planner(gvd_, po);
+      const GvdPlanner planner = navigablePlanner();
       const auto m = planner.distanceMatrix(pts);
       for (int i = 1; i < n; ++i)
         for (int j = 1; j < n; ++j)

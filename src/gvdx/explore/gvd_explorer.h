@@ -61,6 +61,7 @@
 #include "gvdx/frontier/goal_blacklist.h"
 #include "gvdx/frontier/wavefront.h"
 #include "gvdx/gvd/gvd.h"
+#include "gvdx/gvd/planner.h"
 #include "gvdx/tour/ant_colony.h"
 
 namespace gvdx {
@@ -170,6 +171,9 @@ class GvdExplorer : public Explorer {
                                                     double window_m = 0.0);
   /// Matches local frontiers to records; returns how many records it created.
   int stampLocal(const std::vector<HeuristicFrontier>& local, double time_s);
+  /// GVD paths that keep the navigation's clearance (the inflation radius, as the grid planner
+  /// that drives the robot), so that a frontier the GVD reaches is one navigation reaches.
+  GvdPlanner navigablePlanner() const;
   std::vector<double> pathCosts(Point2 robot, const std::vector<HeuristicFrontier>& fs) const;
   bool targetExplored() const;
   Decision goTo(const Candidate& c, std::string_view strategy);
