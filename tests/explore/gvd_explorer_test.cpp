@@ -192,6 +192,7 @@ TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   c.open(kP3, true);
   GvdExplorerOptions o = sceneOptions();
   o.delta = 8;
+  o.pass_radius_m = 0.0;  // the pocket step alone (the passing step is tested below)
   GvdExplorer e(footprint(), o, 1);
   Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
@@ -203,6 +204,30 @@ TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   d = decideAt(no_pockets, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   EXPECT_EQ(d.strategy, "global");
   EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.5);
+}
+
+TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {
+  // The 0.6 m gap (no GVD frontier with delta 8) about 1.3 m from the robot, and a real opening
+  // (a GVD frontier) 3 m on, both in the window: the pocket is the nearer real-time candidate.
+  Corridor c;
+  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  c.open(kP2, false);
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "passing");
+  EXPECT_NEAR(d.goal.x, 3.3, 0.6);
+  EXPECT_EQ(e.lastSets().current.size(), 2u);
+  // Beyond pass_radius_m (or with the step off) the pocket waits and the opening is taken.
+  for (double radius_m : {0.0, 0.8}) {
+    o.pass_radius_m = radius_m;
+    GvdExplorer far(footprint(), o, 1);
+    d = decideAt(far, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+    EXPECT_EQ(d.strategy, "realtime_local") << radius_m;
+    EXPECT_NEAR(d.goal.x, (kP2 + 5) * 0.1, 1.0) << radius_m;
+  }
 }
 
 TEST(GvdExplorer, NewRealTimeFrontierPreemptsAGlobalGoal) {

@@ -15,6 +15,7 @@ constexpr std::string_view kRealtime = "realtime_local";
 constexpr std::string_view kLocal = "local";
 constexpr std::string_view kGlobal = "global";
 constexpr std::string_view kPocket = "pocket";
+constexpr std::string_view kPassing = "passing";
 constexpr std::string_view kFallback = "fallback";
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -27,6 +28,35 @@ AntColonyOptions seeded(AntColonyOptions o, std::uint64_t seed) {
 // C = G - t I, t = 0 while G < lambda, else gamma (paper, Eq. 1 and 2).
 double assignmentCost(double g, double gain_m2, double lambda, double gamma) {
   return g < lambda ? g : g - gamma * gain_m2;
+}
+
+// Breadth-first step counts (every 8-neighbour step counts 1) from cell s through the cells
+// is_free accepts, +inf elsewhere: a ranking, not an exact length, at a fraction of a
+// Dijkstra's cost.
+template <class IsFree>
+std::vector<float> breadthFirstSteps(const GridGeometry& g, Cell s, IsFree&& is_free) {
+  std::vector<float> dist(g.cellCount(), std::numeric_limits<float>::infinity());
+  if (!g.contains(s)) return dist;
+  std::vector<std::int32_t> queue;
+  queue.reserve(g.cellCount() / 4);
+  dist[g.index(s)] = 0.0f;
+  queue.push_back(std::int32_t(g.index(s)));
+  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::int32_t i = queue[head];
+    const Cell c = g.cellAt(std::size_t(i));
+    const float nd = dist[std::size_t(i)] + 1.0f;
+    for (int k = 0; k < 8; ++k) {
+      const Cell n{c.x + kDx[k], c.y + kDy[k]};
+      if (!g.contains(n) || !is_free(n)) continue;
+      float& dn = dist[g.index(n)];
+      if (nd < dn) {
+        dn = nd;
+        queue.push_back(std::int32_t(g.index(n)));
+      }
+    }
+  }
+  return dist;
 }
 
 }  // namespace
@@ -85,6 +115,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "with no real-time local frontier, visit the classic frontiers in this square around "
           "the robot before the local and global strategies (0: off) [m]",
           kNonNegative);
+  v.field("pass_radius_m", pass_radius_m,
+          "classic frontiers the GVD does not show within this free-space path of the robot "
+          "join the real-time local frontiers (0: off) [m]",
+          kNonNegative);
   v.field("fallback_order", fallback_order,
           "order of the fallback's classic frontiers: an ant-colony open tour from the robot "
           "(tsp) or the nearest first (nearest)",
@@ -120,7 +154,8 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
 }
 
 std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGrid& map,
-                                                               Point2 robot, double window_m) {
+                                                               Point2 robot, double window_m,
+                                                               std::vector<double>* path_m) {
   std::vector<HeuristicFrontier> out;
   const GridGeometry& g = map.geometry();
   const double res = g.resolution();
@@ -142,7 +177,14 @@ std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGr
     searched = &crop;
   }
   const Cell shift{box.x0, box.y0};
+  const GridGeometry& sg = searched->geometry();
+  std::vector<float> steps;
+  if (path_m) {
+    path_m->clear();
+    steps = breadthFirstSteps(sg, sg.cellOf(robot), [&](Cell c) { return searched->isFree(c); });
+  }
   for (Frontier& f : detector_.detect(*searched, robot)) {
+    if (path_m) path_m->push_back(double(steps[sg.index(f.goal)]) * res);
     for (Cell& c : f.cells) c = c + shift;
     HeuristicFrontier h;
     h.cell = f.goal + shift;
@@ -501,20 +543,46 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     }
     return b;
   };
+  // The classic frontiers of the pocket window (see the header), searched at most once.
+  const bool pockets_on = options_.pocket_window_m > 0.0 && options_.frontiers == "gvd";
+  std::optional<std::vector<Candidate>> window_pockets;
+  auto pockets = [&]() -> const std::vector<Candidate>& {
+    if (window_pockets) return *window_pockets;
+    ScopedStage s(profiler, "pockets");
+    window_pockets.emplace();
+    std::vector<double> path_m;
+    const std::vector<HeuristicFrontier> fs =
+        wavefrontFrontiers(map, robot, options_.pocket_window_m, &path_m);
+    for (std::size_t i = 0; i < fs.size(); ++i)
+      if (!blacklist_.contains(map, fs[i].position))
+        window_pockets->push_back({fs[i], path_m[i], 0.0, -1});
+    return *window_pockets;
+  };
+  // Pockets the robot passes (see the header): the nearest within pass_radius_m of path joins
+  // V_current, unless a real-time GVD frontier shows the same opening.
+  if (pockets_on && options_.pass_radius_m > 0.0) {
+    const Candidate* nearest = nullptr;
+    for (const Candidate& c : pockets()) {
+      if (!(c.cost_m <= options_.pass_radius_m)) continue;
+      bool shown = false;
+      for (const Candidate& r : sets_.current)
+        shown = shown || distance(r.f.look_at, c.f.look_at) <= options_.match_radius_m;
+      if (!shown && (!nearest || c.cost_m < nearest->cost_m)) nearest = &c;
+    }
+    if (nearest) sets_.current.push_back(*nearest);
+  }
   if (!sets_.current.empty()) {
     tour_.clear();
-    return goTo(sets_.current[best(sets_.current, options_.lambda_realtime_m)], kRealtime);
+    const Candidate& c = sets_.current[best(sets_.current, options_.lambda_realtime_m)];
+    return goTo(c, c.f.node < 0 ? kPassing : kRealtime);
   }
   // Pockets in the window the GVD does not show (see the header): before leaving the area.
-  if (options_.pocket_window_m > 0.0 && options_.frontiers == "gvd") {
-    ScopedStage pockets(profiler, "pockets");
+  if (pockets_on) {
     const Candidate* nearest = nullptr;
-    std::vector<Candidate> open;
-    for (const HeuristicFrontier& f : wavefrontFrontiers(map, robot, options_.pocket_window_m))
-      if (!blacklist_.contains(map, f.position))
-        open.push_back({f, distance(robot, f.position), 0.0, -1});
-    for (const Candidate& c : open)
-      if (!nearest || c.cost_m < nearest->cost_m) nearest = &c;
+    for (const Candidate& c : pockets()) {
+      const double d = distance(robot, c.f.position);
+      if (!nearest || d < distance(robot, nearest->f.position)) nearest = &c;
+    }
     if (nearest) {
       tour_.clear();
       sets_.local.push_back(*nearest);
@@ -530,22 +598,17 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   // Fallback: classic frontiers the GVD does not show (narrow passages, low clearance).
   tour_.clear();
   if (options_.fallback_to_wavefront) {
-    std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot);
-    std::vector<HeuristicFrontier> open;
-    for (const HeuristicFrontier& f : classic)
-      if (!blacklist_.contains(map, f.position)) open.push_back(f);
-    if (!open.empty()) {
-      // Ranked by the 8-connected path length through known free space from the robot (the
-      // wavefront's own reachability; the GVD often has no edge beside such a frontier).
-      const std::vector<float> free_dist = freeSpaceDistances(robot);
-      const GridGeometry& g = gvd_.geometry();
-      const double res = g.resolution();
-      for (const HeuristicFrontier& f : open) {
-        const Cell c = g.cellOf(f.position);
-        double d = g.contains(c) ? double(free_dist[g.index(c)]) * res : kInf;
-        if (!std::isfinite(d)) d = 1e6 + distance(robot, f.position);
-        sets_.global.push_back({f, d, double(f.cells.size()) * res * res, -1});
-      }
+    // Ranked by the 8-connected path length through known free space from the robot (the
+    // wavefront's own reachability; the GVD often has no edge beside such a frontier).
+    std::vector<double> path_m;
+    const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot, 0.0, &path_m);
+    for (std::size_t i = 0; i < classic.size(); ++i) {
+      const HeuristicFrontier& f = classic[i];
+      if (blacklist_.contains(map, f.position)) continue;
+      const double d = std::isfinite(path_m[i]) ? path_m[i] : 1e6 + distance(robot, f.position);
+      sets_.global.push_back({f, d, double(f.cells.size()) * res * res, -1});
+    }
+    if (!sets_.global.empty()) {
       // The pockets left at the end lie scattered over the map: ordered as the global
       // strategy orders clusters (an open-path tour from the robot), or the nearest first.
       if (options_.fallback_order == "tsp") return globalStrategy(sets_.global, robot, kFallback);
@@ -556,35 +619,6 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     }
   }
   return Decision::finished();
-}
-
-std::vector<float> GvdExplorer::freeSpaceDistances(Point2 from) const {
-  // Breadth-first (every 8-neighbour step counts 1): a ranking, not an exact length, at a
-  // fraction of a Dijkstra's cost over the whole free space.
-  const GridGeometry& g = gvd_.geometry();
-  std::vector<float> dist(g.cellCount(), std::numeric_limits<float>::infinity());
-  const Cell s = g.cellOf(from);
-  if (!g.contains(s)) return dist;
-  std::vector<std::int32_t> queue;
-  queue.reserve(g.cellCount() / 4);
-  dist[g.index(s)] = 0.0f;
-  queue.push_back(std::int32_t(g.index(s)));
-  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::int32_t i = queue[head];
-    const Cell c = g.cellAt(std::size_t(i));
-    const float nd = dist[std::size_t(i)] + 1.0f;
-    for (int k = 0; k < 8; ++k) {
-      const Cell n{c.x + kDx[k], c.y + kDy[k]};
-      if (!g.contains(n) || !gvd_.isFree(n)) continue;
-      float& dn = dist[g.index(n)];
-      if (nd < dn) {
-        dn = nd;
-        queue.push_back(std::int32_t(g.index(n)));
-      }
-    }
-  }
-  return dist;
 }
 
 ExplorerPicture GvdExplorer::picture() const {

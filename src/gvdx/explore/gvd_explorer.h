@@ -7,9 +7,12 @@
 //     window around the robot; realtime_frontiers = new: only those extracted since the last
 //     decision); cost C = G - t I with lambda large, i.e. the GVD path distance G alone; nearest
 //     wins.
-//     Pockets (not in the paper): with V_current empty, the classic frontiers the GVD does not
-//     show in the pocket_window_m square around the robot, nearest first, before the robot
-//     leaves the area (otherwise they are left for the fallback at the end of the run).
+//     Pockets (not in the paper): classic frontiers the GVD does not show (too few unknown
+//     cells for delta, no node with the inflation clearance beside them). The nearest within
+//     pass_radius_m of free-space path joins V_current (the robot clears it as it passes); with
+//     V_current empty, those in the pocket_window_m square around the robot are visited,
+//     nearest first, before the robot leaves the area (otherwise they are left for the
+//     fallback at the end of the run, with the robot far away).
 //  2. local: the reserved local frontiers V_local (extracted at earlier timestamps and still
 //     frontiers); frontiers without information gain are dropped first; lambda = 0, so
 //     C = G - gamma I for every frontier.
@@ -103,6 +106,11 @@ struct GvdExplorerOptions {
   /// nearest first) before the robot leaves for a reserved or global frontier; 0: off (then they
   /// wait for the fallback, at the end of the run).
   double pocket_window_m = 8.0;
+  /// Passing pockets: the nearest classic frontier of the pocket window within this free-space
+  /// path (8-connected steps) of the robot that no real-time GVD frontier shows joins V_current,
+  /// so that a pocket the robot drives past is cleared then, not at the end of the run; 0: off.
+  /// Sweep 1.5, 2.5, 4 m in docs/method.md.
+  double pass_radius_m = 2.5;
   /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
   /// nearest by free-space step count).
   std::string fallback_order = "nearest";
@@ -164,17 +172,18 @@ class GvdExplorer : public Explorer {
   std::vector<HeuristicFrontier> extractLocal(const OccupancyGrid& map, Point2 robot);
   std::vector<HeuristicFrontier> extractGlobal(const OccupancyGrid& map, Point2 robot);
   /// Classic frontiers reachable from robot, over the whole map or (window_m > 0) over the
-  /// window_m x window_m square around it only.
+  /// window_m x window_m square around it only. path_m (optional) receives, for each, the
+  /// 8-connected step count from the robot to its goal through known free space of the searched
+  /// area, in metres (+inf where there is none).
   std::vector<HeuristicFrontier> wavefrontFrontiers(const OccupancyGrid& map, Point2 robot,
-                                                    double window_m = 0.0);
+                                                    double window_m = 0.0,
+                                                    std::vector<double>* path_m = nullptr);
   /// Matches local frontiers to records; returns how many records it created.
   int stampLocal(const std::vector<HeuristicFrontier>& local, double time_s);
   std::vector<double> pathCosts(Point2 robot, const std::vector<HeuristicFrontier>& fs) const;
   bool targetExplored() const;
   Decision goTo(const Candidate& c, std::string_view strategy);
   bool standable(Cell c) const;
-  /// 8-connected step count from `from` through known free cells, +inf elsewhere.
-  std::vector<float> freeSpaceDistances(Point2 from) const;
   Point2 approach(const HeuristicFrontier& f) const;
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
