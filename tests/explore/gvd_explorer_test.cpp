@@ -275,6 +275,28 @@ TEST(GvdExplorer, FailedGoalIsNotChosenAgainUntilTheMapAroundItChanges) {
   EXPECT_LT(distance(d.goal, first.goal), 1.0);
 }
 
+TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
+  // The only frontier left is a pocket (no GVD frontier with delta 8). Reached, its frontier is
+  // still there: blacklisted, and nothing around it changes. It is retried, not given up at
+  // once (the run must not end "finished" with it open), but only blacklist_strikes times.
+  Corridor c;
+  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  const Point2 pocket = d.goal;
+  for (int strike = 1; strike < o.blacklist_strikes; ++strike) {
+    d = decideAt(e, c.map, pocket, 1.0 + strike, DecisionReason::kGoalReached, d.goal);
+    ASSERT_EQ(d.kind, Decision::Kind::kGoal) << strike;
+    EXPECT_EQ(d.strategy, "fallback") << strike;
+    EXPECT_LT(distance(d.goal, pocket), 0.5) << strike;
+  }
+  d = decideAt(e, c.map, pocket, 10.0, DecisionReason::kGoalReached, d.goal);
+  EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+}
+
 // --- Whole runs in the simulator -----------------------------------------------------------
 
 RunResult runGvd(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {

@@ -602,12 +602,20 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     // wavefront's own reachability; the GVD often has no edge beside such a frontier).
     std::vector<double> path_m;
     const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot, 0.0, &path_m);
+    std::vector<Candidate> retry;  // blacklisted, but not given up for good
     for (std::size_t i = 0; i < classic.size(); ++i) {
       const HeuristicFrontier& f = classic[i];
-      if (blacklist_.contains(map, f.position)) continue;
       const double d = std::isfinite(path_m[i]) ? path_m[i] : 1e6 + distance(robot, f.position);
-      sets_.global.push_back({f, d, double(f.cells.size()) * res * res, -1});
+      const Candidate c{f, d, double(f.cells.size()) * res * res, -1};
+      if (!blacklist_.contains(map, f.position))
+        sets_.global.push_back(c);
+      else if (!blacklist_.permanentlyContains(f.position))
+        retry.push_back(c);
     }
+    // Before finishing, as Nearest does: a blacklisted frontier not given up for good is tried
+    // again (the entry may have come from a goal beside it that could not see it, and nothing
+    // around that goal changes any more); every retry that fails again is one more strike.
+    if (sets_.global.empty()) sets_.global = std::move(retry);
     if (!sets_.global.empty()) {
       // The pockets left at the end lie scattered over the map: ordered as the global
       // strategy orders clusters (an open-path tour from the robot), or the nearest first.
