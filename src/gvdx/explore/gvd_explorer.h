@@ -46,9 +46,11 @@
 //  - Fallback: passages narrower than about 3 cells carry no diagram, and a frontier may lie
 //    where no node with enough clearance exists. When all three sets are empty, the classic
 //    wavefront frontiers (reachable through known free space, each with a standable goal) are
-//    searched; any that is not blacklisted becomes a global goal (strategy "fallback", the
-//    nearest by GVD path distance, by Euclidean distance where the GVD has none). The run ends
-//    `finished` only when that search finds nothing either.
+//    searched; the nearest by free-space path that is not blacklisted becomes the goal
+//    (strategy "fallback"). When all are blacklisted, the nearest not given up for good is
+//    retried (as Nearest does: an entry may block a frontier that its own goal could not see,
+//    with nothing around it left to change). The run ends `finished` only when no frontier is
+//    left but those given up for good.
 //
 // Ablations (config): path_cost euclidean (instead of GVD path distance), global_order greedy
 // (nearest cluster instead of the TSP), local_strategies false (global strategy only), frontiers
