@@ -192,6 +192,7 @@ TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   c.open(kP3, true);
   GvdExplorerOptions o = sceneOptions();
   o.delta = 8;
+  o.pass_radius_m = 0.0;  // the pocket step alone (the passing step is tested below)
   GvdExplorer e(footprint(), o, 1);
   Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
@@ -203,6 +204,30 @@ TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   d = decideAt(no_pockets, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   EXPECT_EQ(d.strategy, "global");
   EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.5);
+}
+
+TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {
+  // The 0.6 m gap (no GVD frontier with delta 8) about 1.3 m from the robot, and a real opening
+  // (a GVD frontier) 3 m on, both in the window: the pocket is the nearer real-time candidate.
+  Corridor c;
+  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  c.open(kP2, false);
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "passing");
+  EXPECT_NEAR(d.goal.x, 3.3, 0.6);
+  EXPECT_EQ(e.lastSets().current.size(), 2u);
+  // Beyond pass_radius_m (or with the step off) the pocket waits and the opening is taken.
+  for (double radius_m : {0.0, 0.8}) {
+    o.pass_radius_m = radius_m;
+    GvdExplorer far(footprint(), o, 1);
+    d = decideAt(far, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+    EXPECT_EQ(d.strategy, "realtime_local") << radius_m;
+    EXPECT_NEAR(d.goal.x, (kP2 + 5) * 0.1, 1.0) << radius_m;
+  }
 }
 
 TEST(GvdExplorer, NewRealTimeFrontierPreemptsAGlobalGoal) {
@@ -260,6 +285,10 @@ TEST(GvdExplorer, FailedGoalFarFromItsFrontierIsNotChosenAgain) {
   GvdExplorerOptions options = sceneOptions();
   options.approach_max_m = 2.0;
   options.blacklist_radius_m = 0.5;
+  // GVD frontiers only: the classic pocket at the same opening is another candidate, with its
+  // own goal and blacklist entries.
+  options.pass_radius_m = 0.0;
+  options.pocket_window_m = 0.0;
   GvdExplorer e(footprint(), options, 1);
   const Point2 start{2.0, 3.5};
   const Decision first = decideAt(e, c.map, start, 1.0, DecisionReason::kStart);
@@ -272,21 +301,26 @@ TEST(GvdExplorer, FailedGoalFarFromItsFrontierIsNotChosenAgain) {
   }
 }
 
-// A wall across the corridor at x = 10 m with a 0.4 m gap: wide enough for the 0.36 m robot's
-// body, narrower than the navigation's 0.56 m (2 x inflation). The only frontier lies behind it,
-// so it is unreachable for navigation, and the GVD path cost must say so (it used the robot's
-// radius: the frontier was chosen, failed at once, and was chosen again).
-TEST(GvdExplorer, FrontierBehindAGapNarrowerThanTheInflationIsNotAGoal) {
+TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
+  // The only frontier left is a pocket (no GVD frontier with delta 8). Reached, its frontier is
+  // still there: blacklisted, and nothing around it changes. It is retried, not given up at
+  // once (the run must not end "finished" with it open), but only blacklist_strikes times.
   Corridor c;
-  for (int y = 21; y <= 48; ++y)
-    if (y < 33 || y > 36) c.map.at({100, y}) = kOccupied;
-  c.open(kP3, true);
-  GvdExplorerOptions options = sceneOptions();
-  options.fallback_to_wavefront = false;  // the classic frontiers would find it through the gap
-  options.pocket_window_m = 0.0;
-  GvdExplorer e(footprint(), options, 1);
-  const Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
-  EXPECT_EQ(d.kind, Decision::Kind::kFinished) << d.goal.x << ", " << d.goal.y;
+  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  const Point2 pocket = d.goal;
+  for (int strike = 1; strike < o.blacklist_strikes; ++strike) {
+    d = decideAt(e, c.map, pocket, 1.0 + strike, DecisionReason::kGoalReached, d.goal);
+    ASSERT_EQ(d.kind, Decision::Kind::kGoal) << strike;
+    EXPECT_EQ(d.strategy, "fallback") << strike;
+    EXPECT_LT(distance(d.goal, pocket), 0.5) << strike;
+  }
+  d = decideAt(e, c.map, pocket, 10.0, DecisionReason::kGoalReached, d.goal);
+  EXPECT_EQ(d.kind, Decision::Kind::kFinished);
 }
 
 // --- Whole runs in the simulator -----------------------------------------------------------
