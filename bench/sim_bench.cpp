@@ -46,20 +46,27 @@ void BM_LaserScan(benchmark::State& state) {
 }
 BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
 
+// Arg 0: the mapper walks every beam itself; 1: it replays the laser's walks (ScanTrace), as the
+// simulator does.
 void BM_MapperIntegrate(benchmark::State& state) {
   const World world(env6().truth);
   const Laser laser(LaserOptions{});
   std::mt19937_64 rng(1);
   std::vector<LaserScan> scans(100);
-  for (int i = 0; i < 100; ++i) laser.scan(world, poseAt(i), rng, scans[std::size_t(i)]);
+  std::vector<ScanTrace> traces(100);
+  for (std::size_t i = 0; i < 100; ++i)
+    laser.scan(world, poseAt(int(i)), rng, scans[i], &traces[i]);
+  const bool replay = state.range(0) != 0;
   LogOddsMapper mapper(env6().truth.geometry(), MapperOptions{});
-  int i = 0;
+  std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(mapper.integrate(poseAt(i % 100), scans[std::size_t(i % 100)]));
+    benchmark::DoNotOptimize(mapper.integrate(poseAt(int(i % 100)), scans[i % 100],
+                                              replay ? &traces[i % 100] : nullptr));
     ++i;
   }
+  state.SetLabel(replay ? "replays the laser's walks" : "walks itself");
 }
-BENCHMARK(BM_MapperIntegrate)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapperIntegrate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_PlanAcrossEnv6(benchmark::State& state) {
   GridPlanner planner(NavOptions{}, RobotOptions{});

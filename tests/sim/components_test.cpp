@@ -159,6 +159,66 @@ TEST(Mapper, EntropyStartsAtOneBitPerCellAndFalls) {
   for (std::size_t i : u.changed) EXPECT_TRUE(u.box.contains(truth.geometry().cellAt(i)));
 }
 
+// The mapper replays the laser's recorded walks (ScanTrace) and skips the cells a beam shares
+// with the previous one; it must produce exactly what walking every beam itself produces. Random
+// clutter, random poses (some on cell corners at yaw 0, where the walk's ties decide), range
+// noise (noisy beams reach past the recorded walk) and a map with free edges, so that beams leave
+// it and the walks are clipped.
+TEST(Mapper, ReplayingTheLaserWalksGivesTheSameMapAsWalking) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937_64 rng(seed);
+    const bool free_edges = seed % 2 == 0;
+    OccupancyGrid truth =
+        free_edges ? OccupancyGrid(GridGeometry(80, 60, 0.1), kFree) : randomClutter(seed);
+    for (int k = 0; k < 60 && free_edges; ++k)
+      truth.at({int(rng() % 80), int(rng() % 60)}) = kOccupied;
+    const World world(truth);
+    LaserOptions opt;
+    opt.range_max_m = 4.0 + double(seed);
+    opt.beams = 181 + 200 * int(seed);
+    opt.noise_stddev_m = seed <= 3 ? 0.0 : 0.03;
+    const Laser laser(opt);
+    LogOddsMapper replaying(truth.geometry(), MapperOptions{});
+    LogOddsMapper walking(truth.geometry(), MapperOptions{});
+    std::uniform_real_distribution<double> ux(0.0, 8.0), uy(0.0, 6.0), ua(-M_PI, M_PI);
+    int scans = 0;
+    for (int k = 0; scans < 40; ++k) {
+      Pose2 pose{ux(rng), uy(rng), ua(rng)};
+      if (k % 4 == 0) pose = {std::round(pose.x), std::round(pose.y), 0.0};  // a cell corner
+      if (world.blocked(world.geometry().cellOf(pose.position()))) continue;
+      ++scans;
+      LaserScan scan;
+      ScanTrace trace;
+      laser.scan(world, pose, rng, scan, &trace);
+      const MapUpdate& a = replaying.integrate(pose, scan, &trace);
+      const MapUpdate& b = walking.integrate(pose, scan);
+      ASSERT_EQ(a.changed, b.changed) << "seed " << seed << " scan " << scans;
+      ASSERT_EQ(a.previous, b.previous);
+      ASSERT_EQ(a.newly_occupied, b.newly_occupied);
+      ASSERT_EQ(a.box, b.box);
+      ASSERT_EQ(replaying.map().data(), walking.map().data());
+      ASSERT_EQ(replaying.entropyBits(), walking.entropyBits());
+    }
+  }
+}
+
+// A trace is only used for the scan and pose it was recorded for: another one is ignored.
+TEST(Mapper, ATraceOfAnotherPoseIsIgnored) {
+  const OccupancyGrid truth = randomClutter(7);
+  const World world(truth);
+  const Laser laser(LaserOptions{});
+  std::mt19937_64 rng(1);
+  LaserScan scan, other_scan;
+  ScanTrace trace, other;
+  const Pose2 pose{2.05, 3.1, 0.4};
+  laser.scan(world, pose, rng, scan, &trace);
+  laser.scan(world, {5.2, 2.3, -1.0}, rng, other_scan, &other);
+  LogOddsMapper with_other(truth.geometry(), MapperOptions{}), plain(truth.geometry(), {});
+  with_other.integrate(pose, scan, &other);
+  plain.integrate(pose, scan);
+  EXPECT_EQ(with_other.map().data(), plain.map().data());
+}
+
 TEST(Robot, UnicycleRespectsLimitsAndIntegratesArcs) {
   RobotOptions limits;
   Pose2 p = integrateUnicycle({0, 0, 0}, {1.0, 0.0}, 1.0, limits);  // clamped to 0.3 m/s

@@ -3,6 +3,7 @@
 // through, in order, in grid coordinates (cell c spans [c.x, c.x + 1) x [c.y, c.y + 1)).
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "gvdx/grid/geometry.h"
@@ -61,11 +62,18 @@ class RayWalk {
   }
   /// Steps into the next cell: updates index and returns the distance at which it is entered.
   double advance(long& index) {
-    const bool along_x = next_x_ < next_y_;
-    const double t = along_x ? next_x_ : next_y_;
-    next_x_ += along_x ? delta_x_ : 0.0;
-    next_y_ += along_x ? 0.0 : delta_y_;
-    index += along_x ? step_x_ : step_y_;
+    std::uint8_t along_x;
+    return advance(index, along_x);
+  }
+  /// As advance(index), and sets along_x to 1 if the step crossed into the next cell along x, to
+  /// 0 if along y: the sequence of these is all a replay of the walk needs (replayStep()).
+  double advance(long& index, std::uint8_t& along_x) {
+    const bool x = next_x_ < next_y_;
+    const double t = x ? next_x_ : next_y_;
+    next_x_ += x ? delta_x_ : 0.0;
+    next_y_ += x ? 0.0 : delta_y_;
+    index += x ? step_x_ : step_y_;
+    along_x = std::uint8_t(x);
     return t;
   }
 
@@ -73,6 +81,13 @@ class RayWalk {
   double next_x_, next_y_, delta_x_, delta_y_;
   long step_x_, step_y_;
 };
+
+/// One step of a recorded walk (RayWalk::advance's along_x) replayed on a grid of any row stride:
+/// index moves by step_x (+-1, the sign of dir.x) or step_y (+-stride, the sign of dir.y), as
+/// RayWalk moves it. Branch-free, since the axes of a slanted ray alternate unpredictably.
+inline long replayStep(long index, std::uint8_t along_x, long step_x, long step_y) {
+  return index + step_y + long(along_x) * (step_x - step_y);
+}
 
 /// How many cell boundaries the segment from a to b crosses: the steps a RayWalk takes.
 inline long cellsCrossed(Point2 a, Point2 b) {

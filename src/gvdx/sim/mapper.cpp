@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -15,6 +16,23 @@ int toUnits(double logodds) {
 }
 double logit(double p) {
   return std::log(p / (1.0 - p));
+}
+
+// How many leading steps two recorded walks (RayWalk::advance's along_x, one byte a step) have in
+// common, at most limit; along_x receives how many of those went along x. Eight steps at a time.
+std::size_t sharedSteps(const std::uint8_t* a, const std::uint8_t* b, std::size_t limit,
+                        std::size_t& along_x) {
+  std::size_t n = 0;
+  along_x = 0;
+  for (; n + 8 <= limit; n += 8) {
+    std::uint64_t wa, wb;
+    std::memcpy(&wa, a + n, 8);
+    std::memcpy(&wb, b + n, 8);
+    if (wa != wb) break;
+    along_x += std::size_t((wa * 0x0101010101010101ull) >> 56);  // sum of the 0/1 bytes
+  }
+  for (; n < limit && a[n] == b[n]; ++n) along_x += a[n];
+  return n;
 }
 
 }  // namespace
@@ -75,14 +93,17 @@ void LogOddsMapper::update(std::size_t i, int delta) {
 
 void LogOddsMapper::touch(std::size_t i) {
   cells_[i].stamp = scan_id_;
-  cells_[i].hits = 0;
-  cells_[i].misses = 0;
+  cells_[i].hit = 0;
   touched_[touched_count_++] = i;
 }
 
 // Counts a miss in every cell the ray pierces before `length` (cells). The walk is clipped to the
-// map first, so it needs no bounds checks.
-void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
+// map first, so it needs no bounds checks. If the laser's walk of this beam (traced) covers the
+// cells, they are replayed from it, else walked.
+LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length,
+                                                         TracedWalk traced,
+                                                         const TracedWalk& previous) {
+  traced.visited = 0;
   const GridGeometry& g = map_.geometry();
   // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.
   double t_exit = length - 1e-3;  // stop short of the hit cell
@@ -91,10 +112,9 @@ void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   if (dir.y > 0) t_exit = std::min(t_exit, (g.height() - 1e-9 - origin.y) / dir.y);
   if (dir.y < 0) t_exit = std::min(t_exit, -origin.y / dir.y);
   const int cx = int(std::floor(origin.x)), cy = int(std::floor(origin.y));
-  if (cx < 0 || cy < 0 || cx >= g.width() || cy >= g.height() || !(t_exit > 0.0)) return;
+  if (cx < 0 || cy < 0 || cx >= g.width() || cy >= g.height() || !(t_exit > 0.0)) return traced;
   long index = long(cy) * g.width() + cx;
-  RayWalk walk(origin, dir, g.width());
-  const long steps = cellsCrossed(origin, origin + t_exit * dir);
+  const auto steps = std::size_t(cellsCrossed(origin, origin + t_exit * dir));
   // The walk takes exactly the steps between the start and end cells, which both lie in the map;
   // the index test keeps memory safe even if rounding ever disagreed with that count.
   // Members copied into locals: the cell writes (16-bit) could alias them, which made the
@@ -104,25 +124,51 @@ void LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length) {
   const int lo = lo_;
   std::size_t* touched = touched_.data();
   std::size_t count = touched_count_;
-  for (long k = 0;; ++k) {
-    const auto i = std::size_t(index);
-    if (i >= cell_count) break;
-    CellState& cell = cells_[i];
-    if (cell.stamp == id) {
-      cell.misses += cell.misses < 255;
-    } else if (cell.logodds != lo) {  // saturated free and not hit: a miss changes nothing
-      cell.stamp = id;                // as touch()
-      cell.hits = 0;
-      cell.misses = 1;
-      touched[count++] = i;
+  // Visits the cells from the one of step `first` (where index is) on; next(k, index) moves
+  // index into the cell of step k.
+  auto walk = [&](std::size_t first, auto&& next) {
+    for (std::size_t k = first;; ++k) {
+      const auto i = std::size_t(index);
+      if (i >= cell_count) break;
+      // A cell not yet touched by this scan is touched (as touch()) unless it is saturated free,
+      // where a miss changes nothing. Branch-free, as which cells are which changes along every
+      // beam (the ones the denser beams near the robot already touched, then the saturated
+      // ones, then the newly seen ones): every cell walked is stamped, which is harmless for a
+      // saturated one as it is never touched this scan (hits came first), and the index is
+      // always written to the spare slot past the touched ones.
+      CellState& cell = cells_[i];
+      const bool fresh = (cell.stamp != id) & (cell.logodds != lo);
+      cell.hit &= std::uint8_t(!fresh);
+      cell.stamp = id;
+      touched[count] = i;
+      count += fresh;
+      traced.visited = k + 1;
+      if (k == steps) break;
+      next(k, index);
     }
-    if (k == steps) break;
-    walk.advance(index);
+  };
+  if (traced.along_x && steps <= traced.steps) {
+    const long step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? g.width() : -g.width();
+    // Neighbouring beams share their first cells (the beams are denser than the cells out to
+    // 17 m): the cells of the steps both walks begin with were visited, so stamped, by the
+    // previous beam, and visiting them again would change nothing. Start after them.
+    std::size_t first = 0, first_along_x = 0;
+    if (previous.along_x && previous.visited > 0)
+      first = sharedSteps(traced.along_x, previous.along_x,
+                          std::min({steps, previous.steps, previous.visited - 1}), first_along_x);
+    index += long(first_along_x) * step_x + long(first - first_along_x) * step_y;
+    walk(first,
+         [&](std::size_t k, long& i) { i = replayStep(i, traced.along_x[k], step_x, step_y); });
+  } else {
+    RayWalk ray(origin, dir, g.width());
+    walk(0, [&](std::size_t, long& i) { ray.advance(i); });
   }
   touched_count_ = count;
+  return traced;
 }
 
-const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
+const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan,
+                                          const ScanTrace* trace) {
   update_.box = {};
   update_.changed.clear();
   update_.previous.clear();
@@ -138,10 +184,10 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
   const std::vector<Point2>& dirs = directions_.compute(scan, pose.yaw);
   // Room for every cell this scan can touch, so that the walks append without a capacity test:
   // each cell once at most, and each beam its hit and the cells its walk crosses (at most
-  // 2 range + 2) plus the first.
+  // 2 range + 2) plus the first; and the spare slot the miss walks write to.
   const double per_beam = 2.0 * std::ceil(range_max) + 4.0;
   touched_.resize(
-      std::size_t(std::min(double(g.cellCount()), double(scan.ranges.size()) * per_beam)));
+      std::size_t(std::min(double(g.cellCount()), double(scan.ranges.size()) * per_beam)) + 1);
   // Hits first, then misses that skip cells already updated by this scan.
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double r = scan.ranges[b] / g.resolution();
@@ -155,17 +201,25 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan) {
     if (!g.contains(c)) continue;
     const std::size_t i = g.index(c);
     if (cells_[i].stamp != scan_id_) touch(i);
-    cells_[i].hits += cells_[i].hits < 255;
+    cells_[i].hit = 1;
   }
-  for (std::size_t b = 0; b < scan.ranges.size(); ++b)
-    integrateMisses(origin, dirs[b], std::min(double(scan.ranges[b]) / g.resolution(), range_max));
+  if (trace && !trace->recordedFor(scan, origin, pose.yaw)) trace = nullptr;
+  TracedWalk previous;
+  for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+    TracedWalk traced;
+    if (trace)
+      traced = {trace->along_x.data() + trace->begin[b], trace->begin[b + 1] - trace->begin[b]};
+    previous = integrateMisses(origin, dirs[b],
+                               std::min(double(scan.ranges[b]) / g.resolution(), range_max), traced,
+                               previous);
+  }
   // One update per cell and scan, a hit wherever a beam ended: a wall grazed by neighbouring
   // beams stays a wall. (Voting hits against misses kept free cells beside walls free under
   // range noise but let noisy beams open gaps in thin walls that the robot then drove into:
   // the soak test counted collisions, so walls win.)
   for (std::size_t k = 0; k < touched_count_; ++k) {
     const std::size_t i = touched_[k];
-    update(i, cells_[i].hits > 0 ? hit_ : miss_);
+    update(i, cells_[i].hit ? hit_ : miss_);
   }
   return update_;
 }

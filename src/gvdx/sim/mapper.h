@@ -44,8 +44,11 @@ class LogOddsMapper {
  public:
   LogOddsMapper(const GridGeometry& geometry, MapperOptions options);
 
-  /// Integrates a scan taken at sensor_pose; returns what changed.
-  const MapUpdate& integrate(Pose2 sensor_pose, const LaserScan& scan);
+  /// Integrates a scan taken at sensor_pose; returns what changed. trace, the laser's record of
+  /// this scan's walks (Laser::scan), spares walking the same cells again; the result is the same
+  /// with or without it, and a trace of another scan or pose is ignored.
+  const MapUpdate& integrate(Pose2 sensor_pose, const LaserScan& scan,
+                             const ScanTrace* trace = nullptr);
 
   const OccupancyGrid& map() const { return map_; }
   /// Sum over cells of the binary entropy of the occupancy probability [bits].
@@ -55,7 +58,17 @@ class LogOddsMapper {
 
  private:
   void update(std::size_t index, int delta);
-  void integrateMisses(Point2 origin, Point2 dir, double length);
+  /// A beam's walk as the laser recorded it (ScanTrace), and how many of its cells the miss pass
+  /// visited.
+  struct TracedWalk {
+    const std::uint8_t* along_x = nullptr;  // nullptr: not recorded
+    std::size_t steps = 0;
+    std::size_t visited = 0;
+  };
+  /// Counts the misses of one beam; traced: its recorded walk, previous: the previous beam's, whose
+  /// cells in common with this one need no second visit. Returns traced with `visited` set.
+  TracedWalk integrateMisses(Point2 origin, Point2 dir, double length, TracedWalk traced,
+                             const TracedWalk& previous);
 
   MapperOptions options_;
   OccupancyGrid map_;
@@ -64,7 +77,7 @@ class LogOddsMapper {
   struct CellState {
     std::int16_t logodds = 0;
     std::uint16_t stamp = 0;
-    std::uint8_t hits = 0, misses = 0;  // beams of the current scan
+    std::uint8_t hit = 0;  // a beam of scan `stamp` ended here (valid while the cell is touched)
   };
   void touch(std::size_t index);
 

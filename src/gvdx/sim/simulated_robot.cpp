@@ -48,8 +48,8 @@ double SimulatedRobot::coverage() const {
 }
 
 void SimulatedRobot::scanAndMap() {
-  laser_.scan(world_, pose_, rng_, scan_);
-  const MapUpdate& update = mapper_.integrate(pose_, scan_);
+  laser_.scan(world_, pose_, rng_, scan_, &trace_);
+  const MapUpdate& update = mapper_.integrate(pose_, scan_, &trace_);
   for (std::size_t k = 0; k < update.changed.size(); ++k) {
     const std::size_t i = update.changed[k];
     const bool was_known = update.previous[k] >= 0, known = mapper_.map()[i] >= 0;

@@ -65,6 +65,7 @@ class SimulatedRobot {
   std::mt19937_64 rng_;
   Pose2 pose_;
   LaserScan scan_;
+  ScanTrace trace_;  // the laser's walks of scan_, which the mapper replays
   const MapUpdate* last_update_ = nullptr;
   long steps_ = 0;
   double time_s_ = 0.0, motion_time_s_ = 0.0, path_m_ = 0.0;
