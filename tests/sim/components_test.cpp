@@ -202,6 +202,33 @@ TEST(Mapper, ReplayingTheLaserWalksGivesTheSameMapAsWalking) {
   }
 }
 
+// Two beams mirrored about the y axis take the same steps (along_x), but their x steps go in
+// opposite directions: they share only the cells before the first x step.
+TEST(Mapper, MirroredBeamsShareOnlyTheCellsBeforeTheirFirstStepAcross) {
+  const OccupancyGrid truth = testing::boxWorld(40, 120);
+  const World world(truth);
+  LaserOptions opt;
+  opt.beams = 2;
+  opt.fov_deg = 2.0 * 0.01 * 180.0 / M_PI;  // beams at +-0.01 rad about the heading
+  const Laser laser(opt);
+  const Pose2 pose{2.05, 0.55, M_PI / 2.0};  // a cell centre, heading along +y
+  std::mt19937_64 rng(1);
+  LaserScan scan;
+  ScanTrace trace;
+  laser.scan(world, pose, rng, scan, &trace);
+  const std::uint8_t* steps = trace.along_x.data();
+  ASSERT_EQ(trace.begin[1] - trace.begin[0], trace.begin[2] - trace.begin[1]);
+  ASSERT_TRUE(std::equal(steps + trace.begin[0], steps + trace.begin[1], steps + trace.begin[1]));
+  LogOddsMapper replaying(truth.geometry(), MapperOptions{}), walking(truth.geometry(), {});
+  for (int k = 0; k < 2; ++k) {
+    replaying.integrate(pose, scan, &trace);
+    walking.integrate(pose, scan);
+  }
+  EXPECT_EQ(walking.map().at({19, 80}), kFree);  // left of the start column, far up
+  EXPECT_EQ(walking.map().at({21, 80}), kFree);
+  EXPECT_EQ(replaying.map().data(), walking.map().data());
+}
+
 // A trace is only used for the scan and pose it was recorded for: another one is ignored.
 TEST(Mapper, ATraceOfAnotherPoseIsIgnored) {
   const OccupancyGrid truth = randomClutter(7);

@@ -147,13 +147,18 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
       next(k, index);
     }
   };
+  const long step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? g.width() : -g.width();
+  traced.step_x = step_x;
+  traced.step_y = step_y;
   if (traced.along_x && steps <= traced.steps) {
-    const long step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? g.width() : -g.width();
-    // Neighbouring beams share their first cells (the beams are denser than the cells out to
-    // 17 m): the cells of the steps both walks begin with were visited, so stamped, by the
-    // previous beam, and visiting them again would change nothing. Start after them.
+    // Neighbouring beams share their first cells (with the default 811 beams over 270 degrees
+    // and 0.1 m cells the beams are denser than the cells out to 17 m): the cells of the steps
+    // both walks begin with, the same axes in the same directions, were visited, so stamped, by
+    // the previous beam, and visiting them again would change nothing. Start after them. (Beams
+    // either side of an axis step the other way along it: those share nothing here.)
     std::size_t first = 0, first_along_x = 0;
-    if (previous.along_x && previous.visited > 0)
+    if (previous.along_x && previous.visited > 0 && previous.step_x == step_x &&
+        previous.step_y == step_y)
       first = sharedSteps(traced.along_x, previous.along_x,
                           std::min({steps, previous.steps, previous.visited - 1}), first_along_x);
     index += long(first_along_x) * step_x + long(first - first_along_x) * step_y;

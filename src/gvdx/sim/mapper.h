@@ -58,12 +58,13 @@ class LogOddsMapper {
 
  private:
   void update(std::size_t index, int delta);
-  /// A beam's walk as the laser recorded it (ScanTrace), and how many of its cells the miss pass
-  /// visited.
+  /// A beam's walk as the laser recorded it (ScanTrace), how many of its cells the miss pass
+  /// visited, and its index steps along x and y (signed, so the directions of the steps).
   struct TracedWalk {
     const std::uint8_t* along_x = nullptr;  // nullptr: not recorded
     std::size_t steps = 0;
     std::size_t visited = 0;
+    long step_x = 0, step_y = 0;
   };
   /// Counts the misses of one beam; traced: its recorded walk, previous: the previous beam's, whose
   /// cells in common with this one need no second visit. Returns traced with `visited` set.
