@@ -131,17 +131,14 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
       const auto i = std::size_t(index);
       if (i >= cell_count) break;
       // A cell not yet touched by this scan is touched (as touch()) unless it is saturated free,
-      // where a miss changes nothing. Branch-free, as which cells are which changes along every
-      // beam (the ones the denser beams near the robot already touched, then the saturated
-      // ones, then the newly seen ones): every cell walked is stamped, which is harmless for a
-      // saturated one as it is never touched this scan (hits came first), and the index is
-      // always written to the spare slot past the touched ones.
+      // where a miss changes nothing. (A branch-free form, stamping every cell walked, was
+      // slower in whole runs: most cells walked are already stamped or saturated.)
       CellState& cell = cells_[i];
-      const bool fresh = (cell.stamp != id) & (cell.logodds != lo);
-      cell.hit &= std::uint8_t(!fresh);
-      cell.stamp = id;
-      touched[count] = i;
-      count += fresh;
+      if (cell.stamp != id && cell.logodds != lo) {
+        cell.hit = 0;
+        cell.stamp = id;
+        touched[count++] = i;
+      }
       traced.visited = k + 1;
       if (k == steps) break;
       next(k, index);
@@ -153,9 +150,10 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
   if (traced.along_x && steps <= traced.steps) {
     // Neighbouring beams share their first cells (with the default 811 beams over 270 degrees
     // and 0.1 m cells the beams are denser than the cells out to 17 m): the cells of the steps
-    // both walks begin with, the same axes in the same directions, were visited, so stamped, by
-    // the previous beam, and visiting them again would change nothing. Start after them. (Beams
-    // either side of an axis step the other way along it: those share nothing here.)
+    // both walks begin with, the same axes in the same directions, were visited by the previous
+    // beam, so are touched or saturated free, and visiting them again would change nothing.
+    // Start after them. (Beams either side of an axis step the other way along it: those share
+    // nothing here.)
     std::size_t first = 0, first_along_x = 0;
     if (previous.along_x && previous.visited > 0 && previous.step_x == step_x &&
         previous.step_y == step_y)
@@ -189,10 +187,10 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan,
   const std::vector<Point2>& dirs = directions_.compute(scan, pose.yaw);
   // Room for every cell this scan can touch, so that the walks append without a capacity test:
   // each cell once at most, and each beam its hit and the cells its walk crosses (at most
-  // 2 range + 2) plus the first; and the spare slot the miss walks write to.
+  // 2 range + 2) plus the first.
   const double per_beam = 2.0 * std::ceil(range_max) + 4.0;
   touched_.resize(
-      std::size_t(std::min(double(g.cellCount()), double(scan.ranges.size()) * per_beam)) + 1);
+      std::size_t(std::min(double(g.cellCount()), double(scan.ranges.size()) * per_beam)));
   // Hits first, then misses that skip cells already updated by this scan.
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double r = scan.ranges[b] / g.resolution();
