@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/sim/simulation.h"
@@ -47,7 +49,8 @@ void BM_LaserScan(benchmark::State& state) {
 BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
 
 // Arg 0: the mapper walks every beam itself; 1: it replays the laser's walks (ScanTrace), as the
-// simulator does.
+// simulator does. The map starts empty every 100 scans, so that scans meet unknown, partly known
+// and saturated cells as in a run, not only saturated ones.
 void BM_MapperIntegrate(benchmark::State& state) {
   const World world(env6().truth);
   const Laser laser(LaserOptions{});
@@ -57,11 +60,16 @@ void BM_MapperIntegrate(benchmark::State& state) {
   for (std::size_t i = 0; i < 100; ++i)
     laser.scan(world, poseAt(int(i)), rng, scans[i], &traces[i]);
   const bool replay = state.range(0) != 0;
-  LogOddsMapper mapper(env6().truth.geometry(), MapperOptions{});
+  std::optional<LogOddsMapper> mapper;
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(mapper.integrate(poseAt(int(i % 100)), scans[i % 100],
-                                              replay ? &traces[i % 100] : nullptr));
+    if (i % 100 == 0) {
+      state.PauseTiming();
+      mapper.emplace(env6().truth.geometry(), MapperOptions{});
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(mapper->integrate(poseAt(int(i % 100)), scans[i % 100],
+                                               replay ? &traces[i % 100] : nullptr));
     ++i;
   }
   state.SetLabel(replay ? "replays the laser's walks" : "walks itself");
