@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -54,6 +55,85 @@ double Laser::castRay(const World& world, Point2 start, Point2 dir, std::uint8_t
   return std::numeric_limits<double>::infinity();
 }
 
+namespace {
+using Double2 = double __attribute__((vector_size(16)));  // one SSE2 register
+using Long2 = long long __attribute__((vector_size(16)));
+Double2 select(Long2 mask, Double2 a, Double2 b) {  // a where mask is set, else b
+  return Double2((Long2(a) & mask) | (Long2(b) & ~mask));
+}
+}  // namespace
+
+// Two beams walked in one pair of registers: each step of a walk waits for its previous step's
+// comparison and addition, and alone its axis branch is mispredicted wherever the axes alternate
+// irregularly; a pair does both comparisons in one instruction and selects without a branch.
+// The arithmetic is RayWalk's, lane by lane, so the steps and ranges are castRay's. A lane that
+// is done parks on the start cell (free) and stops moving until the other is done too; it keeps
+// writing steps into the rest of its beam's room (each beam's room holds its longest walk).
+void Laser::castPair(const World& world, Point2 start, const Point2* dirs,
+                     std::uint8_t* const* along_x, std::size_t* steps, double* ranges_m) const {
+  const GridGeometry& g = world.geometry();
+  const std::uint8_t* blocked = world.paddedBlocked().data();
+  const double range = options_.range_max_m / g.resolution();
+  const Point2 padded = start + Point2{1.0, 1.0};
+  if (padded.x < 0.0 || padded.y < 0.0 || padded.x >= g.width() + 2.0 ||
+      padded.y >= g.height() + 2.0) {
+    steps[0] = steps[1] = 0;
+    ranges_m[0] = ranges_m[1] = 0.0;
+    return;
+  }
+  const long first = long(std::floor(padded.y)) * world.paddedWidth() + long(std::floor(padded.x));
+  if (blocked[first]) {
+    steps[0] = steps[1] = 0;
+    ranges_m[0] = ranges_m[1] = 0.0;
+    return;
+  }
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double fx = std::floor(start.x), fy = std::floor(start.y);
+  Double2 next_x, next_y, delta_x, delta_y;
+  long index[2] = {first, first}, step_x[2], step_y[2], max_steps[2];
+  int live = 0;
+  for (int l = 0; l < 2; ++l) {  // as RayWalk's constructor
+    const Point2 dir = dirs[l];
+    step_x[l] = dir.x > 0 ? 1 : -1;
+    step_y[l] = dir.y > 0 ? world.paddedWidth() : -world.paddedWidth();
+    delta_x[l] = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
+    delta_y[l] = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
+    next_x[l] = dir.x != 0.0 ? (dir.x > 0 ? fx + 1.0 - start.x : start.x - fx) * delta_x[l] : kInf;
+    next_y[l] = dir.y != 0.0 ? (dir.y > 0 ? fy + 1.0 - start.y : start.y - fy) * delta_y[l] : kInf;
+    max_steps[l] = cellsCrossed(start, start + range * dir);
+    steps[l] = 0;
+    if (max_steps[l] == 0) {  // done before the first step
+      ranges_m[l] = kInf;
+      step_x[l] = step_y[l] = 0;
+    } else {
+      ++live;
+    }
+  }
+  for (long k = 1; live > 0; ++k) {
+    const Long2 x = next_x < next_y;
+    const Double2 t = select(x, next_x, next_y);
+    next_x += select(x, delta_x, Double2{0.0, 0.0});
+    next_y += select(x, Double2{0.0, 0.0}, delta_y);
+    for (int l = 0; l < 2; ++l) {
+      const bool along = x[l] != 0;
+      index[l] += along ? step_x[l] : step_y[l];
+      along_x[l][k - 1] = std::uint8_t(along);  // a done lane writes on past its steps
+    }
+    if (!(blocked[index[0]] | blocked[index[1]] | (k == max_steps[0]) | (k == max_steps[1])))
+      continue;
+    for (int l = 0; l < 2; ++l) {
+      const bool hit = blocked[index[l]] != 0;
+      if (!hit && k != max_steps[l]) continue;
+      ranges_m[l] = hit ? t[l] * g.resolution() : kInf;
+      steps[l] = std::size_t(k);
+      index[l] = first;
+      step_x[l] = step_y[l] = 0;
+      max_steps[l] = 0;
+      --live;
+    }
+  }
+}
+
 const std::vector<Point2>& BeamDirections::compute(const LaserScan& scan, double yaw) {
   const std::size_t n = scan.ranges.size();
   if (relative_.size() != n || angle_min_ != scan.angle_min || increment_ != scan.angle_increment) {
@@ -93,14 +173,27 @@ void Laser::scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan
   std::normal_distribution<double> noise(0.0, options_.noise_stddev_m);
   const std::vector<Point2>& dirs = directions_.compute(out, pose.yaw);
   std::size_t used = 0;
-  for (std::size_t i = 0; i < out.ranges.size(); ++i) {
-    tr.begin[i] = used;
-    std::size_t steps = 0;
-    double r = castRay(world, tr.origin_grid, dirs[i], tr.along_x.data() + used, steps);
-    used += steps;
-    if (options_.noise_stddev_m > 0.0 && std::isfinite(r))
-      r = std::clamp(r + noise(rng), 0.0, options_.range_max_m);
-    out.ranges[i] = float(r);
+  const std::size_t n = out.ranges.size();
+  for (std::size_t i = 0; i < n;) {
+    double r[2];
+    std::size_t steps[2];
+    std::size_t beams = 1;
+    if (i + 1 < n) {
+      // The second beam's steps go one beam's room further on, then move up behind the first's.
+      std::uint8_t* const at[2] = {tr.along_x.data() + used, tr.along_x.data() + used + per_beam};
+      castPair(world, tr.origin_grid, &dirs[i], at, steps, r);
+      std::memmove(at[0] + steps[0], at[1], steps[1]);
+      beams = 2;
+    } else {
+      r[0] = castRay(world, tr.origin_grid, dirs[i], tr.along_x.data() + used, steps[0]);
+    }
+    for (std::size_t b = 0; b < beams; ++b, ++i) {
+      tr.begin[i] = used;
+      used += steps[b];
+      if (options_.noise_stddev_m > 0.0 && std::isfinite(r[b]))
+        r[b] = std::clamp(r[b] + noise(rng), 0.0, options_.range_max_m);
+      out.ranges[i] = float(r[b]);
+    }
   }
   tr.begin.back() = used;
 }

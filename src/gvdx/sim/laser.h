@@ -72,6 +72,9 @@ class Laser {
   /// along_x (room for cellsCrossed over the range) and their number to steps.
   double castRay(const World& world, Point2 start, Point2 dir, std::uint8_t* along_x,
                  std::size_t& steps) const;
+  /// castRay for two beams at once (dirs[0], dirs[1]), into along_x[k], steps[k], ranges_m[k].
+  void castPair(const World& world, Point2 start, const Point2* dirs, std::uint8_t* const* along_x,
+                std::size_t* steps, double* ranges_m) const;
 
   LaserOptions options_;
   mutable BeamDirections directions_;
