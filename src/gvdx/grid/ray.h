@@ -60,6 +60,13 @@ class RayWalk {
     next_x_ = dir.x != 0.0 ? (dir.x > 0 ? fx + 1.0 - start.x : start.x - fx) * delta_x_ : kInf;
     next_y_ = dir.y != 0.0 ? (dir.y > 0 ? fy + 1.0 - start.y : start.y - fy) * delta_y_ : kInf;
   }
+  /// The walk's state, for code that advances several walks at once (the laser's beam pairs)
+  /// with the same arithmetic as advance().
+  struct State {
+    double next_x, next_y, delta_x, delta_y;
+    long step_x, step_y;
+  };
+  State state() const { return {next_x_, next_y_, delta_x_, delta_y_, step_x_, step_y_}; }
   /// Steps into the next cell: updates index and returns the distance at which it is entered.
   double advance(long& index) {
     std::uint8_t along_x;

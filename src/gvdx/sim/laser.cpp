@@ -30,18 +30,30 @@ double LaserOptions::angleIncrement() const {
 // padded with a blocked border, so the loop needs no bounds checks: the border stops every beam.
 // The walk starts from the unpadded grid point, as the mapper's walks do, so that its steps are
 // exactly the ones the mapper would take (the padding only offsets the index).
+namespace {
+
+// The padded index of the cell of grid point start, or -1 if it is outside the padded map or
+// blocked (every beam's range is then 0).
+long startCell(const World& world, Point2 start) {
+  const GridGeometry& g = world.geometry();
+  const Point2 padded = start + Point2{1.0, 1.0};
+  if (padded.x < 0.0 || padded.y < 0.0 || padded.x >= g.width() + 2.0 ||
+      padded.y >= g.height() + 2.0)
+    return -1;
+  const long index = long(std::floor(padded.y)) * world.paddedWidth() + long(std::floor(padded.x));
+  return world.paddedBlocked()[std::size_t(index)] ? -1 : index;
+}
+
+}  // namespace
+
 double Laser::castRay(const World& world, Point2 start, Point2 dir, std::uint8_t* along_x,
                       std::size_t& steps) const {
   const GridGeometry& g = world.geometry();
   const std::uint8_t* blocked = world.paddedBlocked().data();
   const double range = options_.range_max_m / g.resolution();
   steps = 0;
-  const Point2 padded = start + Point2{1.0, 1.0};
-  if (padded.x < 0.0 || padded.y < 0.0 || padded.x >= g.width() + 2.0 ||
-      padded.y >= g.height() + 2.0)
-    return 0.0;
-  long index = long(std::floor(padded.y)) * world.paddedWidth() + long(std::floor(padded.x));
-  if (blocked[index]) return 0.0;
+  long index = startCell(world, start);
+  if (index < 0) return 0.0;
   RayWalk walk(start, dir, world.paddedWidth());
   const long max_steps = cellsCrossed(start, start + range * dir);
   for (long k = 0; k < max_steps; ++k) {
@@ -74,32 +86,25 @@ void Laser::castPair(const World& world, Point2 start, const Point2* dirs,
   const GridGeometry& g = world.geometry();
   const std::uint8_t* blocked = world.paddedBlocked().data();
   const double range = options_.range_max_m / g.resolution();
-  const Point2 padded = start + Point2{1.0, 1.0};
-  if (padded.x < 0.0 || padded.y < 0.0 || padded.x >= g.width() + 2.0 ||
-      padded.y >= g.height() + 2.0) {
-    steps[0] = steps[1] = 0;
-    ranges_m[0] = ranges_m[1] = 0.0;
-    return;
-  }
-  const long first = long(std::floor(padded.y)) * world.paddedWidth() + long(std::floor(padded.x));
-  if (blocked[first]) {
+  const long first = startCell(world, start);
+  if (first < 0) {
     steps[0] = steps[1] = 0;
     ranges_m[0] = ranges_m[1] = 0.0;
     return;
   }
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double fx = std::floor(start.x), fy = std::floor(start.y);
   Double2 next_x, next_y, delta_x, delta_y;
   long index[2] = {first, first}, step_x[2], step_y[2], max_steps[2];
   int live = 0;
-  for (int l = 0; l < 2; ++l) {  // as RayWalk's constructor
+  for (int l = 0; l < 2; ++l) {
     const Point2 dir = dirs[l];
-    step_x[l] = dir.x > 0 ? 1 : -1;
-    step_y[l] = dir.y > 0 ? world.paddedWidth() : -world.paddedWidth();
-    delta_x[l] = dir.x != 0.0 ? std::abs(1.0 / dir.x) : kInf;
-    delta_y[l] = dir.y != 0.0 ? std::abs(1.0 / dir.y) : kInf;
-    next_x[l] = dir.x != 0.0 ? (dir.x > 0 ? fx + 1.0 - start.x : start.x - fx) * delta_x[l] : kInf;
-    next_y[l] = dir.y != 0.0 ? (dir.y > 0 ? fy + 1.0 - start.y : start.y - fy) * delta_y[l] : kInf;
+    const RayWalk::State w = RayWalk(start, dir, world.paddedWidth()).state();
+    next_x[l] = w.next_x;
+    next_y[l] = w.next_y;
+    delta_x[l] = w.delta_x;
+    delta_y[l] = w.delta_y;
+    step_x[l] = w.step_x;
+    step_y[l] = w.step_y;
     max_steps[l] = cellsCrossed(start, start + range * dir);
     steps[l] = 0;
     if (max_steps[l] == 0) {  // done before the first step
