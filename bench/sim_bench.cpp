@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/sim/simulation.h"
@@ -46,20 +48,33 @@ void BM_LaserScan(benchmark::State& state) {
 }
 BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
 
+// Arg 0: the mapper walks every beam itself; 1: it replays the laser's walks (ScanTrace), as the
+// simulator does. The map starts empty every 100 scans, so that scans meet unknown, partly known
+// and saturated cells as in a run, not only saturated ones.
 void BM_MapperIntegrate(benchmark::State& state) {
   const World world(env6().truth);
   const Laser laser(LaserOptions{});
   std::mt19937_64 rng(1);
   std::vector<LaserScan> scans(100);
-  for (int i = 0; i < 100; ++i) laser.scan(world, poseAt(i), rng, scans[std::size_t(i)]);
-  LogOddsMapper mapper(env6().truth.geometry(), MapperOptions{});
-  int i = 0;
+  std::vector<ScanTrace> traces(100);
+  for (std::size_t i = 0; i < 100; ++i)
+    laser.scan(world, poseAt(int(i)), rng, scans[i], &traces[i]);
+  const bool replay = state.range(0) != 0;
+  std::optional<LogOddsMapper> mapper;
+  std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(mapper.integrate(poseAt(i % 100), scans[std::size_t(i % 100)]));
+    if (i % 100 == 0) {
+      state.PauseTiming();
+      mapper.emplace(env6().truth.geometry(), MapperOptions{});
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(mapper->integrate(poseAt(int(i % 100)), scans[i % 100],
+                                               replay ? &traces[i % 100] : nullptr));
     ++i;
   }
+  state.SetLabel(replay ? "replays the laser's walks" : "walks itself");
 }
-BENCHMARK(BM_MapperIntegrate)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapperIntegrate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_PlanAcrossEnv6(benchmark::State& state) {
   GridPlanner planner(NavOptions{}, RobotOptions{});
