@@ -15,6 +15,9 @@ option(GVDX_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(GVDX_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Deterministic runs are bit-for-bit identical on every build: no fused multiply-adds, even
+# where -march=native offers them (the laser's paired ray walk must step exactly as RayWalk).
+add_compile_options(-ffp-contract=off)
 
 add_library(gvdx_warnings INTERFACE)
 target_compile_options(gvdx_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GVDX_WERROR}>:-Werror>)
