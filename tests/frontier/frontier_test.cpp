@@ -105,5 +105,18 @@ TEST(GoalBlacklist, GivesUpForGoodAfterRepeatedFailures) {
   EXPECT_TRUE(blacklist.permanentlyContains({2.0, 2.0}));
 }
 
+// Two goals 0.45 m apart fail in turn: each must stay blocked. (The entry used to move to the
+// newer goal, uncovering the older one once they were more than the radius from each other's
+// frontiers: gvd alternated between two such goals 8895 times on turtlebot3_house_native.)
+TEST(GoalBlacklist, EveryGoalAddedStaysBlockedWhenNeighboursFailToo) {
+  const OccupancyGrid map = testing::boxWorld(40, 40);
+  GoalBlacklist blacklist(0.5, 3);
+  const Point2 a{2.0, 2.0}, b{2.45, 2.0}, c{2.9, 2.0};
+  blacklist.add(map, a);
+  blacklist.add(map, b);  // within the radius of a: a second strike there
+  blacklist.add(map, c);  // beyond a's radius: an entry of its own
+  for (const Point2 p : {a, b, c}) EXPECT_TRUE(blacklist.contains(map, p)) << p.x;
+}
+
 }  // namespace
 }  // namespace gvdx

@@ -455,10 +455,9 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     blacklist_.add(map, goal);
     // Frontiers are checked by their position, and a GVD frontier's goal stands up to
     // approach_max_m from it: with the goal alone the same frontier was chosen again and failed
-    // at once, thousands of times (turtlebot3_house_native, 9009 failed goals). Within the
-    // radius the goal's entry covers the frontier already (and a second entry would merge
-    // into it as a second strike).
-    if (target_ && distance(target_->frontier, goal) > options_.blacklist_radius_m)
+    // at once, thousands of times (turtlebot3_house_native, 9009 failed goals). Where the
+    // goal's strike already covers the frontier, a second add would count a second strike.
+    if (target_ && !blacklist_.contains(map, target_->frontier))
       blacklist_.add(map, target_->frontier);
   }
   target_.reset();

@@ -18,7 +18,10 @@ int GoalBlacklist::knownCellsAround(const OccupancyGrid& map, Point2 p) const {
 void GoalBlacklist::add(const OccupancyGrid& map, Point2 goal) {
   for (Entry& e : entries_) {
     if (distance(e.goal, goal) > radius_m_) continue;
-    e = {goal, knownCellsAround(map, goal), e.strikes + 1, true};
+    // Another strike at this place. The entry keeps its position, so that every goal ever
+    // added stays within the radius of an entry (moving it to the newer goal uncovered the
+    // older one, and two neighbouring goals could then fail in turn forever).
+    e = {e.goal, knownCellsAround(map, e.goal), e.strikes + 1, true};
     return;
   }
   entries_.push_back({goal, knownCellsAround(map, goal), 1, true});
