@@ -23,6 +23,11 @@ struct Corridor {
     for (int x = x0; x < x0 + 10; ++x) map.at({x, top ? 49 : 20}) = value;
   }
   void open(int x0, bool top) { setGap(x0, top, kUnknown); }
+  // A 0.6 m gap in the top wall at x = 3.0 m: 6 unknown boundary cells, so no GVD frontier with
+  // delta 8, but a classic frontier (>= 0.5 m): a pocket.
+  void openPocket() {
+    for (int x = 30; x < 36; ++x) map.at({x, 49}) = kUnknown;
+  }
   void close(int x0, bool top) { setGap(x0, top, kOccupied); }
 };
 
@@ -188,10 +193,10 @@ TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   // A 0.6 m gap holds 6 unknown boundary cells: no GVD frontier with delta 8, but a classic
   // frontier (>= 0.5 m). The only GVD frontier is 12 m away (global).
   Corridor c;
-  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  c.openPocket();
   c.open(kP3, true);
   GvdExplorerOptions o = sceneOptions();
-  o.delta = 8;
+  o.delta = 8;            // the paper's default: the pocket shows no GVD frontier
   o.pass_radius_m = 0.0;  // the pocket step alone (the passing step is tested below)
   GvdExplorer e(footprint(), o, 1);
   Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
@@ -210,10 +215,10 @@ TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {
   // The 0.6 m gap (no GVD frontier with delta 8) about 1.3 m from the robot, and a real opening
   // (a GVD frontier) 3 m on, both in the window: the pocket is the nearer real-time candidate.
   Corridor c;
-  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  c.openPocket();
   c.open(kP2, false);
   GvdExplorerOptions o = sceneOptions();
-  o.delta = 8;
+  o.delta = 8;  // the paper's default: the pocket shows no GVD frontier
   GvdExplorer e(footprint(), o, 1);
   Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
@@ -306,9 +311,9 @@ TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
   // still there: blacklisted, and nothing around it changes. It is retried, not given up at
   // once (the run must not end "finished" with it open), but only blacklist_strikes times.
   Corridor c;
-  for (int x = 30; x < 36; ++x) c.map.at({x, 49}) = kUnknown;
+  c.openPocket();
   GvdExplorerOptions o = sceneOptions();
-  o.delta = 8;
+  o.delta = 8;  // the paper's default: the pocket shows no GVD frontier
   GvdExplorer e(footprint(), o, 1);
   Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
