@@ -295,14 +295,7 @@ TEST_P(FailureModes, LaserNoiseNeitherCrashesNorStopsExploration) {
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.termination, "finished") << describeRun(r);
   EXPECT_LE(r.decisions, clean.decisions * 3 / 2 + 5) << "without noise " << clean.decisions;
-  std::size_t counted = 0, unknown = 0;
-  for (std::size_t i = 0; i < truth.geometry().cellCount(); ++i)
-    if (sim.world().countsForCoverage(i)) {
-      ++counted;
-      unknown += sim.mapper().map()[i] == kUnknown;
-    }
-  EXPECT_LE(double(unknown), 0.01 * double(counted))
-      << unknown << " of " << counted << " reachable free cells still unknown; " << describeRun(r);
+  EXPECT_GE(sim.knownCoverage(), 0.99) << "reachable free cells still unknown; " << describeRun(r);
   EXPECT_GE(r.coverage, 0.90) << describeRun(r);
 }
 

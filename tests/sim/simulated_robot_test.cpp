@@ -41,6 +41,27 @@ TEST(SimulatedRobot, DrivesToAGoalWithoutCollisionsAndMapsOnTheWay) {
   EXPECT_GE(robot.coverage(), coverage_at_start);
 }
 
+// The incremental counts equal a recount of the map, also under range noise, where cells flip
+// between free and occupied (known coverage counts both, coverage only free).
+TEST(SimulatedRobot, CoverageCountsEqualARecountOfTheMap) {
+  RunConfig config;
+  config.laser.noise_stddev_m = 0.03;
+  SimulatedRobot robot(testing::twoRooms(), config, {2.0, 5.0, 0.0}, 3);
+  robot.navigation().setGoal({7.5, 5.0}, std::nullopt, robot.map(), robot.pose(), 0.0);
+  for (int i = 0; i < 900 && robot.navigation().state() == NavState::kActive; ++i) robot.step();
+  std::size_t counted = 0, known = 0, free = 0;
+  for (std::size_t i = 0; i < robot.map().data().size(); ++i)
+    if (robot.world().countsForCoverage(i)) {
+      ++counted;
+      known += robot.map()[i] != kUnknown;
+      free += robot.map()[i] == kFree;
+    }
+  ASSERT_GT(counted, 0u);
+  EXPECT_GT(known, free);  // noise left some counted cells occupied
+  EXPECT_DOUBLE_EQ(robot.knownCoverage(), double(known) / double(counted));
+  EXPECT_DOUBLE_EQ(robot.coverage(), double(free) / double(counted));
+}
+
 TEST(SimulatedRobot, RejectsStartsOutsideInOrAgainstObstaclesAndNonFinite) {
   const auto truth = testing::twoRooms();
   const RunConfig config;

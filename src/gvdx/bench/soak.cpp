@@ -40,17 +40,6 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-double knownCoverage(const Simulation& sim) {
-  std::size_t counted = 0, known = 0;
-  const OccupancyGrid& map = sim.mapper().map();
-  for (std::size_t i = 0; i < map.data().size(); ++i)
-    if (sim.world().countsForCoverage(i)) {
-      ++counted;
-      known += map[i] != kUnknown;
-    }
-  return counted ? double(known) / double(counted) : 1.0;
-}
-
 }  // namespace
 
 SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
@@ -141,7 +130,7 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
           const RunResult res = sim.run();
           r.termination = res.termination;
           r.coverage = res.coverage;
-          r.known_coverage = knownCoverage(sim);
+          r.known_coverage = sim.knownCoverage();
           r.collisions = res.collisions;
           r.goals_failed = res.goals_failed;
           r.decisions = res.decisions;

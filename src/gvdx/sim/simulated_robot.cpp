@@ -47,6 +47,11 @@ double SimulatedRobot::coverage() const {
   return all ? double(covered_cells_) / double(all) : 1.0;
 }
 
+double SimulatedRobot::knownCoverage() const {
+  const std::size_t all = world_.coverageCells();
+  return all ? double(known_counted_cells_) / double(all) : 1.0;
+}
+
 void SimulatedRobot::scanAndMap() {
   laser_.scan(world_, pose_, rng_, scan_, &trace_);
   const MapUpdate& update = mapper_.integrate(pose_, scan_, &trace_);
@@ -56,6 +61,8 @@ void SimulatedRobot::scanAndMap() {
     known_cells_ += std::size_t(known && !was_known);
     known_cells_ -= std::size_t(was_known && !known);
     if (world_.countsForCoverage(i)) {
+      known_counted_cells_ += std::size_t(known && !was_known);
+      known_counted_cells_ -= std::size_t(was_known && !known);
       const bool was_free = update.previous[k] == kFree, free = mapper_.map()[i] == kFree;
       covered_cells_ += std::size_t(free && !was_free);
       covered_cells_ -= std::size_t(was_free && !free);

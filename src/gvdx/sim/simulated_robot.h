@@ -50,6 +50,10 @@ class SimulatedRobot {
   int collisions() const { return collisions_; }
   /// Known-free reachable true-free cells / all reachable true-free cells (1 if there are none).
   double coverage() const;
+  /// Counted cells (those coverage divides by) the map knows, free or occupied, over all counted
+  /// cells: under range noise the free cells in front of walls end up occupied, so this, not
+  /// coverage, is what an explorer can bring to 1.
+  double knownCoverage() const;
   std::size_t knownCells() const { return known_cells_; }  ///< cells the map knows
 
  private:
@@ -71,7 +75,7 @@ class SimulatedRobot {
   double time_s_ = 0.0, motion_time_s_ = 0.0, path_m_ = 0.0;
   double velocity_mps_ = 0.0, turn_rate_radps_ = 0.0;
   int collisions_ = 0;
-  std::size_t covered_cells_ = 0, known_cells_ = 0;
+  std::size_t covered_cells_ = 0, known_cells_ = 0, known_counted_cells_ = 0;
 };
 
 }  // namespace gvdx

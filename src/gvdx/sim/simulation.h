@@ -60,6 +60,7 @@ class Simulation {
   const LogOddsMapper& mapper() const { return robot_.mapper(); }
   const Explorer& explorer() const { return *explorer_; }
   const World& world() const { return robot_.world(); }
+  double knownCoverage() const { return robot_.knownCoverage(); }  ///< SimulatedRobot's
 
  private:
   void observeScan(RunResult& result);
