@@ -101,6 +101,23 @@ TEST_P(FailureModes, FrontierBehindAGapNarrowerThanTheRobotIsNotRetriedForever) 
   EXPECT_LT(r.time_s, 900.0) << describeRun(r);
 }
 
+// Room B's only door is 0.5 m wide: the 0.36 m robot fits, but only inside a 0.15 m planner
+// margin (as a cautious costmap has). Goals keep the margin; passing through it is allowed.
+TEST_P(FailureModes, DoorTheRobotFitsOnlyInsideTheMarginIsPassed) {
+  OccupancyGrid truth = boxWorld(100, 50, {{49, 0, 51, 50}});
+  for (int y = 22; y < 27; ++y) truth.at({49, y}) = truth.at({50, y}) = kFree;
+  RunConfig config;
+  config.nav.inflation_margin_m = 0.15;
+  const Pose2 start{2.5, 2.5, 0.0};
+  ASSERT_TRUE(coverageBound(truth, start.position(), config.nav, config.robot, 9.0).allows());
+  NavOptions strict = config.nav;
+  strict.margin_lethal = true;
+  ASSERT_FALSE(coverageBound(truth, start.position(), strict, config.robot, 9.0).allows());
+  const RunResult r = run(truth, start, config);
+  EXPECT_EQ(r.termination, "finished") << describeRun(r);
+  EXPECT_GE(r.coverage, 0.99) << describeRun(r);
+}
+
 // The upper half is seen through a 0.3 m window right above the start, but the only way in
 // is a detour of about 20 m round the end of the wall.
 TEST_P(FailureModes, FrontierReachableOnlyByALongDetourIsExplored) {
@@ -133,7 +150,7 @@ TEST_P(FailureModes, GoalsKeepTheInflationClearanceFromWalls) {
     GridPlanner planner(config.nav, config.robot);
     planner.setMap(ctx.map, CellBox::of(ctx.map.geometry()));
     const Cell c = ctx.map.geometry().cellOf(d.goal);
-    if (!ctx.map.geometry().contains(c) || ctx.map.at(c) != kFree || !planner.passable(c))
+    if (!ctx.map.geometry().contains(c) || ctx.map.at(c) != kFree || !planner.standable(c))
       bad.push_back("t=" + std::to_string(ctx.time_s) + " goal (" + std::to_string(d.goal.x) +
                     ", " + std::to_string(d.goal.y) + ")");
   });

@@ -287,6 +287,61 @@ TEST(GridPlanner, ReportsNoPathWhenTheDoorIsClosedOrTheGoalIsOutside) {
   EXPECT_FALSE(planner.plan({2.0, 5.0}, {80.0, 5.0}, 0.3).has_value());
 }
 
+// A wall across a 10 x 5 m room with one 0.5 m door (free cells 22..26, jambs at 21 and 27):
+// its middle cells are 0.3 m from the jambs' centres, so with a 0.15 m margin the 0.18 m robot
+// fits only inside the margin. Further doors are given as free row ranges [y0, y1).
+OccupancyGrid wallWithDoors(const std::vector<std::pair<int, int>>& more_doors = {}) {
+  OccupancyGrid map = testing::boxWorld(100, 50, {{49, 0, 51, 50}});
+  for (int y = 22; y < 27; ++y) map.at({49, y}) = map.at({50, y}) = kFree;
+  for (auto [y0, y1] : more_doors)
+    for (int y = y0; y < y1; ++y) map.at({49, y}) = map.at({50, y}) = kFree;
+  return map;
+}
+
+NavOptions wideMargin(bool lethal) {
+  NavOptions o;
+  o.inflation_margin_m = 0.15;
+  o.margin_lethal = lethal;
+  return o;
+}
+
+TEST(GridPlanner, SqueezesThroughADoorTheFootprintFitsUnlessTheMarginIsLethal) {
+  const OccupancyGrid map = wallWithDoors();
+  const World world(map);
+  GridPlanner squeeze(wideMargin(false), RobotOptions{}), strict(wideMargin(true), RobotOptions{});
+  squeeze.setMap(map, CellBox::of(map.geometry()));
+  strict.setMap(map, CellBox::of(map.geometry()));
+  EXPECT_TRUE(squeeze.passable({49, 24}));
+  EXPECT_FALSE(squeeze.standable({49, 24}));
+  EXPECT_FALSE(strict.passable({49, 24}));
+  const auto path = squeeze.plan({2.5, 2.45}, {7.5, 2.45}, 0.3);
+  ASSERT_TRUE(path.has_value());
+  for (Point2 p : *path) EXPECT_FALSE(world.discCollides(p, 0.18)) << p.x << "," << p.y;
+  EXPECT_FALSE(strict.plan({2.5, 2.45}, {7.5, 2.45}, 0.3).has_value());
+}
+
+TEST(GridPlanner, NeverPlansWhereTheFootprintTouchesAWall) {
+  // A 0.4 m door (jambs 0.25 m from its middle cells' centres): the 0.18 m disc touches a jamb.
+  OccupancyGrid map = testing::boxWorld(100, 50, {{49, 0, 51, 50}});
+  for (int y = 22; y < 26; ++y) map.at({49, y}) = map.at({50, y}) = kFree;
+  GridPlanner planner(wideMargin(false), RobotOptions{});
+  planner.setMap(map, CellBox::of(map.geometry()));
+  EXPECT_FALSE(planner.plan({2.5, 2.45}, {7.5, 2.45}, 0.3).has_value());
+}
+
+TEST(GridPlanner, PrefersAShortDetourThroughAWideDoorToSqueezing) {
+  const OccupancyGrid map = wallWithDoors({{34, 44}});  // a 1 m door 1.5 m further north
+  GridPlanner planner(wideMargin(false), RobotOptions{});
+  planner.setMap(map, CellBox::of(map.geometry()));
+  const auto path = planner.plan({2.5, 2.45}, {7.5, 2.45}, 0.3);
+  ASSERT_TRUE(path.has_value());
+  for (Point2 p : *path) {
+    if (map.geometry().cellOf(p).x == 50) {
+      EXPECT_GE(p.y, 3.4) << "crossed the wall at " << p.y;
+    }
+  }
+}
+
 TEST(GridPlanner, IncrementalClearanceEqualsAFullRecompute) {
   OccupancyGrid map = testing::twoRooms();
   GridPlanner incremental(NavOptions{}, RobotOptions{}), full(NavOptions{}, RobotOptions{});
@@ -323,6 +378,37 @@ TEST(Navigator, DrivesToAGoalAndTurnsToItsHeading) {
   EXPECT_EQ(nav.state(), NavState::kReached);
   EXPECT_LE(distance(pose.position(), {8.0, 5.0}), 0.3);
   EXPECT_NEAR(wrapAngle(pose.yaw - M_PI / 2), 0.0, 0.2);
+}
+
+// Willow Garage, 0.105 m robot, nearest: the robot stopped in clutter with its disc a
+// millimetre below an obstacle cell and its path leading west. Driving while still turning
+// touched the cell, and the back-off went sideways (obstacles above and below cancelled out)
+// into the same cell, so the robot stood still and failed every goal from there for 260 s.
+// Here the same cells (the known map around it then) and pose, with a goal it failed.
+TEST(Navigator, LeavesATightSpotWithoutStandingStill) {
+  OccupancyGrid map = testing::boxWorld(80, 40);
+  const Cell robot_cell{20, 20};
+  for (Cell d : std::vector<Cell>{
+           {5, -6}, {6, -6}, {-1, -5}, {5, -5}, {-1, -4}, {-6, -3}, {-1, -3}, {-1, -2}, {0, -2},
+           {1, -2}, {2, -2}, {4, -1},  {5, -1}, {6, -1},  {4, 0},   {5, 1},   {0, 2},   {-4, 3},
+           {-3, 3}, {-2, 3}, {-1, 3},  {0, 3},  {6, 3},   {-2, 4},  {0, 4},   {6, 4},   {-2, 5},
+           {-1, 5}, {0, 5},  {1, 5},   {2, 5},  {3, 5},   {4, 5},   {5, 5},   {6, 5},   {1, 6}})
+    map.at(robot_cell + d) = kOccupied;
+  const World world(map);
+  RobotOptions robot;
+  robot.radius_m = 0.105;
+  Navigator nav(NavOptions{}, robot);
+  Pose2 pose{2.070, 2.094, 0.221};
+  ASSERT_FALSE(world.discCollides(pose.position(), robot.radius_m));
+  const Point2 goal{pose.x + 3.18, pose.y - 0.644};
+  nav.setGoal(goal, std::nullopt, map, pose, 0.0);
+  ASSERT_EQ(nav.state(), NavState::kActive);
+  double t = 0.0;
+  for (; t < 60.0 && nav.state() == NavState::kActive; t += 1.0 / 30.0) {
+    pose = integrateUnicycle(pose, nav.step(map, pose, t, 1.0 / 30.0), 1.0 / 30.0, robot);
+    ASSERT_FALSE(world.discCollides(pose.position(), robot.radius_m)) << "t=" << t;
+  }
+  EXPECT_EQ(nav.state(), NavState::kReached) << "t=" << t;
 }
 
 TEST(Navigator, FailsAnUnreachableGoal) {

@@ -56,7 +56,8 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   squaredDistanceTransform(sub, not_free, d2_not_free_);
   const std::vector<float>& d2 = d2_;
   const std::vector<float>& d2_not_free = d2_not_free_;
-  const Traversability rule(g, footprint.radius_m, footprint.inflation_m, robot);
+  const Traversability rule(g, footprint.radius_m, footprint.inflation_m, robot,
+                            footprint.margin_lethal);
   std::vector<std::uint8_t>& passable = passable_;
   passable.assign(std::size_t(pw) * std::size_t(bh + 2), 0);
   for (int y = 0; y < bh; ++y)

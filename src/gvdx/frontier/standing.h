@@ -17,6 +17,7 @@ namespace gvdx {
 struct Footprint {
   double radius_m = 0.18;
   double inflation_m = 0.25;  ///< radius + planner margin: the clearance a goal needs
+  bool margin_lethal = false;  ///< the planner's rule for the margin (traversability.h)
 };
 
 class StandingMap {

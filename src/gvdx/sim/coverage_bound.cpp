@@ -24,9 +24,10 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
   GridPlanner planner(nav, robot);
   planner.setMap(binary, CellBox::of(g));
 
-  // Standable cells reachable from the start. The start itself may lie within the inflation
-  // (the simulator only asks that the disc be free): seed with the passable cells near it.
-  std::vector<std::uint8_t> standable(g.cellCount(), 0);
+  // Cells the robot can reach from the start, moving as the planner does. The start itself may
+  // lie within the inflation (the simulator only asks that the disc be free): seed with the
+  // passable cells near it. The reachable cells it may also stand on are where it looks from.
+  std::vector<std::uint8_t> reached(g.cellCount(), 0), standable(g.cellCount(), 0);
   std::deque<Cell> queue;
   const Cell s = g.cellOf(start);
   const int r = int(std::ceil(nav.inflationRadius(robot) / g.resolution())) + 2;
@@ -34,24 +35,27 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
     for (int dx = -r; dx <= r; ++dx) {
       const Cell c{s.x + dx, s.y + dy};
       if (g.contains(c) && world.countsForCoverage(g.index(c)) && planner.passable(c)) {
-        standable[g.index(c)] = 1;
+        reached[g.index(c)] = 1;
         queue.push_back(c);
       }
     }
   while (!queue.empty()) {
     const Cell c = queue.front();
     queue.pop_front();
-    ++out.standable_cells;
+    if (planner.standable(c)) {
+      standable[g.index(c)] = 1;
+      ++out.standable_cells;
+    }
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const Cell n{c.x + dx, c.y + dy};
-        if (!g.contains(n) || standable[g.index(n)] || !planner.passable(n) || world.blocked(n))
+        if (!g.contains(n) || reached[g.index(n)] || !planner.passable(n) || world.blocked(n))
           continue;
         // Diagonal steps need both side cells passable, as the planner's (traversability.h).
         if (dx != 0 && dy != 0 &&
             (!planner.passable({c.x + dx, c.y}) || !planner.passable({c.x, c.y + dy})))
           continue;
-        standable[g.index(n)] = 1;
+        reached[g.index(n)] = 1;
         queue.push_back(n);
       }
   }

@@ -5,9 +5,10 @@
 // Coverage (DESIGN.md section 5) counts the ground-truth free cells 8-connected to the start.
 // Some of them the robot can never map: cells behind gaps narrower than the planner lets it
 // pass, pockets behind clutter, corners out of every line of sight. The bound is
-//   standable: free cells with the navigation's clearance (>= the inflation radius, the same
-//              test the planner uses) 8-connected to the start through such cells
-//              (a diagonal step needs both side cells passable, as the planner's);
+//   standable: free cells with a goal's clearance (>= the inflation radius) that the robot
+//              reaches from the start moving as the planner does (gvdx/grid/traversability.h:
+//              8-connected through passable cells, a diagonal step with both side cells
+//              passable);
 //   observable: counted cells that are standable, or that a straight ray of at most
 //              `sight_m` through free cells joins to a standable cell (360 rays a cell, half-
 //              cell steps), since the laser sees them from there;

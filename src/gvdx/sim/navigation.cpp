@@ -15,7 +15,15 @@ namespace gvdx {
 void NavOptions::visit(OptionVisitor& v) {
   v.field("planner", planner, "global planner", {"astar", "dijkstra"});
   v.field("inflation_margin_m", inflation_margin_m,
-          "added to the robot radius: closer to an obstacle is lethal [m]", kNonNegative);
+          "added to the robot radius: no goal closer to an obstacle, and passing closer costs "
+          "margin_cost_weight [m]",
+          kNonNegative);
+  v.field("margin_lethal", margin_lethal,
+          "the margin is lethal too (no squeezing through gaps the footprint fits, except when "
+          "leaving the start)");
+  v.field("margin_cost_weight", margin_cost_weight,
+          "extra cost factor of a cell inside the margin (the footprint clear of it)",
+          kNonNegative);
   v.field("cost_decay_m", cost_decay_m, "extra cost fades to zero over this distance [m]",
           kNonNegative);
   v.field("cost_weight", cost_weight, "extra cost factor at the inflation edge", kNonNegative);
@@ -74,6 +82,14 @@ void GridPlanner::updateClearance(const OccupancyGrid& map, const CellBox& regio
 
 bool GridPlanner::passable(Cell c) const {
   if (!geometry_.contains(c)) return false;
+  const Cell nowhere{-2, -2};  // no start: the escape from it does not apply
+  return Traversability(geometry_, robot_.radius_m, options_.inflationRadius(robot_), nowhere,
+                        options_.margin_lethal)
+      .passable(c, clearance2_[geometry_.index(c)]);
+}
+
+bool GridPlanner::standable(Cell c) const {
+  if (!geometry_.contains(c)) return false;
   const double r = options_.inflationRadius(robot_) / geometry_.resolution();
   return clearance2_[geometry_.index(c)] >= r * r;
 }
@@ -89,12 +105,13 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   const double decay = std::max(options_.cost_decay_m / res, 1e-9);
   const double tol = tolerance_m / res;
   const bool astar = options_.planner == "astar";
-  const Traversability rule(g, robot_.radius_m, options_.inflationRadius(robot_), start);
+  const Traversability rule(g, robot_.radius_m, options_.inflationRadius(robot_), start,
+                            options_.margin_lethal);
 
   auto cellCost = [&](Cell c) -> double {  // < 0: impassable
     const float d2 = clearance2_[g.index(c)];
     if (!rule.passable(c, d2)) return -1.0;
-    if (rule.inflated(d2)) return 1.0 + options_.cost_weight;  // leaving the inflation
+    if (rule.inflated(d2)) return 1.0 + options_.margin_cost_weight;  // squeezing through
     const double d = std::sqrt(double(d2));
     return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
   };
@@ -315,9 +332,17 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     cmd.linear_mps = robot_.max_linear_mps * std::min(1.0, 0.3 + 0.7 * slow_down);
     cmd.linear_mps = std::min(cmd.linear_mps, std::max(0.05, goal_dist));
   }
-  // Never drive into a known obstacle: back away from it for a moment, then plan again.
+  // Never drive into a known obstacle. A disc turns on the spot safely, so while still turning
+  // towards the target, turn without driving (the curve, not the line to the target, touched
+  // it); facing the target and still blocked, back away for a moment, then plan again.
   if (cmd.linear_mps > 0.0 &&
       knownCollision(map, integrateUnicycle(pose, cmd, dt_s, robot_).position())) {
+    if (std::abs(error) > kAlignedHeading_rad) {
+      cmd.linear_mps = 0.0;
+      if (std::abs(cmd.angular_rps) < kMinTurn_rps)
+        cmd.angular_rps = std::copysign(kMinTurn_rps, error);
+      return cmd;
+    }
     escape_until_s_ = time_s + kEscapeTime_s;
     replan_needed_ = true;
     return escape(map, pose, dt_s);
@@ -334,11 +359,14 @@ bool Navigator::segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const
 }
 
 // Turns away from the known obstacles within reach and creeps off them: a disc robot can always
-// turn on the spot, and moving straight away from what it touches is safe.
+// turn on the spot, and moving straight away from what it touches is safe. Away is measured from
+// the nearest point of each occupied cell's square (not its centre), so the cell the disc
+// nearly touches dominates.
 Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const {
   const GridGeometry& g = map.geometry();
   const Point2 here = pose.position();
   const double reach = robot_.radius_m + 2.0 * g.resolution();
+  const double res = g.resolution();
   Point2 away{};
   const Cell c = g.cellOf(here);
   const int r = g.cellsCeil(reach);
@@ -346,9 +374,12 @@ Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const
     for (int dx = -r; dx <= r; ++dx) {
       const Cell n{c.x + dx, c.y + dy};
       if (!g.contains(n) || map.at(n) < 65) continue;
-      const Point2 d = here - g.centerOf(n);
-      const double len = norm(d);
-      if (len > 1e-9 && len <= reach) away = away + (1.0 / (len * len)) * d;
+      const Point2 lo = g.centerOf(n) - Point2{0.5 * res, 0.5 * res};
+      const Point2 nearest{std::clamp(here.x, lo.x, lo.x + res),
+                           std::clamp(here.y, lo.y, lo.y + res)};
+      const Point2 d = here - nearest;
+      const double len = std::max(norm(d), 1e-6);
+      if (len <= reach) away = away + (1.0 / (len * len * len)) * d;  // unit vector / len^2
     }
   if (norm(away) < 1e-9) return {};
   const double error = wrapAngle(std::atan2(away.y, away.x) - pose.yaw);

@@ -1,6 +1,7 @@
 #pragma once
 // Navigation standing in for move_base: a global grid planner on the current map inflated by
-// the robot radius plus a margin (unknown cells traversable, as move_base with allow_unknown),
+// the robot radius plus a margin, the margin passable at a high cost as move_base's inscribed
+// band is (gvdx/grid/traversability.h; unknown cells traversable, as with allow_unknown),
 // a path follower within the robot's limits, replanning when newly seen obstacles block the
 // path, and goal outcomes: reached within a tolerance, or failed when no path exists or no
 // progress is made for a while.
@@ -18,10 +19,12 @@
 namespace gvdx {
 
 struct NavOptions {
-  std::string planner = "astar";    ///< astar | dijkstra
-  double inflation_margin_m = 0.1;  ///< added to the robot radius for the lethal zone
-  double cost_decay_m = 0.5;        ///< beyond the inflation, extra cost fades over this
-  double cost_weight = 3.0;         ///< extra cost per metre right at the inflation edge
+  std::string planner = "astar";     ///< astar | dijkstra
+  double inflation_margin_m = 0.1;   ///< added to the robot radius: no goal closer to a wall
+  bool margin_lethal = false;        ///< the margin lethal too, not only a touching footprint
+  double margin_cost_weight = 10.0;  ///< extra cost factor of a cell inside the margin
+  double cost_decay_m = 0.5;         ///< beyond the inflation, extra cost fades over this
+  double cost_weight = 3.0;          ///< extra cost factor right at the inflation edge
   double goal_tolerance_m = 0.3;
   double lookahead_m = 0.35;
   double rotate_in_place_rad = 0.7;  ///< heading errors above this turn on the spot
@@ -46,8 +49,10 @@ class GridPlanner {
   /// A path (world points, start first) from start to any passable cell within tolerance of
   /// goal, or nothing if there is none.
   std::optional<std::vector<Point2>> plan(Point2 start, Point2 goal, double tolerance_m);
-  /// Whether the robot may stand at cell c (clearance >= the inflation radius).
+  /// Whether the robot may pass through cell c (traversability.h, away from the start).
   bool passable(Cell c) const;
+  /// Whether the robot may stand at cell c, as a goal (clearance >= the inflation radius).
+  bool standable(Cell c) const;
   const GridGeometry& geometry() const { return geometry_; }
 
  private:
@@ -95,8 +100,10 @@ class Navigator {
   bool segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const;
   Twist escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const;
 
-  static constexpr double kEscapeTime_s = 4.0;        // at most this long
-  static constexpr double kEscapeClearance_m = 0.05;  // until this far from what it touched
+  static constexpr double kEscapeTime_s = 4.0;         // at most this long
+  static constexpr double kEscapeClearance_m = 0.05;   // until this far from what it touched
+  static constexpr double kAlignedHeading_rad = 0.05;  // facing the target: no more turning
+  static constexpr double kMinTurn_rps = 0.3;          // turning on the spot, at least this
 
   NavOptions options_;
   RobotOptions robot_;

@@ -30,7 +30,9 @@ struct RunConfig final : Configurable {
   SimOptions sim;
   ExplorerConfig explorer;
   void visit(OptionVisitor& v) override;
-  Footprint footprint() const { return {robot.radius_m, nav.inflationRadius(robot)}; }
+  Footprint footprint() const {
+    return {robot.radius_m, nav.inflationRadius(robot), nav.margin_lethal};
+  }
 };
 
 }  // namespace gvdx
