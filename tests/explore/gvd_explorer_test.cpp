@@ -308,8 +308,9 @@ TEST(GvdExplorer, FailedGoalFarFromItsFrontierIsNotChosenAgain) {
 
 TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
   // The only frontier left is a pocket (no GVD frontier with delta 8). Reached, its frontier is
-  // still there: blacklisted, and nothing around it changes. It is retried, not given up at
-  // once (the run must not end "finished" with it open), but only blacklist_strikes times.
+  // still there: blacklisted, and nothing around it changes. It is tried again (from another
+  // place to stand near it while there is one, then from the same), not given up at once (the
+  // run must not end "finished" with it open), but given up after a bounded number of tries.
   Corridor c;
   c.openPocket();
   GvdExplorerOptions o = sceneOptions();
@@ -318,14 +319,14 @@ TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
   Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
   const Point2 pocket = d.goal;
-  for (int strike = 1; strike < o.blacklist_strikes; ++strike) {
-    d = decideAt(e, c.map, pocket, 1.0 + strike, DecisionReason::kGoalReached, d.goal);
-    ASSERT_EQ(d.kind, Decision::Kind::kGoal) << strike;
-    EXPECT_EQ(d.strategy, "fallback") << strike;
-    EXPECT_LT(distance(d.goal, pocket), 0.5) << strike;
+  int tries = 0;
+  for (; d.kind == Decision::Kind::kGoal && tries < 20; ++tries) {
+    EXPECT_LT(distance(d.goal, pocket), 1.5) << tries;  // still going for the pocket
+    d = decideAt(e, c.map, d.goal, 2.0 + tries, DecisionReason::kGoalReached, d.goal);
   }
-  d = decideAt(e, c.map, pocket, 10.0, DecisionReason::kGoalReached, d.goal);
   EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+  EXPECT_GE(tries, o.blacklist_strikes);
+  EXPECT_LE(tries, 3 * o.blacklist_strikes);
 }
 
 // --- Whole runs in the simulator -----------------------------------------------------------

@@ -63,6 +63,51 @@ TEST(WavefrontFrontiers, IgnoresFrontiersTheRobotCannotReach) {
     EXPECT_LT(f.goal_m.x, 0.9) << "a goal beyond the narrow gap";
 }
 
+// A known room (x < 1.5 m) and, through a 0.4 m door in its east wall, an unknown room of
+// which only a 0.3 m wide strip straight through the door has been seen: no cell of the strip
+// is the inflation radius from unknown space. Robot: the 0.105 m TurtleBot3 Burger, 0.205 m
+// inflation; it fits the door (its disc touches nothing there) but cannot stand in it.
+OccupancyGrid roomSeenThroughANarrowDoor() {
+  OccupancyGrid map = testing::boxWorld(60, 40, {{15, 0, 17, 40}});
+  for (int y = 18; y < 22; ++y) map.at({15, y}) = map.at({16, y}) = kFree;  // the door
+  for (int y = 1; y < 39; ++y)
+    for (int x = 17; x < 59; ++x)
+      if (y < 19 || y > 21 || x > 45) map.at({x, y}) = kUnknown;  // all but the strip
+  return map;
+}
+const Footprint kBurger{0.105, 0.205};
+
+TEST(WavefrontFrontiers, AnotherGoalIsFoundWhenTheNearestIsRejected) {
+  const OccupancyGrid map = roomSeenThroughANarrowDoor();
+  WavefrontFrontierDetector detector(kBurger, FrontierOptions{});
+  const auto plain = detector.detect(map, {0.75, 2.0});
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_LT(plain[0].goal_m.x, 1.5);  // stands in the known room, looking through the door
+  // That place has been tried: the robot must drive in, beside the unknown, to see more.
+  const auto in_room = [](Point2 p) { return p.x < 1.5; };
+  const auto retry = detector.detect(map, {0.75, 2.0}, in_room);
+  ASSERT_EQ(retry.size(), 1u);
+  const Point2 goal = retry[0].goal_m;
+  EXPECT_GT(goal.x, 1.7);
+  EXPECT_TRUE(map.isFree(retry[0].goal));
+  const GridGeometry& g = map.geometry();
+  for (std::size_t i = 0; i < map.data().size(); ++i) {
+    if (map.isOccupied(g.cellAt(i))) {
+      EXPECT_GE(distance(g.centerOf(g.cellAt(i)), goal), kBurger.inflation_m);
+    }
+  }
+}
+
+TEST(WavefrontFrontiers, KeepsTheNearestGoalWhenEveryCandidateIsRejected) {
+  const OccupancyGrid map = roomSeenThroughANarrowDoor();
+  WavefrontFrontierDetector detector(kBurger, FrontierOptions{});
+  const auto plain = detector.detect(map, {0.75, 2.0});
+  const auto all_rejected = detector.detect(map, {0.75, 2.0}, [](Point2) { return true; });
+  ASSERT_EQ(plain.size(), 1u);
+  ASSERT_EQ(all_rejected.size(), 1u);
+  EXPECT_EQ(all_rejected[0].goal, plain[0].goal);
+}
+
 TEST(WavefrontFrontiers, NoFrontierInAFullyKnownRoom) {
   const OccupancyGrid map = testing::boxWorld(30, 30);
   WavefrontFrontierDetector detector({0.18, 0.25}, FrontierOptions{});

@@ -53,7 +53,8 @@ Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profile
   std::vector<Frontier> frontiers;
   {
     ScopedStage stage(profiler, "frontiers");
-    frontiers = detector_.detect(map, context.robot.position());
+    frontiers = detector_.detect(map, context.robot.position(),
+                                 [&](Point2 goal) { return blacklist_.contains(map, goal); });
   }
   ScopedStage stage(profiler, "assignment");
   last_decision_t_ = context.time_s;

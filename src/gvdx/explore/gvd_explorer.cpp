@@ -183,7 +183,8 @@ std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGr
     path_m->clear();
     steps = breadthFirstSteps(sg, sg.cellOf(robot), [&](Cell c) { return searched->isFree(c); });
   }
-  for (Frontier& f : detector_.detect(*searched, robot)) {
+  const auto blacklisted = [&](Point2 goal) { return blacklist_.contains(map, goal); };
+  for (Frontier& f : detector_.detect(*searched, robot, blacklisted)) {
     if (path_m) path_m->push_back(double(steps[sg.index(f.goal)]) * res);
     for (Cell& c : f.cells) c = c + shift;
     HeuristicFrontier h;

@@ -80,7 +80,10 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
     const long c = queue[head];
     const int x = int(c % pw) - 1, y = int(c / pw) - 1;
     const std::size_t i = sub.index({x, y});
-    standing_[g.index({box.x0 + x, box.y0 + y})] = !not_free[i] && !rule.inflated(d2_not_free[i]);
+    standing_[g.index({box.x0 + x, box.y0 + y})] =
+        not_free[i] ? 0
+                    : std::uint8_t((rule.inflated(d2_not_free[i]) ? 0 : kStanding) |
+                                   (rule.inflated(d2[i]) ? 0 : kBesideUnknown));
     for (int k = 0; k < 8; ++k) {
       const long n = c + offsets[k];
       if (!passable[std::size_t(n)] || seen[std::size_t(n)]) continue;
@@ -94,7 +97,9 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
 }
 
 std::optional<Cell> StandingMap::nearest(const OccupancyGrid& map, const std::vector<Cell>& seeds,
-                                         int max_steps, bool through_unknown) {
+                                         int max_steps, bool through_unknown, Accept accept,
+                                         const std::function<bool(Cell)>& skip) {
+  const std::uint8_t wanted = accept == Accept::kStanding ? kStanding : kBesideUnknown;
   const GridGeometry& g = geometry_;
   if (!(map.geometry() == g) || standing_.empty()) return std::nullopt;
   if (marks_.size() != g.cellCount()) {
@@ -112,7 +117,7 @@ std::optional<Cell> StandingMap::nearest(const OccupancyGrid& map, const std::ve
   while (!queue.empty()) {
     auto [c, steps] = queue.front();
     queue.pop_front();
-    if (standing_[g.index(c)]) return c;
+    if ((standing_[g.index(c)] & wanted) && !(skip && skip(c))) return c;
     if (steps >= max_steps) continue;
     for (Cell d : kNeighbours8) {
       const Cell n = c + d;

@@ -5,6 +5,7 @@
 // in a pocket the robot cannot enter.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -16,7 +17,7 @@ namespace gvdx {
 /// The robot's footprint as the navigation sees it.
 struct Footprint {
   double radius_m = 0.18;
-  double inflation_m = 0.25;  ///< radius + planner margin: the clearance a goal needs
+  double inflation_m = 0.25;   ///< radius + planner margin: the clearance a goal needs
   bool margin_lethal = false;  ///< the planner's rule for the margin (traversability.h)
 };
 
@@ -26,16 +27,28 @@ class StandingMap {
   /// a robot already inside the inflation gets out).
   void compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m);
 
-  bool standing(Cell c) const { return geometry_.contains(c) && standing_[geometry_.index(c)]; }
-  bool standing(std::size_t index) const { return standing_[index]; }
+  bool standing(Cell c) const {
+    return geometry_.contains(c) && (standing_[geometry_.index(c)] & kStanding);
+  }
+  bool standing(std::size_t index) const { return standing_[index] & kStanding; }
 
-  /// The first standing cell a breadth-first search (8-connected) from seeds meets within
+  /// Which cells a search accepts: standing ones, or (a last resort) reachable free cells with
+  /// the inflation radius of clearance from occupied cells only, which may lie beside unknown
+  /// space (what the robot saw of a room through a narrow door is a few rays wide: no cell in
+  /// it is the inflation radius from unknown, yet the robot can drive in and look).
+  enum class Accept { kStanding, kBesideUnknown };
+
+  /// The first accepted cell a breadth-first search (8-connected) from seeds meets within
   /// max_steps steps, moving through free cells (and unknown ones too when through_unknown),
-  /// never through occupied ones. Nothing if there is none.
+  /// never through occupied ones, passing over cells for which skip (if given) is true.
+  /// Nothing if there is none.
   std::optional<Cell> nearest(const OccupancyGrid& map, const std::vector<Cell>& seeds,
-                              int max_steps, bool through_unknown = false);
+                              int max_steps, bool through_unknown = false,
+                              Accept accept = Accept::kStanding,
+                              const std::function<bool(Cell)>& skip = {});
 
  private:
+  static constexpr std::uint8_t kStanding = 1, kBesideUnknown = 2;  // standing_ bits
   GridGeometry geometry_;
   std::vector<std::uint8_t> standing_;
   std::vector<std::int32_t> marks_;

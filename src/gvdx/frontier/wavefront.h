@@ -2,10 +2,14 @@
 // Classic frontiers (Yamauchi 1997) found by a wavefront from the robot (Keidar and Kaminka's
 // WFD): free cells with an unknown 4-neighbour, reachable from the robot through known free
 // space, grouped 8-connected. Each frontier gets a goal: the cell nearest to it that the robot
-// can stand on (known free, clearance >= the inflation radius) and reach from its own cell.
-// Goals therefore never lie inside or beside a wall.
+// can stand on (known free, clearance >= the inflation radius from occupied and unknown cells)
+// and reach from its own cell; failing that, a reachable cell with that clearance from occupied
+// cells only (a room seen through a narrow door, standing.h). Goals therefore never lie inside
+// or beside a known wall.
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "gvdx/common/options.h"
@@ -35,13 +39,22 @@ class WavefrontFrontierDetector {
   WavefrontFrontierDetector(Footprint footprint, FrontierOptions options)
       : footprint_(footprint), options_(options) {}
 
-  /// All frontiers reachable from robot, each with a reachable goal.
-  std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot);
+  /// Goals (world positions) the caller will not go to, such as blacklisted ones.
+  using GoalFilter = std::function<bool(Point2)>;
+
+  /// All frontiers reachable from robot, each with a reachable goal. A goal that rejected
+  /// refuses is passed over for the next one; only when every candidate is refused does a
+  /// frontier keep its nearest goal (so the caller's retry rules still see it).
+  std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot,
+                               const GoalFilter& rejected = {});
 
   /// Whether cell is free and has an unknown 4-neighbour.
   static bool isFrontierCell(const OccupancyGrid& map, Cell cell);
 
  private:
+  std::optional<Cell> goalFor(const OccupancyGrid& map, const std::vector<Cell>& cells,
+                              const GoalFilter& rejected);
+
   Footprint footprint_;
   FrontierOptions options_;
   StandingMap standing_;             // reachable from the robot and safe to stand on

@@ -365,8 +365,8 @@ bool Navigator::segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const
 Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const {
   const GridGeometry& g = map.geometry();
   const Point2 here = pose.position();
-  const double reach = robot_.radius_m + 2.0 * g.resolution();
   const double res = g.resolution();
+  const double reach = robot_.radius_m + 2.0 * res;
   Point2 away{};
   const Cell c = g.cellOf(here);
   const int r = g.cellsCeil(reach);
