@@ -79,6 +79,37 @@ TEST(DistanceTransform, NoObstacleGivesInfinity) {
   EXPECT_TRUE(sq.empty());
 }
 
+// The whole-grid row passes (bounded direct search where clearances are small, the envelope
+// elsewhere) against the envelope on every row, on maps large enough for brute force to be slow:
+// room maps (near and far searches), sparse obstacles (rows that fall back to the envelope), and
+// widths that leave a partial last block.
+TEST(DistanceTransform, BoundedRowPassesEqualTheEnvelopeOnEveryRow) {
+  std::vector<OccupancyGrid> maps;
+  maps.push_back(makeRoomMap(300, 300, 42));
+  maps.push_back(makeRoomMap(257, 190, 7));
+  for (double p : {0.00002, 0.0003, 0.002, 0.02, 0.3})
+    maps.push_back(test::randomMap(613, 201, p, 0.0, std::uint64_t(p * 1e6) + 3));
+  OccupancyGrid open = test::room(700, 300);  // a hall wider than the far search reaches
+  test::rect(open, 300, 120, 306, 126, kOccupied);
+  maps.push_back(open);
+  for (const OccupancyGrid& g : maps) {
+    const int w = g.width(), h = g.height();
+    const auto o = binary(g);
+    std::vector<std::int32_t> sq, fx, fy;
+    exactFeatureTransform(o.data(), w, h, sq, fx, fy);
+    std::vector<std::int32_t> nr(o.size()), rsq(o.size()), rfx(o.size()), rfy(o.size());
+    nearestObstacleInColumns(o.data(), w, h, nr.data());
+    RowPass pass;
+    for (int y = 0; y < h; ++y) {
+      const std::size_t off = std::size_t(y) * std::size_t(w);
+      pass.run(nr.data() + off, y, w, rsq.data() + off, rfx.data() + off, rfy.data() + off);
+    }
+    ASSERT_EQ(sq, rsq) << w << "x" << h;
+    ASSERT_EQ(fx, rfx) << w << "x" << h;
+    ASSERT_EQ(fy, rfy) << w << "x" << h;
+  }
+}
+
 TEST(DistanceTransform, ColumnSegmentUpdateEqualsFullColumnPass) {
   OccupancyGrid g = test::randomMap(40, 60, 0.05, 0.0, 99);
   auto o = binary(g);

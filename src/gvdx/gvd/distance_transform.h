@@ -45,6 +45,27 @@ class RowPass {
   std::vector<std::int64_t> g2_;
 };
 
+/// The row passes of a whole grid, top to bottom: the same output as RowPass on every row, faster
+/// where clearances are small (the common case of indoor maps, whose unknown space counts as
+/// obstacle). The clearance of a cell is at most the clearance of the cell above it + 1 (distances
+/// are 1-Lipschitz), so the previous row bounds how far, D, the nearest obstacle of each block of 8
+/// cells can be along the row. The block then takes the minimum of (x - b)^2 + g(b)^2 over the
+/// columns b in [x - D, x + D] directly, 8 cells at a time in 16-bit vector lanes (8 per SSE2
+/// instruction), with no data-dependent branch, keeping the smallest column on ties exactly as
+/// RowPass's canonical rule. A row whose bounds make the direct search dearer than the envelope
+/// (large open space, D > 127, the first row, no obstacle at all) runs RowPass.
+class BoundedRowPasses {
+ public:
+  void run(const std::int32_t* nearest_row, int width, int height, std::int32_t* sqdist,
+           std::int32_t* feature_x, std::int32_t* feature_y);
+
+ private:
+  RowPass envelope_;
+  std::vector<std::int16_t> near_, far_;  // the row's columns, padded, in the two layouts
+  std::vector<std::int32_t> block_max_;   // largest squared distance per block, row above
+  std::vector<int> block_reach_;
+};
+
 /// The whole transform in one call (column pass, then every row).
 void exactFeatureTransform(const std::uint8_t* obstacle, int width, int height,
                            std::vector<std::int32_t>& sqdist, std::vector<std::int32_t>& feature_x,

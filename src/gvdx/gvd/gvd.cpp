@@ -86,11 +86,7 @@ void Gvd::build(const OccupancyGrid& map) {
                      " cells: the GVD supports at most " + std::to_string(kMaxSide) + " a side");
   binarize(map, CellBox::of(geometry_));
   nearestObstacleInColumns(obstacle_.data(), w, h, nearest_row_.data());
-  for (int y = 0; y < h; ++y) {
-    const std::size_t o = std::size_t(y) * std::size_t(w);
-    row_pass_.run(nearest_row_.data() + o, y, w, sqdist_.data() + o, feature_x_.data() + o,
-                  feature_y_.data() + o);
-  }
+  row_passes_.run(nearest_row_.data(), w, h, sqdist_.data(), feature_x_.data(), feature_y_.data());
   const auto t1 = Clock::now();
   timings_.distance_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   computeCandidates(CellBox::of(geometry_), nullptr);

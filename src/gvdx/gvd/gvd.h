@@ -132,7 +132,8 @@ class Gvd {
   std::size_t gvd_count_ = 0;
   std::int32_t min_clearance_sq_ = 3;
   std::int32_t min_separation_sq_ = 4;
-  RowPass row_pass_;
+  BoundedRowPasses row_passes_;  // build()
+  RowPass row_pass_;             // update(): single rows
   std::vector<std::int32_t> row_sq_, row_fx_, row_fy_;
   std::vector<std::uint8_t> thin_buf_, cand_old_, sep_mask_;
 
