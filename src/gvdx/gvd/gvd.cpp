@@ -131,11 +131,9 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
   auto scanMask = [&](int xa, int xb, auto&& f) {
     int x = xa;
     for (; x + 8 <= xb; x += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, mask + x, 8);
-      if (!word) continue;
-      for (int k = x; k < x + 8; ++k)
-        if (mask[k]) f(k);
+      std::uint64_t word;  // mask bytes are 0 or 1: one bit per flagged pair (no test per byte,
+      std::memcpy(&word, mask + x, 8);  // which would mispredict)
+      for (; word; word &= word - 1) f(x + (__builtin_ctzll(word) >> 3));
     }
     for (; x < xb; ++x)
       if (mask[x]) f(x);
@@ -209,11 +207,10 @@ void Gvd::thin(const CellBox& write_box) {
             1;
     };
     int x = buf_box.x0;
-    for (; x + 8 < buf_box.x1; x += 8) {  // candidates are sparse: skip words without any
+    for (; x + 8 < buf_box.x1; x += 8) {  // candidates are sparse: visit the set bytes only
       std::uint64_t word;
       std::memcpy(&word, cand + o + std::size_t(x), 8);
-      if (!word) continue;
-      for (int k = x; k < x + 8; ++k) test(k);
+      for (; word; word &= word - 1) test(x + (__builtin_ctzll(word) >> 3));
     }
     for (; x + 1 < buf_box.x1; ++x) test(x);
   }
@@ -221,7 +218,16 @@ void Gvd::thin(const CellBox& write_box) {
   graph_change_.diagram.unite(write_box);
   if (all) {
     gvd_.swap(thin_buf_);
-    gvd_count_ = std::size_t(std::count(gvd_.begin(), gvd_.end(), std::uint8_t(1)));
+    // Bytes are 0 or 1: the product's top byte sums the 8 bytes of a word (std::count compares
+    // byte by byte).
+    std::size_t count = 0, i = 0;
+    for (; i + 8 <= gvd_.size(); i += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, gvd_.data() + i, 8);
+      count += std::size_t((word * 0x0101010101010101ull) >> 56);
+    }
+    for (; i < gvd_.size(); ++i) count += gvd_[i];
+    gvd_count_ = count;
     return;
   }
   const std::uint8_t* b = thin_buf_.data();

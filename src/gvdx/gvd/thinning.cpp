@@ -42,12 +42,10 @@ std::size_t thinSubfields(std::uint8_t* b, int bw, int bh, int ox, int oy, int p
       (edge_row || bx == 0 || bx + 1 == bw ? edge : inner)[sub].push_back(by * bw + bx);
     };
     int bx = 0;
-    for (; bx + 8 <= bw; bx += 8) {  // the candidates are sparse: skip empty words
-      std::uint64_t word;
+    for (; bx + 8 <= bw; bx += 8) {  // the candidates are sparse: visit the set bytes only
+      std::uint64_t word;            // (bytes are 0 or 1: one bit each)
       std::memcpy(&word, row + bx, 8);
-      if (!word) continue;
-      for (int k = bx; k < bx + 8; ++k)
-        if (row[k]) add(k);
+      for (; word; word &= word - 1) add(bx + (__builtin_ctzll(word) >> 3));
     }
     for (; bx < bw; ++bx)
       if (row[bx]) add(bx);
