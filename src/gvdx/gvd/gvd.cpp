@@ -114,15 +114,16 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
   std::uint8_t* cand = candidate_.data();
   // Each 4-neighbour pair (p, q) once: when their nearest obstacles are separated, the one closer
   // to the bisector (both on a tie) is a candidate, if its clearance is large enough.
+  // Called for the flagged pairs only (features not 8-adjacent: see the masks below). The flags are
+  // set without branches: which side wins is data-dependent and would mispredict.
   auto pair = [&](std::size_t i, int x, int y, std::size_t j, int qx, int qy) {
     const std::int32_t dp = sq[i], dq = sq[j];
-    if (dp == 0 || dq == 0 || dp == kInfiniteSqDistance) return;
     const std::int32_t dx = fx[i] - fx[j], dy = fy[i] - fy[j];
-    if ((dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) || dx * dx + dy * dy < minsep) return;
+    if (dp == 0 || dq == 0 || dp == kInfiniteSqDistance || dx * dx + dy * dy < minsep) return;
     const std::int32_t sp = (x - fx[j]) * (x - fx[j]) + (y - fy[j]) * (y - fy[j]) - dp;
     const std::int32_t sqq = (qx - fx[i]) * (qx - fx[i]) + (qy - fy[i]) * (qy - fy[i]) - dq;
-    if (sp <= sqq && dp >= minc && box.contains({x, y})) cand[i] = 1;
-    if (sqq <= sp && dq >= minc && box.contains({qx, qy})) cand[j] = 1;
+    cand[i] |= std::uint8_t((sp <= sqq) & (dp >= minc) & box.contains({x, y}));
+    cand[j] |= std::uint8_t((sqq <= sp) & (dq >= minc) & box.contains({qx, qy}));
   };
   // The common case (neighbouring features adjacent) is rejected by a branch-free, vectorizable
   // mask per row; only flagged pairs take the full test.
