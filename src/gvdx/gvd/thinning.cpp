@@ -66,18 +66,21 @@ std::size_t thinSubfields(std::uint8_t* b, int bw, int bh, int ox, int oy, int p
     }
     return m;
   };
+  // Without branches: whether a cell goes is data-dependent (a test would mispredict). Writing
+  // b[bi] and list[keep] unconditionally is safe: b[bi] is 1 until now, keep <= the index read.
   auto sweep = [&](std::vector<std::int32_t>& list, auto&& mask_of) {
-    std::size_t keep = 0, deleted = 0;
-    for (std::int32_t bi : list) {
-      if (kDeletable.deletable[mask_of(bi)]) {
-        b[bi] = 0;
-        ++deleted;
-      } else {
-        list[keep++] = bi;
-      }
+    std::size_t keep = 0;
+    std::int32_t* l = list.data();
+    const std::size_t n = list.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int32_t bi = l[k];
+      const std::uint8_t del = kDeletable.deletable[mask_of(bi)];
+      b[bi] = std::uint8_t(del ^ 1);
+      l[keep] = bi;
+      keep += del ^ 1u;
     }
     list.resize(keep);
-    return deleted;
+    return n - keep;
   };
   std::size_t total = 0;
   for (int pass = 0; pass < passes; ++pass) {
