@@ -190,30 +190,33 @@ void Gvd::thin(const CellBox& write_box) {
   for (int y = buf_box.y0; y < buf_box.y1; ++y)
     std::copy_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(buf_box.x0),
                 std::size_t(bw), thin_buf_.data() + std::size_t(y - buf_box.y0) * std::size_t(bw));
-  // Fill one-cell holes: a free non-candidate cell whose 4 neighbours are candidates (found from
-  // its west neighbour, a candidate).
+  // Fill one-cell holes: a free non-candidate cell p whose 4 neighbours are candidates (p - 1 in
+  // the buffer, the others in the map). Candidates and obstacles are 0/1 bytes, so 8 cells at a
+  // time are the bytes of one word: no branch per cell (a test per cell mispredicted).
   const std::uint8_t* cand = candidate_.data();
-  auto candAt = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h &&
-           cand[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+  const std::uint8_t* obst = obstacle_.data();
+  auto word = [](const std::uint8_t* p) {
+    std::uint64_t v;
+    std::memcpy(&v, p, 8);
+    return v;
   };
-  for (int y = buf_box.y0; y < buf_box.y1; ++y) {
+  const int px0 = std::max(buf_box.x0 + 1, 1), px1 = std::min(buf_box.x1, w - 1);
+  for (int y = std::max(buf_box.y0, 1); y < std::min(buf_box.y1, h - 1); ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
-    auto test = [&](int x) {
-      if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] ||
-          obstacle_[o + std::size_t(x) + 1])
-        return;
-      if (candAt(x + 2, y) && candAt(x + 1, y + 1) && candAt(x + 1, y - 1))
-        thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] =
-            1;
-    };
-    int x = buf_box.x0;
-    for (; x + 8 < buf_box.x1; x += 8) {  // candidates are sparse: visit the set bytes only
-      std::uint64_t word;
-      std::memcpy(&word, cand + o + std::size_t(x), 8);
-      for (; word; word &= word - 1) test(x + (__builtin_ctzll(word) >> 3));
+    const std::uint8_t* c = cand + o;
+    const std::uint8_t* ob = obst + o;
+    std::uint8_t* out = thin_buf_.data() + std::size_t(y - buf_box.y0) * std::size_t(bw);
+    int p = px0;
+    for (; p + 8 <= px1; p += 8) {
+      const std::uint64_t hole = word(c + p - 1) & word(c + p + 1) & word(c + p - w) &
+                                 word(c + p + w) & ~(word(c + p) | word(ob + p));
+      if (!hole) continue;
+      const std::uint64_t v = word(out + (p - buf_box.x0)) | hole;
+      std::memcpy(out + (p - buf_box.x0), &v, 8);
     }
-    for (; x + 1 < buf_box.x1; ++x) test(x);
+    for (; p < px1; ++p)
+      out[p - buf_box.x0] |=
+          std::uint8_t(c[p - 1] & c[p + 1] & c[p - w] & c[p + w] & ~(c[p] | ob[p]) & 1);
   }
   thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
   graph_change_.diagram.unite(write_box);
