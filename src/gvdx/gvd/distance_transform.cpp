@@ -249,6 +249,8 @@ void BoundedRowPasses::run(const std::int32_t* nearest_row, int width, int heigh
   Lanes32 iota;
   for (int i = 0; i < kLanes; ++i) iota[i] = i;
   bool have_bounds = false;  // block_max_ holds the row above
+  // Rows and columns must fit the 16-bit lanes (the engine's maps do: at most 32767 a side).
+  const bool fits16 = width <= 32767 && height <= 32767;
   for (int y = 0; y < height; ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(width);
     const std::int32_t* nr = nearest_row + o;
@@ -261,7 +263,7 @@ void BoundedRowPasses::run(const std::int32_t* nearest_row, int width, int heigh
     // (reach + 1)^2. (The float square root is monotone and exact on squares, so its floor is
     // never below the exact one: at worst one step too many.)
     long cost = 0;
-    bool any_far = false, too_far = !have_bounds;
+    bool any_far = false, too_far = !have_bounds || !fits16;
     for (int k = 0; k < blocks && !too_far; ++k) {
       const std::int32_t m = block_max_[std::size_t(k)];
       too_far = m >= kFarReach * kFarReach;
