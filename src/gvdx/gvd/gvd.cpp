@@ -86,11 +86,7 @@ void Gvd::build(const OccupancyGrid& map) {
                      " cells: the GVD supports at most " + std::to_string(kMaxSide) + " a side");
   binarize(map, CellBox::of(geometry_));
   nearestObstacleInColumns(obstacle_.data(), w, h, nearest_row_.data());
-  for (int y = 0; y < h; ++y) {
-    const std::size_t o = std::size_t(y) * std::size_t(w);
-    row_pass_.run(nearest_row_.data() + o, y, w, sqdist_.data() + o, feature_x_.data() + o,
-                  feature_y_.data() + o);
-  }
+  row_passes_.run(nearest_row_.data(), w, h, sqdist_.data(), feature_x_.data(), feature_y_.data());
   const auto t1 = Clock::now();
   timings_.distance_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   computeCandidates(CellBox::of(geometry_), nullptr);
@@ -118,15 +114,16 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
   std::uint8_t* cand = candidate_.data();
   // Each 4-neighbour pair (p, q) once: when their nearest obstacles are separated, the one closer
   // to the bisector (both on a tie) is a candidate, if its clearance is large enough.
+  // Called for the flagged pairs only (features not 8-adjacent: see the masks below). The flags are
+  // set without branches: which side wins is data-dependent and would mispredict.
   auto pair = [&](std::size_t i, int x, int y, std::size_t j, int qx, int qy) {
     const std::int32_t dp = sq[i], dq = sq[j];
-    if (dp == 0 || dq == 0 || dp == kInfiniteSqDistance) return;
     const std::int32_t dx = fx[i] - fx[j], dy = fy[i] - fy[j];
-    if ((dx <= 1 && dx >= -1 && dy <= 1 && dy >= -1) || dx * dx + dy * dy < minsep) return;
+    if (dp == 0 || dq == 0 || dp == kInfiniteSqDistance || dx * dx + dy * dy < minsep) return;
     const std::int32_t sp = (x - fx[j]) * (x - fx[j]) + (y - fy[j]) * (y - fy[j]) - dp;
     const std::int32_t sqq = (qx - fx[i]) * (qx - fx[i]) + (qy - fy[i]) * (qy - fy[i]) - dq;
-    if (sp <= sqq && dp >= minc && box.contains({x, y})) cand[i] = 1;
-    if (sqq <= sp && dq >= minc && box.contains({qx, qy})) cand[j] = 1;
+    cand[i] |= std::uint8_t((sp <= sqq) & (dp >= minc) & box.contains({x, y}));
+    cand[j] |= std::uint8_t((sqq <= sp) & (dq >= minc) & box.contains({qx, qy}));
   };
   // The common case (neighbouring features adjacent) is rejected by a branch-free, vectorizable
   // mask per row; only flagged pairs take the full test.
@@ -135,11 +132,9 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
   auto scanMask = [&](int xa, int xb, auto&& f) {
     int x = xa;
     for (; x + 8 <= xb; x += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, mask + x, 8);
-      if (!word) continue;
-      for (int k = x; k < x + 8; ++k)
-        if (mask[k]) f(k);
+      std::uint64_t word;  // mask bytes are 0 or 1: one bit per flagged pair (no test per byte,
+      std::memcpy(&word, mask + x, 8);  // which would mispredict)
+      for (; word; word &= word - 1) f(x + (__builtin_ctzll(word) >> 3));
     }
     for (; x < xb; ++x)
       if (mask[x]) f(x);
@@ -195,37 +190,48 @@ void Gvd::thin(const CellBox& write_box) {
   for (int y = buf_box.y0; y < buf_box.y1; ++y)
     std::copy_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(buf_box.x0),
                 std::size_t(bw), thin_buf_.data() + std::size_t(y - buf_box.y0) * std::size_t(bw));
-  // Fill one-cell holes: a free non-candidate cell whose 4 neighbours are candidates (found from
-  // its west neighbour, a candidate).
+  // Fill one-cell holes: a free non-candidate cell p whose 4 neighbours are candidates (p - 1 in
+  // the buffer, the others in the map). Candidates and obstacles are 0/1 bytes, so 8 cells at a
+  // time are the bytes of one word: no branch per cell (a test per cell mispredicted).
   const std::uint8_t* cand = candidate_.data();
-  auto candAt = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h &&
-           cand[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+  const std::uint8_t* obst = obstacle_.data();
+  auto word = [](const std::uint8_t* p) {
+    std::uint64_t v;
+    std::memcpy(&v, p, 8);
+    return v;
   };
-  for (int y = buf_box.y0; y < buf_box.y1; ++y) {
+  const int px0 = std::max(buf_box.x0 + 1, 1), px1 = std::min(buf_box.x1, w - 1);
+  for (int y = std::max(buf_box.y0, 1); y < std::min(buf_box.y1, h - 1); ++y) {
     const std::size_t o = std::size_t(y) * std::size_t(w);
-    auto test = [&](int x) {
-      if (!cand[o + std::size_t(x)] || cand[o + std::size_t(x) + 1] ||
-          obstacle_[o + std::size_t(x) + 1])
-        return;
-      if (candAt(x + 2, y) && candAt(x + 1, y + 1) && candAt(x + 1, y - 1))
-        thin_buf_[std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(x + 1 - buf_box.x0)] =
-            1;
-    };
-    int x = buf_box.x0;
-    for (; x + 8 < buf_box.x1; x += 8) {  // candidates are sparse: skip words without any
-      std::uint64_t word;
-      std::memcpy(&word, cand + o + std::size_t(x), 8);
-      if (!word) continue;
-      for (int k = x; k < x + 8; ++k) test(k);
+    const std::uint8_t* c = cand + o;
+    const std::uint8_t* ob = obst + o;
+    std::uint8_t* out = thin_buf_.data() + std::size_t(y - buf_box.y0) * std::size_t(bw);
+    int p = px0;
+    for (; p + 8 <= px1; p += 8) {
+      const std::uint64_t hole = word(c + p - 1) & word(c + p + 1) & word(c + p - w) &
+                                 word(c + p + w) & ~(word(c + p) | word(ob + p));
+      if (!hole) continue;
+      const std::uint64_t v = word(out + (p - buf_box.x0)) | hole;
+      std::memcpy(out + (p - buf_box.x0), &v, 8);
     }
-    for (; x + 1 < buf_box.x1; ++x) test(x);
+    for (; p < px1; ++p)
+      out[p - buf_box.x0] |=
+          std::uint8_t(c[p - 1] & c[p + 1] & c[p - w] & c[p + w] & ~(c[p] | ob[p]) & 1);
   }
   thinSubfields(thin_buf_.data(), bw, bh, buf_box.x0, buf_box.y0, options_.thinning_passes);
   graph_change_.diagram.unite(write_box);
   if (all) {
     gvd_.swap(thin_buf_);
-    gvd_count_ = std::size_t(std::count(gvd_.begin(), gvd_.end(), std::uint8_t(1)));
+    // Bytes are 0 or 1: the product's top byte sums the 8 bytes of a word (std::count compares
+    // byte by byte).
+    std::size_t count = 0, i = 0;
+    for (; i + 8 <= gvd_.size(); i += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, gvd_.data() + i, 8);
+      count += std::size_t((word * 0x0101010101010101ull) >> 56);
+    }
+    for (; i < gvd_.size(); ++i) count += gvd_[i];
+    gvd_count_ = count;
     return;
   }
   const std::uint8_t* b = thin_buf_.data();

@@ -42,12 +42,10 @@ std::size_t thinSubfields(std::uint8_t* b, int bw, int bh, int ox, int oy, int p
       (edge_row || bx == 0 || bx + 1 == bw ? edge : inner)[sub].push_back(by * bw + bx);
     };
     int bx = 0;
-    for (; bx + 8 <= bw; bx += 8) {  // the candidates are sparse: skip empty words
-      std::uint64_t word;
+    for (; bx + 8 <= bw; bx += 8) {  // the candidates are sparse: visit the set bytes only
+      std::uint64_t word;            // (bytes are 0 or 1: one bit each)
       std::memcpy(&word, row + bx, 8);
-      if (!word) continue;
-      for (int k = bx; k < bx + 8; ++k)
-        if (row[k]) add(k);
+      for (; word; word &= word - 1) add(bx + (__builtin_ctzll(word) >> 3));
     }
     for (; bx < bw; ++bx)
       if (row[bx]) add(bx);
@@ -68,18 +66,21 @@ std::size_t thinSubfields(std::uint8_t* b, int bw, int bh, int ox, int oy, int p
     }
     return m;
   };
+  // Without branches: whether a cell goes is data-dependent (a test would mispredict). Writing
+  // b[bi] and list[keep] unconditionally is safe: b[bi] is 1 until now, keep <= the index read.
   auto sweep = [&](std::vector<std::int32_t>& list, auto&& mask_of) {
-    std::size_t keep = 0, deleted = 0;
-    for (std::int32_t bi : list) {
-      if (kDeletable.deletable[mask_of(bi)]) {
-        b[bi] = 0;
-        ++deleted;
-      } else {
-        list[keep++] = bi;
-      }
+    std::size_t keep = 0;
+    std::int32_t* l = list.data();
+    const std::size_t n = list.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int32_t bi = l[k];
+      const std::uint8_t del = kDeletable.deletable[mask_of(bi)];
+      b[bi] = std::uint8_t(del ^ 1);
+      l[keep] = bi;
+      keep += del ^ 1u;
     }
     list.resize(keep);
-    return deleted;
+    return n - keep;
   };
   std::size_t total = 0;
   for (int pass = 0; pass < passes; ++pass) {
