@@ -119,6 +119,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "classic frontiers the GVD does not show within this free-space path of the robot "
           "join the real-time local frontiers (0: off) [m]",
           kNonNegative);
+  v.field("switch_margin_m", switch_margin_m,
+          "asked again on the way, another real-time or local frontier takes over from the "
+          "target only when it costs this much less [m]",
+          kNonNegative);
   v.field("fallback_order", fallback_order,
           "order of the fallback's classic frontiers: an ant-colony open tour from the robot "
           "(tsp) or the nearest first (nearest)",
@@ -461,6 +465,9 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     if (target_ && !blacklist_.contains(map, target_->frontier))
       blacklist_.add(map, target_->frontier);
   }
+  // The frontier the robot was heading for when asked again on the way (hysteresis below).
+  std::optional<Point2> heading_for;
+  if (context.reason == DecisionReason::kRequested && target_) heading_for = target_->frontier;
   target_.reset();
 
   std::vector<HeuristicFrontier> local, global;
@@ -544,11 +551,17 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   }
   last_decision_s_ = t;
 
+  // The current target, asked again on the way: another must cost switch_margin_m less.
+  auto headingForBonus = [&](const Candidate& c) {
+    return heading_for && distance(c.f.position, *heading_for) <= mr ? options_.switch_margin_m
+                                                                     : 0.0;
+  };
   auto best = [&](const std::vector<Candidate>& set, double lambda) {
     std::size_t b = 0;
     double bc = kInf;
     for (std::size_t i = 0; i < set.size(); ++i) {
-      const double c = assignmentCost(set[i].cost_m, set[i].gain_m2, lambda, options_.gamma);
+      const double c = assignmentCost(set[i].cost_m, set[i].gain_m2, lambda, options_.gamma) -
+                       headingForBonus(set[i]);
       if (c < bc) {
         bc = c;
         b = i;
@@ -575,12 +588,17 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   // V_current, unless a real-time GVD frontier shows the same opening.
   if (pockets_on && options_.pass_radius_m > 0.0) {
     const Candidate* nearest = nullptr;
+    double nearest_cost = kInf;
     for (const Candidate& c : pockets()) {
       if (!(c.cost_m <= options_.pass_radius_m)) continue;
       bool shown = false;
       for (const Candidate& r : sets_.current)
         shown = shown || distance(r.f.look_at, c.f.look_at) <= options_.match_radius_m;
-      if (!shown && (!nearest || c.cost_m < nearest->cost_m)) nearest = &c;
+      const double cost = c.cost_m - headingForBonus(c);
+      if (!shown && cost < nearest_cost) {
+        nearest = &c;
+        nearest_cost = cost;
+      }
     }
     if (nearest) sets_.current.push_back(*nearest);
   }

@@ -114,6 +114,10 @@ struct GvdExplorerOptions {
   /// so that a pocket the robot drives past is cleared then, not at the end of the run; 0: off.
   /// Sweep 1.5, 2.5, 4 m in docs/method.md.
   double pass_radius_m = 2.5;
+  /// Asked again on the way (a new frontier, DecisionReason::kRequested), the real-time or
+  /// local frontier the robot heads for is kept unless another costs this much less: without
+  /// it two pockets on either side swapped places as the robot turned (a stuck run, soak plan 29).
+  double switch_margin_m = 1.0;
   /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
   /// nearest by free-space step count).
   std::string fallback_order = "nearest";
