@@ -22,7 +22,15 @@ for t in "${targets[@]}"; do
   runs=(); [ -n "${FUZZ_RUNS:-}" ] && runs=(-runs="$FUZZ_RUNS")
   log=build-fuzz/$t.log
   set +e
-  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  # malloc_context_size=2 keeps each allocation's stack to operator new and its caller. ASan
+  # stores that stack for every allocation, walking frame pointers; from a caller in Debian's
+  # uninstrumented yaml-cpp or libstdc++ (no frame pointers) the walk reads stack garbage, so
+  # deeper stacks were new every execution: the stack depot grew by ~50 per execution and, with
+  # its hash chains, made fuzz_set and fuzz_config slower the longer they ran (1,250/s to
+  # 170/s). Detection is unchanged; to see full allocation stacks for a saved input, rerun it
+  # with ASAN_OPTIONS=malloc_context_size=30 build-fuzz/bin/TARGET FILE.
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:malloc_context_size=2 \
+    UBSAN_OPTIONS=print_stacktrace=1 \
     "$bin" "$work" "build-fuzz/corpus/$t" "${dict[@]}" "${runs[@]}" -max_total_time="$seconds" \
     -max_len=$max_len -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$out/" \
     -print_final_stats=1 >"$log" 2>&1
@@ -35,6 +43,7 @@ for t in "${targets[@]}"; do
     echo "$t: ${execs:-?} executions in ${secs:-$seconds} s (${rate:-?}/s), no crash, leak or sanitizer report"
   else
     echo "$t: FAILED (exit $rc) after ${execs:-?} executions; input in $out/, log $log" >&2
+    echo "(full allocation stacks: ASAN_OPTIONS=malloc_context_size=30 $bin INPUT)" >&2
     grep -m20 -E "ERROR|SUMMARY|runtime error|invariant|#[0-9]+ 0x" "$log" >&2 || true
     status=1
   fi

@@ -64,6 +64,18 @@ TEST(Config, RejectsWrongTypesBoundsAndChoices) {
   EXPECT_EQ(r.laser.beams, 811);  // nothing applied from rejected input
 }
 
+// A key matches by its scalar text however the YAML spells it; a key that is not a scalar
+// matches nothing and is reported as unknown.
+TEST(Config, MatchesKeysByTheirScalarText) {
+  Root r;
+  applyConfigYaml(r, "\"laser\":\n  'beams': 7\n  !!str rate_hz: 3\n", "t");
+  EXPECT_EQ(r.laser.beams, 7);
+  EXPECT_EQ(r.laser.rate_hz, 3.0);
+  EXPECT_THROW(applyConfigYaml(r, "laser:\n  ? [beams]\n  : 8\n", "t"), InputError);
+  EXPECT_THROW(applyConfigYaml(r, "laser:\n  Beams: 8\n", "t"), InputError);
+  EXPECT_EQ(r.laser.beams, 7);
+}
+
 TEST(Config, SettingOverridesOneKey) {
   Root r;
   applyConfigSetting(r, "laser.beams=42");
