@@ -85,10 +85,10 @@ class YamlApplier final : public OptionVisitor {
   };
 
   // Every field of the whole tree passes through here on each load and each --set, so a key
-  // the document lacks must cost no allocation: known keys are only recorded where finishFrame
-  // checks them (a mapping), and the lookup is yaml-cpp's own (the first pair whose key is the
-  // scalar `key`) written out, because its non-const operator[] adds a node to the document for
-  // every missing key and its const one formats the key through a stringstream.
+  // the document lacks must stay cheap: known keys are only recorded where finishFrame checks
+  // them (a mapping), and the lookup is yaml-cpp's own (the first pair whose key is the scalar
+  // `key`) written out, because its non-const operator[] adds a node to the document for every
+  // missing key and its const one formats the key through a stringstream.
   std::optional<YAML::Node> take(std::string_view key) {
     Frame& f = frames_.back();
     if (!f.node.IsMap()) return std::nullopt;
