@@ -329,6 +329,32 @@ TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
   EXPECT_LE(tries, 3 * o.blacklist_strikes);
 }
 
+TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsTargetUnlessAnotherIsClearlyNearer) {
+  // Two pockets 2 m apart in the top wall (no GVD frontier with delta 8): from between them the
+  // nearer one is chosen; a few cells on, the other is 0.2 m nearer. Asked again then (a new
+  // frontier appeared), the robot must not turn round for 0.2 m: it did, back and forth, for
+  // 460 s in soak plan 29. Without the margin it does turn (the scene is a real test of it).
+  Corridor c;
+  c.openPocket();                                              // x = 3.0 to 3.6 m
+  for (int x = 50; x < 56; ++x) c.map.at({x, 49}) = kUnknown;  // x = 5.0 to 5.6 m
+  for (double margin : {1.0, 0.0}) {
+    GvdExplorerOptions o = sceneOptions();
+    o.delta = 8;
+    o.switch_margin_m = margin;
+    GvdExplorer e(footprint(), o, 1);
+    const Decision first = decideAt(e, c.map, {4.15, 4.0}, 1.0, DecisionReason::kStart);
+    ASSERT_EQ(first.kind, Decision::Kind::kGoal);
+    ASSERT_LT(first.goal.x, 4.0) << "the nearer pocket first";
+    const Decision again =
+        decideAt(e, c.map, {4.35, 4.0}, 2.0, DecisionReason::kRequested, first.goal);
+    ASSERT_EQ(again.kind, Decision::Kind::kGoal);
+    if (margin > 0.0)
+      EXPECT_LT(distance(again.goal, first.goal), 0.05) << "switched for a pocket 0.2 m nearer";
+    else
+      EXPECT_GT(again.goal.x, 4.5) << "without the margin the nearer pocket wins";
+  }
+}
+
 // --- Whole runs in the simulator -----------------------------------------------------------
 
 RunResult runGvd(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {
