@@ -337,7 +337,7 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsTargetUnlessAnotherIsClearlyNearer
   Corridor c;
   c.openPocket();                                              // x = 3.0 to 3.6 m
   for (int x = 50; x < 56; ++x) c.map.at({x, 49}) = kUnknown;  // x = 5.0 to 5.6 m
-  for (double margin : {1.0, 0.0}) {
+  for (double margin : {GvdExplorerOptions{}.switch_margin_m, 0.0}) {
     GvdExplorerOptions o = sceneOptions();
     o.delta = 8;
     o.switch_margin_m = margin;
