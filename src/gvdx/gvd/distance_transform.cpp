@@ -162,11 +162,12 @@ Lanes16 clampedRowDistance(const std::int32_t* nr, std::int16_t y, std::int16_t 
   return a < max_dy ? a : max_dy;
 }
 
-// The key rows of row y (see the layouts above).
-void fillRows(const std::int32_t* nr, int y, int width, std::int16_t* near, std::int16_t* far) {
+// The key rows of row y (see the layouts above), columns [b0, b1).
+void fillRows(const std::int32_t* nr, int y, int b0, int b1, std::int16_t* near,
+              std::int16_t* far) {
   const std::int16_t y16 = std::int16_t(y);
-  int b = 0;
-  for (; b + kLanes <= width; b += kLanes) {
+  int b = b0;
+  for (; b + kLanes <= b1; b += kLanes) {
     const Lanes16 d = clampedRowDistance(nr + b, y16, kNearMaxDy);
     const Lanes16 sq = d * d;
     const Lanes16 key = ((sq < kNearCap ? sq : kNearCap) << kNearShift) + kNearStored;
@@ -177,7 +178,7 @@ void fillRows(const std::int32_t* nr, int y, int width, std::int16_t* near, std:
       std::memcpy(far + b, &fsq, sizeof fsq);
     }
   }
-  for (; b < width; ++b) {  // the same, one column at a time
+  for (; b < b1; ++b) {  // the same, one column at a time
     const std::int32_t r = nr[b];
     const std::int32_t dy = r < 0 ? kFarMaxDy : std::min(std::abs(y - r), kFarMaxDy);
     const std::int32_t d = std::min(dy, kNearMaxDy);
@@ -216,6 +217,44 @@ std::int16_t horizontalMax(Lanes16 v) {
   return v[0];
 }
 
+// The block of 8 cells at x0 searched with the given reach (near keys up to kNearReach, else the
+// far layout): squared distances and feature columns; returns the block's largest squared distance.
+// Inlined into both callers: the search loops are the hot part of the build.
+[[gnu::always_inline]] inline std::int32_t searchBlock(const std::int16_t* near,
+                                                       const std::int16_t* far, int x0, int reach,
+                                                       const Lanes32& iota, Lanes32& sq_block,
+                                                       Lanes32& fx_block) {
+  if (reach <= kNearReach) {
+    const std::int16_t* at = near + x0;
+    Lanes16 best = load16(at) + kSteps.near_right[0];
+    for (int d = 1; d <= reach; ++d) {
+      const Lanes16 right = load16(at + d) + kSteps.near_right[d];
+      const Lanes16 left = load16(at - d) + kSteps.near_left[d];
+      best = right < best ? right : best;
+      best = left < best ? left : best;
+    }
+    const Lanes32 key = __builtin_convertvector(best, Lanes32) - kNearStored;
+    sq_block = key >> kNearShift;
+    fx_block = (key & ((1 << kNearShift) - 1)) + (iota + (x0 - kNearBias));
+    return (std::int32_t(horizontalMax(best)) - kNearStored) >> kNearShift;
+  }
+  const std::int16_t* at = far + x0;
+  Lanes16 best = load16(at), offset = kSteps.far_right[0];
+  for (int d = 1; d <= reach; ++d) {
+    const Lanes16 right = load16(at + d) + kSteps.far_sq[d];
+    const Lanes16 left = load16(at - d) + kSteps.far_sq[d];
+    const Lanes16 take_right = right < best;
+    best = take_right ? right : best;
+    offset = take_right ? kSteps.far_right[d] : offset;
+    const Lanes16 take_left = left <= best;
+    best = take_left ? left : best;
+    offset = take_left ? kSteps.far_left[d] : offset;
+  }
+  sq_block = __builtin_convertvector(best, Lanes32);
+  fx_block = __builtin_convertvector(offset, Lanes32) + (iota + x0);
+  return horizontalMax(best);
+}
+
 // Writes the lanes x0 + i < width of a block (squared distances, feature columns and rows).
 void storeBlock(const Lanes32& sq, const Lanes32& fx, int x0, int width, const std::int32_t* nr,
                 std::int32_t* sqdist, std::int32_t* feature_x, std::int32_t* feature_y) {
@@ -234,14 +273,85 @@ void storeBlock(const Lanes32& sq, const Lanes32& fx, int x0, int width, const s
 
 }  // namespace
 
+void BoundedRowPasses::preparePadding(std::size_t padded) {
+  // The padding holds no column: the largest near key (0 once stored), the far cap.
+  near_.assign(padded, std::int16_t((kNearCap << kNearShift) + kNearStored));
+  far_.assign(padded, std::int16_t(kFarMaxDy * kFarMaxDy));
+}
+
+void BoundedRowPasses::runRow(const std::int32_t* nr, const std::int32_t* sq_above, int y,
+                              int width, int height, int changed_lo, int changed_hi,
+                              std::int32_t* sq, std::int32_t* fx, std::int32_t* fy, int* x_begin,
+                              int* x_end) {
+  *x_begin = 0;
+  *x_end = width;
+  if (width <= 0) return;
+  const int blocks = (width + kLanes - 1) / kLanes;
+  const std::size_t padded = std::size_t(blocks) * kLanes + 2 * kPad;
+  // fillRows() writes only the row's columns, so the padding set here stays valid across rows
+  // (and across calls while the width is the same).
+  if (near_.size() != padded) preparePadding(padded);
+  block_reach_.resize(std::size_t(blocks));
+  if (!sq_above || width > 32767 || height > 32767) {
+    envelope_.run(nr, y, width, sq, fx, fy);
+    return;
+  }
+  // Reach of each block from the row above (see run()); a block without a bound (unbounded reach)
+  // may depend on any column, so it always meets the changed ones.
+  constexpr int kUnbounded = 1 << 30;
+  int k_first = blocks, k_last = -1;
+  for (int k = 0; k < blocks; ++k) {
+    const int x0 = k * kLanes;
+    std::int32_t m = 0;
+    for (int x = x0; x < std::min(width, x0 + kLanes); ++x) m = std::max(m, sq_above[x]);
+    const int reach = m >= kFarReach * kFarReach ? kUnbounded : int(std::sqrt(float(m))) + 1;
+    block_reach_[std::size_t(k)] = reach;
+    if (x0 - reach <= changed_hi && x0 + kLanes - 1 + reach >= changed_lo) {
+      k_first = std::min(k_first, k);
+      k_last = k;
+    }
+  }
+  long cost = 0;
+  bool any_far = false;
+  int fill_lo = width, fill_hi = 0;
+  for (int k = k_first; k <= k_last; ++k) {
+    const int reach = block_reach_[std::size_t(k)];
+    if (reach == kUnbounded) {
+      envelope_.run(nr, y, width, sq, fx, fy);
+      return;
+    }
+    any_far |= reach > kNearReach;
+    cost += reach <= kNearReach ? kCostNearStep * reach : kCostFarStep * reach;
+    fill_lo = std::min(fill_lo, k * kLanes - reach);
+    fill_hi = std::max(fill_hi, (k + 1) * kLanes + reach);
+  }
+  if (cost > kCostEnvelopeBlock * blocks) {
+    envelope_.run(nr, y, width, sq, fx, fy);
+    return;
+  }
+  *x_begin = std::min(k_first * kLanes, width);
+  *x_end = std::min((k_last + 1) * kLanes, width);
+  if (k_last < k_first) return;
+  std::int16_t* near = near_.data() + kPad;
+  std::int16_t* far = far_.data() + kPad;
+  // Only the columns the span's windows read.
+  fillRows(nr, y, std::max(fill_lo, 0), std::min(fill_hi, width), near, any_far ? far : nullptr);
+  Lanes32 iota;
+  for (int i = 0; i < kLanes; ++i) iota[i] = i;
+  for (int k = k_first; k <= k_last; ++k) {
+    const int x0 = k * kLanes;
+    Lanes32 sq_block, fx_block;
+    searchBlock(near, far, x0, block_reach_[std::size_t(k)], iota, sq_block, fx_block);
+    storeBlock(sq_block, fx_block, x0, width, nr, sq, fx, fy);
+  }
+}
+
 void BoundedRowPasses::run(const std::int32_t* nearest_row, int width, int height,
                            std::int32_t* sqdist, std::int32_t* feature_x, std::int32_t* feature_y) {
   if (width <= 0 || height <= 0) return;
   const int blocks = (width + kLanes - 1) / kLanes;
   const std::size_t padded = std::size_t(blocks) * kLanes + 2 * kPad;
-  // The padding holds no column: the largest near key (0 once stored), the far cap.
-  near_.assign(padded, std::int16_t((kNearCap << kNearShift) + kNearStored));
-  far_.assign(padded, std::int16_t(kFarMaxDy * kFarMaxDy));
+  preparePadding(padded);
   block_max_.assign(std::size_t(blocks), 0);
   block_reach_.resize(std::size_t(blocks));
   std::int16_t* near = near_.data() + kPad;
@@ -282,41 +392,12 @@ void BoundedRowPasses::run(const std::int32_t* nearest_row, int width, int heigh
       have_bounds = true;
       continue;
     }
-    fillRows(nr, y, width, near, any_far ? far : nullptr);
+    fillRows(nr, y, 0, width, near, any_far ? far : nullptr);
     for (int k = 0; k < blocks; ++k) {
-      const int x0 = k * kLanes, reach = block_reach_[std::size_t(k)];
+      const int x0 = k * kLanes;
       Lanes32 sq_block, fx_block;
-      if (reach <= kNearReach) {
-        const std::int16_t* at = near + x0;
-        Lanes16 best = load16(at) + kSteps.near_right[0];
-        for (int d = 1; d <= reach; ++d) {
-          const Lanes16 right = load16(at + d) + kSteps.near_right[d];
-          const Lanes16 left = load16(at - d) + kSteps.near_left[d];
-          best = right < best ? right : best;
-          best = left < best ? left : best;
-        }
-        const Lanes32 key = __builtin_convertvector(best, Lanes32) - kNearStored;
-        sq_block = key >> kNearShift;
-        fx_block = (key & ((1 << kNearShift) - 1)) + (iota + (x0 - kNearBias));
-        block_max_[std::size_t(k)] =
-            (std::int32_t(horizontalMax(best)) - kNearStored) >> kNearShift;
-      } else {
-        const std::int16_t* at = far + x0;
-        Lanes16 best = load16(at), offset = kSteps.far_right[0];
-        for (int d = 1; d <= reach; ++d) {
-          const Lanes16 right = load16(at + d) + kSteps.far_sq[d];
-          const Lanes16 left = load16(at - d) + kSteps.far_sq[d];
-          const Lanes16 take_right = right < best;
-          best = take_right ? right : best;
-          offset = take_right ? kSteps.far_right[d] : offset;
-          const Lanes16 take_left = left <= best;
-          best = take_left ? left : best;
-          offset = take_left ? kSteps.far_left[d] : offset;
-        }
-        sq_block = __builtin_convertvector(best, Lanes32);
-        fx_block = __builtin_convertvector(offset, Lanes32) + (iota + x0);
-        block_max_[std::size_t(k)] = horizontalMax(best);
-      }
+      block_max_[std::size_t(k)] =
+          searchBlock(near, far, x0, block_reach_[std::size_t(k)], iota, sq_block, fx_block);
       storeBlock(sq_block, fx_block, x0, width, nr, sq, fx, fy);
     }
   }

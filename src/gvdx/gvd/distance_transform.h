@@ -58,8 +58,22 @@ class BoundedRowPasses {
  public:
   void run(const std::int32_t* nearest_row, int width, int height, std::int32_t* sqdist,
            std::int32_t* feature_x, std::int32_t* feature_y);
+  /// One row of an incremental update: row y of a width x height grid, whose column pass
+  /// (nearest_row_of_row) changed only in columns [changed_lo, changed_hi], given the final
+  /// squared distances of row y - 1 (sq_above; null for the first row). The row above bounds each
+  /// block's reach as in run(), and a cell none of whose candidate columns changed keeps its value
+  /// (its old nearest obstacle, at a squared distance below (reach + 1)^2, was inside its window
+  /// too). So only the span of blocks whose windows meet the changed columns is computed, into
+  /// [*x_begin, *x_end) of the width-long outputs, the same values as RowPass; the rest of the
+  /// row is not written and keeps its old values. A span without bounds takes RowPass on the whole
+  /// row (*x_begin = 0, *x_end = width).
+  void runRow(const std::int32_t* nearest_row_of_row, const std::int32_t* sq_above, int y,
+              int width, int height, int changed_lo, int changed_hi, std::int32_t* sqdist,
+              std::int32_t* feature_x, std::int32_t* feature_y, int* x_begin, int* x_end);
 
  private:
+  void preparePadding(std::size_t padded);
+
   RowPass envelope_;
   std::vector<std::int16_t> near_, far_;  // the row's columns, padded, in the two layouts
   std::vector<std::int32_t> block_max_;   // largest squared distance per block, row above

@@ -265,7 +265,10 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
   const auto t0 = Clock::now();
   const int w = geometry_.width(), h = geometry_.height();
   // 1. Which cells changed state.
-  std::vector<int> lo(std::size_t(box.width()), INT_MAX), hi(std::size_t(box.width()), -1);
+  std::vector<int>& lo = col_lo_;
+  std::vector<int>& hi = col_hi_;
+  lo.assign(std::size_t(box.width()), INT_MAX);
+  hi.assign(std::size_t(box.width()), -1);
   CellBox cells_changed;
   for (int y = box.y0; y < box.y1; ++y) {
     for (int x = box.x0; x < box.x1; ++x) {
@@ -293,30 +296,37 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
     return stats;
   }
   // 2. Column segments bounded by unchanged obstacles.
-  std::vector<std::uint8_t> row_dirty(std::size_t(h), 0);
+  row_lo_.assign(std::size_t(h), INT_MAX);
+  row_hi_.assign(std::size_t(h), -1);
   int ymin = INT_MAX, ymax = -1;
   for (int x = box.x0; x < box.x1; ++x) {
     const int l = lo[std::size_t(x - box.x0)];
     if (l == INT_MAX) continue;
     updateNearestObstacleInColumn(obstacle_.data(), w, h, x, l, hi[std::size_t(x - box.x0)],
                                   nearest_row_.data(), [&](int y) {
-                                    row_dirty[std::size_t(y)] = 1;
+                                    row_lo_[std::size_t(y)] = std::min(row_lo_[std::size_t(y)], x);
+                                    row_hi_[std::size_t(y)] = std::max(row_hi_[std::size_t(y)], x);
                                     ymin = std::min(ymin, y);
                                     ymax = std::max(ymax, y);
                                   });
   }
-  // 3. Row passes where the column data changed.
+  // 3. Row passes where the column data changed, top to bottom: the row above is then final
+  // (recomputed already, or unchanged), and bounds which cells of the row can change.
   row_sq_.resize(std::size_t(w));
   row_fx_.resize(std::size_t(w));
   row_fy_.resize(std::size_t(w));
   CellBox dist_changed;
   for (int y = ymin; y <= ymax; ++y) {
-    if (!row_dirty[std::size_t(y)]) continue;
+    if (row_hi_[std::size_t(y)] < 0) continue;
     ++stats.rows_recomputed;
     const std::size_t o = std::size_t(y) * std::size_t(w);
-    row_pass_.run(nearest_row_.data() + o, y, w, row_sq_.data(), row_fx_.data(), row_fy_.data());
+    int xb = 0, xe = 0;
+    row_update_.runRow(nearest_row_.data() + o,
+                       y > 0 ? sqdist_.data() + o - std::size_t(w) : nullptr, y, w, h,
+                       row_lo_[std::size_t(y)], row_hi_[std::size_t(y)], row_sq_.data(),
+                       row_fx_.data(), row_fy_.data(), &xb, &xe);
     int x0 = INT_MAX, x1 = -1;
-    for (int x = 0; x < w; ++x) {
+    for (int x = xb; x < xe; ++x) {
       const std::size_t i = o + std::size_t(x);
       if (sqdist_[i] != row_sq_[std::size_t(x)] || feature_x_[i] != row_fx_[std::size_t(x)] ||
           feature_y_[i] != row_fy_[std::size_t(x)]) {

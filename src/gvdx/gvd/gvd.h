@@ -133,8 +133,11 @@ class Gvd {
   std::int32_t min_clearance_sq_ = 3;
   std::int32_t min_separation_sq_ = 4;
   BoundedRowPasses row_passes_;  // build()
-  RowPass row_pass_;             // update(): single rows
+  BoundedRowPasses row_update_;  // update(): single rows, only where their column data changed
   std::vector<std::int32_t> row_sq_, row_fx_, row_fy_;
+  // update() scratch, kept between calls (no allocation per scan): per changed-box column, the
+  // rows whose state changed; per map row, the columns whose column pass changed.
+  std::vector<int> col_lo_, col_hi_, row_lo_, row_hi_;
   std::vector<std::uint8_t> thin_buf_, cand_old_, sep_mask_;
 
   mutable GvdTimings timings_;
