@@ -110,6 +110,61 @@ TEST(DistanceTransform, BoundedRowPassesEqualTheEnvelopeOnEveryRow) {
   }
 }
 
+// Row updates (BoundedRowPasses::runRow, as Gvd::update uses them) after random rectangle edits,
+// rows top to bottom, each given only its changed columns: the rows computed, the rest left as it
+// was, must equal a full transform. Room maps (near searches), sparse obstacles and an open hall
+// (far searches, unbounded rows that take the envelope), edits that add and remove obstacles.
+TEST(DistanceTransform, RowUpdatesEqualTheFullTransform) {
+  std::vector<OccupancyGrid> maps;
+  maps.push_back(makeRoomMap(257, 190, 7));
+  maps.push_back(test::randomMap(301, 97, 0.002, 0.0, 11));
+  OccupancyGrid open = test::room(700, 120);
+  test::rect(open, 300, 50, 306, 56, kOccupied);
+  maps.push_back(open);
+  SeededRng rng(17);
+  for (const OccupancyGrid& g : maps) {
+    const int w = g.width(), h = g.height();
+    auto o = binary(g);
+    std::vector<std::int32_t> nr(o.size()), sq, fx, fy, rsq, rfx, rfy;
+    nearestObstacleInColumns(o.data(), w, h, nr.data());
+    exactFeatureTransform(o.data(), w, h, sq, fx, fy);
+    const std::size_t row_len = std::size_t(w);
+    std::vector<std::int32_t> row_sq(row_len), row_fx(row_len), row_fy(row_len);
+    BoundedRowPasses rows;
+    for (int it = 0; it < 40; ++it) {
+      const int x0 = rng.uniform(0, w - 1), y0 = rng.uniform(0, h - 1);
+      const int x1 = std::min(w - 1, x0 + rng.uniform(0, 30)),
+                y1 = std::min(h - 1, y0 + rng.uniform(0, 30));
+      const double p_obstacle = rng.uniform01() < 0.5 ? 0.02 : 0.9;
+      std::vector<int> lo(std::size_t(h), w), hi(std::size_t(h), -1);
+      for (int x = x0; x <= x1; ++x) {
+        for (int y = y0; y <= y1; ++y) o[std::size_t(y * w + x)] = rng.uniform01() < p_obstacle;
+        updateNearestObstacleInColumn(o.data(), w, h, x, y0, y1, nr.data(), [&](int y) {
+          lo[std::size_t(y)] = std::min(lo[std::size_t(y)], x);
+          hi[std::size_t(y)] = std::max(hi[std::size_t(y)], x);
+        });
+      }
+      for (int y = 0; y < h; ++y) {
+        if (hi[std::size_t(y)] < 0) continue;
+        const std::size_t off = std::size_t(y) * std::size_t(w);
+        int xb = 0, xe = 0;
+        rows.runRow(nr.data() + off, y > 0 ? sq.data() + off - std::size_t(w) : nullptr, y, w, h,
+                    lo[std::size_t(y)], hi[std::size_t(y)], row_sq.data(), row_fx.data(),
+                    row_fy.data(), &xb, &xe);
+        ASSERT_LE(xb, lo[std::size_t(y)]);
+        ASSERT_GT(xe, hi[std::size_t(y)]);
+        std::copy(row_sq.begin() + xb, row_sq.begin() + xe, sq.begin() + std::ptrdiff_t(off) + xb);
+        std::copy(row_fx.begin() + xb, row_fx.begin() + xe, fx.begin() + std::ptrdiff_t(off) + xb);
+        std::copy(row_fy.begin() + xb, row_fy.begin() + xe, fy.begin() + std::ptrdiff_t(off) + xb);
+      }
+      exactFeatureTransform(o.data(), w, h, rsq, rfx, rfy);
+      ASSERT_EQ(sq, rsq) << w << "x" << h << " edit " << it;
+      ASSERT_EQ(fx, rfx) << w << "x" << h << " edit " << it;
+      ASSERT_EQ(fy, rfy) << w << "x" << h << " edit " << it;
+    }
+  }
+}
+
 TEST(DistanceTransform, ColumnSegmentUpdateEqualsFullColumnPass) {
   OccupancyGrid g = test::randomMap(40, 60, 0.05, 0.0, 99);
   auto o = binary(g);
