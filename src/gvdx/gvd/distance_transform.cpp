@@ -163,8 +163,8 @@ Lanes16 clampedRowDistance(const std::int32_t* nr, std::int16_t y, std::int16_t 
 }
 
 // The key rows of row y (see the layouts above), columns [b0, b1).
-void fillRows(const std::int32_t* nr, int y, int b0, int b1, std::int16_t* near,
-              std::int16_t* far) {
+[[gnu::always_inline]] inline void fillRows(const std::int32_t* nr, int y, int b0, int b1,
+                                            std::int16_t* near, std::int16_t* far) {
   const std::int16_t y16 = std::int16_t(y);
   int b = b0;
   for (; b + kLanes <= b1; b += kLanes) {
@@ -256,8 +256,10 @@ std::int16_t horizontalMax(Lanes16 v) {
 }
 
 // Writes the lanes x0 + i < width of a block (squared distances, feature columns and rows).
-void storeBlock(const Lanes32& sq, const Lanes32& fx, int x0, int width, const std::int32_t* nr,
-                std::int32_t* sqdist, std::int32_t* feature_x, std::int32_t* feature_y) {
+[[gnu::always_inline]] inline void storeBlock(const Lanes32& sq, const Lanes32& fx, int x0,
+                                              int width, const std::int32_t* nr,
+                                              std::int32_t* sqdist, std::int32_t* feature_x,
+                                              std::int32_t* feature_y) {
   if (x0 + kLanes <= width) {
     std::memcpy(sqdist + x0, &sq, sizeof sq);
     std::memcpy(feature_x + x0, &fx, sizeof fx);

@@ -94,6 +94,24 @@ std::uint64_t launchKey(int phase, std::int32_t origin, std::uint32_t position, 
          (std::uint64_t(position & 0x1FFFFFFFu) << 3) | std::uint64_t(dir);
 }
 
+// Calls f(i) for every nonzero byte p[i], i in [begin, end), in increasing order, a word at a time
+// (the diagram is sparse: most words are zero).
+template <class F>
+void forEachSet(const std::uint8_t* p, std::size_t begin, std::size_t end, F&& f) {
+  std::size_t i = begin;
+  for (; i + 8 <= end; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, p + i, 8);
+    while (word) {
+      const int byte = __builtin_ctzll(word) >> 3;
+      f(i + std::size_t(byte));
+      word &= ~(0xFFull << (8 * byte));
+    }
+  }
+  for (; i < end; ++i)
+    if (p[i]) f(i);
+}
+
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[std::size_t(i)] != i) {
     parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
@@ -717,20 +735,7 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   std::vector<std::int32_t>& cells = s.dirty;
   cells.clear();
   const std::uint8_t* gvd = in.gvd;
-  {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, gvd + i, 8);
-      while (word) {  // bytes are 0/1: each set byte has exactly its low bit set
-        const int byte = __builtin_ctzll(word) >> 3;
-        cells.push_back(std::int32_t(i + std::size_t(byte)));
-        word &= ~(0xFFull << (8 * byte));
-      }
-    }
-    for (; i < n; ++i)
-      if (gvd[i]) cells.push_back(std::int32_t(i));
-  }
+  forEachSet(gvd, 0, n, [&](std::size_t i) { cells.push_back(std::int32_t(i)); });
   for (std::int32_t c : cells) {
     const std::uint8_t k = s.kindOf(c);
     s.kind[std::size_t(c)] = k;
@@ -760,7 +765,7 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
       options.spur_factor != s_->options.spur_factor ||
       options.unknown_margin_cells != s_->options.unknown_margin_cells ||
       // Dead topology accumulates in the pools: compact by a full extraction now and then.
-      s_->nodes.size() > 2 * s_->live_nodes + 4096 || s_->edges.size() > 2 * s_->live_edges + 4096)
+      s_->nodes.size() > 2 * s_->live_nodes + 64 || s_->edges.size() > 2 * s_->live_edges + 64)
     return build(in, options, std::move(recycle));
   State& s = *s_;
   GvdGraph graph = std::move(recycle);
@@ -768,24 +773,29 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   stats_ = {};
   s.in = &in;
   const int w = s.w();
-  // 1. Crossing numbers change only next to cells whose membership changed.
+  auto rowOf = [&](int y) { return std::size_t(y) * std::size_t(w); };
+  // 1. Crossing numbers change only next to cells whose membership changed (`kind` is read only
+  // on diagram cells: the others keep stale kinds).
   const CellBox kinds = change.diagram.grown(1).clippedTo(s.geometry);
   for (int y = kinds.y0; y < kinds.y1; ++y)
-    for (int x = kinds.x0; x < kinds.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      s.kind[i] = in.gvd[i] ? s.kindOf(std::int32_t(i)) : std::uint8_t(kNotGvd);
-    }
+    forEachSet(in.gvd, rowOf(y) + std::size_t(kinds.x0), rowOf(y) + std::size_t(kinds.x1),
+               [&](std::size_t i) { s.kind[i] = s.kindOf(std::int32_t(i)); });
   // 2. Dirty closure: seeds are the old and new graph cells where the kinds or clearances changed.
+  // Old graph cells are the cells of the last input's diagram (labels of the others are kNone), and
+  // the diagram changed only inside `kinds`: elsewhere the new diagram cells are the old ones. (The
+  // order of the seeds does not matter: the closure is a set, and extraction sorts it.)
   CellBox seeds = kinds;
   seeds.unite(change.clearance.clippedTo(s.geometry));
   s.work.clear();
   s.dirty.clear();
   s.bases.clear();
   for (int y = seeds.y0; y < seeds.y1; ++y)
-    for (int x = seeds.x0; x < seeds.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      if (s.label[i] != kNone || in.gvd[i]) s.push(std::int32_t(i));
-    }
+    forEachSet(in.gvd, rowOf(y) + std::size_t(seeds.x0), rowOf(y) + std::size_t(seeds.x1),
+               [&](std::size_t i) { s.push(std::int32_t(i)); });
+  for (int y = kinds.y0; y < kinds.y1; ++y)
+    for (std::size_t i = rowOf(y) + std::size_t(kinds.x0); i < rowOf(y) + std::size_t(kinds.x1);
+         ++i)
+      if (s.label[i] != kNone) s.push(std::int32_t(i));  // cells that left the diagram
   while (!s.work.empty()) {
     const std::int32_t c = s.work.back();
     s.work.pop_back();

@@ -39,26 +39,45 @@ double Gvd::clearance(Cell c) const {
   return std::sqrt(double(s)) * geometry_.resolution();
 }
 
+namespace {
+
+// Obstacle and unknown flags of the cells in[0, n): exactly OccupancyThresholds::classify, without
+// branches (8-bit lanes).
+[[gnu::always_inline]] inline void binarizeRow(const std::int8_t* __restrict in, int n,
+                                               std::int8_t occ, std::int8_t fre,
+                                               std::uint8_t* __restrict ob,
+                                               std::uint8_t* __restrict un) {
+  for (int x = 0; x < n; ++x) {
+    const std::int8_t v = in[x];
+    const std::uint8_t nonneg = v >= 0;
+    const std::uint8_t is_occ = nonneg & (v >= occ);
+    const std::uint8_t is_free = nonneg & (is_occ ^ 1) & (v <= fre);
+    ob[x] = is_free ^ 1;
+    un[x] = (is_free | is_occ) ^ 1;
+  }
+}
+
+std::uint64_t loadWord(const std::uint8_t* p) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  return v;
+}
+
+}  // namespace
+
+std::int8_t Gvd::occupiedMin() const {
+  return std::int8_t(std::clamp(options_.thresholds.occupied_min, 0, 127));
+}
+std::int8_t Gvd::freeMax() const {
+  return std::int8_t(std::clamp(options_.thresholds.free_max, -1, 127));
+}
+
 void Gvd::binarize(const OccupancyGrid& map, const CellBox& box) {
-  const int w = geometry_.width();
-  const int free_max = options_.thresholds.free_max, occ_min = options_.thresholds.occupied_min;
+  const std::size_t w = std::size_t(geometry_.width());
   for (int y = box.y0; y < box.y1; ++y) {
-    const std::size_t o = std::size_t(y) * std::size_t(w);
-    const std::int8_t* in = map.data().data() + o;
-    std::uint8_t* ob = obstacle_.data() + o;
-    std::uint8_t* un = unknown_.data() + o;
-    const std::int8_t occ = std::int8_t(std::clamp(occ_min, 0, 127));
-    const std::int8_t fre = std::int8_t(std::clamp(free_max, -1, 127));
-    const int x0 = box.x0, x1 = box.x1;  // locals: stores below cannot alias them
-    for (int x = x0; x < x1; ++x) {
-      const std::int8_t v = in[x];
-      // Exactly OccupancyThresholds::classify, without branches (8-bit lanes).
-      const std::uint8_t nonneg = v >= 0;
-      const std::uint8_t is_occ = nonneg & (v >= occ);
-      const std::uint8_t is_free = nonneg & (is_occ ^ 1) & (v <= fre);
-      ob[x] = is_free ^ 1;
-      un[x] = (is_free | is_occ) ^ 1;
-    }
+    const std::size_t o = std::size_t(y) * w + std::size_t(box.x0);
+    binarizeRow(map.data().data() + o, box.width(), occupiedMin(), freeMax(), obstacle_.data() + o,
+                unknown_.data() + o);
   }
 }
 
@@ -270,16 +289,30 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
   lo.assign(std::size_t(box.width()), INT_MAX);
   hi.assign(std::size_t(box.width()), -1);
   CellBox cells_changed;
+  // The scan's box is mostly unchanged: binarize each row of it branch-free into scratch, and look
+  // at single cells only in the 8-cell words that differ from the current flags.
+  const int bw = box.width();
+  row_ob_.resize(std::size_t(bw) + 8);
+  row_un_.resize(std::size_t(bw) + 8);
   for (int y = box.y0; y < box.y1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w) + std::size_t(box.x0);
+    binarizeRow(map.data().data() + o, bw, occupiedMin(), freeMax(), row_ob_.data(),
+                row_un_.data());
     for (int x = box.x0; x < box.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      const CellState s = options_.thresholds.classify(map[i]);
-      const std::uint8_t unk = s == CellState::kUnknown;
+      const int bx = x - box.x0;
+      const std::size_t i = o + std::size_t(bx);
+      if (bx % 8 == 0 && bx + 8 <= bw &&
+          loadWord(row_ob_.data() + bx) == loadWord(obstacle_.data() + i) &&
+          loadWord(row_un_.data() + bx) == loadWord(unknown_.data() + i)) {
+        x += 7;
+        continue;
+      }
+      const std::uint8_t unk = row_un_[std::size_t(bx)];
       if (unknown_[i] != unk) {
         unknown_[i] = unk;
         graph_change_.unknown.extend({x, y});  // pruning near unknown space may change
       }
-      const std::uint8_t obs = s != CellState::kFree;
+      const std::uint8_t obs = row_ob_[std::size_t(bx)];
       if (obstacle_[i] == obs) continue;
       obstacle_[i] = obs;
       ++stats.changed_cells;

@@ -121,6 +121,8 @@ class Gvd {
  private:
   std::size_t index(Cell c) const { return geometry_.index(c); }
   void binarize(const OccupancyGrid& map, const CellBox& box);
+  std::int8_t occupiedMin() const;  // the thresholds clamped to the map's value range
+  std::int8_t freeMax() const;
   void computeCandidates(const CellBox& box, CellBox* changed);
   void thin(const CellBox& write_box);
 
@@ -138,6 +140,7 @@ class Gvd {
   // update() scratch, kept between calls (no allocation per scan): per changed-box column, the
   // rows whose state changed; per map row, the columns whose column pass changed.
   std::vector<int> col_lo_, col_hi_, row_lo_, row_hi_;
+  std::vector<std::uint8_t> row_ob_, row_un_;  // one row of the changed box, binarized
   std::vector<std::uint8_t> thin_buf_, cand_old_, sep_mask_;
 
   mutable GvdTimings timings_;
