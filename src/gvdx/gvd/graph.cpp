@@ -148,6 +148,7 @@ struct GvdGraphBuilder::State {
   std::vector<std::pair<std::uint64_t, std::uint64_t>> short_edges;  // (node pair, key)
   std::vector<std::uint8_t> drop;
   std::vector<std::pair<std::int32_t, std::int32_t>> lookup_tmp;
+  std::vector<std::uint32_t> radix_count;
 
   int w() const { return geometry.width(); }
   int h() const { return geometry.height(); }
@@ -640,19 +641,26 @@ struct GvdGraphBuilder::State {
       graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
       if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
     }
-    // Cell lookup, sorted by cell index: least-significant-digit radix sort, 3 x 11 bits (cell
-    // indices are below 2^30; each node has its own cell, so the order is total).
+    // Cell lookup, sorted by cell index: least-significant-digit radix sort (each node has its
+    // own cell, so the order is total). Only as many digits as the map's cell indices have, of at
+    // most 11 bits: clearing and summing the digit counts is a fixed cost of every (local) update,
+    // larger than the sort itself on small graphs.
     auto& lookup = graph.node_lookup_;
     lookup.resize(nn);
     lookup_tmp.resize(nn);
     for (std::size_t i = 0; i < nn; ++i)
       lookup[i] = {std::int32_t(geometry.index(graph.nodes_[i].cell)), std::int32_t(i)};
-    for (int shift = 0; shift < 33; shift += 11) {
-      std::array<std::uint32_t, 2049> count{};
-      for (const auto& p : lookup) ++count[((std::uint32_t(p.first) >> shift) & 2047u) + 1];
-      for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    int bits = 1;
+    while (bits < 31 && (std::size_t(1) << bits) < geometry.cellCount()) ++bits;
+    const int passes = (bits + 10) / 11, digit = (bits + passes - 1) / passes;
+    const std::uint32_t digit_mask = (1u << digit) - 1u;
+    for (int shift = 0; shift < passes * digit; shift += digit) {
+      radix_count.assign(std::size_t(digit_mask) + 2, 0);
+      std::uint32_t* count = radix_count.data();
+      for (const auto& p : lookup) ++count[((std::uint32_t(p.first) >> shift) & digit_mask) + 1];
+      for (std::size_t d = 1; d < radix_count.size(); ++d) count[d] += count[d - 1];
       for (const auto& p : lookup)
-        lookup_tmp[count[(std::uint32_t(p.first) >> shift) & 2047u]++] = p;
+        lookup_tmp[count[(std::uint32_t(p.first) >> shift) & digit_mask]++] = p;
       lookup.swap(lookup_tmp);
     }
   }
