@@ -255,6 +255,16 @@ std::int16_t horizontalMax(Lanes16 v) {
   return horizontalMax(best);
 }
 
+std::int32_t horizontalMax32(Lanes32 v) {
+  Lanes32 a = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3);
+  v = v > a ? v : a;
+  a = __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5);
+  v = v > a ? v : a;
+  a = __builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6);
+  v = v > a ? v : a;
+  return v[0];
+}
+
 // Writes the lanes x0 + i < width of a block (squared distances, feature columns and rows).
 [[gnu::always_inline]] inline void storeBlock(const Lanes32& sq, const Lanes32& fx, int x0,
                                               int width, const std::int32_t* nr,
@@ -305,7 +315,13 @@ void BoundedRowPasses::runRow(const std::int32_t* nr, const std::int32_t* sq_abo
   for (int k = 0; k < blocks; ++k) {
     const int x0 = k * kLanes;
     std::int32_t m = 0;
-    for (int x = x0; x < std::min(width, x0 + kLanes); ++x) m = std::max(m, sq_above[x]);
+    if (x0 + kLanes <= width) {  // a vector maximum: this loop runs over every block of the row
+      Lanes32 v;
+      std::memcpy(&v, sq_above + x0, sizeof v);
+      m = horizontalMax32(v);
+    } else {
+      for (int x = x0; x < width; ++x) m = std::max(m, sq_above[x]);
+    }
     const int reach = m >= kFarReach * kFarReach ? kUnbounded : int(std::sqrt(float(m))) + 1;
     block_reach_[std::size_t(k)] = reach;
     if (x0 - reach <= changed_hi && x0 + kLanes - 1 + reach >= changed_lo) {

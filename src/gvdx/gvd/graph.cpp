@@ -800,10 +800,19 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   for (int y = seeds.y0; y < seeds.y1; ++y)
     forEachSet(in.gvd, rowOf(y) + std::size_t(seeds.x0), rowOf(y) + std::size_t(seeds.x1),
                [&](std::size_t i) { s.push(std::int32_t(i)); });
-  for (int y = kinds.y0; y < kinds.y1; ++y)
-    for (std::size_t i = rowOf(y) + std::size_t(kinds.x0); i < rowOf(y) + std::size_t(kinds.x1);
-         ++i)
-      if (s.label[i] != kNone) s.push(std::int32_t(i));  // cells that left the diagram
+  // Cells that left the diagram: 8 labels at a time into a bit mask (no branch per cell).
+  for (int y = kinds.y0; y < kinds.y1; ++y) {
+    const std::size_t end = rowOf(y) + std::size_t(kinds.x1);
+    std::size_t i = rowOf(y) + std::size_t(kinds.x0);
+    const std::int32_t* label = s.label.data();
+    for (; i + 8 <= end; i += 8) {
+      unsigned m = 0;
+      for (int k = 0; k < 8; ++k) m |= unsigned(label[i + std::size_t(k)] != kNone) << k;
+      for (; m; m &= m - 1) s.push(std::int32_t(i + std::size_t(__builtin_ctz(m))));
+    }
+    for (; i < end; ++i)
+      if (label[i] != kNone) s.push(std::int32_t(i));
+  }
   while (!s.work.empty()) {
     const std::int32_t c = s.work.back();
     s.work.pop_back();

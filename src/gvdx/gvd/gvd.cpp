@@ -253,16 +253,19 @@ void Gvd::thin(const CellBox& write_box) {
     gvd_count_ = count;
     return;
   }
+  // The count in a local (a member would be reloaded after every byte store, which may alias it),
+  // summed before the row is copied.
   const std::uint8_t* b = thin_buf_.data();
+  std::ptrdiff_t delta = 0;
+  const std::size_t n = std::size_t(write_box.width());
   for (int y = write_box.y0; y < write_box.y1; ++y) {
-    std::uint8_t* g = gvd_.data() + std::size_t(y) * std::size_t(w);
+    std::uint8_t* g = gvd_.data() + std::size_t(y) * std::size_t(w) + std::size_t(write_box.x0);
     const std::uint8_t* src =
-        b + std::size_t(y - buf_box.y0) * std::size_t(bw) - std::size_t(buf_box.x0);
-    for (int x = write_box.x0; x < write_box.x1; ++x) {
-      gvd_count_ = gvd_count_ + src[x] - g[x];
-      g[x] = src[x];
-    }
+        b + std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(write_box.x0 - buf_box.x0);
+    for (std::size_t x = 0; x < n; ++x) delta += int(src[x]) - int(g[x]);
+    std::memcpy(g, src, n);
   }
+  gvd_count_ = std::size_t(std::ptrdiff_t(gvd_count_) + delta);
 }
 
 GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
