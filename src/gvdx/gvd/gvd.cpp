@@ -191,7 +191,16 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
     for (int y = box.y0; y < box.y1; ++y) {
       const std::uint8_t* now = cand + std::size_t(y) * std::size_t(w) + std::size_t(box.x0);
       const std::uint8_t* old = cand_old_.data() + std::size_t(y - box.y0) * bw;
-      for (std::size_t x = 0; x < bw; ++x)
+      // Most words are unchanged: compare 8 cells at a time, single cells only where they differ.
+      std::size_t x = 0;
+      for (; x + 8 <= bw; x += 8) {
+        std::uint64_t a, b;
+        std::memcpy(&a, now + x, 8);
+        std::memcpy(&b, old + x, 8);
+        for (std::uint64_t d = a ^ b; d; d &= d - 1)
+          changed->extend({box.x0 + int(x) + (__builtin_ctzll(d) >> 3), y});
+      }
+      for (; x < bw; ++x)
         if (now[x] != old[x]) changed->extend({box.x0 + int(x), y});
     }
   }
