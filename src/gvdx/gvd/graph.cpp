@@ -94,6 +94,24 @@ std::uint64_t launchKey(int phase, std::int32_t origin, std::uint32_t position, 
          (std::uint64_t(position & 0x1FFFFFFFu) << 3) | std::uint64_t(dir);
 }
 
+// Calls f(i) for every nonzero byte p[i], i in [begin, end), in increasing order, a word at a time
+// (the diagram is sparse: most words are zero).
+template <class F>
+void forEachSet(const std::uint8_t* p, std::size_t begin, std::size_t end, F&& f) {
+  std::size_t i = begin;
+  for (; i + 8 <= end; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, p + i, 8);
+    while (word) {
+      const int byte = __builtin_ctzll(word) >> 3;
+      f(i + std::size_t(byte));
+      word &= ~(0xFFull << (8 * byte));
+    }
+  }
+  for (; i < end; ++i)
+    if (p[i]) f(i);
+}
+
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[std::size_t(i)] != i) {
     parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
@@ -130,6 +148,7 @@ struct GvdGraphBuilder::State {
   std::vector<std::pair<std::uint64_t, std::uint64_t>> short_edges;  // (node pair, key)
   std::vector<std::uint8_t> drop;
   std::vector<std::pair<std::int32_t, std::int32_t>> lookup_tmp;
+  std::vector<std::uint32_t> radix_count;
 
   int w() const { return geometry.width(); }
   int h() const { return geometry.height(); }
@@ -622,19 +641,26 @@ struct GvdGraphBuilder::State {
       graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
       if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
     }
-    // Cell lookup, sorted by cell index: least-significant-digit radix sort, 3 x 11 bits (cell
-    // indices are below 2^30; each node has its own cell, so the order is total).
+    // Cell lookup, sorted by cell index: least-significant-digit radix sort (each node has its
+    // own cell, so the order is total). Only as many digits as the map's cell indices have, of at
+    // most 11 bits: clearing and summing the digit counts is a fixed cost of every (local) update,
+    // larger than the sort itself on small graphs.
     auto& lookup = graph.node_lookup_;
     lookup.resize(nn);
     lookup_tmp.resize(nn);
     for (std::size_t i = 0; i < nn; ++i)
       lookup[i] = {std::int32_t(geometry.index(graph.nodes_[i].cell)), std::int32_t(i)};
-    for (int shift = 0; shift < 33; shift += 11) {
-      std::array<std::uint32_t, 2049> count{};
-      for (const auto& p : lookup) ++count[((std::uint32_t(p.first) >> shift) & 2047u) + 1];
-      for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    int bits = 1;
+    while (bits < 31 && (std::size_t(1) << bits) < geometry.cellCount()) ++bits;
+    const int passes = (bits + 10) / 11, digit = (bits + passes - 1) / passes;
+    const std::uint32_t digit_mask = (1u << digit) - 1u;
+    for (int shift = 0; shift < passes * digit; shift += digit) {
+      radix_count.assign(std::size_t(digit_mask) + 2, 0);
+      std::uint32_t* count = radix_count.data();
+      for (const auto& p : lookup) ++count[((std::uint32_t(p.first) >> shift) & digit_mask) + 1];
+      for (std::size_t d = 1; d < radix_count.size(); ++d) count[d] += count[d - 1];
       for (const auto& p : lookup)
-        lookup_tmp[count[(std::uint32_t(p.first) >> shift) & 2047u]++] = p;
+        lookup_tmp[count[(std::uint32_t(p.first) >> shift) & digit_mask]++] = p;
       lookup.swap(lookup_tmp);
     }
   }
@@ -717,20 +743,7 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   std::vector<std::int32_t>& cells = s.dirty;
   cells.clear();
   const std::uint8_t* gvd = in.gvd;
-  {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, gvd + i, 8);
-      while (word) {  // bytes are 0/1: each set byte has exactly its low bit set
-        const int byte = __builtin_ctzll(word) >> 3;
-        cells.push_back(std::int32_t(i + std::size_t(byte)));
-        word &= ~(0xFFull << (8 * byte));
-      }
-    }
-    for (; i < n; ++i)
-      if (gvd[i]) cells.push_back(std::int32_t(i));
-  }
+  forEachSet(gvd, 0, n, [&](std::size_t i) { cells.push_back(std::int32_t(i)); });
   for (std::int32_t c : cells) {
     const std::uint8_t k = s.kindOf(c);
     s.kind[std::size_t(c)] = k;
@@ -760,7 +773,7 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
       options.spur_factor != s_->options.spur_factor ||
       options.unknown_margin_cells != s_->options.unknown_margin_cells ||
       // Dead topology accumulates in the pools: compact by a full extraction now and then.
-      s_->nodes.size() > 2 * s_->live_nodes + 4096 || s_->edges.size() > 2 * s_->live_edges + 4096)
+      s_->nodes.size() > 2 * s_->live_nodes + 64 || s_->edges.size() > 2 * s_->live_edges + 64)
     return build(in, options, std::move(recycle));
   State& s = *s_;
   GvdGraph graph = std::move(recycle);
@@ -768,24 +781,38 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   stats_ = {};
   s.in = &in;
   const int w = s.w();
-  // 1. Crossing numbers change only next to cells whose membership changed.
+  auto rowOf = [&](int y) { return std::size_t(y) * std::size_t(w); };
+  // 1. Crossing numbers change only next to cells whose membership changed (`kind` is read only
+  // on diagram cells: the others keep stale kinds).
   const CellBox kinds = change.diagram.grown(1).clippedTo(s.geometry);
   for (int y = kinds.y0; y < kinds.y1; ++y)
-    for (int x = kinds.x0; x < kinds.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      s.kind[i] = in.gvd[i] ? s.kindOf(std::int32_t(i)) : std::uint8_t(kNotGvd);
-    }
+    forEachSet(in.gvd, rowOf(y) + std::size_t(kinds.x0), rowOf(y) + std::size_t(kinds.x1),
+               [&](std::size_t i) { s.kind[i] = s.kindOf(std::int32_t(i)); });
   // 2. Dirty closure: seeds are the old and new graph cells where the kinds or clearances changed.
+  // Old graph cells are the cells of the last input's diagram (labels of the others are kNone), and
+  // the diagram changed only inside `kinds`: elsewhere the new diagram cells are the old ones. (The
+  // order of the seeds does not matter: the closure is a set, and extraction sorts it.)
   CellBox seeds = kinds;
   seeds.unite(change.clearance.clippedTo(s.geometry));
   s.work.clear();
   s.dirty.clear();
   s.bases.clear();
   for (int y = seeds.y0; y < seeds.y1; ++y)
-    for (int x = seeds.x0; x < seeds.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      if (s.label[i] != kNone || in.gvd[i]) s.push(std::int32_t(i));
+    forEachSet(in.gvd, rowOf(y) + std::size_t(seeds.x0), rowOf(y) + std::size_t(seeds.x1),
+               [&](std::size_t i) { s.push(std::int32_t(i)); });
+  // Cells that left the diagram: 8 labels at a time into a bit mask (no branch per cell).
+  for (int y = kinds.y0; y < kinds.y1; ++y) {
+    const std::size_t end = rowOf(y) + std::size_t(kinds.x1);
+    std::size_t i = rowOf(y) + std::size_t(kinds.x0);
+    const std::int32_t* label = s.label.data();
+    for (; i + 8 <= end; i += 8) {
+      unsigned m = 0;
+      for (int k = 0; k < 8; ++k) m |= unsigned(label[i + std::size_t(k)] != kNone) << k;
+      for (; m; m &= m - 1) s.push(std::int32_t(i + std::size_t(__builtin_ctz(m))));
     }
+    for (; i < end; ++i)
+      if (label[i] != kNone) s.push(std::int32_t(i));
+  }
   while (!s.work.empty()) {
     const std::int32_t c = s.work.back();
     s.work.pop_back();

@@ -39,26 +39,45 @@ double Gvd::clearance(Cell c) const {
   return std::sqrt(double(s)) * geometry_.resolution();
 }
 
+namespace {
+
+// Obstacle and unknown flags of the cells in[0, n): exactly OccupancyThresholds::classify, without
+// branches (8-bit lanes).
+[[gnu::always_inline]] inline void binarizeRow(const std::int8_t* __restrict in, int n,
+                                               std::int8_t occ, std::int8_t fre,
+                                               std::uint8_t* __restrict ob,
+                                               std::uint8_t* __restrict un) {
+  for (int x = 0; x < n; ++x) {
+    const std::int8_t v = in[x];
+    const std::uint8_t nonneg = v >= 0;
+    const std::uint8_t is_occ = nonneg & (v >= occ);
+    const std::uint8_t is_free = nonneg & (is_occ ^ 1) & (v <= fre);
+    ob[x] = is_free ^ 1;
+    un[x] = (is_free | is_occ) ^ 1;
+  }
+}
+
+std::uint64_t loadWord(const std::uint8_t* p) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  return v;
+}
+
+}  // namespace
+
+std::int8_t Gvd::occupiedMin() const {
+  return std::int8_t(std::clamp(options_.thresholds.occupied_min, 0, 127));
+}
+std::int8_t Gvd::freeMax() const {
+  return std::int8_t(std::clamp(options_.thresholds.free_max, -1, 127));
+}
+
 void Gvd::binarize(const OccupancyGrid& map, const CellBox& box) {
-  const int w = geometry_.width();
-  const int free_max = options_.thresholds.free_max, occ_min = options_.thresholds.occupied_min;
+  const std::size_t w = std::size_t(geometry_.width());
   for (int y = box.y0; y < box.y1; ++y) {
-    const std::size_t o = std::size_t(y) * std::size_t(w);
-    const std::int8_t* in = map.data().data() + o;
-    std::uint8_t* ob = obstacle_.data() + o;
-    std::uint8_t* un = unknown_.data() + o;
-    const std::int8_t occ = std::int8_t(std::clamp(occ_min, 0, 127));
-    const std::int8_t fre = std::int8_t(std::clamp(free_max, -1, 127));
-    const int x0 = box.x0, x1 = box.x1;  // locals: stores below cannot alias them
-    for (int x = x0; x < x1; ++x) {
-      const std::int8_t v = in[x];
-      // Exactly OccupancyThresholds::classify, without branches (8-bit lanes).
-      const std::uint8_t nonneg = v >= 0;
-      const std::uint8_t is_occ = nonneg & (v >= occ);
-      const std::uint8_t is_free = nonneg & (is_occ ^ 1) & (v <= fre);
-      ob[x] = is_free ^ 1;
-      un[x] = (is_free | is_occ) ^ 1;
-    }
+    const std::size_t o = std::size_t(y) * w + std::size_t(box.x0);
+    binarizeRow(map.data().data() + o, box.width(), occupiedMin(), freeMax(), obstacle_.data() + o,
+                unknown_.data() + o);
   }
 }
 
@@ -172,7 +191,16 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
     for (int y = box.y0; y < box.y1; ++y) {
       const std::uint8_t* now = cand + std::size_t(y) * std::size_t(w) + std::size_t(box.x0);
       const std::uint8_t* old = cand_old_.data() + std::size_t(y - box.y0) * bw;
-      for (std::size_t x = 0; x < bw; ++x)
+      // Most words are unchanged: compare 8 cells at a time, single cells only where they differ.
+      std::size_t x = 0;
+      for (; x + 8 <= bw; x += 8) {
+        std::uint64_t a, b;
+        std::memcpy(&a, now + x, 8);
+        std::memcpy(&b, old + x, 8);
+        for (std::uint64_t d = a ^ b; d; d &= d - 1)
+          changed->extend({box.x0 + int(x) + (__builtin_ctzll(d) >> 3), y});
+      }
+      for (; x < bw; ++x)
         if (now[x] != old[x]) changed->extend({box.x0 + int(x), y});
     }
   }
@@ -234,16 +262,19 @@ void Gvd::thin(const CellBox& write_box) {
     gvd_count_ = count;
     return;
   }
+  // The count in a local (a member would be reloaded after every byte store, which may alias it),
+  // summed before the row is copied.
   const std::uint8_t* b = thin_buf_.data();
+  std::ptrdiff_t delta = 0;
+  const std::size_t n = std::size_t(write_box.width());
   for (int y = write_box.y0; y < write_box.y1; ++y) {
-    std::uint8_t* g = gvd_.data() + std::size_t(y) * std::size_t(w);
+    std::uint8_t* g = gvd_.data() + std::size_t(y) * std::size_t(w) + std::size_t(write_box.x0);
     const std::uint8_t* src =
-        b + std::size_t(y - buf_box.y0) * std::size_t(bw) - std::size_t(buf_box.x0);
-    for (int x = write_box.x0; x < write_box.x1; ++x) {
-      gvd_count_ = gvd_count_ + src[x] - g[x];
-      g[x] = src[x];
-    }
+        b + std::size_t(y - buf_box.y0) * std::size_t(bw) + std::size_t(write_box.x0 - buf_box.x0);
+    for (std::size_t x = 0; x < n; ++x) delta += int(src[x]) - int(g[x]);
+    std::memcpy(g, src, n);
   }
+  gvd_count_ = std::size_t(std::ptrdiff_t(gvd_count_) + delta);
 }
 
 GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
@@ -265,18 +296,35 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
   const auto t0 = Clock::now();
   const int w = geometry_.width(), h = geometry_.height();
   // 1. Which cells changed state.
-  std::vector<int> lo(std::size_t(box.width()), INT_MAX), hi(std::size_t(box.width()), -1);
+  std::vector<int>& lo = col_lo_;
+  std::vector<int>& hi = col_hi_;
+  lo.assign(std::size_t(box.width()), INT_MAX);
+  hi.assign(std::size_t(box.width()), -1);
   CellBox cells_changed;
+  // The scan's box is mostly unchanged: binarize each row of it branch-free into scratch, and look
+  // at single cells only in the 8-cell words that differ from the current flags.
+  const int bw = box.width();
+  row_ob_.resize(std::size_t(bw) + 8);
+  row_un_.resize(std::size_t(bw) + 8);
   for (int y = box.y0; y < box.y1; ++y) {
+    const std::size_t o = std::size_t(y) * std::size_t(w) + std::size_t(box.x0);
+    binarizeRow(map.data().data() + o, bw, occupiedMin(), freeMax(), row_ob_.data(),
+                row_un_.data());
     for (int x = box.x0; x < box.x1; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      const CellState s = options_.thresholds.classify(map[i]);
-      const std::uint8_t unk = s == CellState::kUnknown;
+      const int bx = x - box.x0;
+      const std::size_t i = o + std::size_t(bx);
+      if (bx % 8 == 0 && bx + 8 <= bw &&
+          loadWord(row_ob_.data() + bx) == loadWord(obstacle_.data() + i) &&
+          loadWord(row_un_.data() + bx) == loadWord(unknown_.data() + i)) {
+        x += 7;
+        continue;
+      }
+      const std::uint8_t unk = row_un_[std::size_t(bx)];
       if (unknown_[i] != unk) {
         unknown_[i] = unk;
         graph_change_.unknown.extend({x, y});  // pruning near unknown space may change
       }
-      const std::uint8_t obs = s != CellState::kFree;
+      const std::uint8_t obs = row_ob_[std::size_t(bx)];
       if (obstacle_[i] == obs) continue;
       obstacle_[i] = obs;
       ++stats.changed_cells;
@@ -293,30 +341,37 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
     return stats;
   }
   // 2. Column segments bounded by unchanged obstacles.
-  std::vector<std::uint8_t> row_dirty(std::size_t(h), 0);
+  row_lo_.assign(std::size_t(h), INT_MAX);
+  row_hi_.assign(std::size_t(h), -1);
   int ymin = INT_MAX, ymax = -1;
   for (int x = box.x0; x < box.x1; ++x) {
     const int l = lo[std::size_t(x - box.x0)];
     if (l == INT_MAX) continue;
     updateNearestObstacleInColumn(obstacle_.data(), w, h, x, l, hi[std::size_t(x - box.x0)],
                                   nearest_row_.data(), [&](int y) {
-                                    row_dirty[std::size_t(y)] = 1;
+                                    row_lo_[std::size_t(y)] = std::min(row_lo_[std::size_t(y)], x);
+                                    row_hi_[std::size_t(y)] = std::max(row_hi_[std::size_t(y)], x);
                                     ymin = std::min(ymin, y);
                                     ymax = std::max(ymax, y);
                                   });
   }
-  // 3. Row passes where the column data changed.
+  // 3. Row passes where the column data changed, top to bottom: the row above is then final
+  // (recomputed already, or unchanged), and bounds which cells of the row can change.
   row_sq_.resize(std::size_t(w));
   row_fx_.resize(std::size_t(w));
   row_fy_.resize(std::size_t(w));
   CellBox dist_changed;
   for (int y = ymin; y <= ymax; ++y) {
-    if (!row_dirty[std::size_t(y)]) continue;
+    if (row_hi_[std::size_t(y)] < 0) continue;
     ++stats.rows_recomputed;
     const std::size_t o = std::size_t(y) * std::size_t(w);
-    row_pass_.run(nearest_row_.data() + o, y, w, row_sq_.data(), row_fx_.data(), row_fy_.data());
+    int xb = 0, xe = 0;
+    row_update_.runRow(nearest_row_.data() + o,
+                       y > 0 ? sqdist_.data() + o - std::size_t(w) : nullptr, y, w, h,
+                       row_lo_[std::size_t(y)], row_hi_[std::size_t(y)], row_sq_.data(),
+                       row_fx_.data(), row_fy_.data(), &xb, &xe);
     int x0 = INT_MAX, x1 = -1;
-    for (int x = 0; x < w; ++x) {
+    for (int x = xb; x < xe; ++x) {
       const std::size_t i = o + std::size_t(x);
       if (sqdist_[i] != row_sq_[std::size_t(x)] || feature_x_[i] != row_fx_[std::size_t(x)] ||
           feature_y_[i] != row_fy_[std::size_t(x)]) {
