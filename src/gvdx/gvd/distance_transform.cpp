@@ -109,6 +109,7 @@ namespace {
 // Vector lanes (GCC/Clang vector extensions: SSE2 on x86-64, NEON on ARM, scalar elsewhere).
 constexpr int kLanes = 8;
 typedef std::int16_t Lanes16 __attribute__((vector_size(2 * kLanes)));
+typedef std::uint16_t LanesU16 __attribute__((vector_size(2 * kLanes)));  // wrapping arithmetic
 typedef std::int32_t Lanes32 __attribute__((vector_size(4 * kLanes)));
 
 // A block searched with reach R has squared distances below (R + 1)^2 (see run()), so squared row
@@ -170,7 +171,10 @@ Lanes16 clampedRowDistance(const std::int32_t* nr, std::int16_t y, std::int16_t 
   for (; b + kLanes <= b1; b += kLanes) {
     const Lanes16 d = clampedRowDistance(nr + b, y16, kNearMaxDy);
     const Lanes16 sq = d * d;
-    const Lanes16 key = ((sq < kNearCap ? sq : kNearCap) << kNearShift) + kNearStored;
+    // The unsigned key, then minus 32768 as a bit pattern: in unsigned lanes, since the key
+    // itself (up to 65535) does not fit the signed ones.
+    const LanesU16 capped = LanesU16(sq < kNearCap ? sq : kNearCap);
+    const Lanes16 key = Lanes16((capped << kNearShift) + std::uint16_t(32768));
     std::memcpy(near + b, &key, sizeof key);
     if (far) {
       const Lanes16 f = clampedRowDistance(nr + b, y16, kFarMaxDy);
