@@ -211,8 +211,10 @@ struct Steps {
 };
 const Steps kSteps;
 
-std::int16_t horizontalMax(Lanes16 v) {
-  Lanes16 a = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3);
+// The largest of the 8 lanes (Lanes16 or Lanes32).
+template <class V>
+auto horizontalMax(V v) {
+  V a = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3);
   v = v > a ? v : a;
   a = __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5);
   v = v > a ? v : a;
@@ -257,16 +259,6 @@ std::int16_t horizontalMax(Lanes16 v) {
   sq_block = __builtin_convertvector(best, Lanes32);
   fx_block = __builtin_convertvector(offset, Lanes32) + (iota + x0);
   return horizontalMax(best);
-}
-
-std::int32_t horizontalMax32(Lanes32 v) {
-  Lanes32 a = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3);
-  v = v > a ? v : a;
-  a = __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5);
-  v = v > a ? v : a;
-  a = __builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6);
-  v = v > a ? v : a;
-  return v[0];
 }
 
 // Writes the lanes x0 + i < width of a block (squared distances, feature columns and rows).
@@ -322,7 +314,7 @@ void BoundedRowPasses::runRow(const std::int32_t* nr, const std::int32_t* sq_abo
     if (x0 + kLanes <= width) {  // a vector maximum: this loop runs over every block of the row
       Lanes32 v;
       std::memcpy(&v, sq_above + x0, sizeof v);
-      m = horizontalMax32(v);
+      m = horizontalMax(v);
     } else {
       for (int x = x0; x < width; ++x) m = std::max(m, sq_above[x]);
     }
