@@ -1,6 +1,7 @@
 #include "gvdx/frontier/standing.h"
 
 #include <deque>
+#include <limits>
 
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/traversability.h"
@@ -96,37 +97,75 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   }
 }
 
-std::optional<Cell> StandingMap::nearest(const OccupancyGrid& map, const std::vector<Cell>& seeds,
-                                         int max_steps, bool through_unknown, Accept accept,
-                                         const std::function<bool(Cell)>& skip) {
-  const std::uint8_t wanted = accept == Accept::kStanding ? kStanding : kBesideUnknown;
-  const GridGeometry& g = geometry_;
-  if (!(map.geometry() == g) || standing_.empty()) return std::nullopt;
-  if (marks_.size() != g.cellCount()) {
-    marks_.assign(g.cellCount(), 0);
-    stamp_ = 0;
-  }
-  ++stamp_;
-  auto open = [&](Cell c) { return map.isFree(c) || (through_unknown && map.isUnknown(c)); };
+namespace {
+
+// Breadth-first from seeds through the cells open() accepts, within max_steps; rank(cell) < 0
+// passes a cell by, else the first cell of the lowest rank met is the answer, and a rank-0 one
+// ends the search at once.
+template <class Open, class Rank>
+std::optional<Cell> firstBestRanked(const GridGeometry& g, std::vector<std::int32_t>& marks,
+                                    std::int32_t stamp, const std::vector<Cell>& seeds,
+                                    int max_steps, Open&& open, Rank&& rank) {
   std::deque<std::pair<Cell, int>> queue;
   for (Cell s : seeds) {
-    if (!g.contains(s) || marks_[g.index(s)] == stamp_) continue;
-    marks_[g.index(s)] = stamp_;
+    if (!g.contains(s) || marks[g.index(s)] == stamp) continue;
+    marks[g.index(s)] = stamp;
     queue.emplace_back(s, 0);
   }
+  std::optional<Cell> best;
+  int best_rank = std::numeric_limits<int>::max();
   while (!queue.empty()) {
     auto [c, steps] = queue.front();
     queue.pop_front();
-    if ((standing_[g.index(c)] & wanted) && !(skip && skip(c))) return c;
+    const int r = rank(c);
+    if (r >= 0 && r < best_rank) {
+      best = c;
+      best_rank = r;
+      if (r == 0) break;
+    }
     if (steps >= max_steps) continue;
     for (Cell d : kNeighbours8) {
       const Cell n = c + d;
-      if (!g.contains(n) || marks_[g.index(n)] == stamp_ || !open(n)) continue;
-      marks_[g.index(n)] = stamp_;
+      if (!g.contains(n) || marks[g.index(n)] == stamp || !open(n)) continue;
+      marks[g.index(n)] = stamp;
       queue.emplace_back(n, steps + 1);
     }
   }
-  return std::nullopt;
+  return best;
+}
+
+}  // namespace
+
+bool StandingMap::startSearch(const OccupancyGrid& map) {
+  if (!(map.geometry() == geometry_) || standing_.empty()) return false;
+  if (marks_.size() != geometry_.cellCount()) {
+    marks_.assign(geometry_.cellCount(), 0);
+    stamp_ = 0;
+  }
+  ++stamp_;
+  return true;
+}
+
+std::optional<Cell> StandingMap::nearest(const OccupancyGrid& map, const std::vector<Cell>& seeds,
+                                         int max_steps, bool through_unknown) {
+  if (!startSearch(map)) return std::nullopt;
+  return firstBestRanked(
+      geometry_, marks_, stamp_, seeds, max_steps,
+      [&](Cell c) { return map.isFree(c) || (through_unknown && map.isUnknown(c)); },
+      [&](Cell c) { return standing_[geometry_.index(c)] & kStanding ? 0 : -1; });
+}
+
+std::optional<Cell> StandingMap::goal(const OccupancyGrid& map, const std::vector<Cell>& seeds,
+                                      int max_steps, const std::function<bool(Cell)>& rejected) {
+  if (!startSearch(map)) return std::nullopt;
+  return firstBestRanked(
+      geometry_, marks_, stamp_, seeds, max_steps, [&](Cell c) { return map.isFree(c); },
+      [&](Cell c) {
+        const std::uint8_t kind = standing_[geometry_.index(c)];
+        if (!kind) return -1;
+        const int refused = rejected && rejected(c) ? 2 : 0;
+        return refused + ((kind & kStanding) ? 0 : 1);
+      });
 }
 
 }  // namespace gvdx

@@ -32,22 +32,24 @@ class StandingMap {
   }
   bool standing(std::size_t index) const { return standing_[index] & kStanding; }
 
-  /// Which cells a search accepts: standing ones, or (a last resort) reachable free cells with
-  /// the inflation radius of clearance from occupied cells only, which may lie beside unknown
-  /// space (what the robot saw of a room through a narrow door is a few rays wide: no cell in
-  /// it is the inflation radius from unknown, yet the robot can drive in and look).
-  enum class Accept { kStanding, kBesideUnknown };
-
-  /// The first accepted cell a breadth-first search (8-connected) from seeds meets within
+  /// The first standing cell a breadth-first search (8-connected) from seeds meets within
   /// max_steps steps, moving through free cells (and unknown ones too when through_unknown),
-  /// never through occupied ones, passing over cells for which skip (if given) is true.
-  /// Nothing if there is none.
+  /// never through occupied ones. Nothing if there is none.
   std::optional<Cell> nearest(const OccupancyGrid& map, const std::vector<Cell>& seeds,
-                              int max_steps, bool through_unknown = false,
-                              Accept accept = Accept::kStanding,
-                              const std::function<bool(Cell)>& skip = {});
+                              int max_steps, bool through_unknown = false);
+
+  /// A goal for a frontier, in one search through free cells from its cells: the first cell met
+  /// of the best rank, in this order: standing and not rejected; beside unknown space and not
+  /// rejected; standing; beside unknown space. "Beside unknown space" is a reachable free cell
+  /// with the inflation radius of clearance from occupied cells only: what the robot saw of a
+  /// room through a narrow door is a few rays wide, no cell of it that far from unknown, yet
+  /// the robot can drive in and look. rejected (optional) refuses cells, such as blacklisted
+  /// goals; a rejected cell is taken only when nothing else is left.
+  std::optional<Cell> goal(const OccupancyGrid& map, const std::vector<Cell>& seeds, int max_steps,
+                           const std::function<bool(Cell)>& rejected = {});
 
  private:
+  bool startSearch(const OccupancyGrid& map);  // false: no map computed for this geometry
   static constexpr std::uint8_t kStanding = 1, kBesideUnknown = 2;  // standing_ bits
   GridGeometry geometry_;
   std::vector<std::uint8_t> standing_;

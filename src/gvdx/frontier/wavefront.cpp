@@ -55,26 +55,6 @@ bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell ce
   return false;
 }
 
-// The goal: the first standing cell a search from the frontier's cells through free space meets
-// within goal_search_radius_m (in 8-connected steps), passing over rejected ones; failing that,
-// the first cell beside unknown space (a room seen through a narrow door: the robot drives in
-// and looks, standing.h). A goal reached without clearing its frontier is rejected next time,
-// so a second try stands somewhere else. When every candidate is rejected, the nearest one.
-std::optional<Cell> WavefrontFrontierDetector::goalFor(const OccupancyGrid& map,
-                                                       const std::vector<Cell>& cells,
-                                                       const GoalFilter& rejected) {
-  const int max_steps = int(options_.goal_search_radius_m / map.geometry().resolution());
-  using Accept = StandingMap::Accept;
-  if (rejected) {
-    const auto skip = [&](Cell c) { return rejected(map.geometry().centerOf(c)); };
-    for (Accept a : {Accept::kStanding, Accept::kBesideUnknown})
-      if (auto goal = standing_.nearest(map, cells, max_steps, false, a, skip)) return goal;
-  }
-  for (Accept a : {Accept::kStanding, Accept::kBesideUnknown})
-    if (auto goal = standing_.nearest(map, cells, max_steps, false, a)) return goal;
-  return std::nullopt;  // nowhere to stand: seen through a gap the robot does not fit
-}
-
 std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map, Point2 robot_m,
                                                         const GoalFilter& rejected) {
   const auto& g = map.geometry();
@@ -96,6 +76,7 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
   // Group them 8-connected, drop short ones, and give each a reachable goal.
   const std::size_t min_cells =
       std::max<std::size_t>(1, std::size_t(std::ceil(options_.min_size_m / g.resolution() - 1e-9)));
+  const int max_goal_steps = int(options_.goal_search_radius_m / g.resolution());
   for (Cell seed : frontier_cells) {
     if (marks_[g.index(seed)] == kFrontierGroup) continue;
     Frontier f;
@@ -106,7 +87,11 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
           return true;
         });
     if (f.cells.size() < min_cells) continue;
-    const auto goal = goalFor(map, f.cells, rejected);
+    // The goal (standing.h): a second try after a blacklisted one stands somewhere else; a
+    // frontier with nowhere to stand was seen through a gap the robot does not fit.
+    const auto goal = standing_.goal(
+        map, f.cells, max_goal_steps,
+        rejected ? [&](Cell c) { return rejected(g.centerOf(c)); } : std::function<bool(Cell)>{});
     if (!goal) continue;
     f.goal = *goal;
     f.goal_m = g.centerOf(*goal);

@@ -52,9 +52,6 @@ class WavefrontFrontierDetector {
   static bool isFrontierCell(const OccupancyGrid& map, Cell cell);
 
  private:
-  std::optional<Cell> goalFor(const OccupancyGrid& map, const std::vector<Cell>& cells,
-                              const GoalFilter& rejected);
-
   Footprint footprint_;
   FrontierOptions options_;
   StandingMap standing_;             // reachable from the robot and safe to stand on

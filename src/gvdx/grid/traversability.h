@@ -15,6 +15,7 @@
 // obstacles' corners.
 
 #include <cmath>
+#include <optional>
 
 #include "gvdx/grid/geometry.h"
 
@@ -22,9 +23,9 @@ namespace gvdx {
 
 class Traversability {
  public:
-  /// Radii in metres; start is the cell the robot is in.
+  /// Radii in metres; start is the cell the robot is in (none: judging cells away from it).
   Traversability(const GridGeometry& g, double robot_radius_m, double inflation_radius_m,
-                 Cell start, bool margin_lethal = false)
+                 std::optional<Cell> start, bool margin_lethal = false)
       : start_(start),
         margin_lethal_(margin_lethal),
         inflation2_(sq(inflation_radius_m / g.resolution())),
@@ -35,7 +36,7 @@ class Traversability {
   bool passable(Cell c, float clearance2) const {
     if (clearance2 >= inflation2_ || c == start_) return true;
     if (clearance2 < touch_free2_) return false;
-    return !margin_lethal_ || double(squaredNorm(c - start_)) <= escape2_;
+    return !margin_lethal_ || (start_ && double(squaredNorm(c - *start_)) <= escape2_);
   }
   /// Inside the inflation (the margin or the lethal zone): nobody stands there.
   bool inflated(float clearance2) const { return clearance2 < inflation2_; }
@@ -43,7 +44,7 @@ class Traversability {
 
  private:
   static double sq(double v) { return v * v; }
-  Cell start_;
+  std::optional<Cell> start_;
   bool margin_lethal_;
   double inflation2_, touch_free2_, escape2_;
 };

@@ -82,8 +82,7 @@ void GridPlanner::updateClearance(const OccupancyGrid& map, const CellBox& regio
 
 bool GridPlanner::passable(Cell c) const {
   if (!geometry_.contains(c)) return false;
-  const Cell nowhere{-2, -2};  // no start: the escape from it does not apply
-  return Traversability(geometry_, robot_.radius_m, options_.inflationRadius(robot_), nowhere,
+  return Traversability(geometry_, robot_.radius_m, options_.inflationRadius(robot_), std::nullopt,
                         options_.margin_lethal)
       .passable(c, clearance2_[geometry_.index(c)]);
 }
