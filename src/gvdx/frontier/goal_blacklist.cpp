@@ -28,15 +28,18 @@ void GoalBlacklist::add(const OccupancyGrid& map, Point2 goal) {
 }
 
 bool GoalBlacklist::contains(const OccupancyGrid& map, Point2 p) {
+  // Only entries within reach of p are checked for a change: a far entry cannot decide the
+  // answer, and counting its surroundings for every candidate a frontier search asks about cost
+  // a fifth of a run on large maps. It lapses the next time it is asked about.
   bool hit = false;
   for (Entry& e : entries_) {
-    if (!e.active) continue;
+    if (!e.active || distance(e.goal, p) > radius_m_) continue;
     const bool permanent = e.strikes >= max_strikes_;
     if (!permanent && knownCellsAround(map, e.goal) != e.known_cells) {
       e.active = false;  // the map changed there: worth another try (strikes are kept)
       continue;
     }
-    hit = hit || distance(e.goal, p) <= radius_m_;
+    hit = true;
   }
   return hit;
 }
