@@ -53,10 +53,10 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
     std::snprintf(line, sizeof line,
                   "# %s: %s, coverage %.3f (bound %.3f)\ngvdx explore --map plans/plan-%d.yaml "
                   "--method %s --start %.3f,%.3f,%.4f --seed %llu --deterministic --set "
-                  "laser.noise_stddev_m=%g --max-time %.0f\n",
+                  "laser.noise_stddev_m=%g --set sim.stuck_time_s=%.0f --max-time %.0f\n",
                   r.method.c_str(), r.termination.c_str(), r.coverage, r.bound, r.plan,
                   r.method.c_str(), plan.start.x, plan.start.y, plan.start.yaw,
-                  static_cast<unsigned long long>(r.seed), r.noise_m, r.time_cap_s);
+                  static_cast<unsigned long long>(r.seed), r.noise_m, r.stuck_time_s, r.time_cap_s);
     commands += line;
   }
   if (wanted.empty()) return;
@@ -94,6 +94,10 @@ void addSoakCommand(CLI::App& root, Action& action) {
       ->capture_default_str();
   cmd->add_option("--time-cap-per-m2", o.time_cap_per_m2_s, "see --time-cap-base")
       ->capture_default_str();
+  cmd->add_option("--stuck-transits", o.stuck_transits,
+                  "stuck only after nothing new was mapped for this many drives of the plan's "
+                  "width + height at full speed (or sim.stuck_time_s, if longer)")
+      ->capture_default_str();
   cmd->add_option("--budget", o.budget_s, "start no run after this many wall seconds (0: none)")
       ->capture_default_str();
   args->config.add(*cmd);
@@ -112,6 +116,8 @@ void addSoakCommand(CLI::App& root, Action& action) {
       if (!(opt.budget_s >= 0.0)) throw InputError("--budget must be >= 0");
       if (!(opt.time_cap_base_s >= 0.0 && opt.time_cap_per_m2_s >= 0.0))
         throw InputError("--time-cap-base and --time-cap-per-m2 must be >= 0");
+      if (!(opt.stuck_transits >= 0.0 && opt.stuck_transits <= 1000.0))
+        throw InputError("--stuck-transits must be in [0, 1000]");
       opt.noise_levels.clear();
       for (const auto& n : splitList(args->noise))
         opt.noise_levels.push_back(parseNumbers(n, 1, "--noise")[0]);

@@ -189,6 +189,34 @@ TEST(GvdExplorer, WindowModeTakesTheNearestFrontierOfTheCurrentExtraction) {
   EXPECT_NEAR(d.goal.x, 8.5, 1.0);
 }
 
+TEST(GvdExplorer, AFrontierInTheWindowBehindAWallIsNotRealTime) {
+  // Two parallel corridors (y 0.1-2.5 m and 3.0-5.9 m) joined only at their far end (x > 18.5 m),
+  // an opening onto unknown space in the upper one's top wall at x = 2-3 m. The robot stands in
+  // the lower corridor at x = 2 m: the opening is 4 m away and inside the 8 m window, but about
+  // 36 m away by path. It is reserved, not real-time: it must not preempt everything on the way.
+  OccupancyGrid map{GridGeometry(200, 70, 0.1), kUnknown};
+  for (int y = 0; y <= 59; ++y)
+    for (int x = 0; x < 200; ++x) {
+      const bool outer = y == 0 || y == 59 || x == 0 || x == 199;
+      const bool divider = y >= 25 && y <= 29 && x < 185;
+      map.at({x, y}) = outer || divider ? kOccupied : kFree;
+    }
+  for (int x = 20; x < 30; ++x) map.at({x, 59}) = kUnknown;
+  GvdExplorerOptions options = sceneOptions();
+  options.pocket_window_m = 0.0;  // the GVD frontier alone
+  GvdExplorer limited(footprint(), options, 1);
+  const Decision d = decideAt(limited, map, {2.0, 1.2}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_NE(d.strategy, "realtime_local");
+  EXPECT_TRUE(limited.lastSets().current.empty());
+  EXPECT_NEAR(d.goal.x, 2.5, 1.0);  // still the only frontier
+  EXPECT_GT(d.goal.y, 3.0);
+  options.realtime_max_path_m = 0.0;  // the paper's rule: every window frontier is real-time
+  GvdExplorer literal(footprint(), options, 1);
+  EXPECT_EQ(decideAt(literal, map, {2.0, 1.2}, 1.0, DecisionReason::kStart).strategy,
+            "realtime_local");
+}
+
 TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   // A 0.6 m gap holds 6 unknown boundary cells: no GVD frontier with delta 8, but a classic
   // frontier (>= 0.5 m). The only GVD frontier is 12 m away (global).

@@ -99,6 +99,23 @@ TEST(CoverageBound, GapNarrowerThanThePlannerAllowsLimitsTheBound) {
   EXPECT_DOUBLE_EQ(open.bound, 1.0);
 }
 
+// Range noise thickens walls by about a cell in the robot's map, so a door a little wider than
+// the robot's limit on the ground truth is closed for a noisy run: the bound for noisy runs
+// grows the walls by a cell.
+TEST(CoverageBound, WallsGrownByACellCloseADoorOnlyJustWideEnough) {
+  const OccupancyGrid truth = testing::boxWorld(100, 50, {{49, 0, 51, 22}, {49, 27, 51, 50}});
+  const CoverageBound exact = coverageBound(truth, {2.5, 2.5}, NavOptions{}, RobotOptions{}, 9.0);
+  EXPECT_TRUE(exact.allows()) << exact.bound;
+  const CoverageBound grown =
+      coverageBound(truth, {2.5, 2.5}, NavOptions{}, RobotOptions{}, 9.0, 1);
+  EXPECT_FALSE(grown.allows()) << grown.bound;
+  EXPECT_LT(grown.standable_cells, exact.standable_cells / 2 + exact.standable_cells / 10);
+  // A wide door stays open with grown walls.
+  const CoverageBound open =
+      coverageBound(testing::twoRooms(), {2.0, 5.0}, NavOptions{}, RobotOptions{}, 9.0, 1);
+  EXPECT_TRUE(open.allows()) << open.bound;
+}
+
 // CI's short soak: every method, small plans, two noise levels. No crash, no collision, every
 // run ends with a stated termination.
 TEST(Soak, ShortSoakOfEveryMethodEndsCleanly) {

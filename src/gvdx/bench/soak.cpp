@@ -18,7 +18,7 @@ namespace {
 struct PlanSlot {
   std::once_flag once;
   std::shared_ptr<const FloorPlan> plan;
-  CoverageBound bound;
+  CoverageBound bound, noisy_bound;  // noisy: walls grown by a cell (coverage_bound.h)
   std::string error;
   std::atomic<int> remaining{0};  // runs still to use it; the plan is dropped at zero
 };
@@ -79,8 +79,11 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
         const FloorPlanOptions fo =
             randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
         auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
-        slot.bound = coverageBound(plan->grid, plan->start.position(), base.nav, base.robot,
-                                   0.9 * base.laser.range_max_m);
+        const double sight_m = 0.9 * base.laser.range_max_m;
+        slot.bound =
+            coverageBound(plan->grid, plan->start.position(), base.nav, base.robot, sight_m);
+        slot.noisy_bound =
+            coverageBound(plan->grid, plan->start.position(), base.nav, base.robot, sight_m, 1);
         slot.plan = std::move(plan);
       } catch (const std::exception& e) {
         slot.error = e.what();
@@ -117,14 +120,19 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
         r.style = floorPlanStyleName(fo.style);
         r.width_m = fo.width_m;
         r.height_m = fo.height_m;
-        r.bound = slot.bound.bound;
-        r.allows99 = slot.bound.allows(0.99);
+        const CoverageBound& bound = r.noise_m > 0.0 ? slot.noisy_bound : slot.bound;
+        r.bound = bound.bound;
+        r.allows99 = bound.allows(0.99);
         RunConfig config = base;
         config.laser.noise_stddev_m = r.noise_m;
         if (options.time_cap_base_s > 0)
           config.sim.max_time_s =
               options.time_cap_base_s + options.time_cap_per_m2_s * fo.width_m * fo.height_m;
+        config.sim.stuck_time_s =
+            std::max(config.sim.stuck_time_s, options.stuck_transits * (fo.width_m + fo.height_m) /
+                                                  config.robot.max_linear_mps);
         r.time_cap_s = config.sim.max_time_s;
+        r.stuck_time_s = config.sim.stuck_time_s;
         try {
           Simulation sim(plan->grid, config, {r.method, plan->start, r.seed, true});
           const RunResult res = sim.run();
@@ -248,6 +256,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                   {"jobs", o.jobs},
                   {"time_cap_base_s", o.time_cap_base_s},
                   {"time_cap_per_m2_s", o.time_cap_per_m2_s},
+                  {"stuck_transits", o.stuck_transits},
                   {"budget_s", o.budget_s}};
   j["planned_runs"] = report.planned_runs;
   j["budget_hit"] = report.budget_hit;
@@ -289,6 +298,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                     {"decisions", r.decisions},
                     {"time_s", r.time_s},
                     {"time_cap_s", r.time_cap_s},
+                    {"stuck_time_s", r.stuck_time_s},
                     {"wall_s", r.wall_s},
                     {"p95_decision_ms", r.p95_decision_ms},
                     {"max_decision_ms", r.max_decision_ms}});

@@ -25,6 +25,11 @@ struct SoakOptions {
   int jobs = 1;            ///< worker threads
   /// Time cap per run: base + per_m2 x plan area (0 base: the configuration's sim.max_time_s).
   double time_cap_base_s = 600.0, time_cap_per_m2_s = 1.5;
+  /// The stuck rule (sim.stuck_time_s, nothing new mapped for that long) allows at least this
+  /// many drives of the plan's half perimeter (width + height) at full speed: on a large plan a
+  /// transit through known space to a far frontier takes longer than the default 300 s
+  /// (0: the configuration's sim.stuck_time_s alone).
+  double stuck_transits = 2.0;
   /// Wall-clock budget: no run starts after this many seconds (0: none). Runs are ordered
   /// plan by plan, method by method, so a cut leaves every method with about as many runs.
   double budget_s = 0.0;
@@ -39,7 +44,10 @@ struct SoakRun {
   double noise_m = 0;
   std::string termination;  ///< finished | timeout | stuck | crash (an exception escaped)
   std::string error;
-  double coverage = 0, bound = 0;
+  double coverage = 0;
+  /// The plan's coverage bound (coverage_bound.h); with noise, the bound with walls grown by a
+  /// cell, which the noise does to the robot's map.
+  double bound = 0;
   /// Counted cells the final map knows (free or occupied) / counted cells. Under range noise
   /// the free cells in front of walls end up occupied (docs/simulator.md), so coverage, which
   /// counts cells mapped free, cannot reach 0.99 there; this is what the explorer controls.
@@ -48,7 +56,8 @@ struct SoakRun {
   /// What "reached 0.99" is judged on: coverage without noise, known_coverage with it.
   double completeness() const { return noise_m > 0.0 ? known_coverage : coverage; }
   int collisions = 0, goals_failed = 0, decisions = 0;
-  double time_s = 0, time_cap_s = 0, wall_s = 0, max_decision_ms = 0, p95_decision_ms = 0;
+  double time_s = 0, time_cap_s = 0, stuck_time_s = 0, wall_s = 0, max_decision_ms = 0,
+         p95_decision_ms = 0;
 };
 
 struct SoakReport {

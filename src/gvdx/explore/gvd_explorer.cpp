@@ -92,6 +92,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "V_current: the whole current local extraction (window) or only the frontiers first "
           "extracted since the previous decision (new)",
           {"window", "new"});
+  v.field("realtime_max_path_m", realtime_max_path_m,
+          "a window frontier with a longer GVD path is reserved, not real-time local "
+          "(0: no limit) [m]",
+          kNonNegative);
   v.field("preempt", preempt, "new real-time local frontiers preempt local and global goals");
   v.field("observe_period_s", observe_period_s,
           "local extraction after scans at most this often (simulated time) [s]", kNonNegative);
@@ -538,7 +542,9 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
                 it.record};
     const bool is_new =
         it.record >= 0 && records_[std::size_t(it.record)].first_seen > last_decision_s_;
-    if (it.in_window && (is_new || options_.realtime_frontiers == "window")) {
+    const bool near_by_path =
+        options_.realtime_max_path_m <= 0.0 || g[i] <= options_.realtime_max_path_m;
+    if (it.in_window && near_by_path && (is_new || options_.realtime_frontiers == "window")) {
       sets_.current.push_back(c);  // just extracted: > delta unknown cells, no pruning
       continue;
     }

@@ -89,6 +89,11 @@ struct GvdExplorerOptions {
   /// (every frontier in the M x M window at this timestamp), "new" = only those first extracted
   /// since the previous decision. See docs/method.md.
   std::string realtime_frontiers = "window";
+  /// A window frontier whose GVD path is longer than this is not real-time local but reserved
+  /// (V_local): it lies beyond a wall, and the robot would leave the window to reach it. Without
+  /// it, soak plan 65 drove 110 m to a frontier 3 m away, preempting everything on the way
+  /// (0: no limit, the paper's rule). Sweep in docs/method.md.
+  double realtime_max_path_m = 16.0;
   bool preempt = true;            ///< new real-time local frontiers preempt local/global goals
   double observe_period_s = 0.3;  ///< local extraction in observe() at most this often
   bool replan_on_target_explored = true;  ///< re-decide when the goal's frontier was observed

@@ -9,8 +9,41 @@
 
 namespace gvdx {
 
+namespace {
+
+// Every obstacle cell of `binary` grown by `cells` in each direction (a square): a row pass,
+// then a column pass, each marking the cells within `cells` of an obstacle.
+void growObstacles(OccupancyGrid& binary, int cells) {
+  if (cells <= 0) return;
+  const GridGeometry& g = binary.geometry();
+  const int w = g.width(), h = g.height();
+  std::vector<std::uint8_t> row_grown(g.cellCount(), 0);
+  for (int y = 0; y < h; ++y) {
+    int last = -1 - cells;  // the nearest obstacle to the left, within the row
+    for (int x = 0; x < w; ++x) {
+      if (binary.at({x, y}) == kOccupied) {
+        last = x;
+        for (int k = std::max(0, x - cells); k < x; ++k) row_grown[g.index({k, y})] = 1;
+      }
+      if (x - last <= cells) row_grown[g.index({x, y})] = 1;
+    }
+  }
+  for (int x = 0; x < w; ++x) {
+    int last = -1 - cells;
+    for (int y = 0; y < h; ++y) {
+      if (row_grown[g.index({x, y})]) {
+        last = y;
+        for (int k = std::max(0, y - cells); k < y; ++k) binary.at({x, k}) = kOccupied;
+      }
+      if (y - last <= cells) binary.at({x, y}) = kOccupied;
+    }
+  }
+}
+
+}  // namespace
+
 CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
-                            const RobotOptions& robot, double sight_m) {
+                            const RobotOptions& robot, double sight_m, int grow_walls_cells) {
   const GridGeometry& g = truth.geometry();
   World world(truth);
   CoverageBound out;
@@ -21,6 +54,7 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
   OccupancyGrid binary(g, kFree);
   for (std::size_t i = 0; i < g.cellCount(); ++i)
     if (world.blocked(g.cellAt(i))) binary[i] = kOccupied;
+  growObstacles(binary, grow_walls_cells);
   GridPlanner planner(nav, robot);
   planner.setMap(binary, CellBox::of(g));
 

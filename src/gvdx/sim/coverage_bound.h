@@ -33,7 +33,11 @@ struct CoverageBound {
 };
 
 /// sight_m: the longest ray that counts (use somewhat less than the laser's range).
+/// grow_walls_cells: the robot moves as if every obstacle were this many cells thicker (square
+/// dilation), while rays still see through the ground truth's free cells. Range noise makes the
+/// mapper thicken walls by about a cell on the robot's side (docs/reliability.md), which narrows
+/// every door by two cells: a bound for noisy runs grows the walls by one.
 CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
-                            const RobotOptions& robot, double sight_m);
+                            const RobotOptions& robot, double sight_m, int grow_walls_cells = 0);
 
 }  // namespace gvdx
