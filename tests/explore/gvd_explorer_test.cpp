@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "../sim/test_maps.h"
 #include "gvdx/explore/heuristic_frontiers.h"
 #include "gvdx/sim/simulation.h"
@@ -353,6 +355,45 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsTargetUnlessAnotherIsClearlyNearer
     else
       EXPECT_GT(again.goal.x, 4.5) << "without the margin the nearer pocket wins";
   }
+}
+
+TEST(GvdExplorer, AskedAgainOnTheWayItKeepsAPocketThatAGvdFrontierNowShows) {
+  // The two pockets of the test above. The robot heads for the nearer one (x = 3.0 to 3.6 m);
+  // then the map shows a second corridor above the top wall (y = 5.1 to 6.0 m, reached only
+  // through a gap at x = 12 m) whose unseen west end lies above that pocket: a GVD frontier that
+  // "shows" the pocket (its unknown cells' mean within match_radius_m of the pocket's centroid)
+  // but 19 m of path away. Asked again, the robot must keep the pocket, still the nearer one:
+  // it dropped it for the other pocket (and, on the way there, swapped back: soak plan 47,
+  // stuck at coverage 0.10).
+  Corridor c;
+  c.openPocket();                                              // x = 3.0 to 3.6 m
+  for (int x = 50; x < 56; ++x) c.map.at({x, 49}) = kUnknown;  // x = 5.0 to 5.6 m
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;  // the paper's default: neither pocket shows a GVD frontier
+  GvdExplorer e(footprint(), o, 1);
+  const Point2 robot{4.15, 4.0};
+  const Decision first = decideAt(e, c.map, robot, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(first.kind, Decision::Kind::kGoal);
+  ASSERT_EQ(first.strategy, "passing");
+  ASSERT_LT(first.goal.x, 4.0) << "the nearer pocket first";
+  const Point2 pocket = e.lastSets().current.back().f.look_at;  // the passing pocket joins last
+  for (int y = 50; y <= 61; ++y)
+    for (int x = 0; x < 200; ++x) {
+      if (y > 50 && y < 61 && x >= 10 && x <= 35) continue;  // its west end: still unknown
+      const bool wall = y == 50 || y == 61 || x < 10 || x == 199;
+      c.map.at({x, y}) = wall ? kOccupied : kFree;
+    }
+  for (int y = 49; y <= 50; ++y)
+    for (int x = 120; x < 130; ++x) c.map.at({x, y}) = kFree;  // the way up
+  const Decision again = decideAt(e, c.map, robot, 2.0, DecisionReason::kRequested, first.goal);
+  const auto& current = e.lastSets().current;
+  const bool shown = std::any_of(current.begin(), current.end(), [&](const auto& r) {
+    return r.f.node >= 0 && r.cost_m > 10.0 && distance(r.f.look_at, pocket) <= o.match_radius_m;
+  });
+  ASSERT_TRUE(shown) << "the scene must show the pocket by a far GVD frontier";
+  ASSERT_EQ(again.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(again.strategy, "passing");
+  EXPECT_LT(distance(again.goal, first.goal), 0.05) << "dropped the pocket it headed for";
 }
 
 // --- Whole runs in the simulator -----------------------------------------------------------

@@ -552,9 +552,11 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   last_decision_s_ = t;
 
   // The current target, asked again on the way: another must cost switch_margin_m less.
+  auto isHeadingFor = [&](const Candidate& c) {
+    return heading_for && distance(c.f.position, *heading_for) <= mr;
+  };
   auto headingForBonus = [&](const Candidate& c) {
-    return heading_for && distance(c.f.position, *heading_for) <= mr ? options_.switch_margin_m
-                                                                     : 0.0;
+    return isHeadingFor(c) ? options_.switch_margin_m : 0.0;
   };
   auto best = [&](const std::vector<Candidate>& set, double lambda) {
     std::size_t b = 0;
@@ -591,11 +593,17 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     double nearest_cost = kInf;
     for (const Candidate& c : pockets()) {
       if (!(c.cost_m <= options_.pass_radius_m)) continue;
+      // The pocket the robot heads for stays a candidate even where a GVD frontier now shows
+      // it: the switch margin keeps only a target that is still a candidate, and the frontier
+      // that shows a pocket may stand beyond its opening, metres of path further. Dropped, it
+      // lost to another pocket; on the way there the same befell that one (soak plan 47: two
+      // pockets 1.2 m away in turn, 2.3 m apart, swapped every 4.6 s for 420 s, neither
+      // reached, stuck at coverage 0.10).
       bool shown = false;
       for (const Candidate& r : sets_.current)
         shown = shown || distance(r.f.look_at, c.f.look_at) <= options_.match_radius_m;
       const double cost = c.cost_m - headingForBonus(c);
-      if (!shown && cost < nearest_cost) {
+      if ((!shown || isHeadingFor(c)) && cost < nearest_cost) {
         nearest = &c;
         nearest_cost = cost;
       }
