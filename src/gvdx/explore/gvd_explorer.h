@@ -117,7 +117,8 @@ struct GvdExplorerOptions {
   /// Asked again on the way (a new frontier, DecisionReason::kRequested), the real-time or
   /// local frontier the robot heads for is kept unless another costs this much less: without
   /// it two pockets on either side swapped places as the robot turned (a stuck run, soak plan 29:
-  /// 0.2 m apart in cost each time). Sweep 0, 0.3, 1 m in docs/method.md.
+  /// 0.2 m apart in cost each time). The passing pocket it heads for therefore stays a candidate
+  /// even when a GVD frontier now shows it (soak plan 47). Sweep 0, 0.3, 1 m in docs/method.md.
   double switch_margin_m = 0.3;
   /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
   /// nearest by free-space step count).
