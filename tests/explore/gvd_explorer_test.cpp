@@ -360,9 +360,9 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsTargetUnlessAnotherIsClearlyNearer
 TEST(GvdExplorer, AskedAgainOnTheWayItKeepsAPocketThatAGvdFrontierNowShows) {
   // The two pockets of the test above. The robot heads for the nearer one (x = 3.0 to 3.6 m);
   // then the map shows a second corridor above the top wall (y = 5.1 to 6.0 m, reached only
-  // through a gap at x = 12 m) whose unseen west end lies above that pocket: a GVD frontier that
+  // through a gap at x = 8 m) whose unseen west end lies above that pocket: a GVD frontier that
   // "shows" the pocket (its unknown cells' mean within match_radius_m of the pocket's centroid)
-  // but 19 m of path away. Asked again, the robot must keep the pocket, still the nearer one:
+  // but 11 m of path away. Asked again, the robot must keep the pocket, still the nearer one:
   // it dropped it for the other pocket (and, on the way there, swapped back: soak plan 47,
   // stuck at coverage 0.10).
   Corridor c;
@@ -384,11 +384,11 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsAPocketThatAGvdFrontierNowShows) {
       c.map.at({x, y}) = wall ? kOccupied : kFree;
     }
   for (int y = 49; y <= 50; ++y)
-    for (int x = 120; x < 130; ++x) c.map.at({x, y}) = kFree;  // the way up
+    for (int x = 80; x < 90; ++x) c.map.at({x, y}) = kFree;  // the way up
   const Decision again = decideAt(e, c.map, robot, 2.0, DecisionReason::kRequested, first.goal);
   const auto& current = e.lastSets().current;
   const bool shown = std::any_of(current.begin(), current.end(), [&](const auto& r) {
-    return r.f.node >= 0 && r.cost_m > 10.0 && distance(r.f.look_at, pocket) <= o.match_radius_m;
+    return r.f.node >= 0 && r.cost_m > 5.0 && distance(r.f.look_at, pocket) <= o.match_radius_m;
   });
   ASSERT_TRUE(shown) << "the scene must show the pocket by a far GVD frontier";
   ASSERT_EQ(again.kind, Decision::Kind::kGoal);
