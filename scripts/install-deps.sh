@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config python3
           libyaml-cpp-dev libpng-dev libcli11-dev nlohmann-json3-dev libompl-dev
+          libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
           libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
