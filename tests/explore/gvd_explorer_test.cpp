@@ -219,6 +219,32 @@ TEST(GvdExplorer, AFrontierInTheWindowBehindAWallIsNotRealTime) {
             "realtime_local");
 }
 
+TEST(GvdExplorer, AReservedFrontierFarAwayByPathIsLeftToTheGlobalStrategy) {
+  // The opening at x = 4.5-5.5 m is seen from the start (a real-time frontier, then a reserved
+  // one). From x = 18.5 m it is outside the window and about 13.5 m away by path: beyond
+  // local_max_path_m (12 m) it is ordered by the global strategy, not taken as the nearest
+  // reserved frontier.
+  Corridor c;
+  c.open(kP2, false);
+  GvdExplorerOptions o = sceneOptions();
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.strategy, "realtime_local");
+  // Asked again far down the corridor (a failed or reached goal would blacklist the opening).
+  d = decideAt(e, c.map, {18.5, 3.5}, 2.0, DecisionReason::kRequested, d.goal);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "global");
+  EXPECT_TRUE(e.lastSets().local.empty());
+  EXPECT_NEAR(d.goal.x, (kP2 + 5) * 0.1, 1.0);
+  // Without the limit (the paper's rule) it stays a reserved local frontier.
+  o.local_max_path_m = 0.0;
+  GvdExplorer literal(footprint(), o, 1);
+  d = decideAt(literal, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  d = decideAt(literal, c.map, {18.5, 3.5}, 2.0, DecisionReason::kRequested, d.goal);
+  EXPECT_EQ(d.strategy, "local");
+  EXPECT_NEAR(d.goal.x, (kP2 + 5) * 0.1, 1.0);
+}
+
 TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   // A 0.6 m gap holds 6 unknown boundary cells: no GVD frontier with delta 8, but a classic
   // frontier (>= 0.5 m). The only GVD frontier is 12 m away (global).

@@ -96,6 +96,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "a window frontier with a longer GVD path is reserved, not real-time local "
           "(0: no limit) [m]",
           kNonNegative);
+  v.field("local_max_path_m", local_max_path_m,
+          "a reserved frontier with a longer GVD path is left to the global strategy, not the "
+          "local one (0: no limit) [m]",
+          kNonNegative);
   v.field("preempt", preempt, "new real-time local frontiers preempt local and global goals");
   v.field("observe_period_s", observe_period_s,
           "local extraction after scans at most this often (simulated time) [s]", kNonNegative);
@@ -550,7 +554,11 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     }
     const bool has_gain = c.gain_m2 > options_.min_gain_cells * res * res;
     if (!has_gain) continue;  // pruned before the local and global strategies (paper)
-    if (it.record >= 0)
+    // A reserved frontier far away by path belongs to another sub-area: the global strategy
+    // orders it with the rest (see local_max_path_m).
+    const bool local_by_path =
+        options_.local_max_path_m <= 0.0 || g[i] <= options_.local_max_path_m;
+    if (it.record >= 0 && local_by_path)
       sets_.local.push_back(c);
     else
       sets_.global.push_back(c);

@@ -14,9 +14,11 @@
 //     nearest first, before the robot leaves the area (otherwise they are left for the
 //     fallback at the end of the run, with the robot far away).
 //  2. local: the reserved local frontiers V_local (extracted at earlier timestamps and still
-//     frontiers); frontiers without information gain are dropped first; lambda = 0, so
-//     C = G - gamma I for every frontier.
-//  3. global: the global frontiers V_global (all GVD nodes, Algorithm 1) that are not local ones;
+//     frontiers) within local_max_path_m of GVD path (not in the paper: a reserved frontier
+//     further away is in another sub-area, and joins V_global); frontiers without information
+//     gain are dropped first; lambda = 0, so C = G - gamma I for every frontier.
+//  3. global: the global frontiers V_global (all GVD nodes, Algorithm 1) that are not local ones
+//     (and the reserved ones beyond local_max_path_m);
 //     those without gain are dropped, the rest clustered; an ant colony orders the clusters as
 //     an open path from the robot (the paper's virtual start with zero return costs); the robot
 //     goes to the first cluster of the best tour and keeps that goal until it is reached, fails,
@@ -94,6 +96,11 @@ struct GvdExplorerOptions {
   /// it, soak plan 65 drove 110 m to a frontier 3 m away, preempting everything on the way
   /// (0: no limit, the paper's rule). Sweep in docs/method.md.
   double realtime_max_path_m = 16.0;
+  /// A reserved frontier (V_local) whose GVD path is longer than this is left to the global
+  /// strategy: it is in another part of the map, and the local strategy, nearest first, drove
+  /// the robot back and forth between far reserved frontiers in mazes and large plans (0: no
+  /// limit, the paper's rule). Sweep in docs/method.md (fourth pass).
+  double local_max_path_m = 12.0;
   bool preempt = true;            ///< new real-time local frontiers preempt local/global goals
   double observe_period_s = 0.3;  ///< local extraction in observe() at most this often
   bool replan_on_target_explored = true;  ///< re-decide when the goal's frontier was observed
