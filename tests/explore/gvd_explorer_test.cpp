@@ -259,12 +259,39 @@ TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
   EXPECT_EQ(d.strategy, "pocket");
   EXPECT_NEAR(d.goal.x, 3.3, 0.6);
-  // Without the pocket step the robot leaves for the far frontier first.
+  // Without the pocket step (nor the global tour's pockets) the robot leaves for the far
+  // frontier first.
   o.pocket_window_m = 0.0;
+  o.global_pockets = false;
   GvdExplorer no_pockets(footprint(), o, 1);
   d = decideAt(no_pockets, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   EXPECT_EQ(d.strategy, "global");
   EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.5);
+}
+
+TEST(GvdExplorer, TheGlobalTourTakesAPocketLeftBehind) {
+  // The 0.6 m gap at x = 3.0 m (no GVD frontier with delta 8) and an opening at x = 15-16 m
+  // (a global GVD frontier); the robot at x = 8 m has neither in its window nor its pocket
+  // window. The open tour from the robot is shorter through the pocket (4.7 + 12 m against
+  // 7.5 + 12 m), so with global_pockets the global strategy goes there first; without, the
+  // pocket waits for the fallback after the opening, 12 m back.
+  Corridor c;
+  c.openPocket();
+  c.open(kP3, true);
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;  // the paper's default: the pocket shows no GVD frontier
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {8.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "global");
+  EXPECT_EQ(e.lastSets().global.size(), 2u);
+  EXPECT_NEAR(d.goal.x, 3.3, 0.6);
+  o.global_pockets = false;
+  GvdExplorer gvd_only(footprint(), o, 1);
+  d = decideAt(gvd_only, c.map, {8.0, 3.5}, 1.0, DecisionReason::kStart);
+  EXPECT_EQ(d.strategy, "global");
+  EXPECT_EQ(gvd_only.lastSets().global.size(), 1u);
+  EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.0);
 }
 
 TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {

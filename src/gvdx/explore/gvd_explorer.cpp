@@ -96,6 +96,8 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "a window frontier with a longer GVD path is reserved, not real-time local "
           "(0: no limit) [m]",
           kNonNegative);
+  v.field("global_pockets", global_pockets,
+          "the global strategy also orders the classic frontiers that no GVD frontier shows");
   v.field("local_max_path_m", local_max_path_m,
           "a reserved frontier with a longer GVD path is left to the global strategy, not the "
           "local one (0: no limit) [m]",
@@ -383,6 +385,21 @@ Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   return Decision::goTo(goal, headingTowards(goal, c.f.look_at), strategy);
 }
 
+void GvdExplorer::addClassicFrontiers(const OccupancyGrid& map, Point2 robot) {
+  std::vector<double> path_m;
+  const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot, 0.0, &path_m);
+  const double res = map.geometry().resolution();
+  const std::size_t gvd_frontiers = sets_.global.size();
+  for (std::size_t i = 0; i < classic.size(); ++i) {
+    const HeuristicFrontier& f = classic[i];
+    if (!std::isfinite(path_m[i]) || blacklist_.contains(map, f.position)) continue;
+    bool shown = false;
+    for (std::size_t k = 0; k < gvd_frontiers && !shown; ++k)
+      shown = distance(sets_.global[k].f.look_at, f.look_at) <= options_.match_radius_m;
+    if (!shown) sets_.global.push_back({f, path_m[i], double(f.cells.size()) * res * res, -1});
+  }
+}
+
 Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                                      std::string_view strategy) {
   // Cluster: seeds in decreasing gain, each absorbing the unassigned frontiers within the radius.
@@ -646,7 +663,10 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     tour_.clear();
     return goTo(sets_.local[best(sets_.local, options_.lambda_local_m)], kLocal);
   }
-  if (!sets_.global.empty()) return globalStrategy(sets_.global, robot, kGlobal);
+  if (!sets_.global.empty()) {
+    if (options_.global_pockets && options_.frontiers == "gvd") addClassicFrontiers(map, robot);
+    return globalStrategy(sets_.global, robot, kGlobal);
+  }
 
   // Fallback: classic frontiers the GVD does not show (narrow passages, low clearance).
   tour_.clear();

@@ -22,7 +22,8 @@
 //     those without gain are dropped, the rest clustered; an ant colony orders the clusters as
 //     an open path from the robot (the paper's virtual start with zero return costs); the robot
 //     goes to the first cluster of the best tour and keeps that goal until it is reached, fails,
-//     or is preempted by new real-time local frontiers.
+//     or is preempted by new real-time local frontiers. With global_pockets (not in the paper),
+//     the classic frontiers no GVD frontier shows join the tour.
 //  All three empty: finished, but only after the fallback below found nothing either.
 //
 // Timestamps. Every local extraction (at each decision and, throttled, after scans in observe())
@@ -132,6 +133,12 @@ struct GvdExplorerOptions {
   /// 0.2 m apart in cost each time). The passing pocket it heads for therefore stays a candidate
   /// even when a GVD frontier now shows it (soak plan 47). Sweep 0, 0.3, 1 m in docs/method.md.
   double switch_margin_m = 0.3;
+  /// The global strategy also orders the classic frontiers (wavefront.min_size_m and up) that
+  /// no global GVD frontier shows, beside the GVD frontiers: the pockets the robot left behind
+  /// are cleared when the tour passes their area, not by the fallback at the end, crossing the
+  /// map for each (a 28 x 41 m soak plan spent 900 s after 99 % coverage on them). Generated
+  /// plans -4 to -6 % summed time; see docs/method.md (fourth pass).
+  bool global_pockets = true;
   /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
   /// nearest by free-space step count).
   std::string fallback_order = "nearest";
@@ -213,6 +220,9 @@ class GvdExplorer : public Explorer {
   Decision goTo(const Candidate& c, std::string_view strategy);
   bool standable(Cell c) const;
   Point2 approach(const HeuristicFrontier& f) const;
+  /// Appends to sets_.global the reachable classic frontiers, not blacklisted, that no GVD
+  /// frontier already there shows (global_pockets).
+  void addClassicFrontiers(const OccupancyGrid& map, Point2 robot);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
 
