@@ -535,5 +535,57 @@ TEST(Navigator, FailsAfterTheTimeoutWhenStuckOrOscillating) {
   }
 }
 
+// Soak plans 82, 91 and 93 with range noise: a door cell that noise closes and opens again swaps
+// the plan between the door and a long detour, and the robot drove back and forth for 400 to
+// 1100 s. Each leg makes progress along its own plan, so only a reference across plans (the
+// closest the robot ever got) sees that it never arrives. Here door A (direct) closes whenever
+// the robot heads for it and opens, with a cell on the detour's path flickering to force the
+// replan back, whenever it heads for door B.
+TEST(Navigator, FailsWhenItsPlanSwapsBetweenTwoRoutesForever) {
+  const NavOptions options;
+  const RobotOptions robot;
+  OccupancyGrid map = testing::boxWorld(100, 100, {{49, 0, 51, 45}, {49, 55, 51, 85}});
+  std::vector<Cell> door_a;
+  for (int y = 45; y < 55; ++y)
+    for (int x = 49; x < 51; ++x) door_a.push_back({x, y});
+  auto setCells = [&](Navigator& nav, const std::vector<Cell>& cells, std::int8_t value) {
+    MapUpdate update;
+    for (Cell c : cells) {
+      map.at(c) = value;
+      if (value == kOccupied) update.newly_occupied.push_back(map.geometry().index(c));
+      update.box.extend(c);
+    }
+    nav.onMapUpdate(update);
+  };
+  Navigator nav(options, robot);
+  Pose2 pose{2.0, 5.0, 0.0};
+  const Point2 goal{8.0, 5.0};
+  nav.setGoal(goal, std::nullopt, map, pose, 0.0);
+  ASSERT_EQ(nav.state(), NavState::kActive);
+  const double period_s = 4.0;
+  double t = 0.0, next_swap_s = period_s;
+  bool door_open = true;
+  std::vector<Cell> flicker;
+  for (; t < 600.0 && nav.state() == NavState::kActive; t += 0.05) {
+    if (t >= next_swap_s) {
+      next_swap_s += period_s;
+      if (door_open) {
+        setCells(nav, flicker, kFree);
+        setCells(nav, door_a, kOccupied);
+      } else {
+        setCells(nav, door_a, kFree);
+        const std::vector<Point2>& path = nav.path();
+        flicker = {map.geometry().cellOf(path[path.size() / 2])};
+        setCells(nav, flicker, kOccupied);
+      }
+      door_open = !door_open;
+    }
+    pose = integrateUnicycle(pose, nav.step(map, pose, t, 0.05), 0.05, robot);
+  }
+  EXPECT_GT(nav.plans(), 10);  // the plan swapped routes again and again
+  EXPECT_EQ(nav.state(), NavState::kFailed) << "t=" << t;
+  EXPECT_LT(t, 300.0);
+}
+
 }  // namespace
 }  // namespace gvdx

@@ -199,6 +199,9 @@ void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyG
   state_ = NavState::kActive;
   last_progress_time_s_ = time_s;
   best_remaining_m_ = std::numeric_limits<double>::infinity();
+  closest_remaining_m_ = std::numeric_limits<double>::infinity();
+  closest_time_s_ = time_s;
+  detour_m_ = 0.0;
   if (!replan(map, pose)) state_ = NavState::kFailed;
 }
 
@@ -224,6 +227,24 @@ bool Navigator::replan(const OccupancyGrid& map, Pose2 pose) {
   // one that oscillates, replanning as it goes, still fails after the timeout.
   if (had_path) best_remaining_m_ += remainingAlongPath(pose.position()) - old_remaining_m;
   return true;
+}
+
+bool Navigator::oscillating(double remaining_m, double time_s) {
+  // The check above is measured along the current plan, so a robot whose plan swaps between two
+  // routes (a door that map noise opens and closes) makes progress on each leg and never fails
+  // it: soak plans drove back and forth for 400-1100 s. Here the reference is the closest the
+  // robot ever got by any plan; a longer plan earns the time to drive its extra length back at
+  // half speed.
+  if (remaining_m < closest_remaining_m_ - options_.progress_min_m) {
+    closest_remaining_m_ = remaining_m;
+    closest_time_s_ = time_s;
+    detour_m_ = 0.0;
+    return false;
+  }
+  detour_m_ = std::max(detour_m_, remaining_m - closest_remaining_m_);
+  const double allowed_s =
+      options_.progress_timeout_s + 2.0 * detour_m_ / std::max(robot_.max_linear_mps, 1e-3);
+  return time_s - closest_time_s_ > allowed_s;
 }
 
 double Navigator::remainingAlongPath(Point2 here) {
@@ -299,6 +320,11 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     best_remaining_m_ = remaining;
     last_progress_time_s_ = time_s;
   } else if (time_s - last_progress_time_s_ > options_.progress_timeout_s) {
+    markPath(false);
+    state_ = NavState::kFailed;
+    return {};
+  }
+  if (oscillating(remaining, time_s)) {
     markPath(false);
     state_ = NavState::kFailed;
     return {};

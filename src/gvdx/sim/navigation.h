@@ -93,6 +93,9 @@ class Navigator {
 
  private:
   bool replan(const OccupancyGrid& map, Pose2 pose);
+  /// True when the robot has not come closer than its closest approach (by any plan) for longer
+  /// than the progress timeout plus the time to drive back the largest detour since.
+  bool oscillating(double remaining_m, double time_s);
   /// Length of the path left from here; advances progress_.
   double remainingAlongPath(Point2 here);
   void markPath(bool on);
@@ -120,6 +123,11 @@ class Navigator {
   double escape_until_s_ = -1.0;
   CellBox dirty_;                  // map changes the planner has not seen yet
   double best_remaining_m_ = 0.0;  // shortest remaining length, along the current plan
+  // The shortest remaining length of any plan for this goal, unshifted by replans, when it was
+  // reached, and the most the remaining length has exceeded it since (the detour to drive back).
+  double closest_remaining_m_ = 0.0;
+  double closest_time_s_ = 0.0;
+  double detour_m_ = 0.0;
   double last_progress_time_s_ = 0.0;
   int plans_ = 0;
 };
