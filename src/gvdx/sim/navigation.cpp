@@ -319,12 +319,9 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
   if (remaining < best_remaining_m_ - options_.progress_min_m) {
     best_remaining_m_ = remaining;
     last_progress_time_s_ = time_s;
-  } else if (time_s - last_progress_time_s_ > options_.progress_timeout_s) {
-    markPath(false);
-    state_ = NavState::kFailed;
-    return {};
   }
-  if (oscillating(remaining, time_s)) {
+  const bool no_progress_along_plan = time_s - last_progress_time_s_ > options_.progress_timeout_s;
+  if (no_progress_along_plan || oscillating(remaining, time_s)) {
     markPath(false);
     state_ = NavState::kFailed;
     return {};
