@@ -19,6 +19,9 @@ constexpr std::string_view kPassing = "passing";
 constexpr std::string_view kFallback = "fallback";
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The cost of a classic frontier the 8-connected search from the robot does not reach (the
+// robot's cell may lie in an inflated corner): after every reachable one, nearest first.
+constexpr double kUnreachableCost_m = 1e6;
 
 AntColonyOptions seeded(AntColonyOptions o, std::uint64_t seed) {
   o.seed = int((std::uint64_t(o.seed) + seed * 7919ULL) % 2147483647ULL);
@@ -386,17 +389,13 @@ Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
 }
 
 void GvdExplorer::addClassicFrontiers(const OccupancyGrid& map, Point2 robot) {
-  std::vector<double> path_m;
-  const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot, 0.0, &path_m);
-  const double res = map.geometry().resolution();
   const std::size_t gvd_frontiers = sets_.global.size();
-  for (std::size_t i = 0; i < classic.size(); ++i) {
-    const HeuristicFrontier& f = classic[i];
-    if (!std::isfinite(path_m[i]) || blacklist_.contains(map, f.position)) continue;
+  for (const Candidate& c : classicCandidates(map, robot, nullptr)) {
+    if (c.cost_m >= kUnreachableCost_m) continue;
     bool shown = false;
     for (std::size_t k = 0; k < gvd_frontiers && !shown; ++k)
-      shown = distance(sets_.global[k].f.look_at, f.look_at) <= options_.match_radius_m;
-    if (!shown) sets_.global.push_back({f, path_m[i], double(f.cells.size()) * res * res, -1});
+      shown = distance(sets_.global[k].f.look_at, c.f.look_at) <= options_.match_radius_m;
+    if (!shown) sets_.global.push_back(c);
   }
 }
 
@@ -466,6 +465,28 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
       tour_.push_back(pts[std::size_t(tour.order[k] - 1)]);
   }
   return goTo(candidates[first], strategy);
+}
+
+std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(const OccupancyGrid& map,
+                                                                   Point2 robot,
+                                                                   std::vector<Candidate>* retry) {
+  // Ranked by the 8-connected path length through known free space from the robot (the
+  // wavefront's own reachability; the GVD often has no edge beside such a frontier).
+  std::vector<double> path_m;
+  const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot, 0.0, &path_m);
+  const double res = map.geometry().resolution();
+  std::vector<Candidate> out;
+  for (std::size_t i = 0; i < classic.size(); ++i) {
+    const HeuristicFrontier& f = classic[i];
+    const double d =
+        std::isfinite(path_m[i]) ? path_m[i] : kUnreachableCost_m + distance(robot, f.position);
+    const Candidate c{f, d, double(f.cells.size()) * res * res, -1};
+    if (!blacklist_.contains(map, f.position))
+      out.push_back(c);
+    else if (retry && !blacklist_.permanentlyContains(f.position))
+      retry->push_back(c);
+  }
+  return out;
 }
 
 Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler) {
@@ -671,20 +692,8 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   // Fallback: classic frontiers the GVD does not show (narrow passages, low clearance).
   tour_.clear();
   if (options_.fallback_to_wavefront) {
-    // Ranked by the 8-connected path length through known free space from the robot (the
-    // wavefront's own reachability; the GVD often has no edge beside such a frontier).
-    std::vector<double> path_m;
-    const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot, 0.0, &path_m);
     std::vector<Candidate> retry;  // blacklisted, but not given up for good
-    for (std::size_t i = 0; i < classic.size(); ++i) {
-      const HeuristicFrontier& f = classic[i];
-      const double d = std::isfinite(path_m[i]) ? path_m[i] : 1e6 + distance(robot, f.position);
-      const Candidate c{f, d, double(f.cells.size()) * res * res, -1};
-      if (!blacklist_.contains(map, f.position))
-        sets_.global.push_back(c);
-      else if (!blacklist_.permanentlyContains(f.position))
-        retry.push_back(c);
-    }
+    sets_.global = classicCandidates(map, robot, &retry);
     // Before finishing, as Nearest does: a blacklisted frontier not given up for good is tried
     // again (the entry may have come from a goal beside it that could not see it, and nothing
     // around that goal changes any more); every retry that fails again is one more strike.

@@ -223,6 +223,10 @@ class GvdExplorer : public Explorer {
   /// Appends to sets_.global the reachable classic frontiers, not blacklisted, that no GVD
   /// frontier already there shows (global_pockets).
   void addClassicFrontiers(const OccupancyGrid& map, Point2 robot);
+  /// The fallback's candidates: the classic frontiers, costed by the free-space
+  /// path; the blacklisted ones not given up for good go to retry (when given) instead.
+  std::vector<Candidate> classicCandidates(const OccupancyGrid& map, Point2 robot,
+                                           std::vector<Candidate>* retry);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
 
