@@ -412,6 +412,44 @@ TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
   EXPECT_LE(tries, 3 * o.blacklist_strikes);
 }
 
+TEST(GvdExplorer, LastLookVisitsAShortOpeningOntoUnknownSpaceButNotAWallCorner) {
+  // Two 0.4 m gaps in the top wall, too short for a GVD frontier (delta 8) and for the classic
+  // frontiers' 0.5 m: at x = 3 m one whose far side is mapped (a wall corner the laser missed),
+  // at x = 15 m one with 2 m of unknown space behind it (a door narrower than the robot).
+  Corridor c;
+  for (int x = 20; x < 44; ++x)
+    for (int y = 50; y <= 52; ++y) c.map.at({x, y}) = kOccupied;  // the far side, mapped
+  for (int x = 30; x < 34; ++x) c.map.at({x, 49}) = kUnknown;
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  o.last_look = true;
+  GvdExplorer corner_only(footprint(), o, 1);
+  EXPECT_EQ(decideAt(corner_only, c.map, {10.0, 3.5}, 1.0, DecisionReason::kStart).kind,
+            Decision::Kind::kFinished);
+  for (int x = 150; x < 154; ++x) c.map.at({x, 49}) = kUnknown;
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {10.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "last_look");
+  EXPECT_NEAR(d.goal.x, 15.2, 0.6);
+  // Reached without seeing through it: blacklisted like any such goal, so after the few places
+  // to stand near it (none nearer than the blacklist radius to another), finished.
+  const Point2 door = d.goal;
+  int tries = 0;
+  for (; d.kind == Decision::Kind::kGoal && tries < 20; ++tries) {
+    EXPECT_EQ(d.strategy, "last_look") << tries;
+    EXPECT_LT(distance(d.goal, door), 1.5) << tries;
+    d = decideAt(e, c.map, d.goal, 2.0 + tries, DecisionReason::kGoalReached, d.goal);
+  }
+  EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+  EXPECT_LE(tries, 4);
+  // Off (the default): finished at once.
+  o.last_look = GvdExplorerOptions{}.last_look;
+  GvdExplorer off(footprint(), o, 1);
+  EXPECT_EQ(decideAt(off, c.map, {10.0, 3.5}, 1.0, DecisionReason::kStart).kind,
+            Decision::Kind::kFinished);
+}
+
 TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsTargetUnlessAnotherIsClearlyNearer) {
   // Two pockets 2 m apart in the top wall (no GVD frontier with delta 8): from between them the
   // nearer one is chosen; a few cells on, the other is 0.2 m nearer. Asked again then (a new

@@ -17,11 +17,37 @@ constexpr std::string_view kGlobal = "global";
 constexpr std::string_view kPocket = "pocket";
 constexpr std::string_view kPassing = "passing";
 constexpr std::string_view kFallback = "fallback";
+constexpr std::string_view kLastLook = "last_look";
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The cost of a classic frontier the 8-connected search from the robot does not reach (the
 // robot's cell may lie in an inflated corner): after every reachable one, nearest first.
 constexpr double kUnreachableCost_m = 1e6;
+
+// Whether a ray from the frontier's goal through one of its unknown 4-neighbours runs depth_m
+// through unknown cells of the map (half-cell steps from that cell on): an opening onto
+// unmapped space, not a wall corner whose far side is mapped or the map's edge.
+bool opensOntoUnknown(const OccupancyGrid& map, const HeuristicFrontier& f, double depth_m) {
+  const GridGeometry& g = map.geometry();
+  const double step_m = 0.5 * g.resolution();
+  constexpr Cell kSides[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (Cell c : f.cells)
+    for (Cell d : kSides) {
+      const Cell u = c + d;
+      if (!g.contains(u) || !map.isUnknown(u)) continue;
+      const Point2 from = g.centerOf(u);
+      const Point2 dir = from - f.position;
+      const double len = norm(dir);
+      if (len < 1e-9) continue;
+      double run_m = 0.0;
+      for (; run_m < depth_m; run_m += step_m) {
+        const Cell p = g.cellOf(from + (run_m / len) * dir);
+        if (!g.contains(p) || !map.isUnknown(p)) break;
+      }
+      if (run_m >= depth_m) return true;
+    }
+  return false;
+}
 
 AntColonyOptions seeded(AntColonyOptions o, std::uint64_t seed) {
   o.seed = int((std::uint64_t(o.seed) + seed * 7919ULL) % 2147483647ULL);
@@ -140,6 +166,15 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "order of the fallback's classic frontiers: an ant-colony open tour from the robot "
           "(tsp) or the nearest first (nearest)",
           {"tsp", "nearest"});
+  v.field("last_look", last_look,
+          "before finishing, visit the classic frontiers shorter than wavefront.min_size_m (from "
+          "last_look_min_size_m) that open onto unknown space");
+  v.field("last_look_min_size_m", last_look_min_size_m, "the last look's shortest frontier [m]",
+          kNonNegative);
+  v.field("last_look_depth_m", last_look_depth_m,
+          "a last-look frontier opens onto unknown space when a ray from its goal through it runs "
+          "this far through unknown cells [m]",
+          kPositive);
   v.field("path_cost", path_cost, "ablation: frontier path cost", {"gvd", "euclidean"});
   v.field("global_order", global_order, "ablation: order of global clusters", {"tsp", "greedy"});
   v.field("local_strategies", local_strategies, "ablation: false runs the global strategy only");
@@ -156,6 +191,8 @@ GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::u
       hf_{options.delta, options.disc_margin_cells},
       gvd_(options.gvd),
       detector_(footprint, options.wavefront),
+      last_look_detector_(footprint, FrontierOptions{options.last_look_min_size_m,
+                                                     options.wavefront.goal_search_radius_m}),
       blacklist_(options.blacklist_radius_m, options.blacklist_strikes),
       colony_(seeded(options.ant_colony, seed)) {}
 
@@ -170,7 +207,8 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
   gvd_.graph();  // the lazy graph is brought up to date here, not inside decide()
 }
 
-std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGrid& map,
+std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(WavefrontFrontierDetector& detector,
+                                                               const OccupancyGrid& map,
                                                                Point2 robot, double window_m,
                                                                std::vector<double>* path_m) {
   std::vector<HeuristicFrontier> out;
@@ -201,7 +239,7 @@ std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(const OccupancyGr
     steps = breadthFirstSteps(sg, sg.cellOf(robot), [&](Cell c) { return searched->isFree(c); });
   }
   const auto blacklisted = [&](Point2 goal) { return blacklist_.contains(map, goal); };
-  for (Frontier& f : detector_.detect(*searched, robot, blacklisted)) {
+  for (Frontier& f : detector.detect(*searched, robot, blacklisted)) {
     if (path_m) path_m->push_back(double(steps[sg.index(f.goal)]) * res);
     for (Cell& c : f.cells) c = c + shift;
     HeuristicFrontier h;
@@ -224,7 +262,7 @@ std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const OccupancyGrid& ma
     return localHeuristicFrontiers(gvd_, robot, options_.window_m, hf_);
   std::vector<HeuristicFrontier> out;
   const double h = 0.5 * options_.window_m;
-  for (const HeuristicFrontier& f : wavefrontFrontiers(map, robot))
+  for (const HeuristicFrontier& f : wavefrontFrontiers(detector_, map, robot))
     if (std::abs(f.position.x - robot.x) <= h && std::abs(f.position.y - robot.y) <= h)
       out.push_back(f);
   return out;
@@ -232,7 +270,7 @@ std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const OccupancyGrid& ma
 
 std::vector<HeuristicFrontier> GvdExplorer::extractGlobal(const OccupancyGrid& map, Point2 robot) {
   if (options_.frontiers == "gvd") return globalHeuristicFrontiers(gvd_, hf_);
-  return wavefrontFrontiers(map, robot);
+  return wavefrontFrontiers(detector_, map, robot);
 }
 
 int GvdExplorer::stampLocal(const std::vector<HeuristicFrontier>& local, double time_s) {
@@ -390,7 +428,7 @@ Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
 
 void GvdExplorer::addClassicFrontiers(const OccupancyGrid& map, Point2 robot) {
   const std::size_t gvd_frontiers = sets_.global.size();
-  for (const Candidate& c : classicCandidates(map, robot, nullptr)) {
+  for (const Candidate& c : classicCandidates(detector_, map, robot, nullptr)) {
     if (c.cost_m >= kUnreachableCost_m) continue;
     bool shown = false;
     for (std::size_t k = 0; k < gvd_frontiers && !shown; ++k)
@@ -467,13 +505,14 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
   return goTo(candidates[first], strategy);
 }
 
-std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(const OccupancyGrid& map,
-                                                                   Point2 robot,
-                                                                   std::vector<Candidate>* retry) {
+std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(
+    WavefrontFrontierDetector& detector, const OccupancyGrid& map, Point2 robot,
+    std::vector<Candidate>* retry) {
   // Ranked by the 8-connected path length through known free space from the robot (the
   // wavefront's own reachability; the GVD often has no edge beside such a frontier).
   std::vector<double> path_m;
-  const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(map, robot, 0.0, &path_m);
+  const std::vector<HeuristicFrontier> classic =
+      wavefrontFrontiers(detector, map, robot, 0.0, &path_m);
   const double res = map.geometry().resolution();
   std::vector<Candidate> out;
   for (std::size_t i = 0; i < classic.size(); ++i) {
@@ -632,7 +671,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     window_pockets.emplace();
     std::vector<double> path_m;
     const std::vector<HeuristicFrontier> fs =
-        wavefrontFrontiers(map, robot, options_.pocket_window_m, &path_m);
+        wavefrontFrontiers(detector_, map, robot, options_.pocket_window_m, &path_m);
     for (std::size_t i = 0; i < fs.size(); ++i)
       if (!blacklist_.contains(map, fs[i].position))
         window_pockets->push_back({fs[i], path_m[i], 0.0, -1});
@@ -693,19 +732,25 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   tour_.clear();
   if (options_.fallback_to_wavefront) {
     std::vector<Candidate> retry;  // blacklisted, but not given up for good
-    sets_.global = classicCandidates(map, robot, &retry);
+    sets_.global = classicCandidates(detector_, map, robot, &retry);
     // Before finishing, as Nearest does: a blacklisted frontier not given up for good is tried
     // again (the entry may have come from a goal beside it that could not see it, and nothing
     // around that goal changes any more); every retry that fails again is one more strike.
     if (sets_.global.empty()) sets_.global = std::move(retry);
+    std::string_view strategy = kFallback;
+    if (sets_.global.empty() && options_.last_look) {
+      for (const Candidate& c : classicCandidates(last_look_detector_, map, robot, nullptr))
+        if (opensOntoUnknown(map, c.f, options_.last_look_depth_m)) sets_.global.push_back(c);
+      strategy = kLastLook;
+    }
     if (!sets_.global.empty()) {
       // The pockets left at the end lie scattered over the map: ordered as the global
       // strategy orders clusters (an open-path tour from the robot), or the nearest first.
-      if (options_.fallback_order == "tsp") return globalStrategy(sets_.global, robot, kFallback);
+      if (options_.fallback_order == "tsp") return globalStrategy(sets_.global, robot, strategy);
       std::size_t b = 0;
       for (std::size_t i = 1; i < sets_.global.size(); ++i)
         if (sets_.global[i].cost_m < sets_.global[b].cost_m) b = i;
-      return goTo(sets_.global[b], kFallback);
+      return goTo(sets_.global[b], strategy);
     }
   }
   return Decision::finished();

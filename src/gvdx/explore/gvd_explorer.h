@@ -52,8 +52,13 @@
 //    searched; the nearest by free-space path that is not blacklisted becomes the goal
 //    (strategy "fallback"). When all are blacklisted, the nearest not given up for good is
 //    retried (as Nearest does: an entry may block a frontier that its own goal could not see,
-//    with nothing around it left to change). The run ends `finished` only when no frontier is
-//    left but those given up for good.
+//    with nothing around it left to change).
+//  - Last look (option last_look, off): with nothing left for the fallback, the classic
+//    frontiers shorter than its minimum (from last_look_min_size_m) that open onto unknown space
+//    (last_look_depth_m) are visited (strategy "last_look"): a door narrower than the robot
+//    shows only such a frontier.
+//    The run ends `finished` only when no frontier is left but those given up for good (and,
+//    with the last look, short ones whose far side is mapped).
 //
 // Ablations (config): path_cost euclidean (instead of GVD path distance), global_order greedy
 // (nearest cluster instead of the TSP), local_strategies false (global strategy only), frontiers
@@ -142,6 +147,18 @@ struct GvdExplorerOptions {
   /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
   /// nearest by free-space step count).
   std::string fallback_order = "nearest";
+  /// Last look (off): when the fallback has nothing left, the classic frontiers from
+  /// last_look_min_size_m up (shorter than wavefront.min_size_m) that open onto unknown space (a
+  /// ray from the goal through one of their unknown cells runs last_look_depth_m through unknown
+  /// cells of the map) are visited, the nearest first, before the run finishes (blacklisted as
+  /// any goal reached whose frontier stays). A door narrower than the robot shows only such a
+  /// frontier (soak plans 41 and 177: 0.984 -> 0.995, 0.917 -> 0.958), while a wall corner the
+  /// laser missed has the wall's far side, mapped, behind it. Off by default: on the real maps
+  /// the unknown outside the building is behind every short gap of an outer wall, and the last
+  /// look cost +20 % summed time there for +0.0004 coverage (docs/method.md, fifth pass).
+  bool last_look = false;
+  double last_look_min_size_m = 0.3;
+  double last_look_depth_m = 2.0;
   // Ablations.
   std::string path_cost = "gvd";     ///< gvd | euclidean
   std::string global_order = "tsp";  ///< tsp | greedy
@@ -204,7 +221,8 @@ class GvdExplorer : public Explorer {
   /// window_m x window_m square around it only. path_m (optional) receives, for each, the
   /// 8-connected step count from the robot to its goal through known free space of the searched
   /// area, in metres (+inf where there is none).
-  std::vector<HeuristicFrontier> wavefrontFrontiers(const OccupancyGrid& map, Point2 robot,
+  std::vector<HeuristicFrontier> wavefrontFrontiers(WavefrontFrontierDetector& detector,
+                                                    const OccupancyGrid& map, Point2 robot,
                                                     double window_m = 0.0,
                                                     std::vector<double>* path_m = nullptr);
   /// Matches local frontiers to records; returns how many records it created.
@@ -225,7 +243,8 @@ class GvdExplorer : public Explorer {
   void addClassicFrontiers(const OccupancyGrid& map, Point2 robot);
   /// The fallback's candidates: the classic frontiers, costed by the free-space
   /// path; the blacklisted ones not given up for good go to retry (when given) instead.
-  std::vector<Candidate> classicCandidates(const OccupancyGrid& map, Point2 robot,
+  std::vector<Candidate> classicCandidates(WavefrontFrontierDetector& detector,
+                                           const OccupancyGrid& map, Point2 robot,
                                            std::vector<Candidate>* retry);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
@@ -236,6 +255,7 @@ class GvdExplorer : public Explorer {
   Gvd gvd_;
   bool gvd_valid_ = false;
   WavefrontFrontierDetector detector_;
+  WavefrontFrontierDetector last_look_detector_;  // last_look_min_size_m and up
   GoalBlacklist blacklist_;
   AntColonySolver colony_;
   std::vector<Record> records_;
