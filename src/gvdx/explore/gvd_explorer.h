@@ -155,7 +155,7 @@ struct GvdExplorerOptions {
   /// frontier (soak plans 41 and 177: 0.984 -> 0.995, 0.917 -> 0.958), while a wall corner the
   /// laser missed has the wall's far side, mapped, behind it. Off by default: on the real maps
   /// the unknown outside the building is behind every short gap of an outer wall, and the last
-  /// look cost +20 % summed time there for +0.0004 coverage (docs/method.md, fifth pass).
+  /// look cost +20 % summed time there for +0.0003 to +0.003 coverage (docs/method.md, fifth pass).
   bool last_look = false;
   double last_look_min_size_m = 0.3;
   double last_look_depth_m = 2.0;
