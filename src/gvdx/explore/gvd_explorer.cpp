@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "gvdx/grid/ray.h"
 #include "gvdx/gvd/planner.h"
 #include "gvdx/tour/tour.h"
 
@@ -25,26 +26,24 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kUnreachableCost_m = 1e6;
 
 // Whether a ray from the frontier's goal through one of its unknown 4-neighbours runs depth_m
-// through unknown cells of the map (half-cell steps from that cell on): an opening onto
-// unmapped space, not a wall corner whose far side is mapped or the map's edge.
+// through unknown cells of the map from that cell on: an opening onto unmapped space, not a
+// wall corner whose far side is mapped or the map's edge.
 bool opensOntoUnknown(const OccupancyGrid& map, const HeuristicFrontier& f, double depth_m) {
   const GridGeometry& g = map.geometry();
-  const double step_m = 0.5 * g.resolution();
+  const double depth_cells = depth_m / g.resolution();
   constexpr Cell kSides[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   for (Cell c : f.cells)
     for (Cell d : kSides) {
       const Cell u = c + d;
       if (!g.contains(u) || !map.isUnknown(u)) continue;
-      const Point2 from = g.centerOf(u);
-      const Point2 dir = from - f.position;
+      const Point2 from = g.toGrid(g.centerOf(u));
+      const Point2 dir = from - g.toGrid(f.position);
       const double len = norm(dir);
       if (len < 1e-9) continue;
-      double run_m = 0.0;
-      for (; run_m < depth_m; run_m += step_m) {
-        const Cell p = g.cellOf(from + (run_m / len) * dir);
-        if (!g.contains(p) || !map.isUnknown(p)) break;
-      }
-      if (run_m >= depth_m) return true;
+      const double run = traverseRay(from, (1.0 / len) * dir, depth_cells, [&](Cell p, double) {
+        return g.contains(p) && map.isUnknown(p);
+      });
+      if (run >= depth_cells) return true;
     }
   return false;
 }
