@@ -6,6 +6,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "gvdx/common/error.h"
+#include "gvdx/io/cli_parse.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/sim/floor_plan.h"
 
@@ -60,10 +61,11 @@ void addFloorPlanCommand(CLI::App& root, Action& action) {
       }
       const FloorPlan plan = generateFloorPlan(o, args->seed);
       saveMap(plan.grid, args->out);
-      std::printf(
-          "%s %.1f x %.1f m, %d doors (%d narrow), %d clutter boxes; start %.3f,%.3f,%.4f\n",
-          floorPlanStyleName(o.style), o.width_m, o.height_m, plan.doors, plan.narrow_doors,
-          plan.clutter, plan.start.x, plan.start.y, plan.start.yaw);
+      const std::string start = formatDouble(plan.start.x) + "," + formatDouble(plan.start.y) +
+                                "," + formatDouble(plan.start.yaw);
+      std::printf("%s %.1f x %.1f m, %d doors (%d narrow), %d clutter boxes; start %s\n",
+                  floorPlanStyleName(o.style), o.width_m, o.height_m, plan.doors, plan.narrow_doors,
+                  plan.clutter, start.c_str());
       return 0;
     };
   });

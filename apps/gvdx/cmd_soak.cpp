@@ -11,6 +11,7 @@
 #include "gvdx/bench/soak.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
+#include "gvdx/io/cli_parse.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/io/run_record.h"
 
@@ -49,15 +50,19 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
     const FloorPlanOptions fo =
         randomFloorPlanOptions(rng, report.options.min_side_m, report.options.max_side_m);
     const FloorPlan plan = generateFloorPlan(fo, report.options.seed + std::uint64_t(r.plan));
-    char line[512];
-    std::snprintf(line, sizeof line,
-                  "# %s: %s, coverage %.3f (bound %.3f)\ngvdx explore --map plans/plan-%d.yaml "
-                  "--method %s --start %.3f,%.3f,%.4f --seed %llu --deterministic --set "
-                  "laser.noise_stddev_m=%g --set sim.stuck_time_s=%.0f --max-time %.0f\n",
-                  r.method.c_str(), r.termination.c_str(), r.coverage, r.bound, r.plan,
-                  r.method.c_str(), plan.start.x, plan.start.y, plan.start.yaw,
-                  static_cast<unsigned long long>(r.seed), r.noise_m, r.stuck_time_s, r.time_cap_s);
-    commands += line;
+    char comment[256];
+    std::snprintf(comment, sizeof comment, "# %s: %s, coverage %.3f (bound %.3f)\n",
+                  r.method.c_str(), r.termination.c_str(), r.coverage, r.bound);
+    // Exact numbers (formatDouble): a start yaw, stuck time or cap rounded for print is another
+    // run, and a chaotic one (noise) can end far from the soak's.
+    commands += comment;
+    commands += "gvdx explore --map plans/plan-" + std::to_string(r.plan) + ".yaml --method " +
+                r.method + " --start " + formatDouble(plan.start.x) + "," +
+                formatDouble(plan.start.y) + "," + formatDouble(plan.start.yaw) + " --seed " +
+                std::to_string(r.seed) +
+                " --deterministic --set laser.noise_stddev_m=" + formatDouble(r.noise_m) +
+                " --set sim.stuck_time_s=" + formatDouble(r.stuck_time_s) + " --max-time " +
+                formatDouble(r.time_cap_s) + "\n";
   }
   if (wanted.empty()) return;
   std::filesystem::create_directories(dir + "/plans");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -30,6 +31,14 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t count, con
     throw InputError(std::string(what) + " '" + text + "': expected " + std::to_string(count) +
                      " comma-separated numbers");
   return out;
+}
+
+std::string formatDouble(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, res.ptr);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // 'n': inf, nan
+  return s;
 }
 
 }  // namespace gvdx

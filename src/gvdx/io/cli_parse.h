@@ -1,6 +1,6 @@
 #pragma once
-// Strict parsing of command-line values shared by the front ends (and fuzzed by fuzz/).
-// Every problem is an InputError naming the option.
+// Strict parsing of command-line values shared by the front ends (and fuzzed by fuzz/), and
+// the exact formatting that reads back. Every parsing problem is an InputError naming the option.
 
 #include <cstddef>
 #include <string>
@@ -12,5 +12,10 @@ namespace gvdx {
 /// be omitted and defaults to 0). `what` names the option in errors.
 std::vector<double> parseNumbers(const std::string& text, std::size_t count, const char* what,
                                  bool last_optional = false);
+
+/// The shortest decimal text that reads back as exactly `v` (std::to_chars), with ".0" added to
+/// a whole number so that YAML keeps it a float: "0.1", "404.66666666666669", "2.0". Printed
+/// command lines use it so that a run they rerun is the same run, bit for bit.
+std::string formatDouble(double v);
 
 }  // namespace gvdx

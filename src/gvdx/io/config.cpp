@@ -3,24 +3,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "gvdx/common/error.h"
+#include "gvdx/io/cli_parse.h"
 
 namespace gvdx {
 namespace {
-
-std::string formatDouble(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, end);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a float in YAML
-  return s;
-}
 
 std::string joinPath(const std::vector<std::string>& path, std::string_view key) {
   std::string out;

@@ -4,7 +4,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include <stdexcept>
 
 #include "gvdx/common/error.h"
+#include "gvdx/io/cli_parse.h"
 
 namespace gvdx {
 namespace fs = std::filesystem;
@@ -332,14 +332,6 @@ double yamlNumber(const YAML::Node& n, const std::string& source, const std::str
   }
   if (!std::isfinite(v)) fail(source, "key '" + key + "' is " + describe(n) + ", must be finite");
   return v;
-}
-
-std::string formatDouble(double v) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, res.ptr);
-  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
-  return s;
 }
 
 std::string quoteYaml(const std::string& s) {
