@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "gvdx/grid/footprint.h"
 #include "gvdx/sim/laser.h"
 #include "gvdx/sim/mapper.h"
 #include "gvdx/sim/navigation.h"
@@ -407,6 +408,32 @@ TEST(Navigator, LeavesATightSpotWithoutStandingStill) {
   for (; t < 60.0 && nav.state() == NavState::kActive; t += 1.0 / 30.0) {
     pose = integrateUnicycle(pose, nav.step(map, pose, t, 1.0 / 30.0), 1.0 / 30.0, robot);
     ASSERT_FALSE(world.discCollides(pose.position(), robot.radius_m)) << "t=" << t;
+  }
+  EXPECT_EQ(nav.state(), NavState::kReached) << "t=" << t;
+}
+
+// Soak plan 325 with 0.02 m range noise (mexplore): the robot stopped beside a wall's end, and
+// the next scan mapped the free cell at the corner, 0.17 m from the robot's centre, occupied:
+// inside its 0.18 m disc. Every step from there still touched that cell, the escape refused
+// them all, and the robot turned on the spot for 1400 s while 59 goals failed. Here the known
+// map holds that cell, the ground truth does not.
+TEST(Navigator, LeavesAMappedCellThatNoiseMarkedInsideItsFootprint) {
+  const OccupancyGrid truth = testing::boxWorld(80, 40);
+  OccupancyGrid known = truth;
+  known.at(Cell{30, 18}) = kOccupied;  // the square [3.0, 3.1] x [1.8, 1.9]
+  const World world(truth);
+  Navigator nav(NavOptions{}, RobotOptions{});
+  Pose2 pose{2.86, 1.99, 0.0};  // its nearest corner (3.0, 1.9) is 0.166 m away
+  ASSERT_TRUE(discOverlaps(known.geometry(), pose.position(), RobotOptions{}.radius_m,
+                           [&](Cell c) { return known.at(c) >= 65; }));
+  const Point2 goal{1.0, 2.0};
+  nav.setGoal(goal, std::nullopt, known, pose, 0.0);
+  ASSERT_EQ(nav.state(), NavState::kActive);
+  double t = 0.0;
+  for (; t < 60.0 && nav.state() == NavState::kActive; t += 1.0 / 30.0) {
+    pose =
+        integrateUnicycle(pose, nav.step(known, pose, t, 1.0 / 30.0), 1.0 / 30.0, RobotOptions{});
+    ASSERT_FALSE(world.discCollides(pose.position(), RobotOptions{}.radius_m)) << "t=" << t;
   }
   EXPECT_EQ(nav.state(), NavState::kReached) << "t=" << t;
 }

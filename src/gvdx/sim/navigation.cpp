@@ -11,6 +11,37 @@
 #include "gvdx/grid/traversability.h"
 
 namespace gvdx {
+namespace {
+
+// Calls visit(d) for every known obstacle cell within reach_m of p, with d = p minus the
+// nearest point of the cell's square (not its centre, so the cell a disc nearly touches counts
+// most).
+template <class Visit>
+void forEachKnownObstacleNear(const OccupancyGrid& map, Point2 p, double reach_m, Visit visit) {
+  const GridGeometry& g = map.geometry();
+  const double res = g.resolution();
+  const Cell c = g.cellOf(p);
+  const int r = g.cellsCeil(reach_m);
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell n{c.x + dx, c.y + dy};
+      if (!g.contains(n) || map.at(n) < 65) continue;
+      const Point2 lo = g.centerOf(n) - Point2{0.5 * res, 0.5 * res};
+      const Point2 d =
+          p - Point2{std::clamp(p.x, lo.x, lo.x + res), std::clamp(p.y, lo.y, lo.y + res)};
+      if (norm(d) <= reach_m) visit(d);
+    }
+}
+
+// Distance from p to the nearest known obstacle cell's square, reach_m if none is nearer.
+double knownClearance(const OccupancyGrid& map, Point2 p, double reach_m) {
+  double clearance = reach_m;
+  forEachKnownObstacleNear(map, p, reach_m,
+                           [&](Point2 d) { clearance = std::min(clearance, norm(d)); });
+  return clearance;
+}
+
+}  // namespace
 
 void NavOptions::visit(OptionVisitor& v) {
   v.field("planner", planner, "global planner", {"astar", "dijkstra"});
@@ -381,35 +412,28 @@ bool Navigator::segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const
 }
 
 // Turns away from the known obstacles within reach and creeps off them: a disc robot can always
-// turn on the spot, and moving straight away from what it touches is safe. Away is measured from
-// the nearest point of each occupied cell's square (not its centre), so the cell the disc
-// nearly touches dominates.
+// turn on the spot, and moving straight away from what it touches is safe.
 Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const {
-  const GridGeometry& g = map.geometry();
   const Point2 here = pose.position();
-  const double res = g.resolution();
-  const double reach = robot_.radius_m + 2.0 * res;
+  const double reach = robot_.radius_m + 2.0 * map.geometry().resolution();
   Point2 away{};
-  const Cell c = g.cellOf(here);
-  const int r = g.cellsCeil(reach);
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const Cell n{c.x + dx, c.y + dy};
-      if (!g.contains(n) || map.at(n) < 65) continue;
-      const Point2 lo = g.centerOf(n) - Point2{0.5 * res, 0.5 * res};
-      const Point2 nearest{std::clamp(here.x, lo.x, lo.x + res),
-                           std::clamp(here.y, lo.y, lo.y + res)};
-      const Point2 d = here - nearest;
-      const double len = std::max(norm(d), 1e-6);
-      if (len <= reach) away = away + (1.0 / (len * len * len)) * d;  // unit vector / len^2
-    }
+  forEachKnownObstacleNear(map, here, reach, [&](Point2 d) {
+    const double len = std::max(norm(d), 1e-6);
+    away = away + (1.0 / (len * len * len)) * d;  // unit vector / len^2
+  });
   if (norm(away) < 1e-9) return {};
   const double error = wrapAngle(std::atan2(away.y, away.x) - pose.yaw);
   Twist cmd{0.0, std::clamp(options_.heading_gain * error, -robot_.max_angular_rps,
                             robot_.max_angular_rps)};
   if (std::abs(error) < 0.3) {
     cmd.linear_mps = 0.1;
-    if (knownCollision(map, integrateUnicycle(pose, cmd, dt_s, robot_).position()))
+    // A step that still touches a known obstacle is allowed if it moves away from the nearest
+    // one: range noise can map a free cell inside the disc of a robot standing beside a wall's
+    // end (the wall a cell thicker), every short step from there still touches it, and refusing
+    // them all left the robot turning on the spot, failing every goal, for the rest of the run.
+    const Point2 next = integrateUnicycle(pose, cmd, dt_s, robot_).position();
+    if (knownCollision(map, next) &&
+        !(knownClearance(map, next, reach) > knownClearance(map, here, reach)))
       cmd.linear_mps = 0.0;
   }
   return cmd;
