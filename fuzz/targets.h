@@ -124,7 +124,7 @@ inline int setTarget(const std::uint8_t* data, std::size_t size) {
 
 // Fuzzes the number-list parser behind --start X,Y[,YAW] (and the X,Y options of other
 // commands). Oracle: a parse either throws InputError or returns exactly the requested count
-// of finite numbers.
+// of finite numbers, each of which formatDouble prints as text that parses back to it.
 
 inline void checkNumbers(const std::string& text, std::size_t count, bool last_optional) {
   std::vector<double> v;
@@ -134,8 +134,13 @@ inline void checkNumbers(const std::string& text, std::size_t count, bool last_o
     return;
   }
   if (v.size() != count) violated("wrong number of values", text);
-  for (double x : v)
+  for (double x : v) {
     if (!std::isfinite(x)) violated("non-finite value accepted", text);
+    // Printed command lines (soak rerun lines) rely on this: what formatDouble prints, the
+    // parser reads back as the same double.
+    if (parseNumbers(formatDouble(x), 1, "--start")[0] != x)
+      violated("formatDouble does not read back", text);
+  }
 }
 
 inline int startTarget(const std::uint8_t* data, std::size_t size) {
