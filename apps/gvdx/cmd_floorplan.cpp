@@ -61,8 +61,7 @@ void addFloorPlanCommand(CLI::App& root, Action& action) {
       }
       const FloorPlan plan = generateFloorPlan(o, args->seed);
       saveMap(plan.grid, args->out);
-      const std::string start = formatDouble(plan.start.x) + "," + formatDouble(plan.start.y) +
-                                "," + formatDouble(plan.start.yaw);
+      const std::string start = formatNumbers({plan.start.x, plan.start.y, plan.start.yaw});
       std::printf("%s %.1f x %.1f m, %d doors (%d narrow), %d clutter boxes; start %s\n",
                   floorPlanStyleName(o.style), o.width_m, o.height_m, plan.doors, plan.narrow_doors,
                   plan.clutter, start.c_str());

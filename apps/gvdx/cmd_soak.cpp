@@ -57,8 +57,8 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
     // run, and a chaotic one (noise) can end far from the soak's.
     commands += comment;
     commands += "gvdx explore --map plans/plan-" + std::to_string(r.plan) + ".yaml --method " +
-                r.method + " --start " + formatDouble(plan.start.x) + "," +
-                formatDouble(plan.start.y) + "," + formatDouble(plan.start.yaw) + " --seed " +
+                r.method + " --start " +
+                formatNumbers({plan.start.x, plan.start.y, plan.start.yaw}) + " --seed " +
                 std::to_string(r.seed) +
                 " --deterministic --set laser.noise_stddev_m=" + formatDouble(r.noise_m) +
                 " --set sim.stuck_time_s=" + formatDouble(r.stuck_time_s) + " --max-time " +

@@ -1,5 +1,5 @@
-// formatDouble: the text printed into command lines (soak rerun lines, floorplan starts) reads
-// back through the command-line parser as exactly the same double.
+// formatDouble / formatNumbers: the text printed into command lines (soak rerun lines, floorplan
+// starts) reads back through the command-line parser as exactly the same double.
 
 #include "gvdx/io/cli_parse.h"
 
@@ -11,13 +11,12 @@
 namespace gvdx {
 namespace {
 
-TEST(FormatDouble, ReadsBackBitForBitThroughTheStartParser) {
+TEST(FormatNumbers, ReadBackBitForBitThroughTheStartParser) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> yaw(-M_PI, M_PI), coord(-500.0, 500.0);
   for (int i = 0; i < 10000; ++i) {
     const double x = coord(rng), y = std::ldexp(coord(rng), -30), a = yaw(rng);
-    const std::vector<double> back =
-        parseNumbers(formatDouble(x) + "," + formatDouble(y) + "," + formatDouble(a), 3, "--start");
+    const std::vector<double> back = parseNumbers(formatNumbers({x, y, a}), 3, "--start");
     ASSERT_EQ(back, (std::vector<double>{x, y, a})) << formatDouble(a);
   }
 }

@@ -425,7 +425,7 @@ TEST(Navigator, LeavesAMappedCellThatNoiseMarkedInsideItsFootprint) {
   Navigator nav(NavOptions{}, RobotOptions{});
   Pose2 pose{2.86, 1.99, 0.0};  // its nearest corner (3.0, 1.9) is 0.166 m away
   ASSERT_TRUE(discOverlaps(known.geometry(), pose.position(), RobotOptions{}.radius_m,
-                           [&](Cell c) { return known.at(c) >= 65; }));
+                           [&](Cell c) { return known.isOccupied(c); }));
   const Point2 goal{1.0, 2.0};
   nav.setGoal(goal, std::nullopt, known, pose, 0.0);
   ASSERT_EQ(nav.state(), NavState::kActive);

@@ -41,4 +41,13 @@ std::string formatDouble(double v) {
   return s;
 }
 
+std::string formatNumbers(std::initializer_list<double> values) {
+  std::string out;
+  for (double v : values) {
+    if (!out.empty()) out += ',';
+    out += formatDouble(v);
+  }
+  return out;
+}
+
 }  // namespace gvdx

@@ -3,6 +3,7 @@
 // the exact formatting that reads back. Every parsing problem is an InputError naming the option.
 
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,11 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t count, con
                                  bool last_optional = false);
 
 /// The shortest decimal text that reads back as exactly `v` (std::to_chars), with ".0" added to
-/// a whole number so that YAML keeps it a float: "0.1", "404.66666666666669", "2.0". Printed
+/// a whole number so that YAML keeps it a float: "0.1", "404.66666666666663", "2.0". Printed
 /// command lines use it so that a run they rerun is the same run, bit for bit.
 std::string formatDouble(double v);
+
+/// "a,b,c" of formatDouble texts: what parseNumbers reads back exactly (a --start X,Y,YAW).
+std::string formatNumbers(std::initializer_list<double> values);
 
 }  // namespace gvdx

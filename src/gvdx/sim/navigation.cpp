@@ -25,7 +25,7 @@ void forEachKnownObstacleNear(const OccupancyGrid& map, Point2 p, double reach_m
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx) {
       const Cell n{c.x + dx, c.y + dy};
-      if (!g.contains(n) || map.at(n) < 65) continue;
+      if (!g.contains(n) || !map.isOccupied(n)) continue;
       const Point2 lo = g.centerOf(n) - Point2{0.5 * res, 0.5 * res};
       const Point2 d =
           p - Point2{std::clamp(p.x, lo.x, lo.x + res), std::clamp(p.y, lo.y, lo.y + res)};
@@ -103,7 +103,7 @@ void GridPlanner::updateClearance(const OccupancyGrid& map, const CellBox& regio
   std::vector<std::uint8_t> occupied(sub.cellCount());
   for (int y = 0; y < window.height(); ++y)
     for (int x = 0; x < window.width(); ++x)
-      occupied[sub.index({x, y})] = map.at({window.x0 + x, window.y0 + y}) >= 65;
+      occupied[sub.index({x, y})] = map.isOccupied({window.x0 + x, window.y0 + y});
   const auto d2 = squaredDistanceTransform(sub, occupied);
   for (int y = region.y0; y < region.y1; ++y)
     for (int x = region.x0; x < region.x1; ++x)
@@ -324,7 +324,7 @@ void Navigator::onMapUpdate(const MapUpdate& update) {
 bool Navigator::knownCollision(const OccupancyGrid& map, Point2 p) const {
   const GridGeometry& g = map.geometry();
   return discOverlaps(g, p, robot_.radius_m,
-                      [&](Cell c) { return g.contains(c) && map.at(c) >= 65; });
+                      [&](Cell c) { return g.contains(c) && map.isOccupied(c); });
 }
 
 Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, double dt_s) {
@@ -361,7 +361,7 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
   if (time_s < escape_until_s_) {  // backing off a known obstacle until clear of it
     const GridGeometry& g = map.geometry();
     if (discOverlaps(g, here, robot_.radius_m + kEscapeClearance_m,
-                     [&](Cell c) { return g.contains(c) && map.at(c) >= 65; }))
+                     [&](Cell c) { return g.contains(c) && map.isOccupied(c); }))
       return escape(map, pose, dt_s);
     escape_until_s_ = -1.0;
   }
@@ -417,9 +417,11 @@ Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const
   const Point2 here = pose.position();
   const double reach = robot_.radius_m + 2.0 * map.geometry().resolution();
   Point2 away{};
+  double clearance = reach;  // to the nearest known obstacle
   forEachKnownObstacleNear(map, here, reach, [&](Point2 d) {
     const double len = std::max(norm(d), 1e-6);
     away = away + (1.0 / (len * len * len)) * d;  // unit vector / len^2
+    clearance = std::min(clearance, norm(d));
   });
   if (norm(away) < 1e-9) return {};
   const double error = wrapAngle(std::atan2(away.y, away.x) - pose.yaw);
@@ -432,8 +434,7 @@ Twist Navigator::escape(const OccupancyGrid& map, Pose2 pose, double dt_s) const
     // end (the wall a cell thicker), every short step from there still touches it, and refusing
     // them all left the robot turning on the spot, failing every goal, for the rest of the run.
     const Point2 next = integrateUnicycle(pose, cmd, dt_s, robot_).position();
-    if (knownCollision(map, next) &&
-        !(knownClearance(map, next, reach) > knownClearance(map, here, reach)))
+    if (knownCollision(map, next) && !(knownClearance(map, next, reach) > clearance))
       cmd.linear_mps = 0.0;
   }
   return cmd;
