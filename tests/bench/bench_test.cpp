@@ -131,9 +131,12 @@ TEST(Bench, ResumeSkipsFinishedRunsAndRerunsMissingOrStaleOnes) {
 TEST(Bench, TrialStartsAreSeededReachableAndRoomy) {
   const OccupancyGrid map = testing::twoRooms();
   const Pose2 home{2.0, 2.0, 0.5};
-  const auto s1 = trialStarts(map, home, "two-rooms", 7, 6, 0.5);
-  const auto s2 = trialStarts(map, home, "two-rooms", 7, 6, 0.5);
-  const auto longer = trialStarts(map, home, "two-rooms", 7, 8, 0.5);
+  const auto s1 =
+      trialStarts(map, home, "two-rooms", 7, 6, 0.5, RunConfig{}.nav, RunConfig{}.robot);
+  const auto s2 =
+      trialStarts(map, home, "two-rooms", 7, 6, 0.5, RunConfig{}.nav, RunConfig{}.robot);
+  const auto longer =
+      trialStarts(map, home, "two-rooms", 7, 8, 0.5, RunConfig{}.nav, RunConfig{}.robot);
   ASSERT_EQ(s1.size(), 6u);
   EXPECT_EQ(s1, s2);
   EXPECT_EQ(s1.front(), home);
@@ -146,14 +149,34 @@ TEST(Bench, TrialStartsAreSeededReachableAndRoomy) {
     EXPECT_TRUE(world.countsForCoverage(map.geometry().index(c)));
     EXPECT_NE(s1[k], s1[k - 1]);
   }
-  EXPECT_NE(trialStarts(map, home, "two-rooms", 8, 3, 0.5)[1], s1[1]) << "the seed matters";
+  EXPECT_NE(trialStarts(map, home, "two-rooms", 8, 3, 0.5, RunConfig{}.nav, RunConfig{}.robot)[1],
+            s1[1])
+      << "the seed matters";
+}
+
+TEST(Bench, TrialStartsTheRobotCannotDriveToAreDrawnAgain) {
+  // Two 5 x 10 m rooms joined only by a 0.3 m gap: free space joins them (coverage counts both),
+  // the robot (0.56 m wide inflated) cannot pass. No trial may start in the far room.
+  const OccupancyGrid map = testing::boxWorld(100, 100, {{49, 0, 51, 50}, {49, 53, 51, 100}});
+  const Pose2 home{2.0, 2.0, 0.5};
+  World world(map);
+  world.setCoverageStart(home.position());
+  ASSERT_TRUE(world.countsForCoverage(map.geometry().index(map.geometry().cellOf({7.5, 5.0}))));
+  const RunConfig config;
+  const auto starts = trialStarts(map, home, "gap", 7, 30, 0.5, config.nav, config.robot);
+  ASSERT_EQ(starts.size(), 30u);
+  for (std::size_t k = 1; k < starts.size(); ++k) {
+    EXPECT_LT(starts[k].x, 4.9) << "trial " << k << " starts beyond the gap";
+    EXPECT_NE(starts[k], home) << "trial " << k << " fell back to the default start";
+  }
 }
 
 TEST(Bench, TrialStartsAreExactlyThePosesRunsCsvPrints) {
   // The printed start must parse back to the very same doubles: `gvdx explore --start` with
   // it has to rerun the bench's run, and a start 1 ulp off is a different run.
   const OccupancyGrid map = testing::twoRooms();
-  const auto starts = trialStarts(map, {2.0, 2.0, 0.5}, "two-rooms", 3, 12, 0.3);
+  const auto starts = trialStarts(map, {2.0, 2.0, 0.5}, "two-rooms", 3, 12, 0.3, RunConfig{}.nav,
+                                  RunConfig{}.robot);
   for (const Pose2& s : starts) {
     const std::string text = benchStartText(s);
     double x = 0, y = 0, yaw = 0;

@@ -26,6 +26,7 @@
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/io/run_record.h"
+#include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {
@@ -217,7 +218,8 @@ std::string benchStartText(Pose2 start) {
 
 std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
                                const std::string& map_name, std::uint64_t seed, int trials,
-                               double clearance_m) {
+                               double clearance_m, const NavOptions& nav,
+                               const RobotOptions& robot) {
   std::vector<Pose2> starts;
   if (trials <= 0) return starts;
   starts.push_back(default_start);
@@ -230,14 +232,26 @@ std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
   for (std::size_t i = 0; i < g.cellCount(); ++i)
     if (world.countsForCoverage(i) && world.clearanceCells(g.cellAt(i)) >= min_cells)
       candidates.push_back(i);
+  // A draw the robot cannot drive to from the default start (a closet behind a gap narrower
+  // than the planner lets it pass: every method ended such a trial at once, p2_25min's trial 4 at
+  // coverage 0.066) is drawn again. Drawing again, rather than dropping those cells from the
+  // candidates, keeps every start that was already reachable where it was.
+  const std::vector<std::uint8_t> reached =
+      robotReach(world, default_start.position(), nav, robot).reached;
+  constexpr int kMaxDraws = 1000;
   const std::uint64_t base = seed ^ fnv1a(map_name);
   for (int k = 1; k < trials; ++k) {
-    if (candidates.empty()) {
-      starts.push_back(default_start);  // nowhere roomy enough: every trial starts at the default
+    std::uint64_t state = base + 0x632BE59BD9B4E019ull * std::uint64_t(k);
+    std::optional<std::size_t> drawn;
+    for (int n = 0; n < kMaxDraws && !drawn && !candidates.empty(); ++n) {
+      const std::size_t i = candidates[splitMix64(state) % candidates.size()];
+      if (reached[i]) drawn = i;
+    }
+    if (!drawn) {
+      starts.push_back(default_start);  // nowhere roomy and reachable: the default start
       continue;
     }
-    std::uint64_t state = base + 0x632BE59BD9B4E019ull * std::uint64_t(k);
-    const std::size_t i = candidates[splitMix64(state) % candidates.size()];
+    const std::size_t i = *drawn;
     const double yaw = (double(splitMix64(state) >> 11) * 0x1.0p-53 * 2.0 - 1.0) * std::numbers::pi;
     // Rounded to what benchStartText prints: a start 1 ulp off makes a different run.
     const Point2 p = g.centerOf(g.cellAt(i));
@@ -423,8 +437,9 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
   for (BenchMap& m : maps_) {
     if (!m.load_error.empty()) continue;
     try {
-      m.starts = trialStarts(m.choice.grid, m.choice.default_start, m.name, options_.seed,
-                             options_.trials, options_.start_clearance_m);
+      m.starts =
+          trialStarts(m.choice.grid, m.choice.default_start, m.name, options_.seed, options_.trials,
+                      options_.start_clearance_m, config_.nav, config_.robot);
     } catch (const std::exception& e) {
       m.load_error = e.what();
     }

@@ -7,9 +7,9 @@
 // Protocol (docs/bench.md):
 //  - Trial 0 starts at the map's default start (the environment's, or the free cell of largest
 //    clearance for a plain map). Trial k > 0 starts at a seeded random ground-truth free cell with
-//    at least `start_clearance_m` clearance that is reachable from the default start, with a
-//    seeded random heading. The start of trial k depends only on (seed, map name, k) and is the
-//    same for every method.
+//    at least `start_clearance_m` clearance that the robot can drive to from the default start
+//    (moving as the planner does, coverage_bound.h), with a seeded random heading. The start of
+//    trial k depends only on (seed, map name, k) and is the same for every method.
 //  - The run's seed (sensor noise, method randomness) is seed + k.
 //  - A run that throws is an error row (termination "error", the message in `error`); a map that
 //    fails to load gives one error row per run it would have had. The bench goes on.
@@ -152,10 +152,12 @@ class Benchmark {
 /// to exactly this, so the printed pose passed to `gvdx explore --start` reruns the very run.
 std::string benchStartText(Pose2 start);
 
-/// Seeded start poses for trials 0..trials-1 (see the protocol above).
+/// Seeded start poses for trials 0..trials-1 (see the protocol above); nav and robot decide
+/// which cells the robot can drive to from the default start.
 std::vector<Pose2> trialStarts(const OccupancyGrid& truth, Pose2 default_start,
                                const std::string& map_name, std::uint64_t seed, int trials,
-                               double clearance_m);
+                               double clearance_m, const NavOptions& nav,
+                               const RobotOptions& robot);
 
 /// FNV-1a 64 of the configuration's JSON text, as 16 hex digits.
 std::string configHash(const nlohmann::json& config);

@@ -42,14 +42,9 @@ void growObstacles(OccupancyGrid& binary, int cells) {
 
 }  // namespace
 
-CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
-                            const RobotOptions& robot, double sight_m, int grow_walls_cells) {
-  const GridGeometry& g = truth.geometry();
-  World world(truth);
-  CoverageBound out;
-  out.counted_cells = world.setCoverageStart(start);
-  if (out.counted_cells == 0) return out;
-
+RobotReach robotReach(const World& world, Point2 start, const NavOptions& nav,
+                      const RobotOptions& robot, int grow_walls_cells) {
+  const GridGeometry& g = world.geometry();
   // The planner's own passability test on the ground truth (everything not free is an obstacle).
   OccupancyGrid binary(g, kFree);
   for (std::size_t i = 0; i < g.cellCount(); ++i)
@@ -58,10 +53,9 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
   GridPlanner planner(nav, robot);
   planner.setMap(binary, CellBox::of(g));
 
-  // Cells the robot can reach from the start, moving as the planner does. The start itself may
-  // lie within the inflation (the simulator only asks that the disc be free): seed with the
-  // passable cells near it. The reachable cells it may also stand on are where it looks from.
-  std::vector<std::uint8_t> reached(g.cellCount(), 0), standable(g.cellCount(), 0);
+  RobotReach out;
+  out.reached.assign(g.cellCount(), 0);
+  out.standable.assign(g.cellCount(), 0);
   std::deque<Cell> queue;
   const Cell s = g.cellOf(start);
   const int r = int(std::ceil(nav.inflationRadius(robot) / g.resolution())) + 2;
@@ -69,7 +63,7 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
     for (int dx = -r; dx <= r; ++dx) {
       const Cell c{s.x + dx, s.y + dy};
       if (g.contains(c) && world.countsForCoverage(g.index(c)) && planner.passable(c)) {
-        reached[g.index(c)] = 1;
+        out.reached[g.index(c)] = 1;
         queue.push_back(c);
       }
     }
@@ -77,22 +71,36 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
     const Cell c = queue.front();
     queue.pop_front();
     if (planner.standable(c)) {
-      standable[g.index(c)] = 1;
+      out.standable[g.index(c)] = 1;
       ++out.standable_cells;
     }
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const Cell n{c.x + dx, c.y + dy};
-        if (!g.contains(n) || reached[g.index(n)] || !planner.passable(n) || world.blocked(n))
+        if (!g.contains(n) || out.reached[g.index(n)] || !planner.passable(n) || world.blocked(n))
           continue;
         // Diagonal steps need both side cells passable, as the planner's (traversability.h).
         if (dx != 0 && dy != 0 &&
             (!planner.passable({c.x + dx, c.y}) || !planner.passable({c.x, c.y + dy})))
           continue;
-        reached[g.index(n)] = 1;
+        out.reached[g.index(n)] = 1;
         queue.push_back(n);
       }
   }
+  return out;
+}
+
+CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
+                            const RobotOptions& robot, double sight_m, int grow_walls_cells) {
+  const GridGeometry& g = truth.geometry();
+  World world(truth);
+  CoverageBound out;
+  out.counted_cells = world.setCoverageStart(start);
+  if (out.counted_cells == 0) return out;
+  // Where the robot looks from: the reachable cells it may also stand on.
+  const RobotReach reach = robotReach(world, start, nav, robot, grow_walls_cells);
+  const std::vector<std::uint8_t>& standable = reach.standable;
+  out.standable_cells = reach.standable_cells;
 
   // Observable: standable, or joined to a standable cell by a free straight ray.
   constexpr int kRays = 360;

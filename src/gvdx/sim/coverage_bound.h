@@ -16,6 +16,8 @@
 // A map "allows coverage >= 0.99" when bound >= 0.995 (a margin for the approximation).
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "gvdx/grid/geometry.h"
 #include "gvdx/grid/occupancy_grid.h"
@@ -31,6 +33,20 @@ struct CoverageBound {
   double bound = 1.0;                ///< observable / counted
   bool allows(double coverage = 0.99) const { return bound >= coverage + 0.005; }
 };
+
+class World;
+
+/// The ground-truth cells a robot reaches from start, moving as the planner does (8-connected
+/// through passable cells, a diagonal step with both side cells passable), and those of them it
+/// may stand on (a goal's clearance): 0/1 masks by cell index. world must have had
+/// setCoverageStart(start) called: the search is seeded with the counted passable cells near the
+/// start, which may itself lie within the inflation. grow_walls_cells as for coverageBound.
+struct RobotReach {
+  std::vector<std::uint8_t> reached, standable;
+  std::size_t standable_cells = 0;
+};
+RobotReach robotReach(const World& world, Point2 start, const NavOptions& nav,
+                      const RobotOptions& robot, int grow_walls_cells = 0);
 
 /// sight_m: the longest ray that counts (use somewhat less than the laser's range).
 /// grow_walls_cells: the robot moves as if every obstacle were this many cells thicker (square
