@@ -567,9 +567,13 @@ TEST(Navigator, FailsAfterTheTimeoutWhenStuckOrOscillating) {
 // 1100 s. Each leg makes progress along its own plan, so only a reference across plans (the
 // closest the robot ever got) sees that it never arrives. Here door A (direct) closes whenever
 // the robot heads for it and opens, with a cell on the detour's path flickering to force the
-// replan back, whenever it heads for door B.
-TEST(Navigator, FailsWhenItsPlanSwapsBetweenTwoRoutesForever) {
-  const NavOptions options;
+// replan back, whenever it heads for door B; with swaps = false door A closes once, for good.
+struct RouteSwapRun {
+  NavState state = NavState::kIdle;
+  double end_s = 0.0;
+  int plans = 0;
+};
+RouteSwapRun driveThroughDoorsThatSwap(const NavOptions& options, bool swaps) {
   const RobotOptions robot;
   OccupancyGrid map = testing::boxWorld(100, 100, {{49, 0, 51, 45}, {49, 55, 51, 85}});
   std::vector<Cell> door_a;
@@ -586,15 +590,14 @@ TEST(Navigator, FailsWhenItsPlanSwapsBetweenTwoRoutesForever) {
   };
   Navigator nav(options, robot);
   Pose2 pose{2.0, 5.0, 0.0};
-  const Point2 goal{8.0, 5.0};
-  nav.setGoal(goal, std::nullopt, map, pose, 0.0);
-  ASSERT_EQ(nav.state(), NavState::kActive);
+  nav.setGoal({8.0, 5.0}, std::nullopt, map, pose, 0.0);
+  EXPECT_EQ(nav.state(), NavState::kActive);
   const double period_s = 4.0;
   double t = 0.0, next_swap_s = period_s;
   bool door_open = true;
   std::vector<Cell> flicker;
   for (; t < 600.0 && nav.state() == NavState::kActive; t += 0.05) {
-    if (t >= next_swap_s) {
+    if (t >= next_swap_s && (swaps || door_open)) {
       next_swap_s += period_s;
       if (door_open) {
         setCells(nav, flicker, kFree);
@@ -609,9 +612,28 @@ TEST(Navigator, FailsWhenItsPlanSwapsBetweenTwoRoutesForever) {
     }
     pose = integrateUnicycle(pose, nav.step(map, pose, t, 0.05), 0.05, robot);
   }
-  EXPECT_GT(nav.plans(), 10);  // the plan swapped routes again and again
-  EXPECT_EQ(nav.state(), NavState::kFailed) << "t=" << t;
-  EXPECT_LT(t, 300.0);
+  return {nav.state(), t, nav.plans()};
+}
+
+TEST(Navigator, FailsWhenItsPlanSwapsBetweenTwoRoutesForever) {
+  const RouteSwapRun run = driveThroughDoorsThatSwap(NavOptions{}, true);
+  EXPECT_GT(run.plans, 10);  // the plan swapped routes again and again
+  EXPECT_EQ(run.state, NavState::kFailed) << "t=" << run.end_s;
+  EXPECT_LT(run.end_s, 300.0);
+}
+
+TEST(Navigator, WithALimitOnLongerPlansARouteSwapFailsWithinTwoSwaps) {
+  NavOptions options;
+  options.max_longer_plans = 2;
+  const RouteSwapRun swapping = driveThroughDoorsThatSwap(options, true);
+  EXPECT_EQ(swapping.state, NavState::kFailed);
+  // Door A closes at 4, 12 and 20 s. Heading back for it after 8 s the robot gets closer than
+  // ever (the count starts again), so the closings at 12 and 20 s end the goal: at the second
+  // lengthening without progress, not when the closest-approach allowance runs out.
+  EXPECT_LT(swapping.end_s, 21.0);
+  EXPECT_GT(driveThroughDoorsThatSwap(NavOptions{}, true).end_s, swapping.end_s + 20.0);
+  // One detour, taken to the end, is no swap: the robot arrives by door B.
+  EXPECT_EQ(driveThroughDoorsThatSwap(options, false).state, NavState::kReached);
 }
 
 }  // namespace

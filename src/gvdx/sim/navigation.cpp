@@ -70,6 +70,13 @@ void NavOptions::visit(OptionVisitor& v) {
           kPositive);
   v.field("progress_min_m", progress_min_m, "getting this much closer counts as progress",
           kPositive);
+  v.field("max_longer_plans", max_longer_plans,
+          "fail a goal once this many replans lengthened its path by longer_plan_min_m without "
+          "the robot coming closer (0: off)",
+          {0, 1000000});
+  v.field("longer_plan_min_m", longer_plan_min_m,
+          "a replan that lengthens the path by this much counts for max_longer_plans [m]",
+          kPositive);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -233,6 +240,7 @@ void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyG
   closest_remaining_m_ = std::numeric_limits<double>::infinity();
   closest_time_s_ = time_s;
   detour_m_ = 0.0;
+  longer_plans_ = 0;
   if (!replan(map, pose)) state_ = NavState::kFailed;
 }
 
@@ -256,7 +264,11 @@ bool Navigator::replan(const OccupancyGrid& map, Pose2 pose) {
   // moves with the change in length of what is left, so a longer detour does not look like a lack
   // of progress. The timer is left alone and a robot that had fallen back keeps its deficit, so
   // one that oscillates, replanning as it goes, still fails after the timeout.
-  if (had_path) best_remaining_m_ += remainingAlongPath(pose.position()) - old_remaining_m;
+  if (had_path) {
+    const double lengthened_m = remainingAlongPath(pose.position()) - old_remaining_m;
+    best_remaining_m_ += lengthened_m;
+    if (lengthened_m >= options_.longer_plan_min_m) ++longer_plans_;
+  }
   return true;
 }
 
@@ -270,8 +282,10 @@ bool Navigator::oscillating(double remaining_m, double time_s) {
     closest_remaining_m_ = remaining_m;
     closest_time_s_ = time_s;
     detour_m_ = 0.0;
+    longer_plans_ = 0;
     return false;
   }
+  if (options_.max_longer_plans > 0 && longer_plans_ >= options_.max_longer_plans) return true;
   detour_m_ = std::max(detour_m_, remaining_m - closest_remaining_m_);
   const double allowed_s =
       options_.progress_timeout_s + 2.0 * detour_m_ / std::max(robot_.max_linear_mps, 1e-3);

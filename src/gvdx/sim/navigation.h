@@ -32,6 +32,13 @@ struct NavOptions {
   double heading_gain = 2.5;         ///< turn rate per radian of heading error
   double progress_timeout_s = 20.0;  ///< fail a goal after this long without progress
   double progress_min_m = 0.1;       ///< how much closer counts as progress
+  /// Fail a goal once this many replans have each made its path longer by at least
+  /// longer_plan_min_m since the robot last came closer to it (0: off, the default until a soak
+  /// of every method has measured it; docs/reliability.md, plan 82). A door that range noise
+  /// closes as the robot nears it and opens as it drives away swaps the plan between the door
+  /// and a detour, and the closest-approach check below allows minutes per goal there.
+  int max_longer_plans = 0;
+  double longer_plan_min_m = 2.0;
   void visit(OptionVisitor& v);
   double inflationRadius(const RobotOptions& robot) const {
     return robot.radius_m + inflation_margin_m;
@@ -94,7 +101,8 @@ class Navigator {
  private:
   bool replan(const OccupancyGrid& map, Pose2 pose);
   /// True when the robot has not come closer than its closest approach (by any plan) for longer
-  /// than the progress timeout plus the time to drive back the largest detour since.
+  /// than the progress timeout plus the time to drive back the largest detour since, or when
+  /// max_longer_plans replans have lengthened the path since.
   bool oscillating(double remaining_m, double time_s);
   /// Length of the path left from here; advances progress_.
   double remainingAlongPath(Point2 here);
@@ -128,6 +136,7 @@ class Navigator {
   double closest_remaining_m_ = 0.0;
   double closest_time_s_ = 0.0;
   double detour_m_ = 0.0;
+  int longer_plans_ = 0;  // replans that lengthened the path by longer_plan_min_m since then
   double last_progress_time_s_ = 0.0;
   int plans_ = 0;
 };
