@@ -131,12 +131,10 @@ TEST(Bench, ResumeSkipsFinishedRunsAndRerunsMissingOrStaleOnes) {
 TEST(Bench, TrialStartsAreSeededReachableAndRoomy) {
   const OccupancyGrid map = testing::twoRooms();
   const Pose2 home{2.0, 2.0, 0.5};
-  const auto s1 =
-      trialStarts(map, home, "two-rooms", 7, 6, 0.5, RunConfig{}.nav, RunConfig{}.robot);
-  const auto s2 =
-      trialStarts(map, home, "two-rooms", 7, 6, 0.5, RunConfig{}.nav, RunConfig{}.robot);
-  const auto longer =
-      trialStarts(map, home, "two-rooms", 7, 8, 0.5, RunConfig{}.nav, RunConfig{}.robot);
+  const RunConfig config;
+  const auto s1 = trialStarts(map, home, "two-rooms", 7, 6, 0.5, config.nav, config.robot);
+  const auto s2 = trialStarts(map, home, "two-rooms", 7, 6, 0.5, config.nav, config.robot);
+  const auto longer = trialStarts(map, home, "two-rooms", 7, 8, 0.5, config.nav, config.robot);
   ASSERT_EQ(s1.size(), 6u);
   EXPECT_EQ(s1, s2);
   EXPECT_EQ(s1.front(), home);
@@ -149,8 +147,7 @@ TEST(Bench, TrialStartsAreSeededReachableAndRoomy) {
     EXPECT_TRUE(world.countsForCoverage(map.geometry().index(c)));
     EXPECT_NE(s1[k], s1[k - 1]);
   }
-  EXPECT_NE(trialStarts(map, home, "two-rooms", 8, 3, 0.5, RunConfig{}.nav, RunConfig{}.robot)[1],
-            s1[1])
+  EXPECT_NE(trialStarts(map, home, "two-rooms", 8, 3, 0.5, config.nav, config.robot)[1], s1[1])
       << "the seed matters";
 }
 
