@@ -45,7 +45,8 @@ void addExploreCommand(CLI::App& root, Action& action) {
       ->type_name("X,Y,YAW");
   cmd->add_option("--seed", args->seed, "random seed (sensor noise, method randomness)");
   args->config.add(*cmd);
-  cmd->add_option("--out", args->out, "output folder (result.json, trajectory.png, curves.csv)");
+  cmd->add_option("--out", args->out,
+                  "output folder (result.json, trajectory.png, curves.csv, map.yaml)");
   cmd->add_flag("--deterministic", args->deterministic,
                 "charge no compute time to simulated time: reruns are identical");
   cmd->add_option("--max-time", args->max_time_s, "time cap [simulated s] (sim.max_time_s)");
@@ -68,6 +69,7 @@ void addExploreCommand(CLI::App& root, Action& action) {
       req.seed = args->seed;
       req.deterministic = args->deterministic;
       req.out_dir = args->out;
+      req.write_map = true;
       req.gvdx_version = GVDX_VERSION;
       makeExplorer(req.method, config.explorer, config.footprint(), req.seed);  // name check first
       const bool show = !args->quiet && stderrIsTerminal();

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# gvdx gvd / gvdx plan: outputs on good input; exit 2 with a message on bad input; exit 1 (no
-# path) on an unreachable goal; never a crash.
+# gvdx gvd / gvdx plan / the map written by gvdx explore: outputs on good input; exit 2 with a
+# message on bad input; exit 1 (no path) on an unreachable goal; never a crash.
 # usage: gvd_plan_test.sh path/to/gvdx
 set -u
 G="$1"
@@ -48,5 +48,17 @@ check 1 stderr 'no path' -- plan --map "$T/sealed.yaml" --from 1,2 --to 5,2 --pl
   >"$T/stdout" 2>"$T/stderr"; rc=$?
 if [ "$rc" = 0 ] || [ "$rc" = 1 ] || { [ "$rc" = 2 ] && grep -q OMPL "$T/stderr"; }; then pass=$((pass + 1)); else
   fail=$((fail + 1)); echo "FAIL: informed-rrt -> exit $rc"; fi
+# explore --out writes the robot's final map as map_server files that load back: the explored
+# room's interior mapped free, in the ground truth's geometry.
+check 0 stdout 'finished' -- explore --map "$T/room.yaml" --deterministic --out "$T/explored"
+check 0 stdout 'gvd_cells: [1-9]' -- gvd --map "$T/explored/map.yaml" --repeat 1
+if python3 - "$T/explored/map.pgm" <<'PY'
+import re, sys
+data = re.sub(rb"#[^\n]*\n", b"", open(sys.argv[1], "rb").read(), count=1)  # map_saver's comment
+head = data.split(maxsplit=4)  # P5, width, height, maxval, pixels (trinary: 0, 205, 254)
+free = head[4].count(254)
+sys.exit(0 if head[:3] == [b"P5", b"60", b"40"] and free >= 0.99 * 58 * 38 else 1)
+PY
+then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: explore's map.pgm is not the explored room"; fi
 echo "gvd/plan CLI: $pass passed, $fail failed"
 [ "$fail" = 0 ]

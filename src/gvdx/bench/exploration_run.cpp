@@ -83,6 +83,8 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
     writeTextFile(dir + "decisions.csv", decisions);
     writeRunPicture(dir + "trajectory.png", sim.mapper().map(), out.result,
                     sim.explorer().picture());
+    // The robot's final map as map_server files: what a robot team would save with map_saver.
+    if (request.write_map) saveMap(sim.mapper().map(), dir + "map.yaml");
     // Last and atomic: a result.json on disk means the whole run's outputs are there.
     writeTextFile(dir + "result.json.tmp", out.record.dump(2) + "\n");
     std::filesystem::rename(dir + "result.json.tmp", dir + "result.json", ec);

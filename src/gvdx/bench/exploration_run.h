@@ -33,6 +33,9 @@ struct ExplorationRequest {
   std::uint64_t seed = 1;
   bool deterministic = false;
   std::string out_dir;  ///< where to write the outputs; empty: nowhere
+  /// Also write the robot's final map to out_dir as map.yaml + map.pgm (map_server files).
+  /// Off for the bench, whose hundreds of trials would each write an image of the map.
+  bool write_map = false;
   std::string gvdx_version;
 };
 
@@ -47,7 +50,8 @@ ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig c
 
 /// One run on a map already loaded (the bench loads each map once and shares it read-only
 /// between threads). request.env and request.map_file are ignored. With request.out_dir set it
-/// writes curves.csv, trajectory.csv (x,y,yaw), trajectory.png and, last and atomically (write
+/// writes curves.csv, trajectory.csv (x,y,yaw), decisions.csv, trajectory.png, map.yaml with
+/// request.write_map and, last and atomically (write
 /// then rename), result.json: a result.json on disk always belongs to a complete run.
 ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationRequest& request,
                                     RunConfig config,
