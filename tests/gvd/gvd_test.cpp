@@ -76,6 +76,10 @@ TEST(Gvd, CorridorDiagramRunsAlongTheCentre) {
     EXPECT_GE(n.radius_m, 0.15);
   }
   EXPECT_GT(graph.nodeCount(), 60 * 0.1 / 0.5 - 2);  // sampled every 0.5 m
+  // The free space is 5.8 x 0.7 m: the centre line ends about half a width from each end wall
+  // and forks there into the corners, so the diagram is between 5.8 - 0.7 m and 5.8 m long.
+  EXPECT_GE(graph.totalLength_m(), 5.8 - 0.7);
+  EXPECT_LE(graph.totalLength_m(), 5.8);
 }
 
 TEST(Gvd, PairPropertyAndThinnessOnRoomMaps) {

@@ -118,6 +118,16 @@ TEST(CoverageBound, WallsGrownByACellCloseADoorOnlyJustWideEnough) {
 
 // CI's short soak: every method, small plans, two noise levels. No crash, no collision, every
 // run ends with a stated termination.
+TEST(Soak, TheGvdRuleGivesAPlanWithLongCorridorsMoreTimeAndNeverLess) {
+  SoakOptions o;                                                       // 600 s + 1.5 s per m^2
+  EXPECT_DOUBLE_EQ(soakTimeCap(o, 400.0, 500.0, 0.3), 600.0 + 600.0);  // rule off
+  o.time_cap_gvd_drives = 2.0;
+  // A 20 x 20 m maze with 500 m of corridors: driving them twice at 0.3 m/s takes 3333 s.
+  EXPECT_DOUBLE_EQ(soakTimeCap(o, 400.0, 500.0, 0.3), 600.0 + 2.0 * 500.0 / 0.3);
+  // An open hall of the same size with 40 m of diagram keeps the area rule.
+  EXPECT_DOUBLE_EQ(soakTimeCap(o, 400.0, 40.0, 0.3), 600.0 + 600.0);
+}
+
 TEST(Soak, ShortSoakOfEveryMethodEndsCleanly) {
   SoakOptions o;
   o.maps = 4;

@@ -11,14 +11,22 @@
 
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
+#include "gvdx/gvd/gvd.h"
 
 namespace gvdx {
 namespace {
+
+double gvdLength(const OccupancyGrid& grid) {
+  Gvd gvd;
+  gvd.build(grid);
+  return gvd.graph().totalLength_m();
+}
 
 struct PlanSlot {
   std::once_flag once;
   std::shared_ptr<const FloorPlan> plan;
   CoverageBound bound, noisy_bound;  // noisy: walls grown by a cell (coverage_bound.h)
+  double gvd_length_m = 0.0;         // computed only for SoakOptions::time_cap_gvd_drives
   std::string error;
   std::atomic<int> remaining{0};  // runs still to use it; the plan is dropped at zero
 };
@@ -41,6 +49,13 @@ std::string fmt(const char* f, double v) {
 }
 
 }  // namespace
+
+double soakTimeCap(const SoakOptions& options, double area_m2, double gvd_length_m,
+                   double max_speed_mps) {
+  return options.time_cap_base_s +
+         std::max(options.time_cap_per_m2_s * area_m2,
+                  options.time_cap_gvd_drives * gvd_length_m / max_speed_mps);
+}
 
 SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
                    const std::function<void(int, int)>& progress) {
@@ -84,6 +99,7 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
             coverageBound(plan->grid, plan->start.position(), base.nav, base.robot, sight_m);
         slot.noisy_bound =
             coverageBound(plan->grid, plan->start.position(), base.nav, base.robot, sight_m, 1);
+        if (options.time_cap_gvd_drives > 0) slot.gvd_length_m = gvdLength(plan->grid);
         slot.plan = std::move(plan);
       } catch (const std::exception& e) {
         slot.error = e.what();
@@ -126,8 +142,8 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
         RunConfig config = base;
         config.laser.noise_stddev_m = r.noise_m;
         if (options.time_cap_base_s > 0)
-          config.sim.max_time_s =
-              options.time_cap_base_s + options.time_cap_per_m2_s * fo.width_m * fo.height_m;
+          config.sim.max_time_s = soakTimeCap(options, fo.width_m * fo.height_m, slot.gvd_length_m,
+                                              config.robot.max_linear_mps);
         config.sim.stuck_time_s =
             std::max(config.sim.stuck_time_s, options.stuck_transits * (fo.width_m + fo.height_m) /
                                                   config.robot.max_linear_mps);
@@ -256,6 +272,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                   {"jobs", o.jobs},
                   {"time_cap_base_s", o.time_cap_base_s},
                   {"time_cap_per_m2_s", o.time_cap_per_m2_s},
+                  {"time_cap_gvd_drives", o.time_cap_gvd_drives},
                   {"stuck_transits", o.stuck_transits},
                   {"budget_s", o.budget_s}};
   j["planned_runs"] = report.planned_runs;

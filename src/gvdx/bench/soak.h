@@ -25,6 +25,10 @@ struct SoakOptions {
   int jobs = 1;            ///< worker threads
   /// Time cap per run: base + per_m2 x plan area (0 base: the configuration's sim.max_time_s).
   double time_cap_base_s = 600.0, time_cap_per_m2_s = 1.5;
+  /// When > 0, the cap is at least base + this many drives at full speed of the ground
+  /// truth's GVD (the sum of its graph's edge lengths): a depth-first exploration drives every
+  /// corridor of a maze out and back, which an area rule undercounts (0: the area rule alone).
+  double time_cap_gvd_drives = 0.0;
   /// The stuck rule (sim.stuck_time_s, nothing new mapped for that long) allows at least this
   /// many drives of the plan's half perimeter (width + height) at full speed: on a large plan a
   /// transit through known space to a far frontier takes longer than the default 300 s
@@ -67,6 +71,11 @@ struct SoakReport {
   bool budget_hit = false;
   double wall_s = 0;
 };
+
+/// A run's time cap on a plan of area_m2 whose ground truth's GVD is gvd_length_m long:
+/// base + max(per_m2 x area, gvd_drives x gvd_length / max_speed) [simulated s].
+double soakTimeCap(const SoakOptions& options, double area_m2, double gvd_length_m,
+                   double max_speed_mps);
 
 /// Runs the soak. progress (optional) is called after each run with runs done and planned;
 /// it may be called from any worker thread, one call at a time.

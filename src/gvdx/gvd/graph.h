@@ -74,6 +74,12 @@ class GvdGraph {
   std::size_t nodeCount() const { return nodes_.size(); }
   std::size_t edgeCount() const { return edges_.size(); }
   int componentCount() const { return components_; }
+  /// Sum of the edge lengths [m].
+  double totalLength_m() const {
+    double length_m = 0.0;
+    for (const GvdEdge& e : edges_) length_m += e.length_m;
+    return length_m;
+  }
   /// Independent loops: edges - nodes + components.
   long cycleRank() const { return long(edges_.size()) - long(nodes_.size()) + components_; }
   /// Edge indices incident to node i.
