@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "../sim/test_maps.h"
 #include "gvdx/explore/heuristic_frontiers.h"
@@ -410,6 +411,47 @@ TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
   EXPECT_EQ(d.kind, Decision::Kind::kFinished);
   EXPECT_GE(tries, o.blacklist_strikes);
   EXPECT_LE(tries, 3 * o.blacklist_strikes);
+}
+
+// Goals asked for until the explorer finishes (at most 50), each failed at once; before the
+// answer to goal k, map_change(k) may change the map.
+int fallbackGoalsUntilFinished(GvdExplorer& e, Corridor& c,
+                               const std::function<void(int)>& map_change = {}) {
+  const Point2 robot{10.0, 3.5};
+  Decision d = decideAt(e, c.map, robot, 1.0, DecisionReason::kStart);
+  int goals = 0;
+  for (; d.kind == Decision::Kind::kGoal && goals < 50; ++goals) {
+    EXPECT_EQ(d.strategy, "fallback") << goals;
+    if (map_change) map_change(goals);
+    d = decideAt(e, c.map, robot, 2.0 + goals, DecisionReason::kGoalFailed, d.goal);
+  }
+  EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+  return goals;
+}
+
+TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
+  // Two pockets 13 m apart (no GVD frontier with delta 8), whose goals fail and map nothing.
+  Corridor c;
+  c.openPocket();
+  for (int x = 160; x < 166; ++x) c.map.at({x, 49}) = kUnknown;
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  GvdExplorer e(footprint(), o, 1);
+  EXPECT_EQ(fallbackGoalsUntilFinished(e, c), 3);
+  // Without the rule the blacklist alone ends it, later.
+  o.fallback_idle_goals = 0;
+  GvdExplorer blacklist_only(footprint(), o, 1);
+  const int without = fallbackGoalsUntilFinished(blacklist_only, c);
+  EXPECT_GT(without, 5);
+  // A goal that maps a cell (here the second, a cell far off becoming known) starts the count
+  // again: three more idle goals after it.
+  o.fallback_idle_goals = 3;
+  GvdExplorer reset(footprint(), o, 1);
+  EXPECT_EQ(fallbackGoalsUntilFinished(reset, c,
+                                       [&](int goal) {
+                                         if (goal == 1) c.map.at({100, 60}) = kOccupied;
+                                       }),
+            5);
 }
 
 TEST(GvdExplorer, LastLookVisitsAShortOpeningOntoUnknownSpaceButNotAWallCorner) {

@@ -165,6 +165,9 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "order of the fallback's classic frontiers: an ant-colony open tour from the robot "
           "(tsp) or the nearest first (nearest)",
           {"tsp", "nearest"});
+  v.field("fallback_idle_goals", fallback_idle_goals,
+          "the fallback finishes after this many goals in a row that mapped no cell (0: never)",
+          {0, 1000000});
   v.field("last_look", last_look,
           "before finishing, visit the classic frontiers shorter than wavefront.min_size_m (from "
           "last_look_min_size_m) that open onto unknown space");
@@ -527,6 +530,21 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(
   return out;
 }
 
+void GvdExplorer::countIdleFallbackGoals(const DecisionContext& context) {
+  if (!target_) return;
+  if (target_->strategy != kFallback && target_->strategy != kLastLook) {
+    idle_fallback_goals_ = 0;  // the GVD or the pockets showed something: not leftovers
+    fallback_known_cells_.reset();
+    return;
+  }
+  const bool ended = context.reason == DecisionReason::kGoalReached ||
+                     context.reason == DecisionReason::kGoalFailed;
+  if (!ended || !fallback_known_cells_) return;
+  const bool mapped = context.map.knownCellCount() > *fallback_known_cells_;
+  idle_fallback_goals_ = mapped ? 0 : idle_fallback_goals_ + 1;
+  fallback_known_cells_.reset();
+}
+
 Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler) {
   const OccupancyGrid& map = context.map;
   const Point2 robot = context.robot.position();
@@ -549,6 +567,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     if (target_ && !blacklist_.contains(map, target_->frontier))
       blacklist_.add(map, target_->frontier);
   }
+  countIdleFallbackGoals(context);
   // The frontier the robot was heading for when asked again on the way (hysteresis below).
   std::optional<Point2> heading_for;
   if (context.reason == DecisionReason::kRequested && target_) heading_for = target_->frontier;
@@ -743,6 +762,9 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
       strategy = kLastLook;
     }
     if (!sets_.global.empty()) {
+      if (options_.fallback_idle_goals > 0 && idle_fallback_goals_ >= options_.fallback_idle_goals)
+        return Decision::finished();
+      if (!fallback_known_cells_) fallback_known_cells_ = map.knownCellCount();
       // The pockets left at the end lie scattered over the map: ordered as the global
       // strategy orders clusters (an open-path tour from the robot), or the nearest first.
       if (options_.fallback_order == "tsp") return globalStrategy(sets_.global, robot, strategy);

@@ -58,7 +58,9 @@
 //    (last_look_depth_m) are visited (strategy "last_look"): a door narrower than the robot
 //    shows only such a frontier.
 //    The run ends `finished` only when no frontier is left but those given up for good (and,
-//    with the last look, short ones whose far side is mapped).
+//    with the last look, short ones whose far side is mapped), or when fallback_idle_goals
+//    fallback goals in a row ended without a cell becoming known (leftovers it can neither
+//    reach nor see, which drift past the blacklist as the map around them fills in).
 //
 // Ablations (config): path_cost euclidean (instead of GVD path distance), global_order greedy
 // (nearest cluster instead of the TSP), local_strategies false (global strategy only), frontiers
@@ -147,6 +149,13 @@ struct GvdExplorerOptions {
   /// Fallback order: "tsp" (clusters ordered as by the global strategy) or "nearest" (the
   /// nearest by free-space step count).
   std::string fallback_order = "nearest";
+  /// The fallback finishes once this many of its goals in a row ended (reached or failed)
+  /// without a cell of the map becoming known; 0: never. Leftovers the robot can neither reach
+  /// nor see drift by more than the blacklist radius as the map around them fills in, so the
+  /// blacklist alone let it cross the map between two of them until the stuck rule ended the run
+  /// (soak plan 238 with noise: known coverage 0.998, 620 s of fallback goals, none mapping a
+  /// cell). Applies to the last look too.
+  int fallback_idle_goals = 3;
   /// Last look (off): when the fallback has nothing left, the classic frontiers from
   /// last_look_min_size_m up (shorter than wavefront.min_size_m) that open onto unknown space (a
   /// ray from the goal through one of their unknown cells runs last_look_depth_m through unknown
@@ -248,6 +257,8 @@ class GvdExplorer : public Explorer {
                                            std::vector<Candidate>* retry);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
+  /// Counts the fallback goals in a row that ended without mapping a cell (fallback_idle_goals).
+  void countIdleFallbackGoals(const DecisionContext& context);
 
   Footprint footprint_;
   GvdExplorerOptions options_;
@@ -262,6 +273,8 @@ class GvdExplorer : public Explorer {
   double last_decision_s_ = -1.0;
   double last_observe_extract_s_ = -1e9;
   std::optional<Target> target_;
+  int idle_fallback_goals_ = 0;
+  std::optional<std::size_t> fallback_known_cells_;  // known cells when the goal was chosen
   Sets sets_;
   std::vector<Point2> tour_;
 };

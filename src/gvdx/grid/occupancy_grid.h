@@ -55,6 +55,13 @@ class OccupancyGrid {
     return t.classify(at(c)) == CellState::kUnknown;
   }
 
+  /// Cells that are free or occupied (a full pass over the grid).
+  std::size_t knownCellCount(const OccupancyThresholds& t = {}) const {
+    std::size_t known = 0;
+    for (std::int8_t v : cells_) known += t.classify(v) != CellState::kUnknown;
+    return known;
+  }
+
   friend bool operator==(const OccupancyGrid&, const OccupancyGrid&) = default;
 
  private:
