@@ -50,9 +50,9 @@ ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig c
 
 /// One run on a map already loaded (the bench loads each map once and shares it read-only
 /// between threads). request.env and request.map_file are ignored. With request.out_dir set it
-/// writes curves.csv, trajectory.csv (x,y,yaw), decisions.csv, trajectory.png, map.yaml with
-/// request.write_map and, last and atomically (write
-/// then rename), result.json: a result.json on disk always belongs to a complete run.
+/// writes curves.csv, trajectory.csv (x,y,yaw), decisions.csv, trajectory.png, map.yaml and
+/// map.pgm (with request.write_map) and, last and atomically (write then rename), result.json:
+/// a result.json on disk always belongs to a complete run.
 ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationRequest& request,
                                     RunConfig config,
                                     const std::function<void(double)>& progress = {});
