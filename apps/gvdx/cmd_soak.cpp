@@ -123,11 +123,10 @@ void addSoakCommand(CLI::App& root, Action& action) {
       if (!(opt.min_side_m >= 4.0 && opt.min_side_m <= opt.max_side_m && opt.max_side_m <= 500.0))
         throw InputError("--min-side/--max-side must satisfy 4 <= min <= max <= 500");
       if (!(opt.budget_s >= 0.0)) throw InputError("--budget must be >= 0");
-      if (!(opt.time_cap_base_s >= 0.0 && opt.time_cap_per_m2_s >= 0.0 &&
-            opt.time_cap_gvd_drives >= 0.0 && opt.time_cap_gvd_drives <= 1000.0))
-        throw InputError(
-            "--time-cap-base and --time-cap-per-m2 must be >= 0, --time-cap-gvd-drives in [0, "
-            "1000]");
+      if (!(opt.time_cap_base_s >= 0.0 && opt.time_cap_per_m2_s >= 0.0))
+        throw InputError("--time-cap-base and --time-cap-per-m2 must be >= 0");
+      if (!(opt.time_cap_gvd_drives >= 0.0 && opt.time_cap_gvd_drives <= 1000.0))
+        throw InputError("--time-cap-gvd-drives must be in [0, 1000]");
       if (!(opt.stuck_transits >= 0.0 && opt.stuck_transits <= 1000.0))
         throw InputError("--stuck-transits must be in [0, 1000]");
       opt.noise_levels.clear();

@@ -47,6 +47,9 @@ expect 2 'exclude' -- explore --env env-1 --map "$T/ok.yaml"
 expect 2 'max-time' -- explore --map "$T/ok.yaml" --max-time -5
 expect 2 'maps' -- soak --maps 0
 expect 2 'time-cap' -- soak --maps 1 --time-cap-base -1
+expect 2 'time-cap-gvd-drives' -- soak --maps 1 --time-cap-gvd-drives -1
+expect 2 'time-cap-gvd-drives' -- soak --maps 1 --time-cap-gvd-drives nan
+expect 2 'time-cap-gvd-drives' -- soak --maps 1 --time-cap-gvd-drives 2000
 expect 2 'stuck-transits' -- soak --maps 1 --stuck-transits -1
 expect 2 'stuck-transits' -- soak --maps 1 --stuck-transits nan
 expect 2 'unknown command' -- no-such-command

@@ -762,9 +762,10 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
       strategy = kLastLook;
     }
     if (!sets_.global.empty()) {
-      if (options_.fallback_idle_goals > 0 && idle_fallback_goals_ >= options_.fallback_idle_goals)
-        return Decision::finished();
-      if (!fallback_known_cells_) fallback_known_cells_ = map.knownCellCount();
+      if (options_.fallback_idle_goals > 0) {
+        if (idle_fallback_goals_ >= options_.fallback_idle_goals) return Decision::finished();
+        if (!fallback_known_cells_) fallback_known_cells_ = map.knownCellCount();  // one pass
+      }
       // The pockets left at the end lie scattered over the map: ordered as the global
       // strategy orders clusters (an open-path tour from the robot), or the nearest first.
       if (options_.fallback_order == "tsp") return globalStrategy(sets_.global, robot, strategy);
