@@ -421,7 +421,7 @@ int fallbackGoalsUntilFinished(GvdExplorer& e, Corridor& c,
   Decision d = decideAt(e, c.map, robot, 1.0, DecisionReason::kStart);
   int goals = 0;
   for (; d.kind == Decision::Kind::kGoal && goals < 50; ++goals) {
-    EXPECT_EQ(d.strategy, "fallback") << goals;
+    EXPECT_TRUE(d.strategy == "fallback" || d.strategy == "view") << goals << " " << d.strategy;
     if (map_change) map_change(goals);
     d = decideAt(e, c.map, robot, 2.0 + goals, DecisionReason::kGoalFailed, d.goal);
   }
@@ -438,14 +438,17 @@ TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
   o.delta = 8;
   GvdExplorer e(footprint(), o, 1);
   EXPECT_EQ(fallbackGoalsUntilFinished(e, c), 3);
-  // Without the rule the blacklist alone ends it, later.
+  // Without the rule (and without the view poses, each tried once, which the rule ends) the
+  // blacklist alone ends it, later.
   o.fallback_idle_goals = 0;
+  o.view_poses = false;
   GvdExplorer blacklist_only(footprint(), o, 1);
   const int without = fallbackGoalsUntilFinished(blacklist_only, c);
   EXPECT_GT(without, 5);
   // A goal that maps a cell (here the second, a cell far off becoming known) starts the count
   // again: three more idle goals after it.
   o.fallback_idle_goals = 3;
+  o.view_poses = true;
   GvdExplorer reset(footprint(), o, 1);
   EXPECT_EQ(fallbackGoalsUntilFinished(reset, c,
                                        [&](int goal) {
@@ -579,6 +582,27 @@ TEST(GvdExploration, ExploresARoomBehindANarrowDoor) {
   EXPECT_EQ(r.termination, "finished");
   EXPECT_GE(r.coverage, 0.99);
   EXPECT_EQ(r.collisions, 0);
+}
+
+TEST(GvdExploration, LooksIntoARoomBehindADoorNarrowerThanTheRobotFromTheSides) {
+  // Soak plan 462 in small: a 6 x 5 m room below a 2-cell-thick wall, seen only through a 0.2 m
+  // slot. Looking down through the slot maps a cone; the view poses look through it at a slant
+  // from either side and map the room's corners on both sides of the cone.
+  const OccupancyGrid truth = testing::boxWorld(62, 90, {{1, 50, 29, 52}, {31, 50, 61, 52}});
+  auto run = [&](bool view_poses) {
+    RunConfig config;
+    config.explorer.gvd.view_poses = view_poses;
+    return runGvd(truth, {3.0, 7.5, 0.0}, config);
+  };
+  const RunResult with = run(true), without = run(false);
+  for (const RunResult* r : {&with, &without}) {
+    EXPECT_EQ(r->termination, "finished");
+    EXPECT_EQ(r->collisions, 0);
+  }
+  EXPECT_GT(with.strategies.count("view"), 0u);
+  EXPECT_EQ(without.strategies.count("view"), 0u);
+  EXPECT_GT(with.coverage, without.coverage + 0.05)
+      << "with " << with.coverage << " without " << without.coverage;
 }
 
 TEST(GvdExploration, AblationsExploreToo) {

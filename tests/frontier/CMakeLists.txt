@@ -1,1 +1,1 @@
-gvdx_add_test(frontier_tests frontier_test.cpp standing_test.cpp)
+gvdx_add_test(frontier_tests frontier_test.cpp standing_test.cpp view_pose_test.cpp)

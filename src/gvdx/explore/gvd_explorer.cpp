@@ -19,6 +19,7 @@ constexpr std::string_view kPocket = "pocket";
 constexpr std::string_view kPassing = "passing";
 constexpr std::string_view kFallback = "fallback";
 constexpr std::string_view kLastLook = "last_look";
+constexpr std::string_view kView = "view";
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The cost of a classic frontier the 8-connected search from the robot does not reach (the
@@ -177,6 +178,9 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "a last-look frontier opens onto unknown space when a ray from its goal through it runs "
           "this far through unknown cells [m]",
           kPositive);
+  v.field("view_poses", view_poses,
+          "before finishing, look at the frontiers with nowhere to stand beside them (a room "
+          "behind a door narrower than the robot) from the standing cell that sees most of them");
   v.field("path_cost", path_cost, "ablation: frontier path cost", {"gvd", "euclidean"});
   v.field("global_order", global_order, "ablation: order of global clusters", {"tsp", "greedy"});
   v.field("local_strategies", local_strategies, "ablation: false runs the global strategy only");
@@ -185,6 +189,7 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
   v.section("gvd", gvd, "the incremental GVD");
   v.section("ant_colony", ant_colony, "the ant colony that orders global clusters");
   v.section("wavefront", wavefront, "classic frontiers (fallback and ablation)");
+  v.section("view", view, "view poses of frontiers with nowhere to stand (view_poses)");
 }
 
 GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::uint64_t seed)
@@ -423,6 +428,10 @@ Point2 GvdExplorer::approach(const HeuristicFrontier& f) const {
 Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   const double res = gvd_.empty() ? 0.1 : gvd_.geometry().resolution();
   const Point2 goal = approach(c.f);
+  if (c.view_pose) {
+    strategy = kView;
+    tried_view_poses_.push_back(goal);
+  }
   target_ =
       Target{goal, c.f.position, c.f.cell, c.f.radius_m / res, c.f.node >= 0, c.f.cells, strategy};
   return Decision::goTo(goal, headingTowards(goal, c.f.look_at), strategy);
@@ -509,7 +518,7 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
 
 std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(
     WavefrontFrontierDetector& detector, const OccupancyGrid& map, Point2 robot,
-    std::vector<Candidate>* retry) {
+    std::vector<Candidate>* retry, std::vector<Candidate>* given_up) {
   // Ranked by the 8-connected path length through known free space from the robot (the
   // wavefront's own reachability; the GVD often has no edge beside such a frontier).
   std::vector<double> path_m;
@@ -524,15 +533,54 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(
     const Candidate c{f, d, double(f.cells.size()) * res * res, -1};
     if (!blacklist_.contains(map, f.position))
       out.push_back(c);
-    else if (retry && !blacklist_.permanentlyContains(f.position))
-      retry->push_back(c);
+    else if (!blacklist_.permanentlyContains(f.position)) {
+      if (retry) retry->push_back(c);
+    } else if (given_up) {
+      given_up->push_back(c);
+    }
+  }
+  return out;
+}
+
+std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(
+    const OccupancyGrid& map, Point2 robot, const std::vector<Candidate>& blacklisted) {
+  const GridGeometry& g = map.geometry();
+  const double res = g.resolution();
+  // Each pose is tried once; the blacklist's radius would rule out every other pose by a door
+  // the robot has looked through once.
+  const auto rejected = [&](Cell c) {
+    const Point2 p = g.centerOf(c);
+    for (Point2 tried : tried_view_poses_)
+      if (distance(tried, p) < 0.5 * res) return true;
+    return false;
+  };
+  std::vector<Candidate> out;
+  std::vector<float> steps;  // searched once, for the first pose found
+  std::vector<const std::vector<Cell>*> frontiers;
+  for (const Candidate& c : blacklisted) frontiers.push_back(&c.f.cells);
+  for (const std::vector<Cell>& cells : detector_.unstandable()) frontiers.push_back(&cells);
+  for (const std::vector<Cell>* cells : frontiers) {
+    const auto pose = bestViewPose(map, detector_.standing(), *cells, options_.view, rejected);
+    if (!pose) continue;
+    if (steps.empty())
+      steps = breadthFirstSteps(g, g.cellOf(robot), [&](Cell c) { return map.isFree(c); });
+    HeuristicFrontier f;
+    f.cell = pose->cell;
+    f.position = g.centerOf(pose->cell);
+    f.radius_m = footprint_.inflation_m;
+    f.unknown = pose->visible;
+    f.look_at = pose->look_at_m;
+    f.cells = *cells;  // explored when none of them is a frontier cell any more
+    const double cost_m = double(steps[g.index(pose->cell)]) * res;
+    out.push_back({std::move(f), cost_m, double(pose->visible) * res * res, -1, true});
   }
   return out;
 }
 
 void GvdExplorer::countIdleFallbackGoals(const DecisionContext& context) {
   if (!target_) return;
-  if (target_->strategy != kFallback && target_->strategy != kLastLook) {
+  if (target_->strategy != kFallback && target_->strategy != kLastLook &&
+      target_->strategy != kView) {
     idle_fallback_goals_ = 0;  // the GVD or the pockets showed something: not leftovers
     fallback_known_cells_.reset();
     return;
@@ -749,8 +797,16 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   // Fallback: classic frontiers the GVD does not show (narrow passages, low clearance).
   tour_.clear();
   if (options_.fallback_to_wavefront) {
-    std::vector<Candidate> retry;  // blacklisted, but not given up for good
-    sets_.global = classicCandidates(detector_, map, robot, &retry);
+    std::vector<Candidate> retry;     // blacklisted, but not given up for good
+    std::vector<Candidate> given_up;  // blacklisted for good: their goals cannot see them
+    sets_.global = classicCandidates(detector_, map, robot, &retry, &given_up);
+    // Then a frontier whose goal could not see it (blacklisted), or with nowhere to stand near
+    // it, is looked at from where the robot sees it (view_poses).
+    if (options_.view_poses && sets_.global.empty()) {
+      given_up.insert(given_up.end(), retry.begin(), retry.end());
+      for (Candidate& c : viewCandidates(map, robot, given_up))
+        sets_.global.push_back(std::move(c));
+    }
     // Before finishing, as Nearest does: a blacklisted frontier not given up for good is tried
     // again (the entry may have come from a goal beside it that could not see it, and nothing
     // around that goal changes any more); every retry that fails again is one more strike.

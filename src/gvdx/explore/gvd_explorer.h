@@ -74,6 +74,7 @@
 #include "gvdx/explore/explorer.h"
 #include "gvdx/explore/heuristic_frontiers.h"
 #include "gvdx/frontier/goal_blacklist.h"
+#include "gvdx/frontier/view_pose.h"
 #include "gvdx/frontier/wavefront.h"
 #include "gvdx/gvd/gvd.h"
 #include "gvdx/gvd/planner.h"
@@ -168,6 +169,16 @@ struct GvdExplorerOptions {
   bool last_look = false;
   double last_look_min_size_m = 0.3;
   double last_look_depth_m = 2.0;
+  /// View poses (not in the paper): when the fallback has no classic frontier left but blacklisted
+  /// ones, each blacklisted classic frontier (its goal could not see it) and each one the
+  /// wavefront gives no goal (nowhere to stand within wavefront.goal_search_radius_m of it) is
+  /// looked at from the standing cell that sees most of the unknown cells beyond it
+  /// (view_pose.h), the nearest by free-space steps first (strategy "view"), before the retries.
+  /// A room seen through a door narrower than the robot is mapped only in the cone of the first
+  /// look; its corners on either side are seen through the door at a slant. Each pose is tried
+  /// once; the idle rule above ends a series that maps nothing.
+  bool view_poses = true;
+  ViewPoseOptions view;
   // Ablations.
   std::string path_cost = "gvd";     ///< gvd | euclidean
   std::string global_order = "tsp";  ///< tsp | greedy
@@ -196,9 +207,10 @@ class GvdExplorer : public Explorer {
   /// A frontier the assignment considered (for tests and pictures).
   struct Candidate {
     HeuristicFrontier f;
-    double cost_m = 0.0;   ///< G, the path distance from the robot
-    double gain_m2 = 0.0;  ///< I, as unknown area
-    int record = -1;       ///< index of its local record, -1 for a global frontier
+    double cost_m = 0.0;     ///< G, the path distance from the robot
+    double gain_m2 = 0.0;    ///< I, as unknown area
+    int record = -1;         ///< index of its local record, -1 for a global frontier
+    bool view_pose = false;  ///< f.position is a view pose (view_poses), strategy "view"
   };
   struct Sets {
     std::vector<Candidate> current, local, global;
@@ -251,10 +263,17 @@ class GvdExplorer : public Explorer {
   /// frontier already there shows (global_pockets).
   void addClassicFrontiers(const OccupancyGrid& map, Point2 robot);
   /// The fallback's candidates: the classic frontiers, costed by the free-space
-  /// path; the blacklisted ones not given up for good go to retry (when given) instead.
+  /// path; the blacklisted ones not given up for good go to retry (when given) instead, those
+  /// given up for good to given_up (when given).
   std::vector<Candidate> classicCandidates(WavefrontFrontierDetector& detector,
                                            const OccupancyGrid& map, Point2 robot,
-                                           std::vector<Candidate>* retry);
+                                           std::vector<Candidate>* retry,
+                                           std::vector<Candidate>* given_up = nullptr);
+  /// The view poses (view_poses) of the blacklisted classic frontiers and of those the last
+  /// classicCandidates() call over the whole map found no goal for, costed by free-space steps
+  /// from the robot; poses tried before are passed over.
+  std::vector<Candidate> viewCandidates(const OccupancyGrid& map, Point2 robot,
+                                        const std::vector<Candidate>& blacklisted);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
   /// Counts the fallback goals in a row that ended without mapping a cell (fallback_idle_goals).
@@ -275,6 +294,7 @@ class GvdExplorer : public Explorer {
   std::optional<Target> target_;
   int idle_fallback_goals_ = 0;
   std::optional<std::size_t> fallback_known_cells_;  // known cells when the goal was chosen
+  std::vector<Point2> tried_view_poses_;             // each view pose is tried once
   Sets sets_;
   std::vector<Point2> tour_;
 };

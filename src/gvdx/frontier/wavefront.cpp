@@ -59,6 +59,7 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
                                                         const GoalFilter& rejected) {
   const auto& g = map.geometry();
   std::vector<Frontier> out;
+  unstandable_.clear();
   const Cell robot = g.cellOf(robot_m);
   if (!g.contains(robot)) return out;
   standing_.compute(map, footprint_, robot_m);
@@ -92,7 +93,10 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
     const auto goal = standing_.goal(
         map, f.cells, max_goal_steps,
         rejected ? [&](Cell c) { return rejected(g.centerOf(c)); } : std::function<bool(Cell)>{});
-    if (!goal) continue;
+    if (!goal) {
+      unstandable_.push_back(std::move(f.cells));
+      continue;
+    }
     f.goal = *goal;
     f.goal_m = g.centerOf(*goal);
     Point2 sum{};

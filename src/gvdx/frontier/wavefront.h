@@ -48,6 +48,12 @@ class WavefrontFrontierDetector {
   std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot,
                                const GoalFilter& rejected = {});
 
+  /// The cells of the frontiers the last detect() gave no goal (nowhere to stand within
+  /// goal_search_radius_m: seen through a gap the robot does not fit), and the standing map it
+  /// computed; both valid until the next detect().
+  const std::vector<std::vector<Cell>>& unstandable() const { return unstandable_; }
+  const StandingMap& standing() const { return standing_; }
+
   /// Whether cell is free and has an unknown 4-neighbour.
   static bool isFrontierCell(const OccupancyGrid& map, Cell cell);
 
@@ -56,6 +62,7 @@ class WavefrontFrontierDetector {
   FrontierOptions options_;
   StandingMap standing_;             // reachable from the robot and safe to stand on
   std::vector<std::int32_t> marks_;  // known-free and frontier-group flood marks
+  std::vector<std::vector<Cell>> unstandable_;
 };
 
 }  // namespace gvdx

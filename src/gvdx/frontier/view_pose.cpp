@@ -1,0 +1,112 @@
+#include "gvdx/frontier/view_pose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "gvdx/grid/ray.h"
+
+namespace gvdx {
+
+void ViewPoseOptions::visit(OptionVisitor& v) {
+  v.field("range_m", range_m, "the farthest unknown cell a view pose is credited with seeing [m]",
+          kPositive);
+  v.field("depth_m", depth_m,
+          "a frontier's targets are the unknown cells this far (Chebyshev, at least one cell) "
+          "from its cells [m]",
+          kPositive);
+  v.field("stride_cells", stride_cells, "pitch of the lattice of candidate view poses [cells]",
+          {1, 100});
+  v.field("max_targets", max_targets, "a frontier's unknown neighbours are thinned to this many",
+          {1, 100000});
+  v.field("min_visible", min_visible, "a view pose must see at least this many of them",
+          {1, 100000});
+}
+
+bool lineOfSight(const OccupancyGrid& map, Cell from, Cell to) {
+  const Point2 a{from.x + 0.5, from.y + 0.5}, b{to.x + 0.5, to.y + 0.5};
+  const double length = distance(a, b);
+  if (length < 1e-9) return true;
+  bool seen = false;
+  traverseRay(a, (1.0 / length) * (b - a), length, [&](Cell c, double) {
+    if (c == to) {
+      seen = true;
+      return false;
+    }
+    return c == from || (map.geometry().contains(c) && !map.isOccupied(c));
+  });
+  return seen;
+}
+
+namespace {
+
+// The unknown cells within depth_cells (Chebyshev) of the frontier cells, each once, in row
+// order, thinned evenly to max_targets.
+std::vector<Cell> targetsOf(const OccupancyGrid& map, const std::vector<Cell>& frontier_cells,
+                            int depth_cells, int max_targets) {
+  const GridGeometry& g = map.geometry();
+  std::vector<Cell> all;
+  for (Cell c : frontier_cells)
+    for (int dy = -depth_cells; dy <= depth_cells; ++dy)
+      for (int dx = -depth_cells; dx <= depth_cells; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        if (g.contains(n) && map.isUnknown(n)) all.push_back(n);
+      }
+  std::sort(all.begin(), all.end(),
+            [](Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  if (int(all.size()) <= max_targets) return all;
+  std::vector<Cell> thinned;
+  const double step = double(all.size()) / double(max_targets);
+  for (int k = 0; k < max_targets; ++k) thinned.push_back(all[std::size_t(k * step)]);
+  return thinned;
+}
+
+}  // namespace
+
+std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap& standing,
+                                     const std::vector<Cell>& frontier_cells,
+                                     const ViewPoseOptions& options,
+                                     const std::function<bool(Cell)>& rejected) {
+  const GridGeometry& g = map.geometry();
+  const int depth_cells = int(std::floor(options.depth_m / g.resolution() + 1e-9));
+  const std::vector<Cell> targets =
+      targetsOf(map, frontier_cells, std::max(1, depth_cells), options.max_targets);
+  if (int(targets.size()) < options.min_visible) return std::nullopt;
+  const double range_cells = options.range_m / g.resolution();
+  const int reach = int(std::ceil(range_cells));
+  CellBox box = CellBox{targets[0].x, targets[0].y, targets[0].x + 1, targets[0].y + 1};
+  for (Cell t : targets) box.unite({t.x, t.y, t.x + 1, t.y + 1});
+  box = box.grown(reach).clippedTo(g);
+  const int stride = options.stride_cells;
+  auto onLattice = [&](int v) { return (v % stride + stride) % stride == 0; };
+
+  std::optional<ViewPose> best;
+  double best_spread = std::numeric_limits<double>::infinity();  // summed distance to its targets
+  for (int y = box.y0; y < box.y1; ++y) {
+    if (!onLattice(y)) continue;
+    for (int x = box.x0; x < box.x1; ++x) {
+      const Cell c{x, y};
+      if (!onLattice(x) || !standing.standing(c) || (rejected && rejected(c))) continue;
+      int visible = 0;
+      double spread = 0.0;
+      Point2 sum{};
+      for (Cell t : targets) {
+        const double d = std::hypot(double(t.x - x), double(t.y - y));
+        if (d > range_cells || !lineOfSight(map, c, t)) continue;
+        ++visible;
+        spread += d;
+        sum = sum + g.centerOf(t);
+      }
+      if (visible < options.min_visible) continue;
+      const bool better =
+          !best || visible > best->visible || (visible == best->visible && spread < best_spread);
+      if (!better) continue;
+      best = ViewPose{c, (1.0 / visible) * sum, visible};
+      best_spread = spread;
+    }
+  }
+  return best;
+}
+
+}  // namespace gvdx
