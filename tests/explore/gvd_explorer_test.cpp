@@ -457,6 +457,54 @@ TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
             5);
 }
 
+// The robot's room (y >= 3.2 m) above a wall 0.2 m thick with a slot 0.2 m wide at x = 2.9 m;
+// below, unknown space but for the 1 m strip straight below the slot.
+OccupancyGrid roomAboveASlot() {
+  OccupancyGrid map(GridGeometry(60, 60, 0.1), kUnknown);
+  for (int y = 30; y < 60; ++y)
+    for (int x = 0; x < 60; ++x) {
+      const bool border = x == 0 || x == 59 || y == 59;
+      const bool wall = y <= 31 && x != 29 && x != 30;
+      map.at({x, y}) = border || wall ? kOccupied : kFree;
+    }
+  for (int y = 20; y < 30; ++y)
+    for (int x = 29; x <= 30; ++x) map.at({x, y}) = kFree;
+  return map;
+}
+
+TEST(GvdExplorer, ViewPosesOnAMapThatNeverChangesAreDistinctAndRunOut) {
+  // Every goal is reached and maps nothing: the pockets by the slot are blacklisted, then view
+  // poses follow, each tried once, until the idle rule (or, without it, the poses) end it.
+  const OccupancyGrid map = roomAboveASlot();
+  for (int idle_goals : {3, 0}) {
+    GvdExplorerOptions o = sceneOptions();
+    o.delta = 8;
+    o.fallback_idle_goals = idle_goals;
+    GvdExplorer e(footprint(), o, 1);
+    Decision d = decideAt(e, map, {1.0, 5.0}, 1.0, DecisionReason::kStart);
+    std::vector<Point2> views;
+    int goals = 0;
+    for (; d.kind == Decision::Kind::kGoal && goals < 300; ++goals) {
+      if (d.strategy == "view") {
+        for (Point2 v : views) EXPECT_GT(distance(v, d.goal), 0.05) << idle_goals;
+        views.push_back(d.goal);
+        EXPECT_LT(d.goal.x, 6.0);
+        EXPECT_GT(d.goal.y, 3.2);  // in the robot's room
+      }
+      d = decideAt(e, map, d.goal, 2.0 + goals, DecisionReason::kGoalReached, d.goal);
+    }
+    EXPECT_EQ(d.kind, Decision::Kind::kFinished) << idle_goals;
+    EXPECT_FALSE(views.empty()) << idle_goals;
+    // With the idle rule three view poses that map nothing end it; without, the poses that see
+    // enough of the strip's sides (9 here) do.
+    if (idle_goals == 3) {
+      EXPECT_EQ(views.size(), 3u);
+    } else {
+      EXPECT_GT(views.size(), 3u);
+    }
+  }
+}
+
 TEST(GvdExplorer, LastLookVisitsAShortOpeningOntoUnknownSpaceButNotAWallCorner) {
   // Two 0.4 m gaps in the top wall, too short for a GVD frontier (delta 8) and for the classic
   // frontiers' 0.5 m: at x = 3 m one whose far side is mapped (a wall corner the laser missed),

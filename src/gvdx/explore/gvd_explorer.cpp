@@ -54,6 +54,14 @@ AntColonyOptions seeded(AntColonyOptions o, std::uint64_t seed) {
   return o;
 }
 
+// A cell's key in whole world cells: the same after the map's origin moves by whole cells.
+std::int64_t worldCellKey(const GridGeometry& g, Cell c) {
+  const Point2 p = g.centerOf(c);
+  const auto ix = std::int64_t(std::floor(p.x / g.resolution()));
+  const auto iy = std::int64_t(std::floor(p.y / g.resolution()));
+  return (ix << 32) ^ (iy & 0xffffffff);
+}
+
 // C = G - t I, t = 0 while G < lambda, else gamma (paper, Eq. 1 and 2).
 double assignmentCost(double g, double gain_m2, double lambda, double gamma) {
   return g < lambda ? g : g - gamma * gain_m2;
@@ -430,7 +438,7 @@ Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   const Point2 goal = approach(c.f);
   if (c.view_pose) {
     strategy = kView;
-    tried_view_poses_.push_back(goal);
+    tried_view_poses_.insert(worldCellKey(gvd_.geometry(), gvd_.geometry().cellOf(goal)));
   }
   target_ =
       Target{goal, c.f.position, c.f.cell, c.f.radius_m / res, c.f.node >= 0, c.f.cells, strategy};
@@ -546,34 +554,37 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(
     const OccupancyGrid& map, Point2 robot, const std::vector<Candidate>& blacklisted) {
   const GridGeometry& g = map.geometry();
   const double res = g.resolution();
-  // Each pose is tried once; the blacklist's radius would rule out every other pose by a door
-  // the robot has looked through once.
-  const auto rejected = [&](Cell c) {
-    const Point2 p = g.centerOf(c);
-    for (Point2 tried : tried_view_poses_)
-      if (distance(tried, p) < 0.5 * res) return true;
-    return false;
-  };
+  // Each pose is tried once (the blacklist's radius would rule out every other pose by a door
+  // after one look; the robot stops within the goal tolerance, and through a door 2 cells wide
+  // the pose next to it may see what it did not). The idle rule bounds the series.
+  const auto tried = [&](Cell c) { return tried_view_poses_.contains(worldCellKey(g, c)); };
+  // Long frontiers in tiles of twice the range: the targets are thinned per tile, and a pose
+  // can be credited with all of a tile's.
+  const int tile_cells = std::max(1, int(std::lround(2.0 * options_.view.range_m / res)));
   std::vector<Candidate> out;
   std::vector<float> steps;  // searched once, for the first pose found
   std::vector<const std::vector<Cell>*> frontiers;
   for (const Candidate& c : blacklisted) frontiers.push_back(&c.f.cells);
   for (const std::vector<Cell>& cells : detector_.unstandable()) frontiers.push_back(&cells);
-  for (const std::vector<Cell>* cells : frontiers) {
-    const auto pose = bestViewPose(map, detector_.standing(), *cells, options_.view, rejected);
-    if (!pose) continue;
-    if (steps.empty())
-      steps = breadthFirstSteps(g, g.cellOf(robot), [&](Cell c) { return map.isFree(c); });
-    HeuristicFrontier f;
-    f.cell = pose->cell;
-    f.position = g.centerOf(pose->cell);
-    f.radius_m = footprint_.inflation_m;
-    f.unknown = pose->visible;
-    f.look_at = pose->look_at_m;
-    f.cells = *cells;  // explored when none of them is a frontier cell any more
-    const double cost_m = double(steps[g.index(pose->cell)]) * res;
-    out.push_back({std::move(f), cost_m, double(pose->visible) * res * res, -1, true});
-  }
+  for (const std::vector<Cell>* cells : frontiers)
+    for (std::vector<Cell>& tile : splitIntoTiles(*cells, tile_cells)) {
+      const auto pose = bestViewPose(map, detector_.standing(), tile, options_.view, tried);
+      if (!pose) continue;
+      if (steps.empty())
+        steps = breadthFirstSteps(g, g.cellOf(robot), [&](Cell c) { return map.isFree(c); });
+      HeuristicFrontier f;
+      f.cell = pose->cell;
+      f.position = g.centerOf(pose->cell);
+      f.radius_m = footprint_.inflation_m;
+      f.unknown = int(pose->seen.size());
+      f.look_at = pose->look_at_m;
+      f.cells = std::move(tile);  // explored when none of them is a frontier cell any more
+      const double step_m = double(steps[g.index(pose->cell)]) * res;
+      const double cost_m =
+          std::isfinite(step_m) ? step_m : kUnreachableCost_m + distance(robot, f.position);
+      const double gain_m2 = double(pose->seen.size()) * res * res;
+      out.push_back({std::move(f), cost_m, gain_m2, -1, true});
+    }
   return out;
 }
 

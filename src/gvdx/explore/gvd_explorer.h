@@ -53,6 +53,10 @@
 //    (strategy "fallback"). When all are blacklisted, the nearest not given up for good is
 //    retried (as Nearest does: an entry may block a frontier that its own goal could not see,
 //    with nothing around it left to change).
+//  - View poses (option view_poses, on): when the fallback has only blacklisted classic frontiers
+//    left, or frontiers with nowhere to stand near them, each is looked at from the standing
+//    cell that sees most of the unknown cells beyond it (view_pose.h), before the retries
+//    (strategy "view"): a room seen through a door narrower than the robot.
 //  - Last look (option last_look, off): with nothing left for the fallback, the classic
 //    frontiers shorter than its minimum (from last_look_min_size_m) that open onto unknown space
 //    (last_look_depth_m) are visited (strategy "last_look"): a door narrower than the robot
@@ -69,6 +73,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "gvdx/explore/explorer.h"
@@ -293,8 +298,8 @@ class GvdExplorer : public Explorer {
   double last_observe_extract_s_ = -1e9;
   std::optional<Target> target_;
   int idle_fallback_goals_ = 0;
-  std::optional<std::size_t> fallback_known_cells_;  // known cells when the goal was chosen
-  std::vector<Point2> tried_view_poses_;             // each view pose is tried once
+  std::optional<std::size_t> fallback_known_cells_;    // known cells when the goal was chosen
+  std::unordered_set<std::int64_t> tried_view_poses_;  // world cell keys: each is tried once
   Sets sets_;
   std::vector<Point2> tour_;
 };

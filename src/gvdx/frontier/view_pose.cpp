@@ -10,16 +10,17 @@ namespace gvdx {
 
 void ViewPoseOptions::visit(OptionVisitor& v) {
   v.field("range_m", range_m, "the farthest unknown cell a view pose is credited with seeing [m]",
-          kPositive);
+          {1e-3, 20.0});
   v.field("depth_m", depth_m,
           "a frontier's targets are the unknown cells this far (Chebyshev, at least one cell) "
           "from its cells [m]",
-          kPositive);
+          {1e-3, 2.0});
   v.field("stride_cells", stride_cells, "pitch of the lattice of candidate view poses [cells]",
           {1, 100});
   v.field("max_targets", max_targets, "a frontier's unknown neighbours are thinned to this many",
           {1, 100000});
-  v.field("min_visible", min_visible, "a view pose must see at least this many of them",
+  v.field("min_visible", min_visible,
+          "a view pose must see at least this many of them (more than max_targets: never)",
           {1, 100000});
 }
 
@@ -40,6 +41,10 @@ bool lineOfSight(const OccupancyGrid& map, Cell from, Cell to) {
 
 namespace {
 
+bool rowOrder(Cell a, Cell b) {
+  return a.y != b.y ? a.y < b.y : a.x < b.x;
+}
+
 // The unknown cells within depth_cells (Chebyshev) of the frontier cells, each once, in row
 // order, thinned evenly to max_targets.
 std::vector<Cell> targetsOf(const OccupancyGrid& map, const std::vector<Cell>& frontier_cells,
@@ -52,8 +57,7 @@ std::vector<Cell> targetsOf(const OccupancyGrid& map, const std::vector<Cell>& f
         const Cell n{c.x + dx, c.y + dy};
         if (g.contains(n) && map.isUnknown(n)) all.push_back(n);
       }
-  std::sort(all.begin(), all.end(),
-            [](Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+  std::sort(all.begin(), all.end(), rowOrder);
   all.erase(std::unique(all.begin(), all.end()), all.end());
   if (int(all.size()) <= max_targets) return all;
   std::vector<Cell> thinned;
@@ -64,6 +68,24 @@ std::vector<Cell> targetsOf(const OccupancyGrid& map, const std::vector<Cell>& f
 
 }  // namespace
 
+std::vector<std::vector<Cell>> splitIntoTiles(const std::vector<Cell>& cells, int tile_cells) {
+  if (cells.empty()) return {};
+  Cell corner = cells.front();  // tiles start at the cells' lowest x and y
+  for (Cell c : cells) corner = {std::min(corner.x, c.x), std::min(corner.y, c.y)};
+  const auto tileOf = [&](Cell c) {
+    return Cell{(c.x - corner.x) / tile_cells, (c.y - corner.y) / tile_cells};
+  };
+  std::vector<Cell> sorted = cells;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [&](Cell a, Cell b) { return rowOrder(tileOf(a), tileOf(b)); });
+  std::vector<std::vector<Cell>> tiles;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (i == 0 || tileOf(sorted[i]) != tileOf(sorted[i - 1])) tiles.emplace_back();
+    tiles.back().push_back(sorted[i]);
+  }
+  return tiles;
+}
+
 std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap& standing,
                                      const std::vector<Cell>& frontier_cells,
                                      const ViewPoseOptions& options,
@@ -72,7 +94,7 @@ std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap
   const int depth_cells = int(std::floor(options.depth_m / g.resolution() + 1e-9));
   const std::vector<Cell> targets =
       targetsOf(map, frontier_cells, std::max(1, depth_cells), options.max_targets);
-  if (int(targets.size()) < options.min_visible) return std::nullopt;
+  if (targets.empty() || int(targets.size()) < options.min_visible) return std::nullopt;
   const double range_cells = options.range_m / g.resolution();
   const int reach = int(std::ceil(range_cells));
   CellBox box = CellBox{targets[0].x, targets[0].y, targets[0].x + 1, targets[0].y + 1};
@@ -80,8 +102,13 @@ std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap
   box = box.grown(reach).clippedTo(g);
   const int stride = options.stride_cells;
   auto onLattice = [&](int v) { return (v % stride + stride) % stride == 0; };
+  auto sees = [&](Cell c, Cell t, double* d) {
+    *d = std::hypot(double(t.x - c.x), double(t.y - c.y));
+    return *d <= range_cells && lineOfSight(map, c, t);
+  };
 
-  std::optional<ViewPose> best;
+  std::optional<Cell> best;
+  int best_visible = 0;
   double best_spread = std::numeric_limits<double>::infinity();  // summed distance to its targets
   for (int y = box.y0; y < box.y1; ++y) {
     if (!onLattice(y)) continue;
@@ -89,24 +116,31 @@ std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap
       const Cell c{x, y};
       if (!onLattice(x) || !standing.standing(c) || (rejected && rejected(c))) continue;
       int visible = 0;
-      double spread = 0.0;
-      Point2 sum{};
-      for (Cell t : targets) {
-        const double d = std::hypot(double(t.x - x), double(t.y - y));
-        if (d > range_cells || !lineOfSight(map, c, t)) continue;
-        ++visible;
-        spread += d;
-        sum = sum + g.centerOf(t);
-      }
+      double spread = 0.0, d = 0.0;
+      for (Cell t : targets)
+        if (sees(c, t, &d)) {
+          ++visible;
+          spread += d;
+        }
       if (visible < options.min_visible) continue;
-      const bool better =
-          !best || visible > best->visible || (visible == best->visible && spread < best_spread);
-      if (!better) continue;
-      best = ViewPose{c, (1.0 / visible) * sum, visible};
+      if (best && (visible < best_visible || (visible == best_visible && spread >= best_spread)))
+        continue;
+      best = c;
+      best_visible = visible;
       best_spread = spread;
     }
   }
-  return best;
+  if (!best) return std::nullopt;
+  ViewPose pose{*best, {}, {}};
+  Point2 sum{};
+  double d = 0.0;
+  for (Cell t : targets)
+    if (sees(*best, t, &d)) {
+      pose.seen.push_back(t);
+      sum = sum + g.centerOf(t);
+    }
+  pose.look_at_m = (1.0 / double(pose.seen.size())) * sum;
+  return pose;
 }
 
 }  // namespace gvdx

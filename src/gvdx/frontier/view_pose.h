@@ -25,7 +25,7 @@
 namespace gvdx {
 
 struct ViewPoseOptions {
-  double range_m = 4.0;   ///< the farthest target a pose is credited with (laser: 10 m)
+  double range_m = 4.0;   ///< the farthest target a pose is credited with (laser: 10 m), <= 20 m
   double depth_m = 0.3;   ///< targets: unknown cells this far (Chebyshev) from a frontier cell
   int stride_cells = 2;   ///< candidate standing cells lie on a lattice of this pitch
   int max_targets = 256;  ///< the targets, evenly thinned (in row order) to this many
@@ -37,19 +37,25 @@ struct ViewPoseOptions {
 
 struct ViewPose {
   Cell cell;
-  Point2 look_at_m;  ///< the mean of the targets it sees: where to face
-  int visible = 0;   ///< how many targets it sees
+  Point2 look_at_m;        ///< the mean of the targets it sees: where to face
+  std::vector<Cell> seen;  ///< the targets it sees
 };
 
 /// The standing cell of `standing` (computed for this map) that sees the most targets of the
-/// frontier frontier_cells, ties to the one nearest to the targets it sees;
-/// nothing when no cell sees min_visible of them. rejected (optional) refuses cells, such as
-/// poses tried before. Deterministic: candidates are the lattice cells of the targets' box grown
-/// by the range, in row order.
+/// frontier frontier_cells, ties to the one nearest to the targets it sees; nothing when no cell
+/// sees min_visible of them. rejected (optional) refuses cells, such as poses tried before.
+/// Deterministic: candidates are the lattice cells of the targets' box
+/// grown by the range, in row order. The work is about (box area / stride^2) x max_targets rays:
+/// callers split long frontiers into tiles of about the range (splitIntoTiles), so that the
+/// thinning keeps targets a pose can reach and the box stays small.
 std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap& standing,
                                      const std::vector<Cell>& frontier_cells,
                                      const ViewPoseOptions& options,
                                      const std::function<bool(Cell)>& rejected = {});
+
+/// cells grouped by the square tile of side tile_cells (> 0) they fall in, tiles in row order,
+/// counted from the cells' lowest x and y: cells that span less than a tile stay together.
+std::vector<std::vector<Cell>> splitIntoTiles(const std::vector<Cell>& cells, int tile_cells);
 
 /// Whether the straight segment between the centres of from and to crosses no occupied cell
 /// (from and to themselves excepted) and no cell outside the map.
