@@ -45,7 +45,7 @@ StandingMap standingFor(const OccupancyGrid& map, Point2 robot_m) {
 int visibleFrom(const OccupancyGrid& map, const StandingMap& s, Cell c,
                 const ViewPoseOptions& o = {}) {
   const auto only_c = bestViewPose(map, s, frontierCells(map), o, [&](Cell x) { return x != c; });
-  return only_c ? int(only_c->seen.size()) : 0;
+  return only_c ? only_c->visible : 0;
 }
 
 TEST(ViewPose, LineOfSightCrossesUnknownCellsButNotOccupiedOnes) {
@@ -67,12 +67,12 @@ TEST(ViewPose, TheBestPoseSeesMoreOfTheUnknownThanTheLookThatMappedTheStrip) {
   const auto pose = bestViewPose(map, s, frontierCells(map), {});
   ASSERT_TRUE(pose);
   EXPECT_TRUE(s.standing(pose->cell));
-  EXPECT_GE(int(pose->seen.size()), ViewPoseOptions{}.min_visible);
+  EXPECT_GE(pose->visible, ViewPoseOptions{}.min_visible);
   // From 1.5 m above the slot the robot sees down the strip it mapped from there, and of the
   // unknown beside it only the little the slot's edges let through.
   const Cell mapped_from{30, 46};
   ASSERT_TRUE(s.standing(mapped_from));
-  EXPECT_GT(int(pose->seen.size()), visibleFrom(map, s, mapped_from));
+  EXPECT_GT(pose->visible, visibleFrom(map, s, mapped_from));
   // It faces the targets it sees: below the wall.
   EXPECT_LT(pose->look_at_m.y, 3.0);
   // With the column above the slot ruled out, a pose to one side looks through the slot at a
@@ -80,7 +80,7 @@ TEST(ViewPose, TheBestPoseSeesMoreOfTheUnknownThanTheLookThatMappedTheStrip) {
   const auto aside =
       bestViewPose(map, s, frontierCells(map), {}, [](Cell c) { return c.x >= 28 && c.x <= 31; });
   ASSERT_TRUE(aside);
-  EXPECT_GE(int(aside->seen.size()), ViewPoseOptions{}.min_visible);
+  EXPECT_GE(aside->visible, ViewPoseOptions{}.min_visible);
   EXPECT_LT(aside->look_at_m.y, 3.0);
   // Deterministic.
   const auto again = bestViewPose(map, s, frontierCells(map), {});
@@ -104,7 +104,7 @@ TEST(ViewPose, RejectedCellsAreNeverChosen) {
       bestViewPose(map, s, frontierCells(map), {}, [&](Cell c) { return c == best->cell; });
   ASSERT_TRUE(next);
   EXPECT_NE(next->cell, best->cell);
-  EXPECT_LE(int(next->seen.size()), int(best->seen.size()));
+  EXPECT_LE(next->visible, best->visible);
 }
 
 TEST(ViewPose, SplitIntoTilesCountsTilesFromTheCellsLowestCorner) {

@@ -225,7 +225,8 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
 std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(WavefrontFrontierDetector& detector,
                                                                const OccupancyGrid& map,
                                                                Point2 robot, double window_m,
-                                                               std::vector<double>* path_m) {
+                                                               std::vector<double>* path_m,
+                                                               std::vector<float>* steps_out) {
   std::vector<HeuristicFrontier> out;
   const GridGeometry& g = map.geometry();
   const double res = g.resolution();
@@ -269,6 +270,7 @@ std::vector<HeuristicFrontier> GvdExplorer::wavefrontFrontiers(WavefrontFrontier
     h.radius_m = std::max(footprint_.inflation_m, reach) + res;
     out.push_back(h);
   }
+  if (steps_out) *steps_out = std::move(steps);
   return out;
 }
 
@@ -436,10 +438,6 @@ Point2 GvdExplorer::approach(const HeuristicFrontier& f) const {
 Decision GvdExplorer::goTo(const Candidate& c, std::string_view strategy) {
   const double res = gvd_.empty() ? 0.1 : gvd_.geometry().resolution();
   const Point2 goal = approach(c.f);
-  if (c.view_pose) {
-    strategy = kView;
-    tried_view_poses_.insert(worldCellKey(gvd_.geometry(), gvd_.geometry().cellOf(goal)));
-  }
   target_ =
       Target{goal, c.f.position, c.f.cell, c.f.radius_m / res, c.f.node >= 0, c.f.cells, strategy};
   return Decision::goTo(goal, headingTowards(goal, c.f.look_at), strategy);
@@ -526,12 +524,12 @@ Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, P
 
 std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(
     WavefrontFrontierDetector& detector, const OccupancyGrid& map, Point2 robot,
-    std::vector<Candidate>* retry, std::vector<Candidate>* given_up) {
+    Leftovers* leftovers) {
   // Ranked by the 8-connected path length through known free space from the robot (the
   // wavefront's own reachability; the GVD often has no edge beside such a frontier).
   std::vector<double> path_m;
-  const std::vector<HeuristicFrontier> classic =
-      wavefrontFrontiers(detector, map, robot, 0.0, &path_m);
+  const std::vector<HeuristicFrontier> classic = wavefrontFrontiers(
+      detector, map, robot, 0.0, &path_m, leftovers ? &leftovers->steps : nullptr);
   const double res = map.geometry().resolution();
   std::vector<Candidate> out;
   for (std::size_t i = 0; i < classic.size(); ++i) {
@@ -541,17 +539,16 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::classicCandidates(
     const Candidate c{f, d, double(f.cells.size()) * res * res, -1};
     if (!blacklist_.contains(map, f.position))
       out.push_back(c);
-    else if (!blacklist_.permanentlyContains(f.position)) {
-      if (retry) retry->push_back(c);
-    } else if (given_up) {
-      given_up->push_back(c);
-    }
+    else if (leftovers)
+      (blacklist_.permanentlyContains(f.position) ? leftovers->given_up : leftovers->retry)
+          .push_back(c);
   }
   return out;
 }
 
-std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(
-    const OccupancyGrid& map, Point2 robot, const std::vector<Candidate>& blacklisted) {
+std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(const OccupancyGrid& map,
+                                                                Point2 robot,
+                                                                const Leftovers& leftovers) {
   const GridGeometry& g = map.geometry();
   const double res = g.resolution();
   // Each pose is tried once (the blacklist's radius would rule out every other pose by a door
@@ -561,29 +558,26 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(
   // Long frontiers in tiles of twice the range: the targets are thinned per tile, and a pose
   // can be credited with all of a tile's.
   const int tile_cells = std::max(1, int(std::lround(2.0 * options_.view.range_m / res)));
-  std::vector<Candidate> out;
-  std::vector<float> steps;  // searched once, for the first pose found
   std::vector<const std::vector<Cell>*> frontiers;
-  for (const Candidate& c : blacklisted) frontiers.push_back(&c.f.cells);
+  for (const auto* set : {&leftovers.given_up, &leftovers.retry})
+    for (const Candidate& c : *set) frontiers.push_back(&c.f.cells);
   for (const std::vector<Cell>& cells : detector_.unstandable()) frontiers.push_back(&cells);
+  std::vector<Candidate> out;
   for (const std::vector<Cell>* cells : frontiers)
     for (std::vector<Cell>& tile : splitIntoTiles(*cells, tile_cells)) {
       const auto pose = bestViewPose(map, detector_.standing(), tile, options_.view, tried);
       if (!pose) continue;
-      if (steps.empty())
-        steps = breadthFirstSteps(g, g.cellOf(robot), [&](Cell c) { return map.isFree(c); });
       HeuristicFrontier f;
       f.cell = pose->cell;
       f.position = g.centerOf(pose->cell);
       f.radius_m = footprint_.inflation_m;
-      f.unknown = int(pose->seen.size());
+      f.unknown = pose->visible;
       f.look_at = pose->look_at_m;
       f.cells = std::move(tile);  // explored when none of them is a frontier cell any more
-      const double step_m = double(steps[g.index(pose->cell)]) * res;
+      const double step_m = double(leftovers.steps[g.index(pose->cell)]) * res;
       const double cost_m =
           std::isfinite(step_m) ? step_m : kUnreachableCost_m + distance(robot, f.position);
-      const double gain_m2 = double(pose->seen.size()) * res * res;
-      out.push_back({std::move(f), cost_m, gain_m2, -1, true});
+      out.push_back({std::move(f), cost_m, double(pose->visible) * res * res, -1});
     }
   return out;
 }
@@ -808,21 +802,22 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   // Fallback: classic frontiers the GVD does not show (narrow passages, low clearance).
   tour_.clear();
   if (options_.fallback_to_wavefront) {
-    std::vector<Candidate> retry;     // blacklisted, but not given up for good
-    std::vector<Candidate> given_up;  // blacklisted for good: their goals cannot see them
-    sets_.global = classicCandidates(detector_, map, robot, &retry, &given_up);
+    Leftovers leftovers;
+    sets_.global = classicCandidates(detector_, map, robot, &leftovers);
+    std::string_view strategy = kFallback;
     // Then a frontier whose goal could not see it (blacklisted), or with nowhere to stand near
     // it, is looked at from where the robot sees it (view_poses).
-    if (options_.view_poses && sets_.global.empty()) {
-      given_up.insert(given_up.end(), retry.begin(), retry.end());
-      for (Candidate& c : viewCandidates(map, robot, given_up))
-        sets_.global.push_back(std::move(c));
+    if (sets_.global.empty() && options_.view_poses) {
+      sets_.global = viewCandidates(map, robot, leftovers);
+      strategy = kView;
     }
     // Before finishing, as Nearest does: a blacklisted frontier not given up for good is tried
     // again (the entry may have come from a goal beside it that could not see it, and nothing
     // around that goal changes any more); every retry that fails again is one more strike.
-    if (sets_.global.empty()) sets_.global = std::move(retry);
-    std::string_view strategy = kFallback;
+    if (sets_.global.empty()) {
+      sets_.global = std::move(leftovers.retry);
+      strategy = kFallback;
+    }
     if (sets_.global.empty() && options_.last_look) {
       for (const Candidate& c : classicCandidates(last_look_detector_, map, robot, nullptr))
         if (opensOntoUnknown(map, c.f, options_.last_look_depth_m)) sets_.global.push_back(c);
@@ -835,11 +830,15 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
       }
       // The pockets left at the end lie scattered over the map: ordered as the global
       // strategy orders clusters (an open-path tour from the robot), or the nearest first.
-      if (options_.fallback_order == "tsp") return globalStrategy(sets_.global, robot, strategy);
       std::size_t b = 0;
       for (std::size_t i = 1; i < sets_.global.size(); ++i)
         if (sets_.global[i].cost_m < sets_.global[b].cost_m) b = i;
-      return goTo(sets_.global[b], strategy);
+      const Decision d = options_.fallback_order == "tsp"
+                             ? globalStrategy(sets_.global, robot, strategy)
+                             : goTo(sets_.global[b], strategy);
+      if (strategy == kView)
+        tried_view_poses_.insert(worldCellKey(map.geometry(), map.geometry().cellOf(d.goal)));
+      return d;
     }
   }
   return Decision::finished();

@@ -212,10 +212,9 @@ class GvdExplorer : public Explorer {
   /// A frontier the assignment considered (for tests and pictures).
   struct Candidate {
     HeuristicFrontier f;
-    double cost_m = 0.0;     ///< G, the path distance from the robot
-    double gain_m2 = 0.0;    ///< I, as unknown area
-    int record = -1;         ///< index of its local record, -1 for a global frontier
-    bool view_pose = false;  ///< f.position is a view pose (view_poses), strategy "view"
+    double cost_m = 0.0;   ///< G, the path distance from the robot
+    double gain_m2 = 0.0;  ///< I, as unknown area
+    int record = -1;       ///< index of its local record, -1 for a global frontier
   };
   struct Sets {
     std::vector<Candidate> current, local, global;
@@ -246,11 +245,13 @@ class GvdExplorer : public Explorer {
   /// Classic frontiers reachable from robot, over the whole map or (window_m > 0) over the
   /// window_m x window_m square around it only. path_m (optional) receives, for each, the
   /// 8-connected step count from the robot to its goal through known free space of the searched
-  /// area, in metres (+inf where there is none).
+  /// area, in metres (+inf where there is none); steps_out (optional, with path_m) the step
+  /// counts themselves, per cell of the searched area.
   std::vector<HeuristicFrontier> wavefrontFrontiers(WavefrontFrontierDetector& detector,
                                                     const OccupancyGrid& map, Point2 robot,
                                                     double window_m = 0.0,
-                                                    std::vector<double>* path_m = nullptr);
+                                                    std::vector<double>* path_m = nullptr,
+                                                    std::vector<float>* steps_out = nullptr);
   /// Matches local frontiers to records; returns how many records it created.
   int stampLocal(const std::vector<HeuristicFrontier>& local, double time_s);
   /// GVD paths for the path costs and the tour matrix: they keep the robot's radius of
@@ -267,18 +268,22 @@ class GvdExplorer : public Explorer {
   /// Appends to sets_.global the reachable classic frontiers, not blacklisted, that no GVD
   /// frontier already there shows (global_pockets).
   void addClassicFrontiers(const OccupancyGrid& map, Point2 robot);
-  /// The fallback's candidates: the classic frontiers, costed by the free-space
-  /// path; the blacklisted ones not given up for good go to retry (when given) instead, those
-  /// given up for good to given_up (when given).
+  /// What the fallback's search over the whole map found besides its candidates.
+  struct Leftovers {
+    std::vector<Candidate> retry;     ///< blacklisted, but not given up for good
+    std::vector<Candidate> given_up;  ///< blacklisted for good: their goals cannot see them
+    std::vector<float> steps;         ///< 8-connected free-space steps from the robot, per cell
+  };
+  /// The fallback's candidates: the classic frontiers, costed by the free-space path; the
+  /// blacklisted ones go to leftovers (when given) instead.
   std::vector<Candidate> classicCandidates(WavefrontFrontierDetector& detector,
                                            const OccupancyGrid& map, Point2 robot,
-                                           std::vector<Candidate>* retry,
-                                           std::vector<Candidate>* given_up = nullptr);
-  /// The view poses (view_poses) of the blacklisted classic frontiers and of those the last
-  /// classicCandidates() call over the whole map found no goal for, costed by free-space steps
-  /// from the robot; poses tried before are passed over.
+                                           Leftovers* leftovers);
+  /// The view poses (view_poses) of the blacklisted classic frontiers and of those the
+  /// classicCandidates() call that filled leftovers found no goal for, costed by its free-space
+  /// steps; poses tried before are passed over.
   std::vector<Candidate> viewCandidates(const OccupancyGrid& map, Point2 robot,
-                                        const std::vector<Candidate>& blacklisted);
+                                        const Leftovers& leftovers);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
   /// Counts the fallback goals in a row that ended without mapping a cell (fallback_idle_goals).

@@ -96,19 +96,13 @@ std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap
       targetsOf(map, frontier_cells, std::max(1, depth_cells), options.max_targets);
   if (targets.empty() || int(targets.size()) < options.min_visible) return std::nullopt;
   const double range_cells = options.range_m / g.resolution();
-  const int reach = int(std::ceil(range_cells));
   CellBox box = CellBox{targets[0].x, targets[0].y, targets[0].x + 1, targets[0].y + 1};
   for (Cell t : targets) box.unite({t.x, t.y, t.x + 1, t.y + 1});
-  box = box.grown(reach).clippedTo(g);
+  box = box.grown(g.cellsCeil(options.range_m)).clippedTo(g);
   const int stride = options.stride_cells;
   auto onLattice = [&](int v) { return (v % stride + stride) % stride == 0; };
-  auto sees = [&](Cell c, Cell t, double* d) {
-    *d = std::hypot(double(t.x - c.x), double(t.y - c.y));
-    return *d <= range_cells && lineOfSight(map, c, t);
-  };
 
-  std::optional<Cell> best;
-  int best_visible = 0;
+  std::optional<ViewPose> best;
   double best_spread = std::numeric_limits<double>::infinity();  // summed distance to its targets
   for (int y = box.y0; y < box.y1; ++y) {
     if (!onLattice(y)) continue;
@@ -116,31 +110,23 @@ std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap
       const Cell c{x, y};
       if (!onLattice(x) || !standing.standing(c) || (rejected && rejected(c))) continue;
       int visible = 0;
-      double spread = 0.0, d = 0.0;
-      for (Cell t : targets)
-        if (sees(c, t, &d)) {
-          ++visible;
-          spread += d;
-        }
+      double spread = 0.0;
+      Point2 sum{};
+      for (Cell t : targets) {
+        const double d = std::hypot(double(t.x - x), double(t.y - y));
+        if (d > range_cells || !lineOfSight(map, c, t)) continue;
+        ++visible;
+        spread += d;
+        sum = sum + g.centerOf(t);
+      }
       if (visible < options.min_visible) continue;
-      if (best && (visible < best_visible || (visible == best_visible && spread >= best_spread)))
+      if (best && (visible < best->visible || (visible == best->visible && spread >= best_spread)))
         continue;
-      best = c;
-      best_visible = visible;
+      best = ViewPose{c, (1.0 / visible) * sum, visible};
       best_spread = spread;
     }
   }
-  if (!best) return std::nullopt;
-  ViewPose pose{*best, {}, {}};
-  Point2 sum{};
-  double d = 0.0;
-  for (Cell t : targets)
-    if (sees(*best, t, &d)) {
-      pose.seen.push_back(t);
-      sum = sum + g.centerOf(t);
-    }
-  pose.look_at_m = (1.0 / double(pose.seen.size())) * sum;
-  return pose;
+  return best;
 }
 
 }  // namespace gvdx

@@ -37,8 +37,8 @@ struct ViewPoseOptions {
 
 struct ViewPose {
   Cell cell;
-  Point2 look_at_m;        ///< the mean of the targets it sees: where to face
-  std::vector<Cell> seen;  ///< the targets it sees
+  Point2 look_at_m;  ///< the mean of the targets it sees: where to face
+  int visible = 0;   ///< how many targets it sees
 };
 
 /// The standing cell of `standing` (computed for this map) that sees the most targets of the
