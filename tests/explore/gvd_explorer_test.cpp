@@ -457,25 +457,10 @@ TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
             5);
 }
 
-// The robot's room (y >= 3.2 m) above a wall 0.2 m thick with a slot 0.2 m wide at x = 2.9 m;
-// below, unknown space but for the 1 m strip straight below the slot.
-OccupancyGrid roomAboveASlot() {
-  OccupancyGrid map(GridGeometry(60, 60, 0.1), kUnknown);
-  for (int y = 30; y < 60; ++y)
-    for (int x = 0; x < 60; ++x) {
-      const bool border = x == 0 || x == 59 || y == 59;
-      const bool wall = y <= 31 && x != 29 && x != 30;
-      map.at({x, y}) = border || wall ? kOccupied : kFree;
-    }
-  for (int y = 20; y < 30; ++y)
-    for (int x = 29; x <= 30; ++x) map.at({x, y}) = kFree;
-  return map;
-}
-
 TEST(GvdExplorer, ViewPosesOnAMapThatNeverChangesAreDistinctAndRunOut) {
   // Every goal is reached and maps nothing: the pockets by the slot are blacklisted, then view
   // poses follow, each tried once, until the idle rule (or, without it, the poses) end it.
-  const OccupancyGrid map = roomAboveASlot();
+  const OccupancyGrid map = testing::roomAboveASlot();
   for (int idle_goals : {3, 0}) {
     GvdExplorerOptions o = sceneOptions();
     o.delta = 8;

@@ -4,28 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "../sim/test_maps.h"
 #include "gvdx/frontier/wavefront.h"
 
 namespace gvdx {
 namespace {
 
 const Footprint kFootprint{0.18, 0.25};
-
-// The robot's room above a wall 2 cells thick (rows 30 and 31) with a slot 2 cells wide (x = 29
-// and 30, the 0.2 m door of soak plan 462); below it unknown space, but for the strip straight
-// below the slot, 1 m deep, that a look down through the slot mapped.
-OccupancyGrid roomAboveASlot(bool slot_open = true) {
-  OccupancyGrid map(GridGeometry(60, 60, 0.1), kUnknown);
-  for (int y = 30; y < 60; ++y)
-    for (int x = 0; x < 60; ++x) {
-      const bool border = x == 0 || x == 59 || y == 59;
-      const bool wall = y <= 31 && !(slot_open && (x == 29 || x == 30));
-      map.at({x, y}) = border || wall ? kOccupied : kFree;
-    }
-  for (int y = 20; y < 30; ++y)
-    for (int x = 29; x <= 30; ++x) map.at({x, y}) = kFree;
-  return map;
-}
 
 std::vector<Cell> frontierCells(const OccupancyGrid& map) {
   std::vector<Cell> cells;
@@ -62,7 +47,7 @@ TEST(ViewPose, LineOfSightCrossesUnknownCellsButNotOccupiedOnes) {
 }
 
 TEST(ViewPose, TheBestPoseSeesMoreOfTheUnknownThanTheLookThatMappedTheStrip) {
-  const OccupancyGrid map = roomAboveASlot();
+  const OccupancyGrid map = testing::roomAboveASlot();
   const StandingMap s = standingFor(map, {1.0, 5.0});
   const auto pose = bestViewPose(map, s, frontierCells(map), {});
   ASSERT_TRUE(pose);
@@ -89,14 +74,14 @@ TEST(ViewPose, TheBestPoseSeesMoreOfTheUnknownThanTheLookThatMappedTheStrip) {
 }
 
 TEST(ViewPose, NoPoseWhenTheWallHidesEveryTarget) {
-  const OccupancyGrid closed = roomAboveASlot(false);
+  const OccupancyGrid closed = testing::roomAboveASlot(false);
   const StandingMap s = standingFor(closed, {1.0, 5.0});
   ASSERT_FALSE(frontierCells(closed).empty());
   EXPECT_FALSE(bestViewPose(closed, s, frontierCells(closed), {}));
 }
 
 TEST(ViewPose, RejectedCellsAreNeverChosen) {
-  const OccupancyGrid map = roomAboveASlot();
+  const OccupancyGrid map = testing::roomAboveASlot();
   const StandingMap s = standingFor(map, {1.0, 5.0});
   const auto best = bestViewPose(map, s, frontierCells(map), {});
   ASSERT_TRUE(best);
@@ -121,7 +106,7 @@ TEST(ViewPose, SplitIntoTilesCountsTilesFromTheCellsLowestCorner) {
 }
 
 TEST(ViewPose, TargetsBeyondTheRangeAreNotCredited) {
-  const OccupancyGrid map = roomAboveASlot();
+  const OccupancyGrid map = testing::roomAboveASlot();
   const StandingMap s = standingFor(map, {1.0, 5.0});
   ViewPoseOptions near;
   near.range_m = 0.5;  // the nearest standing cell is 0.6 m above the slot's far end
@@ -129,7 +114,7 @@ TEST(ViewPose, TargetsBeyondTheRangeAreNotCredited) {
 }
 
 TEST(ViewPose, OnlyLatticeCellsAreCandidates) {
-  const OccupancyGrid map = roomAboveASlot();
+  const OccupancyGrid map = testing::roomAboveASlot();
   const StandingMap s = standingFor(map, {1.0, 5.0});
   for (int stride : {1, 2, 3}) {
     ViewPoseOptions o;

@@ -67,4 +67,21 @@ inline OccupancyGrid hallWithPillars() {
   return boxWorld(62, 52, pillars);
 }
 
+/// A partly explored map (60 x 60 cells at 0.1 m): the robot's room, known, above a wall 2 cells
+/// thick (rows 30 and 31) with a slot 2 cells wide (x = 29 and 30, the 0.2 m door of soak plan
+/// 462); below it unknown space, but for the strip straight below the slot, 1 m deep, that a look
+/// down through the slot mapped. slot_open false closes the slot.
+inline OccupancyGrid roomAboveASlot(bool slot_open = true) {
+  OccupancyGrid map(GridGeometry(60, 60, 0.1), kUnknown);
+  for (int y = 30; y < 60; ++y)
+    for (int x = 0; x < 60; ++x) {
+      const bool border = x == 0 || x == 59 || y == 59;
+      const bool wall = y <= 31 && !(slot_open && (x == 29 || x == 30));
+      map.at({x, y}) = border || wall ? kOccupied : kFree;
+    }
+  for (int y = 20; y < 30; ++y)
+    for (int x = 29; x <= 30; ++x) map.at({x, y}) = kFree;
+  return map;
+}
+
 }  // namespace gvdx::testing
