@@ -105,7 +105,8 @@ void addSoakCommand(CLI::App& root, Action& action) {
       ->capture_default_str();
   cmd->add_option("--stuck-transits", o.stuck_transits,
                   "stuck only after nothing new was mapped for this many drives of the plan's "
-                  "width + height at full speed (or sim.stuck_time_s, if longer)")
+                  "width + height, or of its longest transit if longer, at full speed (or "
+                  "sim.stuck_time_s, if longer)")
       ->capture_default_str();
   cmd->add_option("--budget", o.budget_s, "start no run after this many wall seconds (0: none)")
       ->capture_default_str();

@@ -116,6 +116,21 @@ TEST(CoverageBound, WallsGrownByACellCloseADoorOnlyJustWideEnough) {
   EXPECT_TRUE(open.allows()) << open.bound;
 }
 
+// The stuck rule's transit: the longest shortest path the robot can drive, around walls.
+TEST(CoverageBound, LongestTransitFollowsThePathAroundAWall) {
+  // An open 10 x 5 m box: corner to corner along 8-connected moves through the free space the
+  // robot's centre reaches (0.18 m from each wall, 9.4 x 4.4 m): 9.4 + (sqrt(2) - 1) x 4.4.
+  const CoverageBound open =
+      coverageBound(testing::boxWorld(100, 50), {2.5, 2.5}, NavOptions{}, RobotOptions{}, 9.0);
+  EXPECT_NEAR(open.longest_transit_m, 11.2, 0.3);
+  // A 10 x 10 m box with a wall from the floor to 1 m below the ceiling in the middle: the
+  // bottom corners are joined over its top only, twice 8.9 + (sqrt(2) - 1) x 4.4 m, and 0.6 m
+  // around the wall's end.
+  const CoverageBound u = coverageBound(testing::boxWorld(100, 100, {{49, 0, 51, 90}}), {2.5, 2.5},
+                                        NavOptions{}, RobotOptions{}, 9.0);
+  EXPECT_NEAR(u.longest_transit_m, 22.0, 0.6);
+}
+
 // CI's short soak: every method, small plans, two noise levels. No crash, no collision, every
 // run ends with a stated termination.
 TEST(Soak, TheGvdRuleGivesAPlanWithLongCorridorsMoreTimeAndNeverLess) {
@@ -126,6 +141,16 @@ TEST(Soak, TheGvdRuleGivesAPlanWithLongCorridorsMoreTimeAndNeverLess) {
   EXPECT_DOUBLE_EQ(soakTimeCap(o, 400.0, 500.0, 0.3), 600.0 + 2.0 * 500.0 / 0.3);
   // An open hall of the same size with 40 m of diagram keeps the area rule.
   EXPECT_DOUBLE_EQ(soakTimeCap(o, 400.0, 40.0, 0.3), 600.0 + 600.0);
+}
+
+TEST(Soak, TheStuckRuleAllowsTwoDrivesOfThePlansLongestTransit) {
+  const SoakOptions o;  // two transits
+  // A 29 x 30 m maze whose longest transit is 180 m: 2 x 180 m at 0.3 m/s.
+  EXPECT_DOUBLE_EQ(soakStuckTime(o, 300.0, 29.0, 30.0, 180.0, 0.3), 2.0 * 180.0 / 0.3);
+  // An open 30 x 30 m hall (42 m corner to corner) keeps its half perimeter.
+  EXPECT_DOUBLE_EQ(soakStuckTime(o, 300.0, 30.0, 30.0, 42.0, 0.3), 2.0 * 60.0 / 0.3);
+  // A small plan keeps the configuration's stuck time.
+  EXPECT_DOUBLE_EQ(soakStuckTime(o, 300.0, 10.0, 10.0, 14.0, 0.3), 300.0);
 }
 
 TEST(Soak, ShortSoakOfEveryMethodEndsCleanly) {

@@ -57,6 +57,12 @@ double soakTimeCap(const SoakOptions& options, double area_m2, double gvd_length
                   options.time_cap_gvd_drives * gvd_length_m / max_speed_mps);
 }
 
+double soakStuckTime(const SoakOptions& options, double stuck_time_s, double width_m,
+                     double height_m, double longest_transit_m, double max_speed_mps) {
+  const double transit_m = std::max(width_m + height_m, longest_transit_m);
+  return std::max(stuck_time_s, options.stuck_transits * transit_m / max_speed_mps);
+}
+
 SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
                    const std::function<void(int, int)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -145,8 +151,8 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
           config.sim.max_time_s = soakTimeCap(options, fo.width_m * fo.height_m, slot.gvd_length_m,
                                               config.robot.max_linear_mps);
         config.sim.stuck_time_s =
-            std::max(config.sim.stuck_time_s, options.stuck_transits * (fo.width_m + fo.height_m) /
-                                                  config.robot.max_linear_mps);
+            soakStuckTime(options, config.sim.stuck_time_s, fo.width_m, fo.height_m,
+                          bound.longest_transit_m, config.robot.max_linear_mps);
         r.time_cap_s = config.sim.max_time_s;
         r.stuck_time_s = config.sim.stuck_time_s;
         try {

@@ -30,7 +30,8 @@ struct SoakOptions {
   /// corridor of a maze out and back, which an area rule undercounts (0: the area rule alone).
   double time_cap_gvd_drives = 0.0;
   /// The stuck rule (sim.stuck_time_s, nothing new mapped for that long) allows at least this
-  /// many drives of the plan's half perimeter (width + height) at full speed: on a large plan a
+  /// many drives at full speed of the plan's half perimeter (width + height) or, if longer, of
+  /// its longest transit (CoverageBound::longest_transit_m): on a large plan, or in a maze, a
   /// transit through known space to a far frontier takes longer than the default 300 s
   /// (0: the configuration's sim.stuck_time_s alone).
   double stuck_transits = 2.0;
@@ -76,6 +77,12 @@ struct SoakReport {
 /// base + max(per_m2 x area, gvd_drives x gvd_length / max_speed) [simulated s].
 double soakTimeCap(const SoakOptions& options, double area_m2, double gvd_length_m,
                    double max_speed_mps);
+
+/// A run's stuck time on a plan of width_m x height_m whose longest transit is
+/// longest_transit_m: max(stuck_time_s, stuck_transits x max(width + height, longest transit) /
+/// max_speed) [simulated s].
+double soakStuckTime(const SoakOptions& options, double stuck_time_s, double width_m,
+                     double height_m, double longest_transit_m, double max_speed_mps);
 
 /// Runs the soak. progress (optional) is called after each run with runs done and planned;
 /// it may be called from any worker thread, one call at a time.

@@ -14,6 +14,7 @@
 //              cell steps), since the laser sees them from there;
 //   bound = observable / counted.
 // A map "allows coverage >= 0.99" when bound >= 0.995 (a margin for the approximation).
+// The soak's stuck rule allows for the plan's longest transit (longest_transit_m).
 
 #include <cstddef>
 #include <cstdint>
@@ -31,6 +32,11 @@ struct CoverageBound {
   std::size_t standable_cells = 0;   ///< reachable cells the robot can stand on
   std::size_t observable_cells = 0;  ///< counted cells a laser can see from a standable cell
   double bound = 1.0;                ///< observable / counted
+  /// The longest of the shortest paths through the cells the robot reaches (8-connected,
+  /// diagonal steps sqrt(2) cells), by a double sweep: the farthest cell from any reached cell,
+  /// then the farthest from that one. A lower bound on that diameter, exact on a tree of
+  /// corridors (a perfect maze); what one transit through a fully mapped plan may cost [m].
+  double longest_transit_m = 0.0;
   bool allows(double coverage = 0.99) const { return bound >= coverage + 0.005; }
 };
 
