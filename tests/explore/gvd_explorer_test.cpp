@@ -416,12 +416,14 @@ TEST(GvdExplorer, LastFrontierBlacklistedIsRetriedBeforeFinishingUntilGivenUp) {
 // Goals asked for until the explorer finishes (at most 50), each failed at once; before the
 // answer to goal k, map_change(k) may change the map.
 int fallbackGoalsUntilFinished(GvdExplorer& e, Corridor& c,
-                               const std::function<void(int)>& map_change = {}) {
+                               const std::function<void(int)>& map_change = {},
+                               std::vector<Point2>* goals_out = nullptr) {
   const Point2 robot{10.0, 3.5};
   Decision d = decideAt(e, c.map, robot, 1.0, DecisionReason::kStart);
   int goals = 0;
   for (; d.kind == Decision::Kind::kGoal && goals < 50; ++goals) {
     EXPECT_TRUE(d.strategy == "fallback" || d.strategy == "view") << goals << " " << d.strategy;
+    if (goals_out) goals_out->push_back(d.goal);
     if (map_change) map_change(goals);
     d = decideAt(e, c.map, robot, 2.0 + goals, DecisionReason::kGoalFailed, d.goal);
   }
@@ -436,6 +438,7 @@ TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
   for (int x = 160; x < 166; ++x) c.map.at({x, 49}) = kUnknown;
   GvdExplorerOptions o = sceneOptions();
   o.delta = 8;
+  o.fallback_finish_on_return = false;  // it would end this one sooner (the test below)
   GvdExplorer e(footprint(), o, 1);
   EXPECT_EQ(fallbackGoalsUntilFinished(e, c), 3);
   // Without the rule (and without the view poses, each tried once, which the rule ends) the
@@ -455,6 +458,40 @@ TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
                                          if (goal == 1) c.map.at({100, 60}) = kOccupied;
                                        }),
             5);
+}
+
+TEST(GvdExplorer, TheFallbackFinishesRatherThanReturnToAGoalWhileTheMapIsUnchanged) {
+  // The two pockets again: the fallback sends the robot to each once, and would then go back to
+  // the first while no cell has become known since.
+  Corridor c;
+  c.openPocket();
+  for (int x = 160; x < 166; ++x) c.map.at({x, 49}) = kUnknown;
+  GvdExplorerOptions o = sceneOptions();
+  o.delta = 8;
+  o.view_poses = false;
+  o.fallback_idle_goals = 0;
+  std::vector<Point2> goals;
+  GvdExplorer e(footprint(), o, 1);
+  EXPECT_EQ(fallbackGoalsUntilFinished(e, c, {}, &goals), 2);
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_GT(distance(goals[0], goals[1]), 10.0);
+  // Without the rule, the third goal goes back to the first pocket, a blacklist radius from the
+  // first goal there.
+  o.fallback_finish_on_return = false;
+  std::vector<Point2> without;
+  GvdExplorer blacklist_only(footprint(), o, 1);
+  EXPECT_GT(fallbackGoalsUntilFinished(blacklist_only, c, {}, &without), 2);
+  ASSERT_GT(without.size(), 2u);
+  EXPECT_LT(distance(without[2], without[0]), 2.0 * o.blacklist_radius_m);
+  EXPECT_GT(distance(without[2], without[1]), 10.0);
+  // A cell becoming known before the third decision makes going back a new try.
+  o.fallback_finish_on_return = true;
+  GvdExplorer changed(footprint(), o, 1);
+  EXPECT_GT(fallbackGoalsUntilFinished(changed, c,
+                                       [&](int goal) {
+                                         if (goal == 1) c.map.at({100, 60}) = kOccupied;
+                                       }),
+            2);
 }
 
 TEST(GvdExplorer, ViewPosesOnAMapThatNeverChangesAreDistinctAndRunOut) {

@@ -177,6 +177,9 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
   v.field("fallback_idle_goals", fallback_idle_goals,
           "the fallback finishes after this many goals in a row that mapped no cell (0: never)",
           {0, 1000000});
+  v.field("fallback_finish_on_return", fallback_finish_on_return,
+          "the fallback finishes rather than send the robot back where it was before its last "
+          "goal while the map gained no cell");
   v.field("last_look", last_look,
           "before finishing, visit the classic frontiers shorter than wavefront.min_size_m (from "
           "last_look_min_size_m) that open onto unknown space");
@@ -588,6 +591,7 @@ void GvdExplorer::countIdleFallbackGoals(const DecisionContext& context) {
       target_->strategy != kView) {
     idle_fallback_goals_ = 0;  // the GVD or the pockets showed something: not leftovers
     fallback_known_cells_.reset();
+    fallback_goals_unchanged_.clear();
     return;
   }
   const bool ended = context.reason == DecisionReason::kGoalReached ||
@@ -596,6 +600,20 @@ void GvdExplorer::countIdleFallbackGoals(const DecisionContext& context) {
   const bool mapped = context.map.knownCellCount() > *fallback_known_cells_;
   idle_fallback_goals_ = mapped ? 0 : idle_fallback_goals_ + 1;
   fallback_known_cells_.reset();
+}
+
+bool GvdExplorer::fallbackReturnsTo(const OccupancyGrid& map, Point2 goal) {
+  if (map.knownCellCount() != fallback_goals_known_cells_) {
+    fallback_goals_unchanged_.clear();
+    fallback_goals_known_cells_ = map.knownCellCount();
+  }
+  // A leftover's goal moves by about the blacklist radius at each failure; the goal just
+  // before is where the robot comes from, not a place it returns to.
+  const double radius_m = 2.0 * options_.blacklist_radius_m;
+  for (std::size_t i = 0; i + 1 < fallback_goals_unchanged_.size(); ++i)
+    if (distance(fallback_goals_unchanged_[i], goal) <= radius_m) return true;
+  fallback_goals_unchanged_.push_back(goal);
+  return false;
 }
 
 Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler) {
@@ -836,6 +854,13 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
       const Decision d = options_.fallback_order == "tsp"
                              ? globalStrategy(sets_.global, robot, strategy)
                              : goTo(sets_.global[b], strategy);
+      // Asked again on the way to the same goal, the robot keeps on; it does not return. View
+      // poses are each tried once, and the next pose beside a door may see what one did not.
+      const bool keeps_on = context.reason == DecisionReason::kRequested && context.previous_goal &&
+                            distance(*context.previous_goal, d.goal) <= options_.blacklist_radius_m;
+      if (options_.fallback_finish_on_return && d.kind == Decision::Kind::kGoal && !keeps_on &&
+          strategy != kView && fallbackReturnsTo(map, d.goal))
+        return Decision::finished();
       if (strategy == kView)
         tried_view_poses_.insert(worldCellKey(map.geometry(), map.geometry().cellOf(d.goal)));
       return d;

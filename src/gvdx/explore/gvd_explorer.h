@@ -162,6 +162,13 @@ struct GvdExplorerOptions {
   /// (soak plan 238 with noise: known coverage 0.998, 620 s of fallback goals, none mapping a
   /// cell). Applies to the last look too.
   int fallback_idle_goals = 3;
+  /// The fallback finishes when it would send the robot back where it was before its last goal
+  /// while the map has gained no cell: within twice blacklist_radius_m (a leftover's goal moves
+  /// about that far per failure) of a goal chosen since then, the last one aside (view poses
+  /// aside too: each is tried once). Going back can only end as it did: soak plan 112 with noise
+  /// visited two leftovers 30 m apart in turn for 410 s at known coverage 0.996, each trip too
+  /// long for fallback_idle_goals to end it before the stuck rule did.
+  bool fallback_finish_on_return = true;
   /// Last look (off): when the fallback has nothing left, the classic frontiers from
   /// last_look_min_size_m up (shorter than wavefront.min_size_m) that open onto unknown space (a
   /// ray from the goal through one of their unknown cells runs last_look_depth_m through unknown
@@ -288,6 +295,9 @@ class GvdExplorer : public Explorer {
                           std::string_view strategy);
   /// Counts the fallback goals in a row that ended without mapping a cell (fallback_idle_goals).
   void countIdleFallbackGoals(const DecisionContext& context);
+  /// Whether `goal` goes back near a fallback goal chosen before the last one since the map
+  /// last gained a known cell; records `goal` otherwise (fallback_finish_on_return).
+  bool fallbackReturnsTo(const OccupancyGrid& map, Point2 goal);
 
   Footprint footprint_;
   GvdExplorerOptions options_;
@@ -304,6 +314,8 @@ class GvdExplorer : public Explorer {
   std::optional<Target> target_;
   int idle_fallback_goals_ = 0;
   std::optional<std::size_t> fallback_known_cells_;    // known cells when the goal was chosen
+  std::vector<Point2> fallback_goals_unchanged_;       // chosen while the map gained no cell
+  std::size_t fallback_goals_known_cells_ = 0;         // known cells while they were chosen
   std::unordered_set<std::int64_t> tried_view_poses_;  // world cell keys: each is tried once
   Sets sets_;
   std::vector<Point2> tour_;
