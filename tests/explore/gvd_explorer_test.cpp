@@ -431,13 +431,23 @@ int fallbackGoalsUntilFinished(GvdExplorer& e, Corridor& c,
   return goals;
 }
 
-TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
-  // Two pockets 13 m apart (no GVD frontier with delta 8), whose goals fail and map nothing.
+// Two pockets 13 m apart (no GVD frontier with delta 8), whose goals fail and map nothing.
+Corridor twoIdlePockets() {
   Corridor c;
   c.openPocket();
   for (int x = 160; x < 166; ++x) c.map.at({x, 49}) = kUnknown;
+  return c;
+}
+
+GvdExplorerOptions noGvdFrontierOptions() {
   GvdExplorerOptions o = sceneOptions();
   o.delta = 8;
+  return o;
+}
+
+TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
+  Corridor c = twoIdlePockets();
+  GvdExplorerOptions o = noGvdFrontierOptions();
   o.fallback_finish_on_return = false;  // it would end this one sooner (the test below)
   GvdExplorer e(footprint(), o, 1);
   EXPECT_EQ(fallbackGoalsUntilFinished(e, c), 3);
@@ -461,13 +471,10 @@ TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
 }
 
 TEST(GvdExplorer, TheFallbackFinishesRatherThanReturnToAGoalWhileTheMapIsUnchanged) {
-  // The two pockets again: the fallback sends the robot to each once, and would then go back to
-  // the first while no cell has become known since.
-  Corridor c;
-  c.openPocket();
-  for (int x = 160; x < 166; ++x) c.map.at({x, 49}) = kUnknown;
-  GvdExplorerOptions o = sceneOptions();
-  o.delta = 8;
+  // The fallback sends the robot to each pocket once, and would then go back to the first while
+  // no cell has become known since.
+  Corridor c = twoIdlePockets();
+  GvdExplorerOptions o = noGvdFrontierOptions();
   o.view_poses = false;
   o.fallback_idle_goals = 0;
   std::vector<Point2> goals;

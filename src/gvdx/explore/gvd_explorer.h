@@ -64,7 +64,9 @@
 //    The run ends `finished` only when no frontier is left but those given up for good (and,
 //    with the last look, short ones whose far side is mapped), or when fallback_idle_goals
 //    fallback goals in a row ended without a cell becoming known (leftovers it can neither
-//    reach nor see, which drift past the blacklist as the map around them fills in).
+//    reach nor see, which drift past the blacklist as the map around them fills in), or when
+//    it would send the robot back where it was before its last goal while the map gained no
+//    cell (fallback_finish_on_return).
 //
 // Ablations (config): path_cost euclidean (instead of GVD path distance), global_order greedy
 // (nearest cluster instead of the TSP), local_strategies false (global strategy only), frontiers
