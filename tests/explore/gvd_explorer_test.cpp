@@ -565,11 +565,38 @@ TEST(GvdExplorer, LastLookVisitsAShortOpeningOntoUnknownSpaceButNotAWallCorner) 
   }
   EXPECT_EQ(d.kind, Decision::Kind::kFinished);
   EXPECT_LE(tries, 4);
-  // Off (the default): finished at once.
-  o.last_look = GvdExplorerOptions{}.last_look;
+  // Off: finished at once.
+  o.last_look = false;
   GvdExplorer off(footprint(), o, 1);
   EXPECT_EQ(decideAt(off, c.map, {10.0, 3.5}, 1.0, DecisionReason::kStart).kind,
             Decision::Kind::kFinished);
+}
+
+// A look through a gap onto a scanned building's unknown outside maps a few cells (the laser
+// stops behind the gap): such a look is idle for fallback_idle_goals.
+TEST(GvdExplorer, ALastLookThatMapsAFewCellsCountsAsIdle) {
+  Corridor c;
+  for (int x = 150; x < 154; ++x) c.map.at({x, 49}) = kUnknown;  // a 0.4 m gap, unknown behind
+  for (int min_new_cells : {24, 0}) {
+    GvdExplorerOptions o = noGvdFrontierOptions();
+    o.fallback_idle_goals = 1;
+    o.last_look_min_new_cells = min_new_cells;
+    GvdExplorer e(footprint(), o, 1);
+    OccupancyGrid map = c.map;
+    Decision d = decideAt(e, map, {10.0, 3.5}, 1.0, DecisionReason::kStart);
+    int looks = 0;
+    for (; d.kind == Decision::Kind::kGoal && looks < 20; ++looks) {
+      EXPECT_EQ(d.strategy, "last_look");
+      for (int x = 0; x < 10; ++x) map.at({20 + 10 * looks + x, 2}) = kOccupied;  // 10 new cells
+      d = decideAt(e, map, d.goal, 2.0 + looks, DecisionReason::kGoalReached, d.goal);
+    }
+    EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+    if (min_new_cells == 24) {
+      EXPECT_EQ(looks, 1);  // 10 cells are not enough: idle, and one idle goal ends it
+    } else {
+      EXPECT_GT(looks, 1);  // any new cell resets the count
+    }
+  }
 }
 
 TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsTargetUnlessAnotherIsClearlyNearer) {

@@ -185,6 +185,8 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "last_look_min_size_m) that open onto unknown space");
   v.field("last_look_min_size_m", last_look_min_size_m, "the last look's shortest frontier [m]",
           kNonNegative);
+  v.field("last_look_min_new_cells", last_look_min_new_cells,
+          "a last-look goal that maps no more cells than this counts as idle", {0, 1000000});
   v.field("last_look_depth_m", last_look_depth_m,
           "a last-look frontier opens onto unknown space when a ray from its goal through it runs "
           "this far through unknown cells [m]",
@@ -597,7 +599,9 @@ void GvdExplorer::countIdleFallbackGoals(const DecisionContext& context) {
   const bool ended = context.reason == DecisionReason::kGoalReached ||
                      context.reason == DecisionReason::kGoalFailed;
   if (!ended || !fallback_known_cells_) return;
-  const bool mapped = context.map.knownCellCount() > *fallback_known_cells_;
+  const std::size_t needed =
+      target_->strategy == kLastLook ? std::size_t(options_.last_look_min_new_cells) : 0;
+  const bool mapped = context.map.knownCellCount() > *fallback_known_cells_ + needed;
   idle_fallback_goals_ = mapped ? 0 : idle_fallback_goals_ + 1;
   fallback_known_cells_.reset();
 }

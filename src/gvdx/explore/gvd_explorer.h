@@ -57,7 +57,7 @@
 //    left, or frontiers with nowhere to stand near them, each is looked at from the standing
 //    cell that sees most of the unknown cells beyond it (view_pose.h), before the retries
 //    (strategy "view"): a room seen through a door narrower than the robot.
-//  - Last look (option last_look, off): with nothing left for the fallback, the classic
+//  - Last look (option last_look, on): with nothing left for the fallback, the classic
 //    frontiers shorter than its minimum (from last_look_min_size_m) that open onto unknown space
 //    (last_look_depth_m) are visited (strategy "last_look"): a door narrower than the robot
 //    shows only such a frontier.
@@ -171,18 +171,21 @@ struct GvdExplorerOptions {
   /// visited two leftovers 30 m apart in turn for 410 s at known coverage 0.996, each trip too
   /// long for fallback_idle_goals to end it before the stuck rule did.
   bool fallback_finish_on_return = true;
-  /// Last look (off): when the fallback has nothing left, the classic frontiers from
+  /// Last look: when the fallback has nothing left, the classic frontiers from
   /// last_look_min_size_m up (shorter than wavefront.min_size_m) that open onto unknown space (a
   /// ray from the goal through one of their unknown cells runs last_look_depth_m through unknown
   /// cells of the map) are visited, the nearest first, before the run finishes (blacklisted as
   /// any goal reached whose frontier stays). A door narrower than the robot shows only such a
-  /// frontier (soak plans 41 and 177: 0.984 -> 0.995, 0.917 -> 0.958), while a wall corner the
-  /// laser missed has the wall's far side, mapped, behind it. Off by default: on the real maps
-  /// the unknown outside the building is behind every short gap of an outer wall, and the last
-  /// look cost +20 % summed time there for +0.0003 to +0.003 coverage (docs/method.md, fifth pass).
-  bool last_look = false;
+  /// frontier (soak plans 41, 177 and 362), while a wall corner the laser missed has the wall's
+  /// far side, mapped, behind it. On a scanned building the unknown outside is behind every
+  /// short gap of an outer wall, and one look through a gap maps a few cells: a last-look goal
+  /// that maps no more than last_look_min_new_cells counts as idle for fallback_idle_goals, so
+  /// three such looks in a row end the run (without that, willow timed out in four of five
+  /// starts; with it, the shared real maps cost +1.4 % summed time; docs/method.md, eighth pass).
+  bool last_look = true;
   double last_look_min_size_m = 0.3;
   double last_look_depth_m = 2.0;
+  int last_look_min_new_cells = 24;
   /// View poses (not in the paper): when the fallback has no classic frontier left but blacklisted
   /// ones, each blacklisted classic frontier (its goal could not see it) and each one the
   /// wavefront gives no goal (nowhere to stand within wavefront.goal_search_radius_m of it) is
