@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <functional>
-#include <limits>
 #include <numbers>
-#include <queue>
 #include <utility>
 #include <vector>
 
+#include "gvdx/grid/shortest_paths.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {
@@ -45,46 +43,18 @@ void growObstacles(OccupancyGrid& binary, int cells) {
   }
 }
 
-// The reached cell farthest from `source` along 8-connected paths through reached cells
-// (Dijkstra; a diagonal step costs sqrt(2) cells and needs both side cells reached, as the
-// robot's moves do), and its distance in cells.
-std::pair<std::size_t, double> farthestReached(const GridGeometry& g,
-                                               const std::vector<std::uint8_t>& reached,
-                                               std::size_t source) {
-  std::vector<double> dist(g.cellCount(), std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  dist[source] = 0.0;
-  open.push({0.0, source});
-  std::pair<std::size_t, double> far{source, 0.0};
-  const auto in = [&](Cell c) { return g.contains(c) && reached[g.index(c)]; };
-  while (!open.empty()) {
-    const auto [d, i] = open.top();
-    open.pop();
-    if (d > dist[i]) continue;
-    if (d > far.second) far = {i, d};
-    const Cell c = g.cellAt(i);
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Cell n{c.x + dx, c.y + dy};
-        if ((dx == 0 && dy == 0) || !in(n)) continue;
-        const bool diagonal = dx != 0 && dy != 0;
-        if (diagonal && (!in({c.x + dx, c.y}) || !in({c.x, c.y + dy}))) continue;
-        const double nd = d + (diagonal ? std::numbers::sqrt2 : 1.0);
-        if (nd < dist[g.index(n)]) {
-          dist[g.index(n)] = nd;
-          open.push({nd, g.index(n)});
-        }
-      }
-  }
-  return far;
-}
-
+// The double sweep of CoverageBound::longest_transit_m.
 double longestTransit_m(const GridGeometry& g, const std::vector<std::uint8_t>& reached) {
+  const auto farthest = [&](std::size_t source) {
+    const std::vector<double> dist = shortestPaths(g, reached, source);
+    std::size_t far = source;
+    for (std::size_t i = 0; i < dist.size(); ++i)
+      if (std::isfinite(dist[i]) && dist[i] > dist[far]) far = i;
+    return std::pair{far, dist[far]};
+  };
   const auto first = std::find(reached.begin(), reached.end(), std::uint8_t(1));
   if (first == reached.end()) return 0.0;
-  const std::size_t a = farthestReached(g, reached, std::size_t(first - reached.begin())).first;
-  return farthestReached(g, reached, a).second * g.resolution();
+  return farthest(farthest(std::size_t(first - reached.begin())).first).second;
 }
 
 }  // namespace
