@@ -606,17 +606,25 @@ void GvdExplorer::countIdleFallbackGoals(const DecisionContext& context) {
   fallback_known_cells_.reset();
 }
 
-bool GvdExplorer::fallbackReturnsTo(const OccupancyGrid& map, Point2 goal) {
-  if (map.knownCellCount() != fallback_goals_known_cells_) {
+bool GvdExplorer::fallbackGoesBack(const DecisionContext& context, const Decision& d) {
+  // View poses are each tried once, and the next pose beside a door may see what one did not.
+  if (!options_.fallback_finish_on_return || d.kind != Decision::Kind::kGoal || d.strategy == kView)
+    return false;
+  // Asked again on the way to the same goal, the robot keeps on; it does not go back.
+  if (context.reason == DecisionReason::kRequested && context.previous_goal &&
+      distance(*context.previous_goal, d.goal) <= options_.blacklist_radius_m)
+    return false;
+  const std::size_t known = context.map.knownCellCount();
+  if (known != fallback_goals_known_cells_) {
     fallback_goals_unchanged_.clear();
-    fallback_goals_known_cells_ = map.knownCellCount();
+    fallback_goals_known_cells_ = known;
   }
   // A leftover's goal moves by about the blacklist radius at each failure; the goal just
-  // before is where the robot comes from, not a place it returns to.
+  // before is where the robot comes from, not a place it goes back to.
   const double radius_m = 2.0 * options_.blacklist_radius_m;
   for (std::size_t i = 0; i + 1 < fallback_goals_unchanged_.size(); ++i)
-    if (distance(fallback_goals_unchanged_[i], goal) <= radius_m) return true;
-  fallback_goals_unchanged_.push_back(goal);
+    if (distance(fallback_goals_unchanged_[i], d.goal) <= radius_m) return true;
+  fallback_goals_unchanged_.push_back(d.goal);
   return false;
 }
 
@@ -858,13 +866,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
       const Decision d = options_.fallback_order == "tsp"
                              ? globalStrategy(sets_.global, robot, strategy)
                              : goTo(sets_.global[b], strategy);
-      // Asked again on the way to the same goal, the robot keeps on; it does not return. View
-      // poses are each tried once, and the next pose beside a door may see what one did not.
-      const bool keeps_on = context.reason == DecisionReason::kRequested && context.previous_goal &&
-                            distance(*context.previous_goal, d.goal) <= options_.blacklist_radius_m;
-      if (options_.fallback_finish_on_return && d.kind == Decision::Kind::kGoal && !keeps_on &&
-          strategy != kView && fallbackReturnsTo(map, d.goal))
-        return Decision::finished();
+      if (fallbackGoesBack(context, d)) return Decision::finished();
       if (strategy == kView)
         tried_view_poses_.insert(worldCellKey(map.geometry(), map.geometry().cellOf(d.goal)));
       return d;

@@ -300,9 +300,10 @@ class GvdExplorer : public Explorer {
                           std::string_view strategy);
   /// Counts the fallback goals in a row that ended without mapping a cell (fallback_idle_goals).
   void countIdleFallbackGoals(const DecisionContext& context);
-  /// Whether `goal` goes back near a fallback goal chosen before the last one since the map
-  /// last gained a known cell; records `goal` otherwise (fallback_finish_on_return).
-  bool fallbackReturnsTo(const OccupancyGrid& map, Point2 goal);
+  /// Whether the fallback's decision d sends the robot back near a fallback goal chosen before
+  /// the last one since the map last gained a known cell (fallback_finish_on_return); records
+  /// d's goal otherwise.
+  bool fallbackGoesBack(const DecisionContext& context, const Decision& d);
 
   Footprint footprint_;
   GvdExplorerOptions options_;
