@@ -615,8 +615,15 @@ RouteSwapRun driveThroughDoorsThatSwap(const NavOptions& options, bool swaps) {
   return {nav.state(), t, nav.plans()};
 }
 
+NavOptions withoutALimitOnLongerPlans() {
+  NavOptions options;
+  options.max_longer_plans = 0;
+  return options;
+}
+
 TEST(Navigator, FailsWhenItsPlanSwapsBetweenTwoRoutesForever) {
-  const RouteSwapRun run = driveThroughDoorsThatSwap(NavOptions{}, true);
+  // The closest-approach allowance alone, without the limit on longer plans, ends the goal.
+  const RouteSwapRun run = driveThroughDoorsThatSwap(withoutALimitOnLongerPlans(), true);
   EXPECT_GT(run.plans, 10);  // the plan swapped routes again and again
   EXPECT_EQ(run.state, NavState::kFailed) << "t=" << run.end_s;
   EXPECT_LT(run.end_s, 300.0);
@@ -631,7 +638,13 @@ TEST(Navigator, WithALimitOnLongerPlansARouteSwapFailsWithinTwoSwaps) {
   // ever (the count starts again), so the closings at 12 and 20 s end the goal: at the second
   // lengthening without progress, not when the closest-approach allowance runs out.
   EXPECT_LT(swapping.end_s, 21.0);
-  EXPECT_GT(driveThroughDoorsThatSwap(NavOptions{}, true).end_s, swapping.end_s + 20.0);
+  const double without_limit_s =
+      driveThroughDoorsThatSwap(withoutALimitOnLongerPlans(), true).end_s;
+  EXPECT_GT(without_limit_s, swapping.end_s + 20.0);
+  // The default limit (3) ends it at the third lengthening, still well before the allowance.
+  const RouteSwapRun by_default = driveThroughDoorsThatSwap(NavOptions{}, true);
+  EXPECT_EQ(by_default.state, NavState::kFailed);
+  EXPECT_LT(by_default.end_s, without_limit_s - 10.0);
   // One detour, taken to the end, is no swap: the robot arrives by door B.
   EXPECT_EQ(driveThroughDoorsThatSwap(options, false).state, NavState::kReached);
 }

@@ -33,11 +33,11 @@ struct NavOptions {
   double progress_timeout_s = 20.0;  ///< fail a goal after this long without progress
   double progress_min_m = 0.1;       ///< how much closer counts as progress
   /// Fail a goal once this many replans have each made its path longer by at least
-  /// longer_plan_min_m since the robot last came closer to it (0: off, the default until a soak
-  /// of every method has measured it; docs/reliability.md, plan 82). A door that range noise
+  /// longer_plan_min_m since the robot last came closer to it (0: off). A door that range noise
   /// closes as the robot nears it and opens as it drives away swaps the plan between the door
-  /// and a detour, and the closest-approach check below allows minutes per goal there.
-  int max_longer_plans = 0;
+  /// and a detour, and the closest-approach check below allows minutes per goal there
+  /// (docs/reliability.md, soak plans 82 and 111; on since 2026-12-22).
+  int max_longer_plans = 3;
   double longer_plan_min_m = 2.0;
   void visit(OptionVisitor& v);
   double inflationRadius(const RobotOptions& robot) const {
