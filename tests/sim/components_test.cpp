@@ -641,9 +641,12 @@ TEST(Navigator, WithALimitOnLongerPlansARouteSwapFailsWithinTwoSwaps) {
   const double without_limit_s =
       driveThroughDoorsThatSwap(withoutALimitOnLongerPlans(), true).end_s;
   EXPECT_GT(without_limit_s, swapping.end_s + 20.0);
-  // The default limit (3) ends it at the third lengthening, still well before the allowance.
+  // The default limit (3) ends it at the closing at 28 s, the third lengthening since the count
+  // started again, well before the allowance alone.
   const RouteSwapRun by_default = driveThroughDoorsThatSwap(NavOptions{}, true);
   EXPECT_EQ(by_default.state, NavState::kFailed);
+  EXPECT_GT(by_default.end_s, swapping.end_s + 4.0);
+  EXPECT_LT(by_default.end_s, 29.0);
   EXPECT_LT(by_default.end_s, without_limit_s - 10.0);
   // One detour, taken to the end, is no swap: the robot arrives by door B.
   EXPECT_EQ(driveThroughDoorsThatSwap(options, false).state, NavState::kReached);
