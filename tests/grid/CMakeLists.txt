@@ -1,1 +1,1 @@
-gvdx_add_test(grid_tests geometry_test.cpp ray_and_distance_test.cpp)
+gvdx_add_test(grid_tests geometry_test.cpp ray_and_distance_test.cpp shortest_paths_test.cpp)

@@ -1,14 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <set>
 
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
 #include "gvdx/grid/ray.h"
-#include "gvdx/grid/shortest_paths.h"
 
 namespace gvdx {
 namespace {
@@ -76,26 +74,6 @@ TEST(DiscOverlaps, IsTheExactDiscSquareTest) {
   // Diagonal: the corner (5, 5) is at distance sqrt(0.18) ~ 0.424 from (4.7, 4.7).
   EXPECT_TRUE(discOverlaps(g, {4.7, 4.7}, 0.43, only({5, 5})));
   EXPECT_FALSE(discOverlaps(g, {4.7, 4.7}, 0.42, only({5, 5})));
-}
-
-}  // namespace
-}  // namespace gvdx
-
-namespace gvdx {
-namespace {
-
-TEST(ShortestPaths, OctileLengthsWithoutCuttingCorners) {
-  const GridGeometry g(4, 3, 0.1);
-  std::vector<std::uint8_t> passable(g.cellCount(), 1);
-  std::vector<double> d = shortestPaths(g, passable, g.index({0, 0}));
-  EXPECT_NEAR(d[g.index({2, 2})], 0.2 * std::numbers::sqrt2, 1e-12);
-  EXPECT_NEAR(d[g.index({3, 1})], 0.2 + 0.1 * std::numbers::sqrt2, 1e-12);
-  // Cell (1, 0) blocked: (1, 1) is reached by two straight steps, since the diagonal from
-  // (0, 0) needs both side cells, (1, 0) and (0, 1), passable.
-  passable[g.index({1, 0})] = 0;
-  d = shortestPaths(g, passable, g.index({0, 0}));
-  EXPECT_NEAR(d[g.index({1, 1})], 0.2, 1e-12);
-  EXPECT_TRUE(std::isinf(d[g.index({1, 0})]));
 }
 
 }  // namespace
