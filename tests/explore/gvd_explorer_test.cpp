@@ -664,6 +664,40 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsAPocketThatAGvdFrontierNowShows) {
   EXPECT_LT(distance(again.goal, first.goal), 0.05) << "dropped the pocket it headed for";
 }
 
+TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsGlobalGoalUntilItsFrontierIsExplored) {
+  // Openings at both ends of the corridor, both outside the window and the pocket window of
+  // either robot position: only the global strategy sees them. From x = 10 m the open tour
+  // starts at the east one (5.5 m away); from x = 7 m it would start at the west one. Asked
+  // again there (a new frontier the decision did not take), the robot keeps its goal: a tour
+  // solved mid-way swung noisy soak plan 108 across the map for 700 s. Without the option it
+  // turns round (the scene is a real test of it); once the east opening is explored, it goes
+  // west.
+  for (bool keep : {true, false}) {
+    Corridor c;
+    c.open(kP4, false);  // x = 1 to 2 m
+    c.open(kP3, true);   // x = 15 to 16 m
+    GvdExplorerOptions o = sceneOptions();
+    o.keep_global_goal = keep;
+    GvdExplorer e(footprint(), o, 1);
+    const Decision first = decideAt(e, c.map, {10.0, 3.5}, 1.0, DecisionReason::kStart);
+    ASSERT_EQ(first.strategy, "global");
+    ASSERT_NEAR(first.goal.x, 15.5, 1.0) << "the nearer end first";
+    const Decision again =
+        decideAt(e, c.map, {7.0, 3.5}, 2.0, DecisionReason::kRequested, first.goal);
+    ASSERT_EQ(again.strategy, "global");
+    if (keep)
+      EXPECT_LT(distance(again.goal, first.goal), 0.05) << "turned round for the other end";
+    else
+      EXPECT_NEAR(again.goal.x, 1.5, 1.0) << "without the option the tour starts afresh";
+    if (!keep) continue;
+    c.close(kP3, true);
+    const Decision after =
+        decideAt(e, c.map, {7.0, 3.5}, 3.0, DecisionReason::kRequested, again.goal);
+    ASSERT_EQ(after.strategy, "global");
+    EXPECT_NEAR(after.goal.x, 1.5, 1.0) << "kept a goal whose frontier was explored";
+  }
+}
+
 // --- Whole runs in the simulator -----------------------------------------------------------
 
 RunResult runGvd(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {

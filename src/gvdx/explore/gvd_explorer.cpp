@@ -170,6 +170,9 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "asked again on the way, another real-time or local frontier takes over from the "
           "target only when it costs this much less [m]",
           kNonNegative);
+  v.field("keep_global_goal", keep_global_goal,
+          "asked again on the way to a global goal, keep it while its frontier is a global "
+          "candidate instead of solving the tour again");
   v.field("fallback_order", fallback_order,
           "order of the fallback's classic frontiers: an ant-colony open tour from the robot "
           "(tsp) or the nearest first (nearest)",
@@ -459,6 +462,22 @@ void GvdExplorer::addClassicFrontiers(const OccupancyGrid& map, Point2 robot) {
   }
 }
 
+const GvdExplorer::Candidate* GvdExplorer::nearestTo(const std::vector<Candidate>& candidates,
+                                                     Point2 p, double radius_m) {
+  const Candidate* nearest = nullptr;
+  for (const Candidate& c : candidates)
+    if (distance(c.f.position, p) <= radius_m &&
+        (!nearest || distance(c.f.position, p) < distance(nearest->f.position, p)))
+      nearest = &c;
+  return nearest;
+}
+
+Decision GvdExplorer::keepGlobalGoal(const Candidate& c, Point2 robot) {
+  // The tour solved before still holds, from where the robot now stands.
+  if (!tour_.empty()) tour_.front() = robot;
+  return goTo(c, kGlobal);
+}
+
 Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                                      std::string_view strategy) {
   // Cluster: seeds in decreasing gain, each absorbing the unassigned frontiers within the radius.
@@ -654,6 +673,8 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   // The frontier the robot was heading for when asked again on the way (hysteresis below).
   std::optional<Point2> heading_for;
   if (context.reason == DecisionReason::kRequested && target_) heading_for = target_->frontier;
+  const bool keep_global =
+      options_.keep_global_goal && heading_for && target_->strategy == kGlobal && !targetExplored();
   target_.reset();
 
   std::vector<HeuristicFrontier> local, global;
@@ -826,6 +847,10 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   }
   if (!sets_.global.empty()) {
     if (options_.global_pockets && options_.frontiers == "gvd") addClassicFrontiers(map, robot);
+    if (keep_global) {
+      const Candidate* kept = nearestTo(sets_.global, *heading_for, mr);
+      if (kept) return keepGlobalGoal(*kept, robot);
+    }
     return globalStrategy(sets_.global, robot, kGlobal);
   }
 

@@ -148,6 +148,14 @@ struct GvdExplorerOptions {
   /// 0.2 m apart in cost each time). The passing pocket it heads for therefore stays a candidate
   /// even when a GVD frontier now shows it (soak plan 47). Sweep 0, 0.3, 1 m in docs/method.md.
   double switch_margin_m = 0.3;
+  /// Asked again on the way to a global goal (a new local frontier the decision does not take,
+  /// say), the robot keeps the goal while its frontier is still a global candidate (within
+  /// match_radius_m), unexplored, instead of solving the tour again from where it stands. An
+  /// open tour solved mid-way can start at the other end of the map: noisy soak plan 108 swung
+  /// between a room behind a door the noise narrows and a goal 25 m away, 170 s a swing, each
+  /// swing striking a frontier of the room 1 m from the last, until the stuck rule ended the run
+  /// at known coverage 0.983. docs/method.md, tenth pass.
+  bool keep_global_goal = true;
   /// The global strategy also orders the classic frontiers (wavefront.min_size_m and up) that
   /// no global GVD frontier shows, beside the GVD frontiers: the pockets the robot left behind
   /// are cleared when the tour passes their area, not by the fallback at the end, crossing the
@@ -298,6 +306,11 @@ class GvdExplorer : public Explorer {
                                         const Leftovers& leftovers);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
+  /// The candidate nearest p within radius_m, or null.
+  static const Candidate* nearestTo(const std::vector<Candidate>& candidates, Point2 p,
+                                    double radius_m);
+  /// Goes on to the global goal c (keep_global_goal).
+  Decision keepGlobalGoal(const Candidate& c, Point2 robot);
   /// Counts the fallback goals in a row that ended without mapping a cell (fallback_idle_goals).
   void countIdleFallbackGoals(const DecisionContext& context);
   /// Whether the fallback's decision d sends the robot back near a fallback goal chosen before
