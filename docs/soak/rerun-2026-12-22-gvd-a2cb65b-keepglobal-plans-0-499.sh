@@ -1,0 +1,36 @@
+# gvd: stuck, coverage 0.483 (bound 0.568)
+gvdx explore --map plans/plan-9.yaml --method gvd --start 12.950000000000001,22.75,2.4942920877160333 --seed 1009084 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=361.33333333333337 --max-time 4987.961240049903
+# gvd: stuck, coverage 0.879 (bound 0.994)
+gvdx explore --map plans/plan-98.yaml --method gvd --start 11.350000000000001,53.25,-3.0514511305587355 --seed 1098885 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=805.4620006000381 --max-time 10587.634884565055
+# gvd: stuck, coverage 0.628 (bound 0.886)
+gvdx explore --map plans/plan-132.yaml --method gvd --start 1.35,8.15,-2.27293825147972 --seed 1133191 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=300.0 --max-time 1180.954810193739
+# gvd: stuck, coverage 0.647 (bound 0.701)
+gvdx explore --map plans/plan-136.yaml --method gvd --start 14.25,17.45,0.09826693300933975 --seed 1137227 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=962.3459351385638 --max-time 10469.2183533957
+# gvd: finished, coverage 0.847 (bound 0.999)
+gvdx explore --map plans/plan-177.yaml --method gvd --start 19.05,3.6500000000000004,1.6859221682798413 --seed 1178596 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=300.0 --max-time 2842.184991673353
+# gvd: finished, coverage 0.936 (bound 0.995)
+gvdx explore --map plans/plan-181.yaml --method gvd --start 23.25,1.05,0.4491392346937104 --seed 1182632 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=338.00000000000006 --max-time 3235.7747700364125
+# gvd: stuck, coverage 0.495 (bound 0.535)
+gvdx explore --map plans/plan-241.yaml --method gvd --start 17.55,34.050000000000004,-2.7606537270757476 --seed 1243172 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=703.3333333333334 --max-time 13500.111536929182
+# gvd: stuck, coverage 0.643 (bound 0.709)
+gvdx explore --map plans/plan-242.yaml --method gvd --start 46.25,31.35,-1.1753114502627333 --seed 1244181 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=891.4911490009712 --max-time 15294.489903911775
+# gvd: stuck, coverage 0.381 (bound 0.793)
+gvdx explore --map plans/plan-278.yaml --method gvd --start 23.85,7.050000000000001,2.221562399044543 --seed 1280505 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=1066.7297252518108 --max-time 10218.32279334545
+# gvd: stuck, coverage 0.261 (bound 0.304)
+gvdx explore --map plans/plan-279.yaml --method gvd --start 8.950000000000001,4.65,2.402203617847234 --seed 1281514 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=314.0 --max-time 3401.5010482079806
+# gvd: stuck, coverage 0.880 (bound 0.985)
+gvdx explore --map plans/plan-294.yaml --method gvd --start 8.55,2.15,-2.6035786031342854 --seed 1296649 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=402.6666666666667 --max-time 3819.4029129009523
+# gvd: timeout, coverage 0.705 (bound 0.761)
+gvdx explore --map plans/plan-324.yaml --method gvd --start 47.650000000000006,0.65,1.539208897900843 --seed 1326919 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=699.7936503887461 --max-time 8314.28901309383
+# gvd: stuck, coverage 0.415 (bound 0.856)
+gvdx explore --map plans/plan-331.yaml --method gvd --start 10.55,14.450000000000001,2.3848637949323024 --seed 1333982 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=376.84607956387566 --max-time 2987.7693053384646
+# gvd: stuck, coverage 0.898 (bound 0.969)
+gvdx explore --map plans/plan-376.yaml --method gvd --start 16.75,2.25,0.5312508902748072 --seed 1379387 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=421.33333333333337 --max-time 5356.4618060194725
+# gvd: stuck, coverage 0.495 (bound 0.531)
+gvdx explore --map plans/plan-416.yaml --method gvd --start 20.450000000000003,58.550000000000004,-2.8680511980644594 --seed 1419747 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=785.790283299492 --max-time 13372.355027465146
+# gvd: stuck, coverage 0.526 (bound 0.583)
+gvdx explore --map plans/plan-419.yaml --method gvd --start 22.55,14.75,2.3808896862344815 --seed 1422774 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=382.0 --max-time 4920.762148423011
+# gvd: stuck, coverage 0.897 (bound 0.985)
+gvdx explore --map plans/plan-425.yaml --method gvd --start 10.450000000000001,17.95,2.895853170190696 --seed 1428828 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=445.01120711121115 --max-time 3426.1003626614947
+# gvd: stuck, coverage 0.567 (bound 0.788)
+gvdx explore --map plans/plan-489.yaml --method gvd --start 36.85,34.550000000000004,3.077903019966813 --seed 1493404 --deterministic --set laser.noise_stddev_m=0.02 --set sim.stuck_time_s=856.8427124746103 --max-time 10759.900768280637
