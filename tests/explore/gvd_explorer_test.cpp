@@ -664,14 +664,16 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsAPocketThatAGvdFrontierNowShows) {
   EXPECT_LT(distance(again.goal, first.goal), 0.05) << "dropped the pocket it headed for";
 }
 
-TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsGlobalGoalUntilItsFrontierIsExplored) {
+TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsGlobalGoalWhileItsFrontierIsThere) {
   // Openings at both ends of the corridor, both outside the window and the pocket window of
   // either robot position: only the global strategy sees them. From x = 10 m the open tour
   // starts at the east one (5.5 m away); from x = 7 m it would start at the west one. Asked
   // again there (a new frontier the decision did not take), the robot keeps its goal: a tour
   // solved mid-way swung noisy soak plan 108 across the map for 700 s. Without the option it
-  // turns round (the scene is a real test of it); once the east opening is explored, it goes
-  // west.
+  // turns round (the scene is a real test of it). Once the east opening is closed, the kept goal
+  // has no candidate left and the tour is solved again: it goes west. (That closing leaves no
+  // frontier there at all, so it does not tell the rule's "unexplored" guard apart from the
+  // candidate check.)
   for (bool keep : {true, false}) {
     Corridor c;
     c.open(kP4, false);  // x = 1 to 2 m
@@ -694,7 +696,7 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsGlobalGoalUntilItsFrontierIsExplor
     const Decision after =
         decideAt(e, c.map, {7.0, 3.5}, 3.0, DecisionReason::kRequested, again.goal);
     ASSERT_EQ(after.strategy, "global");
-    EXPECT_NEAR(after.goal.x, 1.5, 1.0) << "kept a goal whose frontier was explored";
+    EXPECT_NEAR(after.goal.x, 1.5, 1.0) << "kept a goal whose frontier is gone";
   }
 }
 

@@ -96,6 +96,21 @@ std::vector<float> breadthFirstSteps(const GridGeometry& g, Cell s, IsFree&& is_
   return dist;
 }
 
+/// The candidate whose frontier lies nearest p, within radius_m; null if none does.
+const GvdExplorer::Candidate* nearestWithin(const std::vector<GvdExplorer::Candidate>& candidates,
+                                            Point2 p, double radius_m) {
+  const GvdExplorer::Candidate* nearest = nullptr;
+  double nearest_m = radius_m;
+  for (const GvdExplorer::Candidate& c : candidates) {
+    const double d = distance(c.f.position, p);
+    if (d <= nearest_m && (!nearest || d < nearest_m)) {
+      nearest = &c;
+      nearest_m = d;
+    }
+  }
+  return nearest;
+}
+
 }  // namespace
 
 void GvdExplorerOptions::visit(OptionVisitor& v) {
@@ -460,22 +475,6 @@ void GvdExplorer::addClassicFrontiers(const OccupancyGrid& map, Point2 robot) {
       shown = distance(sets_.global[k].f.look_at, c.f.look_at) <= options_.match_radius_m;
     if (!shown) sets_.global.push_back(c);
   }
-}
-
-const GvdExplorer::Candidate* GvdExplorer::nearestTo(const std::vector<Candidate>& candidates,
-                                                     Point2 p, double radius_m) {
-  const Candidate* nearest = nullptr;
-  for (const Candidate& c : candidates)
-    if (distance(c.f.position, p) <= radius_m &&
-        (!nearest || distance(c.f.position, p) < distance(nearest->f.position, p)))
-      nearest = &c;
-  return nearest;
-}
-
-Decision GvdExplorer::keepGlobalGoal(const Candidate& c, Point2 robot) {
-  // The tour solved before still holds, from where the robot now stands.
-  if (!tour_.empty()) tour_.front() = robot;
-  return goTo(c, kGlobal);
 }
 
 Decision GvdExplorer::globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
@@ -847,9 +846,10 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   }
   if (!sets_.global.empty()) {
     if (options_.global_pockets && options_.frontiers == "gvd") addClassicFrontiers(map, robot);
-    if (keep_global) {
-      const Candidate* kept = nearestTo(sets_.global, *heading_for, mr);
-      if (kept) return keepGlobalGoal(*kept, robot);
+    const Candidate* kept = keep_global ? nearestWithin(sets_.global, *heading_for, mr) : nullptr;
+    if (kept) {
+      if (!tour_.empty()) tour_.front() = robot;  // the rest of the tour solved before holds
+      return goTo(*kept, kGlobal);
     }
     return globalStrategy(sets_.global, robot, kGlobal);
   }

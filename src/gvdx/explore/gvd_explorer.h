@@ -22,8 +22,11 @@
 //     those without gain are dropped, the rest clustered; an ant colony orders the clusters as
 //     an open path from the robot (the paper's virtual start with zero return costs); the robot
 //     goes to the first cluster of the best tour and keeps that goal until it is reached, fails,
-//     or is preempted by new real-time local frontiers. With global_pockets (not in the paper),
-//     the classic frontiers no GVD frontier shows join the tour.
+//     its frontier is observed, or new real-time local frontiers preempt it. A decision asked
+//     for on the way that takes no real-time, pocket or local frontier keeps it too, while its
+//     frontier is still a global candidate (keep_global_goal; off, the tour is solved again from
+//     where the robot stands). With global_pockets (not in the paper), the classic frontiers no
+//     GVD frontier shows join the tour.
 //  All three empty: finished, but only after the fallback below found nothing either.
 //
 // Timestamps. Every local extraction (at each decision and, throttled, after scans in observe())
@@ -306,11 +309,6 @@ class GvdExplorer : public Explorer {
                                         const Leftovers& leftovers);
   Decision globalStrategy(const std::vector<Candidate>& candidates, Point2 robot,
                           std::string_view strategy);
-  /// The candidate nearest p within radius_m, or null.
-  static const Candidate* nearestTo(const std::vector<Candidate>& candidates, Point2 p,
-                                    double radius_m);
-  /// Goes on to the global goal c (keep_global_goal).
-  Decision keepGlobalGoal(const Candidate& c, Point2 robot);
   /// Counts the fallback goals in a row that ended without mapping a cell (fallback_idle_goals).
   void countIdleFallbackGoals(const DecisionContext& context);
   /// Whether the fallback's decision d sends the robot back near a fallback goal chosen before
