@@ -534,6 +534,37 @@ TEST(GvdExplorer, ViewPosesOnAMapThatNeverChangesAreDistinctAndRunOut) {
   }
 }
 
+TEST(GvdExplorer, AViewPoseWithinTheGoalToleranceOfTheRobotIsNotAGoal) {
+  // On a lattice of every cell the pose beside the one just reached sees almost what it saw; the
+  // navigator would count it reached where the robot stands, and the look would map nothing.
+  const OccupancyGrid map = testing::roomAboveASlot();
+  auto nearestViewStep = [&](double min_distance_m) {
+    GvdExplorerOptions o = sceneOptions();
+    o.delta = 8;
+    o.fallback_idle_goals = 0;  // every pose, until they run out
+    o.view.stride_cells = 1;
+    o.view_min_distance_m = min_distance_m;
+    GvdExplorer e(footprint(), o, 1);
+    Decision d = decideAt(e, map, {1.0, 5.0}, 1.0, DecisionReason::kStart);
+    Point2 robot{1.0, 5.0};
+    double nearest_m = 1e9;
+    int views = 0;
+    for (int goals = 0; d.kind == Decision::Kind::kGoal && goals < 300; ++goals) {
+      if (d.strategy == "view") {
+        nearest_m = std::min(nearest_m, distance(robot, d.goal));
+        ++views;
+      }
+      robot = d.goal;
+      d = decideAt(e, map, robot, 2.0 + goals, DecisionReason::kGoalReached, d.goal);
+    }
+    EXPECT_EQ(d.kind, Decision::Kind::kFinished) << min_distance_m;
+    EXPECT_GT(views, 1) << min_distance_m;
+    return nearest_m;
+  };
+  EXPECT_GE(nearestViewStep(0.3), 0.3);
+  EXPECT_LT(nearestViewStep(0.0), 0.3);  // without the rule the scene has such poses
+}
+
 TEST(GvdExplorer, LastLookVisitsAShortOpeningOntoUnknownSpaceButNotAWallCorner) {
   // Two 0.4 m gaps in the top wall, too short for a GVD frontier (delta 8) and for the classic
   // frontiers' 0.5 m: at x = 3 m one whose far side is mapped (a wall corner the laser missed),

@@ -212,6 +212,10 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
   v.field("view_poses", view_poses,
           "before finishing, look at the frontiers with nowhere to stand beside them (a room "
           "behind a door narrower than the robot) from the standing cell that sees most of them");
+  v.field("view_min_distance_m", view_min_distance_m,
+          "a view pose nearer the robot than this is not a goal (the navigator's goal tolerance) "
+          "[m]",
+          kNonNegative);
   v.field("path_cost", path_cost, "ablation: frontier path cost", {"gvd", "euclidean"});
   v.field("global_order", global_order, "ablation: order of global clusters", {"tsp", "greedy"});
   v.field("local_strategies", local_strategies, "ablation: false runs the global strategy only");
@@ -577,7 +581,11 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(const OccupancyG
   // Each pose is tried once (the blacklist's radius would rule out every other pose by a door
   // after one look; the robot stops within the goal tolerance, and through a door 2 cells wide
   // the pose next to it may see what it did not). The idle rule bounds the series.
-  const auto tried = [&](Cell c) { return tried_view_poses_.contains(worldCellKey(g, c)); };
+  // A pose within the goal tolerance would be reached where the robot stands.
+  const auto rejected = [&](Cell c) {
+    return tried_view_poses_.contains(worldCellKey(g, c)) ||
+           distance(g.centerOf(c), robot) < options_.view_min_distance_m;
+  };
   // Long frontiers in tiles of twice the range: the targets are thinned per tile, and a pose
   // can be credited with all of a tile's.
   const int tile_cells = std::max(1, int(std::lround(2.0 * options_.view.range_m / res)));
@@ -588,7 +596,7 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(const OccupancyG
   std::vector<Candidate> out;
   for (const std::vector<Cell>* cells : frontiers)
     for (std::vector<Cell>& tile : splitIntoTiles(*cells, tile_cells)) {
-      const auto pose = bestViewPose(map, detector_.standing(), tile, options_.view, tried);
+      const auto pose = bestViewPose(map, detector_.standing(), tile, options_.view, rejected);
       if (!pose) continue;
       HeuristicFrontier f;
       f.cell = pose->cell;

@@ -206,6 +206,11 @@ struct GvdExplorerOptions {
   /// look; its corners on either side are seen through the door at a slant. Each pose is tried
   /// once; the idle rule above ends a series that maps nothing.
   bool view_poses = true;
+  /// A view pose nearer the robot than this is not a goal: the navigator counts it reached where
+  /// the robot stands (set it to the navigator's goal tolerance; the simulator's is 0.3 m), so
+  /// the look maps nothing and counts as idle. On a lattice of every cell, two such poses beside
+  /// the robot in a row ended turtlebot3_house early (docs/method.md, eleventh pass).
+  double view_min_distance_m = 0.3;
   ViewPoseOptions view;
   // Ablations.
   std::string path_cost = "gvd";     ///< gvd | euclidean

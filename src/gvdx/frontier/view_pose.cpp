@@ -109,17 +109,21 @@ std::optional<ViewPose> bestViewPose(const OccupancyGrid& map, const StandingMap
     for (int x = box.x0; x < box.x1; ++x) {
       const Cell c{x, y};
       if (!onLattice(x) || !standing.standing(c) || (rejected && rejected(c))) continue;
-      int visible = 0;
+      // A cell that can no longer reach min_visible, or the best's count, is left at once: the
+      // answer is the same, and most cells of the box are such cells.
+      const int needed = std::max(options.min_visible, best ? best->visible : 0);
+      int visible = 0, left = int(targets.size());
       double spread = 0.0;
       Point2 sum{};
       for (Cell t : targets) {
+        if (visible + left-- < needed) break;
         const double d = std::hypot(double(t.x - x), double(t.y - y));
         if (d > range_cells || !lineOfSight(map, c, t)) continue;
         ++visible;
         spread += d;
         sum = sum + g.centerOf(t);
       }
-      if (visible < options.min_visible) continue;
+      if (visible < needed) continue;
       if (best && (visible < best->visible || (visible == best->visible && spread >= best_spread)))
         continue;
       best = ViewPose{c, (1.0 / visible) * sum, visible};

@@ -25,9 +25,12 @@
 namespace gvdx {
 
 struct ViewPoseOptions {
-  double range_m = 4.0;   ///< the farthest target a pose is credited with (laser: 10 m), <= 20 m
-  double depth_m = 0.3;   ///< targets: unknown cells this far (Chebyshev) from a frontier cell
-  int stride_cells = 2;   ///< candidate standing cells lie on a lattice of this pitch
+  double range_m = 4.0;  ///< the farthest target a pose is credited with (laser: 10 m), <= 20 m
+  double depth_m = 0.3;  ///< targets: unknown cells this far (Chebyshev) from a frontier cell
+  /// Candidate standing cells lie on a lattice of this pitch. Every cell (1) finds the pose one
+  /// cell nearer a wall that sees along a corridor's bottom row behind a door's corner (noisy
+  /// soak plans 177 and 181); it is four times the search of 2 (docs/method.md, eleventh pass).
+  int stride_cells = 1;
   int max_targets = 256;  ///< the targets, evenly thinned (in row order) to this many
   /// A pose must see at least this many targets (about 0.24 m^2 of unknown at 0.1 m cells): 4
   /// and 15 also paid for looks at clutter on the real maps, docs/method.md (seventh pass).
