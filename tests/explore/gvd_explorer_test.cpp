@@ -439,6 +439,12 @@ Corridor twoIdlePockets() {
   return c;
 }
 
+// Makes `cells` (up to 50) unknown cells of the corridor's far-off unknown band known: the map
+// gains them without a new frontier the robot could take.
+void mapFarOffCells(Corridor& c, int cells) {
+  for (int k = 0; k < cells; ++k) c.map.at({100 + k % 10, 60 + k / 10}) = kOccupied;
+}
+
 GvdExplorerOptions noGvdFrontierOptions() {
   GvdExplorerOptions o = sceneOptions();
   o.delta = 8;
@@ -458,16 +464,21 @@ TEST(GvdExplorer, TheFallbackFinishesAfterThreeGoalsInARowThatMappedNothing) {
   GvdExplorer blacklist_only(footprint(), o, 1);
   const int without = fallbackGoalsUntilFinished(blacklist_only, c);
   EXPECT_GT(without, 5);
-  // A goal that maps a cell (here the second, a cell far off becoming known) starts the count
-  // again: three more idle goals after it.
+  // A goal that maps more than fallback_min_new_cells (here the second, 25 cells far off
+  // becoming known) starts the count again: three more idle goals after it. One that maps
+  // fewer is idle.
   o.fallback_idle_goals = 3;
   o.view_poses = true;
-  GvdExplorer reset(footprint(), o, 1);
-  EXPECT_EQ(fallbackGoalsUntilFinished(reset, c,
-                                       [&](int goal) {
-                                         if (goal == 1) c.map.at({100, 60}) = kOccupied;
-                                       }),
-            5);
+  for (const auto& [cells, goals] : {std::pair{25, 5}, std::pair{24, 3}}) {
+    Corridor fresh = twoIdlePockets();
+    GvdExplorer reset(footprint(), o, 1);
+    EXPECT_EQ(fallbackGoalsUntilFinished(reset, fresh,
+                                         [&](int goal) {
+                                           if (goal == 1) mapFarOffCells(fresh, cells);
+                                         }),
+              goals)
+        << cells;
+  }
 }
 
 TEST(GvdExplorer, TheFallbackFinishesRatherThanReturnToAGoalWhileTheMapIsUnchanged) {
@@ -491,14 +502,17 @@ TEST(GvdExplorer, TheFallbackFinishesRatherThanReturnToAGoalWhileTheMapIsUnchang
   ASSERT_GT(without.size(), 2u);
   EXPECT_LT(distance(without[2], without[0]), 2.0 * o.blacklist_radius_m);
   EXPECT_GT(distance(without[2], without[1]), 10.0);
-  // A cell becoming known before the third decision makes going back a new try.
+  // More than fallback_min_new_cells becoming known before the third decision makes going back
+  // a new try; fewer (noise, a few cells through a gap) do not.
   o.fallback_finish_on_return = true;
-  GvdExplorer changed(footprint(), o, 1);
-  EXPECT_GT(fallbackGoalsUntilFinished(changed, c,
-                                       [&](int goal) {
-                                         if (goal == 1) c.map.at({100, 60}) = kOccupied;
-                                       }),
-            2);
+  for (const auto& [cells, more] : {std::pair{25, true}, std::pair{24, false}}) {
+    Corridor fresh = twoIdlePockets();
+    GvdExplorer changed(footprint(), o, 1);
+    const int goals = fallbackGoalsUntilFinished(changed, fresh, [&](int goal) {
+      if (goal == 1) mapFarOffCells(fresh, cells);
+    });
+    EXPECT_EQ(goals > 2, more) << cells << " cells, " << goals << " goals";
+  }
 }
 
 TEST(GvdExplorer, ViewPosesOnAMapThatNeverChangesAreDistinctAndRunOut) {

@@ -203,6 +203,8 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
           "last_look_min_size_m) that open onto unknown space");
   v.field("last_look_min_size_m", last_look_min_size_m, "the last look's shortest frontier [m]",
           kNonNegative);
+  v.field("fallback_min_new_cells", fallback_min_new_cells,
+          "a fallback goal that maps no more cells than this counts as idle", {0, 1000000});
   v.field("last_look_min_new_cells", last_look_min_new_cells,
           "a last-look goal that maps no more cells than this counts as idle", {0, 1000000});
   v.field("last_look_depth_m", last_look_depth_m,
@@ -625,29 +627,37 @@ void GvdExplorer::countIdleFallbackGoals(const DecisionContext& context) {
   const bool ended = context.reason == DecisionReason::kGoalReached ||
                      context.reason == DecisionReason::kGoalFailed;
   if (!ended || !fallback_known_cells_) return;
-  const std::size_t needed =
-      target_->strategy == kLastLook ? std::size_t(options_.last_look_min_new_cells) : 0;
-  const bool mapped = context.map.knownCellCount() > *fallback_known_cells_ + needed;
+  const int needed = target_->strategy == kLastLook   ? options_.last_look_min_new_cells
+                     : target_->strategy == kFallback ? options_.fallback_min_new_cells
+                                                      : 0;
+  const bool mapped = context.map.knownCellCount() > *fallback_known_cells_ + std::size_t(needed);
   idle_fallback_goals_ = mapped ? 0 : idle_fallback_goals_ + 1;
   fallback_known_cells_.reset();
 }
 
 bool GvdExplorer::fallbackGoesBack(const DecisionContext& context, const Decision& d) {
-  // View poses are each tried once, and the next pose beside a door may see what one did not.
-  if (!options_.fallback_finish_on_return || d.kind != Decision::Kind::kGoal || d.strategy == kView)
-    return false;
+  if (!options_.fallback_finish_on_return || d.kind != Decision::Kind::kGoal) return false;
+  // A return is a drive back. View poses beside the robot are each tried once, and the next
+  // pose beside a door may see what one did not; a view pose across the map, back where the
+  // robot looked before, ends as the last look there did (noisy soak plans 346 and 386 swung
+  // 22 and 35 m between two such places until the stuck rule ended them).
+  const double radius_m = 2.0 * options_.blacklist_radius_m;
+  if (d.strategy == kView && distance(context.robot.position(), d.goal) <= radius_m) return false;
   // Asked again on the way to the same goal, the robot keeps on; it does not go back.
   if (context.reason == DecisionReason::kRequested && context.previous_goal &&
       distance(*context.previous_goal, d.goal) <= options_.blacklist_radius_m)
     return false;
+  // A gain of no more than fallback_min_new_cells (noise, a few cells through a gap) leaves
+  // the robot where it was: noisy soak plan 386 swung 35 m between two doors for 1400 s, a
+  // handful of cells a trip.
   const std::size_t known = context.map.knownCellCount();
-  if (known != fallback_goals_known_cells_) {
+  const std::size_t slack = std::size_t(options_.fallback_min_new_cells);
+  if (known > fallback_goals_known_cells_ + slack || known + slack < fallback_goals_known_cells_) {
     fallback_goals_unchanged_.clear();
     fallback_goals_known_cells_ = known;
   }
   // A leftover's goal moves by about the blacklist radius at each failure; the goal just
   // before is where the robot comes from, not a place it goes back to.
-  const double radius_m = 2.0 * options_.blacklist_radius_m;
   for (std::size_t i = 0; i + 1 < fallback_goals_unchanged_.size(); ++i)
     if (distance(fallback_goals_unchanged_[i], d.goal) <= radius_m) return true;
   fallback_goals_unchanged_.push_back(d.goal);
