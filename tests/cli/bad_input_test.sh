@@ -48,6 +48,7 @@ expect 2 'explorer.gvd.last_look_min_new_cells' -- explore --map "$T/ok.yaml" --
 expect 2 'explorer.gvd.fallback_finish_on_return' -- explore --map "$T/ok.yaml" --set explorer.gvd.fallback_finish_on_return=maybe
 expect 2 'explorer.gvd.keep_global_goal' -- explore --map "$T/ok.yaml" --set explorer.gvd.keep_global_goal=2
 expect 2 'explorer.gvd.view_min_distance_m' -- explore --map "$T/ok.yaml" --set explorer.gvd.view_min_distance_m=-0.1
+expect 2 'explorer.gvd.fallback_min_new_cells' -- explore --map "$T/ok.yaml" --set explorer.gvd.fallback_min_new_cells=-1
 expect 2 'nav.max_longer_plans' -- explore --map "$T/ok.yaml" --set nav.max_longer_plans=-1
 expect 2 'config' -- explore --map "$T/ok.yaml" --config "$T/none-config.yaml"
 expect 2 'env' -- explore --env env-99
