@@ -66,10 +66,11 @@
 //    shows only such a frontier.
 //    The run ends `finished` only when no frontier is left but those given up for good (and,
 //    with the last look, short ones whose far side is mapped), or when fallback_idle_goals
-//    fallback goals in a row ended without a cell becoming known (leftovers it can neither
-//    reach nor see, which drift past the blacklist as the map around them fills in), or when
-//    it would send the robot back where it was before its last goal while the map gained no
-//    cell (fallback_finish_on_return).
+//    fallback goals in a row ended idle (a classic fallback goal or a last look mapping no more
+//    than fallback_min_new_cells or last_look_min_new_cells, a view pose mapping none: leftovers
+//    it can neither reach nor see, which drift past the blacklist as the map around them fills
+//    in), or when it would send the robot back where it was before its last goal while the map
+//    gained no more than fallback_min_new_cells (fallback_finish_on_return).
 //
 // Ablations (config): path_cost euclidean (instead of GVD path distance), global_order greedy
 // (nearest cluster instead of the TSP), local_strategies false (global strategy only), frontiers
@@ -178,17 +179,17 @@ struct GvdExplorerOptions {
   /// A fallback goal (a classic frontier, or a retry) that maps no more cells than this counts
   /// as idle too. Willow's last 1100 s were retries across the building, each mapping a few
   /// cells outside it through a gap of the outer wall, so three idle goals in a row never came
-  /// (one run at the sweep's 7200 s cap); with 24, shared real maps -10 % summed time at the
+  /// (one run at the sweep's 7200 s cap); with 24, willow -13 % mean time at the
   /// same coverage (docs/method.md, eleventh pass). View poses are not counted so: a look into a
   /// room's corner beside a narrow door maps a few dozen cells, and those are what is left.
   int fallback_min_new_cells = 24;
   /// The fallback finishes when it would send the robot back where it was before its last goal
-  /// while the map has gained no cell: within twice blacklist_radius_m (a leftover's goal moves
-  /// about that far per failure) of a goal chosen since then, the last one aside (view poses
-  /// within twice the same radius of the robot aside too: each is tried once, and the robot
-  /// shuffles between poses beside a door). Going back can only end as it did: soak plan 112 with
-  /// noise visited two leftovers 30 m apart in turn for 410 s at known coverage 0.996, each trip
-  /// too long for fallback_idle_goals to end it before the stuck rule did.
+  /// while the map has gained no more than fallback_min_new_cells: within twice blacklist_radius_m
+  /// (a leftover's goal moves about that far per failure) of a goal chosen since then, the last one
+  /// aside (view poses within twice the same radius of the robot aside too: each is tried once, and
+  /// the robot shuffles between poses beside a door). Going back can only end as it did: soak plan
+  /// 112 with noise visited two leftovers 30 m apart in turn for 410 s at known coverage 0.996,
+  /// each trip too long for fallback_idle_goals to end it before the stuck rule did.
   bool fallback_finish_on_return = true;
   /// Last look: when the fallback has nothing left, the classic frontiers from
   /// last_look_min_size_m up (shorter than wavefront.min_size_m) that open onto unknown space (a
