@@ -515,6 +515,28 @@ TEST(GvdExplorer, TheFallbackFinishesRatherThanReturnToAGoalWhileTheMapIsUnchang
   }
 }
 
+// A view goal, and where the robot stood when it was chosen.
+struct ViewGoal {
+  Point2 goal, robot;
+};
+
+// From start, sends the robot to each goal in turn (each reached where it was sent) on a map
+// that never changes, until the explorer finishes or max_goals; expects it to finish, and
+// returns the view goals in order.
+std::vector<ViewGoal> viewGoalsOnAStaticMap(GvdExplorer& e, const OccupancyGrid& map, Point2 start,
+                                            int max_goals) {
+  std::vector<ViewGoal> views;
+  Point2 robot = start;
+  Decision d = decideAt(e, map, robot, 1.0, DecisionReason::kStart);
+  for (int goals = 0; d.kind == Decision::Kind::kGoal && goals < max_goals; ++goals) {
+    if (d.strategy == "view") views.push_back({d.goal, robot});
+    robot = d.goal;
+    d = decideAt(e, map, robot, 2.0 + goals, DecisionReason::kGoalReached, d.goal);
+  }
+  EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+  return views;
+}
+
 // A 20 x 3 m corridor below a wall with a 0.2 m slot at x = 3 m and at x = 17 m, each with an
 // unknown room above it but for a cone seen through the slot.
 OccupancyGrid twoRoomsAboveSlots() {
@@ -542,17 +564,10 @@ TEST(GvdExplorer, AViewPoseBackAcrossTheMapWhereTheRobotLookedIsAReturn) {
     o.fallback_idle_goals = 0;
     o.fallback_finish_on_return = finish_on_return;
     GvdExplorer e(footprint(), o, 1);
-    Decision d = decideAt(e, map, {1.5, 1.5}, 1.0, DecisionReason::kStart);
-    std::optional<Point2> last_view;
-    int crossed = 0, goals = 0;
-    for (; d.kind == Decision::Kind::kGoal && goals < 100; ++goals) {
-      if (d.strategy == "view") {
-        crossed += last_view && distance(*last_view, d.goal) > 10.0;
-        last_view = d.goal;
-      }
-      d = decideAt(e, map, d.goal, 2.0 + goals, DecisionReason::kGoalReached, d.goal);
-    }
-    EXPECT_EQ(d.kind, Decision::Kind::kFinished) << finish_on_return;
+    const std::vector<ViewGoal> views = viewGoalsOnAStaticMap(e, map, {1.5, 1.5}, 100);
+    int crossed = 0;
+    for (std::size_t k = 1; k < views.size(); ++k)
+      crossed += distance(views[k - 1].goal, views[k].goal) > 10.0;
     return crossed;
   };
   const int with = crossings(true), without = crossings(false);
@@ -569,19 +584,13 @@ TEST(GvdExplorer, ViewPosesOnAMapThatNeverChangesAreDistinctAndRunOut) {
     o.delta = 8;
     o.fallback_idle_goals = idle_goals;
     GvdExplorer e(footprint(), o, 1);
-    Decision d = decideAt(e, map, {1.0, 5.0}, 1.0, DecisionReason::kStart);
-    std::vector<Point2> views;
-    int goals = 0;
-    for (; d.kind == Decision::Kind::kGoal && goals < 300; ++goals) {
-      if (d.strategy == "view") {
-        for (Point2 v : views) EXPECT_GT(distance(v, d.goal), 0.05) << idle_goals;
-        views.push_back(d.goal);
-        EXPECT_LT(d.goal.x, 6.0);
-        EXPECT_GT(d.goal.y, 3.2);  // in the robot's room
-      }
-      d = decideAt(e, map, d.goal, 2.0 + goals, DecisionReason::kGoalReached, d.goal);
+    const std::vector<ViewGoal> views = viewGoalsOnAStaticMap(e, map, {1.0, 5.0}, 300);
+    for (std::size_t k = 0; k < views.size(); ++k) {
+      for (std::size_t j = 0; j < k; ++j)
+        EXPECT_GT(distance(views[j].goal, views[k].goal), 0.05) << idle_goals;
+      EXPECT_LT(views[k].goal.x, 6.0);
+      EXPECT_GT(views[k].goal.y, 3.2);  // in the robot's room
     }
-    EXPECT_EQ(d.kind, Decision::Kind::kFinished) << idle_goals;
     EXPECT_FALSE(views.empty()) << idle_goals;
     // With the idle rule three view poses that map nothing end it; without, the poses that see
     // enough of the strip's sides (9 here) do.
@@ -604,20 +613,10 @@ TEST(GvdExplorer, AViewPoseWithinTheGoalToleranceOfTheRobotIsNotAGoal) {
     o.view.stride_cells = 1;
     o.view_min_distance_m = min_distance_m;
     GvdExplorer e(footprint(), o, 1);
-    Decision d = decideAt(e, map, {1.0, 5.0}, 1.0, DecisionReason::kStart);
-    Point2 robot{1.0, 5.0};
+    const std::vector<ViewGoal> views = viewGoalsOnAStaticMap(e, map, {1.0, 5.0}, 300);
+    EXPECT_GT(views.size(), 1u) << min_distance_m;
     double nearest_m = 1e9;
-    int views = 0;
-    for (int goals = 0; d.kind == Decision::Kind::kGoal && goals < 300; ++goals) {
-      if (d.strategy == "view") {
-        nearest_m = std::min(nearest_m, distance(robot, d.goal));
-        ++views;
-      }
-      robot = d.goal;
-      d = decideAt(e, map, robot, 2.0 + goals, DecisionReason::kGoalReached, d.goal);
-    }
-    EXPECT_EQ(d.kind, Decision::Kind::kFinished) << min_distance_m;
-    EXPECT_GT(views, 1) << min_distance_m;
+    for (const ViewGoal& v : views) nearest_m = std::min(nearest_m, distance(v.robot, v.goal));
     return nearest_m;
   };
   EXPECT_GE(nearestViewStep(0.3), 0.3);
