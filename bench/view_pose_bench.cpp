@@ -5,30 +5,19 @@
 
 #include <benchmark/benchmark.h>
 
+#include "../tests/sim/test_maps.h"
 #include "gvdx/frontier/view_pose.h"
-#include "gvdx/frontier/wavefront.h"
 
 namespace gvdx {
 namespace {
 
 struct Scene {
-  OccupancyGrid map{GridGeometry(60, 60, 0.1), kUnknown};
+  OccupancyGrid map = testing::roomAboveSlots(60, {29}, true, 20, /*cone=*/true);
   StandingMap standing;
   std::vector<Cell> frontier;
   Scene() {
-    for (int y = 30; y < 60; ++y)
-      for (int x = 0; x < 60; ++x) {
-        const bool border = x == 0 || x == 59 || y == 59;
-        const bool wall = y <= 31 && x != 29 && x != 30;
-        map.at({x, y}) = border || wall ? kOccupied : kFree;
-      }
-    for (int y = 10; y < 30; ++y)  // the cone seen through the slot
-      for (int x = 29 - (30 - y) / 4; x <= 30 + (30 - y) / 4; ++x) map.at({x, y}) = kFree;
     standing.compute(map, Footprint{0.18, 0.25}, {1.0, 5.0});
-    const GridGeometry& g = map.geometry();
-    for (std::size_t i = 0; i < g.cellCount(); ++i)
-      if (WavefrontFrontierDetector::isFrontierCell(map, g.cellAt(i)))
-        frontier.push_back(g.cellAt(i));
+    frontier = testing::frontierCells(map);
   }
 };
 

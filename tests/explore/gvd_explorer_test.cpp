@@ -537,34 +537,19 @@ std::vector<ViewGoal> viewGoalsOnAStaticMap(GvdExplorer& e, const OccupancyGrid&
   return views;
 }
 
-// A 20 x 3 m corridor below a wall with a 0.2 m slot at x = 3 m and at x = 17 m, each with an
-// unknown room above it but for a cone seen through the slot.
-OccupancyGrid twoRoomsAboveSlots() {
-  OccupancyGrid map(GridGeometry(200, 60, 0.1), kUnknown);
-  for (int y = 0; y < 32; ++y)
-    for (int x = 0; x < 200; ++x) {
-      const bool border = x == 0 || x == 199 || y == 0;
-      const bool slot = x == 29 || x == 30 || x == 169 || x == 170;
-      map.at({x, y}) = border || (y >= 30 && !slot) ? kOccupied : kFree;
-    }
-  for (int x0 : {29, 169})
-    for (int y = 32; y < 40; ++y)
-      for (int x = x0 - (y - 32) / 4; x <= x0 + 1 + (y - 32) / 4; ++x) map.at({x, y}) = kFree;
-  return map;
-}
-
 TEST(GvdExplorer, AViewPoseBackAcrossTheMapWhereTheRobotLookedIsAReturn) {
   // Every look maps nothing. Nearest first, the view poses alternate between the two slots,
   // 14 m apart (noisy soak plans 346 and 386 swung so for 600 s and more); poses beside the robot
   // are each tried, but driving back to a slot where the robot looked since the map last gained
   // a cell ends the fallback.
   auto crossings = [](bool finish_on_return) {
-    const OccupancyGrid map = twoRoomsAboveSlots();
+    const OccupancyGrid map =
+        testing::roomAboveSlots(200, {29, 169}, true, 8, /*cone=*/true);  // 14 m apart
     GvdExplorerOptions o = noGvdFrontierOptions();
     o.fallback_idle_goals = 0;
     o.fallback_finish_on_return = finish_on_return;
     GvdExplorer e(footprint(), o, 1);
-    const std::vector<ViewGoal> views = viewGoalsOnAStaticMap(e, map, {1.5, 1.5}, 100);
+    const std::vector<ViewGoal> views = viewGoalsOnAStaticMap(e, map, {1.5, 4.5}, 100);
     int crossed = 0;
     for (std::size_t k = 1; k < views.size(); ++k)
       crossed += distance(views[k - 1].goal, views[k].goal) > 10.0;

@@ -12,13 +12,7 @@ namespace {
 
 const Footprint kFootprint{0.18, 0.25};
 
-std::vector<Cell> frontierCells(const OccupancyGrid& map) {
-  std::vector<Cell> cells;
-  const GridGeometry& g = map.geometry();
-  for (std::size_t i = 0; i < g.cellCount(); ++i)
-    if (WavefrontFrontierDetector::isFrontierCell(map, g.cellAt(i))) cells.push_back(g.cellAt(i));
-  return cells;
-}
+using testing::frontierCells;
 
 StandingMap standingFor(const OccupancyGrid& map, Point2 robot_m) {
   StandingMap s;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "gvdx/frontier/wavefront.h"
 #include "gvdx/grid/occupancy_grid.h"
 
 namespace gvdx::testing {
@@ -67,21 +68,45 @@ inline OccupancyGrid hallWithPillars() {
   return boxWorld(62, 52, pillars);
 }
 
-/// A partly explored map (60 x 60 cells at 0.1 m): the robot's room, known, above a wall 2 cells
-/// thick (rows 30 and 31) with a slot 2 cells wide (x = 29 and 30, the 0.2 m door of soak plan
-/// 462); below it unknown space, but for the strip straight below the slot, 1 m deep, that a look
-/// down through the slot mapped. slot_open false closes the slot.
-inline OccupancyGrid roomAboveASlot(bool slot_open = true) {
-  OccupancyGrid map(GridGeometry(60, 60, 0.1), kUnknown);
+/// A partly explored map (width_cells x 60 cells at 0.1 m): the robot's room, known, above a
+/// wall 2 cells thick (rows 30 and 31) with a slot 2 cells wide at each x of slot_x (x and x + 1,
+/// the 0.2 m door of soak plan 462); below it unknown space, but for what a look down through
+/// each slot mapped: seen_rows rows below the wall, the slot's width (a strip) or, with cone,
+/// one cell wider on each side every 4 rows. slots_open false closes the slots.
+inline OccupancyGrid roomAboveSlots(int width_cells, const std::vector<int>& slot_x,
+                                    bool slots_open = true, int seen_rows = 10, bool cone = false) {
+  OccupancyGrid map(GridGeometry(width_cells, 60, 0.1), kUnknown);
+  const auto inSlot = [&](int x) {
+    for (int s : slot_x)
+      if (x == s || x == s + 1) return true;
+    return false;
+  };
   for (int y = 30; y < 60; ++y)
-    for (int x = 0; x < 60; ++x) {
-      const bool border = x == 0 || x == 59 || y == 59;
-      const bool wall = y <= 31 && !(slot_open && (x == 29 || x == 30));
+    for (int x = 0; x < width_cells; ++x) {
+      const bool border = x == 0 || x == width_cells - 1 || y == 59;
+      const bool wall = y <= 31 && !(slots_open && inSlot(x));
       map.at({x, y}) = border || wall ? kOccupied : kFree;
     }
-  for (int y = 20; y < 30; ++y)
-    for (int x = 29; x <= 30; ++x) map.at({x, y}) = kFree;
+  for (int s : slot_x)
+    for (int y = 30 - seen_rows; y < 30; ++y) {
+      const int widen = cone ? (30 - y) / 4 : 0;
+      for (int x = s - widen; x <= s + 1 + widen; ++x) map.at({x, y}) = kFree;
+    }
   return map;
+}
+
+/// roomAboveSlots for a 6 m wide room with one slot at x = 2.9 m.
+inline OccupancyGrid roomAboveASlot(bool slot_open = true) {
+  return roomAboveSlots(60, {29}, slot_open);
+}
+
+/// Every frontier cell of map (WavefrontFrontierDetector::isFrontierCell), in index order.
+inline std::vector<Cell> frontierCells(const OccupancyGrid& map) {
+  std::vector<Cell> cells;
+  const GridGeometry& g = map.geometry();
+  for (std::size_t i = 0; i < g.cellCount(); ++i)
+    if (WavefrontFrontierDetector::isFrontierCell(map, g.cellAt(i))) cells.push_back(g.cellAt(i));
+  return cells;
 }
 
 }  // namespace gvdx::testing

@@ -585,8 +585,8 @@ std::vector<GvdExplorer::Candidate> GvdExplorer::viewCandidates(const OccupancyG
   // the pose next to it may see what it did not). The idle rule bounds the series.
   // A pose within the goal tolerance would be reached where the robot stands.
   const auto rejected = [&](Cell c) {
-    return tried_view_poses_.contains(worldCellKey(g, c)) ||
-           distance(g.centerOf(c), robot) < options_.view_min_distance_m;
+    return distance(g.centerOf(c), robot) < options_.view_min_distance_m ||
+           tried_view_poses_.contains(worldCellKey(g, c));
   };
   // Long frontiers in tiles of twice the range: the targets are thinned per tile, and a pose
   // can be credited with all of a tile's.
