@@ -4,11 +4,16 @@
 
 #include "gvdx/common/error.h"
 #include "gvdx/io/config.h"
+#include "gvdx/io/sensor_profiles.h"
 
 namespace gvdx::cli {
 
-void ConfigArgs::add(CLI::App& app) {
+void ConfigArgs::add(CLI::App& app, bool with_sensor) {
   app.add_option("--config", config_file, "YAML configuration file (see `gvdx config`)");
+  if (with_sensor)
+    app.add_option("--sensor", sensor,
+                   "sensor profile applied after --config (" + sensorProfileNames() + ")")
+        ->type_name("NAME");
   app.add_option("--set", settings, "override one key, e.g. --set robot.radius_m=0.2")
       ->type_name("KEY=VALUE");
 }
@@ -16,10 +21,13 @@ void ConfigArgs::add(CLI::App& app) {
 RunConfig ConfigArgs::load() const {
   RunConfig config;
   if (!config_file.empty()) applyConfigFile(config, config_file);
+  if (!sensor.empty()) applySensorProfile(config, sensor);
   for (const auto& s : settings) applyConfigSetting(config, s);
   return config;
 }
 
-bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+bool stderrIsTerminal() {
+  return ::isatty(STDERR_FILENO) == 1;
+}
 
 }  // namespace gvdx::cli

@@ -13,11 +13,13 @@
 
 namespace gvdx::cli {
 
-/// --config FILE and --set KEY=VALUE, applied in that order on top of the defaults.
+/// --config FILE, --sensor NAME (gvdx/io/sensor_profiles.h) and --set KEY=VALUE, applied in
+/// that order on top of the defaults.
 struct ConfigArgs {
-  std::string config_file;
+  std::string config_file, sensor;
   std::vector<std::string> settings;
-  void add(CLI::App& app);
+  /// with_sensor false: no --sensor (the soak sweeps its own list of profiles).
+  void add(CLI::App& app, bool with_sensor = true);
   RunConfig load() const;
 };
 

@@ -1,4 +1,4 @@
-// gvdx soak: every method over random floor plans x seeds x laser-noise levels
+// gvdx soak: every method over random floor plans x seeds x sensor profiles
 // (docs/reliability.md).
 
 #include <cstdio>
@@ -14,13 +14,14 @@
 #include "gvdx/io/cli_parse.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/io/run_record.h"
+#include "gvdx/io/sensor_profiles.h"
 
 namespace gvdx::cli {
 namespace {
 
 struct SoakArgs {
   SoakOptions options;
-  std::string methods = "all", noise = "0,0.02", out;
+  std::string methods = "all", sensors = "ideal,paper,turtlebot3-lds,rplidar-a1,worst", out;
   bool save_all_plans = false, quiet = false;
   ConfigArgs config;
 };
@@ -59,8 +60,7 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
     commands += "gvdx explore --map plans/plan-" + std::to_string(r.plan) + ".yaml --method " +
                 r.method + " --start " +
                 formatNumbers({plan.start.x, plan.start.y, plan.start.yaw}) + " --seed " +
-                std::to_string(r.seed) +
-                " --deterministic --set laser.noise_stddev_m=" + formatDouble(r.noise_m) +
+                std::to_string(r.seed) + " --deterministic --sensor " + r.sensor +
                 " --set sim.stuck_time_s=" + formatDouble(r.stuck_time_s) + " --max-time " +
                 formatDouble(r.time_cap_s) + "\n";
   }
@@ -82,11 +82,12 @@ void addSoakCommand(CLI::App& root, Action& action) {
   auto args = std::make_shared<SoakArgs>();
   SoakOptions& o = args->options;
   CLI::App* cmd = root.add_subcommand(
-      "soak", "run every method over random floor plans x seeds x laser-noise levels");
+      "soak", "run every method over random floor plans x seeds x sensor profiles");
   cmd->add_option("--maps", o.maps, "number of random floor plans")->capture_default_str();
-  cmd->add_option("--seeds", o.seeds, "runs per plan, method and noise level")
+  cmd->add_option("--seeds", o.seeds, "runs per plan, method and sensor profile")
       ->capture_default_str();
-  cmd->add_option("--noise", args->noise, "laser range noise levels [m], comma-separated")
+  cmd->add_option("--sensors", args->sensors,
+                  "sensor profiles, comma-separated (" + sensorProfileNames() + ")")
       ->capture_default_str();
   cmd->add_option("--methods", args->methods, "all, or a comma-separated list")
       ->capture_default_str();
@@ -110,7 +111,7 @@ void addSoakCommand(CLI::App& root, Action& action) {
       ->capture_default_str();
   cmd->add_option("--budget", o.budget_s, "start no run after this many wall seconds (0: none)")
       ->capture_default_str();
-  args->config.add(*cmd);
+  args->config.add(*cmd, false);
   cmd->add_option("--out", args->out,
                   "folder for soak.json, soak.md, and the plans of failed runs with rerun.sh");
   cmd->add_flag("--save-plans", args->save_all_plans, "save every plan, not only failed runs'");
@@ -130,9 +131,15 @@ void addSoakCommand(CLI::App& root, Action& action) {
         throw InputError("--time-cap-gvd-drives must be in [0, 1000]");
       if (!(opt.stuck_transits >= 0.0 && opt.stuck_transits <= 1000.0))
         throw InputError("--stuck-transits must be in [0, 1000]");
-      opt.noise_levels.clear();
-      for (const auto& n : splitList(args->noise))
-        opt.noise_levels.push_back(parseNumbers(n, 1, "--noise")[0]);
+      opt.sensors = splitList(args->sensors);
+      for (const std::string& name : opt.sensors) {
+        RunConfig probe;  // names the option if a profile is unknown
+        try {
+          applySensorProfile(probe, name);
+        } catch (const InputError& e) {
+          throw InputError(std::string("--sensors: ") + e.what());
+        }
+      }
       if (args->methods != "all") opt.methods = splitList(args->methods);
       const RunConfig config = args->config.load();
       const bool show = !args->quiet && stderrIsTerminal();
@@ -160,9 +167,7 @@ void addSoakCommand(CLI::App& root, Action& action) {
       }
       bool bad = false;
       for (const SoakRun& r : report.runs)
-        bad =
-            bad || r.collisions > 0 ||
-            (r.termination != "finished" && r.termination != "timeout" && r.termination != "stuck");
+        bad = bad || r.collisions > 0 || r.termination == "crash";
       return bad ? 1 : 0;
     };
   });

@@ -6,12 +6,12 @@
 set -u
 G="$1"
 T="$(mktemp -d)"; trap 'rm -rf "$T"' EXIT
-"$G" soak --maps 2 --seed 3 --max-side 14 --methods nearest,gvd --noise 0,0.02 --jobs 2 \
+"$G" soak --maps 2 --seed 3 --max-side 14 --methods nearest,gvd --sensors ideal,paper --jobs 2 \
   --time-cap-base 20 --time-cap-per-m2 0.0137 --quiet --out "$T/soak" || { echo "FAIL: soak"; exit 1; }
 python3 - "$G" "$T/soak" <<'PY'
 import json, os, shlex, subprocess, sys
 gvdx, soak = os.path.abspath(sys.argv[1]), sys.argv[2]
-runs = {(r["method"], r["plan"], r["noise_m"]): r for r in json.load(open(soak + "/soak.json"))["runs"]}
+runs = {(r["method"], r["plan"], r["sensor"]): r for r in json.load(open(soak + "/soak.json"))["runs"]}
 lines = [l for l in open(soak + "/rerun.sh").read().splitlines() if l.startswith("gvdx explore")]
 if len(lines) < 4:
     sys.exit(f"FAIL: {len(lines)} rerun lines for {len(runs)} runs capped at about 22 s")
@@ -20,13 +20,13 @@ for n, line in enumerate(lines):
     args = shlex.split(line)[1:]
     plan = int(args[args.index("--map") + 1].split("plan-")[1].split(".")[0])
     method = args[args.index("--method") + 1]
-    noise = float(next(a for a in args if a.startswith("laser.noise_stddev_m=")).split("=")[1])
+    sensor = args[args.index("--sensor") + 1]
     out = f"{soak}/rerun-{n}"
     rc = subprocess.run([gvdx] + args + ["--out", out], cwd=soak, capture_output=True).returncode
     if rc != 1:  # 1: the run did not finish (README's exit codes)
         sys.exit(f"FAIL: {line}: exit {rc}, wanted 1 for a timeout")
     got = json.load(open(out + "/result.json"))
-    want = runs[(method, plan, noise)]
+    want = runs[(method, plan, sensor)]
     for key in ("termination", "time_s", "coverage", "decisions"):
         if got[key] != want[key]:
             bad += 1

@@ -45,9 +45,11 @@ TEST(GvdPaperPreset, ExploresWithThePapersPoolingGvdToo) {
   Simulation sim(testing::twoRooms(), config, {"gvd-paper", {2.0, 5.0, 0.0}, 1, true});
   const RunResult r = sim.run();
   // The pooling diagram is fragmented (pooling.h): its pieces that the GVD path does not connect
-  // leave frontiers out of reach, and the paper's run ends when the sets are empty. Measured
-  // here: finished at 0.61 (exact engine: 1.00).
-  EXPECT_EQ(r.termination, "finished");
+  // leave frontiers out of reach, and the paper's run ends when the sets are empty, with
+  // frontiers left in plain sight: an early stop. Measured here: 0.61 (exact engine: finished
+  // at 1.00).
+  EXPECT_EQ(r.termination, "early_stop");
+  EXPECT_FALSE(r.frontiers_left.empty());
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GT(r.coverage, 0.3);
   EXPECT_GT(r.profile.stages().count("gvd_update"), 0u);

@@ -28,6 +28,12 @@ using testing::boxWorld;
 // (nearest failed DoesNotFinishEarlyInASmallMaze until main's de9ba1e: one failed goal
 // blacklisted the last frontier, and nothing near it changed to lift the entry.)
 
+std::string describeRun(const RunResult& r) {
+  return r.termination + " at t=" + std::to_string(r.time_s) + " s, coverage " +
+         std::to_string(r.coverage) + ", decisions " + std::to_string(r.decisions) + ", goals " +
+         std::to_string(r.goals.size()) + ", failed " + std::to_string(r.goals_failed);
+}
+
 class FailureModes : public ::testing::TestWithParam<std::string> {
  protected:
   RunResult run(const OccupancyGrid& truth, Pose2 start, RunConfig config = {},
@@ -36,19 +42,21 @@ class FailureModes : public ::testing::TestWithParam<std::string> {
     Simulation sim(truth, config, {GetParam(), start, seed, true});
     RunResult r = sim.run();
     // Whatever else a test checks: the run ends for a stated reason and never hits anything.
-    EXPECT_TRUE(r.termination == "finished" || r.termination == "timeout" ||
-                r.termination == "stuck")
+    EXPECT_TRUE(r.termination == "finished" || r.termination == "early_stop" ||
+                r.termination == "timeout" || r.termination == "stuck")
         << r.termination;
     EXPECT_EQ(r.collisions, 0);
     return r;
   }
+  // Finished, or for the RRT detectors, which sample frontiers and keep only points with enough
+  // unknown area around, an early stop that leaves only the unseen sides of a few posts.
+  void expectFinishes(const RunResult& r) const {
+    if (methodOfPreset(GetParam()) == "rrt" && r.termination == "early_stop")
+      EXPECT_GE(r.known_coverage, 0.99) << describeRun(r);
+    else
+      EXPECT_EQ(r.termination, "finished") << describeRun(r);
+  }
 };
-
-std::string describeRun(const RunResult& r) {
-  return r.termination + " at t=" + std::to_string(r.time_s) + " s, coverage " +
-         std::to_string(r.coverage) + ", decisions " + std::to_string(r.decisions) + ", goals " +
-         std::to_string(r.goals.size()) + ", failed " + std::to_string(r.goals_failed);
-}
 
 // A serpentine of 1.2 m corridors: almost everything is out of sight from the start, so a
 // method that gives up while unknown space is reachable stops far below full coverage.
@@ -347,7 +355,7 @@ TEST_P(FailureModes, IsolatedObstacleCellsAreAvoidedAndExploredAround) {
       truth.at(c) = kOccupied;
   }
   const RunResult r = run(truth, {2.0, 5.0, 0.0});
-  EXPECT_EQ(r.termination, "finished") << describeRun(r);
+  expectFinishes(r);
   EXPECT_GE(r.coverage, 0.98) << describeRun(r);
 }
 

@@ -131,8 +131,6 @@ TEST(CoverageBound, LongestTransitFollowsThePathAroundAWall) {
   EXPECT_NEAR(u.longest_transit_m, 22.0, 0.6);
 }
 
-// CI's short soak: every method, small plans, two noise levels. No crash, no collision, every
-// run ends with a stated termination.
 TEST(Soak, TheGvdRuleGivesAPlanWithLongCorridorsMoreTimeAndNeverLess) {
   SoakOptions o;                                                       // 600 s + 1.5 s per m^2
   EXPECT_DOUBLE_EQ(soakTimeCap(o, 400.0, 500.0, 0.3), 600.0 + 600.0);  // rule off
@@ -153,11 +151,13 @@ TEST(Soak, TheStuckRuleAllowsTwoDrivesOfThePlansLongestTransit) {
   EXPECT_DOUBLE_EQ(soakStuckTime(o, 300.0, 10.0, 10.0, 14.0, 0.3), 300.0);
 }
 
+// CI's short soak: every method, small plans, the ideal and the worst sensor. No crash, no
+// collision, every run ends with a stated termination.
 TEST(Soak, ShortSoakOfEveryMethodEndsCleanly) {
   SoakOptions o;
   o.maps = 4;
   o.seeds = 1;
-  o.noise_levels = {0.0, 0.03};
+  o.sensors = {"ideal", "worst"};
   o.min_side_m = 10.0;
   o.max_side_m = 16.0;
   o.jobs = 2;
@@ -167,8 +167,8 @@ TEST(Soak, ShortSoakOfEveryMethodEndsCleanly) {
   std::set<std::string> methods;
   for (const SoakRun& r : report.runs) {
     methods.insert(r.method);
-    EXPECT_TRUE(r.termination == "finished" || r.termination == "timeout" ||
-                r.termination == "stuck")
+    EXPECT_TRUE(r.termination == "finished" || r.termination == "early_stop" ||
+                r.termination == "timeout" || r.termination == "stuck")
         << r.method << " plan " << r.plan << ": " << r.termination << " " << r.error;
     EXPECT_EQ(r.collisions, 0) << r.method << " plan " << r.plan;
     EXPECT_GE(r.bound, 0.0);

@@ -12,6 +12,7 @@
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
 #include "gvdx/gvd/gvd.h"
+#include "gvdx/io/sensor_profiles.h"
 
 namespace gvdx {
 namespace {
@@ -25,15 +26,19 @@ double gvdLength(const OccupancyGrid& grid) {
 struct PlanSlot {
   std::once_flag once;
   std::shared_ptr<const FloorPlan> plan;
-  CoverageBound bound, noisy_bound;  // noisy: walls grown by a cell (coverage_bound.h)
-  double gvd_length_m = 0.0;         // computed only for SoakOptions::time_cap_gvd_drives
+  std::vector<CoverageBound> bounds;  // per sensor profile (coverage_bound.h)
+  double gvd_length_m = 0.0;          // computed only for SoakOptions::time_cap_gvd_drives
   std::string error;
   std::atomic<int> remaining{0};  // runs still to use it; the plan is dropped at zero
 };
 
 struct Job {
-  int plan, seed_index, noise_index, method_index;
+  int plan, seed_index, sensor_index, method_index;
 };
+
+bool noisySensor(const RunConfig& c) {
+  return c.laser.noisy() || c.laser.dropsReturns() || c.localization.jitters();
+}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -73,23 +78,25 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
   report.options = options;
   std::vector<std::string> methods = options.methods.empty() ? explorerNames() : options.methods;
   for (const auto& m : methods) makeExplorer(m, base.explorer, base.footprint(), 1);  // names
-  if (options.maps < 0 || options.seeds < 1 || options.noise_levels.empty())
-    throw InputError("soak: need maps >= 0, seeds >= 1 and at least one noise level");
-  for (double n : options.noise_levels)
-    if (!(n >= 0.0 && n <= 1.0)) throw InputError("soak: noise levels must be in [0, 1] m");
+  if (options.maps < 0 || options.seeds < 1 || options.sensors.empty())
+    throw InputError("soak: need maps >= 0, seeds >= 1 and at least one sensor profile");
+  std::vector<RunConfig> configs;  // per sensor profile
+  for (const std::string& name : options.sensors) {
+    configs.push_back(base);
+    applySensorProfile(configs.back(), name);
+  }
 
   std::vector<Job> jobs;
   for (int p = 0; p < options.maps; ++p)
     for (int s = 0; s < options.seeds; ++s)
-      for (int n = 0; n < int(options.noise_levels.size()); ++n)
+      for (int n = 0; n < int(options.sensors.size()); ++n)
         for (int m = 0; m < int(methods.size()); ++m) jobs.push_back({p, s, n, m});
   report.planned_runs = int(jobs.size());
 
   std::vector<std::unique_ptr<PlanSlot>> slots;
   for (int p = 0; p < options.maps; ++p) {
     slots.push_back(std::make_unique<PlanSlot>());
-    slots.back()->remaining =
-        options.seeds * int(options.noise_levels.size()) * int(methods.size());
+    slots.back()->remaining = options.seeds * int(options.sensors.size()) * int(methods.size());
   }
   auto plan_of = [&](int p) -> PlanSlot& {
     PlanSlot& slot = *slots[std::size_t(p)];
@@ -100,11 +107,9 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
         const FloorPlanOptions fo =
             randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
         auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
-        const double sight_m = 0.9 * base.laser.range_max_m;
-        slot.bound =
-            coverageBound(plan->grid, plan->start.position(), base.nav, base.robot, sight_m);
-        slot.noisy_bound =
-            coverageBound(plan->grid, plan->start.position(), base.nav, base.robot, sight_m, 1);
+        for (const RunConfig& c : configs)
+          slot.bounds.push_back(coverageBound(plan->grid, plan->start.position(), c.nav, c.robot,
+                                              0.9 * c.laser.range_max_m, noisySensor(c) ? 1 : 0));
         if (options.time_cap_gvd_drives > 0) slot.gvd_length_m = gvdLength(plan->grid);
         slot.plan = std::move(plan);
       } catch (const std::exception& e) {
@@ -133,7 +138,9 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
       SoakRun& r = results[j];
       r.method = methods[std::size_t(job.method_index)];
       r.plan = job.plan;
-      r.noise_m = options.noise_levels[std::size_t(job.noise_index)];
+      r.sensor = options.sensors[std::size_t(job.sensor_index)];
+      const RunConfig& sensor_config = configs[std::size_t(job.sensor_index)];
+      r.noisy = noisySensor(sensor_config);
       r.seed =
           options.seed * 1000003u + std::uint64_t(job.plan) * 1009u + std::uint64_t(job.seed_index);
       std::shared_ptr<const FloorPlan> plan = slot.plan;
@@ -142,11 +149,10 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
         r.style = floorPlanStyleName(fo.style);
         r.width_m = fo.width_m;
         r.height_m = fo.height_m;
-        const CoverageBound& bound = r.noise_m > 0.0 ? slot.noisy_bound : slot.bound;
+        const CoverageBound& bound = slot.bounds[std::size_t(job.sensor_index)];
         r.bound = bound.bound;
         r.allows99 = bound.allows(0.99);
-        RunConfig config = base;
-        config.laser.noise_stddev_m = r.noise_m;
+        RunConfig config = sensor_config;
         if (options.time_cap_base_s > 0)
           config.sim.max_time_s = soakTimeCap(options, fo.width_m * fo.height_m, slot.gvd_length_m,
                                               config.robot.max_linear_mps);
@@ -207,30 +213,31 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
 namespace {
 
 struct MethodSummary {
-  int runs = 0, finished = 0, timeout = 0, stuck = 0, crash = 0, collisions = 0, collision_runs = 0,
-      allows = 0, allows_reached = 0, early_finish = 0, max_goals_failed = 0;
+  int runs = 0, finished = 0, early_stop = 0, timeout = 0, stuck = 0, crash = 0, collisions = 0,
+      collision_runs = 0, allows = 0, allows_reached = 0, early_finish = 0, max_goals_failed = 0;
   std::vector<double> coverage, ratio, p95_ms;
   double max_ms = 0;
 };
 
-std::map<std::string, MethodSummary> summarise(const SoakReport& report) {
-  std::map<std::string, MethodSummary> out;
+// Per method, then per sensor profile.
+std::map<std::string, std::map<std::string, MethodSummary>> summarise(const SoakReport& report) {
+  std::map<std::string, std::map<std::string, MethodSummary>> out;
   for (const SoakRun& r : report.runs) {
-    MethodSummary& m = out[r.method];
+    MethodSummary& m = out[r.method][r.sensor];
     ++m.runs;
     m.finished += r.termination == "finished";
+    m.early_stop += r.termination == "early_stop";
     m.timeout += r.termination == "timeout";
     m.stuck += r.termination == "stuck";
-    m.crash +=
-        r.termination != "finished" && r.termination != "timeout" && r.termination != "stuck";
+    m.crash += r.termination == "crash";
     m.collisions += r.collisions;
     m.collision_runs += r.collisions > 0;
     if (r.termination == "crash") continue;
-    m.coverage.push_back(r.coverage);
+    m.coverage.push_back(r.known_coverage);
     if (r.bound > 0) m.ratio.push_back(r.completeness() / r.bound);
     if (r.allows99) {
       ++m.allows;
-      m.allows_reached += r.termination == "finished" && r.completeness() >= 0.99;
+      m.allows_reached += r.completeness() >= 0.99;
     }
     // Finished although a good part of what it could see was still unmapped.
     m.early_finish +=
@@ -246,22 +253,24 @@ std::map<std::string, MethodSummary> summarise(const SoakReport& report) {
 
 std::string soakSummaryMarkdown(const SoakReport& report) {
   std::string s =
-      "| method | runs | finished | timeout | stuck | crash | collisions | coverage min / p5 / "
-      "median | completeness / bound p5 | map allows 0.99: runs, reached | finished early | max "
-      "goals failed | decision p95 (median run) / max ms |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& [name, m] : summarise(report)) {
-    const double cmin =
-        m.coverage.empty() ? 0.0 : *std::min_element(m.coverage.begin(), m.coverage.end());
-    s += "| " + name + " | " + std::to_string(m.runs) + " | " + std::to_string(m.finished) + " | " +
-         std::to_string(m.timeout) + " | " + std::to_string(m.stuck) + " | " +
-         std::to_string(m.crash) + " | " + std::to_string(m.collisions) + " | " +
-         fmt("%.3f", cmin) + " / " + fmt("%.3f", quantile(m.coverage, 0.05)) + " / " +
-         fmt("%.3f", quantile(m.coverage, 0.5)) + " | " + fmt("%.3f", quantile(m.ratio, 0.05)) +
-         " | " + std::to_string(m.allows) + ", " + std::to_string(m.allows_reached) + " | " +
-         std::to_string(m.early_finish) + " | " + std::to_string(m.max_goals_failed) + " | " +
-         fmt("%.1f", quantile(m.p95_ms, 0.5)) + " / " + fmt("%.1f", m.max_ms) + " |\n";
-  }
+      "| method | sensor | runs | finished | early stop | timeout | stuck | crash | collisions | "
+      "known coverage min / p5 / median | completeness / bound p5 | map allows 0.99: runs, "
+      "reached | finished early | max goals failed | decision p95 (median run) / max ms |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, by_sensor] : summarise(report))
+    for (const auto& [sensor, m] : by_sensor) {
+      const double cmin =
+          m.coverage.empty() ? 0.0 : *std::min_element(m.coverage.begin(), m.coverage.end());
+      s += "| " + name + " | " + sensor + " | " + std::to_string(m.runs) + " | " +
+           std::to_string(m.finished) + " | " + std::to_string(m.early_stop) + " | " +
+           std::to_string(m.timeout) + " | " + std::to_string(m.stuck) + " | " +
+           std::to_string(m.crash) + " | " + std::to_string(m.collisions) + " | " +
+           fmt("%.3f", cmin) + " / " + fmt("%.3f", quantile(m.coverage, 0.05)) + " / " +
+           fmt("%.3f", quantile(m.coverage, 0.5)) + " | " + fmt("%.3f", quantile(m.ratio, 0.05)) +
+           " | " + std::to_string(m.allows) + ", " + std::to_string(m.allows_reached) + " | " +
+           std::to_string(m.early_finish) + " | " + std::to_string(m.max_goals_failed) + " | " +
+           fmt("%.1f", quantile(m.p95_ms, 0.5)) + " / " + fmt("%.1f", m.max_ms) + " |\n";
+    }
   return s;
 }
 
@@ -270,7 +279,7 @@ nlohmann::json soakJson(const SoakReport& report) {
   nlohmann::json j;
   j["options"] = {{"maps", o.maps},
                   {"seeds", o.seeds},
-                  {"noise_levels", o.noise_levels},
+                  {"sensors", o.sensors},
                   {"methods", o.methods},
                   {"min_side_m", o.min_side_m},
                   {"max_side_m", o.max_side_m},
@@ -285,21 +294,23 @@ nlohmann::json soakJson(const SoakReport& report) {
   j["budget_hit"] = report.budget_hit;
   j["wall_s"] = report.wall_s;
   nlohmann::json summary = nlohmann::json::object();
-  for (const auto& [name, m] : summarise(report))
-    summary[name] = {{"runs", m.runs},
-                     {"finished", m.finished},
-                     {"timeout", m.timeout},
-                     {"stuck", m.stuck},
-                     {"crash", m.crash},
-                     {"collisions", m.collisions},
-                     {"collision_runs", m.collision_runs},
-                     {"coverage_p5", quantile(m.coverage, 0.05)},
-                     {"coverage_median", quantile(m.coverage, 0.5)},
-                     {"allows99_runs", m.allows},
-                     {"allows99_reached", m.allows_reached},
-                     {"finished_early", m.early_finish},
-                     {"max_goals_failed", m.max_goals_failed},
-                     {"max_decision_ms", m.max_ms}};
+  for (const auto& [name, by_sensor] : summarise(report))
+    for (const auto& [sensor, m] : by_sensor)
+      summary[name][sensor] = {{"runs", m.runs},
+                               {"finished", m.finished},
+                               {"early_stop", m.early_stop},
+                               {"timeout", m.timeout},
+                               {"stuck", m.stuck},
+                               {"crash", m.crash},
+                               {"collisions", m.collisions},
+                               {"collision_runs", m.collision_runs},
+                               {"known_coverage_p5", quantile(m.coverage, 0.05)},
+                               {"known_coverage_median", quantile(m.coverage, 0.5)},
+                               {"allows99_runs", m.allows},
+                               {"allows99_reached", m.allows_reached},
+                               {"finished_early", m.early_finish},
+                               {"max_goals_failed", m.max_goals_failed},
+                               {"max_decision_ms", m.max_ms}};
   j["summary"] = summary;
   nlohmann::json runs = nlohmann::json::array();
   for (const SoakRun& r : report.runs)
@@ -309,7 +320,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                     {"width_m", r.width_m},
                     {"height_m", r.height_m},
                     {"seed", r.seed},
-                    {"noise_m", r.noise_m},
+                    {"sensor", r.sensor},
                     {"termination", r.termination},
                     {"error", r.error},
                     {"coverage", r.coverage},

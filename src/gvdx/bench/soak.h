@@ -1,5 +1,5 @@
 #pragma once
-// The soak: every method over N random floor plans x seeds x laser-noise levels, in parallel,
+// The soak: every method over N random floor plans x seeds x sensor profiles, in parallel,
 // each run in-process with exceptions caught, and a per-method summary of how the runs ended.
 // `gvdx soak` runs it; tests/reliability runs a short version.
 
@@ -16,10 +16,11 @@
 namespace gvdx {
 
 struct SoakOptions {
-  int maps = 10;                                ///< random floor plans
-  int seeds = 1;                                ///< runs per plan, method and noise level
-  std::vector<double> noise_levels{0.0, 0.02};  ///< laser.noise_stddev_m values [m]
-  std::vector<std::string> methods;             ///< empty: all of explorerNames()
+  int maps = 10;  ///< random floor plans
+  int seeds = 1;  ///< runs per plan, method and sensor profile
+  /// Sensor profiles (gvdx/io/sensor_profiles.h), each applied on top of the base configuration.
+  std::vector<std::string> sensors{"ideal", "paper", "turtlebot3-lds", "rplidar-a1", "worst"};
+  std::vector<std::string> methods;  ///< empty: all of explorerNames()
   double min_side_m = 10.0, max_side_m = 60.0;
   std::uint64_t seed = 1;  ///< plan i uses seed + i
   int jobs = 1;            ///< worker threads
@@ -46,20 +47,21 @@ struct SoakRun {
   std::string style;
   double width_m = 0, height_m = 0;
   std::uint64_t seed = 0;
-  double noise_m = 0;
-  std::string termination;  ///< finished | timeout | stuck | crash (an exception escaped)
+  std::string sensor;       ///< the sensor profile
+  bool noisy = false;       ///< the profile has range noise, dropouts or pose jitter
+  std::string termination;  ///< finished | early_stop | timeout | stuck | crash (an exception)
   std::string error;
   double coverage = 0;
-  /// The plan's coverage bound (coverage_bound.h); with noise, the bound with walls grown by a
-  /// cell, which the noise does to the robot's map.
+  /// The plan's coverage bound (coverage_bound.h) at the profile's laser range; for a noisy
+  /// profile, the bound with walls grown by a cell, which the noise does to the robot's map.
   double bound = 0;
   /// Counted cells the final map knows (free or occupied) / counted cells. Under range noise
   /// the free cells in front of walls end up occupied (docs/simulator.md), so coverage, which
   /// counts cells mapped free, cannot reach 0.99 there; this is what the explorer controls.
   double known_coverage = 0;
   bool allows99 = false;  ///< the plan allows coverage >= 0.99 (coverage_bound.h)
-  /// What "reached 0.99" is judged on: coverage without noise, known_coverage with it.
-  double completeness() const { return noise_m > 0.0 ? known_coverage : coverage; }
+  /// What "reached 0.99" is judged on: the share of the map the explorer knows.
+  double completeness() const { return known_coverage; }
   int collisions = 0, goals_failed = 0, decisions = 0;
   double time_s = 0, time_cap_s = 0, stuck_time_s = 0, wall_s = 0, max_decision_ms = 0,
          p95_decision_ms = 0;

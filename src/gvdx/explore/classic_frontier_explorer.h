@@ -36,6 +36,7 @@ class ClassicFrontierExplorer : public Explorer {
                           FrontierCost cost);
 
   std::string_view name() const override { return name_; }
+  double minFrontierSize_m() const override { return options_.frontier.min_size_m; }
   bool observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot, double time_s,
                Profiler* profiler) override;
   Decision decide(const DecisionContext& context, Profiler* profiler) override;

@@ -82,9 +82,9 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
     const int x = int(c % pw) - 1, y = int(c / pw) - 1;
     const std::size_t i = sub.index({x, y});
     standing_[g.index({box.x0 + x, box.y0 + y})] =
-        not_free[i] ? 0
-                    : std::uint8_t((rule.inflated(d2_not_free[i]) ? 0 : kStanding) |
-                                   (rule.inflated(d2[i]) ? 0 : kBesideUnknown));
+        kReachable | (not_free[i] ? 0
+                                  : std::uint8_t((rule.inflated(d2_not_free[i]) ? 0 : kStanding) |
+                                                 (rule.inflated(d2[i]) ? 0 : kBesideUnknown)));
     for (int k = 0; k < 8; ++k) {
       const long n = c + offsets[k];
       if (!passable[std::size_t(n)] || seen[std::size_t(n)]) continue;

@@ -31,6 +31,11 @@ class StandingMap {
     return geometry_.contains(c) && (standing_[geometry_.index(c)] & kStanding);
   }
   bool standing(std::size_t index) const { return standing_[index] & kStanding; }
+  /// Whether the robot's centre can get to cell c from its own cell (through known free cells
+  /// it may pass, traversability.h), standing there or not.
+  bool reachable(Cell c) const {
+    return geometry_.contains(c) && (standing_[geometry_.index(c)] & kReachable);
+  }
 
   /// The first standing cell a breadth-first search (8-connected) from seeds meets within
   /// max_steps steps, moving through free cells (and unknown ones too when through_unknown),
@@ -50,7 +55,7 @@ class StandingMap {
 
  private:
   bool startSearch(const OccupancyGrid& map);  // false: no map computed for this geometry
-  static constexpr std::uint8_t kStanding = 1, kBesideUnknown = 2;  // standing_ bits
+  static constexpr std::uint8_t kStanding = 1, kBesideUnknown = 2, kReachable = 4;  // bits
   GridGeometry geometry_;
   std::vector<std::uint8_t> standing_;
   std::vector<std::int32_t> marks_;

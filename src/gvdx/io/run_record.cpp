@@ -1,5 +1,6 @@
 #include "gvdx/io/run_record.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -11,6 +12,14 @@ namespace {
 
 nlohmann::json optionalNumber(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// [[x, y], ...] in metres, to the millimetre.
+nlohmann::json points(const std::vector<Point2>& ps) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Point2 p : ps)
+    out.push_back({std::round(p.x * 1000.0) / 1000.0, std::round(p.y * 1000.0) / 1000.0});
+  return out;
 }
 
 }  // namespace
@@ -41,6 +50,8 @@ nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& r) {
       {"motion_time_s", r.motion_time_s},
       {"path_m", r.path_m},
       {"coverage", r.coverage},
+      {"known_coverage", r.known_coverage},
+      {"frontiers_left", points(r.frontiers_left)},
       {"t90_s", optionalNumber(r.t90_s)},
       {"t95_s", optionalNumber(r.t95_s)},
       {"t99_s", optionalNumber(r.t99_s)},

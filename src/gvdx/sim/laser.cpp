@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "gvdx/common/error.h"
 #include "gvdx/grid/ray.h"
 
 namespace gvdx {
@@ -15,7 +16,29 @@ void LaserOptions::visit(OptionVisitor& v) {
   v.field("fov_deg", fov_deg, "field of view [deg] (paper: 270)", {1.0, 360.0});
   v.field("beams", beams, "beams per scan", {1, 100000});
   v.field("rate_hz", rate_hz, "scans per second", {0.1, 1000.0});
-  v.field("noise_stddev_m", noise_stddev_m, "Gaussian range noise, 0 = off [m]", kNonNegative);
+  v.field("range_min_m", range_min_m, "readings below this are invalid [m]", kNonNegative);
+  v.field("noise_stddev_m", noise_stddev_m, "Gaussian range noise, the constant part, 0 = off [m]",
+          kNonNegative);
+  v.field("noise_range_fraction", noise_range_fraction,
+          "Gaussian range noise that grows with range, as a share of it (0.01: 1 % of range)",
+          {0.0, 1.0});
+  v.field("dropout_rate", dropout_rate, "share of returns lost at any incidence", {0.0, 1.0});
+  v.field("glancing_dropout_rate", glancing_dropout_rate,
+          "extra share of returns lost at grazing incidence, scaled by 1 - cos(incidence)",
+          {0.0, 1.0});
+  v.field("no_return", no_return, "how a beam with no return is reported",
+          {"infinity", "range_max", "zero"});
+}
+
+Laser::Laser(LaserOptions options) : options_(options), no_return_(options.noReturnReading()) {
+  if (!(options.range_min_m < options.range_max_m))
+    throw InputError("laser.range_min_m must be below laser.range_max_m");
+}
+
+float LaserOptions::noReturnReading() const {
+  if (no_return == "range_max") return float(range_max_m);
+  if (no_return == "zero") return 0.0f;
+  return std::numeric_limits<float>::infinity();
 }
 
 double LaserOptions::angleMin() const {
@@ -158,10 +181,24 @@ const std::vector<Point2>& BeamDirections::compute(const LaserScan& scan, double
   return rotated_;
 }
 
+float Laser::reading(double range_m, double cos_incidence, std::mt19937_64& rng,
+                     std::normal_distribution<double>& unit_noise) const {
+  if (!std::isfinite(range_m)) return no_return_;
+  if (options_.dropsReturns()) {
+    const double lost =
+        options_.dropout_rate + options_.glancing_dropout_rate * (1.0 - cos_incidence);
+    if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < lost) return no_return_;
+  }
+  if (options_.noisy()) range_m += options_.noiseStddev_m(range_m) * unit_noise(rng);
+  if (range_m >= options_.range_max_m) return no_return_;  // beyond the range: no return
+  return float(std::max(range_m, 0.0));
+}
+
 void Laser::scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan& out,
                  ScanTrace* trace) const {
   out.angle_min = options_.angleMin();
   out.angle_increment = options_.angleIncrement();
+  out.range_min = options_.range_min_m;
   out.range_max = options_.range_max_m;
   out.ranges.resize(std::size_t(options_.beams));
   ScanTrace& tr = trace ? *trace : scratch_;
@@ -175,8 +212,9 @@ void Laser::scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan
   // 2 ceil(range) + 2), so that the walks write without a capacity test.
   const auto per_beam = std::size_t(2.0 * std::ceil(options_.range_max_m / g.resolution()) + 2.0);
   tr.along_x.resize(out.ranges.size() * per_beam);
-  std::normal_distribution<double> noise(0.0, options_.noise_stddev_m);
   const std::vector<Point2>& dirs = directions_.compute(out, pose.yaw);
+  // One distribution per scan: it hands out its normal variates in pairs.
+  std::normal_distribution<double> unit_noise(0.0, 1.0);
   std::size_t used = 0;
   const std::size_t n = out.ranges.size();
   for (std::size_t i = 0; i < n;) {
@@ -195,9 +233,9 @@ void Laser::scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan
     for (std::size_t b = 0; b < beams; ++b, ++i) {
       tr.begin[i] = used;
       used += steps[b];
-      if (options_.noise_stddev_m > 0.0 && std::isfinite(r[b]))
-        r[b] = std::clamp(r[b] + noise(rng), 0.0, options_.range_max_m);
-      out.ranges[i] = float(r[b]);
+      // The walk's last step entered the surface: along x through a face whose normal is x.
+      const bool along_x = steps[b] > 0 && tr.along_x[used - 1] != 0;
+      out.ranges[i] = reading(r[b], std::abs(along_x ? dirs[i].x : dirs[i].y), rng, unit_noise);
     }
   }
   tr.begin.back() = used;

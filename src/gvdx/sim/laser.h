@@ -1,8 +1,12 @@
 #pragma once
-// A planar laser scanner: exact grid ray casting against the ground truth.
+// A planar laser scanner: exact grid ray casting against the ground truth, then an optional
+// sensor model of a real lidar (docs/simulator.md, "Sensor models"): range noise with a part
+// that grows with range, lost returns (more at glancing incidence), a minimum range, and how a
+// beam with no return is reported.
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "gvdx/common/options.h"
@@ -15,16 +19,34 @@ struct LaserOptions {
   double fov_deg = 270.0;       // (paper)
   int beams = 811;              // as a SICK TiM561 (the paper's sensor): 1/3 degree steps
   double rate_hz = 15.0;        // as the TiM561
-  double noise_stddev_m = 0.0;  ///< Gaussian range noise; 0 = off
+  double range_min_m = 0.0;     ///< readings below this are invalid (the mapper skips them)
+  double noise_stddev_m = 0.0;  ///< Gaussian range noise, the part that does not grow; 0 = off
+  /// Gaussian range noise that grows with range, as data sheets give it (0.01: 1 % of range).
+  double noise_range_fraction = 0.0;
+  double dropout_rate = 0.0;  ///< share of returns lost at any incidence (dark surfaces)
+  /// Extra share of returns lost at grazing incidence, scaled by 1 - cos(incidence angle).
+  double glancing_dropout_rate = 0.0;
+  /// How a beam with no return is reported: "infinity" (REP 117), "range_max" (drivers that
+  /// clip), or "zero" (drivers that report an invalid reading below range_min).
+  std::string no_return = "infinity";
   void visit(OptionVisitor& v);
+  /// The range noise's standard deviation at range_m.
+  double noiseStddev_m(double range_m) const {
+    return noise_stddev_m + noise_range_fraction * range_m;
+  }
+  bool noisy() const { return noise_stddev_m > 0.0 || noise_range_fraction > 0.0; }
+  bool dropsReturns() const { return dropout_rate > 0.0 || glancing_dropout_rate > 0.0; }
+  /// The reading of a beam with no return.
+  float noReturnReading() const;
   double angleMin() const;
   double angleIncrement() const;
 };
 
-/// One scan in the sensor frame, as sensor_msgs/LaserScan: ranges in metres; +infinity means
-/// no return within range_max.
+/// One scan in the sensor frame, as sensor_msgs/LaserScan: ranges in metres. A reading at or
+/// beyond range_max (+infinity, REP 117) is a beam with no return; one below range_min is
+/// invalid.
 struct LaserScan {
-  double angle_min = 0.0, angle_increment = 0.0, range_max = 0.0;
+  double angle_min = 0.0, angle_increment = 0.0, range_min = 0.0, range_max = 0.0;
   std::vector<float> ranges;
 };
 
@@ -59,10 +81,12 @@ class BeamDirections {
 
 class Laser {
  public:
-  explicit Laser(LaserOptions options) : options_(options) {}
+  /// Throws InputError if range_min_m is not below range_max_m.
+  explicit Laser(LaserOptions options);
   const LaserOptions& options() const { return options_; }
-  /// Casts every beam from pose. rng is used only when noise is on. If trace is given, it
-  /// receives the beams' walks (for LogOddsMapper::integrate).
+  /// Casts every beam from pose, then applies the sensor model. rng is used only when noise or
+  /// dropouts are on. If trace is given, it receives the beams' walks (for
+  /// LogOddsMapper::integrate).
   void scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan& out,
             ScanTrace* trace = nullptr) const;
 
@@ -76,7 +100,13 @@ class Laser {
   void castPair(const World& world, Point2 start, const Point2* dirs, std::uint8_t* const* along_x,
                 std::size_t* steps, double* ranges_m) const;
 
+  /// The reading of a beam whose exact range is range_m (+infinity: nothing within range),
+  /// which hit a surface it met at cos_incidence, with the sensor model applied.
+  float reading(double range_m, double cos_incidence, std::mt19937_64& rng,
+                std::normal_distribution<double>& unit_noise) const;
+
   LaserOptions options_;
+  float no_return_;  // options_.noReturnReading()
   mutable BeamDirections directions_;
   mutable ScanTrace scratch_;  // the trace when the caller wants none
 };

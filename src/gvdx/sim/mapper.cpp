@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "gvdx/grid/ray.h"
@@ -44,6 +45,16 @@ void MapperOptions::visit(OptionVisitor& v) {
   v.field("max_logodds", max_logodds, "upper clamp", {0.01, 20.0});
   v.field("occupied_prob", occupied_prob, "published occupied at or above", {0.5, 0.999});
   v.field("free_prob", free_prob, "published free at or below", {0.001, 0.5});
+  v.field("scan_hit_share", scan_hit_share,
+          "a cell some beams of a scan ended in counts that scan as a hit when at least this share "
+          "of the beams that reached it ended in it (0: any hit)",
+          {0.0, 1.0});
+  v.field("no_return_neighbours", no_return_neighbours,
+          "a beam with no return between returns this many beams away on both sides clears only "
+          "up to the nearer of them (0: the whole range)",
+          {0, 100});
+  v.field("no_return_stops_at_walls", no_return_stops_at_walls,
+          "a beam with no return clears nothing from the first cell the map holds occupied on");
   v.field("hysteresis", hysteresis,
           "a cell between the thresholds keeps its last published class (false: unknown)");
 }
@@ -93,7 +104,7 @@ void LogOddsMapper::update(std::size_t i, int delta) {
 
 void LogOddsMapper::touch(std::size_t i) {
   cells_[i].stamp = scan_id_;
-  cells_[i].hit = 0;
+  cells_[i].hits = cells_[i].misses = 0;
   touched_[touched_count_++] = i;
 }
 
@@ -101,9 +112,12 @@ void LogOddsMapper::touch(std::size_t i) {
 // map first, so it needs no bounds checks. If the laser's walk of this beam (traced) covers the
 // cells, they are replayed from it, else walked.
 LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 dir, double length,
+                                                         long own_hit, bool lost_return,
                                                          TracedWalk traced,
                                                          const TracedWalk& previous) {
   traced.visited = 0;
+  crossed_previous_.swap(crossed_);
+  crossed_.clear();
   const GridGeometry& g = map_.geometry();
   // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.
   double t_exit = length - 1e-3;  // stop short of the hit cell
@@ -129,15 +143,20 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
   auto walk = [&](std::size_t first, auto&& next) {
     for (std::size_t k = first;; ++k) {
       const auto i = std::size_t(index);
-      if (i >= cell_count) break;
+      if (i >= cell_count || (lost_return && map_[i] == kOccupied)) break;
       // A cell not yet touched by this scan is touched (as touch()) unless it is saturated free,
       // where a miss changes nothing. (A branch-free form, stamping every cell walked, was
       // slower in whole runs: most cells walked are already stamped or saturated.)
       CellState& cell = cells_[i];
-      if (cell.stamp != id && cell.logodds != lo) {
-        cell.hit = 0;
-        cell.stamp = id;
-        touched[count++] = i;
+      if (cell.stamp != id) {
+        if (cell.logodds != lo) {
+          cell.hits = cell.misses = 0;
+          cell.stamp = id;
+          touched[count++] = i;
+        }
+      } else if (cell.hits != 0 && long(i) != own_hit) {  // another beam ended here
+        cell.misses += cell.misses != kMaxCount;
+        crossed_.push_back({k, i});
       }
       traced.visited = k + 1;
       if (k == steps) break;
@@ -155,11 +174,18 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
     // Start after them. (Beams either side of an axis step the other way along it: those share
     // nothing here.)
     std::size_t first = 0, first_along_x = 0;
-    if (previous.along_x && previous.visited > 0 && previous.step_x == step_x &&
+    if (!lost_return && previous.along_x && previous.visited > 0 && previous.step_x == step_x &&
         previous.step_y == step_y)
       first = sharedSteps(traced.along_x, previous.along_x,
                           std::min({steps, previous.steps, previous.visited - 1}), first_along_x);
     index += long(first_along_x) * step_x + long(first - first_along_x) * step_y;
+    for (const CrossedHit& c : crossed_previous_) {  // the shared steps' votes, counted again
+      if (c.step >= first) break;
+      if (long(c.index) == own_hit) continue;
+      std::uint16_t& misses = cells_[c.index].misses;
+      misses += misses != kMaxCount;
+      crossed_.push_back(c);
+    }
     walk(first,
          [&](std::size_t k, long& i) { i = replayStep(i, traced.along_x[k], step_x, step_y); });
   } else {
@@ -168,6 +194,65 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
   }
   touched_count_ = count;
   return traced;
+}
+
+namespace {
+
+bool validReading(const LaserScan& scan, double r) {
+  return r >= scan.range_min && r > 0.0;
+}
+bool returned(const LaserScan& scan, double r) {
+  return validReading(scan, r) && r < scan.range_max;
+}
+
+}  // namespace
+
+double LogOddsMapper::clearedRange_m(const LaserScan& scan, std::size_t b) const {
+  const double r = scan.ranges[b];
+  if (!validReading(scan, r)) return 0.0;
+  const int k = options_.no_return_neighbours;
+  if (r < scan.range_max || k == 0) return r;
+  // The nearest return within k beams on each side; a full circle wraps round, and at the edge
+  // of a partial one the side that has beams decides alone.
+  const long n = long(scan.ranges.size());
+  const bool circle = std::abs(double(n) * scan.angle_increment - 2.0 * std::numbers::pi) < 1e-6;
+  auto nearest_return = [&](long step) {
+    for (long d = 1; d <= k; ++d) {
+      long j = long(b) + step * d;
+      if (circle) j = (j + n) % n;
+      if (j < 0 || j >= n) return d == 1 ? -1.0 : 0.0;  // -1: no beams on this side
+      if (returned(scan, scan.ranges[std::size_t(j)])) return double(scan.ranges[std::size_t(j)]);
+    }
+    return 0.0;
+  };
+  const double left = nearest_return(-1), right = nearest_return(1);
+  if (left == 0.0 || right == 0.0) return r;  // open space on a side
+  if (left < 0.0 && right < 0.0) return r;
+  return left < 0.0 ? right : (right < 0.0 ? left : std::min(left, right));
+}
+
+void LogOddsMapper::integrateHits(Point2 origin, const LaserScan& scan,
+                                  const std::vector<Point2>& dirs) {
+  const GridGeometry& g = map_.geometry();
+  const double range_max = scan.range_max / g.resolution();
+  hit_cell_.assign(scan.ranges.size(), -1);
+  for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+    const double reading_m = scan.ranges[b];
+    if (!validReading(scan, reading_m)) continue;
+    const double r = reading_m / g.resolution();
+    if (!(r < range_max)) continue;  // no return
+    const Point2 d = dirs[b];
+    // Ranges arrive as float (as in sensor_msgs/LaserScan): step a little past the surface so
+    // that rounding never puts the hit in the free cell before it.
+    constexpr double kIntoSurface = 1e-3;  // cells
+    const Cell c{int(std::floor(origin.x + (r + kIntoSurface) * d.x)),
+                 int(std::floor(origin.y + (r + kIntoSurface) * d.y))};
+    if (!g.contains(c)) continue;
+    const std::size_t i = g.index(c);
+    if (cells_[i].stamp != scan_id_) touch(i);
+    cells_[i].hits += cells_[i].hits != kMaxCount;
+    hit_cell_[b] = long(i);
+  }
 }
 
 const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan,
@@ -192,37 +277,27 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan,
   touched_.resize(
       std::size_t(std::min(double(g.cellCount()), double(scan.ranges.size()) * per_beam)));
   // Hits first, then misses that skip cells already updated by this scan.
-  for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
-    const double r = scan.ranges[b] / g.resolution();
-    if (!(r < range_max)) continue;
-    const Point2 d = dirs[b];
-    // Ranges arrive as float (as in sensor_msgs/LaserScan): step a little past the surface so
-    // that rounding never puts the hit in the free cell before it.
-    constexpr double kIntoSurface = 1e-3;  // cells
-    const Cell c{int(std::floor(origin.x + (r + kIntoSurface) * d.x)),
-                 int(std::floor(origin.y + (r + kIntoSurface) * d.y))};
-    if (!g.contains(c)) continue;
-    const std::size_t i = g.index(c);
-    if (cells_[i].stamp != scan_id_) touch(i);
-    cells_[i].hit = 1;
-  }
+  integrateHits(origin, scan, dirs);
   if (trace && !trace->recordedFor(scan, origin, pose.yaw)) trace = nullptr;
   TracedWalk previous;
+  crossed_.clear();
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+    const double r = clearedRange_m(scan, b);
+    if (!(r > 0.0)) continue;  // invalid: no information
     TracedWalk traced;
     if (trace)
       traced = {trace->along_x.data() + trace->begin[b], trace->begin[b + 1] - trace->begin[b]};
-    previous = integrateMisses(origin, dirs[b],
-                               std::min(double(scan.ranges[b]) / g.resolution(), range_max), traced,
-                               previous);
+    // A beam with no return stops clearing at a wall the map holds: it lost its return there.
+    const bool lost_return = options_.no_return_stops_at_walls && !returned(scan, scan.ranges[b]);
+    previous = integrateMisses(origin, dirs[b], std::min(r / g.resolution(), range_max),
+                               hit_cell_[b], lost_return, traced, previous);
   }
-  // One update per cell and scan, a hit wherever a beam ended: a wall grazed by neighbouring
-  // beams stays a wall. (Voting hits against misses kept free cells beside walls free under
-  // range noise but let noisy beams open gaps in thin walls that the robot then drove into:
-  // the soak test counted collisions, so walls win.)
+  // One update per cell and scan, by the vote of the beams that ended in it or passed it.
   for (std::size_t k = 0; k < touched_count_; ++k) {
     const std::size_t i = touched_[k];
-    update(i, cells_[i].hit ? hit_ : miss_);
+    const CellState& c = cells_[i];
+    const bool hit = c.hits != 0 && c.hits >= options_.scan_hit_share * (c.hits + c.misses);
+    update(i, hit ? hit_ : miss_);
   }
   return update_;
 }

@@ -1,16 +1,25 @@
 #pragma once
 // Log-odds occupancy mapping with an inverse sensor model, standing in for SLAM with perfect
 // localisation. Each scan updates each cell at most once, so that the dense beams near the
-// robot do not count one observation many times: as a hit if any beam of the scan ended in it
-// (hits before misses, as Cartographer does), else as a miss.
+// robot do not count one observation many times. A cell no beam of the scan ended in counts a
+// miss. A cell some beams ended in counts as the scan's beams vote: a hit when hits x hit_logodds
+// + misses x miss_logodds >= 0 over the beams that ended in it or passed through it, else a miss.
+// That is the rule the log-odds apply over many scans of one beam each (a cell ends occupied
+// when more than |miss| / (hit + |miss|) = 32 % of its observations are hits), now applied
+// inside one scan too. Under range noise half the beams that reach a wall end in front of it; a
+// hit wherever any beam ended ("walls win") turned the noise's tail into wall, and walls grew
+// towards the robot by about twice the noise (0.1 m noise closed the doors of env-6; see
+// docs/simulator.md, "Mapping under noise").
 //
 // Log-odds are kept as integers in units of 0.01 so that updates are exact and deterministic;
 // the published map holds 100 (occupied), 0 (free) or -1 (unknown) by the two thresholds, with
 // hysteresis: a cell between them keeps the class it last had. Under range noise the first free
 // cell in front of a wall is hit by about half the beams that reach it, so its log-odds wander
 // inside the band; without hysteresis it kept dropping back to unknown, and every explorer saw a
-// frontier beside every wall (nearest on Env-6 with 0.02 m noise made 4908 decisions and reached
-// 11 goals in an hour).
+// frontier beside every wall.
+//
+// Readings below the scan's range_min (or at most 0) are invalid and skipped; readings at or
+// beyond range_max (+infinity) are beams with no return: free along the whole range, no hit.
 
 #include <cstdint>
 #include <vector>
@@ -29,6 +38,16 @@ struct MapperOptions {
   double occupied_prob = 0.65;  // published occupied at or above (map_server's default)
   double free_prob = 0.35;      // published free at or below: two misses, a cell seen twice
   bool hysteresis = true;       // between the thresholds keep the last class (false: unknown)
+  /// A cell some beams of a scan ended in counts as a hit in that scan when at least this share
+  /// of the beams that reached it (ended in it or passed through) ended in it; 0: any hit.
+  double scan_hit_share = 0.25;
+  /// A beam with no return that has returns within this many beams on both sides lost its
+  /// return (a dark or glancing surface): it clears only up to the nearer of those returns, not
+  /// through the wall to the range limit. 0: every no-return beam clears its whole range.
+  int no_return_neighbours = 2;
+  /// A beam with no return clears nothing from the first cell the map holds occupied on: a
+  /// wall the map knows is where it lost its return, not a gap (false: it clears through).
+  bool no_return_stops_at_walls = true;
   void visit(OptionVisitor& v);
 };
 
@@ -66,10 +85,17 @@ class LogOddsMapper {
     std::size_t visited = 0;
     long step_x = 0, step_y = 0;
   };
-  /// Counts the misses of one beam; traced: its recorded walk, previous: the previous beam's, whose
-  /// cells in common with this one need no second visit. Returns traced with `visited` set.
-  TracedWalk integrateMisses(Point2 origin, Point2 dir, double length, TracedWalk traced,
-                             const TracedWalk& previous);
+  /// Counts the misses of one beam, which ended in cell own_hit (none: -1); lost_return: it has
+  /// no return and stops at the first occupied cell; traced: its recorded walk, previous: the
+  /// previous beam's, whose cells in common with this one need no second visit. Returns traced
+  /// with `visited` set.
+  TracedWalk integrateMisses(Point2 origin, Point2 dir, double length, long own_hit,
+                             bool lost_return, TracedWalk traced, const TracedWalk& previous);
+  /// How far beam b of scan clears [m]: 0 for an invalid reading; a lost return's neighbours'
+  /// range (MapperOptions::no_return_neighbours); else the reading.
+  double clearedRange_m(const LaserScan& scan, std::size_t b) const;
+  /// The hits of one scan, each in the cell its beam ended in (-1 for a beam with none).
+  void integrateHits(Point2 origin, const LaserScan& scan, const std::vector<Point2>& dirs);
 
   MapperOptions options_;
   OccupancyGrid map_;
@@ -78,13 +104,24 @@ class LogOddsMapper {
   struct CellState {
     std::int16_t logodds = 0;
     std::uint16_t stamp = 0;
-    std::uint8_t hit = 0;  // a beam of scan `stamp` ended here (valid while the cell is touched)
+    // Beams of scan `stamp` that ended here, and beams that passed through while some ended here
+    // (valid while the cell is touched; misses are counted only where hits > 0).
+    std::uint16_t hits = 0, misses = 0;
   };
+  static constexpr std::uint16_t kMaxCount = 0xffff;  // the counts saturate
   void touch(std::size_t index);
 
   std::vector<CellState> cells_;
   std::vector<std::size_t> touched_;  // cells the current scan updates: the first touched_count_
   std::size_t touched_count_ = 0;
+  std::vector<long> hit_cell_;  // per beam of the scan, the cell it ended in (-1: none)
+  // The hit cells (of other beams) that the previous and the current beam passed, by step: a
+  // beam that skips the steps it shares with the previous one counts those cells' misses from
+  // the previous beam's list.
+  struct CrossedHit {
+    std::size_t step, index;
+  };
+  std::vector<CrossedHit> crossed_previous_, crossed_;
   std::uint16_t scan_id_ = 0;
   int hit_, miss_, lo_, hi_, occ_thresh_, free_thresh_;
   std::vector<std::int64_t> entropy_table_;  // millibits by log-odds - lo_

@@ -19,6 +19,7 @@ void SimOptions::visit(OptionVisitor& v) {
 void RunConfig::visit(OptionVisitor& v) {
   v.section("robot", robot, "the robot: a disc on a unicycle");
   v.section("laser", laser, "the simulated laser scanner");
+  v.section("localization", localization, "the pose the mapper integrates each scan at");
   v.section("mapper", mapper, "log-odds occupancy mapping");
   v.section("nav", nav, "navigation (the move_base stand-in)");
   v.section("sim", sim, "the simulation loop");

@@ -5,6 +5,7 @@
 #include "gvdx/common/options.h"
 #include "gvdx/explore/registry.h"
 #include "gvdx/sim/laser.h"
+#include "gvdx/sim/localization.h"
 #include "gvdx/sim/mapper.h"
 #include "gvdx/sim/navigation.h"
 #include "gvdx/sim/robot.h"
@@ -25,6 +26,7 @@ struct SimOptions {
 struct RunConfig final : Configurable {
   RobotOptions robot;
   LaserOptions laser;
+  LocalizationOptions localization;
   MapperOptions mapper;
   NavOptions nav;
   SimOptions sim;

@@ -32,9 +32,11 @@ SimulatedRobot::SimulatedRobot(const OccupancyGrid& truth, const RunConfig& conf
       scan_every_steps_(std::max(1, int(std::lround(1.0 / (config.laser.rate_hz * dt_s_))))),
       world_(checkedTruth(truth, start)),
       laser_(config.laser),
+      localization_(config.localization),
       mapper_(truth.geometry(), config.mapper),
       nav_(config.nav, config.robot),
       rng_(seed),
+      pose_rng_(seed ^ 0x9e3779b97f4a7c15ull),
       pose_(start) {
   if (world_.discCollides(start.position(), robot_.radius_m))
     throw InputError("start pose " + describe(start) + " puts the robot in or against an obstacle");
@@ -54,7 +56,8 @@ double SimulatedRobot::knownCoverage() const {
 
 void SimulatedRobot::scanAndMap() {
   laser_.scan(world_, pose_, rng_, scan_, &trace_);
-  const MapUpdate& update = mapper_.integrate(pose_, scan_, &trace_);
+  const MapUpdate& update =
+      mapper_.integrate(localization_.mapperPose(pose_, pose_rng_), scan_, &trace_);
   for (std::size_t k = 0; k < update.changed.size(); ++k) {
     const std::size_t i = update.changed[k];
     const bool was_known = update.previous[k] >= 0, known = mapper_.map()[i] >= 0;

@@ -64,9 +64,11 @@ class SimulatedRobot {
   int scan_every_steps_;
   World world_;
   Laser laser_;
+  LocalizationOptions localization_;
   LogOddsMapper mapper_;
   Navigator nav_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_;       // the laser's noise and dropouts
+  std::mt19937_64 pose_rng_;  // the mapper's pose jitter, a stream of its own
   Pose2 pose_;
   LaserScan scan_;
   ScanTrace trace_;  // the laser's walks of scan_, which the mapper replays

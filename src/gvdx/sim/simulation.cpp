@@ -3,6 +3,8 @@
 #include <chrono>
 #include <limits>
 
+#include "gvdx/sim/finish_check.h"
+
 namespace gvdx {
 namespace {
 
@@ -102,7 +104,11 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       if (!d.strategy.empty()) ++result.strategies[std::string(d.strategy)];
       pending = false;
       if (d.kind == Decision::Kind::kFinished) {
-        result.termination = "finished";
+        for (const Frontier& f :
+             frontiersLeft(robot_.map(), config_.footprint(), robot_.pose().position(),
+                           explorer_->minFrontierSize_m()))
+          result.frontiers_left.push_back(f.centroid_m);
+        result.termination = result.frontiers_left.empty() ? "finished" : "early_stop";
         break;
       }
       if (d.kind == Decision::Kind::kGoal) {
@@ -138,6 +144,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   result.path_m = robot_.path_m();
   result.collisions = robot_.collisions();
   result.coverage = robot_.coverage();
+  result.known_coverage = robot_.knownCoverage();
   result.plans = nav.plans();
   result.wall_s = wallMsSince(wall_start) / 1000.0;
   return result;

@@ -1,6 +1,7 @@
 #pragma once
 // The exploration loop (docs/simulator.md): drive, sense, map, let the explorer decide, until
-// it says finished, the time cap, or no progress for too long (stuck). Fixed dt, seeded noise.
+// it says finished (an early stop if reachable frontiers are left: finish_check.h), the time
+// cap, or no progress for too long (stuck). Fixed dt, seeded noise.
 // Coverage is measured against the ground truth, whatever the explorer believes.
 
 #include <cstdint>
@@ -23,8 +24,13 @@ struct CurveSample {
 };
 
 struct RunResult {
-  std::string termination;  ///< finished | timeout | stuck | error
+  /// finished | early_stop (the explorer said finished with frontiers left, finish_check.h) |
+  /// timeout | stuck | error
+  std::string termination;
   double time_s = 0.0, motion_time_s = 0.0, path_m = 0.0, coverage = 0.0;
+  double known_coverage = 0.0;  ///< SimulatedRobot::knownCoverage() at the end
+  /// The reachable frontiers (centroids) left when the explorer said finished.
+  std::vector<Point2> frontiers_left;
   std::optional<double> t90_s, t95_s, t99_s;
   int decisions = 0, goals_failed = 0, goals_reached = 0, collisions = 0, plans = 0;
   double wall_s = 0.0;

@@ -1,0 +1,15 @@
+# Included with SOURCES (comma-separated paths) and OUT set: writes OUT, a C++ source that holds each config/sensors/*.yaml (SOURCES) as a string, so that
+# the gvdx binary knows its sensor profiles wherever it is installed.
+set(body "// Generated from config/sensors/*.yaml by cmake/embed_sensor_profiles.cmake.\n")
+string(APPEND body "#include \"gvdx/io/sensor_profiles.h\"\n\nnamespace gvdx {\n\n")
+string(APPEND body "const std::vector<SensorProfile>& sensorProfiles() {\n")
+string(APPEND body "  static const std::vector<SensorProfile> profiles = {\n")
+string(REPLACE "," ";" files "${SOURCES}")
+list(SORT files)
+foreach(file IN LISTS files)
+  get_filename_component(name "${file}" NAME_WE)
+  file(READ "${file}" text)
+  string(APPEND body "      {\"${name}\", R\"gvdx_yaml(${text})gvdx_yaml\"},\n")
+endforeach()
+string(APPEND body "  };\n  return profiles;\n}\n\n}  // namespace gvdx\n")
+file(CONFIGURE OUTPUT "${OUT}" CONTENT "${body}" @ONLY)

@@ -1,0 +1,11 @@
+# worst: the default 10 m, 270 degree laser at its worst: 0.1 m plus 1 % of range of noise, a
+# tenth of the returns lost (a third at grazing incidence), and 0.05 m of SLAM pose jitter.
+# What exploration must survive (docs/simulator.md, "Sensor models").
+laser:
+  noise_stddev_m: 0.1
+  noise_range_fraction: 0.01
+  dropout_rate: 0.1
+  glancing_dropout_rate: 0.25
+localization:
+  jitter_m: 0.05
+  jitter_deg: 0.5
