@@ -46,8 +46,10 @@ std::string withoutWallClock(const std::string& csv) {
     std::stringstream l(line);
     std::string c;
     while (std::getline(l, c, ',')) cols.push_back(c);
+    // The header names the column (gvdx/bench/bench_report.h's kRunsCsvHeader).
+    const std::size_t wall = 16;
     for (std::size_t i = 0; i < cols.size(); ++i)
-      if (i != 15) out += cols[i] + ",";
+      if (i != wall) out += cols[i] + ",";
     out += "\n";
   }
   return out;
@@ -427,6 +429,7 @@ BenchResults fakeResults() {
         run.time_s = method == "gvd" ? 100.0 + 10 * k : 200.0 + 20 * k;
         run.path_m = method == "gvd" ? 60.0 : 100.0;
         run.coverage = 0.995;
+        run.known_coverage = 0.998;
         run.t90_s = 50.0;
         run.t99_s = 90.0;
         r.runs.push_back(run);
@@ -462,7 +465,7 @@ TEST(BenchReport, TableFollowsThePapersLayoutAndPercentages) {
   EXPECT_NE(t.find("1/2 (1 errors)"), std::string::npos) << t;
 
   const std::string csv = runsCsv(r);
-  EXPECT_NE(csv.find(",error,,,,,,,,,,,\"boom, \"\"quoted\"\"\"\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",error,,,,,,,,,,,,\"boom, \"\"quoted\"\"\"\n"), std::string::npos) << csv;
   const nlohmann::json s = benchSummaryJson(r);
   EXPECT_EQ(s["schema"], "gvdx.bench/1");
   EXPECT_EQ(s["errors"], 1);

@@ -14,6 +14,7 @@
 
 #include "../sim/test_maps.h"
 #include "gvdx/explore/registry.h"
+#include "gvdx/io/sensor_profiles.h"
 #include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/floor_plan.h"
 #include "gvdx/sim/navigation.h"
@@ -30,8 +31,10 @@ using testing::boxWorld;
 
 std::string describeRun(const RunResult& r) {
   return r.termination + " at t=" + std::to_string(r.time_s) + " s, coverage " +
-         std::to_string(r.coverage) + ", decisions " + std::to_string(r.decisions) + ", goals " +
-         std::to_string(r.goals.size()) + ", failed " + std::to_string(r.goals_failed);
+         std::to_string(r.coverage) + ", known " + std::to_string(r.known_coverage) +
+         ", frontiers left " + std::to_string(r.frontiers_left.size()) + ", decisions " +
+         std::to_string(r.decisions) + ", goals " + std::to_string(r.goals.size()) + ", failed " +
+         std::to_string(r.goals_failed);
 }
 
 class FailureModes : public ::testing::TestWithParam<std::string> {
@@ -357,6 +360,17 @@ TEST_P(FailureModes, IsolatedObstacleCellsAreAvoidedAndExploredAround) {
   const RunResult r = run(truth, {2.0, 5.0, 0.0});
   expectFinishes(r);
   EXPECT_GE(r.coverage, 0.98) << describeRun(r);
+}
+
+// A cheap lidar and SLAM at their worst (config/sensors/worst.yaml: 0.1 m + 1 % of range of
+// noise, a tenth of the returns lost, 0.05 m of pose jitter): every method still maps both rooms
+// and says finished only when nothing reachable is left.
+TEST_P(FailureModes, WithTheWorstSensorExploresBothRoomsAndFinishes) {
+  RunConfig config;
+  applySensorProfile(config, "worst");
+  const RunResult r = run(testing::twoRooms(), {2.0, 5.0, 0.0}, config);
+  expectFinishes(r);
+  EXPECT_GE(r.known_coverage, 0.99) << describeRun(r);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMethod, FailureModes, ::testing::ValuesIn(explorerNames()),

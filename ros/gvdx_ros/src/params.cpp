@@ -49,6 +49,7 @@ std::string slashed(std::string key) {
 ConfigRequest configFromParams(const ros::NodeHandle& nh) {
   ConfigRequest request;
   nh.getParam("config", request.file);
+  nh.getParam("sensor", request.sensor);
   std::set<std::string> keys, sections;
   for (const auto& k : configKeys()) {
     keys.insert(slashed(k));

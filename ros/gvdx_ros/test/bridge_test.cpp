@@ -29,6 +29,9 @@ TEST(Bridge, BadInputsAreBridgeInputErrors) {
   o.config.settings = {"robot.radius_mm=0.2"};
   EXPECT_THROW(SimCore::create(o), BridgeInputError);
   o = env1();
+  o.config.sensor = "no-such-sensor";
+  EXPECT_THROW(SimCore::create(o), BridgeInputError);
+  o = env1();
   o.env = "no-such-env";
   EXPECT_THROW(SimCore::create(o), BridgeInputError);
   o = env1();

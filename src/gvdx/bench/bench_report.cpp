@@ -191,10 +191,13 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
         "Path cost / full-knowledge reference tour (docs/bench.md): the reference is a lower "
         "bound no explorer should expect to beat.\n\n";
     out += referenceTourTable(set.maps, methods, get);
-    out += "\nMean final coverage.\n\n";
+    out +=
+        "\nMean final coverage / known coverage (the share of the free cells mapped free / "
+        "known at all: range noise maps some free cells in front of walls as occupied).\n\n";
     out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
       const BenchCellStats& s = get(map, m);
-      return s.ok() ? fmt("%.3f", s.coverage_mean) : std::string("-");
+      return s.ok() ? fmt("%.3f", s.coverage_mean) + " / " + fmt("%.3f", s.known_coverage_mean)
+                    : std::string("-");
     });
     out +=
         "\nT90 / T99 (s): mean over the runs that reached 90 % / 99 % coverage (how many in "
@@ -209,7 +212,9 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
       };
       return one(s.t90_mean, s.t90_reached) + " / " + one(s.t99_mean, s.t99_reached);
     });
-    out += "\nFailures: runs that did not finish (timeout, stuck) or errored, of all runs.\n\n";
+    out +=
+        "\nFailures: runs that did not finish (early stop: said finished with frontiers left; "
+        "timeout, stuck) or errored, of all runs.\n\n";
     out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
       const BenchCellStats& s = get(map, m);
       std::string t = std::to_string(s.failures()) + "/" + std::to_string(s.runs);
@@ -416,12 +421,12 @@ std::string runsCsv(const BenchResults& results) {
            std::to_string(r.seed) + "," + start + "," + r.termination + ",";
     if (r.ok()) {
       out += fmt("%.3f", r.time_s) + "," + fmt("%.3f", r.path_m) + "," + fmt("%.5f", r.coverage) +
-             "," + optionalCell(r.t90_s) + "," + optionalCell(r.t95_s) + "," +
-             optionalCell(r.t99_s) + "," + std::to_string(r.decisions) + "," +
-             std::to_string(r.goals_failed) + "," + std::to_string(r.collisions) + "," +
-             fmt("%.3f", r.wall_s) + ",";
+             "," + fmt("%.5f", r.known_coverage) + "," + optionalCell(r.t90_s) + "," +
+             optionalCell(r.t95_s) + "," + optionalCell(r.t99_s) + "," +
+             std::to_string(r.decisions) + "," + std::to_string(r.goals_failed) + "," +
+             std::to_string(r.collisions) + "," + fmt("%.3f", r.wall_s) + ",";
     } else {
-      out += ",,,,,,,,,,";
+      out += ",,,,,,,,,,,";
     }
     out += csvQuote(r.error) + "\n";
   }
@@ -432,7 +437,7 @@ BenchCellStats cellStats(const BenchResults& results, const std::string& map,
                          const std::string& method) {
   BenchCellStats s;
   std::vector<double> times, paths;
-  double cov = 0, t90 = 0, t95 = 0, t99 = 0;
+  double cov = 0, known = 0, t90 = 0, t95 = 0, t99 = 0;
   for (const BenchRun& r : results.runs) {
     if (r.map != map || r.method != method) continue;
     ++s.runs;
@@ -444,6 +449,7 @@ BenchCellStats cellStats(const BenchResults& results, const std::string& map,
     times.push_back(r.time_s);
     paths.push_back(r.path_m);
     cov += r.coverage;
+    known += r.known_coverage;
     if (r.t90_s) t90 += *r.t90_s, ++s.t90_reached;
     if (r.t95_s) t95 += *r.t95_s, ++s.t95_reached;
     if (r.t99_s) t99 += *r.t99_s, ++s.t99_reached;
@@ -459,7 +465,7 @@ BenchCellStats cellStats(const BenchResults& results, const std::string& map,
   };
   meanStd(times, s.time_mean, s.time_std);
   meanStd(paths, s.path_mean, s.path_std);
-  if (s.ok()) s.coverage_mean = cov / s.ok();
+  if (s.ok()) s.coverage_mean = cov / s.ok(), s.known_coverage_mean = known / s.ok();
   if (s.t90_reached) s.t90_mean = t90 / s.t90_reached;
   if (s.t95_reached) s.t95_mean = t95 / s.t95_reached;
   if (s.t99_reached) s.t99_mean = t99 / s.t99_reached;
@@ -625,6 +631,7 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
                           {"path_mean_m", s.path_mean},
                           {"path_std_m", s.path_std},
                           {"coverage_mean", s.coverage_mean},
+                          {"known_coverage_mean", s.known_coverage_mean},
                           {"t90_mean_s", optionalJson(s.t90_mean)},
                           {"t95_mean_s", optionalJson(s.t95_mean)},
                           {"t99_mean_s", optionalJson(s.t99_mean)},
@@ -657,6 +664,7 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
       row["time_s"] = run.time_s;
       row["path_m"] = run.path_m;
       row["coverage"] = run.coverage;
+      row["known_coverage"] = run.known_coverage;
       row["t90_s"] = optionalJson(run.t90_s);
       row["t95_s"] = optionalJson(run.t95_s);
       row["t99_s"] = optionalJson(run.t99_s);

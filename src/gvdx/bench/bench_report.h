@@ -14,7 +14,8 @@ namespace gvdx {
 
 /// The runs.csv columns, in order; wall_s is the only wall-clock column.
 inline constexpr const char* kRunsCsvHeader =
-    "env,method,trial,seed,start,termination,time_s,path_m,coverage,t90,t95,t99,decisions,"
+    "env,method,trial,seed,start,termination,time_s,path_m,coverage,known_coverage,t90,t95,t99,"
+    "decisions,"
     "goals_failed,collisions,wall_s,error";
 
 /// One row per run, in plan order. start is "x y yaw"; t90/t95/t99 empty when never reached;
@@ -48,7 +49,8 @@ std::string planningMarkdown(const BenchResults& results, const char* heading);
 /// Statistics of one (map, method) cell over the runs that did not error.
 struct BenchCellStats {
   int runs = 0, errors = 0, finished = 0;
-  double time_mean = 0.0, time_std = 0.0, path_mean = 0.0, path_std = 0.0, coverage_mean = 0.0;
+  double time_mean = 0.0, time_std = 0.0, path_mean = 0.0, path_std = 0.0, coverage_mean = 0.0,
+         known_coverage_mean = 0.0;
   std::optional<double> t90_mean, t95_mean, t99_mean;  ///< over the runs that reached it
   int t90_reached = 0, t95_reached = 0, t99_reached = 0;
   int ok() const { return runs - errors; }

@@ -103,6 +103,7 @@ void fillFromRecord(BenchRun& run, const nlohmann::json& r) {
   run.time_s = r.at("time_s").get<double>();
   run.path_m = r.at("path_m").get<double>();
   run.coverage = r.at("coverage").get<double>();
+  run.known_coverage = r.at("known_coverage").get<double>();
   run.t90_s = optionalNumber(r, "t90_s");
   run.t95_s = optionalNumber(r, "t95_s");
   run.t99_s = optionalNumber(r, "t99_s");
@@ -149,6 +150,7 @@ void fillFromResult(BenchRun& run, const RunResult& r) {
   run.time_s = r.time_s;
   run.path_m = r.path_m;
   run.coverage = r.coverage;
+  run.known_coverage = r.known_coverage;
   run.t90_s = r.t90_s;
   run.t95_s = r.t95_s;
   run.t99_s = r.t99_s;

@@ -86,8 +86,9 @@ struct BenchRun {
   int trial = 0;
   std::uint64_t seed = 0;
   std::optional<Pose2> start;
-  std::string termination;  ///< finished | timeout | stuck | error
+  std::string termination;  ///< finished | early_stop | timeout | stuck | error
   double time_s = 0.0, path_m = 0.0, coverage = 0.0;
+  double known_coverage = 0.0;  ///< what completeness is judged on (RunResult::known_coverage)
   std::optional<double> t90_s, t95_s, t99_s;
   int decisions = 0, goals_failed = 0, collisions = 0;
   double wall_s = 0.0;

@@ -13,6 +13,7 @@ constexpr Rgb kGlobalFrontier{220, 40, 40};
 constexpr Rgb kTrajectory{20, 140, 60};
 constexpr Rgb kGoal{240, 150, 20};
 constexpr Rgb kTour{240, 150, 20};
+constexpr Rgb kFrontierLeft{255, 0, 255};  // an early stop's frontiers: stands out on any map
 
 }  // namespace
 
@@ -31,6 +32,7 @@ Image renderRunPicture(const OccupancyGrid& map, const RunResult& result,
   for (Point2 g : result.goals) canvas.marker(g, 2.0, kGoal);
   for (Point2 f : picture.global_frontiers) canvas.marker(f, 3.5, kGlobalFrontier);
   for (Point2 f : picture.local_frontiers) canvas.marker(f, 3.5, kLocalFrontier);
+  for (Point2 f : result.frontiers_left) canvas.marker(f, 6.0, kFrontierLeft);
   if (!result.trajectory.empty()) {
     canvas.pose(result.trajectory.front(), 4.0, colors::kBlack);
     canvas.pose(result.trajectory.back(), 4.0, kTrajectory);

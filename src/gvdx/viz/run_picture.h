@@ -1,6 +1,7 @@
 #pragma once
 // trajectory.png: the final map with the explorer's GVD and frontiers (local purple, global
-// red, as the paper's Fig. 3), the goals, the current tour and the robot's trajectory.
+// red, as the paper's Fig. 3), the goals, the current tour, the robot's trajectory, and the
+// frontiers an early stop left (large magenta dots).
 
 #include <string>
 

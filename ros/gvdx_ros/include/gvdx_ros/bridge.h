@@ -44,6 +44,7 @@ struct Pose {
 /// Validation (unknown keys, types, bounds) is the core's own; failures throw BridgeInputError.
 struct ConfigRequest {
   std::string file;
+  std::string sensor;  ///< a sensor profile (gvdx/io/sensor_profiles.h), applied after the file
   std::vector<std::string> settings;
 };
 

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bridge_internal.h"
+#include "gvdx/io/sensor_profiles.h"
 
 namespace gvdx_ros {
 namespace {
@@ -34,6 +35,7 @@ gvdx::RunConfig makeConfig(const ConfigRequest& request) {
   return translateErrors("configuration", [&] {
     gvdx::RunConfig config;
     if (!request.file.empty()) gvdx::applyConfigFile(config, request.file);
+    if (!request.sensor.empty()) gvdx::applySensorProfile(config, request.sensor);
     for (const auto& s : request.settings) gvdx::applyConfigSetting(config, s);
     return config;
   });

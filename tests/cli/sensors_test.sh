@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Sensor profiles and the finish check from the command line: --sensor applies a named profile
+# (recorded in result.json's config); an explorer that says finished with reachable frontiers
+# left ends as an early stop with exit code 1; bad sensor input exits 2 naming the input.
+# usage: sensors_test.sh path/to/gvdx
+set -u
+G="$1"
+T="$(mktemp -d)"; trap 'rm -rf "$T"' EXIT
+pass=0; fail=0
+check() {  # check DESCRIPTION COMMAND...: the command must succeed
+  local what="$1"; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what"; fi
+}
+key() {  # key FILE EXPRESSION: prints a value of result.json
+  python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"
+}
+# The paper's method on the pooling GVD leaves frontiers out of reach of its diagram (pooling.h).
+"$G" explore --env env-2 --method gvd-paper --set explorer.gvd_paper.gvd.engine=pooling \
+  --deterministic --quiet --out "$T/early" >/dev/null 2>&1; rc=$?
+check "an early stop exits 1 (got $rc)" [ "$rc" = 1 ]
+check "termination early_stop" [ "$(key "$T/early/result.json" "d['termination']")" = early_stop ]
+check "an early stop is not completed" [ "$(key "$T/early/result.json" "d['completed']")" = False ]
+check "frontiers_left lists them" [ "$(key "$T/early/result.json" "len(d['frontiers_left']) > 0")" = True ]
+check "known_coverage is recorded" \
+  [ "$(key "$T/early/result.json" "0 < d['known_coverage'] < 0.99")" = True ]
+"$G" explore --env env-1 --method nearest --sensor turtlebot3-lds --deterministic --quiet \
+  --out "$T/lds" >/dev/null 2>&1; rc=$?
+check "env-1 with the LDS profile finishes (exit $rc)" [ "$rc" = 0 ]
+check "the profile is in the recorded config" \
+  [ "$(key "$T/lds/result.json" "d['config']['laser']['range_max_m']")" = 3.5 ]
+check "a finished run has no frontiers left" [ "$(key "$T/lds/result.json" "d['frontiers_left']")" = "[]" ]
+# expect_bad PATTERN ARGS...: exit 2 and PATTERN in stderr.
+expect_bad() {
+  local pattern="$1"; shift
+  "$G" "$@" >/dev/null 2>"$T/err"; local rc=$?
+  check "gvdx $* exits 2 naming '$pattern' (got $rc: $(head -c 200 "$T/err"))" \
+    bash -c "[ $rc = 2 ] && grep -q -- '$pattern' '$T/err'"
+}
+expect_bad nope explore --env env-1 --sensor nope --out "$T/x"
+expect_bad nope soak --maps 1 --sensors ideal,nope --out "$T/x"
+expect_bad no_return explore --env env-1 --set laser.no_return=sometimes --out "$T/x"
+expect_bad range_min explore --env env-1 --set laser.range_min_m=20 --out "$T/x"
+expect_bad jitter_m explore --env env-1 --set localization.jitter_m=-1 --out "$T/x"
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]

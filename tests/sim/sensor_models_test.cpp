@@ -1,0 +1,279 @@
+// The sensor and pose models of a real robot (laser.h, localization.h), the mapper's rules that
+// keep a map right under them (mapper.h), the named sensor profiles, and the finish check.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "gvdx/common/error.h"
+#include "gvdx/io/sensor_profiles.h"
+#include "gvdx/sim/finish_check.h"
+#include "gvdx/sim/laser.h"
+#include "gvdx/sim/localization.h"
+#include "gvdx/sim/mapper.h"
+#include "gvdx/sim/run_config.h"
+#include "gvdx/sim/world.h"
+#include "test_maps.h"
+
+namespace gvdx {
+namespace {
+
+// A laser with one beam straight ahead.
+LaserOptions oneBeamLaser() {
+  LaserOptions o;
+  o.beams = 1;
+  o.fov_deg = 1.0;
+  return o;
+}
+
+// Standard deviation of the reading of a beam straight at a wall range_m away over many scans.
+double readingStddev(const LaserOptions& options, double range_m) {
+  const World world(testing::boxWorld(200, 40));  // walls at x = 0.1 and 19.9 m
+  const Laser laser(options);
+  std::mt19937_64 rng(3);
+  LaserScan scan;
+  double sum = 0.0, sum2 = 0.0;
+  const int n = 4000;
+  const Pose2 pose{19.9 - range_m, 2.0, 0.0};
+  for (int k = 0; k < n; ++k) {
+    laser.scan(world, pose, rng, scan);
+    const double e = scan.ranges[0] - range_m;
+    sum += e;
+    sum2 += e * e;
+  }
+  return std::sqrt(sum2 / n - (sum / n) * (sum / n));
+}
+
+TEST(Laser, RangeNoiseHasAConstantPartAndAPartThatGrowsWithRange) {
+  LaserOptions o = oneBeamLaser();
+  o.noise_stddev_m = 0.02;
+  o.noise_range_fraction = 0.01;
+  EXPECT_NEAR(readingStddev(o, 1.0), 0.03, 0.003);
+  EXPECT_NEAR(readingStddev(o, 8.0), 0.10, 0.008);
+}
+
+// The share of scans in which a beam hitting a wall at incidence angle incidence_rad (from the
+// wall's normal) has no return.
+double lostShare(const LaserOptions& options, double incidence_rad) {
+  const World world(testing::boxWorld(200, 200));
+  const Laser laser(options);
+  std::mt19937_64 rng(4);
+  LaserScan scan;
+  int lost = 0;
+  const int n = 4000;
+  // Towards the wall at x = 19.9 m from 5 m in front of it.
+  const Pose2 pose{14.9, 10.0, incidence_rad};
+  for (int k = 0; k < n; ++k) {
+    laser.scan(world, pose, rng, scan);
+    lost += !std::isfinite(scan.ranges[0]);
+  }
+  return double(lost) / n;
+}
+
+TEST(Laser, ReturnsAreLostAtTheDropoutRateAndMoreAtGlancingIncidence) {
+  LaserOptions o = oneBeamLaser();
+  o.dropout_rate = 0.1;
+  EXPECT_NEAR(lostShare(o, 0.0), 0.1, 0.015);
+  o.dropout_rate = 0.0;
+  o.glancing_dropout_rate = 0.6;
+  EXPECT_LT(lostShare(o, 0.0), 0.01);  // cos 0 = 1: none extra at normal incidence
+  // 60 degrees from the normal: 0.6 x (1 - cos 60) = 0.3.
+  EXPECT_NEAR(lostShare(o, std::numbers::pi / 3), 0.3, 0.03);
+}
+
+TEST(Laser, ABeamWithNoReturnIsReportedAsItsDriverReportsIt) {
+  const World world(testing::boxWorld(400, 40));  // the far wall is beyond 10 m
+  std::mt19937_64 rng(1);
+  LaserScan scan;
+  LaserOptions o = oneBeamLaser();
+  const Pose2 pose{1.0, 2.0, 0.0};
+  Laser(o).scan(world, pose, rng, scan);
+  EXPECT_TRUE(std::isinf(scan.ranges[0]));
+  o.no_return = "range_max";
+  Laser(o).scan(world, pose, rng, scan);
+  EXPECT_EQ(scan.ranges[0], float(o.range_max_m));
+  o.no_return = "zero";
+  o.range_min_m = 0.12;
+  Laser(o).scan(world, pose, rng, scan);
+  EXPECT_EQ(scan.ranges[0], 0.0f);
+  EXPECT_EQ(scan.range_min, 0.12);
+}
+
+TEST(Laser, AMinimumRangeAtOrBeyondTheMaximumIsRefused) {
+  LaserOptions o;
+  o.range_min_m = o.range_max_m;
+  EXPECT_THROW(Laser{o}, InputError);
+}
+
+// Cells in front of the wall at x = 59 (the first wall cell column) that the map holds occupied
+// after scans from a robot 3 m away with range noise of noise_m: how far walls grew towards
+// the robot, in cells, the mean over the rows straight ahead (0: not at all). Under any noise
+// about half the beams end just short of a wall face that lies on a cell edge, so the cell in
+// front of it is a hit as often as a miss: a cell of growth is the least any rule gives.
+double wallGrowthCells(double noise_m, double scan_hit_share) {
+  const OccupancyGrid truth = testing::boxWorld(60, 40);
+  const World world(truth);
+  LaserOptions lo;
+  lo.noise_stddev_m = noise_m;
+  const Laser laser(lo);
+  MapperOptions mo;
+  mo.scan_hit_share = scan_hit_share;
+  LogOddsMapper mapper(truth.geometry(), mo);
+  std::mt19937_64 rng(7);
+  LaserScan scan;
+  for (int k = 0; k < 150; ++k) {
+    const Pose2 pose{2.95 + 0.01 * (k % 10), 1.5 + 0.01 * (k % 7), 0.0};
+    laser.scan(world, pose, rng, scan);
+    mapper.integrate(pose, scan);
+  }
+  int growth = 0;
+  for (int y = 12; y < 28; ++y) {  // the wall straight ahead of the robot
+    int row = 0;
+    for (int x = 40; x < 59; ++x)
+      if (mapper.map().at({x, y}) == kOccupied) row = std::max(row, 59 - x);
+    growth += row;
+  }
+  return growth / 16.0;
+}
+
+// With a hit wherever any beam of a scan ended (share 0), the beams that noise ends short of the
+// wall made the cells in front of it wall too, about twice the noise deep (0.1 m: 2 cells,
+// 0.2 m: 3.5): the doors of env-6 closed. The vote keeps the wall within a cell of where it is.
+TEST(Mapper, UnderRangeNoiseWallsDoNotGrowTowardsTheRobot) {
+  const double share = MapperOptions{}.scan_hit_share;
+  EXPECT_EQ(wallGrowthCells(0.0, share), 0.0);
+  EXPECT_LE(wallGrowthCells(0.1, share), 1.5);
+  EXPECT_LE(wallGrowthCells(0.2, share), 1.5);
+  EXPECT_GE(wallGrowthCells(0.1, 0.0), 2.0);
+  EXPECT_GE(wallGrowthCells(0.2, 0.0), 3.0);
+}
+
+// Three beams along +x, 0.005 rad apart, from (1.05, 2.05) on a 6 x 4 m map.
+LaserScan threeBeams(float left, float middle, float right) {
+  LaserScan scan;
+  scan.angle_min = -0.005;
+  scan.angle_increment = 0.005;
+  scan.range_max = 10.0;
+  scan.ranges = {left, middle, right};
+  return scan;
+}
+
+constexpr float kNoReturn = std::numeric_limits<float>::infinity();
+
+TEST(Mapper, ALostReturnBetweenTwoReturnsClearsOnlyUpToThem) {
+  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), MapperOptions{});
+  const Pose2 pose{1.05, 2.05, 0.0};
+  for (int k = 0; k < 3; ++k) mapper.integrate(pose, threeBeams(2.0f, kNoReturn, 2.0f));
+  EXPECT_EQ(mapper.map().at({25, 20}), kFree);
+  EXPECT_EQ(mapper.map().at({40, 20}), kUnknown);  // the middle beam clears only 2 m
+  // In open space (no return either side) a beam with no return clears its whole range.
+  LogOddsMapper open(GridGeometry(60, 40, 0.1), MapperOptions{});
+  for (int k = 0; k < 3; ++k) open.integrate(pose, threeBeams(kNoReturn, kNoReturn, kNoReturn));
+  EXPECT_EQ(open.map().at({55, 20}), kFree);
+}
+
+TEST(Mapper, ALostReturnDoesNotClearThroughAWallTheMapHolds) {
+  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), MapperOptions{});
+  const Pose2 pose{1.05, 2.05, 0.0};
+  // A wall in cell x = 30 (its face 1.95 m ahead).
+  for (int k = 0; k < 3; ++k) mapper.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
+  ASSERT_EQ(mapper.map().at({40, 20}), kUnknown);
+  ASSERT_EQ(mapper.map().at({30, 20}), kOccupied);
+  for (int k = 0; k < 5; ++k) mapper.integrate(pose, threeBeams(kNoReturn, kNoReturn, kNoReturn));
+  EXPECT_EQ(mapper.map().at({30, 20}), kOccupied);
+  EXPECT_EQ(mapper.map().at({40, 20}), kUnknown);
+  // Without the rule the beams clear through the wall.
+  MapperOptions through;
+  through.no_return_stops_at_walls = false;
+  LogOddsMapper old(GridGeometry(60, 40, 0.1), through);
+  for (int k = 0; k < 3; ++k) old.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
+  for (int k = 0; k < 5; ++k) old.integrate(pose, threeBeams(kNoReturn, kNoReturn, kNoReturn));
+  EXPECT_EQ(old.map().at({40, 20}), kFree);
+}
+
+TEST(Mapper, InvalidReadingsChangeNothing) {
+  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), MapperOptions{});
+  LaserScan scan = threeBeams(0.0f, 0.05f, std::numeric_limits<float>::quiet_NaN());
+  scan.range_min = 0.1;  // 0.05 is below it
+  const MapUpdate& update = mapper.integrate({1.05, 2.05, 0.0}, scan);
+  EXPECT_TRUE(update.changed.empty());
+}
+
+TEST(Localization, JitterIsOffByDefaultSeededAndOfTheGivenSize) {
+  const Pose2 truth{3.0, 4.0, 0.5};
+  std::mt19937_64 rng(1);
+  const Pose2 same = LocalizationOptions{}.mapperPose(truth, rng);
+  EXPECT_EQ(same.x, truth.x);
+  EXPECT_EQ(same.yaw, truth.yaw);
+  LocalizationOptions o;
+  o.jitter_m = 0.05;
+  o.jitter_deg = 1.0;
+  std::mt19937_64 a(2), b(2);
+  EXPECT_EQ(o.mapperPose(truth, a).x, o.mapperPose(truth, b).x);
+  double sx = 0.0, syaw = 0.0;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    const Pose2 p = o.mapperPose(truth, a);
+    sx += (p.x - truth.x) * (p.x - truth.x);
+    syaw += (p.yaw - truth.yaw) * (p.yaw - truth.yaw);
+  }
+  EXPECT_NEAR(std::sqrt(sx / n), 0.05, 0.004);
+  EXPECT_NEAR(std::sqrt(syaw / n) * 180.0 / std::numbers::pi, 1.0, 0.08);
+}
+
+TEST(SensorProfiles, EveryProfileLoadsAndAnUnknownOneIsNamed) {
+  ASSERT_GE(sensorProfiles().size(), 5u);
+  for (const SensorProfile& p : sensorProfiles()) {
+    RunConfig config;
+    EXPECT_NO_THROW(applySensorProfile(config, p.name)) << p.name;
+  }
+  RunConfig lds;
+  applySensorProfile(lds, "turtlebot3-lds");
+  EXPECT_EQ(lds.laser.range_max_m, 3.5);
+  EXPECT_EQ(lds.laser.beams, 360);
+  RunConfig worst;
+  applySensorProfile(worst, "worst");
+  EXPECT_EQ(worst.laser.noise_stddev_m, 0.1);
+  EXPECT_EQ(worst.laser.dropout_rate, 0.1);
+  EXPECT_EQ(worst.localization.jitter_m, 0.05);
+  RunConfig config;
+  try {
+    applySensorProfile(config, "sick-lms");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sick-lms"), std::string::npos) << e.what();
+  }
+}
+
+Footprint robotFootprint() {
+  return {0.18, 0.28, false};
+}
+
+TEST(FinishCheck, AFrontierTheRobotCanReachIsLeftAndOneBehindANarrowGapIsNot) {
+  // A known room with a 1 m opening in its right wall, and beyond it a strip of free space the
+  // laser saw through the opening, with unknown space all round it.
+  std::vector<std::string> rows(30, std::string(60, '?'));
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 46; ++x) {
+      char& c = rows[std::size_t(y)][std::size_t(x)];
+      if (x < 40)
+        c = (y == 0 || y == 29 || x == 0 || (x == 39 && (y < 10 || y >= 20))) ? '#' : '.';
+      else if (y >= 10 && y < 20)
+        c = '.';
+    }
+  const OccupancyGrid open = testing::mapFromText(rows);
+  EXPECT_EQ(frontiersLeft(open, robotFootprint(), {1.0, 1.5}, 0.3).size(), 1u);
+  // The opening narrowed to 0.2 m: the robot saw the strip but cannot get there.
+  for (int y = 10; y < 20; ++y)
+    if (y < 14 || y >= 16) rows[std::size_t(y)][39] = '#';
+  EXPECT_TRUE(frontiersLeft(testing::mapFromText(rows), robotFootprint(), {1.0, 1.5}, 0.3).empty());
+  // Nothing beyond the wall at all: nothing left.
+  for (int y = 0; y < 30; ++y)
+    for (int x = 39; x < 46; ++x) rows[std::size_t(y)][std::size_t(x)] = x == 39 ? '#' : '?';
+  EXPECT_TRUE(frontiersLeft(testing::mapFromText(rows), robotFootprint(), {1.0, 1.5}, 0.3).empty());
+}
+
+}  // namespace
+}  // namespace gvdx
