@@ -109,9 +109,7 @@ TEST(Laser, AMinimumRangeAtOrBeyondTheMaximumIsRefused) {
 
 // Cells in front of the wall at x = 59 (the first wall cell column) that the map holds occupied
 // after scans from a robot 3 m away with range noise of noise_m: how far walls grew towards
-// the robot, in cells, the mean over the rows straight ahead (0: not at all). Under any noise
-// about half the beams end just short of a wall face that lies on a cell edge, so the cell in
-// front of it is a hit as often as a miss: a cell of growth is the least any rule gives.
+// the robot, in cells, the mean over the rows straight ahead (0: not at all).
 double wallGrowthCells(double noise_m, double scan_hit_share) {
   const OccupancyGrid truth = testing::boxWorld(60, 40);
   const World world(truth);
@@ -139,15 +137,18 @@ double wallGrowthCells(double noise_m, double scan_hit_share) {
 }
 
 // With a hit wherever any beam of a scan ended (share 0), the beams that noise ends short of the
-// wall made the cells in front of it wall too, about twice the noise deep (0.1 m: 2 cells,
-// 0.2 m: 3.5): the doors of env-6 closed. The vote keeps the wall within a cell of where it is.
+// wall make the cells in front of it wall too, deeper as the noise grows (0.05 m: 1 cell, 0.1 m:
+// 1.6, 0.2 m: 2.9): the doors of env-6 closed. With the vote walls stay put up to 0.02 m and
+// grow by at most about a cell up to 0.2 m.
 TEST(Mapper, UnderRangeNoiseWallsDoNotGrowTowardsTheRobot) {
   const double share = MapperOptions{}.scan_hit_share;
   EXPECT_EQ(wallGrowthCells(0.0, share), 0.0);
-  EXPECT_LE(wallGrowthCells(0.1, share), 1.5);
-  EXPECT_LE(wallGrowthCells(0.2, share), 1.5);
-  EXPECT_GE(wallGrowthCells(0.1, 0.0), 2.0);
-  EXPECT_GE(wallGrowthCells(0.2, 0.0), 3.0);
+  EXPECT_EQ(wallGrowthCells(0.02, share), 0.0);
+  EXPECT_LE(wallGrowthCells(0.05, share), 0.5);
+  EXPECT_LE(wallGrowthCells(0.1, share), 1.25);
+  EXPECT_LE(wallGrowthCells(0.2, share), 1.25);
+  EXPECT_GE(wallGrowthCells(0.1, 0.0), 1.5);
+  EXPECT_GE(wallGrowthCells(0.2, 0.0), 2.5);
 }
 
 // Three beams along +x, 0.005 rad apart, from (1.05, 2.05) on a 6 x 4 m map.

@@ -70,7 +70,7 @@ long startCell(const World& world, Point2 start) {
 }  // namespace
 
 double Laser::castRay(const World& world, Point2 start, Point2 dir, std::uint8_t* along_x,
-                      std::size_t& steps) const {
+                      std::size_t& steps, double& chord_m) const {
   const GridGeometry& g = world.geometry();
   const std::uint8_t* blocked = world.paddedBlocked().data();
   const double range = options_.range_max_m / g.resolution();
@@ -83,6 +83,8 @@ double Laser::castRay(const World& world, Point2 start, Point2 dir, std::uint8_t
     const double t = walk.advance(index, along_x[k]);
     if (blocked[index]) {
       steps = std::size_t(k + 1);
+      const RayWalk::State w = walk.state();  // its next crossing leaves the blocked cell
+      chord_m = (std::min(w.next_x, w.next_y) - t) * g.resolution();
       return t * g.resolution();
     }
   }
@@ -105,7 +107,8 @@ Double2 select(Long2 mask, Double2 a, Double2 b) {  // a where mask is set, else
 // is done parks on the start cell (free) and stops moving until the other is done too; it keeps
 // writing steps into the rest of its beam's room (each beam's room holds its longest walk).
 void Laser::castPair(const World& world, Point2 start, const Point2* dirs,
-                     std::uint8_t* const* along_x, std::size_t* steps, double* ranges_m) const {
+                     std::uint8_t* const* along_x, std::size_t* steps, double* ranges_m,
+                     double* chords_m) const {
   const GridGeometry& g = world.geometry();
   const std::uint8_t* blocked = world.paddedBlocked().data();
   const double range = options_.range_max_m / g.resolution();
@@ -153,6 +156,8 @@ void Laser::castPair(const World& world, Point2 start, const Point2* dirs,
       const bool hit = blocked[index[l]] != 0;
       if (!hit && k != max_steps[l]) continue;
       ranges_m[l] = hit ? t[l] * g.resolution() : kInf;
+      // The lane's next crossing (its state was advanced past the entry) leaves the cell.
+      if (hit) chords_m[l] = (std::min(next_x[l], next_y[l]) - t[l]) * g.resolution();
       steps[l] = std::size_t(k);
       index[l] = first;
       step_x[l] = step_y[l] = 0;
@@ -215,27 +220,33 @@ void Laser::scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan
   const std::vector<Point2>& dirs = directions_.compute(out, pose.yaw);
   // One distribution per scan: it hands out its normal variates in pairs.
   std::normal_distribution<double> unit_noise(0.0, 1.0);
+  const bool modelled = options_.noisy() || options_.dropsReturns();
   std::size_t used = 0;
   const std::size_t n = out.ranges.size();
   for (std::size_t i = 0; i < n;) {
-    double r[2];
+    double r[2], chord[2] = {0.0, 0.0};
     std::size_t steps[2];
     std::size_t beams = 1;
     if (i + 1 < n) {
       // The second beam's steps go one beam's room further on, then move up behind the first's.
       std::uint8_t* const at[2] = {tr.along_x.data() + used, tr.along_x.data() + used + per_beam};
-      castPair(world, tr.origin_grid, &dirs[i], at, steps, r);
+      castPair(world, tr.origin_grid, &dirs[i], at, steps, r, chord);
       std::memmove(at[0] + steps[0], at[1], steps[1]);
       beams = 2;
     } else {
-      r[0] = castRay(world, tr.origin_grid, dirs[i], tr.along_x.data() + used, steps[0]);
+      r[0] = castRay(world, tr.origin_grid, dirs[i], tr.along_x.data() + used, steps[0], chord[0]);
     }
     for (std::size_t b = 0; b < beams; ++b, ++i) {
       tr.begin[i] = used;
       used += steps[b];
+      if (!modelled) {
+        out.ranges[i] = std::isfinite(r[b]) ? float(r[b]) : no_return_;
+        continue;
+      }
       // The walk's last step entered the surface: along x through a face whose normal is x.
       const bool along_x = steps[b] > 0 && tr.along_x[used - 1] != 0;
-      out.ranges[i] = reading(r[b], std::abs(along_x ? dirs[i].x : dirs[i].y), rng, unit_noise);
+      out.ranges[i] = reading(r[b] + 0.5 * chord[b], std::abs(along_x ? dirs[i].x : dirs[i].y), rng,
+                              unit_noise);
     }
   }
   tr.begin.back() = used;

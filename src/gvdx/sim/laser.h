@@ -3,6 +3,12 @@
 // sensor model of a real lidar (docs/simulator.md, "Sensor models"): range noise with a part
 // that grows with range, lost returns (more at glancing incidence), a minimum range, and how a
 // beam with no return is reported.
+//
+// The ideal laser reports the distance to the face of the first blocked cell. With noise, the
+// surface the noise scatters about lies in the middle of the beam's chord through that cell: a
+// map's occupied cell holds a surface somewhere inside it, not on its edge. On the edge, half of
+// any noise, however small, ended in the free cell in front, and every wall grew by a cell in
+// the robot's map (turtlebot3_house's 0.4 m doors closed to a Burger at 0.05 m of noise).
 
 #include <cstdint>
 #include <random>
@@ -94,14 +100,15 @@ class Laser {
   /// The exact range (metres) of one ray from grid point start along unit direction dir,
   /// +infinity if nothing is within range_max. Writes the axis of each step of its walk to
   /// along_x (room for cellsCrossed over the range) and their number to steps.
+  /// chord_m: for a hit, how far the beam runs inside the blocked cell it enters.
   double castRay(const World& world, Point2 start, Point2 dir, std::uint8_t* along_x,
-                 std::size_t& steps) const;
+                 std::size_t& steps, double& chord_m) const;
   /// castRay for two beams at once (dirs[0], dirs[1]), into along_x[k], steps[k], ranges_m[k].
   void castPair(const World& world, Point2 start, const Point2* dirs, std::uint8_t* const* along_x,
-                std::size_t* steps, double* ranges_m) const;
+                std::size_t* steps, double* ranges_m, double* chords_m) const;
 
-  /// The reading of a beam whose exact range is range_m (+infinity: nothing within range),
-  /// which hit a surface it met at cos_incidence, with the sensor model applied.
+  /// The reading of a beam whose surface lies range_m away (+infinity: nothing within range),
+  /// which it met at cos_incidence, with the sensor model applied.
   float reading(double range_m, double cos_incidence, std::mt19937_64& rng,
                 std::normal_distribution<double>& unit_noise) const;
 

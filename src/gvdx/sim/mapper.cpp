@@ -140,10 +140,12 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
   std::size_t count = touched_count_;
   // Visits the cells from the one of step `first` (where index is) on; next(k, index) moves
   // index into the cell of step k.
-  auto walk = [&](std::size_t first, auto&& next) {
+  // kStopAtWalls: a lost return's walk, which ends at the first cell the map holds occupied (a
+  // template argument, so that the other walks do not test it every cell).
+  auto walk_cells = [&]<bool kStopAtWalls>(std::size_t first, auto&& next) {
     for (std::size_t k = first;; ++k) {
       const auto i = std::size_t(index);
-      if (i >= cell_count || (lost_return && map_[i] == kOccupied)) break;
+      if (i >= cell_count || (kStopAtWalls && map_[i] == kOccupied)) break;
       // A cell not yet touched by this scan is touched (as touch()) unless it is saturated free,
       // where a miss changes nothing. (A branch-free form, stamping every cell walked, was
       // slower in whole runs: most cells walked are already stamped or saturated.)
@@ -162,6 +164,12 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
       if (k == steps) break;
       next(k, index);
     }
+  };
+  auto walk = [&](std::size_t first, auto&& next) {
+    if (lost_return)
+      walk_cells.template operator()<true>(first, next);
+    else
+      walk_cells.template operator()<false>(first, next);
   };
   const long step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? g.width() : -g.width();
   traced.step_x = step_x;

@@ -105,7 +105,8 @@ class LogOddsMapper {
     std::int16_t logodds = 0;
     std::uint16_t stamp = 0;
     // Beams of scan `stamp` that ended here, and beams that passed through while some ended here
-    // (valid while the cell is touched; misses are counted only where hits > 0).
+    // (valid while the cell is touched; misses are counted only where hits > 0). Eight-bit
+    // counts, keeping the cell at 6 bytes, measured no faster.
     std::uint16_t hits = 0, misses = 0;
   };
   static constexpr std::uint16_t kMaxCount = 0xffff;  // the counts saturate
