@@ -9,3 +9,5 @@ laser:
 localization:
   jitter_m: 0.05
   jitter_deg: 0.5
+mapper:
+  no_return_neighbours: 2  # a beam with no return between returns lost it: clear only to them

@@ -164,13 +164,23 @@ LaserScan threeBeams(float left, float middle, float right) {
 constexpr float kNoReturn = std::numeric_limits<float>::infinity();
 
 TEST(Mapper, ALostReturnBetweenTwoReturnsClearsOnlyUpToThem) {
-  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), MapperOptions{});
+  MapperOptions options;
+  options.no_return_neighbours = 2;          // as the profiles of lidars that lose returns
+  options.no_return_stops_at_walls = false;  // this rule alone
   const Pose2 pose{1.05, 2.05, 0.0};
-  for (int k = 0; k < 3; ++k) mapper.integrate(pose, threeBeams(2.0f, kNoReturn, 2.0f));
+  const LaserScan lost = threeBeams(2.0f, kNoReturn, 2.0f);
+  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), options);
+  for (int k = 0; k < 3; ++k) mapper.integrate(pose, lost);
   EXPECT_EQ(mapper.map().at({25, 20}), kFree);
   EXPECT_EQ(mapper.map().at({40, 20}), kUnknown);  // the middle beam clears only 2 m
+  // Off (the default), the middle beam clears its whole range.
+  options.no_return_neighbours = 0;
+  LogOddsMapper off(GridGeometry(60, 40, 0.1), options);
+  for (int k = 0; k < 3; ++k) off.integrate(pose, lost);
+  EXPECT_EQ(off.map().at({40, 20}), kFree);
   // In open space (no return either side) a beam with no return clears its whole range.
-  LogOddsMapper open(GridGeometry(60, 40, 0.1), MapperOptions{});
+  options.no_return_neighbours = 2;
+  LogOddsMapper open(GridGeometry(60, 40, 0.1), options);
   for (int k = 0; k < 3; ++k) open.integrate(pose, threeBeams(kNoReturn, kNoReturn, kNoReturn));
   EXPECT_EQ(open.map().at({55, 20}), kFree);
 }

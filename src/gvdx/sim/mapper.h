@@ -43,8 +43,11 @@ struct MapperOptions {
   double scan_hit_share = 0.25;
   /// A beam with no return that has returns within this many beams on both sides lost its
   /// return (a dark or glancing surface): it clears only up to the nearer of those returns, not
-  /// through the wall to the range limit. 0: every no-return beam clears its whole range.
-  int no_return_neighbours = 2;
+  /// through the wall to the range limit. 0 (off): every no-return beam clears its whole range.
+  /// Off by default: with a sensor that loses no returns it only hides what is seen through
+  /// narrow gaps (mexplore on env-6 got stuck at 0.83 with it); the profiles of sensors that
+  /// lose returns turn it on.
+  int no_return_neighbours = 0;
   /// A beam with no return clears nothing from the first cell the map holds occupied on: a
   /// wall the map knows is where it lost its return, not a gap (false: it clears through).
   bool no_return_stops_at_walls = true;
