@@ -16,5 +16,6 @@ laser:
 localization:
   jitter_m: 0.02
   jitter_deg: 0.5
-mapper:
-  no_return_neighbours: 2  # a beam with no return between returns lost it: clear only to them
+mapper:  # lost returns come as +infinity: they must not clear through walls
+  no_return_neighbours: 2         # between returns a beam lost its own: clear only to them
+  no_return_stops_at_walls: true  # and never past a wall the map holds

@@ -186,7 +186,9 @@ TEST(Mapper, ALostReturnBetweenTwoReturnsClearsOnlyUpToThem) {
 }
 
 TEST(Mapper, ALostReturnDoesNotClearThroughAWallTheMapHolds) {
-  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), MapperOptions{});
+  MapperOptions stops;
+  stops.no_return_stops_at_walls = true;  // as the profiles of lidars that lose returns
+  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), stops);
   const Pose2 pose{1.05, 2.05, 0.0};
   // A wall in cell x = 30 (its face 1.95 m ahead).
   for (int k = 0; k < 3; ++k) mapper.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
@@ -195,10 +197,8 @@ TEST(Mapper, ALostReturnDoesNotClearThroughAWallTheMapHolds) {
   for (int k = 0; k < 5; ++k) mapper.integrate(pose, threeBeams(kNoReturn, kNoReturn, kNoReturn));
   EXPECT_EQ(mapper.map().at({30, 20}), kOccupied);
   EXPECT_EQ(mapper.map().at({40, 20}), kUnknown);
-  // Without the rule the beams clear through the wall.
-  MapperOptions through;
-  through.no_return_stops_at_walls = false;
-  LogOddsMapper old(GridGeometry(60, 40, 0.1), through);
+  // Without the rule (the default) the beams clear through the wall.
+  LogOddsMapper old(GridGeometry(60, 40, 0.1), MapperOptions{});
   for (int k = 0; k < 3; ++k) old.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
   for (int k = 0; k < 5; ++k) old.integrate(pose, threeBeams(kNoReturn, kNoReturn, kNoReturn));
   EXPECT_EQ(old.map().at({40, 20}), kFree);

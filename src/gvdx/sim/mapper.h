@@ -49,8 +49,11 @@ struct MapperOptions {
   /// lose returns turn it on.
   int no_return_neighbours = 0;
   /// A beam with no return clears nothing from the first cell the map holds occupied on: a
-  /// wall the map knows is where it lost its return, not a gap (false: it clears through).
-  bool no_return_stops_at_walls = true;
+  /// wall the map knows is where it lost its return, not a gap (false: it clears through). Off
+  /// by default, as no_return_neighbours: with a sensor that loses no returns a beam without one
+  /// passed only free cells, and stopping it at a cell mapped occupied changed 4 of 30 ideal
+  /// soak runs.
+  bool no_return_stops_at_walls = false;
   void visit(OptionVisitor& v);
 };
 
