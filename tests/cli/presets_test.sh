@@ -5,12 +5,7 @@
 # usage: presets_test.sh path/to/gvdx
 set -u
 G="$1"
-T="$(mktemp -d)"; trap 'rm -rf "$T"' EXIT
-pass=0; fail=0
-check() {  # check DESCRIPTION COMMAND...: the command must succeed
-  local what="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what"; fi
-}
+source "$(dirname "$0")/check.sh"
 "$G" config > "$T/config.yaml" || { echo "FAIL: gvdx config"; exit 1; }
 policies="observed_goal standability approach blacklist path_limits pockets passing_pockets
           goal_keeping global_pockets fallback view_poses last_look finish"
@@ -56,5 +51,4 @@ check "a bad engine is exit 2 naming the key" test "$rc" = 2 -a -n "$(grep 'expl
 "$G" explore --env env-1 --set explorer.gvd.passing_pockets.enabled=maybe --out "$T/bad" \
      --quiet 2> "$T/err"; rc=$?
 check "a non-boolean enabled is exit 2 naming the key" test "$rc" = 2 -a -n "$(grep 'passing_pockets.enabled' "$T/err")"
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+check_summary

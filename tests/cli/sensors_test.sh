@@ -5,12 +5,7 @@
 # usage: sensors_test.sh path/to/gvdx
 set -u
 G="$1"
-T="$(mktemp -d)"; trap 'rm -rf "$T"' EXIT
-pass=0; fail=0
-check() {  # check DESCRIPTION COMMAND...: the command must succeed
-  local what="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what"; fi
-}
+source "$(dirname "$0")/check.sh"
 key() {  # key FILE EXPRESSION: prints a value of result.json
   python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"
 }
@@ -41,5 +36,4 @@ expect_bad nope soak --maps 1 --sensors ideal,nope --out "$T/x"
 expect_bad no_return explore --env env-1 --set laser.no_return=sometimes --out "$T/x"
 expect_bad range_min explore --env env-1 --set laser.range_min_m=20 --out "$T/x"
 expect_bad jitter_m explore --env env-1 --set localization.jitter_m=-1 --out "$T/x"
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+check_summary
