@@ -76,6 +76,30 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
   if (!commands.empty()) writeTextFile(dir + "/rerun.sh", commands);
 }
 
+// The soak's options as the command line gave them; an InputError names the option.
+void checkSoakOptions(const SoakOptions& opt) {
+  if (opt.maps < 1 || opt.maps > 1000000) throw InputError("--maps must be in [1, 1000000]");
+  if (opt.seeds < 1 || opt.seeds > 10000) throw InputError("--seeds must be in [1, 10000]");
+  if (opt.jobs < 1 || opt.jobs > 256) throw InputError("--jobs must be in [1, 256]");
+  if (!(opt.min_side_m >= 4.0 && opt.min_side_m <= opt.max_side_m && opt.max_side_m <= 500.0))
+    throw InputError("--min-side/--max-side must satisfy 4 <= min <= max <= 500");
+  if (!(opt.budget_s >= 0.0)) throw InputError("--budget must be >= 0");
+  if (!(opt.time_cap_base_s >= 0.0 && opt.time_cap_per_m2_s >= 0.0))
+    throw InputError("--time-cap-base and --time-cap-per-m2 must be >= 0");
+  if (!(opt.time_cap_gvd_drives >= 0.0 && opt.time_cap_gvd_drives <= 1000.0))
+    throw InputError("--time-cap-gvd-drives must be in [0, 1000]");
+  if (!(opt.stuck_transits >= 0.0 && opt.stuck_transits <= 1000.0))
+    throw InputError("--stuck-transits must be in [0, 1000]");
+  for (const std::string& name : opt.sensors) {
+    RunConfig probe;  // names the option if a profile is unknown
+    try {
+      applySensorProfile(probe, name);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--sensors: ") + e.what());
+    }
+  }
+}
+
 }  // namespace
 
 void addSoakCommand(CLI::App& root, Action& action) {
@@ -119,27 +143,8 @@ void addSoakCommand(CLI::App& root, Action& action) {
   cmd->callback([args, &action] {
     action = [args] {
       SoakOptions opt = args->options;
-      if (opt.maps < 1 || opt.maps > 1000000) throw InputError("--maps must be in [1, 1000000]");
-      if (opt.seeds < 1 || opt.seeds > 10000) throw InputError("--seeds must be in [1, 10000]");
-      if (opt.jobs < 1 || opt.jobs > 256) throw InputError("--jobs must be in [1, 256]");
-      if (!(opt.min_side_m >= 4.0 && opt.min_side_m <= opt.max_side_m && opt.max_side_m <= 500.0))
-        throw InputError("--min-side/--max-side must satisfy 4 <= min <= max <= 500");
-      if (!(opt.budget_s >= 0.0)) throw InputError("--budget must be >= 0");
-      if (!(opt.time_cap_base_s >= 0.0 && opt.time_cap_per_m2_s >= 0.0))
-        throw InputError("--time-cap-base and --time-cap-per-m2 must be >= 0");
-      if (!(opt.time_cap_gvd_drives >= 0.0 && opt.time_cap_gvd_drives <= 1000.0))
-        throw InputError("--time-cap-gvd-drives must be in [0, 1000]");
-      if (!(opt.stuck_transits >= 0.0 && opt.stuck_transits <= 1000.0))
-        throw InputError("--stuck-transits must be in [0, 1000]");
       opt.sensors = splitList(args->sensors);
-      for (const std::string& name : opt.sensors) {
-        RunConfig probe;  // names the option if a profile is unknown
-        try {
-          applySensorProfile(probe, name);
-        } catch (const InputError& e) {
-          throw InputError(std::string("--sensors: ") + e.what());
-        }
-      }
+      checkSoakOptions(opt);
       if (args->methods != "all") opt.methods = splitList(args->methods);
       const RunConfig config = args->config.load();
       const bool show = !args->quiet && stderrIsTerminal();

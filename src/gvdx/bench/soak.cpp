@@ -68,6 +68,54 @@ double soakStuckTime(const SoakOptions& options, double stuck_time_s, double wid
   return std::max(stuck_time_s, options.stuck_transits * transit_m / max_speed_mps);
 }
 
+namespace {
+
+// Runs r (method, seed and sensor set) on plan under sensor_config with the soak's time cap and
+// stuck rule; an exception is a crash.
+void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config,
+               const CoverageBound& bound, double gvd_length_m, const SoakOptions& options) {
+  const FloorPlanOptions& fo = plan.options;
+  r.style = floorPlanStyleName(fo.style);
+  r.width_m = fo.width_m;
+  r.height_m = fo.height_m;
+  r.bound = bound.bound;
+  r.allows99 = bound.allows(0.99);
+  RunConfig config = sensor_config;
+  if (options.time_cap_base_s > 0)
+    config.sim.max_time_s =
+        soakTimeCap(options, fo.width_m * fo.height_m, gvd_length_m, config.robot.max_linear_mps);
+  config.sim.stuck_time_s = soakStuckTime(options, config.sim.stuck_time_s, fo.width_m, fo.height_m,
+                                          bound.longest_transit_m, config.robot.max_linear_mps);
+  r.time_cap_s = config.sim.max_time_s;
+  r.stuck_time_s = config.sim.stuck_time_s;
+  try {
+    Simulation sim(plan.grid, config, {r.method, plan.start, r.seed, true});
+    const RunResult res = sim.run();
+    r.termination = res.termination;
+    r.coverage = res.coverage;
+    r.known_coverage = res.known_coverage;
+    r.collisions = res.collisions;
+    r.goals_failed = res.goals_failed;
+    r.decisions = res.decisions;
+    r.time_s = res.time_s;
+    r.wall_s = res.wall_s;
+    auto it = res.profile.stages().find("decision");
+    if (it != res.profile.stages().end()) {
+      const SampleSummary s = summarize(it->second);
+      r.max_decision_ms = s.max;
+      r.p95_decision_ms = s.p95;
+    }
+  } catch (const std::exception& e) {
+    r.termination = "crash";
+    r.error = e.what();
+  } catch (...) {
+    r.termination = "crash";
+    r.error = "unknown exception";
+  }
+}
+
+}  // namespace
+
 SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
                    const std::function<void(int, int)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -145,46 +193,8 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
           options.seed * 1000003u + std::uint64_t(job.plan) * 1009u + std::uint64_t(job.seed_index);
       std::shared_ptr<const FloorPlan> plan = slot.plan;
       if (plan) {
-        const FloorPlanOptions& fo = plan->options;
-        r.style = floorPlanStyleName(fo.style);
-        r.width_m = fo.width_m;
-        r.height_m = fo.height_m;
-        const CoverageBound& bound = slot.bounds[std::size_t(job.sensor_index)];
-        r.bound = bound.bound;
-        r.allows99 = bound.allows(0.99);
-        RunConfig config = sensor_config;
-        if (options.time_cap_base_s > 0)
-          config.sim.max_time_s = soakTimeCap(options, fo.width_m * fo.height_m, slot.gvd_length_m,
-                                              config.robot.max_linear_mps);
-        config.sim.stuck_time_s =
-            soakStuckTime(options, config.sim.stuck_time_s, fo.width_m, fo.height_m,
-                          bound.longest_transit_m, config.robot.max_linear_mps);
-        r.time_cap_s = config.sim.max_time_s;
-        r.stuck_time_s = config.sim.stuck_time_s;
-        try {
-          Simulation sim(plan->grid, config, {r.method, plan->start, r.seed, true});
-          const RunResult res = sim.run();
-          r.termination = res.termination;
-          r.coverage = res.coverage;
-          r.known_coverage = sim.knownCoverage();
-          r.collisions = res.collisions;
-          r.goals_failed = res.goals_failed;
-          r.decisions = res.decisions;
-          r.time_s = res.time_s;
-          r.wall_s = res.wall_s;
-          auto it = res.profile.stages().find("decision");
-          if (it != res.profile.stages().end()) {
-            const SampleSummary s = summarize(it->second);
-            r.max_decision_ms = s.max;
-            r.p95_decision_ms = s.p95;
-          }
-        } catch (const std::exception& e) {
-          r.termination = "crash";
-          r.error = e.what();
-        } catch (...) {
-          r.termination = "crash";
-          r.error = "unknown exception";
-        }
+        runOnPlan(r, *plan, sensor_config, slot.bounds[std::size_t(job.sensor_index)],
+                  slot.gvd_length_m, options);
       } else {
         r.termination = "crash";
         r.error = "floor plan: " + slot.error;

@@ -108,6 +108,32 @@ void LogOddsMapper::touch(std::size_t i) {
   touched_[touched_count_++] = i;
 }
 
+namespace {
+
+// [0, length) clipped to the map rectangle (slab method); origin lies inside the map.
+double clippedToMap(const GridGeometry& g, Point2 origin, Point2 dir, double length) {
+  double t = length;
+  if (dir.x > 0) t = std::min(t, (g.width() - 1e-9 - origin.x) / dir.x);
+  if (dir.x < 0) t = std::min(t, -origin.x / dir.x);
+  if (dir.y > 0) t = std::min(t, (g.height() - 1e-9 - origin.y) / dir.y);
+  if (dir.y < 0) t = std::min(t, -origin.y / dir.y);
+  return t;
+}
+
+}  // namespace
+
+// The hit cells the previous beam passed in the steps this one shares with it (and skips): this
+// beam passed them too, so their votes count its miss again.
+void LogOddsMapper::recountSharedCrossings(std::size_t shared_steps, long own_hit) {
+  for (const CrossedHit& c : crossed_previous_) {
+    if (c.step >= shared_steps) break;
+    if (long(c.index) == own_hit) continue;
+    std::uint16_t& misses = cells_[c.index].misses;
+    misses += misses != kMaxCount;
+    crossed_.push_back(c);
+  }
+}
+
 // Counts a miss in every cell the ray pierces before `length` (cells). The walk is clipped to the
 // map first, so it needs no bounds checks. If the laser's walk of this beam (traced) covers the
 // cells, they are replayed from it, else walked.
@@ -119,12 +145,7 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
   crossed_previous_.swap(crossed_);
   crossed_.clear();
   const GridGeometry& g = map_.geometry();
-  // Clip [0, length) to the map rectangle (slab method); the origin lies inside the map.
-  double t_exit = length - 1e-3;  // stop short of the hit cell
-  if (dir.x > 0) t_exit = std::min(t_exit, (g.width() - 1e-9 - origin.x) / dir.x);
-  if (dir.x < 0) t_exit = std::min(t_exit, -origin.x / dir.x);
-  if (dir.y > 0) t_exit = std::min(t_exit, (g.height() - 1e-9 - origin.y) / dir.y);
-  if (dir.y < 0) t_exit = std::min(t_exit, -origin.y / dir.y);
+  const double t_exit = clippedToMap(g, origin, dir, length - 1e-3);  // short of the hit cell
   const int cx = int(std::floor(origin.x)), cy = int(std::floor(origin.y));
   if (cx < 0 || cy < 0 || cx >= g.width() || cy >= g.height() || !(t_exit > 0.0)) return traced;
   long index = long(cy) * g.width() + cx;
@@ -187,13 +208,7 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
       first = sharedSteps(traced.along_x, previous.along_x,
                           std::min({steps, previous.steps, previous.visited - 1}), first_along_x);
     index += long(first_along_x) * step_x + long(first - first_along_x) * step_y;
-    for (const CrossedHit& c : crossed_previous_) {  // the shared steps' votes, counted again
-      if (c.step >= first) break;
-      if (long(c.index) == own_hit) continue;
-      std::uint16_t& misses = cells_[c.index].misses;
-      misses += misses != kMaxCount;
-      crossed_.push_back(c);
-    }
+    recountSharedCrossings(first, own_hit);
     walk(first,
          [&](std::size_t k, long& i) { i = replayStep(i, traced.along_x[k], step_x, step_y); });
   } else {

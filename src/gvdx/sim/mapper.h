@@ -100,6 +100,9 @@ class LogOddsMapper {
   /// How far beam b of scan clears [m]: 0 for an invalid reading; a lost return's neighbours'
   /// range (MapperOptions::no_return_neighbours); else the reading.
   double clearedRange_m(const LaserScan& scan, std::size_t b) const;
+  /// Counts this beam's miss again in the hit cells the previous beam passed in their first
+  /// shared_steps common steps (which this beam skips).
+  void recountSharedCrossings(std::size_t shared_steps, long own_hit);
   /// The hits of one scan, each in the cell its beam ended in (-1 for a beam with none).
   void integrateHits(Point2 origin, const LaserScan& scan, const std::vector<Point2>& dirs);
 

@@ -104,11 +104,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       if (!d.strategy.empty()) ++result.strategies[std::string(d.strategy)];
       pending = false;
       if (d.kind == Decision::Kind::kFinished) {
-        for (const Frontier& f :
-             frontiersLeft(robot_.map(), config_.footprint(), robot_.pose().position(),
-                           explorer_->minFrontierSize_m()))
-          result.frontiers_left.push_back(f.centroid_m);
-        result.termination = result.frontiers_left.empty() ? "finished" : "early_stop";
+        checkFinish(result);
         break;
       }
       if (d.kind == Decision::Kind::kGoal) {
@@ -123,31 +119,38 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       last_traj = robot_.pose();
       result.trajectory.push_back(last_traj);
     }
-    if (!pending && nav.state() == NavState::kReached) {
-      ++result.goals_reached;
+    const NavState outcome = nav.state();
+    if (!pending && (outcome == NavState::kReached || outcome == NavState::kFailed)) {
+      const bool reached = outcome == NavState::kReached;
+      ++(reached ? result.goals_reached : result.goals_failed);
       pending = true;
-      reason = DecisionReason::kGoalReached;
-      previous_goal = nav.goal();
-      nav.cancel();
-    } else if (!pending && nav.state() == NavState::kFailed) {
-      ++result.goals_failed;
-      pending = true;
-      reason = DecisionReason::kGoalFailed;
+      reason = reached ? DecisionReason::kGoalReached : DecisionReason::kGoalFailed;
       previous_goal = nav.goal();
       nav.cancel();
     }
   }
   result.trajectory.push_back(robot_.pose());
   sampleCurves();
+  recordEnd(result);
+  result.wall_s = wallMsSince(wall_start) / 1000.0;
+  return result;
+}
+
+void Simulation::checkFinish(RunResult& result) const {
+  for (const Frontier& f : frontiersLeft(robot_.map(), config_.footprint(),
+                                         robot_.pose().position(), explorer_->minFrontierSize_m()))
+    result.frontiers_left.push_back(f.centroid_m);
+  result.termination = result.frontiers_left.empty() ? "finished" : "early_stop";
+}
+
+void Simulation::recordEnd(RunResult& result) const {
   result.time_s = robot_.time_s();
   result.motion_time_s = std::min(robot_.motionTime_s(), robot_.time_s());
   result.path_m = robot_.path_m();
   result.collisions = robot_.collisions();
   result.coverage = robot_.coverage();
   result.known_coverage = robot_.knownCoverage();
-  result.plans = nav.plans();
-  result.wall_s = wallMsSince(wall_start) / 1000.0;
-  return result;
+  result.plans = robot_.navigation().plans();
 }
 
 }  // namespace gvdx

@@ -70,6 +70,10 @@ class Simulation {
 
  private:
   void observeScan(RunResult& result);
+  /// The explorer said finished: finished, or an early stop with the frontiers left.
+  void checkFinish(RunResult& result) const;
+  /// The end-of-run totals from the robot.
+  void recordEnd(RunResult& result) const;
 
   RunConfig config_;
   RunSpec spec_;
