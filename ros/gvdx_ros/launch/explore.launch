@@ -1,7 +1,9 @@
 <launch>
   <!-- The gvdx explorer alone, for a robot that already runs SLAM (gmapping, slam_toolbox,
        cartographer) and move_base. Example:
-         roslaunch gvdx_ros explore.launch method:=gvd map_topic:=map base_frame:=base_footprint -->
+         roslaunch gvdx_ros explore.launch method:=gvd map_topic:=map base_frame:=base_footprint
+       Every configuration key is a private parameter too (docs/ros.md), for example the
+       no-progress timeout: <param name="loop/stall_timeout_s" value="60"/> in the node. -->
   <arg name="method" default="gvd"/>
   <arg name="map_topic" default="map" doc="nav_msgs/OccupancyGrid (its _updates topic is used too)"/>
   <arg name="map_frame" default="map"/>
@@ -9,7 +11,6 @@
   <arg name="move_base" default="move_base" doc="the move_base_msgs/MoveBaseAction server"/>
   <arg name="return_to_start" default="false"/>
   <arg name="autostart" default="true"/>
-  <arg name="progress_timeout" default="30.0" doc="seconds without progress before a goal is given up"/>
   <arg name="config" default="" doc="a gvdx config YAML (robot radius, explorer options, ...)"/>
 
   <node pkg="gvdx_ros" type="explorer" name="explorer" output="screen">
@@ -21,7 +22,6 @@
     <param name="move_base_action" value="$(arg move_base)"/>
     <param name="return_to_start" value="$(arg return_to_start)"/>
     <param name="autostart" value="$(arg autostart)"/>
-    <param name="progress_timeout" value="$(arg progress_timeout)"/>
     <param name="config" value="$(arg config)"/>
   </node>
 </launch>

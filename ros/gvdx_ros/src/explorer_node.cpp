@@ -4,9 +4,10 @@
 // them to move_base. Publishes ~status (gvdx_ros/ExplorerStatus, latched) and ~markers
 // (visualization_msgs/MarkerArray); services ~start, ~stop, ~resume (std_srvs/Trigger).
 //
-// move_base outcomes: SUCCEEDED -> goal reached; ABORTED or REJECTED -> goal failed (the
-// explorer blacklists it); PREEMPTED or RECALLED by someone else -> a new decision, no blame;
-// no progress for ~progress_timeout -> the goal is cancelled and counts as failed.
+// When to decide is the core's decision loop (gvdx/explore/decision_loop.h), the one the simulator
+// runs. move_base outcomes: SUCCEEDED -> goal reached; ABORTED or REJECTED -> goal failed (the
+// explorer blacklists it); PREEMPTED or RECALLED by someone else -> a new decision, no blame; no
+// progress for loop.stall_timeout_s -> the goal is cancelled and counts as failed.
 
 #include <actionlib/client/simple_action_client.h>
 #include <map_msgs/OccupancyGridUpdate.h>
@@ -36,37 +37,38 @@ namespace {
 using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
 using actionlib::SimpleClientGoalState;
 
-template <class T>
-T param(const ros::NodeHandle& nh, const std::string& name, T fallback) {
-  T value;
-  return nh.getParam(name, value) ? value : fallback;
-}
+// The node's own parameters (docs/ros.md); the configuration tree's keys come after them.
+struct NodeOptions {
+  std::string method, map_frame, base_frame, move_base_action;
+  bool autostart = true, return_to_start = false;
+  double tf_timeout_s = 2.0, rate_hz = 4.0;
+  ExplorerCore::Options core;
 
-ExplorerCore::Options coreOptions(const ros::NodeHandle& pnh) {
-  ExplorerCore::Options o;
-  o.method = param<std::string>(pnh, "method", "gvd");
-  o.seed = std::uint64_t(std::max(0, param(pnh, "seed", 1)));
-  o.config = configFromParams(pnh);
-  return o;
-}
+  explicit NodeOptions(NodeParams params)
+      : method(params.text("method", "gvd")),
+        map_frame(params.text("map_frame", "map")),
+        base_frame(params.text("base_frame", "base_link")),
+        move_base_action(params.text("move_base_action", "move_base")),
+        autostart(params.flag("autostart", true)),
+        return_to_start(params.flag("return_to_start", false)),
+        tf_timeout_s(params.number("tf_timeout", 2.0, 0.0, 1e9)),
+        rate_hz(params.number("rate", 4.0, 0.1, 1000.0)) {
+    core.method = method;
+    core.seed = std::uint64_t(params.integer("seed", 1, 0, 2147483647));
+    core.config = params.config();
+  }
+};
 
 class ExplorerNode {
  public:
-  ExplorerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  ExplorerNode(ros::NodeHandle nh, ros::NodeHandle pnh, const NodeOptions& options)
       : nh_(nh),
         pnh_(pnh),
-        method_(param<std::string>(pnh, "method", "gvd")),
-        map_frame_(param<std::string>(pnh, "map_frame", "map")),
-        base_frame_(param<std::string>(pnh, "base_frame", "base_link")),
-        running_(param(pnh, "autostart", true)),
-        return_to_start_(param(pnh, "return_to_start", false)),
-        progress_timeout_(param(pnh, "progress_timeout", 30.0)),
-        progress_min_(param(pnh, "progress_min", 0.1)),
-        tf_timeout_(param(pnh, "tf_timeout", 2.0)),
-        warmup_(param(pnh, "warmup", 1.5)),
-        core_(ExplorerCore::create(coreOptions(pnh))),
+        options_(options),
+        running_(options.autostart),
+        core_(ExplorerCore::create(options.core)),
         tf_listener_(tf_) {
-    status_.method = method_;
+    status_.method = options_.method;
     status_pub_ = pnh_.advertise<ExplorerStatus>("status", 1, /*latch=*/true);
     markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, /*latch=*/true);
     map_sub_ = nh_.subscribe("map", 1, &ExplorerNode::onMap, this);
@@ -77,14 +79,13 @@ class ExplorerNode {
     setState(ExplorerStatus::WAITING_FOR_MAP,
              "waiting for the first map on " + map_sub_.getTopic());
     publishStatus();
-    timer_ = nh_.createTimer(ros::Duration(1.0 / param(pnh, "rate", 4.0)),
+    timer_ = nh_.createTimer(ros::Duration(1.0 / options_.rate_hz),
                              [this](const ros::TimerEvent&) { tick(); });
     // Last: actionlib's client waits for a valid ROS time, which under simulated time comes
     // only once a clock runs (the sim starts its clock when the map above has a subscriber).
-    move_base_ = std::make_unique<MoveBaseClient>(
-        nh_, param<std::string>(pnh, "move_base_action", "move_base"), false);
-    ROS_INFO("gvdx explorer: method %s, frames %s -> %s", method_.c_str(), map_frame_.c_str(),
-             base_frame_.c_str());
+    move_base_ = std::make_unique<MoveBaseClient>(nh_, options_.move_base_action, false);
+    ROS_INFO("gvdx explorer: method %s, frames %s -> %s", options_.method.c_str(),
+             options_.map_frame.c_str(), options_.base_frame.c_str());
   }
 
  private:
@@ -92,8 +93,7 @@ class ExplorerNode {
 
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     try {
-      if (core_->setMap(fromMsg(*msg), pose_, now())) requested_ = true;
-      if (maps_++ == 0) first_map_time_ = now();
+      core_->setMap(fromMsg(*msg), pose_, now());
     } catch (const BridgeInputError& e) {
       ROS_ERROR_THROTTLE(5.0, "gvdx explorer: ignoring map: %s", e.what());
     }
@@ -103,7 +103,7 @@ class ExplorerNode {
     if (!core_->hasMap()) return;  // a full map is needed first; the latched map will come
     try {
       const Box box{u->x, u->y, u->x + int(u->width), u->y + int(u->height)};
-      if (core_->updateMap(box, u->data, pose_, now())) requested_ = true;
+      core_->updateMap(box, u->data, pose_, now());
     } catch (const BridgeInputError& e) {
       ROS_ERROR_THROTTLE(5.0, "gvdx explorer: ignoring map update: %s", e.what());
     }
@@ -113,8 +113,7 @@ class ExplorerNode {
     cancelGoal();
     running_ = true;
     finished_ = returning_ = false;
-    started_ = false;
-    pending_ = ExplorerCore::Reason::kStart;
+    started_ = false;  // the next tick starts the decision loop afresh
     res.success = true;
     res.message = "exploration started";
     return true;
@@ -130,7 +129,7 @@ class ExplorerNode {
   }
   bool onResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     running_ = true;
-    if (!finished_) pending_ = ExplorerCore::Reason::kRequested;
+    if (!finished_) core_->request();
     res.success = true;
     res.message = finished_ ? "exploration already finished (call ~start to explore again)"
                             : "exploration resumed";
@@ -142,9 +141,9 @@ class ExplorerNode {
   // unnoticed and the explorer would plan from a stale pose).
   std::optional<Pose> robotPose() {
     try {
-      const auto t = tf_.lookupTransform(map_frame_, base_frame_, ros::Time(0));
+      const auto t = tf_.lookupTransform(options_.map_frame, options_.base_frame, ros::Time(0));
       const double age = (ros::Time::now() - t.header.stamp).toSec();
-      if (!t.header.stamp.isZero() && age > tf_timeout_) {
+      if (!t.header.stamp.isZero() && age > options_.tf_timeout_s) {
         tf_error_ = "the latest transform is " + fmt(age) + " s old";
         return std::nullopt;
       }
@@ -155,8 +154,12 @@ class ExplorerNode {
     }
   }
 
+  // Cancels the goal at move_base; the decision loop takes it as pre-empted.
   void cancelGoal() {
-    if (goal_active_) move_base_->cancelGoal();
+    if (goal_active_) {
+      move_base_->cancelGoal();
+      core_->goalEnded(ExplorerCore::Outcome::kPreempted);
+    }
     goal_active_ = false;
     status_.has_goal = false;
   }
@@ -164,55 +167,49 @@ class ExplorerNode {
   void sendGoal(const Pose& goal, bool has_yaw) {
     if (goal_active_) ++status_.goals_preempted;
     move_base_msgs::MoveBaseGoal g;
-    g.target_pose.header.frame_id = map_frame_;
+    g.target_pose.header.frame_id = options_.map_frame;
     g.target_pose.header.stamp = ros::Time::now();
     g.target_pose.pose = toPoseMsg(has_yaw ? goal : Pose{goal.x, goal.y, 0.0});
     if (!has_yaw) g.target_pose.pose.orientation = geometry_msgs::Quaternion();  // all zero: any
     move_base_->sendGoal(g);
     goal_ = goal;
     goal_active_ = true;
-    has_previous_ = true;
     status_.has_goal = true;
     status_.goal = toPoseMsg(goal);
     ++status_.goals_sent;
-    best_distance_ = std::hypot(goal.x - pose_.x, goal.y - pose_.y);
-    last_progress_ = now();
+    core_->watchProgress(goal, pose_, now());
   }
 
-  // Watches the active goal; sets pending_ when it ended.
+  // Watches the active goal and reports its end to the decision loop.
   void watchGoal() {
     if (!goal_active_) return;
     const auto state = move_base_->getState();
     if (state == SimpleClientGoalState::SUCCEEDED) {
-      goal_active_ = false;
       ++status_.goals_succeeded;
-      pending_ = ExplorerCore::Reason::kGoalReached;
+      endGoal(ExplorerCore::Outcome::kReached);
     } else if (state == SimpleClientGoalState::ABORTED ||
                state == SimpleClientGoalState::REJECTED || state == SimpleClientGoalState::LOST) {
-      goal_active_ = false;
       ++status_.goals_aborted;
-      pending_ = ExplorerCore::Reason::kGoalFailed;
       ROS_INFO("gvdx explorer: move_base %s goal (%.2f, %.2f): %s", state.toString().c_str(),
                goal_.x, goal_.y, state.getText().c_str());
+      endGoal(ExplorerCore::Outcome::kFailed);
     } else if (state == SimpleClientGoalState::PREEMPTED ||
                state == SimpleClientGoalState::RECALLED) {
-      goal_active_ = false;
       ++status_.goals_preempted;
-      pending_ = ExplorerCore::Reason::kRequested;
-    } else {
-      const double d = std::hypot(goal_.x - pose_.x, goal_.y - pose_.y);
-      if (d < best_distance_ - progress_min_) {
-        best_distance_ = d;
-        last_progress_ = now();
-      } else if (now() - last_progress_ > progress_timeout_) {
-        ROS_INFO("gvdx explorer: no progress towards (%.2f, %.2f) for %.0f s: giving it up",
-                 goal_.x, goal_.y, progress_timeout_);
-        cancelGoal();
-        ++status_.goals_no_progress;
-        pending_ = ExplorerCore::Reason::kGoalFailed;
-      }
+      endGoal(ExplorerCore::Outcome::kPreempted);
+    } else if (core_->progressStalled(pose_, now())) {
+      ROS_INFO("gvdx explorer: no progress towards (%.2f, %.2f) for %.0f s: giving it up", goal_.x,
+               goal_.y, core_->progressTimeout());
+      move_base_->cancelGoal();
+      ++status_.goals_no_progress;
+      endGoal(ExplorerCore::Outcome::kFailed);
     }
-    if (!goal_active_) status_.has_goal = false;
+  }
+
+  void endGoal(ExplorerCore::Outcome outcome) {
+    goal_active_ = false;
+    status_.has_goal = false;
+    core_->goalEnded(outcome);
   }
 
   void tick() {
@@ -224,13 +221,13 @@ class ExplorerNode {
     }
     const auto pose = robotPose();
     if (!pose) {
-      setState(ExplorerStatus::WAITING_FOR_TF,
-               "waiting for tf " + map_frame_ + " -> " + base_frame_ + ": " + tf_error_);
+      setState(ExplorerStatus::WAITING_FOR_TF, "waiting for tf " + options_.map_frame + " -> " +
+                                                   options_.base_frame + ": " + tf_error_);
       return publishStatus();
     }
     pose_ = *pose;
     if (status_.state == ExplorerStatus::WAITING_FOR_TF) {
-      last_progress_ = now();  // the time without a pose does not count against the goal
+      core_->restartProgressClock(now());  // the time without a pose does not count
     }
     if (!move_base_->isServerConnected()) {
       setState(ExplorerStatus::WAITING_FOR_MOVE_BASE, "waiting for the move_base action server");
@@ -240,17 +237,15 @@ class ExplorerNode {
       setState(ExplorerStatus::STOPPED, "stopped (call ~resume or ~start)");
       return publishAll();
     }
-    if (!started_ && now() - first_map_time_ < warmup_) {
-      // A map of one or two scans may not show free space yet (log-odds need several hits):
-      // deciding on it could end the exploration before it began.
-      setState(ExplorerStatus::WAITING_FOR_MAP, "warming up: letting the map fill in");
-      return publishAll();
-    }
     if (!started_) {
       started_ = true;
       start_time_ = now();
       start_pose_ = pose_;
-      pending_ = ExplorerCore::Reason::kStart;
+      core_->start(now());
+    }
+    if (core_->warmingUp(now())) {
+      setState(ExplorerStatus::WAITING_FOR_MAP, "warming up: letting the map fill in");
+      return publishAll();
     }
     if (finished_) return publishAll();
     status_.elapsed = now() - start_time_;
@@ -263,17 +258,11 @@ class ExplorerNode {
       }
       return publishAll();
     }
-    if (requested_ && !pending_) pending_ = ExplorerCore::Reason::kRequested;
-    requested_ = false;
-    if (!pending_ && !goal_active_) pending_ = ExplorerCore::Reason::kGoalReached;
-    if (pending_) decide(*pending_);
+    if (const auto d = core_->poll(pose_, now())) act(*d);
     publishAll();
   }
 
-  void decide(ExplorerCore::Reason reason) {
-    pending_.reset();
-    const auto d = core_->decide(pose_, now(), reason, has_previous_, goal_);
-    ++decisions_;
+  void act(const ExplorerCore::Decision& d) {
     using Kind = ExplorerCore::Decision::Kind;
     if (d.kind == Kind::kGoal) {
       sendGoal(d.goal, d.has_yaw);
@@ -281,7 +270,7 @@ class ExplorerNode {
                                               (d.strategy.empty() ? "" : " by " + d.strategy));
     } else if (d.kind == Kind::kFinished) {
       cancelGoal();
-      if (return_to_start_) {
+      if (options_.return_to_start) {
         returning_ = true;
         sendGoal(start_pose_, true);
         setState(ExplorerStatus::RETURNING, "exploration finished, returning to the start");
@@ -290,7 +279,7 @@ class ExplorerNode {
         setState(ExplorerStatus::FINISHED, "exploration finished: nothing reachable is left");
       }
     }
-    // kKeepGoal: the active goal stays; without one, the next tick asks again.
+    // kKeepGoal: the active goal stays; without one, the loop asks again after loop.idle_retry_s.
   }
 
   static std::string fmt(double v) {
@@ -315,7 +304,7 @@ class ExplorerNode {
 
   void publishStatus() {
     status_.header.stamp = ros::Time::now();
-    status_.header.frame_id = map_frame_;
+    status_.header.frame_id = options_.map_frame;
     status_.known_fraction = core_->knownFraction();
     status_pub_.publish(status_);
   }
@@ -323,7 +312,7 @@ class ExplorerNode {
   visualization_msgs::Marker marker(const std::string& ns, int type, float r, float g, float b,
                                     double scale) const {
     visualization_msgs::Marker m;
-    m.header.frame_id = map_frame_;
+    m.header.frame_id = options_.map_frame;
     m.header.stamp = ros::Time::now();
     m.ns = ns;
     m.id = 0;
@@ -371,9 +360,8 @@ class ExplorerNode {
   }
 
   ros::NodeHandle nh_, pnh_;
-  std::string method_, map_frame_, base_frame_;
-  bool running_ = true, return_to_start_ = false;
-  double progress_timeout_, progress_min_, tf_timeout_, warmup_;
+  NodeOptions options_;
+  bool running_ = true;
   std::unique_ptr<ExplorerCore> core_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
@@ -383,13 +371,9 @@ class ExplorerNode {
   std::vector<ros::ServiceServer> services_;
   ros::Timer timer_;
 
-  bool started_ = false, finished_ = false, returning_ = false, requested_ = false;
-  bool goal_active_ = false, has_previous_ = false;
-  std::optional<ExplorerCore::Reason> pending_;
+  bool started_ = false, finished_ = false, returning_ = false, goal_active_ = false;
   Pose pose_, goal_, start_pose_;
-  double first_map_time_ = 0.0, start_time_ = 0.0, best_distance_ = 0.0, last_progress_ = 0.0,
-         next_markers_ = 0.0;
-  long decisions_ = 0, maps_ = 0;
+  double start_time_ = 0.0, next_markers_ = 0.0;
   std::string tf_error_;
   ExplorerStatus status_;
 };
@@ -403,7 +387,7 @@ int main(int argc, char** argv) {
   // logging that has to report why the node could not start.
   ros::NodeHandle nh, pnh("~");
   try {
-    gvdx_ros::ExplorerNode node(nh, pnh);
+    gvdx_ros::ExplorerNode node(nh, pnh, gvdx_ros::NodeOptions(gvdx_ros::NodeParams(pnh)));
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("gvdx explorer: %s", e.what());

@@ -3,7 +3,6 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <cstdio>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -37,42 +36,81 @@ std::string yamlScalar(XmlRpc::XmlRpcValue& v, const std::string& name) {
   }
 }
 
-std::string slashed(std::string key) {
-  for (char& c : key) {
-    if (c == '.') c = '/';
+std::string replaced(std::string s, char from, char to) {
+  for (char& c : s) {
+    if (c == from) c = to;
   }
-  return key;
+  return s;
+}
+
+std::string shown(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 }  // namespace
 
-ConfigRequest configFromParams(const ros::NodeHandle& nh) {
-  ConfigRequest request;
-  nh.getParam("config", request.file);
-  nh.getParam("sensor", request.sensor);
-  std::set<std::string> keys, sections;
-  for (const auto& k : configKeys()) {
-    keys.insert(slashed(k));
-    sections.insert(k.substr(0, k.find('.')));
+template <class T>
+bool NodeParams::read(const std::string& name, T& value, const char* expected) {
+  own_.insert(name);
+  if (!nh_.hasParam(name)) return false;
+  if (!nh_.getParam(name, value))
+    throw BridgeInputError("parameter " + nh_.resolveName(name) + ": expected " + expected);
+  return true;
+}
+
+std::string NodeParams::text(const std::string& name, const std::string& fallback) {
+  std::string value = fallback;
+  read(name, value, "a string");
+  return value;
+}
+
+bool NodeParams::flag(const std::string& name, bool fallback) {
+  bool value = fallback;
+  read(name, value, "true or false");
+  return value;
+}
+
+double NodeParams::number(const std::string& name, double fallback, double lo, double hi) {
+  double value = fallback;
+  if (read(name, value, "a number") && !(value >= lo && value <= hi)) {
+    throw BridgeInputError("parameter " + nh_.resolveName(name) + ": " + shown(value) +
+                           " is outside [" + shown(lo) + ", " + shown(hi) + "]");
   }
-  const std::string ns = nh.getNamespace() + "/";
+  return value;
+}
+
+int NodeParams::integer(const std::string& name, int fallback, int lo, int hi) {
+  int value = fallback;
+  if (read(name, value, "an integer") && !(value >= lo && value <= hi)) {
+    throw BridgeInputError("parameter " + nh_.resolveName(name) + ": " + std::to_string(value) +
+                           " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return value;
+}
+
+ConfigRequest NodeParams::config() {
+  ConfigRequest request;
+  request.file = text("config", "");
+  request.sensor = text("sensor", "");
+  std::set<std::string> keys;
+  for (const auto& k : configKeys()) keys.insert(replaced(k, '.', '/'));
+  const std::string ns = nh_.getNamespace() + "/";
   std::vector<std::string> names;
-  ros::NodeHandle(nh).getParamNames(names);
+  nh_.getParamNames(names);
   for (const auto& full : names) {
     if (full.rfind(ns, 0) != 0) continue;
     const std::string key = full.substr(ns.size());
-    if (!sections.count(key.substr(0, key.find('/')))) continue;  // the node's own parameter
+    if (own_.count(key)) continue;
     if (!keys.count(key)) {
-      throw BridgeInputError("parameter " + full + ": no such configuration key (`gvdx config` " +
-                             "lists them)");
+      throw BridgeInputError("parameter " + full +
+                             ": neither a parameter of this node nor a configuration key (docs/" +
+                             "ros.md lists the node's, `gvdx config` the keys)");
     }
     XmlRpc::XmlRpcValue value;
-    nh.getParam(key, value);
-    std::string dotted = key;
-    for (char& c : dotted) {
-      if (c == '/') c = '.';
-    }
-    request.settings.push_back(dotted + "=" + yamlScalar(value, full));
+    nh_.getParam(key, value);
+    request.settings.push_back(replaced(key, '/', '.') + "=" + yamlScalar(value, full));
   }
   return request;
 }

@@ -37,29 +37,23 @@ namespace {
 
 using MoveBaseServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
 
-template <class T>
-T param(const ros::NodeHandle& nh, const std::string& name, T fallback) {
-  T value;
-  return nh.getParam(name, value) ? value : fallback;
-}
-
 class SimNode {
  public:
-  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  // params: the node's private parameters; the node reads its own, the core the rest.
+  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh, NodeParams params)
       : nh_(nh),
         pnh_(pnh),
-        map_frame_(param<std::string>(pnh, "map_frame", "map")),
-        odom_frame_(param<std::string>(pnh, "odom_frame", "odom")),
-        base_frame_(param<std::string>(pnh, "base_frame", "base_link")),
-        laser_frame_(param<std::string>(pnh, "laser_frame", "laser")),
-        real_time_factor_(param(pnh, "real_time_factor", 10.0)),
-        map_period_(1.0 / param(pnh, "map_rate", 2.0)),
-        full_map_period_(param(pnh, "full_map_period", 5.0)),
-        min_map_subscribers_(param(pnh, "wait_for_map_subscribers", 0)),
-        core_(SimCore::create(options(pnh))),
+        map_frame_(params.text("map_frame", "map")),
+        odom_frame_(params.text("odom_frame", "odom")),
+        base_frame_(params.text("base_frame", "base_link")),
+        laser_frame_(params.text("laser_frame", "laser")),
+        real_time_factor_(params.number("real_time_factor", 10.0, -1.0, 1e6)),
+        map_period_(1.0 / params.number("map_rate", 2.0, 0.01, 1000.0)),
+        full_map_period_(params.number("full_map_period", 5.0, 0.0, 1e9)),
+        min_map_subscribers_(params.integer("wait_for_map_subscribers", 0, 0, 1000)),
+        core_(SimCore::create(options(readFaults(params)))),
         move_base_(nh_, "move_base", false) {
     dt_ = core_->dt();
-    readFaults();
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
@@ -88,15 +82,18 @@ class SimNode {
   }
 
  private:
-  static SimCore::Options options(const ros::NodeHandle& pnh) {
+  SimCore::Options options(NodeParams& params) const {
     SimCore::Options o;
-    o.env = param<std::string>(pnh, "env", "");
-    o.map_yaml = param<std::string>(pnh, "map", "");
-    o.has_start = pnh.hasParam("start_x") || pnh.hasParam("start_y") || pnh.hasParam("start_yaw");
-    o.start = {param(pnh, "start_x", 0.0), param(pnh, "start_y", 0.0),
-               param(pnh, "start_yaw", 0.0)};
-    o.seed = std::uint64_t(std::max(0, param(pnh, "seed", 1)));
-    o.config = configFromParams(pnh);
+    o.env = params.text("env", "");
+    o.map_yaml = params.text("map", "");
+    o.has_start =
+        pnh_.hasParam("start_x") || pnh_.hasParam("start_y") || pnh_.hasParam("start_yaw");
+    constexpr double kFar = 1e9;  // the core checks the start against the map
+    o.start = {params.number("start_x", 0.0, -kFar, kFar),
+               params.number("start_y", 0.0, -kFar, kFar),
+               params.number("start_yaw", 0.0, -kFar, kFar)};
+    o.seed = std::uint64_t(params.integer("seed", 1, 0, 2147483647));
+    o.config = params.config();
     return o;
   }
 
@@ -106,8 +103,10 @@ class SimNode {
   // ~fault/tf_gap [t0, t1] stops map -> odom in that window (lost localisation);
   // ~fault/resize_at and ~fault/resize_pad grow the published map by pad cells on every side at
   // that time, moving its origin, as a SLAM map that grows.
-  void readFaults() {
+  NodeParams& readFaults(NodeParams& params) {
     std::vector<double> v;
+    params.own("fault/abort_region");
+    params.own("fault/tf_gap");
     if (pnh_.getParam("fault/abort_region", v)) {
       if (v.size() != 4) throw BridgeInputError("~fault/abort_region: expected [x0, y0, x1, y1]");
       abort_region_ = v;
@@ -116,13 +115,14 @@ class SimNode {
       if (v.size() != 2) throw BridgeInputError("~fault/tf_gap: expected [t0, t1]");
       tf_gap_ = v;
     }
-    map_delay_ = param(pnh_, "fault/map_delay", 0.0);
-    const auto values = param<std::string>(pnh_, "map_values", "trinary");
+    map_delay_ = params.number("fault/map_delay", 0.0, 0.0, 1e9);
+    const auto values = params.text("map_values", "trinary");
     if (values != "trinary" && values != "probability")
       throw BridgeInputError("~map_values: '" + values + "' is neither trinary nor probability");
     probability_map_ = values == "probability";
-    resize_at_ = param(pnh_, "fault/resize_at", -1.0);
-    resize_pad_ = std::max(0, param(pnh_, "fault/resize_pad", 0));
+    resize_at_ = params.number("fault/resize_at", -1.0, -1.0, 1e9);
+    resize_pad_ = params.integer("fault/resize_pad", 0, 0, 100000);
+    return params;
   }
 
   bool inAbortRegion(const Pose& p) const {
@@ -320,6 +320,11 @@ class SimNode {
   std::string map_frame_, odom_frame_, base_frame_, laser_frame_;
   double real_time_factor_, map_period_, full_map_period_, dt_ = 0.05;
   int min_map_subscribers_;
+  // Set by readFaults() while core_ is made: declared before it.
+  std::vector<double> abort_region_, tf_gap_;
+  double map_delay_ = 0.0, resize_at_ = -1.0;
+  int resize_pad_ = 0, published_pad_ = 0;
+  bool probability_map_ = false;
   std::unique_ptr<SimCore> core_;
   MoveBaseServer move_base_;
   ros::Publisher path_pub_, clock_pub_, scan_pub_, odom_pub_, map_pub_, map_update_pub_,
@@ -330,10 +335,6 @@ class SimNode {
   ros::WallTime wall_start_;
   double last_map_ = -1e9, last_full_map_ = 0.0, last_status_ = -1e9;
   bool map_published_ = false, started_ = false;
-  std::vector<double> abort_region_, tf_gap_;
-  double map_delay_ = 0.0, resize_at_ = -1.0;
-  int resize_pad_ = 0, published_pad_ = 0;
-  bool probability_map_ = false;
   Grid map_;
 };
 
@@ -346,7 +347,7 @@ int main(int argc, char** argv) {
   // logging that has to report why the node could not start.
   ros::NodeHandle nh, pnh("~");
   try {
-    gvdx_ros::SimNode node(nh, pnh);
+    gvdx_ros::SimNode node(nh, pnh, gvdx_ros::NodeParams(pnh));
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("gvdx sim: %s", e.what());

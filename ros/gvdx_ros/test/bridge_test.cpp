@@ -1,11 +1,16 @@
 // The bridge to the core (no master needed): configuration keys, the stepped simulator and the
-// explorer fed with maps from outside.
+// explorer fed with maps from outside. C++20 (no ROS headers): it reaches into the core too.
 #include "gvdx_ros/bridge.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+
+#include "bridge_internal.h"
+#include "explore/scripted_explorer.h"
+#include "gvdx/bench/exploration_run.h"
 
 namespace gvdx_ros {
 namespace {
@@ -16,10 +21,15 @@ SimCore::Options env1() {
   return o;
 }
 
+Grid gridOf(const gvdx::OccupancyGrid& map) {
+  const gvdx::GridGeometry& g = map.geometry();
+  return {g.width(), g.height(), g.resolution(), g.origin().x, g.origin().y, map.data()};
+}
+
 TEST(Bridge, ConfigKeysCoverEverySection) {
   const auto keys = configKeys();
   for (const char* key : {"robot.radius_m", "laser.range_max_m", "nav.goal_tolerance_m", "sim.dt_s",
-                          "explorer.nearest.blacklist_strikes"}) {
+                          "loop.warmup_s", "explorer.nearest.blacklist_strikes"}) {
     EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
   }
 }
@@ -77,9 +87,11 @@ TEST(Bridge, ExplorerTakesWholeMapsUpdatesAndResizes) {
   explorer->setMap(map, sim->pose(), sim->time());
   ASSERT_TRUE(explorer->hasMap());
   EXPECT_GT(explorer->knownFraction(), 0.0);
-  const auto d =
-      explorer->decide(sim->pose(), sim->time(), ExplorerCore::Reason::kStart, false, {});
-  EXPECT_EQ(d.kind, ExplorerCore::Decision::Kind::kGoal);
+  explorer->start(0.0);
+  EXPECT_FALSE(explorer->poll(sim->pose(), 0.0));  // warming up
+  const auto d = explorer->poll(sim->pose(), sim->time());
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->kind, ExplorerCore::Decision::Kind::kGoal);
 
   // An update outside the map is clipped, not an error; a wrong data size is.
   explorer->updateMap({map.width - 1, 0, map.width + 1, 1}, {0, 0}, sim->pose(), sim->time());
@@ -98,12 +110,69 @@ TEST(Bridge, ExplorerTakesWholeMapsUpdatesAndResizes) {
   }
   explorer->setMap(grown, sim->pose(), sim->time());
   EXPECT_LT(explorer->knownFraction(), 1.0);
-  const auto d2 =
-      explorer->decide(sim->pose(), sim->time(), ExplorerCore::Reason::kRequested, false, {});
-  EXPECT_EQ(d2.kind, ExplorerCore::Decision::Kind::kGoal);
+  explorer->request();
+  const auto d2 = explorer->poll(sim->pose(), sim->time());
+  ASSERT_TRUE(d2);
+  EXPECT_EQ(d2->kind, ExplorerCore::Decision::Kind::kGoal);
   Grid bad = map;
   bad.data.pop_back();
   EXPECT_THROW(explorer->setMap(bad, sim->pose(), sim->time()), BridgeInputError);
+}
+
+// The simulator's run of a scripted explorer, replayed to the bridge (the same maps at the same
+// times, the same goal outcomes, polled whenever the simulator could have decided), gives the
+// explorer behind the bridge the same inputs: both front ends decide through one loop.
+TEST(Bridge, TheExplorerBehindTheBridgeSeesWhatTheSimulatorsExplorerSees) {
+  using gvdx::Decision;
+  using gvdx::DecisionReason;
+  const std::vector<Decision> script = {Decision::keepGoal(), Decision::goTo({0.0, 0.0}, {}),
+                                        Decision::goTo({3.5, 3.0}, {}), Decision::keepGoal(),
+                                        Decision::goTo({2.5, 2.0}, {})};
+  const std::set<int> ask_on_observe = {40};
+  const gvdx::RunConfig config;
+  auto simulated = std::make_unique<gvdx::testing::ScriptedExplorer>(script, ask_on_observe);
+  simulated->keepMaps();
+  const auto sim_seen = simulated->recording();
+  const gvdx::MapChoice env = gvdx::chooseMap("env-1", "");
+  gvdx::Simulation sim(env.grid, config, {"scripted", env.default_start, 1, true},
+                       std::move(simulated));
+  sim.run();
+  ASSERT_EQ(sim_seen->decides.size(), script.size() + 1);
+
+  auto replayed = std::make_unique<gvdx::testing::ScriptedExplorer>(script, ask_on_observe);
+  const auto bridge_seen = replayed->recording();
+  auto core = detail::makeExplorerCore(config, std::move(replayed));
+  core->start(0.0);
+  std::size_t next_observe = 0;
+  for (const auto& decided : sim_seen->decides) {
+    const Pose robot = detail::fromCore(decided.robot);
+    for (; next_observe < sim_seen->observes.size() &&
+           sim_seen->observes[next_observe].time_s <= decided.time_s;
+         ++next_observe) {
+      const double t = sim_seen->observes[next_observe].time_s;
+      core->setMap(gridOf(sim_seen->maps[next_observe]), robot, t);
+      if (t < decided.time_s) {
+        EXPECT_FALSE(core->poll(robot, t)) << t;
+      }
+    }
+    if (decided.reason == DecisionReason::kGoalReached)
+      core->goalEnded(ExplorerCore::Outcome::kReached);
+    if (decided.reason == DecisionReason::kGoalFailed)
+      core->goalEnded(ExplorerCore::Outcome::kFailed);
+    EXPECT_TRUE(core->poll(robot, decided.time_s)) << decided.time_s;
+  }
+  ASSERT_EQ(bridge_seen->decides.size(), sim_seen->decides.size());
+  for (std::size_t k = 0; k < sim_seen->decides.size(); ++k) {
+    const auto &a = sim_seen->decides[k], &b = bridge_seen->decides[k];
+    EXPECT_EQ(b.time_s, a.time_s) << k;
+    EXPECT_EQ(b.reason, a.reason) << k;
+    EXPECT_EQ(b.previous_goal, a.previous_goal) << k;
+    EXPECT_EQ(b.map_hash, a.map_hash) << k;
+  }
+  // Every kind of input occurred: an idle retry, a failed, a reached and a requested goal.
+  std::set<DecisionReason> reasons;
+  for (const auto& d : sim_seen->decides) reasons.insert(d.reason);
+  EXPECT_EQ(reasons.size(), 4u);
 }
 
 }  // namespace

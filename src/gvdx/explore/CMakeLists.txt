@@ -1,4 +1,4 @@
-target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp registry.cpp rrt_explorer.cpp
+target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp decision_loop.cpp registry.cpp rrt_explorer.cpp
                                  heuristic_frontiers.cpp)
 target_sources(gvdx_core PRIVATE
   gvd/candidate.cpp gvd/candidate_sets.cpp gvd/classic_frontiers.cpp gvd/frontier_memory.cpp

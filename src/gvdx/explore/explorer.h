@@ -11,7 +11,7 @@
 //    previous goal was reached or failed, and when observe() asked for it. A goal must lie in
 //    known free space with clearance for the robot; the caller plans and drives to it.
 //  - kKeepGoal keeps the active goal; with no active goal it means "wait": the robot stands,
-//    and the explorer is asked again after a short while (sim.idle_retry_s) or when observe()
+//    and the explorer is asked again after a short while (loop.idle_retry_s, explore/decision_loop.h) or when observe()
 //    asks, for methods whose frontiers take time to appear (the RRT detectors).
 //  - The explorer is told why it is asked (DecisionReason) and which goal failed, so it can
 //    blacklist unreachable goals. It keeps no reference to the map between calls.

@@ -10,10 +10,6 @@ void SimOptions::visit(OptionVisitor& v) {
   v.field("curve_period_s", curve_period_s, "curves.csv sampling period [s]", kPositive);
   v.field("max_map_cells", max_map_cells, "refuse ground-truth maps with more cells than this",
           {1, 2'000'000'000});
-  v.field("idle_retry_s", idle_retry_s,
-          "an explorer that keeps no goal while idle is asked again after this [s]", kPositive);
-  v.field("warmup_s", warmup_s, "the robot stands and scans this long before the first decision",
-          kNonNegative);
 }
 
 void RunConfig::visit(OptionVisitor& v) {
@@ -23,6 +19,7 @@ void RunConfig::visit(OptionVisitor& v) {
   v.section("mapper", mapper, "log-odds occupancy mapping");
   v.section("nav", nav, "navigation (the move_base stand-in)");
   v.section("sim", sim, "the simulation loop");
+  v.section("loop", loop, "when the explorer is asked for a decision (simulator and ROS node)");
   v.section("explorer", explorer, "exploration methods");
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The whole configuration tree of a run (`gvdx config`): the robot, its sensor, mapping,
-// navigation, the simulation loop and the exploration methods.
+// navigation, the simulation loop, the decision loop and the exploration methods.
 
 #include "gvdx/common/options.h"
+#include "gvdx/explore/decision_loop.h"
 #include "gvdx/explore/registry.h"
 #include "gvdx/sim/laser.h"
 #include "gvdx/sim/localization.h"
@@ -17,8 +18,6 @@ struct SimOptions {
   double max_time_s = 3600.0;       ///< time cap
   double stuck_time_s = 300.0;      ///< stuck when no cell became known for this long
   double curve_period_s = 1.0;      ///< curves.csv sampling
-  double warmup_s = 0.5;            ///< the robot stands and scans this long before deciding
-  double idle_retry_s = 0.5;        ///< an explorer that waits is asked again after this
   int max_map_cells = 100'000'000;  ///< larger ground-truth maps are refused before loading
   void visit(OptionVisitor& v);
 };
@@ -30,6 +29,7 @@ struct RunConfig final : Configurable {
   MapperOptions mapper;
   NavOptions nav;
   SimOptions sim;
+  DecisionLoopOptions loop;
   ExplorerConfig explorer;
   void visit(OptionVisitor& v) override;
   Footprint footprint() const {

@@ -1,7 +1,8 @@
 #pragma once
-// The exploration loop (docs/simulator.md): drive, sense, map, let the explorer decide, until
-// it says finished (an early stop if reachable frontiers are left: finish_check.h), the time
-// cap, or no progress for too long (stuck). Fixed dt, seeded noise.
+// The exploration loop (docs/simulator.md): drive, sense, map, let the explorer decide (through
+// the DecisionLoop every front end shares), until it says finished (an early stop if reachable
+// frontiers are left: finish_check.h), the time cap, or no progress for too long (stuck). Fixed
+// dt, seeded noise.
 // Coverage is measured against the ground truth, whatever the explorer believes.
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "gvdx/common/profiler.h"
+#include "gvdx/explore/decision_loop.h"
 #include "gvdx/explore/explorer.h"
 #include "gvdx/sim/run_config.h"
 #include "gvdx/sim/simulated_robot.h"
@@ -51,8 +53,12 @@ struct RunSpec {
 
 class Simulation {
  public:
-  /// Throws InputError if the start pose is outside the map, in or too close to an obstacle.
+  /// Runs the explorer spec.method names. Throws InputError if the start pose is outside the
+  /// map, in or too close to an obstacle.
   Simulation(const OccupancyGrid& truth, const RunConfig& config, const RunSpec& spec);
+  /// Runs the given explorer (spec.method is only recorded): an explorer from outside gvdx.
+  Simulation(const OccupancyGrid& truth, const RunConfig& config, const RunSpec& spec,
+             std::unique_ptr<Explorer> explorer);
   ~Simulation();
 
   /// Runs to termination. progress (optional) gets the simulated time now and then.
@@ -61,7 +67,7 @@ class Simulation {
   /// Called with every decision and the context it was made in (tests check goals against
   /// the map the explorer saw).
   using DecisionObserver = std::function<void(const DecisionContext&, const Decision&)>;
-  void setDecisionObserver(DecisionObserver observer) { decision_observer_ = std::move(observer); }
+  void setDecisionObserver(DecisionObserver observer) { loop_.setObserver(std::move(observer)); }
 
   const LogOddsMapper& mapper() const { return robot_.mapper(); }
   const Explorer& explorer() const { return *explorer_; }
@@ -70,6 +76,10 @@ class Simulation {
 
  private:
   void observeScan(RunResult& result);
+  /// Asks the loop for a decision and acts on it; true when the explorer said finished.
+  bool decide(RunResult& result);
+  /// Reports the end of the navigation's goal, if it ended, to the loop.
+  void reportGoalOutcome(RunResult& result);
   /// The explorer said finished: finished, or an early stop with the frontiers left.
   void checkFinish(RunResult& result) const;
   /// The end-of-run totals from the robot.
@@ -79,8 +89,7 @@ class Simulation {
   RunSpec spec_;
   std::unique_ptr<Explorer> explorer_;
   SimulatedRobot robot_;
-  bool explorer_asked_ = false;
-  DecisionObserver decision_observer_;
+  DecisionLoop loop_;
 };
 
 }  // namespace gvdx

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -113,15 +114,18 @@ class SimCore {
   virtual double robotRadius() const = 0;
 };
 
-/// An exploration method of the core (gvd, nearest, ...) fed with maps from outside.
+/// An exploration method of the core (gvd, nearest, ...) fed with maps from outside, driven by
+/// the core's decision loop (gvdx/explore/decision_loop.h), the one the simulator runs: the node
+/// reports maps and goal outcomes and acts on the decisions poll() returns.
 class ExplorerCore {
  public:
   struct Options {
     std::string method = "gvd";
     std::uint64_t seed = 1;
-    ConfigRequest config;  // robot (footprint), nav (inflation), explorer sections
+    ConfigRequest config;  // robot (footprint), nav (inflation), loop, explorer sections
   };
-  enum class Reason { kStart, kGoalReached, kGoalFailed, kRequested };
+  /// How move_base ended the goal the loop handed out.
+  enum class Outcome { kReached, kFailed, kPreempted };
   struct Decision {
     enum class Kind { kGoal, kFinished, kKeepGoal };
     Kind kind = Kind::kFinished;
@@ -143,18 +147,35 @@ class ExplorerCore {
   static std::unique_ptr<ExplorerCore> create(const Options& options);
   virtual ~ExplorerCore() = default;
 
-  /// A whole map (the first, a republished one, or one resized or moved). Returns true when the
-  /// explorer asks for a decision now.
-  virtual bool setMap(const Grid& grid, const Pose& robot, double time_s) = 0;
+  /// A whole map (the first, a republished one, or one resized or moved).
+  virtual void setMap(const Grid& grid, const Pose& robot, double time_s) = 0;
   /// An update of box: data has box.width() * box.height() cells, row-major. Cells outside the
-  /// current map are ignored. Returns true when the explorer asks for a decision now.
-  virtual bool updateMap(const Box& box, const std::vector<std::int8_t>& data, const Pose& robot,
+  /// current map are ignored.
+  virtual void updateMap(const Box& box, const std::vector<std::int8_t>& data, const Pose& robot,
                          double time_s) = 0;
   virtual bool hasMap() const = 0;
   /// Known cells / all cells of the current map.
   virtual double knownFraction() const = 0;
-  virtual Decision decide(const Pose& robot, double time_s, Reason reason, bool has_previous,
-                          const Pose& previous_goal) = 0;
+
+  /// (Re)starts exploring at time_s: the first decision comes after loop.warmup_s.
+  virtual void start(double time_s) = 0;
+  virtual bool warmingUp(double time_s) const = 0;
+  /// A decision at the next poll, reason requested (as if the explorer had asked).
+  virtual void request() = 0;
+  /// move_base ended the goal the last decision handed out.
+  virtual void goalEnded(Outcome outcome) = 0;
+  /// The decision due now, if one is (needs a map): a goal to send (it replaces the active one),
+  /// keep, or finished.
+  virtual std::optional<Decision> poll(const Pose& robot, double time_s) = 0;
+
+  /// The no-progress check for a goal sent to move_base (loop.stall_timeout_s and
+  /// loop.stall_progress_m): watch a new goal from where the robot is, restart the clock (time
+  /// without a pose does not count), ask whether it stalled.
+  virtual void watchProgress(const Pose& goal, const Pose& robot, double time_s) = 0;
+  virtual void restartProgressClock(double time_s) = 0;
+  virtual bool progressStalled(const Pose& robot, double time_s) = 0;
+  virtual double progressTimeout() const = 0;
+
   virtual Picture picture() const = 0;
 };
 

@@ -13,6 +13,10 @@ namespace gvdx_ros::detail {
 /// The full configuration tree with the request applied (file first, then settings).
 gvdx::RunConfig makeConfig(const ConfigRequest& request);
 
+/// An ExplorerCore over any explorer (tests drive one of their own through it).
+std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
+                                               std::unique_ptr<gvdx::Explorer> explorer);
+
 inline gvdx::Pose2 toCore(const Pose& p) {
   return {p.x, p.y, p.yaw};
 }

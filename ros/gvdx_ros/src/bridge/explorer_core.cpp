@@ -1,8 +1,8 @@
-// ExplorerCore over gvdx::Explorer (C++20, no ROS headers): keeps the map the explorer sees,
-// turns whole maps and updates into the MapChange the Explorer contract asks for.
-#include <chrono>
-
+// ExplorerCore over gvdx::Explorer and gvdx::DecisionLoop (C++20, no ROS headers): keeps the
+// map the explorer sees, turns whole maps and updates into the MapChange the Explorer contract
+// asks for, and lets the core's decision loop say when to decide.
 #include "bridge_internal.h"
+#include "gvdx/explore/decision_loop.h"
 #include "gvdx/explore/registry.h"
 
 namespace gvdx_ros {
@@ -12,11 +12,12 @@ using detail::toCore;
 
 class CoreExplorer final : public ExplorerCore {
  public:
-  CoreExplorer(const gvdx::RunConfig& config, const Options& o)
-      : config_(config),
-        explorer_(gvdx::makeExplorer(o.method, config.explorer, config.footprint(), o.seed)) {}
+  CoreExplorer(const gvdx::RunConfig& config, std::unique_ptr<gvdx::Explorer> explorer)
+      : explorer_(std::move(explorer)),
+        loop_(*explorer_, config.loop),
+        progress_(config.loop) {}
 
-  bool setMap(const Grid& grid, const Pose& robot, double time_s) override {
+  void setMap(const Grid& grid, const Pose& robot, double time_s) override {
     const gvdx::GridGeometry g = detail::translateErrors("map", [&] {
       return gvdx::GridGeometry(grid.width, grid.height, grid.resolution,
                                 {grid.origin_x, grid.origin_y});
@@ -26,7 +27,8 @@ class CoreExplorer final : public ExplorerCore {
       map_.emplace(g);
       map_->data() = grid.data;
       const gvdx::MapChange change{gvdx::CellBox::of(g), nullptr, true};
-      return explorer_->observe(*map_, change, toCore(robot), time_s, nullptr);
+      loop_.observe(*map_, change, toCore(robot), time_s, nullptr);
+      return;
     }
     changed_.clear();
     gvdx::CellBox box;
@@ -37,12 +39,12 @@ class CoreExplorer final : public ExplorerCore {
       changed_.push_back(i);
       box.extend(g.cellAt(i));
     }
-    return observe(box, robot, time_s);
+    observe(box, robot, time_s);
   }
 
-  bool updateMap(const Box& b, const std::vector<std::int8_t>& data, const Pose& robot,
+  void updateMap(const Box& b, const std::vector<std::int8_t>& data, const Pose& robot,
                  double time_s) override {
-    if (!map_) return false;
+    if (!map_) return;
     if (data.size() != std::size_t(b.width()) * std::size_t(b.height()))
       throw BridgeInputError("map update: data size mismatch");
     const gvdx::GridGeometry& g = map_->geometry();
@@ -60,7 +62,7 @@ class CoreExplorer final : public ExplorerCore {
         box.extend({x, y});
       }
     }
-    return observe(box, robot, time_s);
+    observe(box, robot, time_s);
   }
 
   bool hasMap() const override { return map_.has_value(); }
@@ -72,19 +74,22 @@ class CoreExplorer final : public ExplorerCore {
     return double(known) / double(map_->data().size());
   }
 
-  Decision decide(const Pose& robot, double time_s, Reason reason, bool has_previous,
-                  const Pose& previous_goal) override {
+  void start(double time_s) override { loop_.start(time_s); }
+  bool warmingUp(double time_s) const override { return loop_.warmingUp(time_s); }
+  void request() override { loop_.request(); }
+  void goalEnded(Outcome outcome) override {
+    static constexpr gvdx::GoalOutcome kOutcomes[] = {
+        gvdx::GoalOutcome::kReached, gvdx::GoalOutcome::kFailed, gvdx::GoalOutcome::kPreempted};
+    loop_.goalEnded(kOutcomes[int(outcome)]);
+  }
+
+  std::optional<Decision> poll(const Pose& robot, double time_s) override {
+    if (!map_) return std::nullopt;
+    const auto polled = loop_.poll(*map_, toCore(robot), time_s, nullptr);
+    if (!polled) return std::nullopt;
+    const gvdx::Decision& d = polled->decision;
     Decision out;
-    if (!map_) return out;
-    static constexpr gvdx::DecisionReason kReasons[] = {
-        gvdx::DecisionReason::kStart, gvdx::DecisionReason::kGoalReached,
-        gvdx::DecisionReason::kGoalFailed, gvdx::DecisionReason::kRequested};
-    gvdx::DecisionContext ctx{*map_, toCore(robot), time_s, kReasons[int(reason)], std::nullopt};
-    if (has_previous) ctx.previous_goal = gvdx::Point2{previous_goal.x, previous_goal.y};
-    const auto start = std::chrono::steady_clock::now();
-    const gvdx::Decision d = explorer_->decide(ctx, nullptr);
-    out.wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out.wall_ms = polled->wall_ms;
     out.strategy = std::string(d.strategy);
     switch (d.kind) {
       case gvdx::Decision::Kind::kGoal:
@@ -102,6 +107,15 @@ class CoreExplorer final : public ExplorerCore {
     return out;
   }
 
+  void watchProgress(const Pose& goal, const Pose& robot, double time_s) override {
+    progress_.start({goal.x, goal.y}, {robot.x, robot.y}, time_s);
+  }
+  void restartProgressClock(double time_s) override { progress_.restartClock(time_s); }
+  bool progressStalled(const Pose& robot, double time_s) override {
+    return progress_.stalled({robot.x, robot.y}, time_s);
+  }
+  double progressTimeout() const override { return progress_.timeout_s(); }
+
   Picture picture() const override {
     Picture p;
     const gvdx::ExplorerPicture e = explorer_->picture();
@@ -118,14 +132,15 @@ class CoreExplorer final : public ExplorerCore {
   }
 
  private:
-  bool observe(const gvdx::CellBox& box, const Pose& robot, double time_s) {
-    if (box.empty()) return false;
+  void observe(const gvdx::CellBox& box, const Pose& robot, double time_s) {
+    if (box.empty()) return;
     const gvdx::MapChange change{box, &changed_, false};
-    return explorer_->observe(*map_, change, toCore(robot), time_s, nullptr);
+    loop_.observe(*map_, change, toCore(robot), time_s, nullptr);
   }
 
-  gvdx::RunConfig config_;
   std::unique_ptr<gvdx::Explorer> explorer_;
+  gvdx::DecisionLoop loop_;
+  gvdx::GoalProgressWatch progress_;
   std::optional<gvdx::OccupancyGrid> map_;
   std::vector<std::size_t> changed_;
 };
@@ -138,9 +153,19 @@ std::vector<std::string> ExplorerCore::methods() {
 
 std::unique_ptr<ExplorerCore> ExplorerCore::create(const Options& o) {
   const gvdx::RunConfig config = detail::makeConfig(o.config);
-  return detail::translateErrors("explorer", [&]() -> std::unique_ptr<ExplorerCore> {
-    return std::make_unique<CoreExplorer>(config, o);
+  return detail::translateErrors("explorer", [&] {
+    return detail::makeExplorerCore(
+        config, gvdx::makeExplorer(o.method, config.explorer, config.footprint(), o.seed));
   });
 }
+
+namespace detail {
+
+std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
+                                               std::unique_ptr<gvdx::Explorer> explorer) {
+  return std::make_unique<CoreExplorer>(config, std::move(explorer));
+}
+
+}  // namespace detail
 
 }  // namespace gvdx_ros
