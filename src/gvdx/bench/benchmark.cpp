@@ -113,38 +113,6 @@ void fillFromRecord(BenchRun& run, const nlohmann::json& r) {
   run.wall_s = r.at("wall_s").get<double>();
 }
 
-// A finished run's record read back for resume; false when it is missing, broken or belongs to
-// another run or configuration.
-bool readBack(const fs::path& dir, const BenchMap& map, BenchRun& run,
-              const std::string& config_hash, bool deterministic) {
-  const fs::path file = dir / "result.json";
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) return false;
-  try {
-    std::ifstream in(file);
-    const nlohmann::json r = nlohmann::json::parse(in);
-    if (r.value("schema", "") != kRunSchema || r.value("preset", "") != run.method ||
-        r.value("map", "") != map.map_file || r.at("seed").get<std::uint64_t>() != run.seed ||
-        r.at("deterministic").get<bool>() != deterministic || !r.contains("config") ||
-        configHash(r["config"]) != config_hash)
-      return false;
-    const auto& s = r.at("start");
-    if (!run.start || s.size() != 3 || std::abs(s[0].get<double>() - run.start->x) > 1e-9 ||
-        std::abs(s[1].get<double>() - run.start->y) > 1e-9 ||
-        std::abs(s[2].get<double>() - run.start->yaw) > 1e-9)
-      return false;
-    fillFromRecord(run, r);
-  } catch (const std::exception&) {
-    return false;
-  }
-  for (const auto& row : readNumberCsv(dir / "curves.csv", 4))
-    run.curves.push_back({row[0], row[1], row[2], row[3]});
-  for (const auto& row : readNumberCsv(dir / "trajectory.csv", 3))
-    run.trajectory.push_back({row[0], row[1], row[2]});
-  run.resumed = true;
-  return true;
-}
-
 void fillFromResult(BenchRun& run, const RunResult& r) {
   run.termination = r.termination;
   run.time_s = r.time_s;
@@ -174,7 +142,92 @@ std::vector<std::string> splitNames(const std::vector<std::string>& names, const
   return out;
 }
 
-std::string runLogLine(const BenchRun& r) {
+}  // namespace
+
+bool readBenchRun(const std::string& dir_name, const BenchMap& map, BenchRun& run,
+                  const std::string& config_hash, bool deterministic) {
+  const fs::path dir = dir_name;
+  const fs::path file = dir / "result.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return false;
+  try {
+    std::ifstream in(file);
+    const nlohmann::json r = nlohmann::json::parse(in);
+    if (r.value("schema", "") != kRunSchema || r.value("preset", "") != run.method ||
+        r.value("map", "") != map.map_file || r.at("seed").get<std::uint64_t>() != run.seed ||
+        r.at("deterministic").get<bool>() != deterministic || !r.contains("config") ||
+        configHash(r["config"]) != config_hash)
+      return false;
+    const auto& s = r.at("start");
+    if (!run.start || s.size() != 3 || std::abs(s[0].get<double>() - run.start->x) > 1e-9 ||
+        std::abs(s[1].get<double>() - run.start->y) > 1e-9 ||
+        std::abs(s[2].get<double>() - run.start->yaw) > 1e-9)
+      return false;
+    fillFromRecord(run, r);
+  } catch (const std::exception&) {
+    return false;
+  }
+  for (const auto& row : readNumberCsv(dir / "curves.csv", 4))
+    run.curves.push_back({row[0], row[1], row[2], row[3]});
+  for (const auto& row : readNumberCsv(dir / "trajectory.csv", 3))
+    run.trajectory.push_back({row[0], row[1], row[2]});
+  run.resumed = true;
+  return true;
+}
+
+nlohmann::json benchReferenceKey(const BenchOptions& o, const BenchMap& map,
+                                 const std::string& config_hash) {
+  return {{"schema", "gvdx.bench.reference/1"},
+          {"name", map.name},
+          {"map", map.map_file},
+          {"spacing_m", o.reference.spacing_m},
+          {"coverage_target", o.reference.coverage_target},
+          {"max_candidates", o.reference.max_candidates},
+          {"rays", o.reference.rays},
+          {"config_hash", config_hash}};
+}
+
+nlohmann::json referenceRecordJson(const nlohmann::json& key, const ReferenceRecord& record) {
+  nlohmann::json j = {{"key", key}, {"error", record.error}};
+  if (!record.tour) return j;
+  const ReferenceTour& t = *record.tour;
+  auto points = [](const std::vector<Point2>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (Point2 p : v) a.push_back({p.x, p.y});
+    return a;
+  };
+  j["tour"] = {{"length_m", t.length_m},
+               {"covered", t.covered},
+               {"seeable", t.seeable},
+               {"wall_s", t.wall_s},
+               {"viewpoints", points(t.viewpoints)},
+               {"path", points(t.path)}};
+  return j;
+}
+
+std::optional<ReferenceRecord> referenceFromRecord(const nlohmann::json& record,
+                                                   const nlohmann::json& key) {
+  try {
+    if (!record.is_object() || record.at("key") != key) return std::nullopt;
+    ReferenceRecord out;
+    out.error = record.at("error").get<std::string>();
+    if (!record.contains("tour")) return out;
+    const nlohmann::json& t = record["tour"];
+    auto points = [](const nlohmann::json& a) {
+      std::vector<Point2> v;
+      for (const auto& p : a) v.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+      return v;
+    };
+    out.tour = ReferenceTour{t.at("length_m").get<double>(), points(t.at("viewpoints")),
+                             points(t.at("path")),           t.at("covered").get<double>(),
+                             t.at("seeable").get<double>(),  t.at("wall_s").get<double>()};
+    return out;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string benchRunLogLine(const BenchRun& r) {
   char buf[512];
   if (!r.ok()) {
     std::snprintf(buf, sizeof buf, "%s %s trial %d seed %llu: error: %s", r.map.c_str(),
@@ -190,8 +243,6 @@ std::string runLogLine(const BenchRun& r) {
   }
   return buf;
 }
-
-}  // namespace
 
 std::vector<std::string> defaultBenchMethods() {
   std::vector<std::string> out;
@@ -330,112 +381,133 @@ int BenchResults::planningErrors() const {
   return n;
 }
 
+namespace {
+
+// Every option a bench checks before it loads anything; an InputError names the option.
+void checkBenchOptions(BenchOptions& o) {
+  if (o.trials < 1)
+    throw InputError("--trials " + std::to_string(o.trials) + ": must be at least 1");
+  if (o.trials > 10000)
+    throw InputError("--trials " + std::to_string(o.trials) + ": at most 10000");
+  if (o.jobs < 0) throw InputError("--jobs " + std::to_string(o.jobs) + ": must be at least 1");
+  if (o.jobs == 0) o.jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.planning.pairs < 0)
+    throw InputError("--planning-pairs " + std::to_string(o.planning.pairs) +
+                     ": must be at least 0 (0: no planning experiment)");
+  if (o.planning.pairs > 1000)
+    throw InputError("--planning-pairs " + std::to_string(o.planning.pairs) + ": at most 1000");
+  for (int s : o.planning.rrt_samples)
+    if (s < 1) throw InputError("planning: Informed RRT* samples must be at least 1");
+  if (o.shard.on() &&
+      (o.shard.count > kMaxShards || o.shard.index < 0 || o.shard.index >= o.shard.count))
+    throw InputError("--shard " + o.shard.text() +
+                     ": want 0 <= K < N <= " + std::to_string(kMaxShards));
+}
+
+// Given methods must all exist; the default list is whatever is registered.
+std::vector<std::string> benchMethods(const std::vector<std::string>& given) {
+  std::vector<std::string> methods =
+      given.empty() ? defaultBenchMethods() : splitNames(given, "--methods");
+  const auto& known = explorerNames();
+  for (const std::string& m : methods)
+    if (std::find(known.begin(), known.end(), m) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError("--methods: unknown method '" + m + "' (known: " + list + ")");
+    }
+  if (methods.empty()) throw InputError("--methods: no exploration method is registered");
+  return methods;
+}
+
+// Every *.yaml of the --maps folder, sorted; a map that fails to load is a load_error.
+std::vector<BenchMap> folderMaps(const std::string& folder, const RunConfig& config) {
+  const fs::path dir(folder);
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw InputError("--maps " + folder + ": no such folder");
+  if (!fs::is_directory(dir, ec)) throw InputError("--maps " + folder + ": not a folder");
+  const auto unreadable = [&] {
+    return InputError("--maps " + folder + ": cannot read the folder: " + ec.message());
+  };
+  std::vector<fs::path> files;
+  fs::directory_iterator it(dir, ec);
+  if (ec) throw unreadable();
+  for (; it != fs::directory_iterator(); it.increment(ec)) {
+    if (ec) throw unreadable();
+    if (it->path().extension() == ".yaml") files.push_back(it->path());
+  }
+  if (ec) throw unreadable();
+  if (files.empty()) throw InputError("--maps " + folder + ": contains no *.yaml map");
+  std::sort(files.begin(), files.end());
+  std::vector<BenchMap> maps;
+  for (const fs::path& f : files) {
+    BenchMap m;
+    m.name = f.stem().string();
+    m.map_file = f.string();
+    try {
+      m.choice = chooseMap("", m.map_file, std::size_t(config.sim.max_map_cells));
+      m.width_m = m.choice.grid.geometry().widthMetres();
+      m.height_m = m.choice.grid.geometry().heightMetres();
+    } catch (const std::exception& e) {
+      m.load_error = e.what();
+    }
+    maps.push_back(std::move(m));
+  }
+  return maps;
+}
+
+// The built-in environments named (empty or "all": every one); an unknown name is an
+// InputError naming --envs.
+std::vector<BenchMap> environmentMaps(const std::vector<std::string>& given,
+                                      const RunConfig& config) {
+  const auto envs = loadEnvironmentList(defaultMapsDirectory());
+  std::vector<std::string> names;
+  if (given.empty() || (given.size() == 1 && given[0] == "all")) {
+    for (const auto& e : envs) names.push_back(e.name);
+  } else {
+    names = splitNames(given, "--envs");
+    for (const std::string& n : names) {
+      try {
+        findEnvironment(envs, n);
+      } catch (const InputError& e) {
+        throw InputError(std::string("--envs: ") + e.what());
+      }
+    }
+  }
+  std::vector<BenchMap> maps;
+  for (const std::string& n : names) {
+    const EnvironmentInfo& info = findEnvironment(envs, n);
+    BenchMap m;
+    m.name = info.name;
+    m.env = info.name;
+    m.map_file = info.map_file;
+    m.width_m = info.width_m;
+    m.height_m = info.height_m;
+    try {
+      MapLoadLimits limits;
+      limits.max_cells = std::size_t(config.sim.max_map_cells);
+      m.choice.grid = loadMap(info.map_file, limits).grid;
+      m.choice.map_file = info.map_file;
+      m.choice.env = info.name;
+      m.choice.default_start = info.start;
+    } catch (const std::exception& e) {
+      m.load_error = e.what();
+    }
+    maps.push_back(std::move(m));
+  }
+  return maps;
+}
+
+}  // namespace
+
 Benchmark::Benchmark(BenchOptions options, RunConfig config)
     : options_(std::move(options)), config_(std::move(config)) {
-  if (options_.trials < 1)
-    throw InputError("--trials " + std::to_string(options_.trials) + ": must be at least 1");
-  if (options_.trials > 10000)
-    throw InputError("--trials " + std::to_string(options_.trials) + ": at most 10000");
-  if (options_.jobs < 0)
-    throw InputError("--jobs " + std::to_string(options_.jobs) + ": must be at least 1");
-  if (options_.jobs == 0) options_.jobs = int(std::max(1u, std::thread::hardware_concurrency()));
-  if (options_.planning.pairs < 0)
-    throw InputError("--planning-pairs " + std::to_string(options_.planning.pairs) +
-                     ": must be at least 0 (0: no planning experiment)");
-  if (options_.planning.pairs > 1000)
-    throw InputError("--planning-pairs " + std::to_string(options_.planning.pairs) +
-                     ": at most 1000");
-  for (int s : options_.planning.rrt_samples)
-    if (s < 1) throw InputError("planning: Informed RRT* samples must be at least 1");
+  checkBenchOptions(options_);
   config_hash_ = gvdx::configHash(configToJson(config_));
-
-  // Methods: given ones must all exist; the default list is whatever is registered.
-  if (options_.methods.empty()) {
-    methods_ = defaultBenchMethods();
-  } else {
-    methods_ = splitNames(options_.methods, "--methods");
-    for (const std::string& m : methods_) {
-      const auto& known = explorerNames();
-      if (std::find(known.begin(), known.end(), m) == known.end()) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        throw InputError("--methods: unknown method '" + m + "' (known: " + list + ")");
-      }
-    }
-  }
-  if (methods_.empty()) throw InputError("--methods: no exploration method is registered");
-
-  // Maps: built-in environments or every *.yaml of a folder.
-  if (!options_.maps_dir.empty()) {
-    if (!options_.envs.empty()) throw InputError("--envs and --maps exclude each other");
-    const fs::path dir(options_.maps_dir);
-    std::error_code ec;
-    if (!fs::exists(dir, ec)) throw InputError("--maps " + options_.maps_dir + ": no such folder");
-    if (!fs::is_directory(dir, ec))
-      throw InputError("--maps " + options_.maps_dir + ": not a folder");
-    std::vector<fs::path> files;
-    fs::directory_iterator it(dir, ec);
-    if (ec)
-      throw InputError("--maps " + options_.maps_dir + ": cannot read the folder: " + ec.message());
-    for (; it != fs::directory_iterator(); it.increment(ec)) {
-      if (ec)
-        throw InputError("--maps " + options_.maps_dir +
-                         ": cannot read the folder: " + ec.message());
-      if (it->path().extension() == ".yaml") files.push_back(it->path());
-    }
-    if (ec)
-      throw InputError("--maps " + options_.maps_dir + ": cannot read the folder: " + ec.message());
-    if (files.empty()) throw InputError("--maps " + options_.maps_dir + ": contains no *.yaml map");
-    std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) {
-      BenchMap m;
-      m.name = f.stem().string();
-      m.map_file = f.string();
-      try {
-        m.choice = chooseMap("", m.map_file, std::size_t(config_.sim.max_map_cells));
-        m.width_m = m.choice.grid.geometry().widthMetres();
-        m.height_m = m.choice.grid.geometry().heightMetres();
-      } catch (const std::exception& e) {
-        m.load_error = e.what();
-      }
-      maps_.push_back(std::move(m));
-    }
-  } else {
-    const auto envs = loadEnvironmentList(defaultMapsDirectory());
-    std::vector<std::string> names;
-    if (options_.envs.empty() || (options_.envs.size() == 1 && options_.envs[0] == "all")) {
-      for (const auto& e : envs) names.push_back(e.name);
-    } else {
-      names = splitNames(options_.envs, "--envs");
-      for (const std::string& n : names) {
-        try {
-          findEnvironment(envs, n);
-        } catch (const InputError& e) {
-          throw InputError(std::string("--envs: ") + e.what());
-        }
-      }
-    }
-    for (const std::string& n : names) {
-      const EnvironmentInfo& info = findEnvironment(envs, n);
-      BenchMap m;
-      m.name = info.name;
-      m.env = info.name;
-      m.map_file = info.map_file;
-      m.width_m = info.width_m;
-      m.height_m = info.height_m;
-      try {
-        MapLoadLimits limits;
-        limits.max_cells = std::size_t(config_.sim.max_map_cells);
-        m.choice.grid = loadMap(info.map_file, limits).grid;
-        m.choice.map_file = info.map_file;
-        m.choice.env = info.name;
-        m.choice.default_start = info.start;
-      } catch (const std::exception& e) {
-        m.load_error = e.what();
-      }
-      maps_.push_back(std::move(m));
-    }
-  }
+  methods_ = benchMethods(options_.methods);
+  if (!options_.maps_dir.empty() && !options_.envs.empty())
+    throw InputError("--envs and --maps exclude each other");
+  maps_ = options_.maps_dir.empty() ? environmentMaps(options_.envs, config_)
+                                    : folderMaps(options_.maps_dir, config_);
   for (BenchMap& m : maps_) {
     if (!m.load_error.empty()) continue;
     try {
@@ -446,7 +518,6 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
       m.load_error = e.what();
     }
   }
-
   if (!options_.out_dir.empty()) {
     std::error_code ec;
     fs::create_directories(options_.out_dir, ec);
@@ -460,24 +531,39 @@ int Benchmark::totalRuns() const {
   return int(maps_.size() * methods_.size()) * options_.trials;
 }
 
-BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
+// What one run() shares among its workers; everything mutable is under log_mutex.
+struct Benchmark::RunState {
+  BenchResults results;
+  std::vector<int> run_map;  ///< the map index of each of results.runs
+  fs::path out;
+  bool writing = false;
+  std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
+  std::function<void(const BenchProgress&)> progress;
+  std::mutex log_mutex;
+  std::ofstream log;
+  BenchProgress state;
+  int executed = 0;
+  double eta_base = 0.0, eta_time = 0.0;  ///< the ETA at the last completion, and when
+  std::atomic<std::size_t> next{0};
+  std::vector<Task> tasks;
+  double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
+  }
+};
+
+// The results before anything ran: options, header and the plan (map, method, trial order),
+// only this shard's runs when sharded.
+BenchResults Benchmark::startResults() {
   BenchResults results;
   results.options = options_;
   results.methods = methods_;
   results.maps = maps_;
-  nlohmann::json config_json = configToJson(config_);
-  results.header = benchHeader(options_, methods_, maps_, config_json, config_hash_);
-  const fs::path out = options_.out_dir;
-  const bool writing = !options_.out_dir.empty();
-
-  // The plan, in output order.
+  results.header = benchHeader(options_, methods_, maps_, configToJson(config_), config_hash_);
+  std::size_t plan_index = 0;
   for (const BenchMap& m : maps_)
     for (const std::string& method : methods_)
-      for (int k = 0; k < options_.trials; ++k) {
+      for (int k = 0; k < options_.trials; ++k, ++plan_index) {
+        if (!options_.shard.owns(plan_index)) continue;
         BenchRun r;
         r.map = m.name;
         r.method = method;
@@ -486,54 +572,50 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
         if (std::size_t(k) < m.starts.size()) r.start = m.starts[std::size_t(k)];
         results.runs.push_back(std::move(r));
       }
+  return results;
+}
 
-  std::mutex log_mutex;
-  std::ofstream log;
-  if (writing) {
-    log.open(out / "bench.log");
-    log << "# gvdx bench log\n";
-    for (const auto& [key, value] : results.header.items())
-      if (key != "config" && key != "maps") log << "# " << key << ": " << value.dump() << "\n";
-    log << "# maps:";
-    for (const BenchMap& m : maps_) log << " " << m.name;
-    log << "\n# config: " << config_json.dump() << "\n";
-    log.flush();
-  }
+// bench.log, or a shard's own bench-shard-K-of-N.log: shards sharing a folder keep their logs.
+void Benchmark::openLog(RunState& s) const {
+  const std::string name =
+      options_.shard.on() ? "bench-" + options_.shard.fileStem() + ".log" : "bench.log";
+  s.log.open(s.out / name);
+  s.log << "# gvdx bench log\n";
+  for (const auto& [key, value] : s.results.header.items())
+    if (key != "config" && key != "maps") s.log << "# " << key << ": " << value.dump() << "\n";
+  if (options_.shard.on()) s.log << "# shard: " << options_.shard.text() << "\n";
+  s.log << "# maps:";
+  for (const BenchMap& m : maps_) s.log << " " << m.name;
+  s.log << "\n# config: " << s.results.header["config"].dump() << "\n";
+  s.log.flush();
+}
 
-  // Tasks: reference tours first, then runs, biggest maps first (better balance across threads).
-  struct Task {
-    int map;
-    int run;  ///< -1: the map's reference tour, -2: its planning experiment
-    std::size_t cells;
+// Reference tours first, then runs, biggest maps first (longest-processing-time order balances
+// the threads), with the planning experiments spread evenly among the runs: OMPL queries are
+// serialised (informed_rrt.h), so two planning tasks side by side would leave a thread waiting.
+std::vector<Benchmark::Task> Benchmark::schedule(RunState& s) const {
+  auto cells = [&](std::size_t m) { return maps_[m].choice.grid.geometry().cellCount(); };
+  auto biggestFirst = [](std::vector<Task>& v) {
+    std::stable_sort(v.begin(), v.end(),
+                     [](const Task& a, const Task& b) { return a.cells > b.cells; });
   };
-  constexpr int kReferenceTask = -1, kPlanningTask = -2;
-  std::vector<Task> tasks;
+  std::vector<Task> tasks, run_tasks, planning_tasks;
   for (std::size_t i = 0; i < maps_.size(); ++i)
-    if (options_.reference_tour && maps_[i].load_error.empty())
-      tasks.push_back({int(i), kReferenceTask, maps_[i].choice.grid.geometry().cellCount()});
-  std::vector<Task> run_tasks;
-  for (std::size_t r = 0; r < results.runs.size(); ++r) {
-    const std::size_t m = r / (methods_.size() * std::size_t(options_.trials));
-    run_tasks.push_back({int(m), int(r), maps_[m].choice.grid.geometry().cellCount()});
-  }
-  std::stable_sort(tasks.begin(), tasks.end(),
-                   [](const Task& a, const Task& b) { return a.cells > b.cells; });
-  std::stable_sort(run_tasks.begin(), run_tasks.end(),
-                   [](const Task& a, const Task& b) { return a.cells > b.cells; });
-  // Planning experiments spread evenly among the runs: OMPL queries are serialised
-  // (informed_rrt.h), so two planning tasks side by side would leave a thread waiting.
-  std::vector<Task> planning_tasks;
-  for (std::size_t i = 0; i < maps_.size(); ++i) {
-    if (options_.planning.pairs <= 0) break;
+    if (options_.reference_tour && maps_[i].load_error.empty() && ownsMap(i))
+      tasks.push_back({int(i), kReferenceTask, cells(i)});
+  for (std::size_t r = 0; r < s.results.runs.size(); ++r)
+    run_tasks.push_back({s.run_map[r], int(r), cells(std::size_t(s.run_map[r]))});
+  for (std::size_t i = 0; i < maps_.size() && options_.planning.pairs > 0; ++i) {
+    if (!ownsMap(i)) continue;
     if (maps_[i].load_error.empty())
-      planning_tasks.push_back(
-          {int(i), kPlanningTask, maps_[i].choice.grid.geometry().cellCount()});
+      planning_tasks.push_back({int(i), kPlanningTask, cells(i)});
     else
-      results.maps[i].planning =
+      s.results.maps[i].planning =
           planningErrorRows(maps_[i].name, options_.planning, maps_[i].load_error);
   }
-  std::stable_sort(planning_tasks.begin(), planning_tasks.end(),
-                   [](const Task& a, const Task& b) { return a.cells > b.cells; });
+  biggestFirst(tasks);
+  biggestFirst(run_tasks);
+  biggestFirst(planning_tasks);
   const std::size_t stride =
       planning_tasks.empty() ? 0
                              : std::max<std::size_t>(1, run_tasks.size() / planning_tasks.size());
@@ -542,182 +624,227 @@ BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& pro
       tasks.push_back(planning_tasks[p++]);
     if (i < run_tasks.size()) tasks.push_back(run_tasks[i]);
   }
+  return tasks;
+}
 
-  BenchProgress state;
-  state.total = int(results.runs.size());
-  int executed = 0;
-  double eta_base = 0.0, eta_time = 0.0;  // the ETA at the last completion, and when
-  std::atomic<std::size_t> next{0};
+namespace {
 
-  auto doRun = [&](const Task& task) {
-    const BenchMap& map = maps_[std::size_t(task.map)];
-    BenchRun& run = results.runs[std::size_t(task.run)];
-    const fs::path dir = out / benchRunDir(run.map, run.method, run.trial);
-    if (!map.load_error.empty()) {
-      run.termination = "error";
-      run.error = map.load_error;
-    } else if (!(writing && options_.resume &&
-                 readBack(dir, map, run, config_hash_, options_.deterministic))) {
-      try {
-        ExplorationRequest req;
-        req.method = run.method;
-        req.start = run.start;
-        req.seed = run.seed;
-        req.deterministic = options_.deterministic;
-        req.gvdx_version = options_.gvdx_version;
-        if (writing) {
-          std::error_code ec;
-          fs::remove(dir / "result.json", ec);  // a stale record of another configuration
-          fs::remove(dir / "error.txt", ec);
-          req.out_dir = dir.string();
-        }
-        fillFromResult(run, runExplorationOn(map.choice, req, config_).result);
-      } catch (const std::exception& e) {
-        run.termination = "error";
-        run.error = e.what();
-        if (run.error.empty()) run.error = "unknown error";
-      } catch (...) {
-        run.termination = "error";
-        run.error = "unknown error";
-      }
-    }
-    if (!run.ok() && writing) {
+// Runs one exploration into run (its outputs into dir when writing); an exception is an error
+// row.
+void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writing,
+             const BenchOptions& options, const RunConfig& config) {
+  try {
+    ExplorationRequest req;
+    req.method = run.method;
+    req.start = run.start;
+    req.seed = run.seed;
+    req.deterministic = options.deterministic;
+    req.gvdx_version = options.gvdx_version;
+    if (writing) {
       std::error_code ec;
-      fs::create_directories(dir, ec);
-      std::ofstream(dir / "error.txt") << run.error << "\n";
+      fs::remove(dir / "result.json", ec);  // a stale record of another configuration
+      fs::remove(dir / "error.txt", ec);
+      req.out_dir = dir.string();
     }
-    std::lock_guard lock(log_mutex);
-    ++state.done;
-    state.resumed += run.resumed;
-    state.errors += !run.ok();
-    executed += !run.resumed && map.load_error.empty();
-    state.elapsed_s = elapsed();
-    state.eta_s = executed > 0 ? state.elapsed_s / executed * (state.total - state.done) : 0.0;
-    eta_base = state.eta_s;
-    eta_time = state.elapsed_s;
-    state.last = &run;
-    if (writing) {
-      log << "[" << state.done << "/" << state.total << "] " << runLogLine(run) << "\n";
-      log.flush();
-    }
-    if (progress) progress(state);
-  };
+    fillFromResult(run, runExplorationOn(map.choice, req, config).result);
+  } catch (const std::exception& e) {
+    run.termination = "error";
+    run.error = e.what();
+    if (run.error.empty()) run.error = "unknown error";
+  } catch (...) {
+    run.termination = "error";
+    run.error = "unknown error";
+  }
+}
 
-  // A map's planning experiment: read back planning/MAP.json when it matches, else run and write
-  // it (last and atomically, as result.json).
-  auto doPlanning = [&](const Task& task) {
-    BenchMap& map = results.maps[std::size_t(task.map)];
-    const nlohmann::json key = {{"schema", "gvdx.bench.planning/1"},
-                                {"name", map.name},
-                                {"map", map.map_file},
-                                {"seed", options_.seed},
-                                {"pairs", options_.planning.pairs},
-                                {"planners", planningPlanners(options_.planning)},
-                                {"clearance_m", options_.planning.clearance_m},
-                                {"min_distance_fraction", options_.planning.min_distance_fraction},
-                                {"build_repeats", options_.planning.build_repeats},
-                                {"config_hash", config_hash_}};
-    const fs::path file = out / "planning" / (safeFileName(map.name) + ".json");
-    std::optional<PlanningMapResult> back;
-    std::string write_error;
-    if (writing && options_.resume) {
-      try {
-        std::ifstream in(file);
-        if (in) back = planningFromRecord(nlohmann::json::parse(in), key);
-      } catch (const std::exception&) {
-        back.reset();  // unparsable: rerun
-      }
-    }
-    if (back) {
-      map.planning = std::move(*back);
-    } else {
-      try {
-        map.planning = runPlanningMap(map.choice.grid, map.choice.default_start.position(),
-                                      map.name, options_.seed, config_, options_.planning);
-      } catch (const std::exception& e) {
-        map.planning = planningErrorRows(map.name, options_.planning, e.what());
-      }
-      if (writing) {
-        std::error_code ec;
-        fs::create_directories(file.parent_path(), ec);
-        const std::string tmp = file.string() + ".tmp";
-        try {
-          writeTextFile(tmp, planningRecordJson(key, map.planning).dump(2) + "\n");
-          fs::rename(tmp, file, ec);
-        } catch (const std::exception& e) {
-          write_error = e.what();  // the rows still reach planning.csv; only resume loses them
-        }
-      }
-    }
-    std::lock_guard lock(log_mutex);
-    if (writing) {
-      int ok = 0, errors = 0;
-      for (const PlanningRow& r : map.planning.rows) ok += r.success, errors += !r.ok();
-      log << "# planning " << map.name << ": " << map.planning.rows.size() << " queries, " << ok
-          << " found a path, " << errors << " errors" << (map.planning.resumed ? " (resumed)" : "")
-          << "\n";
-      if (!write_error.empty()) log << "# planning " << map.name << ": " << write_error << "\n";
-      log.flush();
-    }
-  };
+}  // namespace
 
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= tasks.size()) return;
-      const Task& task = tasks[i];
-      if (task.run >= 0) {
-        doRun(task);
-        continue;
-      }
-      if (task.run == kPlanningTask) {
-        doPlanning(task);
-        continue;
-      }
-      BenchMap& map = results.maps[std::size_t(task.map)];
+void Benchmark::runOne(RunState& s, const Task& task) {
+  const BenchMap& map = maps_[std::size_t(task.map)];
+  BenchRun& run = s.results.runs[std::size_t(task.run)];
+  const fs::path dir = s.out / benchRunDir(run.map, run.method, run.trial);
+  if (!map.load_error.empty()) {
+    run.termination = "error";
+    run.error = map.load_error;
+  } else if (!(s.writing && options_.resume &&
+               readBenchRun(dir.string(), map, run, config_hash_, options_.deterministic))) {
+    explore(map, run, dir, s.writing, options_, config_);
+  }
+  if (!run.ok() && s.writing) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    std::ofstream(dir / "error.txt") << run.error << "\n";
+  }
+  report(s, run, !run.resumed && map.load_error.empty());
+}
+
+// Counts a finished run (ran: it was explored, not read back), logs it and tells the progress
+// callback.
+void Benchmark::report(RunState& s, const BenchRun& run, bool ran) {
+  std::lock_guard lock(s.log_mutex);
+  BenchProgress& state = s.state;
+  s.executed += ran;
+  ++state.done;
+  state.resumed += run.resumed;
+  state.errors += !run.ok();
+  state.elapsed_s = s.elapsed();
+  state.eta_s = s.executed > 0 ? state.elapsed_s / s.executed * (state.total - state.done) : 0.0;
+  s.eta_base = state.eta_s;
+  s.eta_time = state.elapsed_s;
+  state.last = &run;
+  if (s.writing) {
+    s.log << "[" << state.done << "/" << state.total << "] " << benchRunLogLine(run) << "\n";
+    s.log.flush();
+  }
+  if (s.progress) s.progress(state);
+}
+
+nlohmann::json benchPlanningKey(const BenchOptions& o, const BenchMap& map,
+                                const std::string& config_hash) {
+  return {{"schema", "gvdx.bench.planning/1"},
+          {"name", map.name},
+          {"map", map.map_file},
+          {"seed", o.seed},
+          {"pairs", o.planning.pairs},
+          {"planners", planningPlanners(o.planning)},
+          {"clearance_m", o.planning.clearance_m},
+          {"min_distance_fraction", o.planning.min_distance_fraction},
+          {"build_repeats", o.planning.build_repeats},
+          {"config_hash", config_hash}};
+}
+
+// A map's planning experiment: read back planning/MAP.json when it matches, else run and write
+// it (last and atomically, as result.json).
+void Benchmark::planOne(RunState& s, const Task& task) {
+  BenchMap& map = s.results.maps[std::size_t(task.map)];
+  const nlohmann::json key = benchPlanningKey(options_, map, config_hash_);
+  const fs::path file = s.out / "planning" / (safeFileName(map.name) + ".json");
+  std::optional<PlanningMapResult> back;
+  std::string write_error;
+  if (s.writing && options_.resume) {
+    const nlohmann::json record = readJsonFile(file.string());
+    if (!record.is_null()) back = planningFromRecord(record, key);
+  }
+  if (back) {
+    map.planning = std::move(*back);
+  } else {
+    try {
+      map.planning = runPlanningMap(map.choice.grid, map.choice.default_start.position(), map.name,
+                                    options_.seed, config_, options_.planning);
+    } catch (const std::exception& e) {
+      map.planning = planningErrorRows(map.name, options_.planning, e.what());
+    }
+    if (s.writing) {
+      std::error_code ec;
+      fs::create_directories(file.parent_path(), ec);
       try {
-        map.reference =
-            referenceTour(map.choice.grid, map.choice.default_start, config_, options_.reference);
+        writeFileAtomically(file.string(), planningRecordJson(key, map.planning).dump(2) + "\n");
       } catch (const std::exception& e) {
-        std::lock_guard lock(log_mutex);
-        if (writing) log << "# reference tour of " << map.name << " failed: " << e.what() << "\n";
+        write_error = e.what();  // the rows still reach planning.csv; only resume loses them
       }
     }
-  };
-  if (progress) progress(state);  // 0 of N: the terminal shows the bench has started
-  const int threads = std::max(1, std::min<int>(options_.jobs, int(tasks.size())));
+  }
+  std::lock_guard lock(s.log_mutex);
+  if (!s.writing) return;
+  int ok = 0, errors = 0;
+  for (const PlanningRow& r : map.planning.rows) ok += r.success, errors += !r.ok();
+  s.log << "# planning " << map.name << ": " << map.planning.rows.size() << " queries, " << ok
+        << " found a path, " << errors << " errors" << (map.planning.resumed ? " (resumed)" : "")
+        << "\n";
+  if (!write_error.empty()) s.log << "# planning " << map.name << ": " << write_error << "\n";
+  s.log.flush();
+}
+
+// A map's reference tour, written to reference/MAP.json (a failure too) for the merge of a
+// sharded bench, which runs none.
+void Benchmark::referenceOne(RunState& s, const Task& task) {
+  BenchMap& map = s.results.maps[std::size_t(task.map)];
+  ReferenceRecord record;
+  try {
+    record.tour =
+        referenceTour(map.choice.grid, map.choice.default_start, config_, options_.reference);
+    map.reference = record.tour;
+  } catch (const std::exception& e) {
+    record.error = e.what();
+  }
+  std::string write_error;
+  if (s.writing) {
+    const fs::path file = s.out / "reference" / (safeFileName(map.name) + ".json");
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    try {
+      const nlohmann::json key = benchReferenceKey(options_, map, config_hash_);
+      writeFileAtomically(file.string(), referenceRecordJson(key, record).dump(1) + "\n");
+    } catch (const std::exception& e) {
+      write_error = e.what();
+    }
+  }
+  std::lock_guard lock(s.log_mutex);
+  if (!s.writing) return;
+  if (!record.error.empty())
+    s.log << "# reference tour of " << map.name << " failed: " << record.error << "\n";
+  if (!write_error.empty())
+    s.log << "# reference tour of " << map.name << ": " << write_error << "\n";
+}
+
+void Benchmark::work(RunState& s) {
+  for (;;) {
+    const std::size_t i = s.next.fetch_add(1);
+    if (i >= s.tasks.size()) return;
+    const Task& task = s.tasks[i];
+    if (task.run >= 0)
+      runOne(s, task);
+    else if (task.run == kPlanningTask)
+      planOne(s, task);
+    else
+      referenceOne(s, task);
+  }
+}
+
+BenchResults Benchmark::run(const std::function<void(const BenchProgress&)>& progress) {
+  RunState s;
+  s.results = startResults();
+  s.out = options_.out_dir;
+  s.writing = !options_.out_dir.empty();
+  s.progress = progress;
+  for (const BenchRun& r : s.results.runs)
+    for (std::size_t m = 0; m < maps_.size(); ++m)
+      if (maps_[m].name == r.map) s.run_map.push_back(int(m));
+  if (s.writing) openLog(s);
+  s.tasks = schedule(s);
+  s.state.total = int(s.results.runs.size());
+  if (progress) progress(s.state);  // 0 of N: the terminal shows the bench has started
+  const int threads = std::max(1, std::min<int>(options_.jobs, int(s.tasks.size())));
   std::vector<std::thread> pool;
-  std::atomic<int> running{threads};
+  int running = threads;
   std::condition_variable finished;
   for (int t = 0; t < threads; ++t)
     pool.emplace_back([&] {
-      worker();
-      std::lock_guard lock(log_mutex);
+      work(s);
+      std::lock_guard lock(s.log_mutex);
       --running;
       finished.notify_all();
     });
   // The calling thread only reports: a heartbeat every second, so that the elapsed time and
   // ETA move on a terminal while long runs are still going.
   {
-    std::unique_lock lock(log_mutex);
+    std::unique_lock lock(s.log_mutex);
     while (running > 0) {
       finished.wait_for(lock, std::chrono::seconds(1));
       if (running > 0 && progress) {
-        state.elapsed_s = elapsed();
-        state.eta_s = std::max(0.0, eta_base - (state.elapsed_s - eta_time));
-        state.last = nullptr;
-        progress(state);
+        s.state.elapsed_s = s.elapsed();
+        s.state.eta_s = std::max(0.0, s.eta_base - (s.state.elapsed_s - s.eta_time));
+        s.state.last = nullptr;
+        progress(s.state);
       }
     }
   }
   for (auto& t : pool) t.join();
-
-  results.wall_s = elapsed();
-  if (writing) {
-    log << "# done: " << state.done << " runs (" << state.resumed << " resumed, " << state.errors
-        << " errors) in " << results.wall_s << " s\n";
-  }
-  return results;
+  s.results.wall_s = s.elapsed();
+  if (s.writing)
+    s.log << "# done: " << s.state.done << " runs (" << s.state.resumed << " resumed, "
+          << s.state.errors << " errors) in " << s.results.wall_s << " s\n";
+  return std::move(s.results);
 }
 
 }  // namespace gvdx

@@ -30,6 +30,7 @@
 #include "gvdx/bench/exploration_run.h"
 #include "gvdx/bench/planning.h"
 #include "gvdx/bench/reference_tour.h"
+#include "gvdx/bench/shard.h"
 #include "gvdx/sim/simulation.h"
 
 namespace gvdx {
@@ -56,6 +57,11 @@ struct BenchOptions {
   ReferenceTourOptions reference;
   /// The path-planning experiment (Fig. 6); pairs 0 turns it off.
   PlanningOptions planning;
+  /// Run only this shard's share (shard.h): its runs, and the reference tour and planning
+  /// experiment of the maps it owns (map i: shard i mod N). A shard writes its run folders,
+  /// planning/ and reference/ records, bench-shard-K-of-N.log and shard-K-of-N.json, and none of
+  /// the whole bench's reports: `gvdx bench merge` writes those.
+  Shard shard;
 
   // The log header.
   std::string gvdx_version;
@@ -114,10 +120,19 @@ struct BenchResults {
   std::vector<BenchRun> runs;  ///< plan order: map, method, trial
   nlohmann::json header;       ///< the log header (summary.json "header")
   double wall_s = 0.0;
+  /// A merge's missing pieces (a shard, a reference tour) beside the error rows, one line each.
+  std::vector<std::string> merge_problems;
   int errors() const;
   /// planning.csv's rows, in map order, and how many of them errored.
   std::vector<PlanningRow> planningRows() const;
   int planningErrors() const;
+};
+
+/// One shard's folder and its shard-K-of-N.json, as a merge reads them (bench_shard.h).
+struct BenchShardFolder {
+  std::string dir;
+  Shard shard;
+  nlohmann::json manifest;
 };
 
 class Benchmark {
@@ -141,7 +156,38 @@ class Benchmark {
   /// are not counted in it.
   BenchResults run(const std::function<void(const BenchProgress&)>& progress = {});
 
+  /// The whole bench read back from shards' folders instead of run (bench_shard.h): a run is
+  /// read from the folder of its shard's shard-K-of-N.json, a map's reference tour and planning
+  /// experiment from its owner's. Whatever is missing or failed is an error row (named in
+  /// merge_problems too) and the rest is there. Copies what it reads into out_dir unless it is
+  /// that folder.
+  BenchResults merge(const std::vector<BenchShardFolder>& shards);
+
  private:
+  struct RunState;
+  struct Task {
+    int map;
+    int run;  ///< index into the results' runs; kReferenceTask or kPlanningTask for map tasks
+    std::size_t cells;
+  };
+  static constexpr int kReferenceTask = -1, kPlanningTask = -2;
+
+  BenchResults startResults();
+  bool ownsMap(std::size_t map) const { return options_.shard.owns(map); }
+  void openLog(RunState& s) const;
+  std::vector<Task> schedule(RunState& s) const;
+  void runOne(RunState& s, const Task& task);
+  void planOne(RunState& s, const Task& task);
+  void referenceOne(RunState& s, const Task& task);
+  void work(RunState& s);
+  void report(RunState& s, const BenchRun& run, bool ran);
+  void mergeRun(BenchRun& run, const BenchMap& map, const BenchShardFolder* owner,
+                std::size_t shard, int count) const;
+  void mergeMap(BenchMap& map, const BenchShardFolder* owner, const std::string& missing,
+                std::vector<std::string>& problems) const;
+  void copyFromShard(const BenchResults& results,
+                     const std::vector<BenchShardFolder>& shards) const;
+
   BenchOptions options_;
   RunConfig config_;
   std::string config_hash_;
@@ -173,5 +219,32 @@ std::string safeFileName(std::string name);
 
 /// Where run (map, method, trial) writes its outputs, relative to the bench folder.
 std::string benchRunDir(const std::string& map, const std::string& method, int trial);
+
+/// Reads a finished run's result.json, curves.csv and trajectory.csv from dir into run (whose
+/// map, method, seed and start are set); false when the record is missing, broken or belongs to
+/// another run, configuration or --deterministic setting.
+bool readBenchRun(const std::string& dir, const BenchMap& map, BenchRun& run,
+                  const std::string& config_hash, bool deterministic);
+
+/// A run's line in bench.log.
+std::string benchRunLogLine(const BenchRun& run);
+
+/// What a map's planning/MAP.json must match to be read back.
+nlohmann::json benchPlanningKey(const BenchOptions& options, const BenchMap& map,
+                                const std::string& config_hash);
+
+/// What a map's reference/MAP.json must match to be read back.
+nlohmann::json benchReferenceKey(const BenchOptions& options, const BenchMap& map,
+                                 const std::string& config_hash);
+
+/// A map's reference tour as reference/MAP.json holds it: the tour, or why it failed.
+struct ReferenceRecord {
+  std::optional<ReferenceTour> tour;
+  std::string error;
+};
+nlohmann::json referenceRecordJson(const nlohmann::json& key, const ReferenceRecord& record);
+/// nullopt when the record is not JSON, not a reference record or not for this key.
+std::optional<ReferenceRecord> referenceFromRecord(const nlohmann::json& record,
+                                                   const nlohmann::json& key);
 
 }  // namespace gvdx

@@ -1,0 +1,65 @@
+#include "gvdx/bench/shard.h"
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "gvdx/common/error.h"
+#include "gvdx/io/run_record.h"
+
+namespace gvdx {
+
+std::string Shard::text() const {
+  return std::to_string(index) + "/" + std::to_string(count);
+}
+
+std::string Shard::fileStem() const {
+  return "shard-" + std::to_string(index) + "-of-" + std::to_string(count);
+}
+
+namespace {
+
+// A decimal number of at most 9 digits (no sign, no spaces): the parts of "K/N".
+bool parseCount(const std::string& text, int& out) {
+  if (text.empty() || text.size() > 9) return false;
+  for (char c : text)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  out = std::stoi(text);
+  return true;
+}
+
+}  // namespace
+
+Shard parseShard(const std::string& text) {
+  const std::string usage = "--shard " + text +
+                            ": want K/N, 0 <= K < N <= " + std::to_string(kMaxShards) +
+                            " (K counts from 0)";
+  const std::size_t slash = text.find('/');
+  Shard s;
+  if (slash == std::string::npos || !parseCount(text.substr(0, slash), s.index) ||
+      !parseCount(text.substr(slash + 1), s.count))
+    throw InputError(usage);
+  if (s.count < 1 || s.count > kMaxShards || s.index >= s.count) throw InputError(usage);
+  return s;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  writeTextFile(tmp, text);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot write the file: " + ec.message());
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+}  // namespace gvdx
