@@ -4,3 +4,8 @@ if(TARGET gvdx)
   add_test(NAME bench_cli_bad_input
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh $<TARGET_FILE:gvdx>)
 endif()
+# A sharded bench merged equals the unsharded one; missing and broken shards are named.
+if(TARGET gvdx)
+  add_test(NAME bench_shard_merge
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge_test.sh $<TARGET_FILE:gvdx>)
+endif()

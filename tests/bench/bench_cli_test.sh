@@ -29,6 +29,10 @@ expect 2 "nosuch" --envs env-1 --methods nearest --set nosuch.key=1
 expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs -1
 expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs abc
 expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs 1.5
+for bad in 3/3 1/0 -1/2 a/b 2 0/2x 0/ /2 " 0/2" 0/100001; do
+  expect 2 "--shard" --envs env-1 --methods nearest --shard "$bad"
+done
+expect 2 "--results-md" --envs env-1 --methods nearest --shard 0/2 --results-md "$tmp/r.md"
 # An unreadable folder: root reads every folder, so only a non-root user can check this.
 if [ "$(id -u)" != 0 ]; then
   mkdir -p "$tmp/locked" && chmod 000 "$tmp/locked"
