@@ -8,10 +8,13 @@
 
 #include "cli_common.h"
 #include "commands.h"
+#include "gvdx/bench/benchmark.h"
 #include "gvdx/bench/soak.h"
+#include "gvdx/bench/soak_shard.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
 #include "gvdx/io/cli_parse.h"
+#include "gvdx/io/config.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/io/run_record.h"
 #include "gvdx/io/sensor_profiles.h"
@@ -21,7 +24,7 @@ namespace {
 
 struct SoakArgs {
   SoakOptions options;
-  std::string methods = "all", sensors = "ideal,paper,turtlebot3-lds,rplidar-a1,worst", out;
+  std::string methods = "all", sensors = "ideal,paper,turtlebot3-lds,rplidar-a1,worst", out, shard;
   bool save_all_plans = false, quiet = false;
   ConfigArgs config;
 };
@@ -100,6 +103,86 @@ void checkSoakOptions(const SoakOptions& opt) {
   }
 }
 
+// Writes a soak's reports into out: soak.json, soak.md and the plans of its odd runs.
+void writeSoakReports(const SoakReport& report, const std::string& out, bool save_all_plans) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw InputError(out + ": cannot create the output folder: " + ec.message());
+  writeTextFile(out + "/soak.json", soakJson(report).dump(1) + "\n");
+  writeTextFile(out + "/soak.md", soakSummaryMarkdown(report));
+  savePlans(report, out, save_all_plans);
+}
+
+// The table and every crash on stdout (unless quiet); 1 when a run crashed or collided.
+int soakOutcome(const SoakReport& report, bool quiet) {
+  if (!quiet) {
+    std::printf("%d of %d planned runs in %.0f s%s\n\n%s", int(report.runs.size()),
+                report.planned_runs, report.wall_s,
+                report.budget_hit ? " (wall budget reached)" : "",
+                soakSummaryMarkdown(report).c_str());
+    for (const SoakRun& r : report.runs)
+      if (r.termination == "crash")
+        std::printf("crash: %s plan %d seed %llu: %s\n", r.method.c_str(), r.plan,
+                    static_cast<unsigned long long>(r.seed), r.error.c_str());
+  }
+  bool bad = false;
+  for (const SoakRun& r : report.runs) bad = bad || r.collisions > 0 || r.termination == "crash";
+  return bad ? 1 : 0;
+}
+
+int runSoakCommand(const SoakArgs& args) {
+  SoakOptions opt = args.options;
+  opt.sensors = splitList(args.sensors);
+  checkSoakOptions(opt);
+  if (!args.shard.empty()) opt.shard = parseShard(args.shard);
+  if (opt.shard.on() && args.out.empty())
+    throw InputError("--shard " + opt.shard.text() + ": needs --out (the merge reads it there)");
+  if (args.methods != "all") opt.methods = splitList(args.methods);
+  RunConfig config = args.config.load();
+  const bool show = !args.quiet && stderrIsTerminal();
+  SoakReport report = runSoak(opt, config, [&](int done, int total) {
+    if (show) std::fprintf(stderr, "\r  %d / %d runs", done, total);
+  });
+  if (show) std::fprintf(stderr, "\r%40s\r", "");
+  if (opt.shard.on()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.out, ec);
+    if (ec) throw InputError(args.out + ": cannot create the output folder: " + ec.message());
+    writeFileAtomically(args.out + "/soak-" + opt.shard.fileStem() + ".json",
+                        soakShardJson(report, configHash(configToJson(config))).dump(1) + "\n");
+  } else if (!args.out.empty()) {
+    writeSoakReports(report, args.out, args.save_all_plans);
+  }
+  return soakOutcome(report, args.quiet);
+}
+
+struct SoakMergeArgs {
+  std::string out;
+  std::vector<std::string> shard_dirs;
+  bool save_all_plans = false, quiet = false;
+};
+
+int mergeSoakCommand(const SoakMergeArgs& args) {
+  if (args.out.empty()) throw InputError("soak merge: an empty OUT folder name");
+  const SoakMerge merged = mergeSoakShards(args.shard_dirs);
+  writeSoakReports(merged.report, args.out, args.save_all_plans);
+  const int rc = soakOutcome(merged.report, args.quiet);
+  for (const std::string& p : merged.problems) std::fprintf(stderr, "gvdx: %s\n", p.c_str());
+  return merged.problems.empty() ? rc : 1;
+}
+
+void addSoakMergeCommand(CLI::App& soak, Action& action) {
+  auto args = std::make_shared<SoakMergeArgs>();
+  CLI::App* cmd = soak.add_subcommand(
+      "merge", "merge the folders of a sharded soak (--shard K/N) into OUT's soak.json, soak.md");
+  cmd->add_option("OUT", args->out, "output folder")->required();
+  cmd->add_option("SHARD_DIR", args->shard_dirs, "folders holding soak-shard-K-of-N.json files")
+      ->required();
+  cmd->add_flag("--save-plans", args->save_all_plans, "save every plan, not only failed runs'");
+  cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
+  cmd->callback([args, &action] { action = [args] { return mergeSoakCommand(*args); }; });
+}
+
 }  // namespace
 
 void addSoakCommand(CLI::App& root, Action& action) {
@@ -140,41 +223,14 @@ void addSoakCommand(CLI::App& root, Action& action) {
                   "folder for soak.json, soak.md, and the plans of failed runs with rerun.sh");
   cmd->add_flag("--save-plans", args->save_all_plans, "save every plan, not only failed runs'");
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
-  cmd->callback([args, &action] {
-    action = [args] {
-      SoakOptions opt = args->options;
-      opt.sensors = splitList(args->sensors);
-      checkSoakOptions(opt);
-      if (args->methods != "all") opt.methods = splitList(args->methods);
-      const RunConfig config = args->config.load();
-      const bool show = !args->quiet && stderrIsTerminal();
-      SoakReport report = runSoak(opt, config, [&](int done, int total) {
-        if (show) std::fprintf(stderr, "\r  %d / %d runs", done, total);
-      });
-      if (show) std::fprintf(stderr, "\r%40s\r", "");
-      const std::string table = soakSummaryMarkdown(report);
-      if (!args->quiet) {
-        std::printf("%d of %d planned runs in %.0f s%s\n\n%s", int(report.runs.size()),
-                    report.planned_runs, report.wall_s,
-                    report.budget_hit ? " (wall budget reached)" : "", table.c_str());
-        for (const SoakRun& r : report.runs)
-          if (r.termination == "crash")
-            std::printf("crash: %s plan %d seed %llu: %s\n", r.method.c_str(), r.plan,
-                        static_cast<unsigned long long>(r.seed), r.error.c_str());
-      }
-      if (!args->out.empty()) {
-        std::error_code ec;
-        std::filesystem::create_directories(args->out, ec);
-        if (ec) throw InputError(args->out + ": cannot create the output folder: " + ec.message());
-        writeTextFile(args->out + "/soak.json", soakJson(report).dump(1) + "\n");
-        writeTextFile(args->out + "/soak.md", table);
-        savePlans(report, args->out, args->save_all_plans);
-      }
-      bool bad = false;
-      for (const SoakRun& r : report.runs)
-        bad = bad || r.collisions > 0 || r.termination == "crash";
-      return bad ? 1 : 0;
-    };
+  cmd->add_option("--shard", args->shard,
+                  "run only shard K of N (0 <= K < N: run i of the plan is shard i mod N's) into "
+                  "--out; gvdx soak merge makes the reports");
+  addSoakMergeCommand(*cmd, action);
+  CLI::App* merge = cmd->get_subcommand("merge");
+  cmd->callback([args, merge, &action] {
+    if (merge->parsed()) return;  // `gvdx soak merge`: its own callback set the action
+    action = [args] { return runSoakCommand(*args); };
   });
 }
 

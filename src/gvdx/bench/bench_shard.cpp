@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 
 #include "gvdx/common/error.h"
 #include "gvdx/io/config.h"
@@ -58,20 +57,6 @@ BenchOptions optionsFromIdentity(const nlohmann::json& b) {
   o.planning.min_distance_fraction = p.at("min_distance_fraction").get<double>();
   o.planning.build_repeats = p.at("build_repeats").get<int>();
   return o;
-}
-
-// The shard records in dir, by name: shard-K-of-N.json.
-std::vector<fs::path> shardFiles(const std::string& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": no such folder");
-  static const std::regex name(R"(shard-[0-9]+-of-[0-9]+\.json)");
-  std::vector<fs::path> files;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (std::regex_match(it->path().filename().string(), name)) files.push_back(it->path());
-  if (ec) throw InputError(dir + ": cannot read the folder: " + ec.message());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError(dir + ": no shard record (shard-K-of-N.json) in the folder");
-  return files;
 }
 
 // One shard record, checked against the first one read (first: null when it is the first).
@@ -132,7 +117,7 @@ BenchShardSet readBenchShards(const std::vector<std::string>& dirs) {
   BenchShardSet set;
   nlohmann::json first;
   for (const std::string& dir : dirs)
-    for (const fs::path& file : shardFiles(dir)) {
+    for (const fs::path& file : shardRecordFiles(dir, "shard-")) {
       BenchShardFolder f = readShard(dir, file, first);
       if (first.is_null()) first = {{"bench", f.manifest["bench"]}, {"dir", dir}};
       for (const BenchShardFolder& seen : set.shards)

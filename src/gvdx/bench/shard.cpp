@@ -1,8 +1,10 @@
 #include "gvdx/bench/shard.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 
 #include "gvdx/common/error.h"
@@ -42,6 +44,22 @@ Shard parseShard(const std::string& text) {
     throw InputError(usage);
   if (s.count < 1 || s.count > kMaxShards || s.index >= s.count) throw InputError(usage);
   return s;
+}
+
+std::vector<std::filesystem::path> shardRecordFiles(const std::string& dir,
+                                                    const std::string& prefix) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": no such folder");
+  const std::regex name(prefix + R"([0-9]+-of-[0-9]+\.json)");
+  std::vector<fs::path> files;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (std::regex_match(it->path().filename().string(), name)) files.push_back(it->path());
+  if (ec) throw InputError(dir + ": cannot read the folder: " + ec.message());
+  std::sort(files.begin(), files.end());
+  if (files.empty())
+    throw InputError(dir + ": no shard record (" + prefix + "K-of-N.json) in the folder");
+  return files;
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {

@@ -6,8 +6,10 @@
 // SLURM_ARRAY_TASK_ID of `--array=0-(N-1)` and Kubernetes' JOB_COMPLETION_INDEX do.
 
 #include <cstddef>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace gvdx {
 
@@ -30,6 +32,11 @@ inline constexpr int kMaxShards = 100000;
 
 /// Parses "K/N" with 0 <= K < N <= kMaxShards; anything else is an InputError naming --shard.
 Shard parseShard(const std::string& text);
+
+/// The shard records PREFIXK-of-N.json in dir (prefix "shard-" for the bench, "soak-shard-" for
+/// the soak), sorted. InputError naming the folder when it is missing, unreadable or holds none.
+std::vector<std::filesystem::path> shardRecordFiles(const std::string& dir,
+                                                    const std::string& prefix);
 
 /// Writes text to path through path.tmp and a rename, so that a reader (the merge, a resume)
 /// sees the whole file or none. Throws std::runtime_error naming the file.

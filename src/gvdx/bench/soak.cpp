@@ -33,7 +33,7 @@ struct PlanSlot {
 };
 
 struct Job {
-  int plan, seed_index, sensor_index, method_index;
+  int index, plan, seed_index, sensor_index, method_index;
 };
 
 bool noisySensor(const RunConfig& c) {
@@ -135,17 +135,17 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
   }
 
   std::vector<Job> jobs;
+  int index = 0;
   for (int p = 0; p < options.maps; ++p)
     for (int s = 0; s < options.seeds; ++s)
       for (int n = 0; n < int(options.sensors.size()); ++n)
-        for (int m = 0; m < int(methods.size()); ++m) jobs.push_back({p, s, n, m});
+        for (int m = 0; m < int(methods.size()); ++m, ++index)
+          if (options.shard.owns(std::size_t(index))) jobs.push_back({index, p, s, n, m});
   report.planned_runs = int(jobs.size());
 
   std::vector<std::unique_ptr<PlanSlot>> slots;
-  for (int p = 0; p < options.maps; ++p) {
-    slots.push_back(std::make_unique<PlanSlot>());
-    slots.back()->remaining = options.seeds * int(options.sensors.size()) * int(methods.size());
-  }
+  for (int p = 0; p < options.maps; ++p) slots.push_back(std::make_unique<PlanSlot>());
+  for (const Job& job : jobs) ++slots[std::size_t(job.plan)]->remaining;
   auto plan_of = [&](int p) -> PlanSlot& {
     PlanSlot& slot = *slots[std::size_t(p)];
     std::call_once(slot.once, [&] {
@@ -184,6 +184,7 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
       const Job& job = jobs[j];
       PlanSlot& slot = plan_of(job.plan);
       SoakRun& r = results[j];
+      r.index = job.index;
       r.method = methods[std::size_t(job.method_index)];
       r.plan = job.plan;
       r.sensor = options.sensors[std::size_t(job.sensor_index)];
@@ -300,6 +301,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                   {"time_cap_gvd_drives", o.time_cap_gvd_drives},
                   {"stuck_transits", o.stuck_transits},
                   {"budget_s", o.budget_s}};
+  if (o.shard.on()) j["options"]["shard"] = o.shard.text();
   j["planned_runs"] = report.planned_runs;
   j["budget_hit"] = report.budget_hit;
   j["wall_s"] = report.wall_s;
@@ -324,13 +326,15 @@ nlohmann::json soakJson(const SoakReport& report) {
   j["summary"] = summary;
   nlohmann::json runs = nlohmann::json::array();
   for (const SoakRun& r : report.runs)
-    runs.push_back({{"method", r.method},
+    runs.push_back({{"run", r.index},
+                    {"method", r.method},
                     {"plan", r.plan},
                     {"style", r.style},
                     {"width_m", r.width_m},
                     {"height_m", r.height_m},
                     {"seed", r.seed},
                     {"sensor", r.sensor},
+                    {"noisy", r.noisy},
                     {"termination", r.termination},
                     {"error", r.error},
                     {"coverage", r.coverage},
@@ -348,6 +352,69 @@ nlohmann::json soakJson(const SoakReport& report) {
                     {"max_decision_ms", r.max_decision_ms}});
   j["runs"] = runs;
   return j;
+}
+
+namespace {
+
+SoakOptions soakOptionsFromJson(const nlohmann::json& o) {
+  SoakOptions opt;
+  opt.maps = o.at("maps").get<int>();
+  opt.seeds = o.at("seeds").get<int>();
+  opt.sensors = o.at("sensors").get<std::vector<std::string>>();
+  opt.methods = o.at("methods").get<std::vector<std::string>>();
+  opt.min_side_m = o.at("min_side_m").get<double>();
+  opt.max_side_m = o.at("max_side_m").get<double>();
+  opt.seed = o.at("seed").get<std::uint64_t>();
+  opt.jobs = o.at("jobs").get<int>();
+  opt.time_cap_base_s = o.at("time_cap_base_s").get<double>();
+  opt.time_cap_per_m2_s = o.at("time_cap_per_m2_s").get<double>();
+  opt.time_cap_gvd_drives = o.at("time_cap_gvd_drives").get<double>();
+  opt.stuck_transits = o.at("stuck_transits").get<double>();
+  opt.budget_s = o.at("budget_s").get<double>();
+  return opt;
+}
+
+SoakRun soakRunFromJson(const nlohmann::json& j) {
+  SoakRun r;
+  r.index = j.at("run").get<int>();
+  j.at("method").get_to(r.method);
+  r.plan = j.at("plan").get<int>();
+  j.at("style").get_to(r.style);
+  r.width_m = j.at("width_m").get<double>();
+  r.height_m = j.at("height_m").get<double>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  j.at("sensor").get_to(r.sensor);
+  r.noisy = j.at("noisy").get<bool>();
+  j.at("termination").get_to(r.termination);
+  j.at("error").get_to(r.error);
+  r.coverage = j.at("coverage").get<double>();
+  r.known_coverage = j.at("known_coverage").get<double>();
+  r.bound = j.at("bound").get<double>();
+  r.allows99 = j.at("allows99").get<bool>();
+  r.collisions = j.at("collisions").get<int>();
+  r.goals_failed = j.at("goals_failed").get<int>();
+  r.decisions = j.at("decisions").get<int>();
+  r.time_s = j.at("time_s").get<double>();
+  r.time_cap_s = j.at("time_cap_s").get<double>();
+  r.stuck_time_s = j.at("stuck_time_s").get<double>();
+  r.wall_s = j.at("wall_s").get<double>();
+  r.p95_decision_ms = j.at("p95_decision_ms").get<double>();
+  r.max_decision_ms = j.at("max_decision_ms").get<double>();
+  return r;
+}
+
+}  // namespace
+
+SoakReport soakReportFromJson(const nlohmann::json& j) {
+  SoakReport report;
+  report.options = soakOptionsFromJson(j.at("options"));
+  if (j["options"].contains("shard"))
+    report.options.shard = parseShard(j["options"]["shard"].get<std::string>());
+  report.planned_runs = j.at("planned_runs").get<int>();
+  report.budget_hit = j.at("budget_hit").get<bool>();
+  report.wall_s = j.at("wall_s").get<double>();
+  for (const nlohmann::json& r : j.at("runs")) report.runs.push_back(soakRunFromJson(r));
+  return report;
 }
 
 }  // namespace gvdx

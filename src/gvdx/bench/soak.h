@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gvdx/bench/shard.h"
 #include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/floor_plan.h"
 #include "gvdx/sim/simulation.h"
@@ -39,9 +40,13 @@ struct SoakOptions {
   /// Wall-clock budget: no run starts after this many seconds (0: none). Runs are ordered
   /// plan by plan, method by method, so a cut leaves every method with about as many runs.
   double budget_s = 0.0;
+  /// Run only this shard's runs (shard.h): run i of the plan (plan, seed, sensor, method order)
+  /// is shard i mod N's. `gvdx soak merge` puts the shards' reports together (soak_shard.h).
+  Shard shard;
 };
 
 struct SoakRun {
+  int index = 0;  ///< the run's place in the plan (plan, seed, sensor, method order), from 0
   std::string method;
   int plan = 0;
   std::string style;
@@ -70,7 +75,7 @@ struct SoakRun {
 struct SoakReport {
   SoakOptions options;
   std::vector<SoakRun> runs;
-  int planned_runs = 0;  ///< runs the options asked for
+  int planned_runs = 0;  ///< runs the options asked for (of this shard, when sharded)
   bool budget_hit = false;
   double wall_s = 0;
 };
@@ -94,6 +99,9 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
 /// The per-method table (Markdown): runs, finished, coverage quantiles, runs whose plan allows
 /// 0.99 and how many of them reached it, collisions, timeouts, stuck, crashes, decision times.
 std::string soakSummaryMarkdown(const SoakReport& report);
+/// soak.json: options, planned runs, the summary and every run.
 nlohmann::json soakJson(const SoakReport& report);
+/// soak.json read back (its summary is recomputed from the runs); throws on a broken record.
+SoakReport soakReportFromJson(const nlohmann::json& j);
 
 }  // namespace gvdx
