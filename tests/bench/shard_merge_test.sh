@@ -2,20 +2,7 @@
 # gvdx bench --shard K/N and gvdx bench merge: the merge of 3 shards (two sharing a folder, one
 # in its own) is the unsharded bench, byte for byte where the bench is deterministic; a missing
 # shard or a broken run is named, exit 1, and the rest is still written.
-#
-# Compared exactly (--deterministic):
-#  - runs.csv without its wall_s column (the run's wall clock);
-#  - planning.csv without time_ms and build_ms (wall clock);
-#  - table.md without the header's date_utc, host, load_average, command, jobs, wall_s, cpu_s
-#    and peak_rss_mb lines (when, where and how the processes ran) and without the planning
-#    table's median query time and GVD build time columns (wall clock);
-#  - summary.json without those header keys, the merge's header "shards" (which shard ran
-#    where) and every wall-clock number: runs[].wall_s, reference_tours.*.wall_s,
-#    planning.rows[].time_ms / build_ms, planning.maps[].gvd_build_ms and
-#    planning.maps[].cells[].time_median_ms.
-# Not compared: figures/ (a fresh run draws curves and trajectories from memory, a merge from
-# curves.csv and trajectory.csv, rounded to 1 mm, as a resumed bench does) and bench.log (wall
-# times).
+# What is compared, and why the rest cannot be: compare_bench.py.
 # usage: shard_merge_test.sh path/to/gvdx
 set -u
 G="$1"
@@ -42,54 +29,7 @@ if counts != [3, 3, 2]:
 PY
 "$G" bench merge "$T/merged" "$T/shared" "$T/own" --quiet || fail "merge of all shards"
 
-compare() {  # compare WHOLE MERGED: the deterministic parts, exactly
-python3 - "$1" "$2" <<'PY'
-import csv, io, json, re, sys
-a, b = sys.argv[1], sys.argv[2]
-def drop_columns(path, names):
-    rows = list(csv.reader(open(path)))
-    keep = [i for i, n in enumerate(rows[0]) if n not in names]
-    out = io.StringIO()
-    csv.writer(out, lineterminator="\n").writerows([[r[i] for i in keep] for r in rows])
-    return out.getvalue()
-HEADER = ("date_utc", "host", "load_average", "command", "jobs", "wall_s", "cpu_s", "peak_rss_mb")
-def table(path):
-    text = open(path).read()
-    text = "".join(l for l in text.splitlines(True)
-                   if not any(l.startswith(f"- {k}: ") for k in HEADER))
-    def planning_row(m):  # | map | planner | found | median ms | build ms | ...: drop 4 and 5
-        cells = m.group(0).split("|")
-        return "|".join(cells[:4] + cells[6:])
-    head, sep, rest = text.partition("## Path planning")
-    return head + sep + re.sub(r"^\|.*\|$", planning_row, rest, flags=re.M)
-def summary(path):
-    j = json.load(open(path))
-    for k in HEADER + ("shards",):
-        j["header"].pop(k, None)
-    for r in j["runs"]: r.pop("wall_s", None)
-    for r in j["reference_tours"].values(): r.pop("wall_s", None)
-    p = j.get("planning", {})
-    for r in p.get("rows", []):
-        r.pop("time_ms", None); r.pop("build_ms", None)
-    for m in p.get("maps", []):
-        m.pop("gvd_build_ms", None)
-        for c in m["cells"]: c.pop("time_median_ms", None)
-    return json.dumps(j, indent=1, sort_keys=True)
-checks = {
-    "runs.csv": lambda d: drop_columns(f"{d}/runs.csv", {"wall_s"}),
-    "planning.csv": lambda d: drop_columns(f"{d}/planning.csv", {"time_ms", "build_ms"}),
-    "table.md": lambda d: table(f"{d}/table.md"),
-    "summary.json": lambda d: summary(f"{d}/summary.json"),
-}
-bad = 0
-for name, get in checks.items():
-    if get(a) != get(b):
-        bad += 1
-        print(f"FAIL: {name} of the merge differs from the unsharded bench's")
-sys.exit(bad)
-PY
-}
-compare "$T/whole" "$T/merged" || exit 1
+python3 "$(dirname "$0")/compare_bench.py" "$T/whole" "$T/merged" || exit 1
 grep -q "^env-2,nearest,1,2,.*,finished," "$T/merged/runs.csv" || fail "runs.csv lacks a row"
 [ -s "$T/merged/runs/env-2/nearest/trial-1/result.json" ] || fail "the merge did not copy the runs"
 

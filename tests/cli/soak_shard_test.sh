@@ -1,10 +1,7 @@
 #!/usr/bin/env bash
 # gvdx soak --shard K/N and gvdx soak merge: the merge of 3 shards (two sharing a folder) is the
-# unsharded soak, exactly where the soak is deterministic (every soak run is): soak.json
-# without the wall-clock numbers (wall_s, runs[].wall_s, runs[].p95_decision_ms,
-# runs[].max_decision_ms, summary.*.*.max_decision_ms) and options.jobs; soak.md without its
-# decision-time column (wall clock); rerun.sh and plans/ byte for byte. A missing shard is named,
-# exit 1, and the rest is written.
+# unsharded soak, exactly where the soak is deterministic (compare_soak.py says what that is);
+# rerun.sh and plans/ byte for byte. A missing shard is named, exit 1, and the rest is written.
 # usage: soak_shard_test.sh path/to/gvdx
 set -u
 G="$1"
@@ -19,24 +16,7 @@ for k in 0 1; do "$G" soak "${A[@]}" --shard $k/3 --out "$T/shared" >/dev/null; 
 [ -e "$T/shared/soak.json" ] && fail "a shard wrote the whole soak's soak.json"
 "$G" soak merge "$T/merged" "$T/shared" "$T/own" --quiet
 rc=$?; [ "$rc" -le 1 ] || fail "merge: exit $rc"
-python3 - "$T/whole" "$T/merged" <<'PY' || exit 1
-import json, sys
-def soak(d):
-    j = json.load(open(f"{d}/soak.json"))
-    j.pop("wall_s"); j["options"].pop("jobs")
-    for r in j["runs"]:
-        for k in ("wall_s", "p95_decision_ms", "max_decision_ms"): r.pop(k)
-    for by_sensor in j["summary"].values():
-        for s in by_sensor.values(): s.pop("max_decision_ms")
-    return json.dumps(j, indent=1, sort_keys=True)
-def table(d):  # the last column is decision time
-    return ["|".join(l.split("|")[:-2]) for l in open(f"{d}/soak.md")]
-a, b = sys.argv[1], sys.argv[2]
-if len(json.load(open(f"{a}/soak.json"))["runs"]) != 8: sys.exit("FAIL: the soak did not run 8 runs")
-bad = [n for n, f in (("soak.json", soak), ("soak.md", table)) if f(a) != f(b)]
-for n in bad: print(f"FAIL: {n} of the merge differs from the unsharded soak's")
-sys.exit(1 if bad else 0)
-PY
+python3 "$(dirname "$0")/../bench/compare_soak.py" "$T/whole" "$T/merged" || exit 1
 diff -r "$T/whole/plans" "$T/merged/plans" >/dev/null && cmp -s "$T/whole/rerun.sh" "$T/merged/rerun.sh" ||
   fail "plans/ or rerun.sh of the merge differ"
 "$G" soak merge "$T/partial" "$T/shared" --quiet 2>"$T/stderr"

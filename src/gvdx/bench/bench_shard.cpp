@@ -140,7 +140,8 @@ BenchShardSet readBenchShards(const std::vector<std::string>& dirs) {
   applyConfigYaml(set.config, bench.at("config_yaml").get<std::string>(), source);
   if (configHash(configToJson(set.config)) != bench.at("config_hash").get<std::string>())
     throw InputError(source + ": its configuration does not read back to its hash");
-  set.options.jobs = set.shards.front().manifest.value("jobs", 1);
+  for (const BenchShardFolder& f : set.shards)  // the most threads any shard's timings shared
+    set.options.jobs = std::max(set.options.jobs, f.manifest.value("jobs", 1));
   return set;
 }
 
