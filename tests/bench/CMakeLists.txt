@@ -9,3 +9,8 @@ if(TARGET gvdx)
   add_test(NAME bench_shard_merge
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge_test.sh $<TARGET_FILE:gvdx>)
 endif()
+# runs.db in OMPL's benchmark schema, read back with the sqlite3 command-line tool.
+if(TARGET gvdx)
+  add_test(NAME bench_runs_db
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runs_db_test.sh $<TARGET_FILE:gvdx>)
+endif()

@@ -14,10 +14,12 @@
 #    where) and every wall-clock number: runs[].wall_s, reference_tours.*.wall_s,
 #    planning.rows[].time_ms / build_ms, planning.maps[].gvd_build_ms and
 #    planning.maps[].cells[].time_median_ms.
+#  - runs.db, every table in id order, without experiments' totaltime, hostname and date and
+#    the command in their setup, and runs' wall_s (where, when and how long).
 # Not compared: figures/ (a fresh run draws curves and trajectories from memory, a merge from
 # curves.csv and trajectory.csv, rounded to 1 mm, as a resumed bench does) and bench.log (wall
 # times).
-import csv, io, json, re, sys
+import csv, io, json, re, sqlite3, sys
 a, b = sys.argv[1], sys.argv[2]
 def drop_columns(path, names):
     rows = list(csv.reader(open(path)))
@@ -49,11 +51,26 @@ def summary(path):
         m.pop("gvd_build_ms", None)
         for c in m["cells"]: c.pop("time_median_ms", None)
     return json.dumps(j, indent=1, sort_keys=True)
+def database(path):
+    db = sqlite3.connect(path)
+    out = []
+    for table in ("experiments", "plannerConfigs", "enums", "runs", "progress"):
+        cur = db.execute(f"SELECT * FROM {table} ORDER BY rowid")
+        names = [c[0] for c in cur.description]
+        for row in cur:
+            r = dict(zip(names, row))
+            if table == "experiments":
+                for k in ("totaltime", "hostname", "date"): r.pop(k)
+                setup = json.loads(r["setup"]); setup.pop("command"); r["setup"] = setup
+            if table == "runs": r.pop("wall_s")
+            out.append((table, sorted(r.items(), key=lambda kv: kv[0])))
+    return repr(out)
 checks = {
     "runs.csv": lambda d: drop_columns(f"{d}/runs.csv", {"wall_s"}),
     "planning.csv": lambda d: drop_columns(f"{d}/planning.csv", {"time_ms", "build_ms"}),
     "table.md": lambda d: table(f"{d}/table.md"),
     "summary.json": lambda d: summary(f"{d}/summary.json"),
+    "runs.db": lambda d: database(f"{d}/runs.db"),
 }
 bad = 0
 for name, get in checks.items():

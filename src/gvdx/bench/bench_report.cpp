@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "gvdx/bench/bench_db.h"
 #include "gvdx/common/error.h"
 #include "gvdx/io/run_record.h"
 #include "gvdx/ompl/informed_rrt.h"
@@ -879,6 +880,7 @@ void writeBenchReports(const BenchResults& r, const nlohmann::json& extra_header
   for (const std::string& f : writeBenchFigures(copy_header, dir + "figures"))
     if (f.ends_with(".png")) table += "![" + f + "](figures/" + f + ")\n";
   writeTextFile(dir + "table.md", table);
+  writeBenchDatabase(copy_header, dir + "runs.db");
 }
 
 void writeResultsMarkdown(const BenchResults& r, const std::string& path,

@@ -72,7 +72,8 @@ std::string benchTableMarkdown(const BenchResults& results);
 /// Writes the figures into dir (created); returns the file names written (relative to dir).
 std::vector<std::string> writeBenchFigures(const BenchResults& results, const std::string& dir);
 
-/// Writes runs.csv, summary.json, table.md and figures/ into the bench's out_dir.
+/// Writes runs.csv, summary.json, table.md, figures/ and runs.db (bench_db.h) into the bench's
+/// out_dir.
 void writeBenchReports(const BenchResults& results, const nlohmann::json& extra_header = {});
 
 /// docs/results.md: the tables, the figures (copied to FILE's folder / FILE's stem /), and the
