@@ -116,6 +116,65 @@ void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config
 
 }  // namespace
 
+namespace {
+
+// This shard's runs in plan order: plan, seed, sensor profile, method.
+std::vector<Job> soakJobs(const SoakOptions& options, std::size_t methods) {
+  std::vector<Job> jobs;
+  int index = 0;
+  for (int p = 0; p < options.maps; ++p)
+    for (int s = 0; s < options.seeds; ++s)
+      for (int n = 0; n < int(options.sensors.size()); ++n)
+        for (int m = 0; m < int(methods); ++m, ++index)
+          if (options.shard.owns(std::size_t(index))) jobs.push_back({index, p, s, n, m});
+  return jobs;
+}
+
+// Plan p, its coverage bound per sensor profile and (when the time cap needs it) its GVD's
+// length, made once by whichever run needs it first; a failure is the slot's error.
+void preparePlan(PlanSlot& slot, int p, const SoakOptions& options,
+                 const std::vector<RunConfig>& configs) {
+  std::call_once(slot.once, [&] {
+    try {
+      const std::uint64_t plan_seed = options.seed + std::uint64_t(p);
+      std::mt19937_64 rng(plan_seed);
+      const FloorPlanOptions fo =
+          randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
+      auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
+      for (const RunConfig& c : configs)
+        slot.bounds.push_back(coverageBound(plan->grid, plan->start.position(), c.nav, c.robot,
+                                            0.9 * c.laser.range_max_m, noisySensor(c) ? 1 : 0));
+      if (options.time_cap_gvd_drives > 0) slot.gvd_length_m = gvdLength(plan->grid);
+      slot.plan = std::move(plan);
+    } catch (const std::exception& e) {
+      slot.error = e.what();
+    }
+  });
+}
+
+// One run of the plan: its identity from job, then the run on the slot's plan.
+void runJob(SoakRun& r, const Job& job, PlanSlot& slot, const std::vector<std::string>& methods,
+            const std::vector<RunConfig>& configs, const SoakOptions& options) {
+  r.index = job.index;
+  r.method = methods[std::size_t(job.method_index)];
+  r.plan = job.plan;
+  r.sensor = options.sensors[std::size_t(job.sensor_index)];
+  const RunConfig& sensor_config = configs[std::size_t(job.sensor_index)];
+  r.noisy = noisySensor(sensor_config);
+  r.seed =
+      options.seed * 1000003u + std::uint64_t(job.plan) * 1009u + std::uint64_t(job.seed_index);
+  std::shared_ptr<const FloorPlan> plan = slot.plan;
+  if (plan) {
+    runOnPlan(r, *plan, sensor_config, slot.bounds[std::size_t(job.sensor_index)],
+              slot.gvd_length_m, options);
+  } else {
+    r.termination = "crash";
+    r.error = "floor plan: " + slot.error;
+  }
+}
+
+}  // namespace
+
 SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
                    const std::function<void(int, int)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -133,39 +192,11 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
     configs.push_back(base);
     applySensorProfile(configs.back(), name);
   }
-
-  std::vector<Job> jobs;
-  int index = 0;
-  for (int p = 0; p < options.maps; ++p)
-    for (int s = 0; s < options.seeds; ++s)
-      for (int n = 0; n < int(options.sensors.size()); ++n)
-        for (int m = 0; m < int(methods.size()); ++m, ++index)
-          if (options.shard.owns(std::size_t(index))) jobs.push_back({index, p, s, n, m});
+  const std::vector<Job> jobs = soakJobs(options, methods.size());
   report.planned_runs = int(jobs.size());
-
   std::vector<std::unique_ptr<PlanSlot>> slots;
   for (int p = 0; p < options.maps; ++p) slots.push_back(std::make_unique<PlanSlot>());
   for (const Job& job : jobs) ++slots[std::size_t(job.plan)]->remaining;
-  auto plan_of = [&](int p) -> PlanSlot& {
-    PlanSlot& slot = *slots[std::size_t(p)];
-    std::call_once(slot.once, [&] {
-      try {
-        const std::uint64_t plan_seed = options.seed + std::uint64_t(p);
-        std::mt19937_64 rng(plan_seed);
-        const FloorPlanOptions fo =
-            randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
-        auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
-        for (const RunConfig& c : configs)
-          slot.bounds.push_back(coverageBound(plan->grid, plan->start.position(), c.nav, c.robot,
-                                              0.9 * c.laser.range_max_m, noisySensor(c) ? 1 : 0));
-        if (options.time_cap_gvd_drives > 0) slot.gvd_length_m = gvdLength(plan->grid);
-        slot.plan = std::move(plan);
-      } catch (const std::exception& e) {
-        slot.error = e.what();
-      }
-    });
-    return slot;
-  };
 
   std::vector<SoakRun> results(jobs.size());
   std::vector<std::uint8_t> ran(jobs.size(), 0);
@@ -174,32 +205,14 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
   std::atomic<bool> budget_hit{false};
   std::mutex progress_mutex;
   auto worker = [&] {
-    for (;;) {
-      const std::size_t j = next.fetch_add(1);
-      if (j >= jobs.size()) return;
+    for (std::size_t j = next.fetch_add(1); j < jobs.size(); j = next.fetch_add(1)) {
       if (options.budget_s > 0 && elapsed() > options.budget_s) {
         budget_hit = true;
         return;
       }
-      const Job& job = jobs[j];
-      PlanSlot& slot = plan_of(job.plan);
-      SoakRun& r = results[j];
-      r.index = job.index;
-      r.method = methods[std::size_t(job.method_index)];
-      r.plan = job.plan;
-      r.sensor = options.sensors[std::size_t(job.sensor_index)];
-      const RunConfig& sensor_config = configs[std::size_t(job.sensor_index)];
-      r.noisy = noisySensor(sensor_config);
-      r.seed =
-          options.seed * 1000003u + std::uint64_t(job.plan) * 1009u + std::uint64_t(job.seed_index);
-      std::shared_ptr<const FloorPlan> plan = slot.plan;
-      if (plan) {
-        runOnPlan(r, *plan, sensor_config, slot.bounds[std::size_t(job.sensor_index)],
-                  slot.gvd_length_m, options);
-      } else {
-        r.termination = "crash";
-        r.error = "floor plan: " + slot.error;
-      }
+      PlanSlot& slot = *slots[std::size_t(jobs[j].plan)];
+      preparePlan(slot, jobs[j].plan, options, configs);
+      runJob(results[j], jobs[j], slot, methods, configs, options);
       ran[j] = 1;
       if (--slot.remaining == 0) slot.plan.reset();
       const int d = ++done;
