@@ -298,6 +298,38 @@ std::string soakSummaryMarkdown(const SoakReport& report) {
   return s;
 }
 
+namespace {
+
+// One run of soak.json's "runs".
+nlohmann::json soakRunJson(const SoakRun& r) {
+  return {{"run", r.index},
+          {"method", r.method},
+          {"plan", r.plan},
+          {"style", r.style},
+          {"width_m", r.width_m},
+          {"height_m", r.height_m},
+          {"seed", r.seed},
+          {"sensor", r.sensor},
+          {"noisy", r.noisy},
+          {"termination", r.termination},
+          {"error", r.error},
+          {"coverage", r.coverage},
+          {"known_coverage", r.known_coverage},
+          {"bound", r.bound},
+          {"allows99", r.allows99},
+          {"collisions", r.collisions},
+          {"goals_failed", r.goals_failed},
+          {"decisions", r.decisions},
+          {"time_s", r.time_s},
+          {"time_cap_s", r.time_cap_s},
+          {"stuck_time_s", r.stuck_time_s},
+          {"wall_s", r.wall_s},
+          {"p95_decision_ms", r.p95_decision_ms},
+          {"max_decision_ms", r.max_decision_ms}};
+}
+
+}  // namespace
+
 nlohmann::json soakJson(const SoakReport& report) {
   const SoakOptions& o = report.options;
   nlohmann::json j;
@@ -338,31 +370,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                                {"max_decision_ms", m.max_ms}};
   j["summary"] = summary;
   nlohmann::json runs = nlohmann::json::array();
-  for (const SoakRun& r : report.runs)
-    runs.push_back({{"run", r.index},
-                    {"method", r.method},
-                    {"plan", r.plan},
-                    {"style", r.style},
-                    {"width_m", r.width_m},
-                    {"height_m", r.height_m},
-                    {"seed", r.seed},
-                    {"sensor", r.sensor},
-                    {"noisy", r.noisy},
-                    {"termination", r.termination},
-                    {"error", r.error},
-                    {"coverage", r.coverage},
-                    {"known_coverage", r.known_coverage},
-                    {"bound", r.bound},
-                    {"allows99", r.allows99},
-                    {"collisions", r.collisions},
-                    {"goals_failed", r.goals_failed},
-                    {"decisions", r.decisions},
-                    {"time_s", r.time_s},
-                    {"time_cap_s", r.time_cap_s},
-                    {"stuck_time_s", r.stuck_time_s},
-                    {"wall_s", r.wall_s},
-                    {"p95_decision_ms", r.p95_decision_ms},
-                    {"max_decision_ms", r.max_decision_ms}});
+  for (const SoakRun& r : report.runs) runs.push_back(soakRunJson(r));
   j["runs"] = runs;
   return j;
 }
