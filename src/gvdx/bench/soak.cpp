@@ -33,7 +33,7 @@ struct PlanSlot {
 };
 
 struct Job {
-  int plan, seed_index, sensor_index, method_index;
+  int index, plan, seed_index, sensor_index, method_index;
 };
 
 bool noisySensor(const RunConfig& c) {
@@ -116,6 +116,65 @@ void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config
 
 }  // namespace
 
+namespace {
+
+// This shard's runs in plan order: plan, seed, sensor profile, method.
+std::vector<Job> soakJobs(const SoakOptions& options, std::size_t methods) {
+  std::vector<Job> jobs;
+  int index = 0;
+  for (int p = 0; p < options.maps; ++p)
+    for (int s = 0; s < options.seeds; ++s)
+      for (int n = 0; n < int(options.sensors.size()); ++n)
+        for (int m = 0; m < int(methods); ++m, ++index)
+          if (options.shard.owns(std::size_t(index))) jobs.push_back({index, p, s, n, m});
+  return jobs;
+}
+
+// Plan p, its coverage bound per sensor profile and (when the time cap needs it) its GVD's
+// length, made once by whichever run needs it first; a failure is the slot's error.
+void preparePlan(PlanSlot& slot, int p, const SoakOptions& options,
+                 const std::vector<RunConfig>& configs) {
+  std::call_once(slot.once, [&] {
+    try {
+      const std::uint64_t plan_seed = options.seed + std::uint64_t(p);
+      std::mt19937_64 rng(plan_seed);
+      const FloorPlanOptions fo =
+          randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
+      auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
+      for (const RunConfig& c : configs)
+        slot.bounds.push_back(coverageBound(plan->grid, plan->start.position(), c.nav, c.robot,
+                                            0.9 * c.laser.range_max_m, noisySensor(c) ? 1 : 0));
+      if (options.time_cap_gvd_drives > 0) slot.gvd_length_m = gvdLength(plan->grid);
+      slot.plan = std::move(plan);
+    } catch (const std::exception& e) {
+      slot.error = e.what();
+    }
+  });
+}
+
+// One run of the plan: its identity from job, then the run on the slot's plan.
+void runJob(SoakRun& r, const Job& job, PlanSlot& slot, const std::vector<std::string>& methods,
+            const std::vector<RunConfig>& configs, const SoakOptions& options) {
+  r.index = job.index;
+  r.method = methods[std::size_t(job.method_index)];
+  r.plan = job.plan;
+  r.sensor = options.sensors[std::size_t(job.sensor_index)];
+  const RunConfig& sensor_config = configs[std::size_t(job.sensor_index)];
+  r.noisy = noisySensor(sensor_config);
+  r.seed =
+      options.seed * 1000003u + std::uint64_t(job.plan) * 1009u + std::uint64_t(job.seed_index);
+  std::shared_ptr<const FloorPlan> plan = slot.plan;
+  if (plan) {
+    runOnPlan(r, *plan, sensor_config, slot.bounds[std::size_t(job.sensor_index)],
+              slot.gvd_length_m, options);
+  } else {
+    r.termination = "crash";
+    r.error = "floor plan: " + slot.error;
+  }
+}
+
+}  // namespace
+
 SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
                    const std::function<void(int, int)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -133,39 +192,11 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
     configs.push_back(base);
     applySensorProfile(configs.back(), name);
   }
-
-  std::vector<Job> jobs;
-  for (int p = 0; p < options.maps; ++p)
-    for (int s = 0; s < options.seeds; ++s)
-      for (int n = 0; n < int(options.sensors.size()); ++n)
-        for (int m = 0; m < int(methods.size()); ++m) jobs.push_back({p, s, n, m});
+  const std::vector<Job> jobs = soakJobs(options, methods.size());
   report.planned_runs = int(jobs.size());
-
   std::vector<std::unique_ptr<PlanSlot>> slots;
-  for (int p = 0; p < options.maps; ++p) {
-    slots.push_back(std::make_unique<PlanSlot>());
-    slots.back()->remaining = options.seeds * int(options.sensors.size()) * int(methods.size());
-  }
-  auto plan_of = [&](int p) -> PlanSlot& {
-    PlanSlot& slot = *slots[std::size_t(p)];
-    std::call_once(slot.once, [&] {
-      try {
-        const std::uint64_t plan_seed = options.seed + std::uint64_t(p);
-        std::mt19937_64 rng(plan_seed);
-        const FloorPlanOptions fo =
-            randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
-        auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
-        for (const RunConfig& c : configs)
-          slot.bounds.push_back(coverageBound(plan->grid, plan->start.position(), c.nav, c.robot,
-                                              0.9 * c.laser.range_max_m, noisySensor(c) ? 1 : 0));
-        if (options.time_cap_gvd_drives > 0) slot.gvd_length_m = gvdLength(plan->grid);
-        slot.plan = std::move(plan);
-      } catch (const std::exception& e) {
-        slot.error = e.what();
-      }
-    });
-    return slot;
-  };
+  for (int p = 0; p < options.maps; ++p) slots.push_back(std::make_unique<PlanSlot>());
+  for (const Job& job : jobs) ++slots[std::size_t(job.plan)]->remaining;
 
   std::vector<SoakRun> results(jobs.size());
   std::vector<std::uint8_t> ran(jobs.size(), 0);
@@ -174,31 +205,14 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
   std::atomic<bool> budget_hit{false};
   std::mutex progress_mutex;
   auto worker = [&] {
-    for (;;) {
-      const std::size_t j = next.fetch_add(1);
-      if (j >= jobs.size()) return;
+    for (std::size_t j = next.fetch_add(1); j < jobs.size(); j = next.fetch_add(1)) {
       if (options.budget_s > 0 && elapsed() > options.budget_s) {
         budget_hit = true;
         return;
       }
-      const Job& job = jobs[j];
-      PlanSlot& slot = plan_of(job.plan);
-      SoakRun& r = results[j];
-      r.method = methods[std::size_t(job.method_index)];
-      r.plan = job.plan;
-      r.sensor = options.sensors[std::size_t(job.sensor_index)];
-      const RunConfig& sensor_config = configs[std::size_t(job.sensor_index)];
-      r.noisy = noisySensor(sensor_config);
-      r.seed =
-          options.seed * 1000003u + std::uint64_t(job.plan) * 1009u + std::uint64_t(job.seed_index);
-      std::shared_ptr<const FloorPlan> plan = slot.plan;
-      if (plan) {
-        runOnPlan(r, *plan, sensor_config, slot.bounds[std::size_t(job.sensor_index)],
-                  slot.gvd_length_m, options);
-      } else {
-        r.termination = "crash";
-        r.error = "floor plan: " + slot.error;
-      }
+      PlanSlot& slot = *slots[std::size_t(jobs[j].plan)];
+      preparePlan(slot, jobs[j].plan, options, configs);
+      runJob(results[j], jobs[j], slot, methods, configs, options);
       ran[j] = 1;
       if (--slot.remaining == 0) slot.plan.reset();
       const int d = ++done;
@@ -284,6 +298,38 @@ std::string soakSummaryMarkdown(const SoakReport& report) {
   return s;
 }
 
+namespace {
+
+// One run of soak.json's "runs".
+nlohmann::json soakRunJson(const SoakRun& r) {
+  return {{"run", r.index},
+          {"method", r.method},
+          {"plan", r.plan},
+          {"style", r.style},
+          {"width_m", r.width_m},
+          {"height_m", r.height_m},
+          {"seed", r.seed},
+          {"sensor", r.sensor},
+          {"noisy", r.noisy},
+          {"termination", r.termination},
+          {"error", r.error},
+          {"coverage", r.coverage},
+          {"known_coverage", r.known_coverage},
+          {"bound", r.bound},
+          {"allows99", r.allows99},
+          {"collisions", r.collisions},
+          {"goals_failed", r.goals_failed},
+          {"decisions", r.decisions},
+          {"time_s", r.time_s},
+          {"time_cap_s", r.time_cap_s},
+          {"stuck_time_s", r.stuck_time_s},
+          {"wall_s", r.wall_s},
+          {"p95_decision_ms", r.p95_decision_ms},
+          {"max_decision_ms", r.max_decision_ms}};
+}
+
+}  // namespace
+
 nlohmann::json soakJson(const SoakReport& report) {
   const SoakOptions& o = report.options;
   nlohmann::json j;
@@ -300,6 +346,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                   {"time_cap_gvd_drives", o.time_cap_gvd_drives},
                   {"stuck_transits", o.stuck_transits},
                   {"budget_s", o.budget_s}};
+  if (o.shard.on()) j["options"]["shard"] = o.shard.text();
   j["planned_runs"] = report.planned_runs;
   j["budget_hit"] = report.budget_hit;
   j["wall_s"] = report.wall_s;
@@ -323,31 +370,72 @@ nlohmann::json soakJson(const SoakReport& report) {
                                {"max_decision_ms", m.max_ms}};
   j["summary"] = summary;
   nlohmann::json runs = nlohmann::json::array();
-  for (const SoakRun& r : report.runs)
-    runs.push_back({{"method", r.method},
-                    {"plan", r.plan},
-                    {"style", r.style},
-                    {"width_m", r.width_m},
-                    {"height_m", r.height_m},
-                    {"seed", r.seed},
-                    {"sensor", r.sensor},
-                    {"termination", r.termination},
-                    {"error", r.error},
-                    {"coverage", r.coverage},
-                    {"known_coverage", r.known_coverage},
-                    {"bound", r.bound},
-                    {"allows99", r.allows99},
-                    {"collisions", r.collisions},
-                    {"goals_failed", r.goals_failed},
-                    {"decisions", r.decisions},
-                    {"time_s", r.time_s},
-                    {"time_cap_s", r.time_cap_s},
-                    {"stuck_time_s", r.stuck_time_s},
-                    {"wall_s", r.wall_s},
-                    {"p95_decision_ms", r.p95_decision_ms},
-                    {"max_decision_ms", r.max_decision_ms}});
+  for (const SoakRun& r : report.runs) runs.push_back(soakRunJson(r));
   j["runs"] = runs;
   return j;
+}
+
+namespace {
+
+SoakOptions soakOptionsFromJson(const nlohmann::json& o) {
+  SoakOptions opt;
+  opt.maps = o.at("maps").get<int>();
+  opt.seeds = o.at("seeds").get<int>();
+  opt.sensors = o.at("sensors").get<std::vector<std::string>>();
+  opt.methods = o.at("methods").get<std::vector<std::string>>();
+  opt.min_side_m = o.at("min_side_m").get<double>();
+  opt.max_side_m = o.at("max_side_m").get<double>();
+  opt.seed = o.at("seed").get<std::uint64_t>();
+  opt.jobs = o.at("jobs").get<int>();
+  opt.time_cap_base_s = o.at("time_cap_base_s").get<double>();
+  opt.time_cap_per_m2_s = o.at("time_cap_per_m2_s").get<double>();
+  opt.time_cap_gvd_drives = o.at("time_cap_gvd_drives").get<double>();
+  opt.stuck_transits = o.at("stuck_transits").get<double>();
+  opt.budget_s = o.at("budget_s").get<double>();
+  return opt;
+}
+
+SoakRun soakRunFromJson(const nlohmann::json& j) {
+  SoakRun r;
+  r.index = j.at("run").get<int>();
+  j.at("method").get_to(r.method);
+  r.plan = j.at("plan").get<int>();
+  j.at("style").get_to(r.style);
+  r.width_m = j.at("width_m").get<double>();
+  r.height_m = j.at("height_m").get<double>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  j.at("sensor").get_to(r.sensor);
+  r.noisy = j.at("noisy").get<bool>();
+  j.at("termination").get_to(r.termination);
+  j.at("error").get_to(r.error);
+  r.coverage = j.at("coverage").get<double>();
+  r.known_coverage = j.at("known_coverage").get<double>();
+  r.bound = j.at("bound").get<double>();
+  r.allows99 = j.at("allows99").get<bool>();
+  r.collisions = j.at("collisions").get<int>();
+  r.goals_failed = j.at("goals_failed").get<int>();
+  r.decisions = j.at("decisions").get<int>();
+  r.time_s = j.at("time_s").get<double>();
+  r.time_cap_s = j.at("time_cap_s").get<double>();
+  r.stuck_time_s = j.at("stuck_time_s").get<double>();
+  r.wall_s = j.at("wall_s").get<double>();
+  r.p95_decision_ms = j.at("p95_decision_ms").get<double>();
+  r.max_decision_ms = j.at("max_decision_ms").get<double>();
+  return r;
+}
+
+}  // namespace
+
+SoakReport soakReportFromJson(const nlohmann::json& j) {
+  SoakReport report;
+  report.options = soakOptionsFromJson(j.at("options"));
+  if (j["options"].contains("shard"))
+    report.options.shard = parseShard(j["options"]["shard"].get<std::string>());
+  report.planned_runs = j.at("planned_runs").get<int>();
+  report.budget_hit = j.at("budget_hit").get<bool>();
+  report.wall_s = j.at("wall_s").get<double>();
+  for (const nlohmann::json& r : j.at("runs")) report.runs.push_back(soakRunFromJson(r));
+  return report;
 }
 
 }  // namespace gvdx
