@@ -1,7 +1,7 @@
 # Google Benchmark microbenchmarks; gvdx_add_bench(NAME sources...).
 function(gvdx_add_bench name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE gvdx_core gvdx_io benchmark::benchmark benchmark::benchmark_main gvdx_warnings)
+  target_link_libraries(${name} PRIVATE gvdx_bench benchmark::benchmark benchmark::benchmark_main gvdx_warnings)
   target_compile_definitions(${name} PRIVATE GVDX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 

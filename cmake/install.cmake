@@ -4,7 +4,8 @@
 include(CMakePackageConfigHelpers)
 
 set(gvdx_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/gvdx)
-install(TARGETS gvdx_core gvdx_io gvdx_ompl EXPORT gvdxTargets
+get_property(gvdx_layer_targets GLOBAL PROPERTY GVDX_LAYER_TARGETS)
+install(TARGETS ${gvdx_layer_targets} gvdx_core EXPORT gvdxTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gvdx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/gvdx/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gvdx

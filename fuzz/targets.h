@@ -14,9 +14,9 @@
 
 #include "fuzz_common.h"
 #include "gvdx/common/error.h"
+#include "gvdx/grid/distance_transform.h"
 #include "gvdx/io/cli_parse.h"
 #include "gvdx/io/map_io.h"
-#include "gvdx/sim/world.h"
 
 namespace gvdx::fuzz {
 // Fuzzes the map loader the way `gvdx explore --map FILE.yaml` reaches it (chooseMap ->

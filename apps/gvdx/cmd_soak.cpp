@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "gvdx/bench/benchmark.h"
+#include "gvdx/bench/run_record.h"
 #include "gvdx/bench/soak.h"
 #include "gvdx/bench/soak_shard.h"
 #include "gvdx/common/error.h"
@@ -16,8 +17,8 @@
 #include "gvdx/io/cli_parse.h"
 #include "gvdx/io/config.h"
 #include "gvdx/io/map_io.h"
-#include "gvdx/io/run_record.h"
 #include "gvdx/io/sensor_profiles.h"
+#include "gvdx/io/text_file.h"
 
 namespace gvdx::cli {
 namespace {

@@ -41,13 +41,18 @@ if(GVDX_WERROR)  # the core's option, also honoured here (ros/build.sh turns it 
   list(APPEND _warn -Werror)
 endif()
 
-# The bridge: C++20 over the core, no ROS.
-add_library(gvdx_ros_bridge STATIC src/bridge/sim_core.cpp src/bridge/explorer_core.cpp
-                                   src/bridge/config.cpp)
-set_target_properties(gvdx_ros_bridge PROPERTIES CXX_STANDARD 20)
-target_include_directories(gvdx_ros_bridge PUBLIC include)
-target_link_libraries(gvdx_ros_bridge PRIVATE gvdx_io)
-target_compile_options(gvdx_ros_bridge PRIVATE ${_warn})
+# The bridge: C++20 over the core, no ROS. The explorer's side reads the configuration tree and
+# runs an explorer, below the simulator; the sim node's side adds the simulator (never the bench:
+# tests/layers_test.py checks both).
+add_library(gvdx_ros_bridge STATIC src/bridge/explorer_core.cpp src/bridge/config.cpp)
+target_link_libraries(gvdx_ros_bridge PRIVATE gvdx_config gvdx_io)
+add_library(gvdx_ros_sim_bridge STATIC src/bridge/sim_core.cpp)
+target_link_libraries(gvdx_ros_sim_bridge PUBLIC gvdx_ros_bridge PRIVATE gvdx_sim gvdx_io)
+foreach(bridge gvdx_ros_bridge gvdx_ros_sim_bridge)
+  set_target_properties(${bridge} PROPERTIES CXX_STANDARD 20)
+  target_include_directories(${bridge} PUBLIC include)
+  target_compile_options(${bridge} PRIVATE ${_warn})
+endforeach()
 
 # Conversions between bridge types and ROS messages, parameters: shared by both nodes (C++17).
 add_library(gvdx_ros_common STATIC src/conversions.cpp src/params.cpp)
@@ -63,6 +68,7 @@ foreach(node sim explorer)
   target_link_libraries(${node}_node PRIVATE gvdx_ros_common)
   target_compile_options(${node}_node PRIVATE ${_warn})
 endforeach()
+target_link_libraries(sim_node PRIVATE gvdx_ros_sim_bridge)
 
 install(TARGETS sim_node explorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -80,7 +86,7 @@ if(CATKIN_ENABLE_TESTING)
   if(TARGET gvdx_ros_bridge_test)
     set_target_properties(gvdx_ros_bridge_test PROPERTIES CXX_STANDARD 20)
     target_include_directories(gvdx_ros_bridge_test PRIVATE src/bridge ${GVDX_ROOT}/tests)
-    target_link_libraries(gvdx_ros_bridge_test gvdx_ros_bridge gvdx_io)
+    target_link_libraries(gvdx_ros_bridge_test gvdx_ros_sim_bridge gvdx_bench)
     target_compile_options(gvdx_ros_bridge_test PRIVATE ${_warn})
   endif()
   # Integration tests under a real master (rostest starts one on a free port).

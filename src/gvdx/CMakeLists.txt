@@ -1,30 +1,53 @@
-# gvdx_core: the ROS-free, I/O-free, silent library. gvdx_io: files, pictures and reports.
-# Both are installed and exported as gvdx::core and gvdx::io (cmake/gvdxConfig.cmake.in): the
-# headers are found in src/ here and in include/ once installed; gvdx_warnings is a build-only
-# link ($<BUILD_INTERFACE:>), so a static library's private links do not drag it into the export.
-add_library(gvdx_core STATIC)
-add_library(gvdx::core ALIAS gvdx_core)
-target_include_directories(gvdx_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gvdx_core PRIVATE $<BUILD_INTERFACE:gvdx_warnings>)
-set_target_properties(gvdx_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
+# One static library per layer, gvdx_<module> (gvdx::<module> once installed), each linking only
+# the layers below it, so that the dependencies point one way (docs/architecture.md):
+#
+#   common <- grid <- gvd, frontier, tour <- explore <- config <- sim <- bench <- apps, ros
+#   io and viz (files, pictures) stand on grid alone; ompl on gvd; bench uses all of them.
+#
+# The headers are found in src/ here and in include/ once installed. tests/layers_test.sh checks
+# every #include against this graph (written to layers.txt below): an include of a layer that is
+# not below is a test failure, a call into one a link failure. gvdx::core is everything up to sim
+# (no I/O, silent); gvdx::bench everything.
 
+set(gvdx_layer_graph "")
+# gvdx_layer(MODULE [DEPENDS layers...] [PUBLIC libs...] [PRIVATE libs...])
+function(gvdx_layer module)
+  cmake_parse_arguments(L "" "" "DEPENDS;PUBLIC;PRIVATE" ${ARGN})
+  set(target gvdx_${module})
+  add_library(${target} STATIC)
+  add_library(gvdx::${module} ALIAS ${target})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  list(TRANSFORM L_DEPENDS PREPEND gvdx_ OUTPUT_VARIABLE layer_targets)
+  # gvdx_warnings is a build-only link: a static library's private links would otherwise drag it
+  # into the export.
+  target_link_libraries(${target} PUBLIC ${layer_targets} ${L_PUBLIC}
+                                  PRIVATE $<BUILD_INTERFACE:gvdx_warnings> ${L_PRIVATE})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${module})
+  list(JOIN L_DEPENDS " " deps)
+  set(gvdx_layer_graph "${gvdx_layer_graph}${module}: ${deps}\n" PARENT_SCOPE)
+  set_property(GLOBAL APPEND PROPERTY GVDX_LAYER_TARGETS ${target})
+  add_subdirectory(${module})
+endfunction()
+
+find_package(Threads REQUIRED)
+gvdx_layer(common)
+gvdx_layer(grid DEPENDS common)
+gvdx_layer(gvd DEPENDS grid)
+gvdx_layer(frontier DEPENDS grid)
+gvdx_layer(tour DEPENDS grid)
+gvdx_layer(explore DEPENDS gvd frontier tour)
+gvdx_layer(config DEPENDS explore)
+gvdx_layer(sim DEPENDS config)
 # yaml-cpp and PNG::PNG are private, but a static library's consumers link them: the package
 # config finds them again (find_dependency).
-add_library(gvdx_io STATIC)
-add_library(gvdx::io ALIAS gvdx_io)
-target_include_directories(gvdx_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gvdx_io PUBLIC gvdx_core nlohmann_json::nlohmann_json
-                              PRIVATE $<BUILD_INTERFACE:gvdx_warnings> yaml-cpp PNG::PNG)
-set_target_properties(gvdx_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
+gvdx_layer(io DEPENDS grid PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp PNG::PNG)
+gvdx_layer(viz DEPENDS grid PRIVATE PNG::PNG)
+gvdx_layer(ompl DEPENDS gvd)
+gvdx_layer(bench DEPENDS sim io viz ompl PUBLIC Threads::Threads)
+file(WRITE ${PROJECT_BINARY_DIR}/layers.txt "${gvdx_layer_graph}")
 
-# Each module adds its sources to one of the two libraries; ompl/ is its own library, gvdx_ompl,
-# that the bench (in gvdx_io) and `gvdx plan` call.
-add_subdirectory(ompl)
-target_link_libraries(gvdx_io PRIVATE gvdx_ompl)
-foreach(module grid common gvd frontier tour explore sim io viz bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+add_library(gvdx_core INTERFACE)
+add_library(gvdx::core ALIAS gvdx_core)
+target_link_libraries(gvdx_core INTERFACE gvdx_sim)
+set_target_properties(gvdx_core PROPERTIES EXPORT_NAME core)

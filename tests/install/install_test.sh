@@ -11,8 +11,13 @@ T="$(cd "$(mktemp -d)" && pwd -P)"; trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$cmake" --install "$build" --prefix "$T/prefix" >"$T/install.log" || { cat "$T/install.log"; fail "cmake --install"; }
-for f in bin/gvdx include/gvdx/gvd/gvd.h include/gvdx/explore/registry.h "$libdir/libgvdx_core.a" \
-         "$libdir/libgvdx_io.a" "$libdir/libgvdx_ompl.a" "$libdir/cmake/gvdx/gvdxConfig.cmake" \
+layers=""
+for layer in common grid gvd frontier tour explore config sim io viz ompl bench; do
+  layers="$layers $libdir/libgvdx_$layer.a"
+done
+# shellcheck disable=SC2086
+for f in bin/gvdx include/gvdx/gvd/gvd.h include/gvdx/explore/registry.h $layers \
+         "$libdir/cmake/gvdx/gvdxConfig.cmake" \
          "$libdir/cmake/gvdx/gvdxConfigVersion.cmake" "$libdir/cmake/gvdx/gvdxTargets.cmake" \
          share/gvdx/maps/envs.yaml share/gvdx/maps/env-1.yaml share/gvdx/maps/env-1.pgm \
          share/gvdx/maps/real/LICENSE.md share/gvdx/config/turtlebot3_burger.yaml; do

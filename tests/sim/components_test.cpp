@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
 #include "gvdx/sim/laser.h"
 #include "gvdx/sim/mapper.h"

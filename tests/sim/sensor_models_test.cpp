@@ -8,12 +8,12 @@
 #include <random>
 
 #include "gvdx/common/error.h"
+#include "gvdx/config/run_config.h"
 #include "gvdx/io/sensor_profiles.h"
 #include "gvdx/sim/finish_check.h"
 #include "gvdx/sim/laser.h"
 #include "gvdx/sim/localization.h"
 #include "gvdx/sim/mapper.h"
-#include "gvdx/sim/run_config.h"
 #include "gvdx/sim/world.h"
 #include "test_maps.h"
 
@@ -215,18 +215,18 @@ TEST(Mapper, InvalidReadingsChangeNothing) {
 TEST(Localization, JitterIsOffByDefaultSeededAndOfTheGivenSize) {
   const Pose2 truth{3.0, 4.0, 0.5};
   std::mt19937_64 rng(1);
-  const Pose2 same = LocalizationOptions{}.mapperPose(truth, rng);
+  const Pose2 same = mapperPose(LocalizationOptions{}, truth, rng);
   EXPECT_EQ(same.x, truth.x);
   EXPECT_EQ(same.yaw, truth.yaw);
   LocalizationOptions o;
   o.jitter_m = 0.05;
   o.jitter_deg = 1.0;
   std::mt19937_64 a(2), b(2);
-  EXPECT_EQ(o.mapperPose(truth, a).x, o.mapperPose(truth, b).x);
+  EXPECT_EQ(mapperPose(o, truth, a).x, mapperPose(o, truth, b).x);
   double sx = 0.0, syaw = 0.0;
   const int n = 4000;
   for (int k = 0; k < n; ++k) {
-    const Pose2 p = o.mapperPose(truth, a);
+    const Pose2 p = mapperPose(o, truth, a);
     sx += (p.x - truth.x) * (p.x - truth.x);
     syaw += (p.yaw - truth.yaw) * (p.yaw - truth.yaw);
   }

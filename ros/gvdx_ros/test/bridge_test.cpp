@@ -10,7 +10,8 @@
 
 #include "bridge_internal.h"
 #include "explore/scripted_explorer.h"
-#include "gvdx/bench/exploration_run.h"
+#include "gvdx/io/environments.h"
+#include "gvdx/sim/simulation.h"
 
 namespace gvdx_ros {
 namespace {

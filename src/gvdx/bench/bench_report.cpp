@@ -8,8 +8,9 @@
 #include <map>
 
 #include "gvdx/bench/bench_db.h"
+#include "gvdx/bench/run_record.h"
 #include "gvdx/common/error.h"
-#include "gvdx/io/run_record.h"
+#include "gvdx/io/text_file.h"
 #include "gvdx/ompl/informed_rrt.h"
 #include "gvdx/viz/chart.h"
 #include "gvdx/viz/image.h"

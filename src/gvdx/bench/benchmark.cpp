@@ -19,13 +19,13 @@
 #include <sstream>
 #include <thread>
 
+#include "gvdx/bench/run_record.h"
 #include "gvdx/bench/seeding.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
 #include "gvdx/io/config.h"
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
-#include "gvdx/io/run_record.h"
 #include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/world.h"
 

@@ -4,35 +4,16 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "gvdx/bench/run_record.h"
 #include "gvdx/common/error.h"
 #include "gvdx/io/config.h"
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
-#include "gvdx/io/run_record.h"
+#include "gvdx/io/text_file.h"
 #include "gvdx/sim/world.h"
 #include "gvdx/viz/run_picture.h"
 
 namespace gvdx {
-
-MapChoice chooseMap(const std::string& env, const std::string& map_file, std::size_t max_cells) {
-  MapLoadLimits limits;
-  limits.max_cells = max_cells;
-  if (!env.empty() && !map_file.empty()) throw InputError("--env and --map exclude each other");
-  MapChoice choice;
-  if (!map_file.empty()) {
-    choice.grid = loadMap(map_file, limits).grid;
-    choice.map_file = map_file;
-    choice.default_start = largestClearancePose(choice.grid);
-    return choice;
-  }
-  const auto envs = loadEnvironmentList(defaultMapsDirectory());
-  const EnvironmentInfo& info = env.empty() ? envs.front() : findEnvironment(envs, env);
-  choice.grid = loadMap(info.map_file, limits).grid;
-  choice.map_file = info.map_file;
-  choice.env = info.name;
-  choice.default_start = info.start;
-  return choice;
-}
 
 ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig config,
                                   const std::function<void(double)>& progress) {
@@ -40,6 +21,16 @@ ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig c
       chooseMap(request.env, request.map_file, std::size_t(config.sim.max_map_cells));
   return runExplorationOn(map, request, std::move(config), progress);
 }
+
+namespace {
+
+RunDrawing runDrawing(const RunResult& result, const ExplorerPicture& picture) {
+  return {picture.gvd_cells,    picture.local_frontiers, picture.global_frontiers,
+          picture.tour,         result.trajectory,       result.goals,
+          result.frontiers_left};
+}
+
+}  // namespace
 
 std::string trajectoryCsv(const RunResult& result) {
   std::string out = "x,y,yaw\n";
@@ -81,8 +72,8 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
     writeTextFile(dir + "curves.csv", curvesCsv(out.result));
     writeTextFile(dir + "trajectory.csv", trajectoryCsv(out.result));
     writeTextFile(dir + "decisions.csv", decisions);
-    writeRunPicture(dir + "trajectory.png", sim.mapper().map(), out.result,
-                    sim.explorer().picture());
+    writeRunPicture(dir + "trajectory.png", sim.mapper().map(),
+                    runDrawing(out.result, sim.explorer().picture()));
     // The robot's final map as map_server files: what a robot team would save with map_saver.
     if (request.write_map) saveMap(sim.mapper().map(), dir + "map.yaml");
     // Last and atomic: a result.json on disk means the whole run's outputs are there.

@@ -8,22 +8,11 @@
 #include <optional>
 #include <string>
 
+#include "gvdx/config/run_config.h"
+#include "gvdx/io/environments.h"
 #include "gvdx/sim/simulation.h"
 
 namespace gvdx {
-
-/// The ground truth chosen by environment name or map file, with its default start pose.
-struct MapChoice {
-  OccupancyGrid grid;
-  std::string map_file;
-  std::optional<std::string> env;
-  Pose2 default_start;
-};
-
-/// Exactly one of env and map_file may be non-empty; both empty: the default environment.
-/// Maps with more than max_cells cells are refused (InputError) before they are read.
-MapChoice chooseMap(const std::string& env, const std::string& map_file,
-                    std::size_t max_cells = 100'000'000);
 
 struct ExplorationRequest {
   std::string env;       ///< built-in environment name, or empty

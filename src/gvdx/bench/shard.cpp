@@ -7,8 +7,9 @@
 #include <regex>
 #include <stdexcept>
 
+#include "gvdx/bench/run_record.h"
 #include "gvdx/common/error.h"
-#include "gvdx/io/run_record.h"
+#include "gvdx/io/text_file.h"
 
 namespace gvdx {
 

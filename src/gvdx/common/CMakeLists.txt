@@ -1,1 +1,1 @@
-target_sources(gvdx_core PRIVATE profiler.cpp)
+target_sources(gvdx_common PRIVATE profiler.cpp)

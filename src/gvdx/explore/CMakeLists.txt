@@ -1,6 +1,6 @@
-target_sources(gvdx_core PRIVATE classic_frontier_explorer.cpp decision_loop.cpp registry.cpp rrt_explorer.cpp
+target_sources(gvdx_explore PRIVATE classic_frontier_explorer.cpp decision_loop.cpp registry.cpp rrt_explorer.cpp
                                  heuristic_frontiers.cpp)
-target_sources(gvdx_core PRIVATE
+target_sources(gvdx_explore PRIVATE
   gvd/candidate.cpp gvd/candidate_sets.cpp gvd/classic_frontiers.cpp gvd/frontier_memory.cpp
   gvd/gvd_explorer.cpp gvd/options.cpp gvd/path_costs.cpp gvd/presets.cpp gvd/strategies.cpp
   gvd/policies/approach.cpp gvd/policies/fallback.cpp gvd/policies/finish.cpp

@@ -1,6 +1,10 @@
 #include "gvdx/grid/distance_transform.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+
+#include "gvdx/common/error.h"
 
 namespace gvdx {
 namespace {
@@ -75,6 +79,31 @@ void squaredDistanceTransform(const GridGeometry& g, const std::vector<std::uint
     transform1d(row, d.data(), w, v, z);
     std::copy(d.begin(), d.begin() + w, row);
   }
+}
+
+std::vector<float> clearanceCells(const GridGeometry& g, const std::vector<std::uint8_t>& blocked) {
+  std::vector<float> clearance = squaredDistanceTransform(g, blocked);
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      const float edge = float(std::min({x + 1, y + 1, g.width() - x, g.height() - y}));
+      float& d = clearance[g.index({x, y})];
+      d = std::min(std::sqrt(d), edge);
+    }
+  return clearance;
+}
+
+Pose2 largestClearancePose(const OccupancyGrid& map) {
+  const GridGeometry& g = map.geometry();
+  std::vector<std::uint8_t> blocked(g.cellCount());
+  for (std::size_t i = 0; i < blocked.size(); ++i) blocked[i] = !map.isFree(g.cellAt(i));
+  const std::vector<float> clearance = clearanceCells(g, blocked);
+  std::size_t best = g.cellCount();
+  for (std::size_t i = 0; i < g.cellCount(); ++i) {
+    if (!blocked[i] && (best == g.cellCount() || clearance[i] > clearance[best])) best = i;
+  }
+  if (best == g.cellCount()) throw InputError("the map has no free cell to start from");
+  const Point2 p = g.centerOf(g.cellAt(best));
+  return {p.x, p.y, 0.0};
 }
 
 }  // namespace gvdx

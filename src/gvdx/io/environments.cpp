@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "gvdx/common/error.h"
+#include "gvdx/grid/distance_transform.h"
+#include "gvdx/io/map_io.h"
 
 #ifndef GVDX_DEFAULT_MAPS_DIR
 #define GVDX_DEFAULT_MAPS_DIR "maps"
@@ -157,6 +159,26 @@ const EnvironmentInfo& findEnvironment(const std::vector<EnvironmentInfo>& envs,
 std::string defaultMapsDirectory() {
   if (const char* env = std::getenv("GVDX_MAPS_DIR"); env && *env) return env;
   return GVDX_DEFAULT_MAPS_DIR;
+}
+
+MapChoice chooseMap(const std::string& env, const std::string& map_file, std::size_t max_cells) {
+  MapLoadLimits limits;
+  limits.max_cells = max_cells;
+  if (!env.empty() && !map_file.empty()) throw InputError("--env and --map exclude each other");
+  MapChoice choice;
+  if (!map_file.empty()) {
+    choice.grid = loadMap(map_file, limits).grid;
+    choice.map_file = map_file;
+    choice.default_start = largestClearancePose(choice.grid);
+    return choice;
+  }
+  const auto envs = loadEnvironmentList(defaultMapsDirectory());
+  const EnvironmentInfo& info = env.empty() ? envs.front() : findEnvironment(envs, env);
+  choice.grid = loadMap(info.map_file, limits).grid;
+  choice.map_file = info.map_file;
+  choice.env = info.name;
+  choice.default_start = info.start;
+  return choice;
 }
 
 }  // namespace gvdx

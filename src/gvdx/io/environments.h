@@ -3,11 +3,14 @@
 // each environment's name, map_server YAML, default start pose, size and a one-line description.
 // The first entry is the default environment.
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "gvdx/grid/geometry.h"
+#include "gvdx/grid/occupancy_grid.h"
 
 namespace gvdx {
 
@@ -41,5 +44,18 @@ const EnvironmentInfo& findEnvironment(const std::vector<EnvironmentInfo>& envs,
 /// Where the built-in maps live: $GVDX_MAPS_DIR when set and non-empty, else the source tree's
 /// maps/ directory as configured at build time.
 std::string defaultMapsDirectory();
+
+/// The ground truth chosen by environment name or map file, with its default start pose.
+struct MapChoice {
+  OccupancyGrid grid;
+  std::string map_file;
+  std::optional<std::string> env;
+  Pose2 default_start;
+};
+
+/// Exactly one of env and map_file may be non-empty; both empty: the default environment.
+/// Maps with more than max_cells cells are refused (InputError) before they are read.
+MapChoice chooseMap(const std::string& env, const std::string& map_file,
+                    std::size_t max_cells = 100'000'000);
 
 }  // namespace gvdx

@@ -1,12 +1,7 @@
 # gvdx_ompl: OMPL's Informed RRT* on gvdx maps, shared by `gvdx plan` and `gvdx bench` (the paper's
-# Fig. 6 baseline). Its own library so that OMPL stays out of gvdx_core. OMPL (Debian libompl-dev)
+# Fig. 6 baseline). Its own layer so that OMPL stays out of gvdx::core. OMPL (Debian libompl-dev)
 # is optional: without it the library still builds and haveOmpl() says false.
-add_library(gvdx_ompl STATIC informed_rrt.cpp)
-add_library(gvdx::ompl ALIAS gvdx_ompl)
-target_include_directories(gvdx_ompl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gvdx_ompl PUBLIC gvdx_core PRIVATE $<BUILD_INTERFACE:gvdx_warnings>)
-set_target_properties(gvdx_ompl PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ompl)
+target_sources(gvdx_ompl PRIVATE informed_rrt.cpp)
 find_package(ompl QUIET)
 if(OMPL_FOUND)
   target_include_directories(gvdx_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

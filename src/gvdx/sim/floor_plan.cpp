@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gvdx/common/error.h"
+#include "gvdx/grid/distance_transform.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {

@@ -11,42 +11,9 @@
 
 namespace gvdx {
 
-void LaserOptions::visit(OptionVisitor& v) {
-  v.field("range_max_m", range_max_m, "maximum range [m] (paper: 10)", kPositive);
-  v.field("fov_deg", fov_deg, "field of view [deg] (paper: 270)", {1.0, 360.0});
-  v.field("beams", beams, "beams per scan", {1, 100000});
-  v.field("rate_hz", rate_hz, "scans per second", {0.1, 1000.0});
-  v.field("range_min_m", range_min_m, "readings below this are invalid [m]", kNonNegative);
-  v.field("noise_stddev_m", noise_stddev_m, "Gaussian range noise, the constant part, 0 = off [m]",
-          kNonNegative);
-  v.field("noise_range_fraction", noise_range_fraction,
-          "Gaussian range noise that grows with range, as a share of it (0.01: 1 % of range)",
-          {0.0, 1.0});
-  v.field("dropout_rate", dropout_rate, "share of returns lost at any incidence", {0.0, 1.0});
-  v.field("glancing_dropout_rate", glancing_dropout_rate,
-          "extra share of returns lost at grazing incidence, scaled by 1 - cos(incidence)",
-          {0.0, 1.0});
-  v.field("no_return", no_return, "how a beam with no return is reported",
-          {"infinity", "range_max", "zero"});
-}
-
 Laser::Laser(LaserOptions options) : options_(options), no_return_(options.noReturnReading()) {
   if (!(options.range_min_m < options.range_max_m))
     throw InputError("laser.range_min_m must be below laser.range_max_m");
-}
-
-float LaserOptions::noReturnReading() const {
-  if (no_return == "range_max") return float(range_max_m);
-  if (no_return == "zero") return 0.0f;
-  return std::numeric_limits<float>::infinity();
-}
-
-double LaserOptions::angleMin() const {
-  return -0.5 * fov_deg * std::numbers::pi / 180.0;
-}
-
-double LaserOptions::angleIncrement() const {
-  return beams > 1 ? fov_deg * std::numbers::pi / 180.0 / double(beams - 1) : 0.0;
 }
 
 // An exact walk through every cell the beam pierces (Amanatides and Woo) on the ground truth

@@ -15,38 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "gvdx/common/options.h"
+#include "gvdx/config/sim_options.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {
-
-struct LaserOptions {
-  double range_max_m = 10.0;    // (paper)
-  double fov_deg = 270.0;       // (paper)
-  int beams = 811;              // as a SICK TiM561 (the paper's sensor): 1/3 degree steps
-  double rate_hz = 15.0;        // as the TiM561
-  double range_min_m = 0.0;     ///< readings below this are invalid (the mapper skips them)
-  double noise_stddev_m = 0.0;  ///< Gaussian range noise, the part that does not grow; 0 = off
-  /// Gaussian range noise that grows with range, as data sheets give it (0.01: 1 % of range).
-  double noise_range_fraction = 0.0;
-  double dropout_rate = 0.0;  ///< share of returns lost at any incidence (dark surfaces)
-  /// Extra share of returns lost at grazing incidence, scaled by 1 - cos(incidence angle).
-  double glancing_dropout_rate = 0.0;
-  /// How a beam with no return is reported: "infinity" (REP 117), "range_max" (drivers that
-  /// clip), or "zero" (drivers that report an invalid reading below range_min).
-  std::string no_return = "infinity";
-  void visit(OptionVisitor& v);
-  /// The range noise's standard deviation at range_m.
-  double noiseStddev_m(double range_m) const {
-    return noise_stddev_m + noise_range_fraction * range_m;
-  }
-  bool noisy() const { return noise_stddev_m > 0.0 || noise_range_fraction > 0.0; }
-  bool dropsReturns() const { return dropout_rate > 0.0 || glancing_dropout_rate > 0.0; }
-  /// The reading of a beam with no return.
-  float noReturnReading() const;
-  double angleMin() const;
-  double angleIncrement() const;
-};
 
 /// One scan in the sensor frame, as sensor_msgs/LaserScan: ranges in metres. A reading at or
 /// beyond range_max (+infinity, REP 117) is a beam with no return; one below range_min is

@@ -6,18 +6,12 @@
 
 #include <random>
 
-#include "gvdx/common/options.h"
+#include "gvdx/config/sim_options.h"
 #include "gvdx/grid/geometry.h"
 
 namespace gvdx {
 
-struct LocalizationOptions {
-  double jitter_m = 0.0;    ///< standard deviation of x and of y [m]; 0 = off
-  double jitter_deg = 0.0;  ///< standard deviation of the heading [deg]; 0 = off
-  void visit(OptionVisitor& v);
-  bool jitters() const { return jitter_m > 0.0 || jitter_deg > 0.0; }
-  /// true_pose with this scan's jitter (true_pose itself when off; rng is then not used).
-  Pose2 mapperPose(Pose2 true_pose, std::mt19937_64& rng) const;
-};
+/// true_pose with this scan's jitter (true_pose itself when off; rng is then not used).
+Pose2 mapperPose(const LocalizationOptions& options, Pose2 true_pose, std::mt19937_64& rng);
 
 }  // namespace gvdx

@@ -38,27 +38,6 @@ std::size_t sharedSteps(const std::uint8_t* a, const std::uint8_t* b, std::size_
 
 }  // namespace
 
-void MapperOptions::visit(OptionVisitor& v) {
-  v.field("hit_logodds", hit_logodds, "log-odds added by a hit", {0.01, 10.0});
-  v.field("miss_logodds", miss_logodds, "log-odds added by a miss", {-10.0, -0.01});
-  v.field("min_logodds", min_logodds, "lower clamp", {-20.0, -0.01});
-  v.field("max_logodds", max_logodds, "upper clamp", {0.01, 20.0});
-  v.field("occupied_prob", occupied_prob, "published occupied at or above", {0.5, 0.999});
-  v.field("free_prob", free_prob, "published free at or below", {0.001, 0.5});
-  v.field("scan_hit_share", scan_hit_share,
-          "a cell some beams of a scan ended in counts that scan as a hit when at least this share "
-          "of the beams that reached it ended in it (0: any hit)",
-          {0.0, 1.0});
-  v.field("no_return_neighbours", no_return_neighbours,
-          "a beam with no return between returns this many beams away on both sides clears only "
-          "up to the nearer of them (0: the whole range)",
-          {0, 100});
-  v.field("no_return_stops_at_walls", no_return_stops_at_walls,
-          "a beam with no return clears nothing from the first cell the map holds occupied on");
-  v.field("hysteresis", hysteresis,
-          "a cell between the thresholds keeps its last published class (false: unknown)");
-}
-
 LogOddsMapper::LogOddsMapper(const GridGeometry& geometry, MapperOptions options)
     : options_(options),
       map_(geometry, kUnknown),

@@ -24,38 +24,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "gvdx/common/options.h"
+#include "gvdx/config/sim_options.h"
 #include "gvdx/grid/occupancy_grid.h"
 #include "gvdx/sim/laser.h"
 
 namespace gvdx {
-
-struct MapperOptions {
-  double hit_logodds = 0.85;   // p = 0.7 per hit, as OctoMap
-  double miss_logodds = -0.4;  // p = 0.4 per miss, as OctoMap
-  double min_logodds = -2.0;   // clamp, so cells can change their mind
-  double max_logodds = 3.5;
-  double occupied_prob = 0.65;  // published occupied at or above (map_server's default)
-  double free_prob = 0.35;      // published free at or below: two misses, a cell seen twice
-  bool hysteresis = true;       // between the thresholds keep the last class (false: unknown)
-  /// A cell some beams of a scan ended in counts as a hit in that scan when at least this share
-  /// of the beams that reached it (ended in it or passed through) ended in it; 0: any hit.
-  double scan_hit_share = 0.25;
-  /// A beam with no return that has returns within this many beams on both sides lost its
-  /// return (a dark or glancing surface): it clears only up to the nearer of those returns, not
-  /// through the wall to the range limit. 0 (off): every no-return beam clears its whole range.
-  /// Off by default: with a sensor that loses no returns it only hides what is seen through
-  /// narrow gaps (mexplore on env-6 got stuck at 0.83 with it); the profiles of sensors that
-  /// lose returns turn it on.
-  int no_return_neighbours = 0;
-  /// A beam with no return clears nothing from the first cell the map holds occupied on: a
-  /// wall the map knows is where it lost its return, not a gap (false: it clears through). Off
-  /// by default, as no_return_neighbours: with a sensor that loses no returns a beam without one
-  /// passed only free cells, and stopping it at a cell mapped occupied changed 4 of 30 ideal
-  /// soak runs.
-  bool no_return_stops_at_walls = false;
-  void visit(OptionVisitor& v);
-};
 
 /// What one scan changed in the published map.
 struct MapUpdate {

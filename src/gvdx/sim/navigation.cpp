@@ -43,42 +43,6 @@ double knownClearance(const OccupancyGrid& map, Point2 p, double reach_m) {
 
 }  // namespace
 
-void NavOptions::visit(OptionVisitor& v) {
-  v.field("planner", planner, "global planner", {"astar", "dijkstra"});
-  v.field("inflation_margin_m", inflation_margin_m,
-          "added to the robot radius: no goal closer to an obstacle, and passing closer costs "
-          "margin_cost_weight [m]",
-          kNonNegative);
-  v.field("margin_lethal", margin_lethal,
-          "the margin is lethal too (no squeezing through gaps the footprint fits, except when "
-          "leaving the start)");
-  v.field("margin_cost_weight", margin_cost_weight,
-          "extra cost factor of a cell inside the margin (the footprint clear of it)",
-          kNonNegative);
-  v.field("cost_decay_m", cost_decay_m, "extra cost fades to zero over this distance [m]",
-          kNonNegative);
-  v.field("cost_weight", cost_weight, "extra cost factor at the inflation edge", kNonNegative);
-  v.field("goal_tolerance_m", goal_tolerance_m, "a goal this close counts as reached [m]",
-          kPositive);
-  v.field("lookahead_m", lookahead_m, "path follower lookahead [m]", kPositive);
-  v.field("rotate_in_place_rad", rotate_in_place_rad, "turn on the spot above this heading error",
-          {0.05, 3.2});
-  v.field("yaw_tolerance_rad", yaw_tolerance_rad, "goal heading reached within this [rad]",
-          {0.01, 3.2});
-  v.field("heading_gain", heading_gain, "turn rate per radian of heading error", kPositive);
-  v.field("progress_timeout_s", progress_timeout_s, "fail a goal after this long without progress",
-          kPositive);
-  v.field("progress_min_m", progress_min_m, "getting this much closer counts as progress",
-          kPositive);
-  v.field("max_longer_plans", max_longer_plans,
-          "fail a goal once this many replans lengthened its path by longer_plan_min_m without "
-          "the robot coming closer (0: off)",
-          {0, 1000000});
-  v.field("longer_plan_min_m", longer_plan_min_m,
-          "a replan that lengthens the path by this much counts for max_longer_plans [m]",
-          kPositive);
-}
-
 // ---------------------------------------------------------------------------------------------
 // GridPlanner
 

@@ -11,39 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "gvdx/common/options.h"
+#include "gvdx/config/sim_options.h"
 #include "gvdx/grid/occupancy_grid.h"
 #include "gvdx/sim/mapper.h"
 #include "gvdx/sim/robot.h"
 
 namespace gvdx {
-
-struct NavOptions {
-  std::string planner = "astar";     ///< astar | dijkstra
-  double inflation_margin_m = 0.1;   ///< added to the robot radius: no goal closer to a wall
-  bool margin_lethal = false;        ///< the margin lethal too, not only a touching footprint
-  double margin_cost_weight = 10.0;  ///< extra cost factor of a cell inside the margin
-  double cost_decay_m = 0.5;         ///< beyond the inflation, extra cost fades over this
-  double cost_weight = 3.0;          ///< extra cost factor right at the inflation edge
-  double goal_tolerance_m = 0.3;
-  double lookahead_m = 0.35;
-  double rotate_in_place_rad = 0.7;  ///< heading errors above this turn on the spot
-  double yaw_tolerance_rad = 0.2;    ///< goal heading reached within this
-  double heading_gain = 2.5;         ///< turn rate per radian of heading error
-  double progress_timeout_s = 20.0;  ///< fail a goal after this long without progress
-  double progress_min_m = 0.1;       ///< how much closer counts as progress
-  /// Fail a goal once this many replans have each made its path longer by at least
-  /// longer_plan_min_m since the robot last came closer to it (0: off). A door that range noise
-  /// closes as the robot nears it and opens as it drives away swaps the plan between the door
-  /// and a detour, and the closest-approach check below allows minutes per goal there
-  /// (docs/reliability.md, soak plans 82 and 111; on since 2026-12-22).
-  int max_longer_plans = 3;
-  double longer_plan_min_m = 2.0;
-  void visit(OptionVisitor& v);
-  double inflationRadius(const RobotOptions& robot) const {
-    return robot.radius_m + inflation_margin_m;
-  }
-};
 
 /// A* or Dijkstra on an 8-connected grid with an inflation cost.
 class GridPlanner {

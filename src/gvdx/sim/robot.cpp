@@ -5,12 +5,6 @@
 
 namespace gvdx {
 
-void RobotOptions::visit(OptionVisitor& v) {
-  v.field("radius_m", radius_m, "footprint disc radius [m]", {0.01, 5.0});
-  v.field("max_linear_mps", max_linear_mps, "speed limit [m/s]", {0.01, 10.0});
-  v.field("max_angular_rps", max_angular_rps, "turn-rate limit [rad/s]", {0.01, 20.0});
-}
-
 Pose2 integrateUnicycle(Pose2 pose, Twist cmd, double dt, const RobotOptions& limits) {
   const double v = std::clamp(cmd.linear_mps, -limits.max_linear_mps, limits.max_linear_mps);
   const double w = std::clamp(cmd.angular_rps, -limits.max_angular_rps, limits.max_angular_rps);

@@ -1,17 +1,10 @@
 #pragma once
 // A differential-drive (unicycle) robot with a disc footprint.
 
-#include "gvdx/common/options.h"
+#include "gvdx/config/sim_options.h"
 #include "gvdx/grid/geometry.h"
 
 namespace gvdx {
-
-struct RobotOptions {
-  double radius_m = 0.18;        // Turtlebot2 (paper)
-  double max_linear_mps = 0.3;   // (paper)
-  double max_angular_rps = 2.0;  // (paper)
-  void visit(OptionVisitor& v);
-};
 
 struct Twist {
   double linear_mps = 0.0;

@@ -57,7 +57,7 @@ double SimulatedRobot::knownCoverage() const {
 void SimulatedRobot::scanAndMap() {
   laser_.scan(world_, pose_, rng_, scan_, &trace_);
   const MapUpdate& update =
-      mapper_.integrate(localization_.mapperPose(pose_, pose_rng_), scan_, &trace_);
+      mapper_.integrate(mapperPose(localization_, pose_, pose_rng_), scan_, &trace_);
   for (std::size_t k = 0; k < update.changed.size(); ++k) {
     const std::size_t i = update.changed[k];
     const bool was_known = update.previous[k] >= 0, known = mapper_.map()[i] >= 0;

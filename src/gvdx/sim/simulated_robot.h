@@ -7,8 +7,13 @@
 #include <cstdint>
 #include <random>
 
+#include "gvdx/config/run_config.h"
 #include "gvdx/grid/occupancy_grid.h"
-#include "gvdx/sim/run_config.h"
+#include "gvdx/sim/laser.h"
+#include "gvdx/sim/localization.h"
+#include "gvdx/sim/mapper.h"
+#include "gvdx/sim/navigation.h"
+#include "gvdx/sim/robot.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {

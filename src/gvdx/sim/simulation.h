@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "gvdx/common/profiler.h"
+#include "gvdx/config/run_config.h"
 #include "gvdx/explore/decision_loop.h"
 #include "gvdx/explore/explorer.h"
-#include "gvdx/sim/run_config.h"
 #include "gvdx/sim/simulated_robot.h"
 
 namespace gvdx {

@@ -14,14 +14,7 @@ World::World(const OccupancyGrid& truth) : geometry_(truth.geometry()) {
   blocked_.resize(geometry_.cellCount());
   for (std::size_t i = 0; i < blocked_.size(); ++i)
     blocked_[i] = !truth.isFree(geometry_.cellAt(i));
-  clearance_ = squaredDistanceTransform(geometry_, blocked_);
-  // The map edge blocks too: clearance never exceeds the distance to it.
-  for (int y = 0; y < geometry_.height(); ++y)
-    for (int x = 0; x < geometry_.width(); ++x) {
-      float edge = float(std::min({x + 1, y + 1, geometry_.width() - x, geometry_.height() - y}));
-      float& d = clearance_[geometry_.index({x, y})];
-      d = std::min(std::sqrt(d), edge);
-    }
+  clearance_ = gvdx::clearanceCells(geometry_, blocked_);
   padded_blocked_.assign(std::size_t(paddedWidth()) * std::size_t(geometry_.height() + 2), 1);
   for (int y = 0; y < geometry_.height(); ++y)
     for (int x = 0; x < geometry_.width(); ++x)
@@ -57,25 +50,6 @@ std::size_t World::setCoverageStart(Point2 start_m) {
       }
   }
   return coverage_cells_;
-}
-
-}  // namespace gvdx
-
-namespace gvdx {
-
-Pose2 largestClearancePose(const OccupancyGrid& truth) {
-  const World world(truth);
-  const GridGeometry& g = truth.geometry();
-  std::size_t best = g.cellCount();
-  for (std::size_t i = 0; i < g.cellCount(); ++i) {
-    const Cell c = g.cellAt(i);
-    if (!world.blocked(c) &&
-        (best == g.cellCount() || world.clearanceCells(c) > world.clearanceCells(g.cellAt(best))))
-      best = i;
-  }
-  if (best == g.cellCount()) throw InputError("the map has no free cell to start from");
-  const Point2 p = g.centerOf(g.cellAt(best));
-  return {p.x, p.y, 0.0};
 }
 
 }  // namespace gvdx

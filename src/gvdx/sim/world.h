@@ -41,12 +41,3 @@ class World {
 };
 
 }  // namespace gvdx
-
-namespace gvdx {
-
-/// The free cell of largest clearance from anything not free (the first such cell in row-major
-/// order on ties), as a pose with yaw 0: the default start on a plain map. Throws InputError if
-/// the map has no free cell.
-Pose2 largestClearancePose(const OccupancyGrid& truth);
-
-}  // namespace gvdx

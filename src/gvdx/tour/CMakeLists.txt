@@ -1,2 +1,2 @@
 target_sources(
-    gvdx_core PRIVATE tour.cpp local_search.cpp held_karp.cpp nearest_neighbour.cpp ant_colony.cpp)
+    gvdx_tour PRIVATE tour.cpp local_search.cpp held_karp.cpp nearest_neighbour.cpp ant_colony.cpp)

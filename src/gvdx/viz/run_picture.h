@@ -4,16 +4,23 @@
 // frontiers an early stop left (large magenta dots).
 
 #include <string>
+#include <vector>
 
-#include "gvdx/explore/explorer.h"
-#include "gvdx/sim/simulation.h"
+#include "gvdx/grid/occupancy_grid.h"
 #include "gvdx/viz/image.h"
 
 namespace gvdx {
 
-Image renderRunPicture(const OccupancyGrid& map, const RunResult& result,
-                       const ExplorerPicture& picture);
-void writeRunPicture(const std::string& path, const OccupancyGrid& map, const RunResult& result,
-                     const ExplorerPicture& picture);
+/// What the picture shows, as plain data: the explorer's state at the end and the run's path.
+struct RunDrawing {
+  std::vector<Cell> gvd_cells;
+  std::vector<Point2> local_frontiers, global_frontiers, tour;
+  std::vector<Pose2> trajectory;  ///< start first
+  std::vector<Point2> goals;
+  std::vector<Point2> frontiers_left;
+};
+
+Image renderRunPicture(const OccupancyGrid& map, const RunDrawing& drawing);
+void writeRunPicture(const std::string& path, const OccupancyGrid& map, const RunDrawing& drawing);
 
 }  // namespace gvdx

@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(gvdx 0.1 CONFIG REQUIRED)
-foreach(target gvdx::core gvdx::io gvdx::ompl)
+foreach(target gvdx::core gvdx::grid gvdx::gvd gvdx::explore gvdx::config gvdx::sim gvdx::io
+               gvdx::viz gvdx::ompl gvdx::bench)
   if(NOT TARGET ${target})
     message(FATAL_ERROR "find_package(gvdx) gave no ${target}")
   endif()

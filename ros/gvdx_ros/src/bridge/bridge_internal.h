@@ -4,8 +4,9 @@
 #include <stdexcept>
 
 #include "gvdx/common/error.h"
+#include "gvdx/config/run_config.h"
+#include "gvdx/explore/explorer.h"
 #include "gvdx/grid/geometry.h"
-#include "gvdx/sim/simulation.h"
 #include "gvdx_ros/bridge.h"
 
 namespace gvdx_ros::detail {

@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "bridge_internal.h"
-#include "gvdx/bench/exploration_run.h"
+#include "gvdx/io/environments.h"
+#include "gvdx/sim/simulated_robot.h"
 
 namespace gvdx_ros {
 namespace {

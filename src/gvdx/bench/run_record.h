@@ -25,7 +25,4 @@ nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& result);
 /// t,coverage,entropy_bits,path_m: one row per sample.
 std::string curvesCsv(const RunResult& result);
 
-/// Writes text to path, throwing std::runtime_error naming the path on failure.
-void writeTextFile(const std::string& path, const std::string& text);
-
 }  // namespace gvdx

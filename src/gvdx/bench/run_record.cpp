@@ -1,8 +1,7 @@
-#include "gvdx/io/run_record.h"
+#include "gvdx/bench/run_record.h"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "gvdx/explore/registry.h"
@@ -77,12 +76,6 @@ std::string curvesCsv(const RunResult& r) {
     out += line;
   }
   return out;
-}
-
-void writeTextFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(path + ": cannot write the file");
 }
 
 }  // namespace gvdx

@@ -1,0 +1,1 @@
+target_sources(gvdx_config PRIVATE sim_options.cpp run_config.cpp)
