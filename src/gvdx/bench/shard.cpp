@@ -4,7 +4,6 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <stdexcept>
 
 #include "gvdx/bench/run_record.h"
@@ -12,6 +11,26 @@
 #include "gvdx/io/text_file.h"
 
 namespace gvdx {
+namespace {
+
+// PREFIX K-of-N.json, K and N decimal digits (std::regex is not used: GCC 12 warns inside
+// libstdc++'s regex under the sanitizer build).
+bool isShardRecordName(const std::string& name, const std::string& prefix) {
+  const std::string suffix = ".json";
+  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  const std::string middle =
+      name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  const std::size_t of = middle.find("-of-");
+  auto digits = [](const std::string& t) {
+    return !t.empty() &&
+           std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
+  };
+  return of != std::string::npos && digits(middle.substr(0, of)) && digits(middle.substr(of + 4));
+}
+
+}  // namespace
 
 std::string Shard::text() const {
   return std::to_string(index) + "/" + std::to_string(count);
@@ -52,10 +71,9 @@ std::vector<std::filesystem::path> shardRecordFiles(const std::string& dir,
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir + ": no such folder");
-  const std::regex name(prefix + R"([0-9]+-of-[0-9]+\.json)");
   std::vector<fs::path> files;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (std::regex_match(it->path().filename().string(), name)) files.push_back(it->path());
+    if (isShardRecordName(it->path().filename().string(), prefix)) files.push_back(it->path());
   if (ec) throw InputError(dir + ": cannot read the folder: " + ec.message());
   std::sort(files.begin(), files.end());
   if (files.empty())

@@ -123,27 +123,4 @@ std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
   return fuseHeuristicFrontiers(gvd, all, options);
 }
 
-int unknownCellsWithin(const Gvd& gvd, Point2 p, double radius_m) {
-  if (gvd.empty()) return 0;
-  const GridGeometry& g = gvd.geometry();
-  const Point2 gp = g.toGrid(p);
-  const double r = radius_m / g.resolution();
-  const double r2 = r * r;
-  int count = 0;
-  const int y0 = std::max(0, int(std::floor(gp.y - r))),
-            y1 = std::min(g.height() - 1, int(std::floor(gp.y + r)));
-  const auto& unknown = gvd.unknownMask();
-  for (int y = y0; y <= y1; ++y) {
-    const double dy = y + 0.5 - gp.y;
-    const double o2 = r2 - dy * dy;
-    if (o2 < 0) continue;
-    const double o = std::sqrt(o2);
-    const int xa = std::max(0, int(std::ceil(gp.x - o - 0.5))),
-              xb = std::min(g.width() - 1, int(std::floor(gp.x + o - 0.5)));
-    const std::size_t row = std::size_t(y) * std::size_t(g.width());
-    for (int x = xa; x <= xb; ++x) count += unknown[row + std::size_t(x)];
-  }
-  return count;
-}
-
 }  // namespace gvdx

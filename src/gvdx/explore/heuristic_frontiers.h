@@ -28,9 +28,10 @@
 
 namespace gvdx {
 
+/// Set from the gvd explorer's options (explorer.gvd.frontiers), where the defaults live.
 struct HeuristicFrontierOptions {
-  int delta = 3;  ///< a node needs more than this many unknown cells (paper: delta)
-  double disc_margin_cells = 2.0;  ///< the disc boundary: cells within r_i + this are counted
+  int delta;                 ///< a node needs more than this many unknown cells (paper: delta)
+  double disc_margin_cells;  ///< the disc boundary: cells within r_i + this are counted
 };
 
 /// One fused heuristic frontier: a GVD node.
@@ -68,9 +69,5 @@ std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd, Point2 ce
 /// The global version: all nodes.
 std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
                                                         const HeuristicFrontierOptions& options);
-
-/// Information gain I(x): unknown cells whose centres lie within radius_m of p (paper: "the
-/// number of unknown grids within a fixed radius centered on the frontier").
-int unknownCellsWithin(const Gvd& gvd, Point2 p, double radius_m);
 
 }  // namespace gvdx

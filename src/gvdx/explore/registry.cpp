@@ -45,9 +45,12 @@ std::string methodOfPreset(const std::string& name) {
 
 std::unique_ptr<Explorer> makeExplorer(const std::string& method, const ExplorerConfig& config,
                                        Footprint footprint, std::uint64_t seed) {
-  if (method == "gvd") return std::make_unique<GvdExplorer>(footprint, config.gvd, seed, "gvd");
+  if (method == "gvd")
+    return std::make_unique<GvdExplorer>(footprint, config.gvd, seed, "gvd",
+                                         config.information_radius_m);
   if (method == "gvd-paper")
-    return std::make_unique<GvdExplorer>(footprint, config.gvd_paper, seed, "gvd-paper");
+    return std::make_unique<GvdExplorer>(footprint, config.gvd_paper, seed, "gvd-paper",
+                                         config.information_radius_m);
   if (method == "nearest")
     return std::make_unique<ClassicFrontierExplorer>("nearest", footprint, config.nearest,
                                                      nearestFrontierCost);

@@ -1,1 +1,1 @@
-target_sources(gvdx_grid PRIVATE geometry.cpp distance_transform.cpp shortest_paths.cpp)
+target_sources(gvdx_grid PRIVATE geometry.cpp distance_transform.cpp feature_transform.cpp shortest_paths.cpp)

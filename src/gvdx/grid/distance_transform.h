@@ -1,6 +1,7 @@
 #pragma once
-// Exact squared Euclidean distance transform (Felzenszwalb and Huttenlocher 2012), in cells,
-// from every cell centre to the nearest cell centre marked as a source. Linear time.
+// Exact squared Euclidean distance transform, in cells, from every cell centre to the nearest
+// cell centre marked as a source (linear time: feature_transform.h, the one transform gvdx has,
+// without its nearest-obstacle features), and the clearance built on it.
 
 #include <cstdint>
 #include <vector>

@@ -26,7 +26,7 @@
 
 #include "gvdx/common/options.h"
 #include "gvdx/grid/occupancy_grid.h"
-#include "gvdx/gvd/distance_transform.h"
+#include "gvdx/grid/feature_transform.h"
 #include "gvdx/gvd/graph.h"
 #include "gvdx/gvd/pooling.h"
 

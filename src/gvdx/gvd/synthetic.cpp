@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "gvdx/gvd/distance_transform.h"
+#include "gvdx/grid/feature_transform.h"
 
 namespace gvdx {
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "gvdx/frontier/information_gain.h"
+
 namespace gvdx {
 
 std::vector<ExtractedFrontier> mergeExtractions(const std::vector<HeuristicFrontier>& local,
@@ -39,7 +41,7 @@ GvdCandidateSets candidateSets(const GvdScene& scene,
     if (e.f.node >= 0 && e.f.radius_m < rules.min_node_radius_m) continue;  // cannot stand there
     if (scene.blocked.contains(scene.map, e.f.position)) continue;
     const GvdCandidate c{
-        e.f, g, unknownCellsWithin(scene.gvd, e.f.look_at, rules.info_radius_m) * res * res,
+        e.f, g, unknownCellsInDisc(scene.map, e.f.look_at, rules.info_radius_m) * res * res,
         e.record};
     const bool is_new = e.record >= 0 && memory.firstSeen(std::size_t(e.record)) > last_decision_s;
     if (e.in_window && within(g, rules.realtime_max_path_m) && (is_new || !rules.realtime_new)) {

@@ -13,8 +13,9 @@ namespace gvdx {
 namespace s = gvd_strategy;
 
 GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::uint64_t seed,
-                         std::string name)
+                         std::string name, double information_radius_m)
     : name_(std::move(name)),
+      information_radius_m_(information_radius_m),
       footprint_(footprint),
       options_(options),
       hf_{options.frontiers.delta, options.frontiers.disc_margin_cells},
@@ -126,7 +127,7 @@ void GvdExplorer::buildSets(const GvdScene& scene, const std::vector<HeuristicFr
   CandidateSetRules rules;
   rules.realtime_new = realtime_new_;
   rules.min_gain_cells = options_.sets.min_gain_cells;
-  rules.info_radius_m = options_.cost.info_radius_m;
+  rules.info_radius_m = information_radius_m_;
   if (options_.standability.enabled) rules.min_node_radius_m = footprint_.inflation_m;
   if (options_.path_limits.enabled) {
     rules.realtime_max_path_m = options_.path_limits.realtime_max_path_m;

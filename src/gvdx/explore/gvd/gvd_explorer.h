@@ -40,14 +40,17 @@
 #include "gvdx/explore/gvd/policies/finish.h"
 #include "gvdx/explore/gvd/policies/goal_keeping.h"
 #include "gvdx/explore/gvd/strategies.h"
+#include "gvdx/frontier/information_gain.h"
 
 namespace gvdx {
 
 class GvdExplorer : public Explorer {
  public:
-  /// name: the method name it reports (gvd, gvd-paper).
+  /// name: the method name it reports (gvd, gvd-paper). information_radius_m: the radius of the
+  /// information gain I (explorer.information_radius_m, the one every method uses).
   GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::uint64_t seed,
-              std::string name = "gvd");
+              std::string name = "gvd",
+              double information_radius_m = kDefaultInformationRadiusM);
 
   std::string_view name() const override { return name_; }
   /// The classic frontiers' minimum (explorer.gvd.classic.min_size_m): the GVD frontiers have
@@ -79,6 +82,7 @@ class GvdExplorer : public Explorer {
   Decision goTo(const GvdCandidate& c, std::string_view strategy);
 
   std::string name_;
+  double information_radius_m_;
   Footprint footprint_;
   GvdExplorerOptions options_;
   HeuristicFrontierOptions hf_;

@@ -40,8 +40,6 @@ void GvdCostOptions::visit(OptionVisitor& v) {
           "units of C = G - t I: metres (G in m, I in m^2) or cells (G in cells, I in unknown "
           "cells, the paper's grid)",
           {"metres", "cells"});
-  v.field("info_radius_m", info_radius_m,
-          "information gain I: unknown cells within this radius of the frontier [m]", kPositive);
   v.field("gamma", gamma, "weight of the information gain I in C = G - t I (per unit of I)",
           kNonNegative);
   v.field("lambda_realtime_m", lambda_realtime_m,

@@ -44,7 +44,6 @@ struct GvdCostOptions {
   /// Units of C: "metres" (G in m, I in m^2 of unknown area) or "cells" (G in cells, I in
   /// unknown cells: the paper's grid reading, where it asks for gamma > 1).
   std::string units = "metres";
-  double info_radius_m = 1.0;      ///< I(x): unknown cells within this radius of the frontier
   double gamma = 0.5;              ///< weight of I (per unit of I in `units`)
   double lambda_realtime_m = 1e9;  ///< real-time local strategy: gain ignored while G < this
   double lambda_local_m = 0.0;     ///< local strategy (paper: 0, gain always counts)

@@ -1,4 +1,5 @@
-#include "gvdx/gvd/distance_transform.h"
+// grid/feature_transform.h against brute force, on the GVD tests' synthetic maps.
+#include "gvdx/grid/feature_transform.h"
 
 #include <gtest/gtest.h>
 

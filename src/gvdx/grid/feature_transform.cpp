@@ -1,4 +1,4 @@
-#include "gvdx/gvd/distance_transform.h"
+#include "gvdx/grid/feature_transform.h"
 
 #include <algorithm>
 #include <cmath>
