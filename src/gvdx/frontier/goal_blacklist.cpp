@@ -1,5 +1,7 @@
 #include "gvdx/frontier/goal_blacklist.h"
 
+#include "gvdx/grid/cell_loops.h"
+
 namespace gvdx {
 
 int GoalBlacklist::knownCellsAround(const OccupancyGrid& map, Point2 p) const {
@@ -7,11 +9,7 @@ int GoalBlacklist::knownCellsAround(const OccupancyGrid& map, Point2 p) const {
   const Cell c = g.cellOf(p);
   const int r = g.cellsCeil(radius_m_);
   int known = 0;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      Cell n{c.x + dx, c.y + dy};
-      if (dx * dx + dy * dy <= r * r && g.contains(n) && !map.isUnknown(n)) ++known;
-    }
+  forEachCellInDisc(c, r, [&](Cell n) { known += g.contains(n) && !map.isUnknown(n); });
   return known;
 }
 

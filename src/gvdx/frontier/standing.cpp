@@ -3,16 +3,11 @@
 #include <deque>
 #include <limits>
 
+#include "gvdx/grid/cell_loops.h"
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/traversability.h"
 
 namespace gvdx {
-namespace {
-
-constexpr Cell kNeighbours8[8] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
-                                  {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
-
-}  // namespace
 
 // Standing cells are free cells at least the inflation radius from anything not free (unknown
 // cells may hide a wall), reachable from the robot's cell moving as the planner does

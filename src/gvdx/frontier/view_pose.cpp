@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdx/grid/cell_loops.h"
 #include "gvdx/grid/ray.h"
 
 namespace gvdx {
@@ -52,11 +53,9 @@ std::vector<Cell> targetsOf(const OccupancyGrid& map, const std::vector<Cell>& f
   const GridGeometry& g = map.geometry();
   std::vector<Cell> all;
   for (Cell c : frontier_cells)
-    for (int dy = -depth_cells; dy <= depth_cells; ++dy)
-      for (int dx = -depth_cells; dx <= depth_cells; ++dx) {
-        const Cell n{c.x + dx, c.y + dy};
-        if (g.contains(n) && map.isUnknown(n)) all.push_back(n);
-      }
+    forEachCellInSquare(c, depth_cells, [&](Cell n) {
+      if (g.contains(n) && map.isUnknown(n)) all.push_back(n);
+    });
   std::sort(all.begin(), all.end(), rowOrder);
   all.erase(std::unique(all.begin(), all.end()), all.end());
   if (int(all.size()) <= max_targets) return all;

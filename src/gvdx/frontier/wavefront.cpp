@@ -1,39 +1,11 @@
 #include "gvdx/frontier/wavefront.h"
 
 #include <cmath>
-#include <deque>
+
+#include "gvdx/grid/cell_loops.h"
 
 namespace gvdx {
 namespace {
-
-constexpr Cell kNeighbours8[8] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
-                                  {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
-
-// Breadth-first flood (8-connected) over cells accepted by pass, from seeds. Each cell is
-// visited once per mark value; visit returns false to stop the flood.
-template <class Pass, class Visit>
-void flood(const GridGeometry& g, const std::vector<Cell>& seeds, std::vector<std::int32_t>& mark,
-           std::int32_t value, Pass&& pass, Visit&& visit) {
-  std::deque<Cell> queue;
-  for (Cell s : seeds) {
-    if (!g.contains(s) || mark[g.index(s)] == value || !pass(s)) continue;
-    mark[g.index(s)] = value;
-    queue.push_back(s);
-  }
-  while (!queue.empty()) {
-    Cell c = queue.front();
-    queue.pop_front();
-    if (!visit(c)) return;
-    for (Cell d : kNeighbours8) {
-      Cell n = c + d;
-      if (!g.contains(n)) continue;
-      auto& m = mark[g.index(n)];
-      if (m == value || !pass(n)) continue;
-      m = value;
-      queue.push_back(n);
-    }
-  }
-}
 
 constexpr std::int32_t kKnownFree = 1, kFrontierGroup = 2;
 
@@ -67,8 +39,8 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
 
   // Frontier cells connected to the robot through known free space.
   std::vector<Cell> frontier_cells;
-  flood(
-      g, {robot}, marks_, kKnownFree, [&](Cell c) { return c == robot || map.isFree(c); },
+  floodCells(
+      g, {robot}, marks_, kKnownFree, [&](Cell, Cell c) { return c == robot || map.isFree(c); },
       [&](Cell c) {
         if (isFrontierCell(map, c)) frontier_cells.push_back(c);
         return true;
@@ -81,8 +53,8 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
   for (Cell seed : frontier_cells) {
     if (marks_[g.index(seed)] == kFrontierGroup) continue;
     Frontier f;
-    flood(
-        g, {seed}, marks_, kFrontierGroup, [&](Cell c) { return isFrontierCell(map, c); },
+    floodCells(
+        g, {seed}, marks_, kFrontierGroup, [&](Cell, Cell c) { return isFrontierCell(map, c); },
         [&](Cell c) {
           f.cells.push_back(c);
           return true;

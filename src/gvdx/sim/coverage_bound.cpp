@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <numbers>
 #include <utility>
 #include <vector>
 
+#include "gvdx/grid/cell_loops.h"
 #include "gvdx/grid/shortest_paths.h"
 #include "gvdx/sim/world.h"
 
@@ -73,37 +73,26 @@ RobotReach robotReach(const World& world, Point2 start, const NavOptions& nav,
   RobotReach out;
   out.reached.assign(g.cellCount(), 0);
   out.standable.assign(g.cellCount(), 0);
-  std::deque<Cell> queue;
-  const Cell s = g.cellOf(start);
+  std::vector<Cell> seeds;
   const int r = int(std::ceil(nav.inflationRadius(robot) / g.resolution())) + 2;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const Cell c{s.x + dx, s.y + dy};
-      if (g.contains(c) && world.countsForCoverage(g.index(c)) && planner.passable(c)) {
-        out.reached[g.index(c)] = 1;
-        queue.push_back(c);
-      }
-    }
-  while (!queue.empty()) {
-    const Cell c = queue.front();
-    queue.pop_front();
+  forEachCellInSquare(g.cellOf(start), r, [&](Cell c) {
+    if (g.contains(c) && world.countsForCoverage(g.index(c)) && planner.passable(c))
+      seeds.push_back(c);
+  });
+  auto step = [&](Cell from, Cell n) {
+    if (from == n) return true;  // a seed, chosen above
+    if (!planner.passable(n) || world.blocked(n)) return false;
+    // Diagonal steps need both side cells passable, as the planner's (traversability.h).
+    return from.x == n.x || from.y == n.y ||
+           (planner.passable({n.x, from.y}) && planner.passable({from.x, n.y}));
+  };
+  floodCells(g, seeds, out.reached, std::uint8_t(1), step, [&](Cell c) {
     if (planner.standable(c)) {
       out.standable[g.index(c)] = 1;
       ++out.standable_cells;
     }
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Cell n{c.x + dx, c.y + dy};
-        if (!g.contains(n) || out.reached[g.index(n)] || !planner.passable(n) || world.blocked(n))
-          continue;
-        // Diagonal steps need both side cells passable, as the planner's (traversability.h).
-        if (dx != 0 && dy != 0 &&
-            (!planner.passable({c.x + dx, c.y}) || !planner.passable({c.x, c.y + dy})))
-          continue;
-        out.reached[g.index(n)] = 1;
-        queue.push_back(n);
-      }
-  }
+    return true;
+  });
   return out;
 }
 

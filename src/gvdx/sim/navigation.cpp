@@ -6,6 +6,7 @@
 #include <numbers>
 #include <queue>
 
+#include "gvdx/grid/cell_loops.h"
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
 #include "gvdx/grid/traversability.h"
@@ -22,15 +23,13 @@ void forEachKnownObstacleNear(const OccupancyGrid& map, Point2 p, double reach_m
   const double res = g.resolution();
   const Cell c = g.cellOf(p);
   const int r = g.cellsCeil(reach_m);
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const Cell n{c.x + dx, c.y + dy};
-      if (!g.contains(n) || !map.isOccupied(n)) continue;
-      const Point2 lo = g.centerOf(n) - Point2{0.5 * res, 0.5 * res};
-      const Point2 d =
-          p - Point2{std::clamp(p.x, lo.x, lo.x + res), std::clamp(p.y, lo.y, lo.y + res)};
-      if (norm(d) <= reach_m) visit(d);
-    }
+  forEachCellInSquare(c, r, [&](Cell n) {
+    if (!g.contains(n) || !map.isOccupied(n)) return;
+    const Point2 lo = g.centerOf(n) - Point2{0.5 * res, 0.5 * res};
+    const Point2 d =
+        p - Point2{std::clamp(p.x, lo.x, lo.x + res), std::clamp(p.y, lo.y, lo.y + res)};
+    if (norm(d) <= reach_m) visit(d);
+  });
 }
 
 // Distance from p to the nearest known obstacle cell's square, reach_m if none is nearer.
@@ -91,8 +90,9 @@ bool GridPlanner::passable(Cell c) const {
 
 bool GridPlanner::standable(Cell c) const {
   if (!geometry_.contains(c)) return false;
-  const double r = options_.inflationRadius(robot_) / geometry_.resolution();
-  return clearance2_[geometry_.index(c)] >= r * r;
+  return !Traversability(geometry_, robot_.radius_m, options_.inflationRadius(robot_), std::nullopt,
+                         options_.margin_lethal)
+              .inflated(clearance2_[geometry_.index(c)]);
 }
 
 std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal_m,
@@ -278,14 +278,11 @@ void Navigator::markPath(bool on) {
   }
   const int r = g.cellsCeil(options_.inflationRadius(robot_));
   for (std::size_t k = 0; k < path_.size(); ++k) {
-    const Cell c = g.cellOf(path_[k]);
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx) {
-        const Cell n{c.x + dx, c.y + dy};
-        if (dx * dx + dy * dy > r * r || !g.contains(n)) continue;
-        auto& m = path_mark_[g.index(n)];
-        m = on ? std::max(m, std::int32_t(k + 1)) : 0;
-      }
+    forEachCellInDisc(g.cellOf(path_[k]), r, [&](Cell n) {
+      if (!g.contains(n)) return;
+      auto& m = path_mark_[g.index(n)];
+      m = on ? std::max(m, std::int32_t(k + 1)) : 0;
+    });
   }
 }
 

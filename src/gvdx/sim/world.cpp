@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
 #include "gvdx/common/error.h"
+#include "gvdx/grid/cell_loops.h"
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/footprint.h"
 
@@ -35,20 +35,13 @@ std::size_t World::setCoverageStart(Point2 start_m) {
   coverage_cells_ = 0;
   const Cell start = geometry_.cellOf(start_m);
   if (blocked(start)) return 0;
-  std::deque<Cell> queue{start};
-  coverage_mask_[geometry_.index(start)] = 1;
-  while (!queue.empty()) {
-    Cell c = queue.front();
-    queue.pop_front();
-    ++coverage_cells_;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        Cell n{c.x + dx, c.y + dy};
-        if (blocked(n) || coverage_mask_[geometry_.index(n)]) continue;
-        coverage_mask_[geometry_.index(n)] = 1;
-        queue.push_back(n);
-      }
-  }
+  floodCells(
+      geometry_, {start}, coverage_mask_, std::uint8_t(1),
+      [&](Cell, Cell n) { return !blocked(n); },
+      [&](Cell) {
+        ++coverage_cells_;
+        return true;
+      });
   return coverage_cells_;
 }
 

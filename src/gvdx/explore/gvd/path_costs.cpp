@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdx/grid/cell_loops.h"
+
 namespace gvdx {
 namespace {
 
@@ -16,14 +18,12 @@ Point2 pathAnchor(const Gvd& gvd, const GvdPlanner& planner, Point2 robot) {
   if (!g.contains(rc) || planner.traversable(rc)) return anchor;
   const int r = g.cellsCeil(1.0);
   double best = kInf;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const Cell c{rc.x + dx, rc.y + dy};
-      const double d2 = double(dx * dx + dy * dy);
-      if (d2 > double(r * r) || d2 >= best || !planner.traversable(c)) continue;
-      best = d2;
-      anchor = g.centerOf(c);
-    }
+  forEachCellInDisc(rc, r, [&](Cell c) {
+    const double d2 = double(squaredNorm(c - rc));
+    if (d2 >= best || !planner.traversable(c)) return;
+    best = d2;
+    anchor = g.centerOf(c);
+  });
   return anchor;
 }
 

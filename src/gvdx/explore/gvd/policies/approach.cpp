@@ -3,23 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gvdx/grid/cell_loops.h"
+
 namespace gvdx {
 namespace {
 
-// Known free with no occupied cell (unknown ones aside) within the inflation radius + 1 cell.
+// Known free with no occupied cell (unknown ones aside) within the inflation radius + 1 cell:
+// where the robot could stand (traversability.h's goal clearance, a cell to spare) were the
+// unknown cells around it free, so the approach may walk towards the unknown it looks at.
 bool clearOfWalls(const Gvd& gvd, Footprint footprint, Cell c) {
   const GridGeometry& g = gvd.geometry();
   if (!g.contains(c) || !gvd.isFree(c)) return false;
   const double r = footprint.inflation_m / g.resolution() + 1.0;
-  const int ri = int(std::ceil(r));
-  for (int dy = -ri; dy <= ri; ++dy)
-    for (int dx = -ri; dx <= ri; ++dx) {
-      if (double(dx * dx + dy * dy) > r * r) continue;
-      const Cell n{c.x + dx, c.y + dy};
-      if (!g.contains(n)) return false;
-      if (gvd.isObstacle(n) && !gvd.isUnknown(n)) return false;  // occupied
-    }
-  return true;
+  return !anyCellInDisc(c, r, [&](Cell n) {
+    return !g.contains(n) || (gvd.isObstacle(n) && !gvd.isUnknown(n));  // outside or occupied
+  });
 }
 
 }  // namespace
