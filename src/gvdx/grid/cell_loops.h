@@ -4,6 +4,7 @@
 // order, so that callers whose results depend on the order (the first cell found, ties) stay
 // deterministic.
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <vector>
@@ -33,6 +34,28 @@ void forEachCellInDisc(Cell c, double r_cells, Visit&& visit) {
   for (int dy = -ri; dy <= ri; ++dy)
     for (int dx = -ri; dx <= ri; ++dx)
       if (double(dx * dx + dy * dy) <= r2) visit(Cell{c.x + dx, c.y + dy});
+}
+
+/// visit(cell) for every cell whose centre lies within radius_m of the point centre_m (world
+/// metres; the point, not the centre of the cell holding it), row by row from the bottom, each
+/// row left to right. Cells outside the grid are visited too.
+template <class Visit>
+void forEachCellInDiscAround(const GridGeometry& g, Point2 centre_m, double radius_m,
+                             Visit&& visit) {
+  if (!(radius_m >= 0.0)) return;
+  const Point2 c = g.toGrid(centre_m);  // in cells; cell x has its centre at x + 0.5
+  const double r = radius_m / g.resolution();
+  const double r2 = r * r + 1e-9;
+  const int y0 = int(std::ceil(c.y - r - 0.5)), y1 = int(std::floor(c.y + r - 0.5));
+  for (int y = y0; y <= y1; ++y) {
+    const double dy = (y + 0.5) - c.y;
+    const double half = std::sqrt(std::max(0.0, r2 - dy * dy));
+    const int x0 = int(std::ceil(c.x - half - 0.5)), x1 = int(std::floor(c.x + half - 0.5));
+    for (int x = x0; x <= x1; ++x) {
+      const double dx = (x + 0.5) - c.x;
+      if (dx * dx + dy * dy <= r2) visit(Cell{x, y});
+    }
+  }
 }
 
 /// Whether pred(cell) holds for any cell of the disc (forEachCellInDisc's cells and order),
