@@ -2,6 +2,7 @@
 // map, and prints its start pose for `gvdx explore --start`.
 
 #include <cstdio>
+#include <filesystem>
 
 #include "cli_common.h"
 #include "commands.h"
@@ -60,6 +61,13 @@ void addFloorPlanCommand(CLI::App& root, Action& action) {
         o.height_m = v[1];
       }
       const FloorPlan plan = generateFloorPlan(o, args->seed);
+      // As --out of explore and bench: the folder is made when it does not exist yet.
+      const std::filesystem::path folder = std::filesystem::path(args->out).parent_path();
+      std::error_code ec;
+      if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+      if (ec)
+        throw InputError("--out: cannot create the folder " + folder.string() + ": " +
+                         ec.message());
       saveMap(plan.grid, args->out);
       const std::string start = formatNumbers({plan.start.x, plan.start.y, plan.start.yaw});
       std::printf("%s %.1f x %.1f m, %d doors (%d narrow), %d clutter boxes; start %s\n",

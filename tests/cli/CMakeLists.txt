@@ -7,3 +7,4 @@ add_test(NAME cli.example_configs
 add_test(NAME cli.presets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/presets_test.sh $<TARGET_FILE:gvdx>)
 add_test(NAME cli.sensors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensors_test.sh $<TARGET_FILE:gvdx>)
 add_test(NAME cli.soak_shard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_shard_test.sh $<TARGET_FILE:gvdx>)
+add_test(NAME cli.floorplan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/floorplan_test.sh $<TARGET_FILE:gvdx>)
