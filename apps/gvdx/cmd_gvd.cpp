@@ -52,9 +52,10 @@ int runGvd(const GvdArgs& a) {
   const bool is_exact = a.algo == "exact";
   const GvdGraph& g = is_exact ? exact.graph() : pooling.graph();
   const std::size_t cells = is_exact ? exact.gvdCellCount() : pooling.gvdCellCount();
+  const std::vector<std::uint8_t>& mask = is_exact ? exact.gvdMask() : pooling.gvdMask();
   if (!a.out.empty()) {
     MapCanvas canvas(map, pictureScale(map.geometry()));
-    drawGvd(canvas, map.geometry(), is_exact ? exact.gvdMask() : pooling.gvdMask(), g);
+    drawGvd(canvas, map.geometry(), mask, g);
     writePng(canvas.image(), a.out);
   }
   if (a.json) {
@@ -72,6 +73,7 @@ int runGvd(const GvdArgs& a) {
     j["nodes"] = g.nodeCount();
     j["edges"] = g.edgeCount();
     j["components"] = g.componentCount();
+    j["diagram_components"] = diagramComponents(map.geometry(), mask);
     j["cycle_rank"] = g.cycleRank();
     std::printf("%s\n", j.dump(2).c_str());
   } else {
@@ -79,8 +81,9 @@ int runGvd(const GvdArgs& a) {
                 map.height(), a.algo.c_str(), a.repeat);
     std::printf("distance_ms: %.3f\nvoronoi_ms: %.3f\ngraph_ms: %.3f\ntotal_ms: %.3f\n",
                 median(dist), median(voro), median(graph), median(total));
-    std::printf("gvd_cells: %zu\nnodes: %zu\nedges: %zu\ncomponents: %d\n", cells, g.nodeCount(),
-                g.edgeCount(), g.componentCount());
+    std::printf("gvd_cells: %zu\nnodes: %zu\nedges: %zu\ncomponents: %d\ndiagram_components: %d\n",
+                cells, g.nodeCount(), g.edgeCount(), g.componentCount(),
+                diagramComponents(map.geometry(), mask));
   }
   return 0;
 }

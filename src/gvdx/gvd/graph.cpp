@@ -8,6 +8,8 @@
 #include <numeric>
 #include <span>
 
+#include "gvdx/grid/cell_loops.h"
+
 namespace gvdx {
 
 namespace {
@@ -184,9 +186,22 @@ struct GvdGraphBuilder::State {
     forNeighbours(idx, [&](std::int32_t, int k) { m |= 1u << k; });
     return m;
   }
+  // A cell of a 2 x 2 block of diagram cells is a junction whatever its crossing number: the block
+  // is where two diagonal branches cross (thinning leaves such blocks nowhere else), each of its
+  // cells has crossing number 2, and traced as line cells the block was a loop too short to keep,
+  // which cut the branches apart (the graph split where the diagram is connected).
   std::uint8_t kindOf(std::int32_t idx) const {
-    const unsigned cn = kTable.crossing[maskOf(idx)];
-    return cn >= 3 ? kKindJunction : cn <= 1 ? kKindEnd : kKindLine;
+    const unsigned m = maskOf(idx);
+    const unsigned cn = kTable.crossing[m];
+    if (cn >= 3 || inFullQuadrant(m)) return kKindJunction;
+    return cn <= 1 ? kKindEnd : kKindLine;
+  }
+  // Whether the cell's E, NE, N (or N, NW, W, ...) neighbours are all set: it is in a 2 x 2 block.
+  static bool inFullQuadrant(unsigned m) {
+    const unsigned ring = m | (m << 8);  // bits 8.. repeat the ring, for the quadrant S, SE, E
+    for (int k = 0; k < 8; k += 2)
+      if (((ring >> k) & 7u) == 7u) return true;
+    return false;
   }
 
   // New geometry: every per-cell array afresh.
@@ -884,6 +899,19 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   s.assemble(graph);
   s.in = nullptr;
   return graph;
+}
+
+int diagramComponents(const GridGeometry& geometry, const std::vector<std::uint8_t>& mask) {
+  std::vector<std::uint8_t> seen(mask.size(), 0);
+  int components = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i] || seen[i]) continue;
+    ++components;
+    floodCells(
+        geometry, {geometry.cellAt(i)}, seen, std::uint8_t(1),
+        [&](Cell, Cell n) { return mask[geometry.index(n)] != 0; }, [](Cell) { return true; });
+  }
+  return components;
 }
 
 }  // namespace gvdx

@@ -67,6 +67,10 @@ struct GvdGraphInput {
   double keyToCells(double key) const { return std::sqrt(key); }
 };
 
+/// Connected components of a diagram's cells (mask: 1 = diagram cell), 8-connected: what the
+/// graph's componentCount() equals (tests/gvd/connectivity_test.cpp).
+int diagramComponents(const GridGeometry& geometry, const std::vector<std::uint8_t>& mask);
+
 class GvdGraph {
  public:
   const std::vector<GvdNode>& nodes() const { return nodes_; }

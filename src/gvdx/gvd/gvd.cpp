@@ -446,4 +446,8 @@ const GvdGraph& Gvd::graph() const {
   return graph_;
 }
 
+int Gvd::diagramComponentCount() const {
+  return diagramComponents(geometry_, gvd_);
+}
+
 }  // namespace gvdx

@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "gvdx/common/options.h"
-#include "gvdx/grid/occupancy_grid.h"
 #include "gvdx/grid/feature_transform.h"
+#include "gvdx/grid/occupancy_grid.h"
 #include "gvdx/gvd/graph.h"
 #include "gvdx/gvd/pooling.h"
 
@@ -115,6 +115,9 @@ class Gvd {
   Cell nearestObstacle(Cell c) const { return {feature_x_[index(c)], feature_y_[index(c)]}; }
   bool isGvd(Cell c) const { return gvd_[index(c)] != 0; }
   std::size_t gvdCellCount() const { return gvd_count_; }
+  /// Connected components of the diagram's cells, 8-connected (diagramComponents, graph.h): what
+  /// graph().componentCount() equals.
+  int diagramComponentCount() const;
 
   /// Row-major arrays, cellCount() long.
   const std::vector<std::uint8_t>& obstacleMask() const { return obstacle_; }
