@@ -268,7 +268,7 @@ TEST(Bench, AMapThatFailsIsErrorRowsAndTheRestGoOn) {
   EXPECT_TRUE(fs::exists(out / "runs/d-room/nearest/trial-0/result.json"));
   EXPECT_TRUE(fs::exists(out / "runs/b-broken/nearest/trial-0/error.txt"));
   const std::string table = readFile(out / "table.md");
-  EXPECT_NE(table.find("1/1 (1 errors)"), std::string::npos) << table;
+  EXPECT_NE(table.find("1/1 (1 error)"), std::string::npos) << table;
   // The planning experiment: error rows for the broken and the solid map, the rooms plan.
   const std::size_t planners = planningPlanners(o.planning).size();
   ASSERT_EQ(r.planningRows().size(), 4 * planners);
@@ -448,6 +448,68 @@ TEST(BenchReport, TheBestMeanOfARowIsBoldWhicheverMethodHasIt) {
   EXPECT_NE(t.find("| **50.00 ± 0.00** (-110.00%) | 105.00 ± 7.07 |"), std::string::npos) << t;
 }
 
+TEST(BenchReport, EarlyStopsAreFailuresAndLeftOutOfTheMeans) {
+  BenchResults r = fakeResults();
+  for (BenchRun& run : r.runs) {
+    if (run.map != "env-1") continue;
+    if (run.method == "nearest") {
+      run.time_s = run.trial == 0 ? 50.0 : 70.0;  // mean 60 s: the row's best, not gvd
+      run.decision_median_ms = run.trial == 0 ? 2.0 : 4.0;
+    } else if (run.trial == 1) {
+      run.termination = "early_stop";  // 110 s at full coverage would still be gvd's mean
+      run.time_s = 10.0;               // and 10 s, counted, would make gvd the best
+    } else {
+      run.decision_median_ms = 1.0;
+    }
+  }
+  const std::string t = benchTableMarkdown(r);
+  // All methods: gvd's mean is its one finished run, nearest's 60 s is bold.
+  EXPECT_NE(t.find("| env-1 | 10m x 10m | **60.00 ± 14.14** (-66.67%) | 100.00 ± 0.00 |"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| env-1 | 10m x 10m | 0/2 | 1/2 (1 early stop) |"), std::string::npos) << t;
+  // Comparison B: 60 ± t(0.975, 1) * 14.14 / sqrt(2) = 60 ± 127.1; the paired difference is over
+  // trial 0 alone (gvd's trial 1 stopped early): 50 - 100, no interval from one pair.
+  EXPECT_NE(t.find("## Comparison B (the stronger), Table I: simulated environments"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| env-1 | 10m x 10m | **60.0 ± 127.1**; Δ -50.0 | 100.0 [1/2] |"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| env-1 | 10m x 10m | 3.000 | 1.000 |"), std::string::npos) << t;
+  EXPECT_EQ(t.find("Comparison A"), std::string::npos) << t;  // none of its baselines ran
+}
+
+TEST(BenchReport, ComparisonsMarkDifferencesWhoseIntervalExcludesZero) {
+  BenchResults r;
+  r.methods = {"gvd", "rrt"};
+  BenchMap m;
+  m.name = m.env.emplace("env-1");
+  m.width_m = m.height_m = 10;
+  r.maps.push_back(m);
+  // rrt - gvd per start: 5, 6, 7 (6 ± 2.48, above zero); path 1, -1, 0 (0 ± 2.48).
+  const double gvd_time[] = {100, 110, 120}, rrt_time[] = {105, 116, 127};
+  const double gvd_path[] = {30, 31, 32}, rrt_path[] = {31, 30, 32};
+  for (int k = 0; k < 3; ++k)
+    for (const char* method : {"gvd", "rrt"}) {
+      BenchRun run;
+      run.map = "env-1";
+      run.method = method;
+      run.trial = k;
+      run.termination = "finished";
+      run.time_s = method == std::string("gvd") ? gvd_time[k] : rrt_time[k];
+      run.path_m = method == std::string("gvd") ? gvd_path[k] : rrt_path[k];
+      r.runs.push_back(run);
+    }
+  const std::string t = benchTableMarkdown(r);
+  EXPECT_NE(t.find("## Comparison A (the paper's), Table I"), std::string::npos) << t;
+  EXPECT_EQ(t.find("## Comparison B"), std::string::npos) << t;
+  // gvd 110 ± 4.30265 * 10 / sqrt(3) = 110 ± 24.8, rrt 116 ± 27.3.
+  EXPECT_NE(t.find("| 116.0 ± 27.3; Δ +6.0 ± 2.5* | **110.0 ± 24.8** |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| **31.0 ± 2.5**; Δ +0.0 ± 2.5 | **31.0 ± 2.5** |"), std::string::npos)
+      << t;  // a tie: both bold
+}
+
 TEST(BenchReport, TableFollowsThePapersLayoutAndPercentages) {
   const BenchResults r = fakeResults();
   EXPECT_NEAR(*improvementPct(236.48, 195.11), 17.49, 0.01);  // the paper's Env-1 Multi-RRT
@@ -462,7 +524,7 @@ TEST(BenchReport, TableFollowsThePapersLayoutAndPercentages) {
   EXPECT_EQ(t.find("**210.00"), std::string::npos) << t;  // only the best of a row is bold
   EXPECT_NE(t.find("| nearest | gvd (ours) |"), std::string::npos) << t;
   EXPECT_NE(t.find("| env-1 | 50.00 | 0 | 1.000 | 2.00 | 1.20 |"), std::string::npos) << t;
-  EXPECT_NE(t.find("1/2 (1 errors)"), std::string::npos) << t;
+  EXPECT_NE(t.find("1/2 (1 error)"), std::string::npos) << t;
 
   const std::string csv = runsCsv(r);
   EXPECT_NE(csv.find(",error,,,,,,,,,,,,\"boom, \"\"quoted\"\"\"\n"), std::string::npos) << csv;

@@ -9,7 +9,8 @@
 #    and peak_rss_mb lines (when, where and how the processes ran), without the planning
 #    table's median query time and GVD build time columns (wall clock) and without the note
 #    that those times were taken while other runs shared the CPU (there only with --jobs > 1,
-#    which shards on one core each do not have);
+#    which shards on one core each do not have) and without the comparisons' compute time per
+#    decision tables (wall clock);
 #  - summary.json without those header keys, the merge's header "shards" (which shard ran
 #    where) and every wall-clock number: runs[].wall_s, reference_tours.*.wall_s,
 #    planning.rows[].time_ms / build_ms, planning.maps[].gvd_build_ms and
@@ -36,6 +37,7 @@ def table(path):
         cells = m.group(0).split("|")
         return "|".join(cells[:4] + cells[6:])
     text = text.replace(", taken while other runs of the bench share the CPU", "")
+    text = re.sub(r"^Compute time per decision .*\n\n(\|.*\n)+", "", text, flags=re.M)
     head, sep, rest = text.partition("## Path planning")
     return head + sep + re.sub(r"^\|.*\|$", planning_row, rest, flags=re.M)
 def summary(path):

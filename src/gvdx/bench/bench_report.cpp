@@ -9,6 +9,7 @@
 
 #include "gvdx/bench/bench_db.h"
 #include "gvdx/bench/run_record.h"
+#include "gvdx/bench/statistics.h"
 #include "gvdx/common/error.h"
 #include "gvdx/io/text_file.h"
 #include "gvdx/ompl/informed_rrt.h"
@@ -136,7 +137,7 @@ std::string referenceTourTable(const std::vector<const BenchMap*>& maps,
     for (const auto& m : methods) {
       const BenchCellStats& s = get(*map, m);
       out += ' ';
-      out += map->reference && s.ok() > 0 && map->reference->length_m > 0
+      out += map->reference && s.finished > 0 && map->reference->length_m > 0
                  ? fmt("%.2f", s.path_mean / map->reference->length_m)
                  : std::string("-");
       out += " |";
@@ -146,84 +147,258 @@ std::string referenceTourTable(const std::vector<const BenchMap*>& maps,
   return out;
 }
 
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// cellStats of every (map, method) of a report, computed once.
+class CellStatsTable {
+ public:
+  CellStatsTable(const BenchResults& r, const std::vector<std::string>& methods) {
+    for (const BenchMap& m : r.maps)
+      for (const auto& method : methods) stats_[{m.name, method}] = cellStats(r, m.name, method);
+  }
+  const BenchCellStats& operator()(const BenchMap& map, const std::string& method) const {
+    return stats_.at({map.name, method});
+  }
+
+ private:
+  std::map<std::pair<std::string, std::string>, BenchCellStats> stats_;
+};
+
+// The row's best is its lowest value, whichever method has it.
+std::string boldIfBest(const std::string& text, double value, double best) {
+  return value == best ? "**" + text + "**" : text;
+}
+
+// Time or path cost over every method: mean ± std over the finished runs, with the paper's
+// improvement of gvd in parentheses.
+std::string costTable(const BenchResults& r, const TableSet& set,
+                      const std::vector<std::string>& methods, const CellStatsTable& stats,
+                      bool time) {
+  const bool have_gvd = contains(methods, "gvd");
+  auto mean = [&](const BenchMap& map, const std::string& method) {
+    const BenchCellStats& s = stats(map, method);
+    return s.finished == 0 ? std::numeric_limits<double>::infinity()
+           : time          ? s.time_mean
+                           : s.path_mean;
+  };
+  return methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& method) {
+    const BenchCellStats& s = stats(map, method);
+    if (s.finished == 0) return std::string("-");
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& m : methods) best = std::min(best, mean(map, m));
+    const double v = mean(map, method);
+    std::string text =
+        boldIfBest(fmt("%.2f", v) + " ± " + fmt("%.2f", time ? s.time_std : s.path_std), v, best);
+    if (method == "gvd" || !have_gvd || stats(map, "gvd").finished == 0) return text;
+    return text + " (" + pctText(improvementPct(v, mean(map, "gvd"))) + ")";
+  });
+}
+
+// "T90 / T95 / T99" means over the finished runs that reached them, [reached/finished] when
+// not all did.
+std::string reachedTimesText(const BenchCellStats& s) {
+  if (s.finished == 0) return "-";
+  auto one = [&](const std::optional<double>& v, int n) {
+    std::string t = v ? fmt("%.1f", *v) : std::string("-");
+    if (n != s.finished) t += " [" + std::to_string(n) + "/" + std::to_string(s.finished) + "]";
+    return t;
+  };
+  return one(s.t90_mean, s.t90_reached) + " / " + one(s.t95_mean, s.t95_reached) + " / " +
+         one(s.t99_mean, s.t99_reached);
+}
+
+// The runs that did not finish, of all, with how many of each kind.
+std::string failuresText(const BenchCellStats& s) {
+  std::string kinds;
+  auto add = [&](int n, const char* one, const char* many) {
+    if (n == 0) return;
+    kinds += (kinds.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  add(s.early_stops, "early stop", "early stops");
+  add(s.timeouts, "timeout", "timeouts");
+  add(s.stuck, "stuck", "stuck");
+  add(s.errors, "error", "errors");
+  const std::string t = std::to_string(s.failures()) + "/" + std::to_string(s.runs);
+  return kinds.empty() ? t : t + " (" + kinds + ")";
+}
+
 std::string tablesMarkdown(const BenchResults& r, const char* heading) {
   const std::vector<std::string> methods = tableMethodOrder(r.methods);
-  const bool have_gvd = std::find(methods.begin(), methods.end(), "gvd") != methods.end();
-  std::map<std::pair<std::string, std::string>, BenchCellStats> stats;
-  for (const BenchMap& m : r.maps)
-    for (const auto& method : methods) stats[{m.name, method}] = cellStats(r, m.name, method);
-  auto get = [&](const BenchMap& m, const std::string& method) -> const BenchCellStats& {
-    return stats.at({m.name, method});
-  };
-  // The row's best (lowest) mean is bold, whichever method has it.
-  auto bestMean = [&](const BenchMap& map, bool time) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& method : methods) {
-      const BenchCellStats& s = get(map, method);
-      if (s.ok() > 0) best = std::min(best, time ? s.time_mean : s.path_mean);
-    }
-    return best;
-  };
-  auto meanCell = [&](bool time) {
-    return [&, time](const BenchMap& map, const std::string& method) -> std::string {
-      const BenchCellStats& s = get(map, method);
-      if (s.ok() == 0) return "-";
-      const double v = time ? s.time_mean : s.path_mean, sd = time ? s.time_std : s.path_std;
-      std::string text = fmt("%.2f", v) + " ± " + fmt("%.2f", sd);
-      if (v == bestMean(map, time)) text = "**" + text + "**";
-      if (method == "gvd") return text;
-      if (have_gvd && get(map, "gvd").ok() > 0)
-        text += " (" +
-                pctText(improvementPct(
-                    v, time ? get(map, "gvd").time_mean : get(map, "gvd").path_mean)) +
-                ")";
-      return text;
-    };
+  const bool have_gvd = contains(methods, "gvd");
+  const CellStatsTable stats(r, methods);
+  auto table = [&](const TableSet& set, auto cell) {
+    return methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
+      return cell(stats(map, m));
+    });
   };
   std::string out;
   for (const TableSet& set : tableSets(r)) {
     out += std::string(heading) + " " + set.title + "\n\n";
-    out += "Time cost (s): mean ± std over the runs that did not error";
+    out +=
+        "Time cost (s): mean ± std over the finished runs (early stops, timeouts, stuck runs and "
+        "errors are counted in Failures below); the row's lowest mean is bold";
     if (have_gvd) out += "; in parentheses the paper's improvement of gvd, (method - gvd) / method";
-    out += ".\n\n" + methodTable(r, set.maps, methods, meanCell(true)) + "\n";
-    out += "Path cost (m): mean ± std";
+    out += ".\n\n" + costTable(r, set, methods, stats, true) + "\n";
+    out += "Path cost (m): mean ± std over the finished runs";
     if (have_gvd) out += " (improvement of gvd)";
-    out += ".\n\n" + methodTable(r, set.maps, methods, meanCell(false)) + "\n";
+    out += ".\n\n" + costTable(r, set, methods, stats, false) + "\n";
     out +=
         "Path cost / full-knowledge reference tour (docs/bench.md): the reference is a lower "
         "bound no explorer should expect to beat.\n\n";
-    out += referenceTourTable(set.maps, methods, get);
+    out += referenceTourTable(set.maps, methods, stats);
     out +=
-        "\nMean final coverage / known coverage (the share of the free cells mapped free / "
-        "known at all: range noise maps some free cells in front of walls as occupied).\n\n";
-    out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
-      const BenchCellStats& s = get(map, m);
-      return s.ok() ? fmt("%.3f", s.coverage_mean) + " / " + fmt("%.3f", s.known_coverage_mean)
-                    : std::string("-");
+        "\nMean final coverage / known coverage of the finished runs (the share of the free "
+        "cells mapped free / known at all: range noise maps some free cells in front of walls as "
+        "occupied).\n\n";
+    out += table(set, [](const BenchCellStats& s) {
+      return s.finished ? fmt("%.3f", s.coverage_mean) + " / " + fmt("%.3f", s.known_coverage_mean)
+                        : std::string("-");
     });
     out +=
-        "\nT90 / T99 (s): mean over the runs that reached 90 % / 99 % coverage (how many in "
-        "brackets when not all).\n\n";
-    out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
-      const BenchCellStats& s = get(map, m);
-      if (s.ok() == 0) return std::string("-");
-      auto one = [&](const std::optional<double>& v, int n) {
-        std::string t = v ? fmt("%.1f", *v) : std::string("-");
-        if (n != s.ok()) t += " [" + std::to_string(n) + "/" + std::to_string(s.ok()) + "]";
-        return t;
-      };
-      return one(s.t90_mean, s.t90_reached) + " / " + one(s.t99_mean, s.t99_reached);
-    });
+        "\nT90 / T95 / T99 (s): mean over the finished runs that reached 90 / 95 / 99 % coverage "
+        "(how many in brackets when not all).\n\n";
+    out += table(set, reachedTimesText);
     out +=
-        "\nFailures: runs that did not finish (early stop: said finished with frontiers left; "
-        "timeout, stuck) or errored, of all runs.\n\n";
-    out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
-      const BenchCellStats& s = get(map, m);
-      std::string t = std::to_string(s.failures()) + "/" + std::to_string(s.runs);
-      if (s.errors) t += " (" + std::to_string(s.errors) + " errors)";
-      return t;
-    });
-    out += "\n";
+        "\nFailures: runs that did not finish, of all runs (early stop: the explorer said "
+        "finished with reachable frontiers left; timeout; stuck; error).\n\n";
+    out += table(set, failuresText) + "\n";
+  }
+  return out;
+}
+
+// ---------- comparisons A and B (docs/bench.md) ----------
+
+// A comparison's methods, gvd (which every difference is taken to) last.
+struct Comparison {
+  const char* title;
+  const char* what;
+  std::vector<std::string> methods;
+};
+
+std::vector<Comparison> comparisons() {
+  return {{"Comparison A (the paper's)",
+           "The paper's method (`gvd-paper`) and `gvd` against the RRT-frontier baselines the "
+           "paper ran (rrt_exploration's detectors and filter with its own, the nearest and the "
+           "greedy assignment; docs/baselines.md)",
+           {"rrt", "rrt-nearest", "rrt-greedy", "gvd-paper", "gvd"}},
+          {"Comparison B (the stronger)",
+           "`gvd` against the classic wavefront-frontier baselines, which the paper did not run "
+           "(docs/baselines.md)",
+           {"nearest", "greedy", "mexplore", "mexplore-original", "gvd"}}};
+}
+
+// The comparison's methods that were run; none when gvd or every other method was not.
+std::vector<std::string> comparedMethods(const Comparison& c, const std::vector<std::string>& run) {
+  std::vector<std::string> out;
+  for (const auto& m : c.methods)
+    if (contains(run, m)) out.push_back(m);
+  if (out.size() < 2 || out.back() != "gvd") return {};
+  return out;
+}
+
+// The finished runs' time or path by trial: trial k is the same start for every method.
+TrialValues finishedByTrial(const BenchResults& r, const std::string& map,
+                            const std::string& method, bool time) {
+  TrialValues out;
+  for (const BenchRun& run : r.runs)
+    if (run.map == map && run.method == method && run.ok() && run.termination == "finished")
+      out[run.trial] = time ? run.time_s : run.path_m;
+  return out;
+}
+
+MeanInterval finishedMean(const TrialValues& v) {
+  std::vector<double> values;
+  for (const auto& [trial, value] : v) values.push_back(value);
+  return meanInterval95(values);
+}
+
+// "Δ +12.3 ± 4.5*": method - gvd over the trials both finished, * when the interval excludes
+// zero; empty when they finished no trial in common.
+std::string differenceText(const TrialValues& method, const TrialValues& gvd) {
+  const MeanInterval d = pairedDifference95(method, gvd);
+  if (d.n == 0) return "";
+  std::string t = "Δ " + fmt("%+.1f", d.mean);
+  if (d.half_width_95) t += " ± " + fmt("%.1f", *d.half_width_95);
+  return d.excludesZero() ? t + "*" : t;
+}
+
+// Time or path of a comparison: mean ± 95 % interval, [finished/runs] when not all finished,
+// the row's lowest mean bold, then the paired difference to gvd.
+std::string comparisonCostTable(const BenchResults& r, const TableSet& set,
+                                const std::vector<std::string>& methods,
+                                const CellStatsTable& stats, bool time) {
+  return methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& method) {
+    const TrialValues v = finishedByTrial(r, map.name, method, time);
+    if (v.empty()) return std::string("-");
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& m : methods)
+      if (const TrialValues o = finishedByTrial(r, map.name, m, time); !o.empty())
+        best = std::min(best, finishedMean(o).mean);
+    const MeanInterval m = finishedMean(v);
+    std::string text = fmt("%.1f", m.mean);
+    if (m.half_width_95) text += " ± " + fmt("%.1f", *m.half_width_95);
+    text = boldIfBest(text, m.mean, best);
+    if (const BenchCellStats& s = stats(map, method); s.finished != s.runs)
+      text += " [" + std::to_string(s.finished) + "/" + std::to_string(s.runs) + "]";
+    if (method == "gvd") return text;
+    const std::string d = differenceText(v, finishedByTrial(r, map.name, "gvd", time));
+    return d.empty() ? text : text + "; " + d;
+  });
+}
+
+// The median over a cell's runs of each run's median compute time per decision (wall clock).
+std::string decisionTimeText(const BenchResults& r, const BenchMap& map,
+                             const std::string& method) {
+  std::vector<double> medians;
+  for (const BenchRun& run : r.runs)
+    if (run.map == map.name && run.method == method && run.ok() && run.decision_median_ms)
+      medians.push_back(*run.decision_median_ms);
+  const std::optional<double> m = median(medians);
+  return m ? fmt("%.3f", *m) : std::string("-");
+}
+
+std::string comparisonTables(const BenchResults& r, const TableSet& set,
+                             const std::vector<std::string>& methods) {
+  const CellStatsTable stats(r, methods);
+  std::string out =
+      "Time cost (s): mean ± 95 % confidence interval over the finished runs (Student t, n - 1 "
+      "degrees of freedom; [finished/runs] when not all finished, the rest are in Failures "
+      "above); the row's lowest mean is bold. Δ: the paired difference to gvd, method - gvd, "
+      "mean ± 95 % interval over the starts both finished (trial k is the same start for every "
+      "method); * where the interval excludes zero.\n\n";
+  out += comparisonCostTable(r, set, methods, stats, true);
+  out +=
+      "\nT90 / T95 / T99 (s): mean over the finished runs that reached 90 / 95 / 99 % coverage "
+      "(how many in brackets when not all).\n\n";
+  out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
+    return reachedTimesText(stats(map, m));
+  });
+  out += "\nPath cost (m): as the time cost.\n\n";
+  out += comparisonCostTable(r, set, methods, stats, false);
+  out +=
+      "\nCompute time per decision (ms, wall clock): the median over the runs of each run's "
+      "median decision time, the explorer's decision step that the simulation charges to the "
+      "robot's time (docs/simulator.md); work done on every scan outside decisions, such as "
+      "rrt's tree growth or gvd's diagram update, is not in it.\n\n";
+  out += methodTable(r, set.maps, methods, [&](const BenchMap& map, const std::string& m) {
+    return decisionTimeText(r, map, m);
+  });
+  return out + "\n";
+}
+
+// Comparisons A and B, each for the maps of Tables I and II; a comparison is left out when gvd
+// or all of its other methods were not run.
+std::string comparisonsMarkdown(const BenchResults& r, const char* heading) {
+  std::string out;
+  for (const Comparison& c : comparisons()) {
+    const std::vector<std::string> methods = comparedMethods(c, r.methods);
+    if (methods.empty()) continue;
+    for (const TableSet& set : tableSets(r)) {
+      out += std::string(heading) + " " + c.title + ", " + set.title + "\n\n";
+      out += std::string(c.what) + ".\n\n" + comparisonTables(r, set, methods);
+    }
   }
   return out;
 }
@@ -443,11 +618,12 @@ BenchCellStats cellStats(const BenchResults& results, const std::string& map,
   for (const BenchRun& r : results.runs) {
     if (r.map != map || r.method != method) continue;
     ++s.runs;
-    if (!r.ok()) {
-      ++s.errors;
-      continue;
-    }
-    s.finished += r.termination == "finished";
+    s.errors += !r.ok();
+    s.early_stops += r.termination == "early_stop";
+    s.timeouts += r.termination == "timeout";
+    s.stuck += r.termination == "stuck";
+    if (!r.ok() || r.termination != "finished") continue;
+    ++s.finished;
     times.push_back(r.time_s);
     paths.push_back(r.path_m);
     cov += r.coverage;
@@ -467,7 +643,7 @@ BenchCellStats cellStats(const BenchResults& results, const std::string& map,
   };
   meanStd(times, s.time_mean, s.time_std);
   meanStd(paths, s.path_mean, s.path_std);
-  if (s.ok()) s.coverage_mean = cov / s.ok(), s.known_coverage_mean = known / s.ok();
+  if (s.finished) s.coverage_mean = cov / s.finished, s.known_coverage_mean = known / s.finished;
   if (s.t90_reached) s.t90_mean = t90 / s.t90_reached;
   if (s.t95_reached) s.t95_mean = t95 / s.t95_reached;
   if (s.t99_reached) s.t99_mean = t99 / s.t99_reached;
@@ -492,12 +668,6 @@ std::string pointText(Point2 p) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3f %.3f", p.x, p.y);
   return buf;
-}
-
-double medianOf(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace
@@ -553,7 +723,7 @@ PlanningCellStats planningStats(const BenchResults& results, const std::string& 
       ++s.compared;
     }
   }
-  if (!times.empty()) s.time_median_ms = medianOf(times);
+  s.time_median_ms = median(times);
   if (s.successes) s.length_mean_m = length_sum / s.successes;
   if (s.compared) s.length_over_gvd = ratio_sum / s.compared;
   if (planner == "gvd" && m->planning.build_ms) s.build_median_ms = m->planning.build_ms;
@@ -628,6 +798,9 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
                           {"errors", s.errors},
                           {"finished", s.finished},
                           {"failures", s.failures()},
+                          {"early_stops", s.early_stops},
+                          {"timeouts", s.timeouts},
+                          {"stuck", s.stuck},
                           {"time_mean_s", s.time_mean},
                           {"time_std_s", s.time_std},
                           {"path_mean_m", s.path_mean},
@@ -639,12 +812,12 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
                           {"t99_mean_s", optionalJson(s.t99_mean)},
                           {"t90_reached", s.t90_reached},
                           {"t99_reached", s.t99_reached}};
-      if (m.reference && m.reference->length_m > 0 && s.ok())
+      if (m.reference && m.reference->length_m > 0 && s.finished)
         c["path_over_reference"] = s.path_mean / m.reference->length_m;
       if (method != "gvd" &&
           std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end()) {
         const BenchCellStats g = cellStats(r, m.name, "gvd");
-        if (g.ok() && s.ok()) {
+        if (g.finished && s.finished) {
           c["gvd_time_improvement_pct"] = optionalJson(improvementPct(s.time_mean, g.time_mean));
           c["gvd_path_improvement_pct"] = optionalJson(improvementPct(s.path_mean, g.path_mean));
         }
@@ -733,6 +906,7 @@ std::string benchTableMarkdown(const BenchResults& r) {
   h["wall_s"] = r.wall_s;
   out += headerMarkdown(h) + "\n";
   out += tablesMarkdown(r, "##");
+  out += comparisonsMarkdown(r, "##");
   out += planningMarkdown(r, "##");
   return out;
 }
@@ -809,8 +983,8 @@ std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::str
     BarSeries t{method, {}, methodColor(r, method)}, p{method, {}, methodColor(r, method)};
     for (const BenchMap& m : r.maps) {
       const BenchCellStats s = cellStats(r, m.name, method);
-      t.values.push_back(s.ok() ? s.time_mean : std::nan(""));
-      p.values.push_back(s.ok() ? s.path_mean : std::nan(""));
+      t.values.push_back(s.finished ? s.time_mean : std::nan(""));
+      p.values.push_back(s.finished ? s.path_mean : std::nan(""));
     }
     time_bars.series.push_back(std::move(t));
     path_bars.series.push_back(std::move(p));
@@ -896,9 +1070,9 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
 
   std::string out =
       "# gvdx results\n\n"
-      "Generated by `scripts/make_results.sh` (docs/bench.md): the default bench, every built-in "
-      "environment x every registered method x the trials below, then this page. Do not edit by "
-      "hand; rerun the script.\n\n";
+      "Generated by `scripts/make_results.sh` (docs/bench.md): every built-in environment x the "
+      "methods below x the trials below (paired starts: trial k is the same start for every "
+      "method), then this page. Do not edit by hand; rerun the script.\n\n";
   out += headerMarkdown(h);
   out += "- methods: ";
   for (const auto& m : r.methods) out += "`" + m + "` ";
@@ -927,6 +1101,7 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
   }
   out += line;
   out += tablesMarkdown(r, "##");
+  out += comparisonsMarkdown(r, "##");
   if (const std::string planning = planningMarkdown(r, "##"); !planning.empty())
     out += planning +
            "The paper's Fig. 6 (one start/goal pair on one map): GVD build 0.11 s and query "
@@ -961,7 +1136,7 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
               improvementPct(*paperValue(*m.env, b, time), *paperValue(*m.env, "gvd", time));
           const BenchCellStats s = cellStats(r, m.name, b);
           std::optional<double> ours;
-          if (s.ok() && g.ok())
+          if (s.finished && g.finished)
             ours =
                 improvementPct(time ? s.time_mean : s.path_mean, time ? g.time_mean : g.path_mean);
           out += " " + pctText(paper) + " / " + pctText(ours) + " |";
@@ -997,7 +1172,7 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
         out += ' ';
         out += fmt("%.2f", *paperValue(*m.env, method, time));
         out += " / ";
-        out += s.ok() ? fmt("%.2f", time ? s.time_mean : s.path_mean) : std::string("-");
+        out += s.finished ? fmt("%.2f", time ? s.time_mean : s.path_mean) : std::string("-");
         out += " |";
       }
       out += "\n";

@@ -46,14 +46,15 @@ PlanningCellStats planningStats(const BenchResults& results, const std::string& 
 /// The planning experiment's section of table.md and docs/results.md (empty when it is off).
 std::string planningMarkdown(const BenchResults& results, const char* heading);
 
-/// Statistics of one (map, method) cell over the runs that did not error.
+/// Statistics of one (map, method) cell. The means are over the finished runs only: an early
+/// stop, timeout or stuck run ends before the map is explored, so its time and path would
+/// flatter the mean; those are counted by kind instead.
 struct BenchCellStats {
-  int runs = 0, errors = 0, finished = 0;
+  int runs = 0, errors = 0, finished = 0, early_stops = 0, timeouts = 0, stuck = 0;
   double time_mean = 0.0, time_std = 0.0, path_mean = 0.0, path_std = 0.0, coverage_mean = 0.0,
          known_coverage_mean = 0.0;
-  std::optional<double> t90_mean, t95_mean, t99_mean;  ///< over the runs that reached it
+  std::optional<double> t90_mean, t95_mean, t99_mean;  ///< over the finished runs that reached it
   int t90_reached = 0, t95_reached = 0, t99_reached = 0;
-  int ok() const { return runs - errors; }
   int failures() const { return runs - finished; }  ///< errors and unfinished runs
 };
 
@@ -66,7 +67,8 @@ std::optional<double> improvementPct(double method_value, double gvd_value);
 /// summary.json ("gvdx.bench/1"): header, reference tours, per-cell statistics, every run.
 nlohmann::json benchSummaryJson(const BenchResults& results);
 
-/// table.md: Table I (simulated environments) and Table II (env-a, env-b) layouts.
+/// table.md: Table I (simulated environments) and Table II (env-a, env-b) layouts over every
+/// method, then comparisons A and B (docs/bench.md) with 95 % intervals and paired differences.
 std::string benchTableMarkdown(const BenchResults& results);
 
 /// Writes the figures into dir (created); returns the file names written (relative to dir).

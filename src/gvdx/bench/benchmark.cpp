@@ -111,6 +111,11 @@ void fillFromRecord(BenchRun& run, const nlohmann::json& r) {
   run.goals_failed = r.at("goals_failed").get<int>();
   run.collisions = r.at("collisions").get<int>();
   run.wall_s = r.at("wall_s").get<double>();
+  if (const auto profile = r.find("profile_ms"); profile != r.end() && profile->is_object()) {
+    const nlohmann::json decision = profile->value("decision", nlohmann::json::object());
+    if (decision.value("count", 0) > 0)
+      run.decision_median_ms = decision.at("median").get<double>();
+  }
 }
 
 void fillFromResult(BenchRun& run, const RunResult& r) {
@@ -126,6 +131,10 @@ void fillFromResult(BenchRun& run, const RunResult& r) {
   run.goals_failed = r.goals_failed;
   run.collisions = r.collisions;
   run.wall_s = r.wall_s;
+  // summarize(), as result.json's profile_ms has it, so a resumed run reads back the same value.
+  if (const auto it = r.profile.stages().find("decision");
+      it != r.profile.stages().end() && !it->second.empty())
+    run.decision_median_ms = summarize(it->second).median;
   run.curves = r.curves;
   run.trajectory = r.trajectory;
 }

@@ -98,6 +98,9 @@ struct BenchRun {
   std::optional<double> t90_s, t95_s, t99_s;
   int decisions = 0, goals_failed = 0, collisions = 0;
   double wall_s = 0.0;
+  /// Wall clock: the run's median compute time per decision (result.json's
+  /// profile_ms.decision.median); nullopt when it made none.
+  std::optional<double> decision_median_ms;
   std::string error;
   bool resumed = false;
   std::vector<CurveSample> curves;  ///< for the figures
