@@ -111,6 +111,9 @@ TEST(Bench, ResumeSkipsFinishedRunsAndRerunsMissingOrStaleOnes) {
   EXPECT_EQ(readFile(out / "runs.csv"), csv);  // wall_s read back too
   EXPECT_FALSE(again.runs[0].curves.empty());
   EXPECT_FALSE(again.runs[0].trajectory.empty());
+  // The comparisons' compute per decision is read back from result.json as the run had it.
+  ASSERT_TRUE(first.runs[0].decision_median_ms);
+  EXPECT_EQ(again.runs[0].decision_median_ms, first.runs[0].decision_median_ms);
 
   fs::remove(out / "runs/env-1/nearest/trial-1/result.json");
   std::ofstream(out / "runs/env-1/nearest/trial-0/result.json", std::ios::app) << "{broken";
