@@ -300,35 +300,11 @@ std::string withoutPlanningTimes(const std::string& csv) {
   return out;
 }
 
-TEST(Bench, PlanningExperimentIsSeededSaneDeterministicAndResumes) {
-  const fs::path maps = scratch("plan_maps"), a = scratch("plan_a"), b = scratch("plan_b");
-  fs::create_directories(maps);
-  const OccupancyGrid rooms = testing::roomsWithDoors();  // three rooms, doors at opposite ends
-  // Two maps (the names differ, so do the pairs): with two jobs their Informed RRT* queries
-  // compete for OMPL's seed generator.
-  saveMap(rooms, (maps / "rooms.yaml").string());
-  saveMap(rooms, (maps / "rooms-b.yaml").string());
-  BenchOptions o = tinyBench(a);
-  o.envs.clear();
-  o.maps_dir = maps.string();
-  o.trials = 1;
-  o.planning.pairs = 2;
-  const BenchResults ra = runAndReport(o);
-  BenchOptions serial = o;
-  serial.out_dir = b.string();
-  serial.jobs = 1;
-  runAndReport(serial);
-
-  const std::vector<std::string> planners = planningPlanners(o.planning);
-  ASSERT_EQ(planners.size(), haveOmpl() ? 4u : 2u);
-  const std::vector<PlanningRow> rows = ra.planningRows();
-  ASSERT_EQ(rows.size(), 2 * 2 * planners.size());
-  const std::string csv = readFile(a / "planning.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), kPlanningCsvHeader);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), long(rows.size()) + 1);
-  EXPECT_EQ(withoutPlanningTimes(csv), withoutPlanningTimes(readFile(b / "planning.csv")))
-      << "one thread or two: the same pairs, seeds and paths";
-
+// Every row of the planning experiment on the rooms map: in plan order, seeded by its pair,
+// endpoints with the clearance asked for, a success no longer than 1.5 x A*'s path.
+void expectSanePlanningRows(const std::vector<PlanningRow>& rows,
+                            const std::vector<std::string>& planners, const OccupancyGrid& rooms,
+                            const BenchOptions& o) {
   Gvd gvd;
   gvd.build(rooms);
   std::map<std::pair<std::string, int>, double> astar;  // (map, pair) -> A*'s length
@@ -358,6 +334,38 @@ TEST(Bench, PlanningExperimentIsSeededSaneDeterministicAndResumes) {
   }
   EXPECT_NE(rows[0].query->start, rows[planners.size()].query->start) << "pairs differ";
   EXPECT_NE(rows[0].query->start, rows[per_map].query->start) << "maps' pairs differ";
+}
+
+TEST(Bench, PlanningExperimentIsSeededSaneDeterministicAndResumes) {
+  const fs::path maps = scratch("plan_maps"), a = scratch("plan_a"), b = scratch("plan_b");
+  fs::create_directories(maps);
+  const OccupancyGrid rooms = testing::roomsWithDoors();  // three rooms, doors at opposite ends
+  // Two maps (the names differ, so do the pairs): with two jobs their Informed RRT* queries
+  // compete for OMPL's seed generator.
+  saveMap(rooms, (maps / "rooms.yaml").string());
+  saveMap(rooms, (maps / "rooms-b.yaml").string());
+  BenchOptions o = tinyBench(a);
+  o.envs.clear();
+  o.maps_dir = maps.string();
+  o.trials = 1;
+  o.planning.pairs = 2;
+  const BenchResults ra = runAndReport(o);
+  BenchOptions serial = o;
+  serial.out_dir = b.string();
+  serial.jobs = 1;
+  runAndReport(serial);
+
+  const std::vector<std::string> planners = planningPlanners(o.planning);
+  ASSERT_EQ(planners.size(), haveOmpl() ? 4u : 2u);
+  const std::vector<PlanningRow> rows = ra.planningRows();
+  ASSERT_EQ(rows.size(), 2 * 2 * planners.size());
+  const std::string csv = readFile(a / "planning.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), kPlanningCsvHeader);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), long(rows.size()) + 1);
+  EXPECT_EQ(withoutPlanningTimes(csv), withoutPlanningTimes(readFile(b / "planning.csv")))
+      << "one thread or two: the same pairs, seeds and paths";
+
+  expectSanePlanningRows(rows, planners, rooms, o);
 
   const nlohmann::json summary = nlohmann::json::parse(readFile(a / "summary.json"));
   ASSERT_TRUE(summary.contains("planning"));

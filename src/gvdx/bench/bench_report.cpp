@@ -769,13 +769,9 @@ std::string planningMarkdown(const BenchResults& r, const char* heading) {
   return out;
 }
 
-nlohmann::json benchSummaryJson(const BenchResults& r) {
-  nlohmann::json j;
-  j["schema"] = "gvdx.bench/1";
-  j["header"] = r.header;
-  j["header"]["wall_s"] = r.wall_s;
-  j["runs_total"] = r.runs.size();
-  j["errors"] = r.errors();
+namespace {
+
+nlohmann::json referenceToursJson(const BenchResults& r) {
   nlohmann::json refs = nlohmann::json::object();
   for (const BenchMap& m : r.maps)
     if (m.reference) {
@@ -787,116 +783,135 @@ nlohmann::json benchSummaryJson(const BenchResults& r) {
                       {"viewpoints", vps},
                       {"wall_s", m.reference->wall_s}};
     }
-  j["reference_tours"] = refs;
+  return refs;
+}
+
+// One cell of summary.json: a map x method's statistics over its runs.
+nlohmann::json cellJson(const BenchResults& r, const BenchMap& m, const std::string& method) {
+  const BenchCellStats s = cellStats(r, m.name, method);
+  nlohmann::json c = {{"env", m.name},
+                      {"method", method},
+                      {"runs", s.runs},
+                      {"errors", s.errors},
+                      {"finished", s.finished},
+                      {"failures", s.failures()},
+                      {"early_stops", s.early_stops},
+                      {"timeouts", s.timeouts},
+                      {"stuck", s.stuck},
+                      {"time_mean_s", s.time_mean},
+                      {"time_std_s", s.time_std},
+                      {"path_mean_m", s.path_mean},
+                      {"path_std_m", s.path_std},
+                      {"coverage_mean", s.coverage_mean},
+                      {"known_coverage_mean", s.known_coverage_mean},
+                      {"t90_mean_s", optionalJson(s.t90_mean)},
+                      {"t95_mean_s", optionalJson(s.t95_mean)},
+                      {"t99_mean_s", optionalJson(s.t99_mean)},
+                      {"t90_reached", s.t90_reached},
+                      {"t99_reached", s.t99_reached}};
+  if (m.reference && m.reference->length_m > 0 && s.finished)
+    c["path_over_reference"] = s.path_mean / m.reference->length_m;
+  if (method != "gvd" && std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end()) {
+    const BenchCellStats g = cellStats(r, m.name, "gvd");
+    if (g.finished && s.finished) {
+      c["gvd_time_improvement_pct"] = optionalJson(improvementPct(s.time_mean, g.time_mean));
+      c["gvd_path_improvement_pct"] = optionalJson(improvementPct(s.path_mean, g.path_mean));
+    }
+  }
+  return c;
+}
+
+nlohmann::json runJson(const BenchRun& run) {
+  nlohmann::json row = {{"env", run.map},
+                        {"method", run.method},
+                        {"trial", run.trial},
+                        {"seed", run.seed},
+                        {"termination", run.termination},
+                        {"result", benchRunDir(run.map, run.method, run.trial) + "/result.json"},
+                        {"resumed", run.resumed}};
+  if (run.start) row["start"] = {run.start->x, run.start->y, run.start->yaw};
+  if (run.ok()) {
+    row["time_s"] = run.time_s;
+    row["path_m"] = run.path_m;
+    row["coverage"] = run.coverage;
+    row["known_coverage"] = run.known_coverage;
+    row["t90_s"] = optionalJson(run.t90_s);
+    row["t95_s"] = optionalJson(run.t95_s);
+    row["t99_s"] = optionalJson(run.t99_s);
+    row["decisions"] = run.decisions;
+    row["goals_failed"] = run.goals_failed;
+    row["collisions"] = run.collisions;
+    row["wall_s"] = run.wall_s;
+  } else {
+    row["error"] = run.error;
+  }
+  return row;
+}
+
+// The planning experiment's part of summary.json (planners: those that ran).
+nlohmann::json planningJson(const BenchResults& r, const std::vector<std::string>& planners) {
+  nlohmann::json maps = nlohmann::json::array(), rows = nlohmann::json::array();
+  for (const BenchMap& m : r.maps) {
+    nlohmann::json pairs = nlohmann::json::array(), cells = nlohmann::json::array();
+    for (const PlanningPair& p : m.planning.pairs)
+      pairs.push_back({{"pair", p.index},
+                       {"seed", p.seed},
+                       {"start", {p.start.x, p.start.y}},
+                       {"goal", {p.goal.x, p.goal.y}},
+                       {"straight_m", p.straight_m}});
+    for (const std::string& p : planners) {
+      const PlanningCellStats s = planningStats(r, m.name, p);
+      cells.push_back({{"planner", p},
+                       {"queries", s.queries},
+                       {"errors", s.errors},
+                       {"successes", s.successes},
+                       {"time_median_ms", optionalJson(s.time_median_ms)},
+                       {"length_mean_m", optionalJson(s.length_mean_m)},
+                       {"length_over_gvd", optionalJson(s.length_over_gvd)},
+                       {"compared_pairs", s.compared}});
+    }
+    maps.push_back({{"env", m.name},
+                    {"gvd_build_ms", optionalJson(m.planning.build_ms)},
+                    {"resumed", m.planning.resumed},
+                    {"pairs", pairs},
+                    {"cells", cells}});
+    for (const PlanningRow& row : m.planning.rows) {
+      nlohmann::json jr = {{"env", row.map},           {"pair", row.pair},
+                           {"planner", row.planner},   {"success", row.success},
+                           {"length_m", row.length_m}, {"time_ms", row.time_ms}};
+      if (row.samples > 0) jr["samples"] = row.samples;
+      if (row.build_ms) jr["build_ms"] = *row.build_ms;
+      if (row.planner == "gvd") jr["via_free_space"] = row.via_free_space;
+      if (!row.ok()) jr["error"] = row.error;
+      rows.push_back(std::move(jr));
+    }
+  }
+  return {{"pairs_per_map", r.options.planning.pairs},
+          {"planners", planners},
+          {"errors", r.planningErrors()},
+          {"maps", maps},
+          {"rows", rows}};
+}
+
+}  // namespace
+
+nlohmann::json benchSummaryJson(const BenchResults& r) {
+  nlohmann::json j;
+  j["schema"] = "gvdx.bench/1";
+  j["header"] = r.header;
+  j["header"]["wall_s"] = r.wall_s;
+  j["runs_total"] = r.runs.size();
+  j["errors"] = r.errors();
+  j["reference_tours"] = referenceToursJson(r);
   nlohmann::json cells = nlohmann::json::array();
   for (const BenchMap& m : r.maps)
-    for (const std::string& method : r.methods) {
-      const BenchCellStats s = cellStats(r, m.name, method);
-      nlohmann::json c = {{"env", m.name},
-                          {"method", method},
-                          {"runs", s.runs},
-                          {"errors", s.errors},
-                          {"finished", s.finished},
-                          {"failures", s.failures()},
-                          {"early_stops", s.early_stops},
-                          {"timeouts", s.timeouts},
-                          {"stuck", s.stuck},
-                          {"time_mean_s", s.time_mean},
-                          {"time_std_s", s.time_std},
-                          {"path_mean_m", s.path_mean},
-                          {"path_std_m", s.path_std},
-                          {"coverage_mean", s.coverage_mean},
-                          {"known_coverage_mean", s.known_coverage_mean},
-                          {"t90_mean_s", optionalJson(s.t90_mean)},
-                          {"t95_mean_s", optionalJson(s.t95_mean)},
-                          {"t99_mean_s", optionalJson(s.t99_mean)},
-                          {"t90_reached", s.t90_reached},
-                          {"t99_reached", s.t99_reached}};
-      if (m.reference && m.reference->length_m > 0 && s.finished)
-        c["path_over_reference"] = s.path_mean / m.reference->length_m;
-      if (method != "gvd" &&
-          std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end()) {
-        const BenchCellStats g = cellStats(r, m.name, "gvd");
-        if (g.finished && s.finished) {
-          c["gvd_time_improvement_pct"] = optionalJson(improvementPct(s.time_mean, g.time_mean));
-          c["gvd_path_improvement_pct"] = optionalJson(improvementPct(s.path_mean, g.path_mean));
-        }
-      }
-      cells.push_back(c);
-    }
+    for (const std::string& method : r.methods) cells.push_back(cellJson(r, m, method));
   j["cells"] = cells;
   nlohmann::json runs = nlohmann::json::array();
-  for (const BenchRun& run : r.runs) {
-    nlohmann::json row = {{"env", run.map},
-                          {"method", run.method},
-                          {"trial", run.trial},
-                          {"seed", run.seed},
-                          {"termination", run.termination},
-                          {"result", benchRunDir(run.map, run.method, run.trial) + "/result.json"},
-                          {"resumed", run.resumed}};
-    if (run.start) row["start"] = {run.start->x, run.start->y, run.start->yaw};
-    if (run.ok()) {
-      row["time_s"] = run.time_s;
-      row["path_m"] = run.path_m;
-      row["coverage"] = run.coverage;
-      row["known_coverage"] = run.known_coverage;
-      row["t90_s"] = optionalJson(run.t90_s);
-      row["t95_s"] = optionalJson(run.t95_s);
-      row["t99_s"] = optionalJson(run.t99_s);
-      row["decisions"] = run.decisions;
-      row["goals_failed"] = run.goals_failed;
-      row["collisions"] = run.collisions;
-      row["wall_s"] = run.wall_s;
-    } else {
-      row["error"] = run.error;
-    }
-    runs.push_back(row);
-  }
+  for (const BenchRun& run : r.runs) runs.push_back(runJson(run));
   j["runs"] = runs;
   const std::vector<std::string> planners = planningPlannerList(r);
-  if (!planners.empty()) {
-    nlohmann::json maps = nlohmann::json::array(), rows = nlohmann::json::array();
-    for (const BenchMap& m : r.maps) {
-      nlohmann::json pairs = nlohmann::json::array(), cells = nlohmann::json::array();
-      for (const PlanningPair& p : m.planning.pairs)
-        pairs.push_back({{"pair", p.index},
-                         {"seed", p.seed},
-                         {"start", {p.start.x, p.start.y}},
-                         {"goal", {p.goal.x, p.goal.y}},
-                         {"straight_m", p.straight_m}});
-      for (const std::string& p : planners) {
-        const PlanningCellStats s = planningStats(r, m.name, p);
-        cells.push_back({{"planner", p},
-                         {"queries", s.queries},
-                         {"errors", s.errors},
-                         {"successes", s.successes},
-                         {"time_median_ms", optionalJson(s.time_median_ms)},
-                         {"length_mean_m", optionalJson(s.length_mean_m)},
-                         {"length_over_gvd", optionalJson(s.length_over_gvd)},
-                         {"compared_pairs", s.compared}});
-      }
-      maps.push_back({{"env", m.name},
-                      {"gvd_build_ms", optionalJson(m.planning.build_ms)},
-                      {"resumed", m.planning.resumed},
-                      {"pairs", pairs},
-                      {"cells", cells}});
-      for (const PlanningRow& row : m.planning.rows) {
-        nlohmann::json jr = {{"env", row.map},           {"pair", row.pair},
-                             {"planner", row.planner},   {"success", row.success},
-                             {"length_m", row.length_m}, {"time_ms", row.time_ms}};
-        if (row.samples > 0) jr["samples"] = row.samples;
-        if (row.build_ms) jr["build_ms"] = *row.build_ms;
-        if (row.planner == "gvd") jr["via_free_space"] = row.via_free_space;
-        if (!row.ok()) jr["error"] = row.error;
-        rows.push_back(std::move(jr));
-      }
-    }
-    j["planning"] = {{"pairs_per_map", r.options.planning.pairs},
-                     {"planners", planners},
-                     {"errors", r.planningErrors()},
-                     {"maps", maps},
-                     {"rows", rows}};
-  }
+  if (!planners.empty()) j["planning"] = planningJson(r, planners);
   return j;
 }
 
