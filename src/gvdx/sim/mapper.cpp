@@ -138,10 +138,9 @@ LogOddsMapper::TracedWalk LogOddsMapper::integrateMisses(Point2 origin, Point2 d
   const int lo = lo_;
   std::size_t* touched = touched_.data();
   std::size_t count = touched_count_;
-  // Visits the cells from the one of step `first` (where index is) on; next(k, index) moves
-  // index into the cell of step k.
-  // kStopAtWalls: a lost return's walk, which ends at the first cell the map holds occupied (a
-  // template argument, so that the other walks do not test it every cell).
+  // Visits the cells from the one of step `first` (where index is) on; next(k, index) moves index
+  // into the cell of step k. kStopAtWalls: a lost return's walk, which ends at the first cell the
+  // map holds occupied (a template argument: the other walks do not test it every cell).
   auto walk_cells = [&]<bool kStopAtWalls>(std::size_t first, auto&& next) {
     for (std::size_t k = first;; ++k) {
       const auto i = std::size_t(index);

@@ -40,6 +40,18 @@ double knownClearance(const OccupancyGrid& map, Point2 p, double reach_m) {
   return clearance;
 }
 
+// The path the search's parents give from the start to cell `reached`, world points, start first
+// (the exact start point, not its cell's centre).
+std::vector<Point2> pathTo(const GridGeometry& g, const std::vector<std::int32_t>& parent,
+                           std::int32_t reached, Point2 start_m) {
+  std::vector<Point2> path;
+  for (std::int32_t i = reached; i >= 0; i = parent[std::size_t(i)])
+    path.push_back(g.centerOf(g.cellAt(std::size_t(i))));
+  std::reverse(path.begin(), path.end());
+  path.front() = start_m;
+  return path;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -125,7 +137,7 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   auto inGoal = [&](Cell c) {
     const double dx = (c.x + 0.5) - (goal_m.x - g.origin().x) / res;
     const double dy = (c.y + 0.5) - (goal_m.y - g.origin().y) / res;
-    return dx * dx + dy * dy <= tol * tol && clearance2_[g.index(c)] >= inflation * inflation;
+    return dx * dx + dy * dy <= tol * tol && !rule.inflated(clearance2_[g.index(c)]);
   };
 
   if (++search_id_ == 0) {
@@ -140,8 +152,6 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   visited_[std::size_t(s)] = search_id_;
   open.emplace(heuristic(start), s);
   std::int32_t reached = -1;
-  static constexpr Cell kSteps[8] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
-                                     {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
   while (!open.empty()) {
     auto [f, i] = open.top();
     open.pop();
@@ -152,12 +162,12 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
       break;
     }
     for (int k = 0; k < 8; ++k) {
-      const Cell n = c + kSteps[k];
+      const Cell n = c + kNeighbours8[k];
       if (!g.contains(n)) continue;
       const double cost = cellCost(n);
       if (cost < 0.0) continue;
-      if (k >= 4 &&
-          (cellCost({c.x + kSteps[k].x, c.y}) < 0.0 || cellCost({c.x, c.y + kSteps[k].y}) < 0.0))
+      if (k >= 4 && (cellCost({c.x + kNeighbours8[k].x, c.y}) < 0.0 ||
+                     cellCost({c.x, c.y + kNeighbours8[k].y}) < 0.0))
         continue;  // no cutting corners past impassable cells
       const double step = (k < 4 ? 1.0 : std::numbers::sqrt2) * cost;
       const auto ni = std::size_t(g.index(n));
@@ -170,12 +180,7 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
     }
   }
   if (reached < 0) return std::nullopt;
-  std::vector<Point2> path;
-  for (std::int32_t i = reached; i >= 0; i = parent_[std::size_t(i)])
-    path.push_back(g.centerOf(g.cellAt(std::size_t(i))));
-  std::reverse(path.begin(), path.end());
-  path.front() = start_m;
-  return path;
+  return pathTo(g, parent_, reached, start_m);
 }
 
 // ---------------------------------------------------------------------------------------------
