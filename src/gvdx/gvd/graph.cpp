@@ -520,6 +520,96 @@ struct GvdGraphBuilder::State {
     return false;
   }
 
+  // Step 2 of update(): the dirty closure of the cells whose kind or clearance changed, into
+  // `dirty` (killing the nodes and edges they held).
+  void closeDirty(const CellBox& kinds, const CellBox& clearance) {
+    const auto rowOf = [&](int y) { return std::size_t(y) * std::size_t(w()); };
+    // 2. Dirty closure: seeds are the old and new graph cells where the kinds or clearances
+    // changed. Old graph cells are the cells of the last input's diagram (labels of the others are
+    // kNone), and the diagram changed only inside `kinds`: elsewhere the new diagram cells are the
+    // old ones. (The order of the seeds does not matter: the closure is a set, and extraction sorts
+    // it.)
+    CellBox seeds = kinds;
+    seeds.unite(clearance);
+    work.clear();
+    dirty.clear();
+    bases.clear();
+    for (int y = seeds.y0; y < seeds.y1; ++y)
+      forEachSet(in->gvd, rowOf(y) + std::size_t(seeds.x0), rowOf(y) + std::size_t(seeds.x1),
+                 [&](std::size_t i) { push(std::int32_t(i)); });
+    // Cells that left the diagram: 8 labels at a time into a bit mask (no branch per cell).
+    for (int y = kinds.y0; y < kinds.y1; ++y) {
+      const std::size_t end = rowOf(y) + std::size_t(kinds.x1);
+      std::size_t i = rowOf(y) + std::size_t(kinds.x0);
+      const std::int32_t* labels = label.data();
+      for (; i + 8 <= end; i += 8) {
+        unsigned m = 0;
+        for (int k = 0; k < 8; ++k) m |= unsigned(labels[i + std::size_t(k)] != kNone) << k;
+        for (; m; m &= m - 1) push(std::int32_t(i + std::size_t(__builtin_ctz(m))));
+      }
+      for (; i < end; ++i)
+        if (labels[i] != kNone) push(std::int32_t(i));
+    }
+    while (!work.empty()) {
+      const std::int32_t c = work.back();
+      work.pop_back();
+      const std::int32_t l = label[std::size_t(c)];
+      if (l >= 0)
+        killNode(l);
+      else if (l == kVisited)
+        killEdge(edge_of[std::size_t(c)]);
+      const std::uint8_t k = in->gvd[c] ? kind[std::size_t(c)] : std::uint8_t(kNotGvd);
+      if (k == kKindLine) {
+        // The whole line component.
+        forNeighbours(c, [&](std::int32_t j, int) {
+          if (kind[std::size_t(j)] == kKindLine) push(j);
+        });
+      } else if (k != kNotGvd) {
+        // The whole cluster and the line components it launches into.
+        forNeighbours(c, [&](std::int32_t j, int) { push(j); });
+      }
+    }
+  }
+
+  // Step 4 of update(): the bases whose spurs may have changed, each once.
+  void collectPruneBases(int first_node, std::size_t first_edge, const CellBox& unknown) {
+    // 4. Spur pruning again at the bases whose spurs may have changed: ends of new or removed
+    // edges, end points near changed unknown cells, and every node one edge from those.
+    for (int v = first_node; v < int(nodes.size()); ++v) bases.push_back(v);
+    for (std::size_t e = first_edge; e < edges.size(); ++e) {
+      bases.push_back(edges[e].a);
+      bases.push_back(edges[e].b);
+    }
+    if (!unknown.empty() && in->unknown) {
+      for (std::size_t v = 0; v < nodes.size(); ++v) {
+        const TopoNode& node = nodes[v];
+        if (!node.alive || degree[v] != 1) continue;
+        const int x = node.rep % w(), y = node.rep / w();
+        const int dx = std::max({unknown.x0 - x, 0, x - (unknown.x1 - 1)});
+        const int dy = std::max({unknown.y0 - y, 0, y - (unknown.y1 - 1)});
+        const double reach = node.clearance + options.unknown_margin_cells + 1.0;
+        if (double(dx) * dx + double(dy) * dy <= reach * reach) bases.push_back(int(v));
+      }
+    }
+    node_mark.assign(nodes.size(), 0);
+    std::size_t direct = bases.size();
+    for (std::size_t i = 0; i < direct; ++i) {
+      const int v = bases[i];
+      if (!nodes[std::size_t(v)].alive) continue;
+      for (std::uint32_t ei : incident(v)) {
+        const TopoEdge& e = edges[ei];
+        bases.push_back(e.a == v ? e.b : e.a);
+      }
+    }
+    std::size_t keep = 0;
+    for (int v : bases) {
+      if (!nodes[std::size_t(v)].alive || node_mark[std::size_t(v)]) continue;
+      node_mark[std::size_t(v)] = 1;
+      bases[keep++] = v;
+    }
+    bases.resize(keep);
+  }
+
   // Spur pruning, never a branch that ends near unknown space. A spur (end point of degree 1 to a
   // base of degree >= 3) is pruned when no longer than spur_factor * the base's radius; decisions
   // at one base interact only through its degree, so each base is pruned on its own, its spurs in
@@ -588,19 +678,16 @@ struct GvdGraphBuilder::State {
     for (std::size_t ei = 0; ei < edges.size(); ++ei) {
       const TopoEdge& e = edges[ei];
       if (!kept(e) || e.length >= 2.5 || e.a == e.b) continue;
-      const std::uint64_t pair = (std::uint64_t(std::uint32_t(std::min(e.a, e.b))) << 32) |
-                                 std::uint32_t(std::max(e.a, e.b));
-      short_edges.emplace_back(pair, e.key);
+      short_edges.emplace_back(nodePair(e), e.key);
     }
     if (!short_edges.empty()) {
       std::sort(short_edges.begin(), short_edges.end());
       for (std::size_t ei = 0; ei < edges.size(); ++ei) {
         const TopoEdge& e = edges[ei];
         if (!kept(e) || e.length >= 2.5 || e.a == e.b) continue;
-        const std::uint64_t pair = (std::uint64_t(std::uint32_t(std::min(e.a, e.b))) << 32) |
-                                   std::uint32_t(std::max(e.a, e.b));
-        const auto first = std::lower_bound(short_edges.begin(), short_edges.end(),
-                                            std::pair<std::uint64_t, std::uint64_t>{pair, 0});
+        const auto first =
+            std::lower_bound(short_edges.begin(), short_edges.end(),
+                             std::pair<std::uint64_t, std::uint64_t>{nodePair(e), 0});
         drop[ei] = first->second != e.key;
       }
     }
@@ -627,7 +714,18 @@ struct GvdGraphBuilder::State {
       }
     }
 
-    // Components, adjacency, cell lookup.
+    indexComponentsAndAdjacency(graph);
+    sortNodeLookup(graph);
+  }
+
+  // The two end nodes of an edge as one key, the lower first.
+  static std::uint64_t nodePair(const TopoEdge& e) {
+    return (std::uint64_t(std::uint32_t(std::min(e.a, e.b))) << 32) |
+           std::uint32_t(std::max(e.a, e.b));
+  }
+
+  // The assembled graph's components and node -> edge adjacency (CSR).
+  void indexComponentsAndAdjacency(GvdGraph& graph) {
     const std::size_t nn = graph.nodes_.size();
     parent.resize(nn);
     std::iota(parent.begin(), parent.end(), 0);
@@ -656,6 +754,10 @@ struct GvdGraphBuilder::State {
       graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
       if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
     }
+  }
+
+  void sortNodeLookup(GvdGraph& graph) {
+    const std::size_t nn = graph.nodes_.size();
     // Cell lookup, sorted by cell index: least-significant-digit radix sort (each node has its
     // own cell, so the order is total). Only as many digits as the map's cell indices have, of at
     // most 11 bits: clearing and summing the digit counts is a fixed cost of every (local) update,
@@ -804,49 +906,7 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
     forEachSet(in.gvd, rowOf(y) + std::size_t(kinds.x0), rowOf(y) + std::size_t(kinds.x1),
                [&](std::size_t i) { s.kind[i] = s.kindOf(std::int32_t(i)); });
   // 2. Dirty closure: seeds are the old and new graph cells where the kinds or clearances changed.
-  // Old graph cells are the cells of the last input's diagram (labels of the others are kNone), and
-  // the diagram changed only inside `kinds`: elsewhere the new diagram cells are the old ones. (The
-  // order of the seeds does not matter: the closure is a set, and extraction sorts it.)
-  CellBox seeds = kinds;
-  seeds.unite(change.clearance.clippedTo(s.geometry));
-  s.work.clear();
-  s.dirty.clear();
-  s.bases.clear();
-  for (int y = seeds.y0; y < seeds.y1; ++y)
-    forEachSet(in.gvd, rowOf(y) + std::size_t(seeds.x0), rowOf(y) + std::size_t(seeds.x1),
-               [&](std::size_t i) { s.push(std::int32_t(i)); });
-  // Cells that left the diagram: 8 labels at a time into a bit mask (no branch per cell).
-  for (int y = kinds.y0; y < kinds.y1; ++y) {
-    const std::size_t end = rowOf(y) + std::size_t(kinds.x1);
-    std::size_t i = rowOf(y) + std::size_t(kinds.x0);
-    const std::int32_t* label = s.label.data();
-    for (; i + 8 <= end; i += 8) {
-      unsigned m = 0;
-      for (int k = 0; k < 8; ++k) m |= unsigned(label[i + std::size_t(k)] != kNone) << k;
-      for (; m; m &= m - 1) s.push(std::int32_t(i + std::size_t(__builtin_ctz(m))));
-    }
-    for (; i < end; ++i)
-      if (label[i] != kNone) s.push(std::int32_t(i));
-  }
-  while (!s.work.empty()) {
-    const std::int32_t c = s.work.back();
-    s.work.pop_back();
-    const std::int32_t l = s.label[std::size_t(c)];
-    if (l >= 0)
-      s.killNode(l);
-    else if (l == kVisited)
-      s.killEdge(s.edge_of[std::size_t(c)]);
-    const std::uint8_t k = in.gvd[c] ? s.kind[std::size_t(c)] : std::uint8_t(kNotGvd);
-    if (k == kKindLine) {
-      // The whole line component.
-      s.forNeighbours(c, [&](std::int32_t j, int) {
-        if (s.kind[std::size_t(j)] == kKindLine) s.push(j);
-      });
-    } else if (k != kNotGvd) {
-      // The whole cluster and the line components it launches into.
-      s.forNeighbours(c, [&](std::int32_t j, int) { s.push(j); });
-    }
-  }
+  s.closeDirty(kinds, change.clearance.clippedTo(s.geometry));
   // 3. Re-extract the dirty cells, in index order, as a full extraction would meet them.
   std::sort(s.dirty.begin(), s.dirty.end());
   for (std::int32_t c : s.dirty) {
@@ -858,42 +918,8 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   s.extract(s.dirty);
   stats_.cells_retraced = s.dirty.size();
   s.buildIncidence();
-  // 4. Spur pruning again at the bases whose spurs may have changed: ends of new or removed edges,
-  // end points near changed unknown cells, and every node one edge from those.
-  for (int v = first_node; v < int(s.nodes.size()); ++v) s.bases.push_back(v);
-  for (std::size_t e = first_edge; e < s.edges.size(); ++e) {
-    s.bases.push_back(s.edges[e].a);
-    s.bases.push_back(s.edges[e].b);
-  }
-  const CellBox unknown = change.unknown.clippedTo(s.geometry);
-  if (!unknown.empty() && in.unknown) {
-    for (std::size_t v = 0; v < s.nodes.size(); ++v) {
-      const TopoNode& node = s.nodes[v];
-      if (!node.alive || s.degree[v] != 1) continue;
-      const int x = node.rep % w, y = node.rep / w;
-      const int dx = std::max({unknown.x0 - x, 0, x - (unknown.x1 - 1)});
-      const int dy = std::max({unknown.y0 - y, 0, y - (unknown.y1 - 1)});
-      const double reach = node.clearance + s.options.unknown_margin_cells + 1.0;
-      if (double(dx) * dx + double(dy) * dy <= reach * reach) s.bases.push_back(int(v));
-    }
-  }
-  s.node_mark.assign(s.nodes.size(), 0);
-  std::size_t direct = s.bases.size();
-  for (std::size_t i = 0; i < direct; ++i) {
-    const int v = s.bases[i];
-    if (!s.nodes[std::size_t(v)].alive) continue;
-    for (std::uint32_t ei : s.incident(v)) {
-      const TopoEdge& e = s.edges[ei];
-      s.bases.push_back(e.a == v ? e.b : e.a);
-    }
-  }
-  std::size_t keep = 0;
-  for (int v : s.bases) {
-    if (!s.nodes[std::size_t(v)].alive || s.node_mark[std::size_t(v)]) continue;
-    s.node_mark[std::size_t(v)] = 1;
-    s.bases[keep++] = v;
-  }
-  s.bases.resize(keep);
+  // 4. Spur pruning again at the bases whose spurs may have changed.
+  s.collectPruneBases(first_node, first_edge, change.unknown.clippedTo(s.geometry));
   s.prune(s.bases);
   stats_.bases_repruned = s.bases.size();
   s.assemble(graph);
