@@ -291,32 +291,15 @@ void Gvd::thin(const CellBox& write_box) {
   gvd_count_ = std::size_t(std::ptrdiff_t(gvd_count_) + delta);
 }
 
-GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
-  GvdUpdateStats stats;
-  if (!(map.geometry() == geometry_) || map.data().size() != geometry_.cellCount()) {
-    build(map);
-    stats.full_rebuild = true;
-    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
-    return stats;
-  }
-  const CellBox box = changed.clippedTo(geometry_);
-  if (box.empty()) return stats;
-  // The pooling model is not incremental: every update is a full build.
-  if (pooling_engine_ ||
-      double(box.area()) > options_.full_rebuild_fraction * double(geometry_.cellCount())) {
-    build(map);
-    stats.full_rebuild = true;
-    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
-    return stats;
-  }
-  const auto t0 = Clock::now();
-  const int w = geometry_.width(), h = geometry_.height();
-  // 1. Which cells changed state.
+// Step 1 of update(): binarizes box of map into the flags, counting the cells whose obstacle
+// state changed (stats, cells_changed) and each column's changed rows (col_lo_, col_hi_).
+void Gvd::markChangedCells(const OccupancyGrid& map, const CellBox& box, GvdUpdateStats& stats,
+                           CellBox& cells_changed) {
+  const int w = geometry_.width();
   std::vector<int>& lo = col_lo_;
   std::vector<int>& hi = col_hi_;
   lo.assign(std::size_t(box.width()), INT_MAX);
   hi.assign(std::size_t(box.width()), -1);
-  CellBox cells_changed;
   // The scan's box is mostly unchanged: binarize each row of it branch-free into scratch, and look
   // at single cells only in the 8-cell words that differ from the current flags.
   const int bw = box.width();
@@ -351,15 +334,19 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
       u = std::max(u, y);
     }
   }
-  if (stats.changed_cells == 0) {
-    timings_.distance_ms = msSince(t0);
-    timings_.voronoi_ms = 0.0;
-    return stats;
-  }
-  // 2. Column segments bounded by unchanged obstacles.
+}
+
+// Step 2 of update(): the column pass of every column with changed cells, between the unchanged
+// obstacles around them; row_lo_/row_hi_ get the columns each row's data changed in, and
+// [ymin, ymax] the rows.
+void Gvd::updateColumns(const CellBox& box, int& ymin, int& ymax) {
+  const int w = geometry_.width(), h = geometry_.height();
+  const std::vector<int>& lo = col_lo_;
+  const std::vector<int>& hi = col_hi_;
   row_lo_.assign(std::size_t(h), INT_MAX);
   row_hi_.assign(std::size_t(h), -1);
-  int ymin = INT_MAX, ymax = -1;
+  ymin = INT_MAX;
+  ymax = -1;
   for (int x = box.x0; x < box.x1; ++x) {
     const int l = lo[std::size_t(x - box.x0)];
     if (l == INT_MAX) continue;
@@ -371,8 +358,13 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
                                     ymax = std::max(ymax, y);
                                   });
   }
-  // 3. Row passes where the column data changed, top to bottom: the row above is then final
-  // (recomputed already, or unchanged), and bounds which cells of the row can change.
+}
+
+// Step 3 of update(): the row passes where the column data changed, top to bottom (the row above
+// is then final, recomputed already or unchanged, and bounds which cells of the row can change);
+// returns the box of cells whose distance or feature changed.
+CellBox Gvd::updateRows(int ymin, int ymax, GvdUpdateStats& stats) {
+  const int w = geometry_.width(), h = geometry_.height();
   row_sq_.resize(std::size_t(w));
   row_fx_.resize(std::size_t(w));
   row_fy_.resize(std::size_t(w));
@@ -403,6 +395,42 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
       dist_changed.extend({x1, y});
     }
   }
+  return dist_changed;
+}
+
+GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
+  GvdUpdateStats stats;
+  if (!(map.geometry() == geometry_) || map.data().size() != geometry_.cellCount()) {
+    build(map);
+    stats.full_rebuild = true;
+    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
+    return stats;
+  }
+  const CellBox box = changed.clippedTo(geometry_);
+  if (box.empty()) return stats;
+  // The pooling model is not incremental: every update is a full build.
+  if (pooling_engine_ ||
+      double(box.area()) > options_.full_rebuild_fraction * double(geometry_.cellCount())) {
+    build(map);
+    stats.full_rebuild = true;
+    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
+    return stats;
+  }
+  const auto t0 = Clock::now();
+  // 1. Which cells changed state.
+  CellBox cells_changed;
+  markChangedCells(map, box, stats, cells_changed);
+  if (stats.changed_cells == 0) {
+    timings_.distance_ms = msSince(t0);
+    timings_.voronoi_ms = 0.0;
+    return stats;
+  }
+  // 2. Column segments bounded by unchanged obstacles; 3. row passes where they changed.
+  int ymin = 0, ymax = -1;
+  updateColumns(box, ymin, ymax);
+  CellBox dist_changed = updateRows(ymin, ymax, stats);
+  const std::vector<int>& lo = col_lo_;
+  const std::vector<int>& hi = col_hi_;
   // Cells whose obstacle state changed matter to the diagram even when their distance did not.
   for (int x = box.x0; x < box.x1; ++x) {
     const int l = lo[std::size_t(x - box.x0)];

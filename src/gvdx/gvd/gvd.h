@@ -140,6 +140,10 @@ class Gvd {
   void binarize(const OccupancyGrid& map, const CellBox& box);
   std::int8_t occupiedMin() const;  // the thresholds clamped to the map's value range
   std::int8_t freeMax() const;
+  void markChangedCells(const OccupancyGrid& map, const CellBox& box, GvdUpdateStats& stats,
+                        CellBox& cells_changed);
+  void updateColumns(const CellBox& box, int& ymin, int& ymax);
+  CellBox updateRows(int ymin, int ymax, GvdUpdateStats& stats);
   void computeCandidates(const CellBox& box, CellBox* changed);
   void thin(const CellBox& write_box);
   void drawPoolingDiagram(const OccupancyGrid& map);
