@@ -19,7 +19,7 @@ void BM_RrtFullRunEnv6(benchmark::State& state) {
   const auto& e = findEnvironment(envs, "env-6");
   const OccupancyGrid truth = loadMap(e.map_file).grid;
   for (auto _ : state) {
-    Simulation sim(truth, RunConfig{}, {"rrt", e.start, 1, true});
+    Simulation sim(truth, RunConfig{}, {"rrt", e.start, 1, true, {}});
     const RunResult r = sim.run();
     const auto& rrt = dynamic_cast<const RrtExplorer&>(sim.explorer());
     const auto filter = summarize(r.profile.stages().at("frontiers"));

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "cli_common.h"
 #include "commands.h"
@@ -17,6 +18,7 @@ struct ExploreArgs {
   std::uint64_t seed = 1;
   bool deterministic = false, quiet = false;
   double max_time_s = 0.0;
+  std::optional<int> robots;
   ConfigArgs config;
 };
 
@@ -30,6 +32,11 @@ void printSummary(const ExplorationOutcome& o, const ExplorationRequest& req) {
               r.t90_s ? std::to_string(int(*r.t90_s)).c_str() : "-",
               r.t99_s ? std::to_string(int(*r.t99_s)).c_str() : "-", r.decisions, r.goals_failed,
               r.collisions, r.wall_s > 0 ? r.time_s / r.wall_s : 0.0);
+  for (std::size_t i = 0; i < r.robots.size(); ++i)
+    std::printf("  robot %zu: path %.1f m, swept %.3f, goals %d, waits %d\n", i + 1,
+                r.robots[i].path_m, r.robots[i].swept_coverage, r.robots[i].goals_reached,
+                r.robots[i].waits);
+  if (!r.robots.empty()) std::printf("  robot-robot collisions %d\n", r.robot_collisions);
   if (!req.out_dir.empty()) std::printf("  outputs in %s/\n", req.out_dir.c_str());
 }
 
@@ -50,6 +57,8 @@ void addExploreCommand(CLI::App& root, Action& action) {
   cmd->add_flag("--deterministic", args->deterministic,
                 "charge no compute time to simulated time: reruns are identical");
   cmd->add_option("--max-time", args->max_time_s, "time cap [simulated s] (sim.max_time_s)");
+  cmd->add_option("--robots", args->robots,
+                  "robots sharing one map, 1 to 8 (sim.robots; docs/multi-robot.md)");
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
   cmd->callback([args, &action] {
     action = [args] {
@@ -57,6 +66,11 @@ void addExploreCommand(CLI::App& root, Action& action) {
       if (args->max_time_s != 0.0) {
         if (!(args->max_time_s > 0.0)) throw InputError("--max-time must be > 0");
         config.sim.max_time_s = args->max_time_s;
+      }
+      if (args->robots) {
+        if (*args->robots < 1 || *args->robots > 8)
+          throw InputError("--robots must be 1 to 8, not " + std::to_string(*args->robots));
+        config.sim.robots = *args->robots;
       }
       ExplorationRequest req;
       req.env = args->env;

@@ -32,7 +32,7 @@ const std::vector<TestMap>& testMaps() {
 RunResult explore(const std::string& method, const TestMap& m, std::uint64_t seed = 1) {
   RunConfig config;
   config.sim.max_time_s = 900.0;
-  Simulation sim(m.make(), config, {method, m.start, seed, true});
+  Simulation sim(m.make(), config, {method, m.start, seed, true, {}});
   return sim.run();
 }
 

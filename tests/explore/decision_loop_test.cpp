@@ -148,7 +148,7 @@ TEST(DecisionLoop, TheSimulatorDrivesItsExplorerThroughTheLoop) {
       Decision::keepGoal(), Decision::goTo(in_wall, {}), Decision::goTo(reachable, {})});
   const auto recording = explorer->recording();
   RunConfig config;
-  Simulation sim(truth, config, {"scripted", start, 1, true}, std::move(explorer));
+  Simulation sim(truth, config, {"scripted", start, 1, true, {}}, std::move(explorer));
   const RunResult result = sim.run();
   const auto& d = recording->decides;
   ASSERT_EQ(d.size(), 4u);

@@ -848,7 +848,7 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsGlobalGoalWhileItsFrontierIsThere)
 // --- Whole runs in the simulator -----------------------------------------------------------
 
 RunResult runGvd(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {
-  Simulation sim(truth, config, {"gvd", start, 1, true});
+  Simulation sim(truth, config, {"gvd", start, 1, true, {}});
   return sim.run();
 }
 

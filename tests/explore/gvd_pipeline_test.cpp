@@ -20,7 +20,7 @@ namespace {
 RunResult explore(const std::string& method, const OccupancyGrid& truth, Pose2 start) {
   RunConfig config;
   config.sim.max_time_s = 900.0;
-  Simulation sim(truth, config, {method, start, 1, true});
+  Simulation sim(truth, config, {method, start, 1, true, {}});
   return sim.run();
 }
 
@@ -42,7 +42,7 @@ TEST(GvdPaperPreset, ExploresWithThePapersPoolingGvdToo) {
   RunConfig config;
   config.sim.max_time_s = 900.0;
   config.explorer.gvd_paper.gvd.engine = "pooling";
-  Simulation sim(testing::twoRooms(), config, {"gvd-paper", {2.0, 5.0, 0.0}, 1, true});
+  Simulation sim(testing::twoRooms(), config, {"gvd-paper", {2.0, 5.0, 0.0}, 1, true, {}});
   const RunResult r = sim.run();
   // The pooling diagram is fragmented (pooling.h): its pieces that the GVD path does not connect
   // leave frontiers out of reach, and the paper's run ends when the sets are empty, with
@@ -63,7 +63,7 @@ TEST(GvdPaperPreset, FinishesBehindAGapNarrowerThanTheRobotWithTheBlacklist) {
   RunConfig config;
   config.sim.max_time_s = 1200.0;
   config.explorer.gvd_paper.blacklist.enabled = true;
-  Simulation sim(truth, config, {"gvd-paper", {2.5, 2.5, 0.0}, 1, true});
+  Simulation sim(truth, config, {"gvd-paper", {2.5, 2.5, 0.0}, 1, true, {}});
   const RunResult r = sim.run();
   EXPECT_EQ(r.termination, "finished");
   EXPECT_EQ(r.collisions, 0);

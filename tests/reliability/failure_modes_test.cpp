@@ -42,7 +42,7 @@ class FailureModes : public ::testing::TestWithParam<std::string> {
   RunResult run(const OccupancyGrid& truth, Pose2 start, RunConfig config = {},
                 std::uint64_t seed = 1) {
     if (config.sim.max_time_s == SimOptions{}.max_time_s) config.sim.max_time_s = 1500.0;
-    Simulation sim(truth, config, {GetParam(), start, seed, true});
+    Simulation sim(truth, config, {GetParam(), start, seed, true, {}});
     RunResult r = sim.run();
     // Whatever else a test checks: the run ends for a stated reason and never hits anything.
     EXPECT_TRUE(r.termination == "finished" || r.termination == "early_stop" ||
@@ -160,7 +160,7 @@ TEST_P(FailureModes, GoalsKeepTheInflationClearanceFromWalls) {
   const OccupancyGrid truth = boxWorld(80, 60, walls);
   RunConfig config;
   config.sim.max_time_s = 1500.0;
-  Simulation sim(truth, config, {GetParam(), {3.0, 1.5, 0.0}, 1, true});
+  Simulation sim(truth, config, {GetParam(), {3.0, 1.5, 0.0}, 1, true, {}});
   int goals = 0;
   std::vector<std::string> not_free, bad;
   sim.setDecisionObserver([&](const DecisionContext& ctx, const Decision& d) {
@@ -337,7 +337,7 @@ TEST_P(FailureModes, LaserNoiseNeitherCrashesNorStopsExploration) {
   config.sim.max_time_s = 1500.0;
   const RunResult clean = run(truth, {2.0, 5.0, 0.0}, config, 7);
   config.laser.noise_stddev_m = 0.02;  // a TiM561's statistical error is about 0.02 m
-  Simulation sim(truth, config, {GetParam(), {2.0, 5.0, 0.0}, 7, true});
+  Simulation sim(truth, config, {GetParam(), {2.0, 5.0, 0.0}, 7, true, {}});
   const RunResult r = sim.run();
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.termination, "finished") << describeRun(r);

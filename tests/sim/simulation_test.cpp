@@ -9,7 +9,7 @@ namespace gvdx {
 namespace {
 
 RunResult runNearest(const OccupancyGrid& truth, Pose2 start, RunConfig config = {}) {
-  Simulation sim(truth, config, {"nearest", start, 1, true});
+  Simulation sim(truth, config, {"nearest", start, 1, true, {}});
   return sim.run();
 }
 
@@ -35,12 +35,12 @@ TEST(Simulation, DeterministicRunsAreIdentical) {
 TEST(Simulation, RejectsStartOutsideOrInObstacle) {
   const auto truth = testing::twoRooms();
   RunConfig config;
-  EXPECT_THROW(Simulation(truth, config, {"nearest", {-1.0, 5.0, 0.0}, 1, true}), InputError);
-  EXPECT_THROW(Simulation(truth, config, {"nearest", {5.0, 2.0, 0.0}, 1, true}), InputError);
-  EXPECT_THROW(Simulation(truth, config, {"nearest", {0.15, 5.0, 0.0}, 1, true}), InputError);
-  EXPECT_THROW(Simulation(truth, config, {"nearest", {std::nan(""), 5.0, 0.0}, 1, true}),
+  EXPECT_THROW(Simulation(truth, config, {"nearest", {-1.0, 5.0, 0.0}, 1, true, {}}), InputError);
+  EXPECT_THROW(Simulation(truth, config, {"nearest", {5.0, 2.0, 0.0}, 1, true, {}}), InputError);
+  EXPECT_THROW(Simulation(truth, config, {"nearest", {0.15, 5.0, 0.0}, 1, true, {}}), InputError);
+  EXPECT_THROW(Simulation(truth, config, {"nearest", {std::nan(""), 5.0, 0.0}, 1, true, {}}),
                InputError);
-  EXPECT_THROW(Simulation(truth, config, {"no-such-method", {2.0, 5.0, 0.0}, 1, true}), InputError);
+  EXPECT_THROW(Simulation(truth, config, {"no-such-method", {2.0, 5.0, 0.0}, 1, true, {}}), InputError);
 }
 
 TEST(Simulation, TimeCapEndsTheRun) {

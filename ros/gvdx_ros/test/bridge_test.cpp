@@ -135,7 +135,7 @@ TEST(Bridge, TheExplorerBehindTheBridgeSeesWhatTheSimulatorsExplorerSees) {
   simulated->keepMaps();
   const auto sim_seen = simulated->recording();
   const gvdx::MapChoice env = gvdx::chooseMap("env-1", "");
-  gvdx::Simulation sim(env.grid, config, {"scripted", env.default_start, 1, true},
+  gvdx::Simulation sim(env.grid, config, {"scripted", env.default_start, 1, true, {}},
                        std::move(simulated));
   sim.run();
   ASSERT_EQ(sim_seen->decides.size(), script.size() + 1);

@@ -10,6 +10,7 @@
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/io/text_file.h"
+#include "gvdx/sim/team_starts.h"
 #include "gvdx/sim/world.h"
 #include "gvdx/viz/run_picture.h"
 
@@ -25,27 +26,45 @@ ExplorationOutcome runExploration(const ExplorationRequest& request, RunConfig c
 namespace {
 
 RunDrawing runDrawing(const RunResult& result, const ExplorerPicture& picture) {
+  std::vector<std::vector<Pose2>> trajectories;
+  if (result.robots.empty()) trajectories.push_back(result.trajectory);
+  for (const RobotResult& r : result.robots) trajectories.push_back(r.trajectory);
   return {picture.gvd_cells,    picture.local_frontiers, picture.global_frontiers,
-          picture.tour,         result.trajectory,       result.goals,
+          picture.tour,         std::move(trajectories), result.goals,
           result.frontiers_left};
 }
 
 }  // namespace
 
 std::string trajectoryCsv(const RunResult& result) {
-  std::string out = "x,y,yaw\n";
-  char line[96];
-  for (const Pose2& p : result.trajectory) {
-    std::snprintf(line, sizeof line, "%.3f,%.3f,%.4f\n", p.x, p.y, p.yaw);
-    out += line;
+  char line[112];
+  if (result.robots.empty()) {
+    std::string out = "x,y,yaw\n";
+    for (const Pose2& p : result.trajectory) {
+      std::snprintf(line, sizeof line, "%.3f,%.3f,%.4f\n", p.x, p.y, p.yaw);
+      out += line;
+    }
+    return out;
   }
+  std::string out = "robot,x,y,yaw\n";  // a team: robot 1 first, then 2, ...
+  for (std::size_t r = 0; r < result.robots.size(); ++r)
+    for (const Pose2& p : result.robots[r].trajectory) {
+      std::snprintf(line, sizeof line, "%zu,%.3f,%.3f,%.4f\n", r + 1, p.x, p.y, p.yaw);
+      out += line;
+    }
   return out;
 }
 
 ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationRequest& request,
                                     RunConfig config, const std::function<void(double)>& progress) {
-  RunSpec spec{request.method, request.start.value_or(map.default_start), request.seed,
-               request.deterministic};
+  RunSpec spec{request.method,
+               request.start.value_or(map.default_start),
+               request.seed,
+               request.deterministic,
+               {}};
+  if (config.sim.robots > 1)
+    spec.teammate_starts = teammateStarts(World(map.grid), spec.start, config.sim.robots,
+                                          config.sim.team_starts, config.robot, request.seed);
   Simulation sim(map.grid, config, spec);
   // Every decision with its context: why it was asked, where the robot stood, what it chose.
   std::string decisions = "time_s,reason,robot_x,robot_y,kind,goal_x,goal_y,strategy\n";

@@ -21,6 +21,22 @@ nlohmann::json points(const std::vector<Point2>& ps) {
   return out;
 }
 
+// A team's robots: what each drove, swept and waited (docs/run-result.md).
+nlohmann::json teamJson(const std::vector<RobotResult>& robots) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const RobotResult& r : robots)
+    out.push_back({{"start", {r.start.x, r.start.y, r.start.yaw}},
+                   {"path_m", r.path_m},
+                   {"coverage", r.swept_coverage},
+                   {"decisions", r.decisions},
+                   {"goals_reached", r.goals_reached},
+                   {"goals_failed", r.goals_failed},
+                   {"collisions", r.collisions},
+                   {"waits", r.waits},
+                   {"yields", r.yields}});
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& r) {
@@ -33,7 +49,7 @@ nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& r) {
     profile["decision"] = {{"count", 0}, {"median", 0.0}, {"p95", 0.0}, {"max", 0.0}};
   nlohmann::json strategies = nlohmann::json::object();
   for (const auto& [name, count] : r.strategies) strategies[name] = count;
-  return {
+  nlohmann::json record = {
       {"schema", kRunSchema},
       {"gvdx_version", id.gvdx_version},
       {"map", id.map},
@@ -65,6 +81,11 @@ nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& r) {
       {"profile_ms", profile},
       {"config", id.config},
   };
+  if (!r.robots.empty()) {
+    record["robots"] = teamJson(r.robots);
+    record["robot_collisions"] = r.robot_collisions;
+  }
+  return record;
 }
 
 std::string curvesCsv(const RunResult& r) {

@@ -89,7 +89,7 @@ void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config
   r.time_cap_s = config.sim.max_time_s;
   r.stuck_time_s = config.sim.stuck_time_s;
   try {
-    Simulation sim(plan.grid, config, {r.method, plan.start, r.seed, true});
+    Simulation sim(plan.grid, config, {r.method, plan.start, r.seed, true, {}});
     const RunResult res = sim.run();
     r.termination = res.termination;
     r.coverage = res.coverage;

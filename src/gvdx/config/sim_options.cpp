@@ -106,6 +106,11 @@ void NavOptions::visit(OptionVisitor& v) {
   v.field("longer_plan_min_m", longer_plan_min_m,
           "a replan that lengthens the path by this much counts for max_longer_plans [m]",
           kPositive);
+  v.field("robot_gap_m", robot_gap_m,
+          "teams: wait rather than come closer than this to another robot [m]", kPositive);
+  v.field("robot_wait_replan_s", robot_wait_replan_s,
+          "teams: after waiting this long for another robot (robot i: i + 1 times), plan around it",
+          kPositive);
 }
 
 void SimOptions::visit(OptionVisitor& v) {
@@ -116,6 +121,10 @@ void SimOptions::visit(OptionVisitor& v) {
   v.field("curve_period_s", curve_period_s, "curves.csv sampling period [s]", kPositive);
   v.field("max_map_cells", max_map_cells, "refuse ground-truth maps with more cells than this",
           {1, 2'000'000'000});
+  v.field("robots", robots, "robots sharing one map (docs/multi-robot.md)", {1, 8});
+  v.field("team_starts", team_starts,
+          "where robots 2..k start: close (around robot 1) or far (spread over the map)",
+          {"close", "far"});
 }
 
 }  // namespace gvdx

@@ -100,6 +100,13 @@ struct NavOptions {
   /// (docs/reliability.md, soak plans 82 and 111; on since 2026-12-22).
   int max_longer_plans = 3;
   double longer_plan_min_m = 2.0;
+  /// Teams (docs/multi-robot.md): the robot waits rather than come closer than this to another
+  /// robot's footprint [m], and plans around the others as they stand.
+  double robot_gap_m = 0.15;
+  /// A robot that has waited for another this long plans around it, as an obstacle; with no way
+  /// around, its goal fails. Robot i waits (i + 1) times this, so that one of two robots facing
+  /// each other in a corridor gives way first.
+  double robot_wait_replan_s = 3.0;
   void visit(OptionVisitor& v);
   double inflationRadius(const RobotOptions& robot) const {
     return robot.radius_m + inflation_margin_m;
@@ -112,6 +119,12 @@ struct SimOptions {
   double stuck_time_s = 300.0;      ///< stuck when no cell became known for this long
   double curve_period_s = 1.0;      ///< curves.csv sampling
   int max_map_cells = 100'000'000;  ///< larger ground-truth maps are refused before loading
+  /// Robots sharing one map (docs/multi-robot.md); robot 1 starts at the run's start, the others
+  /// where team_starts puts them.
+  int robots = 1;
+  /// close: the others start around robot 1, each within a few metres; far: seeded reachable
+  /// starts spread over the map (Explore-Bench's two variants).
+  std::string team_starts = "close";
   void visit(OptionVisitor& v);
 };
 

@@ -5,4 +5,4 @@ target_sources(gvdx_explore PRIVATE
   gvd/gvd_explorer.cpp gvd/options.cpp gvd/path_costs.cpp gvd/presets.cpp gvd/strategies.cpp
   gvd/policies/approach.cpp gvd/policies/fallback.cpp gvd/policies/finish.cpp
   gvd/policies/goal_keeping.cpp gvd/policies/last_look.cpp gvd/policies/pockets.cpp
-  gvd/policies/view_poses.cpp)
+  gvd/policies/team_partition.cpp gvd/policies/view_poses.cpp)

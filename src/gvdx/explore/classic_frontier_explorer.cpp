@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "gvdx/frontier/information_gain.h"
+#include "gvdx/grid/shortest_paths.h"
 
 namespace gvdx {
 
@@ -20,6 +21,14 @@ void ClassicFrontierOptions::visit(OptionVisitor& v) {
   v.field("progress_timeout_s", progress_timeout_s,
           "blacklist a goal whose frontier came no closer for this long [s] (0: off)",
           kNonNegative);
+  v.field("path_distance", path_distance,
+          "rank by path length through known free cells, not the method's own distance");
+  v.field("team_reduction_m", team_reduction_m,
+          "teams: cost added to a frontier at another robot's goal, fading to 0 at "
+          "team_reduction_radius_m (Burgard et al. 2005; 0: uncoordinated) [m]",
+          kNonNegative);
+  v.field("team_reduction_radius_m", team_reduction_radius_m,
+          "teams: how far from another robot's goal a frontier is worth less [m]", kPositive);
 }
 
 ClassicFrontierExplorer::ClassicFrontierExplorer(std::string name, Footprint footprint,
@@ -44,6 +53,35 @@ bool ClassicFrontierExplorer::observe(const OccupancyGrid& map, const MapChange&
   return true;  // the frontier we were heading for has been observed
 }
 
+std::vector<double> ClassicFrontierExplorer::rank(const DecisionContext& context,
+                                                  const std::vector<Frontier>& frontiers) {
+  const OccupancyGrid& map = context.map;
+  const GridGeometry& g = map.geometry();
+  std::vector<double> paths_m;
+  if (options_.path_distance && g.contains(context.robot.position())) {
+    free_.assign(g.cellCount(), 0);
+    for (std::size_t i = 0; i < g.cellCount(); ++i) free_[i] = map[i] == kFree;
+    free_[g.index(g.cellOf(context.robot.position()))] = 1;
+    paths_m = shortestPaths(g, free_, g.index(g.cellOf(context.robot.position())));
+  }
+  // Unreachable through known free cells: after every reachable one, nearest first.
+  const double unreachable_m = 1e6;
+  std::vector<double> costs;
+  for (const Frontier& f : frontiers) {
+    double c = cost_(map, f, context.robot);
+    if (!paths_m.empty()) {
+      const double p = paths_m[g.index(f.goal)];
+      c = std::isfinite(p) ? p : unreachable_m + c;
+    }
+    for (const Teammate& t : context.team)
+      if (t.goal && options_.team_reduction_m > 0.0)
+        c += options_.team_reduction_m *
+             std::max(0.0, 1.0 - distance(f.goal_m, *t.goal) / options_.team_reduction_radius_m);
+    costs.push_back(c);
+  }
+  return costs;
+}
+
 Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profiler* profiler) {
   const OccupancyGrid& map = context.map;
   if (context.previous_goal && (context.reason == DecisionReason::kGoalFailed ||
@@ -57,6 +95,7 @@ Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profile
                                  [&](Point2 goal) { return blacklist_.contains(map, goal); });
   }
   ScopedStage stage(profiler, "assignment");
+  const std::vector<double> costs = rank(context, frontiers);
   last_decision_t_ = context.time_s;
   const double now = context.time_s;
   for (;;) {
@@ -69,8 +108,9 @@ Decision ClassicFrontierExplorer::decide(const DecisionContext& context, Profile
     double best_cost = std::numeric_limits<double>::infinity();
     double retry_cost = best_cost;
     picture_ = {};
-    for (const Frontier& f : frontiers) {
-      const double c = cost_(map, f, context.robot);
+    for (std::size_t k = 0; k < frontiers.size(); ++k) {
+      const Frontier& f = frontiers[k];
+      const double c = costs[k];
       if (blacklist_.contains(map, f.goal_m)) {
         if (!blacklist_.permanentlyContains(f.goal_m) && c < retry_cost) {
           retry_cost = c;

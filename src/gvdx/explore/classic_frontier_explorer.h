@@ -24,6 +24,15 @@ struct ClassicFrontierOptions {
   /// Blacklist the goal when the target frontier's distance to the robot has not shrunk for
   /// this long (explore_lite's progress_timeout). 0: off (the navigation's own timeout only).
   double progress_timeout_s = 0.0;
+  /// Rank by the path length through known free cells from the robot instead of the cost's own
+  /// distance (method nearest-team; unreachable frontiers rank last).
+  bool path_distance = false;
+  /// Teams, Burgard et al. 2005's coordination (method nearest-team): a frontier near another
+  /// robot's goal is worth less, by the chance that robot sees it. Its cost grows by
+  /// team_reduction_m x (1 - d / team_reduction_radius_m) per teammate goal d < the radius away.
+  /// 0: off, each robot on its own (uncoordinated).
+  double team_reduction_m = 0.0;
+  double team_reduction_radius_m = 10.0;  ///< the laser's range: what it may see from its goal
   void visit(OptionVisitor& v);
 };
 
@@ -43,6 +52,10 @@ class ClassicFrontierExplorer : public Explorer {
   ExplorerPicture picture() const override { return picture_; }
 
  private:
+  /// The cost of each frontier (lowest first): the method's own, or the path length, plus the
+  /// team reduction.
+  std::vector<double> rank(const DecisionContext& context, const std::vector<Frontier>& frontiers);
+
   std::string name_;
   ClassicFrontierOptions options_;
   FrontierCost cost_;
@@ -54,6 +67,7 @@ class ClassicFrontierExplorer : public Explorer {
   double last_progress_t_ = 0.0;      // when the target frontier last came closer
   double progress_distance_m_ = 0.0;  // its distance then
   ExplorerPicture picture_;
+  std::vector<std::uint8_t> free_;  // scratch: known free cells, for path_distance
 };
 
 /// Nearest: the frontier whose goal is closest to the robot in Euclidean distance.

@@ -56,7 +56,8 @@ void DecisionLoop::makeDue(DecisionReason reason, std::optional<Point2> previous
 }
 
 std::optional<DecisionLoop::Polled> DecisionLoop::poll(const OccupancyGrid& map, Pose2 robot,
-                                                       double time_s, Profiler* profiler) {
+                                                       double time_s, Profiler* profiler,
+                                                       std::span<const Teammate> team) {
   if (!started_ || finished_) return std::nullopt;
   if (!due_ && time_s >= retry_at_s_) makeDue(DecisionReason::kRequested, std::nullopt);
   if (requested_ && !due_) makeDue(DecisionReason::kRequested, goal_);
@@ -66,7 +67,7 @@ std::optional<DecisionLoop::Polled> DecisionLoop::poll(const OccupancyGrid& map,
   due_ = false;
   decided_ = true;
   retry_at_s_ = kNever;
-  const DecisionContext context{map, robot, time_s, reason_, previous_goal_};
+  const DecisionContext context{map, robot, time_s, reason_, previous_goal_, team};
   const auto wall_start = std::chrono::steady_clock::now();
   Polled out{explorer_.decide(context, profiler), 0.0};
   out.wall_ms =

@@ -65,8 +65,9 @@ class DecisionLoop {
   /// Asks the explorer when a decision is due at time_s and returns what it decided: a goal the
   /// front end now drives to (it replaces any active one), keepGoal, or finished. Nothing when no
   /// decision is due.
+  /// team: the other robots sharing the map (DecisionContext::team).
   std::optional<Polled> poll(const OccupancyGrid& map, Pose2 robot, double time_s,
-                             Profiler* profiler);
+                             Profiler* profiler, std::span<const Teammate> team = {});
 
   bool started() const { return started_; }
   bool finished() const { return finished_; }

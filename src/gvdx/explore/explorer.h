@@ -11,8 +11,9 @@
 //    previous goal was reached or failed, and when observe() asked for it. A goal must lie in
 //    known free space with clearance for the robot; the caller plans and drives to it.
 //  - kKeepGoal keeps the active goal; with no active goal it means "wait": the robot stands,
-//    and the explorer is asked again after a short while (loop.idle_retry_s, explore/decision_loop.h) or when observe()
-//    asks, for methods whose frontiers take time to appear (the RRT detectors).
+//    and the explorer is asked again after a short while (loop.idle_retry_s,
+//    explore/decision_loop.h) or when observe() asks, for methods whose frontiers take time to
+//    appear (the RRT detectors).
 //  - The explorer is told why it is asked (DecisionReason) and which goal failed, so it can
 //    blacklist unreachable goals. It keeps no reference to the map between calls.
 //  - kFinished is a claim the front end checks (minFrontierSize_m()): a method that gives up
@@ -20,6 +21,7 @@
 //  - Explorers are deterministic given their seed and inputs, and never print or do I/O.
 
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -38,12 +40,21 @@ struct MapChange {
 
 enum class DecisionReason { kStart, kGoalReached, kGoalFailed, kRequested };
 
+/// Another robot of the team, as the deciding robot knows it (docs/multi-robot.md).
+struct Teammate {
+  Point2 position;
+  std::optional<Point2> goal;  ///< the goal it drives to, if any
+};
+
 struct DecisionContext {
   const OccupancyGrid& map;
   Pose2 robot;
   double time_s = 0.0;
   DecisionReason reason = DecisionReason::kStart;
   std::optional<Point2> previous_goal;  ///< the goal that was reached, failed or is active
+  /// The other robots sharing this map (empty for a robot alone). Methods that coordinate use
+  /// it to divide the work; the others ignore it.
+  std::span<const Teammate> team = {};
 };
 
 struct Decision {

@@ -15,6 +15,9 @@ void ExplorerConfig::visit(OptionVisitor& v) {
             "GVD-Exploration exactly as the paper describes it, every addition off (method "
             "gvd-paper)");
   v.section("nearest", nearest, "Nearest (Yamauchi 1997): closest frontier, Euclidean");
+  v.section("nearest_team", nearest_team,
+            "Nearest coordinated for teams (Burgard et al. 2005): path distance, utility reduced "
+            "near other robots' goals (method nearest-team)");
   v.section("greedy", greedy, "Greedy (Moorehead et al. 2001): frontier of largest gain");
   v.section("rrt", rrt, "Multi-RRT (Umari and Mukhopadhyay 2017, rrt_exploration)");
   v.section("rrt_nearest", rrt_nearest,
@@ -30,9 +33,9 @@ void ExplorerConfig::visit(OptionVisitor& v) {
 }
 
 const std::vector<std::string>& explorerNames() {
-  static const std::vector<std::string> names = {"gvd",        "gvd-paper", "nearest",
-                                                 "greedy",     "rrt",       "rrt-nearest",
-                                                 "rrt-greedy", "mexplore",  "mexplore-original"};
+  static const std::vector<std::string> names = {
+      "gvd",        "gvd-paper", "nearest",           "greedy",      "rrt", "rrt-nearest",
+      "rrt-greedy", "mexplore",  "mexplore-original", "nearest-team"};
   return names;
 }
 
@@ -40,6 +43,7 @@ std::string methodOfPreset(const std::string& name) {
   if (name == "gvd-paper") return "gvd";
   if (name == "rrt-nearest" || name == "rrt-greedy") return "rrt";
   if (name == "mexplore-original") return "mexplore";
+  if (name == "nearest-team") return "nearest";
   return name;
 }
 
@@ -53,6 +57,9 @@ std::unique_ptr<Explorer> makeExplorer(const std::string& method, const Explorer
                                          config.information_radius_m);
   if (method == "nearest")
     return std::make_unique<ClassicFrontierExplorer>("nearest", footprint, config.nearest,
+                                                     nearestFrontierCost);
+  if (method == "nearest-team")
+    return std::make_unique<ClassicFrontierExplorer>("nearest-team", footprint, config.nearest_team,
                                                      nearestFrontierCost);
   if (method == "greedy")
     return std::make_unique<ClassicFrontierExplorer>(

@@ -22,6 +22,15 @@ struct ExplorerConfig {
   /// The radius of the information gain every method measures (unknownCellsInDisc) [m].
   double information_radius_m = kDefaultInformationRadiusM;
   ClassicFrontierOptions nearest;
+  /// Nearest coordinated as Burgard et al. 2005 coordinate a team: path distances, and the
+  /// utility of frontiers near other robots' goals reduced. Method nearest-team; alone, it is
+  /// Nearest by path distance.
+  ClassicFrontierOptions nearest_team = [] {
+    ClassicFrontierOptions o;
+    o.path_distance = true;
+    o.team_reduction_m = 10.0;
+    return o;
+  }();
   /// Greedy keeps its goal until it is reached: re-ranking by gain whenever the target frontier
   /// is observed sends it back and forth between frontiers of similar gain.
   ClassicFrontierOptions greedy = [] {

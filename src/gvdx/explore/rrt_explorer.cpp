@@ -351,6 +351,9 @@ Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler)
       const double full = unknownAreaInDisc(map, p, info_radius_m_);
       // assigner.py's discount: the unknown area this point shares with the assigned one.
       double gain = full - cell_area * unknownCellsInBothDiscs(map, p, *assigned_, info_radius_m_);
+      // With a team, as assigner.py does for every robot: the area shared with their goals.
+      for (const Teammate& t : context.team)
+        if (t.goal) gain -= cell_area * unknownCellsInBothDiscs(map, p, *t.goal, info_radius_m_);
       const double cost = distance(robot, p);
       if (cost <= options_.hysteresis_radius_m) gain *= options_.hysteresis_gain;
       if (busy_ && distance(p, *assigned_) < options_.hysteresis_radius_m)

@@ -108,7 +108,9 @@ bool GridPlanner::standable(Cell c) const {
 }
 
 std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal_m,
-                                                     double tolerance_m) {
+                                                     double tolerance_m,
+                                                     std::span<const Point2> avoid,
+                                                     double avoid_radius_m) {
   const GridGeometry& g = geometry_;
   const Cell start = g.cellOf(start_m);
   const Cell goal = g.cellOf(goal_m);
@@ -121,9 +123,15 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   const Traversability rule(g, robot_.radius_m, options_.inflationRadius(robot_), start,
                             options_.margin_lethal);
 
+  auto avoided = [&](Cell c) {
+    const Point2 p = g.centerOf(c);
+    for (const Point2& a : avoid)
+      if (distance(p, a) < avoid_radius_m) return true;
+    return false;
+  };
   auto cellCost = [&](Cell c) -> double {  // < 0: impassable
     const float d2 = clearance2_[g.index(c)];
-    if (!rule.passable(c, d2)) return -1.0;
+    if (!rule.passable(c, d2) || avoided(c)) return -1.0;
     if (rule.inflated(d2)) return 1.0 + options_.margin_cost_weight;  // squeezing through
     const double d = std::sqrt(double(d2));
     return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
@@ -186,8 +194,8 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
 // ---------------------------------------------------------------------------------------------
 // Navigator
 
-Navigator::Navigator(NavOptions options, RobotOptions robot)
-    : options_(options), robot_(robot), planner_(options, robot) {}
+Navigator::Navigator(NavOptions options, RobotOptions robot, int team_rank)
+    : options_(options), robot_(robot), planner_(options, robot), team_rank_(team_rank) {}
 
 void Navigator::cancel() {
   markPath(false);
@@ -210,17 +218,24 @@ void Navigator::setGoal(Point2 goal, std::optional<double> yaw, const OccupancyG
   closest_time_s_ = time_s;
   detour_m_ = 0.0;
   longer_plans_ = 0;
+  waiting_since_s_.reset();
   if (!replan(map, pose)) state_ = NavState::kFailed;
 }
 
-bool Navigator::replan(const OccupancyGrid& map, Pose2 pose) {
+bool Navigator::replan(const OccupancyGrid& map, Pose2 pose, bool around_teammates_only) {
   const bool had_path = !path_.empty();
   const double old_remaining_m = had_path ? remainingAlongPath(pose.position()) : 0.0;
   markPath(false);
   ++plans_;
   planner_.setMap(map, dirty_);
   dirty_ = {};
-  auto path = planner_.plan(pose.position(), *goal_, options_.goal_tolerance_m);
+  // Around the other robots where there is a way (move_base's obstacle layer sees them);
+  // through them otherwise, to wait for them on the way, unless that is what failed.
+  const double avoid_m = 2.0 * robot_.radius_m + options_.robot_gap_m;
+  auto path =
+      planner_.plan(pose.position(), *goal_, options_.goal_tolerance_m, teammates_, avoid_m);
+  if (!path && !teammates_.empty() && !around_teammates_only)
+    path = planner_.plan(pose.position(), *goal_, options_.goal_tolerance_m);
   replan_needed_ = false;
   if (!path) {
     path_.clear();
@@ -365,6 +380,10 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     cmd.linear_mps = robot_.max_linear_mps * std::min(1.0, 0.3 + 0.7 * slow_down);
     cmd.linear_mps = std::min(cmd.linear_mps, std::max(0.05, goal_dist));
   }
+  if (cmd.linear_mps > 0.0 &&
+      closingOnTeammate(here, integrateUnicycle(pose, cmd, dt_s, robot_).position()))
+    return waitForTeammate(cmd, map, pose, time_s);
+  waiting_since_s_.reset();
   // Never drive into a known obstacle. A disc turns on the spot safely, so while still turning
   // towards the target, turn without driving (the curve, not the line to the target, touched
   // it); facing the target and still blocked, back away for a moment, then plan again.
@@ -381,6 +400,36 @@ Twist Navigator::step(const OccupancyGrid& map, Pose2 pose, double time_s, doubl
     return escape(map, pose, dt_s);
   }
   return cmd;
+}
+
+bool Navigator::closingOnTeammate(Point2 here, Point2 next) const {
+  const double gap_m = 2.0 * robot_.radius_m + options_.robot_gap_m;
+  for (const Point2& t : teammates_) {
+    const double d = distance(next, t);
+    if (d < gap_m && d < distance(here, t)) return true;
+  }
+  return false;
+}
+
+// Stands (turning is safe for a disc) until the way is clear; after the rank's share of waiting
+// it plans around the teammates as obstacles: the lower rank waits less, so of two robots that
+// block each other one turns away first and the other can pass.
+Twist Navigator::waitForTeammate(Twist command, const OccupancyGrid& map, Pose2 pose,
+                                 double time_s) {
+  if (!waiting_since_s_) {
+    waiting_since_s_ = time_s;
+    ++waits_;
+  }
+  if (time_s - *waiting_since_s_ > options_.robot_wait_replan_s * (team_rank_ + 1)) {
+    waiting_since_s_.reset();
+    ++yields_;
+    if (!replan(map, pose, true)) {
+      state_ = NavState::kFailed;
+      return {};
+    }
+  }
+  command.linear_mps = 0.0;
+  return command;
 }
 
 bool Navigator::segmentClear(const OccupancyGrid& map, Point2 a, Point2 b) const {

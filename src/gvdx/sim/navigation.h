@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,11 @@ class GridPlanner {
   /// exact up to the distance the costs look at and recomputed only near the changes.
   void setMap(const OccupancyGrid& map, const CellBox& changed);
   /// A path (world points, start first) from start to any passable cell within tolerance of
-  /// goal, or nothing if there is none.
-  std::optional<std::vector<Point2>> plan(Point2 start, Point2 goal, double tolerance_m);
+  /// goal, or nothing if there is none. Cells within avoid_radius_m of a point of avoid are
+  /// impassable (other robots, as they stand).
+  std::optional<std::vector<Point2>> plan(Point2 start, Point2 goal, double tolerance_m,
+                                          std::span<const Point2> avoid = {},
+                                          double avoid_radius_m = 0.0);
   /// Whether the robot may pass through cell c (traversability.h, away from the start).
   bool passable(Cell c) const;
   /// Whether the robot may stand at cell c, as a goal (clearance >= the inflation radius).
@@ -54,7 +58,16 @@ enum class NavState { kIdle, kActive, kReached, kFailed };
 
 class Navigator {
  public:
-  Navigator(NavOptions options, RobotOptions robot);
+  /// team_rank: the robot's place in its team (0 for a robot alone), which orders who gives way.
+  Navigator(NavOptions options, RobotOptions robot, int team_rank = 0);
+
+  /// Where the other robots of the team stand now (the same footprint as this one). Plans go
+  /// around them where there is a way; the robot waits rather than come within robot_gap_m of
+  /// one, and after waiting nav.robot_wait_replan_s x (team_rank + 1) plans around them with no
+  /// way through, failing the goal when there is none.
+  void setTeammates(std::span<const Point2> positions) {
+    teammates_.assign(positions.begin(), positions.end());
+  }
 
   /// Plans to goal on map; the state becomes kActive, or kFailed if there is no path. With a
   /// yaw, the robot turns to it on arrival before the goal counts as reached.
@@ -70,9 +83,15 @@ class Navigator {
   std::optional<Point2> goal() const { return goal_; }
   const std::vector<Point2>& path() const { return path_; }
   int plans() const { return plans_; }
+  int waits() const { return waits_; }    ///< times it stopped for another robot
+  int yields() const { return yields_; }  ///< waits that ended in a plan around the other
 
  private:
-  bool replan(const OccupancyGrid& map, Pose2 pose);
+  /// around_teammates_only: no plan through the other robots, even where there is no other.
+  bool replan(const OccupancyGrid& map, Pose2 pose, bool around_teammates_only = false);
+  /// Whether moving from here to next brings the robot within the gap of a teammate.
+  bool closingOnTeammate(Point2 here, Point2 next) const;
+  Twist waitForTeammate(Twist command, const OccupancyGrid& map, Pose2 pose, double time_s);
   /// True when the robot has not come closer than its closest approach (by any plan) for longer
   /// than the progress timeout plus the time to drive back the largest detour since, or when
   /// max_longer_plans replans have lengthened the path since.
@@ -112,6 +131,10 @@ class Navigator {
   int longer_plans_ = 0;  // replans that lengthened the path by longer_plan_min_m since then
   double last_progress_time_s_ = 0.0;
   int plans_ = 0;
+  int team_rank_ = 0;
+  std::vector<Point2> teammates_;
+  std::optional<double> waiting_since_s_;  // stopped for a teammate since
+  int waits_ = 0, yields_ = 0;
 };
 
 }  // namespace gvdx

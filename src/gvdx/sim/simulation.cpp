@@ -1,7 +1,9 @@
 #include "gvdx/sim/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 
+#include "gvdx/common/error.h"
 #include "gvdx/sim/finish_check.h"
 
 namespace gvdx {
@@ -12,56 +14,122 @@ double wallMsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+std::vector<Pose2> teamStarts(const RunConfig& config, const RunSpec& spec) {
+  if (spec.teammate_starts.size() + 1 != std::size_t(config.sim.robots))
+    throw InputError("sim.robots is " + std::to_string(config.sim.robots) + " but " +
+                     std::to_string(spec.teammate_starts.size() + 1) + " start poses are given");
+  std::vector<Pose2> starts{spec.start};
+  starts.insert(starts.end(), spec.teammate_starts.begin(), spec.teammate_starts.end());
+  return starts;
+}
+
+// Robot 0 keeps the run's seed, so that a team of one is the robot alone.
+std::vector<std::unique_ptr<Explorer>> explorersFor(const RunConfig& config, const RunSpec& spec) {
+  std::vector<std::unique_ptr<Explorer>> out;
+  for (int i = 0; i < config.sim.robots; ++i)
+    out.push_back(makeExplorer(spec.method, config.explorer, config.footprint(),
+                               spec.seed + std::uint64_t(i) * 7919u));
+  return out;
+}
+
+std::vector<std::unique_ptr<Explorer>> alone(std::unique_ptr<Explorer> explorer,
+                                             const RunConfig& config) {
+  if (config.sim.robots != 1)
+    throw InputError("an explorer from outside gvdx drives one robot (sim.robots is " +
+                     std::to_string(config.sim.robots) + ")");
+  std::vector<std::unique_ptr<Explorer>> out;
+  out.push_back(std::move(explorer));
+  return out;
+}
+
 }  // namespace
 
 Simulation::Simulation(const OccupancyGrid& truth, const RunConfig& config, const RunSpec& spec)
-    : Simulation(truth, config, spec,
-                 makeExplorer(spec.method, config.explorer, config.footprint(), spec.seed)) {}
+    : Simulation(truth, config, spec, explorersFor(config, spec)) {}
 
 Simulation::Simulation(const OccupancyGrid& truth, const RunConfig& config, const RunSpec& spec,
                        std::unique_ptr<Explorer> explorer)
-    : config_(config),
-      spec_(spec),
-      explorer_(std::move(explorer)),
-      robot_(truth, config, spec.start, spec.seed),
-      loop_(*explorer_, config.loop) {}
+    : Simulation(truth, config, spec, alone(std::move(explorer), config)) {}
+
+Simulation::Simulation(const OccupancyGrid& truth, const RunConfig& config, const RunSpec& spec,
+                       std::vector<std::unique_ptr<Explorer>> explorers)
+    : config_(config), spec_(spec), team_(truth, config, teamStarts(config, spec), spec.seed) {
+  for (auto& explorer : explorers) {
+    Member m;
+    m.loop = std::make_unique<DecisionLoop>(*explorer, config.loop);
+    m.explorer = std::move(explorer);
+    members_.push_back(std::move(m));
+  }
+}
 
 Simulation::~Simulation() = default;
 
-void Simulation::observeScan(RunResult& result) {
-  const MapUpdate& update = robot_.lastUpdate();
+void Simulation::setDecisionObserver(DecisionObserver observer) {
+  for (Member& m : members_) m.loop->setObserver(observer);
+}
+
+void Simulation::observeScan(int i, RunResult& result) {
+  const MapUpdate& update = team_.lastUpdate();
   MapChange change{update.box, &update.changed, false};
-  const double t = robot_.time_s();
-  loop_.observe(robot_.map(), change, robot_.pose(), t, &result.profile);
-  const double c = robot_.coverage();
+  for (int j = 0; j < team_.size(); ++j)
+    members_[j].loop->observe(team_.map(), change, team_.pose(j), team_.time_s(i), &result.profile);
+  const double t = team_.time_s(i);
+  const double c = team_.coverage();
   if (!result.t90_s && c >= 0.90) result.t90_s = t;
   if (!result.t95_s && c >= 0.95) result.t95_s = t;
   if (!result.t99_s && c >= 0.99) result.t99_s = t;
 }
 
-bool Simulation::decide(RunResult& result) {
-  const auto polled = loop_.poll(robot_.map(), robot_.pose(), robot_.time_s(), &result.profile);
-  if (!polled) return false;
+void Simulation::decide(int i, RunResult& result) {
+  teammates_.clear();
+  for (int j = 0; j < team_.size(); ++j)
+    if (j != i) teammates_.push_back({team_.pose(j).position(), members_[j].loop->goal()});
+  Member& m = members_[i];
+  const double t = team_.time_s(i);
+  const auto polled = m.loop->poll(team_.map(), team_.pose(i), t, &result.profile, teammates_);
+  if (!polled) return;
   const Decision& d = polled->decision;
   result.profile.add("decision", polled->wall_ms);
   ++result.decisions;
-  if (!spec_.deterministic) robot_.standStill(polled->wall_ms / 1000.0);  // it stands, thinking
+  if (!result.robots.empty()) ++result.robots[i].decisions;
+  if (!spec_.deterministic) {  // it stands, thinking; the others go on meanwhile
+    if (team_.size() == 1)
+      team_.standStill(i, polled->wall_ms / 1000.0);
+    else
+      team_.holdUntil(i, t + polled->wall_ms / 1000.0);
+  }
   if (!d.strategy.empty()) ++result.strategies[std::string(d.strategy)];
-  if (d.kind == Decision::Kind::kFinished) return true;
+  m.said_finished = d.kind == Decision::Kind::kFinished;
+  // A robot of a team with nothing left waits for the others: their scans may open new work.
+  if (m.said_finished && !allFinished()) m.loop->start(t);
   if (d.kind == Decision::Kind::kGoal) {
     result.goals.push_back(d.goal);
-    robot_.navigation().setGoal(d.goal, d.goal_yaw, robot_.map(), robot_.pose(), robot_.time_s());
+    team_.navigation(i).setGoal(d.goal, d.goal_yaw, team_.map(), team_.pose(i), t);
   }
-  return false;
 }
 
-void Simulation::reportGoalOutcome(RunResult& result) {
-  Navigator& nav = robot_.navigation();
+bool Simulation::allFinished() const {
+  return std::all_of(members_.begin(), members_.end(),
+                     [](const Member& m) { return m.said_finished; });
+}
+
+void Simulation::sampleTrajectory(int i, RunResult& result) {
+  Member& m = members_[i];
+  const Pose2 now = team_.pose(i);
+  if (distance(m.last_trajectory_pose.position(), now.position()) <= 0.05) return;
+  m.last_trajectory_pose = now;
+  (result.robots.empty() ? result.trajectory : result.robots[i].trajectory).push_back(now);
+}
+
+void Simulation::reportGoalOutcome(int i, RunResult& result) {
+  Navigator& nav = team_.navigation(i);
   const NavState outcome = nav.state();
   if (outcome != NavState::kReached && outcome != NavState::kFailed) return;
   const bool reached = outcome == NavState::kReached;
   ++(reached ? result.goals_reached : result.goals_failed);
-  loop_.goalEnded(reached ? GoalOutcome::kReached : GoalOutcome::kFailed);
+  if (!result.robots.empty())
+    ++(reached ? result.robots[i].goals_reached : result.robots[i].goals_failed);
+  members_[i].loop->goalEnded(reached ? GoalOutcome::kReached : GoalOutcome::kFailed);
   nav.cancel();
 }
 
@@ -69,22 +137,29 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   const SimOptions& opt = config_.sim;
   RunResult result;
+  if (team_.size() > 1) result.robots.resize(std::size_t(team_.size()));
   double next_curve = 0.0, next_progress = 0.0;
   double last_new_knowledge_t = 0.0;
   std::size_t known_before = 0;
-  Pose2 last_traj = robot_.pose();
-  result.trajectory.push_back(last_traj);
-  loop_.start(robot_.time_s());
-  observeScan(result);  // the scan the robot took where it stands
+  for (int i = 0; i < team_.size(); ++i) {
+    members_[i].last_trajectory_pose = team_.pose(i);
+    (result.robots.empty() ? result.trajectory : result.robots[i].trajectory)
+        .push_back(team_.pose(i));
+    members_[i].loop->start(team_.time_s(i));
+  }
+  // The scans the robots took where they stand.
+  for (int i = 0; i < team_.size(); ++i) observeScan(i, result);
   auto sampleCurves = [&] {
+    double path_m = 0.0;
+    for (int i = 0; i < team_.size(); ++i) path_m += team_.path_m(i);
     result.curves.push_back(
-        {robot_.time_s(), robot_.coverage(), robot_.mapper().entropyBits(), robot_.path_m()});
+        {team_.time_s(0), team_.coverage(), team_.mapper().entropyBits(), path_m});
   };
 
   for (;;) {
-    const double t = robot_.time_s();
-    if (robot_.knownCells() != known_before) {
-      known_before = robot_.knownCells();
+    const double t = team_.time_s(0);
+    if (team_.knownCells() != known_before) {
+      known_before = team_.knownCells();
       last_new_knowledge_t = t;
     }
     if (t >= next_curve) {
@@ -103,18 +178,20 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       result.termination = "stuck";
       break;
     }
-    if (decide(result)) {
+    for (int i = 0; i < team_.size(); ++i) decide(i, result);
+    if (allFinished()) {
       checkFinish(result);
       break;
     }
-    if (robot_.step().scanned) observeScan(result);
-    if (distance(last_traj.position(), robot_.pose().position()) > 0.05) {
-      last_traj = robot_.pose();
-      result.trajectory.push_back(last_traj);
+    for (int i = 0; i < team_.size(); ++i) {
+      if (team_.step(i).scanned) observeScan(i, result);
+      sampleTrajectory(i, result);
     }
-    reportGoalOutcome(result);
+    for (int i = 0; i < team_.size(); ++i) reportGoalOutcome(i, result);
   }
-  result.trajectory.push_back(robot_.pose());
+  for (int i = 0; i < team_.size(); ++i)
+    (result.robots.empty() ? result.trajectory : result.robots[i].trajectory)
+        .push_back(team_.pose(i));
   sampleCurves();
   recordEnd(result);
   result.wall_s = wallMsSince(wall_start) / 1000.0;
@@ -122,20 +199,36 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 }
 
 void Simulation::checkFinish(RunResult& result) const {
-  for (const Frontier& f : frontiersLeft(robot_.map(), config_.footprint(),
-                                         robot_.pose().position(), explorer_->minFrontierSize_m()))
+  double min_size_m = members_.front().explorer->minFrontierSize_m();
+  for (const Member& m : members_)
+    min_size_m = std::min(min_size_m, m.explorer->minFrontierSize_m());
+  for (const Frontier& f :
+       frontiersLeft(team_.map(), config_.footprint(), team_.pose(0).position(), min_size_m))
     result.frontiers_left.push_back(f.centroid_m);
   result.termination = result.frontiers_left.empty() ? "finished" : "early_stop";
 }
 
 void Simulation::recordEnd(RunResult& result) const {
-  result.time_s = robot_.time_s();
-  result.motion_time_s = std::min(robot_.motionTime_s(), robot_.time_s());
-  result.path_m = robot_.path_m();
-  result.collisions = robot_.collisions();
-  result.coverage = robot_.coverage();
-  result.known_coverage = robot_.knownCoverage();
-  result.plans = robot_.navigation().plans();
+  result.time_s = team_.time_s(0);
+  result.motion_time_s = std::min(team_.motionTime_s(0), team_.time_s(0));
+  result.coverage = team_.coverage();
+  result.known_coverage = team_.knownCoverage();
+  for (int i = 0; i < team_.size(); ++i) {
+    result.path_m += team_.path_m(i);
+    result.collisions += team_.collisions(i);
+    result.robot_collisions += team_.robotCollisions(i);
+    result.plans += team_.navigation(i).plans();
+  }
+  for (std::size_t i = 0; i < result.robots.size(); ++i) {
+    RobotResult& r = result.robots[i];
+    const int k = int(i);
+    r.start = team_.start(k);
+    r.path_m = team_.path_m(k);
+    r.swept_coverage = team_.sweptCoverage(k);
+    r.collisions = team_.collisions(k);
+    r.waits = team_.navigation(k).waits();
+    r.yields = team_.navigation(k).yields();
+  }
 }
 
 }  // namespace gvdx

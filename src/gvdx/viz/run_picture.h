@@ -15,7 +15,8 @@ namespace gvdx {
 struct RunDrawing {
   std::vector<Cell> gvd_cells;
   std::vector<Point2> local_frontiers, global_frontiers, tour;
-  std::vector<Pose2> trajectory;  ///< start first
+  /// One per robot (a team draws each in its own colour), start first.
+  std::vector<std::vector<Pose2>> trajectories;
   std::vector<Point2> goals;
   std::vector<Point2> frontiers_left;
 };

@@ -7,6 +7,7 @@
 #include "gvdx/explore/gvd/path_costs.h"
 #include "gvdx/explore/gvd/policies/approach.h"
 #include "gvdx/explore/gvd/policies/pockets.h"
+#include "gvdx/explore/gvd/policies/team_partition.h"
 
 namespace gvdx {
 
@@ -155,6 +156,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   }
   ScopedStage stage(profiler, "assignment");
   buildSets(scene, local, global, context.time_s);
+  if (options_.team.enabled) partitionSets(sets_, scene, context.team, options_.team);
   const bool pockets_apply = !wavefront_source_;
   PocketSearch pockets(classic_, scene, options_.pockets.window_m);
   bool passing = false;

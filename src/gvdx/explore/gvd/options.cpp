@@ -178,6 +178,15 @@ void FinishPolicy::visit(OptionVisitor& v) {
           "while the map gained no cell");
 }
 
+void TeamPartitionPolicy::visit(OptionVisitor& v) {
+  v.field("enabled", enabled,
+          "teams: each robot explores the frontiers it reaches first along the GVD, and takes "
+          "others' only when it has none");
+  v.field("goal_radius_m", goal_radius_m,
+          "teams: a frontier this close to another robot's goal is that robot's [m]",
+          kNonNegative);
+}
+
 void GvdExplorerOptions::visit(OptionVisitor& v) {
   v.section("frontiers", frontiers, "the paper: heuristic frontiers (Algorithm 1) and memory");
   v.section("sets", sets, "the paper: V_current, V_local, V_global");
@@ -197,6 +206,7 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
   v.section("view_poses", view_poses, "addition: looks at frontiers with nowhere to stand");
   v.section("last_look", last_look, "addition: short openings before finishing");
   v.section("finish", finish, "addition: when the fallback's series ends");
+  v.section("team", team, "addition: robots of a team divide the GVD (docs/multi-robot.md)");
   v.section("gvd", gvd, "the incremental GVD");
   v.section("classic", classic, "classic frontiers (pockets, fallback, wavefront source)");
 }

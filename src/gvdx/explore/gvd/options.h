@@ -190,6 +190,15 @@ struct FinishPolicy {
   void visit(OptionVisitor& v);
 };
 
+/// Teams (docs/multi-robot.md): each robot explores the frontiers of its own region of the GVD
+/// (policies/team_partition.h).
+struct TeamPartitionPolicy {
+  bool enabled = true;
+  /// A frontier this close to a teammate's goal is that teammate's [m].
+  double goal_radius_m = 1.0;
+  void visit(OptionVisitor& v);
+};
+
 struct GvdExplorerOptions {
   GvdFrontierStageOptions frontiers;
   GvdSetsOptions sets;
@@ -209,6 +218,7 @@ struct GvdExplorerOptions {
   ViewPosesPolicy view_poses;
   LastLookPolicy last_look;
   FinishPolicy finish;
+  TeamPartitionPolicy team;
   GvdOptions gvd;
   /// Classic frontiers (pockets, fallback, the wavefront source). min_size_m 0.5: a frontier
   /// shorter than the robot's inflated width (2 x 0.28 m) cannot lead it anywhere.

@@ -27,6 +27,7 @@ GvdExplorerOptions gvdPaperPreset() {
   o.view_poses.enabled = false;
   o.last_look.enabled = false;
   o.finish.enabled = false;
+  o.team.enabled = false;
   return o;
 }
 
