@@ -20,7 +20,7 @@ namespace gvdx::cli {
 namespace {
 
 struct BenchArgs {
-  std::string envs, maps, methods, out = "gvdx-bench", results_md, shard;
+  std::string envs, maps, methods, out = "gvdx-bench", results_md, shard, robots;
   int trials = 5, jobs = 0, planning_pairs = PlanningOptions{}.pairs;
   bool jobs_given = false;
   std::uint64_t seed = 1;
@@ -56,6 +56,7 @@ std::string commandLine(const BenchArgs& a) {
   if (!a.maps.empty()) c += " --maps " + a.maps;
   if (!a.envs.empty()) c += " --envs " + a.envs;
   if (!a.methods.empty()) c += " --methods " + a.methods;
+  if (!a.robots.empty()) c += " --robots " + a.robots;
   c += " --trials " + std::to_string(a.trials);
   if (a.jobs_given) c += " --jobs " + std::to_string(a.jobs);
   c += " --seed " + std::to_string(a.seed);
@@ -97,6 +98,14 @@ BenchOptions benchOptions(const BenchArgs& a) {
   if (!a.maps.empty() && a.maps.find_first_not_of(' ') == std::string::npos)
     throw InputError("--maps: an empty folder name");
   o.methods = splitList(a.methods);
+  for (const std::string& k : splitList(a.robots)) {
+    char* end = nullptr;
+    const long v = std::strtol(k.c_str(), &end, 10);
+    if (k.empty() || *end != '\0' || v < 1 || v > 8)
+      throw InputError("--robots: '" + k + "' is not a team size from 1 to 8");
+    o.robots.push_back(int(v));
+  }
+  if (!a.robots.empty() && o.robots.empty()) throw InputError("--robots: no team size given");
   o.trials = a.trials;
   o.jobs = a.jobs_given ? a.jobs : 0;
   o.seed = a.seed;
@@ -228,6 +237,8 @@ void addBenchCommand(CLI::App& root, Action& action) {
   cmd->add_option("--maps", args->maps, "run every *.yaml map of this folder instead");
   cmd->add_option("--methods", args->methods,
                   "methods NAME,... (default: gvd,rrt,nearest,greedy,mexplore, those registered)");
+  cmd->add_option("--robots", args->robots,
+                  "team sizes K,... (every method at each; docs/multi-robot.md)");
   cmd->add_option("--trials", args->trials, "trials per map and method (seeded starts, seeds)");
   cmd->add_option("--jobs", args->jobs, "parallel runs (default: the number of cores)");
   cmd->add_option("--out", args->out, "output folder (default gvdx-bench)");

@@ -46,7 +46,8 @@ void Benchmark::mergeRun(BenchRun& run, const BenchMap& map, const BenchShardFol
   const nlohmann::json* entry = shardEntry(*owner, dir);
   if (!entry) return markError(run, where + ": not in the shard's record");
   if (!entry->value("error", "").empty()) return markError(run, entry->value("error", ""));
-  if (!readBenchRun(owner->dir + "/" + dir, map, run, config_hash_, options_.deterministic))
+  if (!readBenchRun(owner->dir + "/" + dir, map, run, runConfigHash(run.method),
+                    options_.deterministic))
     return markError(run, where + "/result.json: missing, broken or not this bench's run");
   run.resumed = entry->value("resumed", false);  // as the shard reported it, not the merge
 }

@@ -10,6 +10,7 @@
 #include "gvdx/bench/bench_db.h"
 #include "gvdx/bench/run_record.h"
 #include "gvdx/bench/statistics.h"
+#include "gvdx/bench/team_report.h"
 #include "gvdx/common/error.h"
 #include "gvdx/io/text_file.h"
 #include "gvdx/ompl/informed_rrt.h"
@@ -1065,9 +1066,11 @@ void writeBenchReports(const BenchResults& r, const nlohmann::json& extra_header
   writeTextFile(dir + "summary.json", benchSummaryJson(copy_header).dump(2) + "\n");
   if (!planningPlannerList(copy_header).empty())
     writeTextFile(dir + "planning.csv", planningCsv(copy_header));
-  std::string table = benchTableMarkdown(copy_header);
+  std::string table = benchTableMarkdown(copy_header) + teamMarkdown(copy_header);
   table += "## Figures\n\n";
-  for (const std::string& f : writeBenchFigures(copy_header, dir + "figures"))
+  std::vector<std::string> figures = writeBenchFigures(copy_header, dir + "figures");
+  for (const std::string& f : writeTeamFigure(copy_header, dir + "figures")) figures.push_back(f);
+  for (const std::string& f : figures)
     if (f.ends_with(".png")) table += "![" + f + "](figures/" + f + ")\n";
   writeTextFile(dir + "table.md", table);
   writeBenchDatabase(copy_header, dir + "runs.db");

@@ -110,6 +110,12 @@ void fillFromRecord(BenchRun& run, const nlohmann::json& r) {
   run.decisions = r.at("decisions").get<int>();
   run.goals_failed = r.at("goals_failed").get<int>();
   run.collisions = r.at("collisions").get<int>();
+  run.robot_collisions = r.value("robot_collisions", 0);
+  if (const auto robots = r.find("robots"); robots != r.end() && robots->is_array()) {
+    double swept = 0.0;
+    for (const auto& robot : *robots) swept += robot.at("coverage").get<double>();
+    run.overlap = swept - run.coverage;
+  }
   run.wall_s = r.at("wall_s").get<double>();
   if (const auto profile = r.find("profile_ms"); profile != r.end() && profile->is_object()) {
     const nlohmann::json decision = profile->value("decision", nlohmann::json::object());
@@ -130,6 +136,12 @@ void fillFromResult(BenchRun& run, const RunResult& r) {
   run.decisions = r.decisions;
   run.goals_failed = r.goals_failed;
   run.collisions = r.collisions;
+  run.robot_collisions = r.robot_collisions;
+  if (!r.robots.empty()) {
+    double swept = 0.0;
+    for (const RobotResult& robot : r.robots) swept += robot.swept_coverage;
+    run.overlap = swept - r.coverage;
+  }
   run.wall_s = r.wall_s;
   // summarize(), as result.json's profile_ms has it, so a resumed run reads back the same value.
   if (const auto it = r.profile.stages().find("decision");
@@ -162,7 +174,8 @@ bool readBenchRun(const std::string& dir_name, const BenchMap& map, BenchRun& ru
   try {
     std::ifstream in(file);
     const nlohmann::json r = nlohmann::json::parse(in);
-    if (r.value("schema", "") != kRunSchema || r.value("preset", "") != run.method ||
+    if (r.value("schema", "") != kRunSchema ||
+        r.value("preset", "") != parseBenchMethod(run.method).preset ||
         r.value("map", "") != map.map_file || r.at("seed").get<std::uint64_t>() != run.seed ||
         r.at("deterministic").get<bool>() != deterministic || !r.contains("config") ||
         configHash(r["config"]) != config_hash)
@@ -390,6 +403,21 @@ int BenchResults::planningErrors() const {
   return n;
 }
 
+BenchMethod parseBenchMethod(const std::string& label) {
+  const std::size_t at = label.find('@');
+  if (at == std::string::npos) return {label, 1};
+  const std::string size = label.substr(at + 1);
+  char* end = nullptr;
+  const long k = std::strtol(size.c_str(), &end, 10);
+  if (size.empty() || *end != '\0' || k < 1 || k > 8)
+    throw InputError("method '" + label + "': a team size after @ must be 1 to 8");
+  return {label.substr(0, at), int(k)};
+}
+
+std::string benchMethodLabel(const std::string& preset, int robots) {
+  return robots == 1 ? preset : preset + "@" + std::to_string(robots);
+}
+
 namespace {
 
 // Every option a bench checks before it loads anything; an InputError names the option.
@@ -414,18 +442,32 @@ void checkBenchOptions(BenchOptions& o) {
 }
 
 // Given methods must all exist; the default list is whatever is registered.
-std::vector<std::string> benchMethods(const std::vector<std::string>& given) {
+// Each method at each team size (--robots), sizes outermost.
+std::vector<std::string> teamMethods(const std::vector<std::string>& methods,
+                                     const std::vector<int>& robots) {
+  if (robots.empty()) return methods;
+  std::vector<std::string> out;
+  for (int k : robots) {
+    if (k < 1 || k > 8) throw InputError("--robots: " + std::to_string(k) + " is not 1 to 8");
+    for (const std::string& m : methods) out.push_back(benchMethodLabel(m, k));
+  }
+  return out;
+}
+
+std::vector<std::string> benchMethods(const std::vector<std::string>& given,
+                                      const std::vector<int>& robots) {
   std::vector<std::string> methods =
       given.empty() ? defaultBenchMethods() : splitNames(given, "--methods");
   const auto& known = explorerNames();
-  for (const std::string& m : methods)
-    if (std::find(known.begin(), known.end(), m) == known.end()) {
+  for (const std::string& label : methods)
+    if (const std::string m = parseBenchMethod(label).preset;
+        std::find(known.begin(), known.end(), m) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
       throw InputError("--methods: unknown method '" + m + "' (known: " + list + ")");
     }
   if (methods.empty()) throw InputError("--methods: no exploration method is registered");
-  return methods;
+  return teamMethods(methods, robots);
 }
 
 // Every *.yaml of the --maps folder, sorted; a map that fails to load is a load_error.
@@ -512,7 +554,7 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
     : options_(std::move(options)), config_(std::move(config)) {
   checkBenchOptions(options_);
   config_hash_ = gvdx::configHash(configToJson(config_));
-  methods_ = benchMethods(options_.methods);
+  methods_ = benchMethods(options_.methods, options_.robots);
   if (!options_.maps_dir.empty() && !options_.envs.empty())
     throw InputError("--envs and --maps exclude each other");
   maps_ = options_.maps_dir.empty() ? environmentMaps(options_.envs, config_)
@@ -638,13 +680,18 @@ std::vector<Benchmark::Task> Benchmark::schedule(RunState& s) const {
 
 namespace {
 
+RunConfig teamConfig(RunConfig config, const std::string& label) {
+  config.sim.robots = parseBenchMethod(label).robots;
+  return config;
+}
+
 // Runs one exploration into run (its outputs into dir when writing); an exception is an error
 // row.
 void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writing,
              const BenchOptions& options, const RunConfig& config) {
   try {
     ExplorationRequest req;
-    req.method = run.method;
+    req.method = parseBenchMethod(run.method).preset;
     req.start = run.start;
     req.seed = run.seed;
     req.deterministic = options.deterministic;
@@ -655,7 +702,7 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
       fs::remove(dir / "error.txt", ec);
       req.out_dir = dir.string();
     }
-    fillFromResult(run, runExplorationOn(map.choice, req, config).result);
+    fillFromResult(run, runExplorationOn(map.choice, req, teamConfig(config, run.method)).result);
   } catch (const std::exception& e) {
     run.termination = "error";
     run.error = e.what();
@@ -668,6 +715,15 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
 
 }  // namespace
 
+std::string Benchmark::runConfigHash(const std::string& label) const {
+  return parseBenchMethod(label).robots == 1
+             ? config_hash_
+             : [&] {
+                 RunConfig team = teamConfig(config_, label);
+                 return gvdx::configHash(configToJson(team));
+               }();
+}
+
 void Benchmark::runOne(RunState& s, const Task& task) {
   const BenchMap& map = maps_[std::size_t(task.map)];
   BenchRun& run = s.results.runs[std::size_t(task.run)];
@@ -676,7 +732,8 @@ void Benchmark::runOne(RunState& s, const Task& task) {
     run.termination = "error";
     run.error = map.load_error;
   } else if (!(s.writing && options_.resume &&
-               readBenchRun(dir.string(), map, run, config_hash_, options_.deterministic))) {
+               readBenchRun(dir.string(), map, run, runConfigHash(run.method),
+                            options_.deterministic))) {
     explore(map, run, dir, s.writing, options_, config_);
   }
   if (!run.ok() && s.writing) {

@@ -42,6 +42,9 @@ struct BenchOptions {
   std::string maps_dir;
   /// Method names; empty: the paper's methods plus mexplore, those that are registered.
   std::vector<std::string> methods;
+  /// Team sizes (--robots 1,2,4): every method runs at each, as the method label
+  /// benchMethodLabel() gives; empty: robots alone.
+  std::vector<int> robots;
   int trials = 5;
   /// Worker threads; 0: the number of cores.
   int jobs = 0;
@@ -72,6 +75,15 @@ struct BenchOptions {
 /// The methods run when none are given: gvd, rrt, nearest, greedy, mexplore, those registered.
 std::vector<std::string> defaultBenchMethods();
 
+/// A bench method label: a preset alone ("gvd") or a preset run by a team of k ("gvd@2").
+struct BenchMethod {
+  std::string preset;
+  int robots = 1;
+};
+/// Throws InputError for a team size that is not 1 to 8.
+BenchMethod parseBenchMethod(const std::string& label);
+std::string benchMethodLabel(const std::string& preset, int robots);
+
 /// One map of the bench, loaded once.
 struct BenchMap {
   std::string name;  ///< environment name or the map file's stem
@@ -97,6 +109,9 @@ struct BenchRun {
   double known_coverage = 0.0;  ///< what completeness is judged on (RunResult::known_coverage)
   std::optional<double> t90_s, t95_s, t99_s;
   int decisions = 0, goals_failed = 0, collisions = 0;
+  int robot_collisions = 0;
+  /// Teams: Explore-Bench's overlap rate, the robots' swept coverage summed minus the team's.
+  std::optional<double> overlap;
   double wall_s = 0.0;
   /// Wall clock: the run's median compute time per decision (result.json's
   /// profile_ms.decision.median); nullopt when it made none.
@@ -193,6 +208,8 @@ class Benchmark {
 
   BenchOptions options_;
   RunConfig config_;
+  /// The configuration hash a run of this method label records (its team size in sim.robots).
+  std::string runConfigHash(const std::string& label) const;
   std::string config_hash_;
   std::vector<std::string> methods_;
   std::vector<BenchMap> maps_;
