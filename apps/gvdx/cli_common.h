@@ -26,6 +26,9 @@ struct ConfigArgs {
 /// Strict "a,b[,c]" number lists (gvdx/io/cli_parse.h, where fuzz/ reaches it too).
 using gvdx::parseNumbers;
 
+/// --robots K,...: team sizes 1 to 8 (an InputError names the bad entry).
+std::vector<int> parseTeamSizes(const std::string& text);
+
 /// True when stderr is a terminal (progress lines are shown only there).
 bool stderrIsTerminal();
 

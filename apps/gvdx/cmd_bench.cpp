@@ -98,14 +98,7 @@ BenchOptions benchOptions(const BenchArgs& a) {
   if (!a.maps.empty() && a.maps.find_first_not_of(' ') == std::string::npos)
     throw InputError("--maps: an empty folder name");
   o.methods = splitList(a.methods);
-  for (const std::string& k : splitList(a.robots)) {
-    char* end = nullptr;
-    const long v = std::strtol(k.c_str(), &end, 10);
-    if (k.empty() || *end != '\0' || v < 1 || v > 8)
-      throw InputError("--robots: '" + k + "' is not a team size from 1 to 8");
-    o.robots.push_back(int(v));
-  }
-  if (!a.robots.empty() && o.robots.empty()) throw InputError("--robots: no team size given");
+  if (!a.robots.empty()) o.robots = parseTeamSizes(a.robots);
   o.trials = a.trials;
   o.jobs = a.jobs_given ? a.jobs : 0;
   o.seed = a.seed;

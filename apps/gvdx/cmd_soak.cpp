@@ -25,7 +25,8 @@ namespace {
 
 struct SoakArgs {
   SoakOptions options;
-  std::string methods = "all", sensors = "ideal,paper,turtlebot3-lds,rplidar-a1,worst", out, shard;
+  std::string methods = "all", sensors = "ideal,paper,turtlebot3-lds,rplidar-a1,worst", out, shard,
+              robots;
   bool save_all_plans = false, quiet = false;
   ConfigArgs config;
 };
@@ -61,8 +62,9 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
     // Exact numbers (formatDouble): a start yaw, stuck time or cap rounded for print is another
     // run, and a chaotic one (noise) can end far from the soak's.
     commands += comment;
+    const TeamMethod method = parseTeamMethod(r.method);
     commands += "gvdx explore --map plans/plan-" + std::to_string(r.plan) + ".yaml --method " +
-                r.method + " --start " +
+                method.preset + " --robots " + std::to_string(method.robots) + " --start " +
                 formatNumbers({plan.start.x, plan.start.y, plan.start.yaw}) + " --seed " +
                 std::to_string(r.seed) + " --deterministic --sensor " + r.sensor +
                 " --set sim.stuck_time_s=" + formatDouble(r.stuck_time_s) + " --max-time " +
@@ -139,6 +141,9 @@ int runSoakCommand(const SoakArgs& args) {
   if (opt.shard.on() && args.out.empty())
     throw InputError("--shard " + opt.shard.text() + ": needs --out (the merge reads it there)");
   if (args.methods != "all") opt.methods = splitList(args.methods);
+  if (!args.robots.empty())
+    opt.methods = teamMethods(opt.methods.empty() ? explorerNames() : opt.methods,
+                              parseTeamSizes(args.robots));
   RunConfig config = args.config.load();
   const bool show = !args.quiet && stderrIsTerminal();
   SoakReport report = runSoak(opt, config, [&](int done, int total) {
@@ -199,6 +204,8 @@ void addSoakCommand(CLI::App& root, Action& action) {
       ->capture_default_str();
   cmd->add_option("--methods", args->methods, "all, or a comma-separated list")
       ->capture_default_str();
+  cmd->add_option("--robots", args->robots,
+                  "team sizes K,...: every method at each (docs/multi-robot.md)");
   cmd->add_option("--min-side", o.min_side_m, "smallest plan side [m]")->capture_default_str();
   cmd->add_option("--max-side", o.max_side_m, "largest plan side [m]")->capture_default_str();
   cmd->add_option("--seed", o.seed, "plan i is generated from seed + i")->capture_default_str();

@@ -31,6 +31,10 @@ check "table.md has the team table" grep -q '^## Teams' "$T/bench/table.md"
 check "the team row has a speedup" grep -q '^| env-1 | nearest | 2 | 1/1 |' "$T/bench/table.md"
 check "the speedup figure is written" [ -s "$T/bench/figures/speedup.png" ]
 check "runs.csv labels the team runs" grep -q 'nearest@2' "$T/bench/runs.csv"
+"$G" soak --maps 1 --sensors ideal --methods nearest --robots 2 --max-side 12 --jobs 2 \
+  --out "$T/soak" --quiet >/dev/null 2>&1; rc=$?
+check "soak --robots 2 runs without a collision (exit $rc)" [ "$rc" = 0 ]
+check "soak.md has the team's row" grep -q '^| nearest@2 | ideal | 1 |' "$T/soak/soak.md"
 expect_bad() {  # expect_bad PATTERN ARGS...: exit 2 and PATTERN in stderr.
   local pattern="$1"; shift
   "$G" "$@" >/dev/null 2>"$T/err"; local rc=$?
@@ -43,4 +47,5 @@ expect_bad robots explore --env env-1 --set sim.robots=9 --out "$T/x"
 expect_bad team_starts explore --env env-1 --set sim.team_starts=middle --out "$T/x"
 expect_bad robots bench --envs env-1 --robots 1,x --out "$T/x"
 expect_bad 'gvd@9' bench --envs env-1 --methods gvd@9 --out "$T/x"
+expect_bad robots soak --maps 1 --robots 2,9 --out "$T/x"
 check_summary

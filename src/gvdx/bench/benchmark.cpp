@@ -175,7 +175,7 @@ bool readBenchRun(const std::string& dir_name, const BenchMap& map, BenchRun& ru
     std::ifstream in(file);
     const nlohmann::json r = nlohmann::json::parse(in);
     if (r.value("schema", "") != kRunSchema ||
-        r.value("preset", "") != parseBenchMethod(run.method).preset ||
+        r.value("preset", "") != parseTeamMethod(run.method).preset ||
         r.value("map", "") != map.map_file || r.at("seed").get<std::uint64_t>() != run.seed ||
         r.at("deterministic").get<bool>() != deterministic || !r.contains("config") ||
         configHash(r["config"]) != config_hash)
@@ -403,21 +403,6 @@ int BenchResults::planningErrors() const {
   return n;
 }
 
-BenchMethod parseBenchMethod(const std::string& label) {
-  const std::size_t at = label.find('@');
-  if (at == std::string::npos) return {label, 1};
-  const std::string size = label.substr(at + 1);
-  char* end = nullptr;
-  const long k = std::strtol(size.c_str(), &end, 10);
-  if (size.empty() || *end != '\0' || k < 1 || k > 8)
-    throw InputError("method '" + label + "': a team size after @ must be 1 to 8");
-  return {label.substr(0, at), int(k)};
-}
-
-std::string benchMethodLabel(const std::string& preset, int robots) {
-  return robots == 1 ? preset : preset + "@" + std::to_string(robots);
-}
-
 namespace {
 
 // Every option a bench checks before it loads anything; an InputError names the option.
@@ -442,25 +427,13 @@ void checkBenchOptions(BenchOptions& o) {
 }
 
 // Given methods must all exist; the default list is whatever is registered.
-// Each method at each team size (--robots), sizes outermost.
-std::vector<std::string> teamMethods(const std::vector<std::string>& methods,
-                                     const std::vector<int>& robots) {
-  if (robots.empty()) return methods;
-  std::vector<std::string> out;
-  for (int k : robots) {
-    if (k < 1 || k > 8) throw InputError("--robots: " + std::to_string(k) + " is not 1 to 8");
-    for (const std::string& m : methods) out.push_back(benchMethodLabel(m, k));
-  }
-  return out;
-}
-
 std::vector<std::string> benchMethods(const std::vector<std::string>& given,
                                       const std::vector<int>& robots) {
   std::vector<std::string> methods =
       given.empty() ? defaultBenchMethods() : splitNames(given, "--methods");
   const auto& known = explorerNames();
   for (const std::string& label : methods)
-    if (const std::string m = parseBenchMethod(label).preset;
+    if (const std::string m = parseTeamMethod(label).preset;
         std::find(known.begin(), known.end(), m) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
@@ -681,7 +654,7 @@ std::vector<Benchmark::Task> Benchmark::schedule(RunState& s) const {
 namespace {
 
 RunConfig teamConfig(RunConfig config, const std::string& label) {
-  config.sim.robots = parseBenchMethod(label).robots;
+  config.sim.robots = parseTeamMethod(label).robots;
   return config;
 }
 
@@ -691,7 +664,7 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
              const BenchOptions& options, const RunConfig& config) {
   try {
     ExplorationRequest req;
-    req.method = parseBenchMethod(run.method).preset;
+    req.method = parseTeamMethod(run.method).preset;
     req.start = run.start;
     req.seed = run.seed;
     req.deterministic = options.deterministic;
@@ -716,12 +689,10 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
 }  // namespace
 
 std::string Benchmark::runConfigHash(const std::string& label) const {
-  return parseBenchMethod(label).robots == 1
-             ? config_hash_
-             : [&] {
-                 RunConfig team = teamConfig(config_, label);
-                 return gvdx::configHash(configToJson(team));
-               }();
+  return parseTeamMethod(label).robots == 1 ? config_hash_ : [&] {
+    RunConfig team = teamConfig(config_, label);
+    return gvdx::configHash(configToJson(team));
+  }();
 }
 
 void Benchmark::runOne(RunState& s, const Task& task) {

@@ -31,6 +31,7 @@
 #include "gvdx/bench/planning.h"
 #include "gvdx/bench/reference_tour.h"
 #include "gvdx/bench/shard.h"
+#include "gvdx/bench/team_methods.h"
 #include "gvdx/sim/simulation.h"
 
 namespace gvdx {
@@ -43,7 +44,7 @@ struct BenchOptions {
   /// Method names; empty: the paper's methods plus mexplore, those that are registered.
   std::vector<std::string> methods;
   /// Team sizes (--robots 1,2,4): every method runs at each, as the method label
-  /// benchMethodLabel() gives; empty: robots alone.
+  /// teamMethodLabel() (team_methods.h) gives; empty: robots alone.
   std::vector<int> robots;
   int trials = 5;
   /// Worker threads; 0: the number of cores.
@@ -74,15 +75,6 @@ struct BenchOptions {
 
 /// The methods run when none are given: gvd, rrt, nearest, greedy, mexplore, those registered.
 std::vector<std::string> defaultBenchMethods();
-
-/// A bench method label: a preset alone ("gvd") or a preset run by a team of k ("gvd@2").
-struct BenchMethod {
-  std::string preset;
-  int robots = 1;
-};
-/// Throws InputError for a team size that is not 1 to 8.
-BenchMethod parseBenchMethod(const std::string& label);
-std::string benchMethodLabel(const std::string& preset, int robots);
 
 /// One map of the bench, loaded once.
 struct BenchMap {

@@ -9,10 +9,13 @@
 #include <mutex>
 #include <thread>
 
+#include "gvdx/bench/team_methods.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
 #include "gvdx/gvd/gvd.h"
 #include "gvdx/io/sensor_profiles.h"
+#include "gvdx/sim/team_starts.h"
+#include "gvdx/sim/world.h"
 
 namespace gvdx {
 namespace {
@@ -89,12 +92,17 @@ void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config
   r.time_cap_s = config.sim.max_time_s;
   r.stuck_time_s = config.sim.stuck_time_s;
   try {
-    Simulation sim(plan.grid, config, {r.method, plan.start, r.seed, true, {}});
+    const TeamMethod method = parseTeamMethod(r.method);
+    config.sim.robots = method.robots;
+    RunSpec spec{method.preset, plan.start, r.seed, true, {}};
+    spec.teammate_starts = teammateStarts(World(plan.grid), plan.start, method.robots,
+                                          config.sim.team_starts, config.robot, r.seed);
+    Simulation sim(plan.grid, config, spec);
     const RunResult res = sim.run();
     r.termination = res.termination;
     r.coverage = res.coverage;
     r.known_coverage = res.known_coverage;
-    r.collisions = res.collisions;
+    r.collisions = res.collisions + res.robot_collisions;
     r.goals_failed = res.goals_failed;
     r.decisions = res.decisions;
     r.time_s = res.time_s;
@@ -184,7 +192,8 @@ SoakReport runSoak(const SoakOptions& options, const RunConfig& base,
   SoakReport report;
   report.options = options;
   std::vector<std::string> methods = options.methods.empty() ? explorerNames() : options.methods;
-  for (const auto& m : methods) makeExplorer(m, base.explorer, base.footprint(), 1);  // names
+  for (const auto& m : methods)  // names
+    makeExplorer(parseTeamMethod(m).preset, base.explorer, base.footprint(), 1);
   if (options.maps < 0 || options.seeds < 1 || options.sensors.empty())
     throw InputError("soak: need maps >= 0, seeds >= 1 and at least one sensor profile");
   std::vector<RunConfig> configs;  // per sensor profile

@@ -21,7 +21,9 @@ struct SoakOptions {
   int seeds = 1;  ///< runs per plan, method and sensor profile
   /// Sensor profiles (gvdx/io/sensor_profiles.h), each applied on top of the base configuration.
   std::vector<std::string> sensors{"ideal", "paper", "turtlebot3-lds", "rplidar-a1", "worst"};
-  std::vector<std::string> methods;  ///< empty: all of explorerNames()
+  /// Method labels (team_methods.h: "gvd@2" is gvd by a team of two); empty: all of
+  /// explorerNames(), alone.
+  std::vector<std::string> methods;
   double min_side_m = 10.0, max_side_m = 60.0;
   std::uint64_t seed = 1;  ///< plan i uses seed + i
   int jobs = 1;            ///< worker threads
@@ -67,7 +69,8 @@ struct SoakRun {
   bool allows99 = false;  ///< the plan allows coverage >= 0.99 (coverage_bound.h)
   /// What "reached 0.99" is judged on: the share of the map the explorer knows.
   double completeness() const { return known_coverage; }
-  int collisions = 0, goals_failed = 0, decisions = 0;
+  int collisions = 0;  ///< with walls and, for teams, between robots
+  int goals_failed = 0, decisions = 0;
   double time_s = 0, time_cap_s = 0, stuck_time_s = 0, wall_s = 0, max_decision_ms = 0,
          p95_decision_ms = 0;
 };

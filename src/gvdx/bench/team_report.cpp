@@ -29,7 +29,7 @@ using TeamCells = std::map<std::pair<std::string, std::string>, std::map<int, Te
 TeamCells teamCells(const BenchResults& r) {
   TeamCells cells;
   for (const BenchRun& run : r.runs) {
-    const BenchMethod m = parseBenchMethod(run.method);
+    const TeamMethod m = parseTeamMethod(run.method);
     TeamCell& c = cells[{run.map, m.preset}][m.robots];
     ++c.runs;
     c.robot_collisions += run.robot_collisions;
@@ -50,7 +50,7 @@ TeamCells teamCells(const BenchResults& r) {
 
 bool anyTeam(const BenchResults& r) {
   return std::any_of(r.methods.begin(), r.methods.end(),
-                     [](const std::string& m) { return parseBenchMethod(m).robots > 1; });
+                     [](const std::string& m) { return parseTeamMethod(m).robots > 1; });
 }
 
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
