@@ -9,3 +9,4 @@ add_test(NAME cli.sensors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensors_test.
 add_test(NAME cli.soak_shard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_shard_test.sh $<TARGET_FILE:gvdx>)
 add_test(NAME cli.floorplan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/floorplan_test.sh $<TARGET_FILE:gvdx>)
 add_test(NAME cli.team COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/team_test.sh $<TARGET_FILE:gvdx>)
+add_test(NAME cli.report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:gvdx>)

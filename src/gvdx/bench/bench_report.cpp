@@ -10,6 +10,7 @@
 #include "gvdx/bench/bench_db.h"
 #include "gvdx/bench/run_record.h"
 #include "gvdx/bench/statistics.h"
+#include "gvdx/bench/bench_html.h"
 #include "gvdx/bench/team_report.h"
 #include "gvdx/common/error.h"
 #include "gvdx/io/text_file.h"
@@ -1073,6 +1074,7 @@ void writeBenchReports(const BenchResults& r, const nlohmann::json& extra_header
   for (const std::string& f : figures)
     if (f.ends_with(".png")) table += "![" + f + "](figures/" + f + ")\n";
   writeTextFile(dir + "table.md", table);
+  writeTextFile(dir + "report.html", benchReportHtml(copy_header, table, dir + "figures"));
   writeBenchDatabase(copy_header, dir + "runs.db");
 }
 
