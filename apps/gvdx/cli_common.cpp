@@ -2,9 +2,6 @@
 
 #include <unistd.h>
 
-#include <algorithm>
-#include <cstdlib>
-
 #include "gvdx/common/error.h"
 #include "gvdx/io/config.h"
 #include "gvdx/io/sensor_profiles.h"
@@ -27,22 +24,6 @@ RunConfig ConfigArgs::load() const {
   if (!sensor.empty()) applySensorProfile(config, sensor);
   for (const auto& s : settings) applyConfigSetting(config, s);
   return config;
-}
-
-std::vector<int> parseTeamSizes(const std::string& text) {
-  std::vector<int> sizes;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', begin), text.size());
-    const std::string k = text.substr(begin, comma - begin);
-    char* end = nullptr;
-    const long v = std::strtol(k.c_str(), &end, 10);
-    if (k.empty() || *end != '\0' || v < 1 || v > 8)
-      throw InputError("--robots: '" + k + "' is not a team size from 1 to 8");
-    sizes.push_back(int(v));
-    begin = comma + 1;
-  }
-  return sizes;
 }
 
 bool stderrIsTerminal() {

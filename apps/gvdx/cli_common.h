@@ -25,9 +25,12 @@ struct ConfigArgs {
 
 /// Strict "a,b[,c]" number lists (gvdx/io/cli_parse.h, where fuzz/ reaches it too).
 using gvdx::parseNumbers;
+using gvdx::parseTeamSizes;
 
-/// --robots K,...: team sizes 1 to 8 (an InputError names the bad entry).
-std::vector<int> parseTeamSizes(const std::string& text);
+/// A comma-separated list option: its entries, none for an empty text.
+inline std::vector<std::string> splitList(const std::string& text) {
+  return text.empty() ? std::vector<std::string>{} : splitCommas(text);
+}
 
 /// True when stderr is a terminal (progress lines are shown only there).
 bool stderrIsTerminal();

@@ -31,17 +31,6 @@ struct SoakArgs {
   ConfigArgs config;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const std::size_t comma = std::min(s.find(',', start), s.size());
-    out.push_back(s.substr(start, comma - start));
-    start = comma + 1;
-  }
-  return out;
-}
-
 // The plans of interesting runs as map files, with the command that reruns each run.
 void savePlans(const SoakReport& report, const std::string& dir, bool all) {
   std::set<int> wanted;

@@ -10,13 +10,33 @@
 
 namespace gvdx {
 
-std::vector<double> parseNumbers(const std::string& text, std::size_t count, const char* what,
-                                 bool last_optional) {
-  std::vector<double> out;
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> parts;
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string part = text.substr(start, comma - start);
+    parts.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return parts;
+}
+
+std::vector<int> parseTeamSizes(const std::string& text) {
+  std::vector<int> sizes;
+  for (const std::string& k : splitCommas(text)) {
+    char* end = nullptr;
+    const long v = std::strtol(k.c_str(), &end, 10);
+    if (k.empty() || *end != '\0' || v < 1 || v > 8)
+      throw InputError("--robots: '" + k + "' is not a team size from 1 to 8");
+    sizes.push_back(int(v));
+  }
+  return sizes;
+}
+
+std::vector<double> parseNumbers(const std::string& text, std::size_t count, const char* what,
+                                 bool last_optional) {
+  std::vector<double> out;
+  for (const std::string& part : splitCommas(text)) {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(part.c_str(), &end);
@@ -24,7 +44,6 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t count, con
       throw InputError(std::string(what) + " '" + text + "': '" + part +
                        "' is not a finite number");
     out.push_back(v);
-    start = comma + 1;
   }
   if (last_optional && out.size() + 1 == count) out.push_back(0.0);
   if (out.size() != count)

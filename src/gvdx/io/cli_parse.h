@@ -9,6 +9,12 @@
 
 namespace gvdx {
 
+/// "a,b,,c" -> {"a", "b", "", "c"}; "" -> {""}.
+std::vector<std::string> splitCommas(const std::string& text);
+
+/// --robots K,...: team sizes from 1 to 8 (an InputError names the bad entry).
+std::vector<int> parseTeamSizes(const std::string& text);
+
 /// Parses "a,b[,c...]" into exactly `count` finite numbers (or count - 1 when the last one may
 /// be omitted and defaults to 0). `what` names the option in errors.
 std::vector<double> parseNumbers(const std::string& text, std::size_t count, const char* what,
