@@ -9,6 +9,8 @@
   <arg name="map_frame" default="map"/>
   <arg name="base_frame" default="base_link"/>
   <arg name="move_base" default="move_base" doc="the move_base_msgs/MoveBaseAction server"/>
+  <arg name="robots" default="1"
+       doc="a team of k: robot_i/base_link and robot_i/move_base for i = 1..k, one shared map"/>
   <arg name="return_to_start" default="false"/>
   <arg name="autostart" default="true"/>
   <arg name="config" default="" doc="a gvdx config YAML (robot radius, explorer options, ...)"/>
@@ -20,6 +22,7 @@
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="move_base_action" value="$(arg move_base)"/>
+    <param name="robots" value="$(arg robots)"/>
     <param name="return_to_start" value="$(arg return_to_start)"/>
     <param name="autostart" value="$(arg autostart)"/>
     <param name="config" value="$(arg config)"/>

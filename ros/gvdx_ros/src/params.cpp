@@ -94,6 +94,14 @@ ConfigRequest NodeParams::config() {
   ConfigRequest request;
   request.file = text("config", "");
   request.sensor = text("sensor", "");
+  if (nh_.hasParam("robots")) {  // the team size: configuration key sim.robots, named shorter
+    if (nh_.hasParam("sim/robots")) {
+      throw BridgeInputError("parameters " + nh_.resolveName("robots") + " and " +
+                             nh_.resolveName("sim/robots") + " both set the team size: set one");
+    }
+    // After ~config: like every parameter, it overrides the file. The core checks it again.
+    request.settings.push_back("sim.robots=" + std::to_string(integer("robots", 1, 1, 8)));
+  }
   std::set<std::string> keys;
   for (const auto& k : configKeys()) keys.insert(replaced(k, '.', '/'));
   const std::string ns = nh_.getNamespace() + "/";
@@ -113,6 +121,10 @@ ConfigRequest NodeParams::config() {
     request.settings.push_back(replaced(key, '/', '.') + "=" + yamlScalar(value, full));
   }
   return request;
+}
+
+std::string robotPrefix(int robots, int robot) {
+  return robots == 1 ? "" : "robot_" + std::to_string(robot + 1) + "/";
 }
 
 }  // namespace gvdx_ros

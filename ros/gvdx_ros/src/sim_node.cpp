@@ -1,7 +1,9 @@
 // gvdx sim node: the gvdx simulator as a ROS world for machines without Gazebo. It owns simulated
 // time (publishes /clock, runs real_time_factor times faster than the wall clock), the robot (tf
 // map -> odom -> base_link -> laser, /odom), the laser (/scan), the mapper standing in for SLAM
-// (map latched, map_updates) and the move_base action served by the gvdx navigation.
+// (map latched, map_updates) and the move_base action served by the gvdx navigation. A team
+// (~robots > 1) shares the one map; each robot has its scan, odom, frames and move_base under
+// robot_<i>/ (docs/ros.md).
 //
 // Every message is stamped with the simulated time the node keeps itself; pacing uses wall
 // timers, so the node never waits on the /clock it publishes.
@@ -37,6 +39,13 @@ namespace {
 
 using MoveBaseServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
 
+// One robot's ROS side: its frames, topics and move_base server.
+struct RobotIo {
+  std::string odom_frame, base_frame, laser_frame;
+  std::unique_ptr<MoveBaseServer> move_base;
+  ros::Publisher scan_pub, odom_pub, path_pub;
+};
+
 class SimNode {
  public:
   // params: the node's private parameters; the node reads its own, the core the rest.
@@ -51,37 +60,50 @@ class SimNode {
         map_period_(1.0 / params.number("map_rate", 2.0, 0.01, 1000.0)),
         full_map_period_(params.number("full_map_period", 5.0, 0.0, 1e9)),
         min_map_subscribers_(params.integer("wait_for_map_subscribers", 0, 0, 1000)),
-        core_(SimCore::create(options(readFaults(params)))),
-        move_base_(nh_, "move_base", false) {
+        core_(SimCore::create(options(readFaults(params)))) {
     dt_ = core_->dt();
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 5);
-    odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
     map_update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 10);
     status_pub_ = pnh_.advertise<SimStatus>("status", 1, /*latch=*/true);
-
-    geometry_msgs::TransformStamped laser;
-    laser.header.frame_id = base_frame_;
-    laser.child_frame_id = laser_frame_;
-    laser.transform = toTransformMsg({});  // the simulated laser sits at the robot centre
-    static_tf_.sendTransform(laser);
-
-    move_base_.registerGoalCallback([this] { onGoal(); });
-    move_base_.registerPreemptCallback([this] { onPreempt(); });
-    move_base_.start();
+    std::vector<geometry_msgs::TransformStamped> lasers;
+    for (int i = 0; i < core_->robots(); ++i) lasers.push_back(addRobot(i));
+    static_tf_.sendTransform(lasers);
 
     // real_time_factor <= 0: as fast as the CPU allows.
     const double wall_period = real_time_factor_ > 0.0 ? dt_ / real_time_factor_ : 1e-4;
     timer_ = nh_.createWallTimer(ros::WallDuration(wall_period),
                                  [this](const ros::WallTimerEvent&) { step(); });
-    path_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1);
-    ROS_INFO("gvdx sim: dt %.3f s, real_time_factor %.1f, frames %s -> %s -> %s -> %s", dt_,
-             real_time_factor_, map_frame_.c_str(), odom_frame_.c_str(), base_frame_.c_str(),
-             laser_frame_.c_str());
+    ROS_INFO("gvdx sim: dt %.3f s, real_time_factor %.1f, %d robot(s), frames %s -> %s -> %s -> %s",
+             dt_, real_time_factor_, core_->robots(), map_frame_.c_str(),
+             robots_[0].odom_frame.c_str(), robots_[0].base_frame.c_str(),
+             robots_[0].laser_frame.c_str());
   }
 
  private:
+  // Robot i's frames, topics and move_base server (a team's under robot_<i + 1>/); returns its
+  // base -> laser transform.
+  geometry_msgs::TransformStamped addRobot(int i) {
+    const std::string prefix = robotPrefix(core_->robots(), i);
+    RobotIo r;
+    r.odom_frame = prefix + odom_frame_;
+    r.base_frame = prefix + base_frame_;
+    r.laser_frame = prefix + laser_frame_;
+    r.scan_pub = nh_.advertise<sensor_msgs::LaserScan>(prefix + "scan", 5);
+    r.odom_pub = nh_.advertise<nav_msgs::Odometry>(prefix + "odom", 20);
+    r.path_pub = pnh_.advertise<nav_msgs::Path>(prefix + "plan", 1);
+    r.move_base = std::make_unique<MoveBaseServer>(nh_, prefix + "move_base", false);
+    r.move_base->registerGoalCallback([this, i] { onGoal(i); });
+    r.move_base->registerPreemptCallback([this, i] { onPreempt(i); });
+    r.move_base->start();
+    geometry_msgs::TransformStamped laser;
+    laser.header.frame_id = r.base_frame;
+    laser.child_frame_id = r.laser_frame;
+    laser.transform = toTransformMsg({});  // the simulated laser sits at the robot centre
+    robots_.push_back(std::move(r));
+    return laser;
+  }
+
   SimCore::Options options(NodeParams& params) const {
     SimCore::Options o;
     o.env = params.text("env", "");
@@ -153,32 +175,33 @@ class SimNode {
   // Simulated time starts at kTimeOffset so that no stamp is ever ros::Time(0) ("latest" in tf).
   ros::Time now() const { return ros::Time(kTimeOffset + core_->time()); }
 
-  void onGoal() {
-    const auto goal = move_base_.acceptNewGoal();
+  void onGoal(int i) {
+    MoveBaseServer& move_base = *robots_[std::size_t(i)].move_base;
+    const auto goal = move_base.acceptNewGoal();
     if (!goal) return;
     const auto& target = goal->target_pose;
     const std::string& frame = target.header.frame_id;
     if (!frame.empty() && frame != map_frame_ && frame != "/" + map_frame_) {
-      core_->cancelGoal();
-      move_base_.setAborted(move_base_msgs::MoveBaseResult(),
-                            "goal frame '" + frame + "' is not the map frame '" + map_frame_ + "'");
+      core_->cancelGoal(i);
+      move_base.setAborted(move_base_msgs::MoveBaseResult(),
+                           "goal frame '" + frame + "' is not the map frame '" + map_frame_ + "'");
       return;
     }
     if (inAbortRegion(toPose(target.pose))) {
-      core_->cancelGoal();
-      move_base_.setAborted(move_base_msgs::MoveBaseResult(),
-                            "no plan: the goal is in ~fault/abort_region");
+      core_->cancelGoal(i);
+      move_base.setAborted(move_base_msgs::MoveBaseResult(),
+                           "no plan: the goal is in ~fault/abort_region");
       return;
     }
     const double qnorm = std::abs(target.pose.orientation.x) + std::abs(target.pose.orientation.y) +
                          std::abs(target.pose.orientation.z) + std::abs(target.pose.orientation.w);
-    core_->setGoal(toPose(target.pose), /*use_yaw=*/qnorm > 0.0);
-    publishPlan();
+    core_->setGoal(toPose(target.pose), /*use_yaw=*/qnorm > 0.0, i);
+    publishPlan(i);
   }
 
-  void onPreempt() {
-    core_->cancelGoal();
-    move_base_.setPreempted();
+  void onPreempt(int i) {
+    core_->cancelGoal(i);
+    robots_[std::size_t(i)].move_base->setPreempted();
   }
 
   void step() {
@@ -196,29 +219,38 @@ class SimNode {
       started_ = true;
       wall_start_ = ros::WallTime::now();
     }
-    const SimCore::Step s = core_->step();
-    if (move_base_.isActive()) {
-      if (s.goal == SimCore::GoalState::kSucceeded) {
-        move_base_.setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
-      } else if (s.goal == SimCore::GoalState::kAborted) {
-        move_base_.setAborted(move_base_msgs::MoveBaseResult(), s.goal_message);
-      } else {
-        move_base_msgs::MoveBaseFeedback feedback;
-        feedback.base_position.header.frame_id = map_frame_;
-        feedback.base_position.header.stamp = now();
-        feedback.base_position.pose = toPoseMsg(core_->pose());
-        move_base_.publishFeedback(feedback);
-      }
-    }
+    // Every robot moves one dt (in order, as gvdx::Simulation steps a team), then all report.
+    std::vector<SimCore::Step> steps;
+    for (int i = 0; i < core_->robots(); ++i) steps.push_back(core_->step(i));
+    for (int i = 0; i < core_->robots(); ++i) reportGoal(i, steps[std::size_t(i)]);
 
     rosgraph_msgs::Clock clock;
     clock.clock = now();
     clock_pub_.publish(clock);
     publishTf();
-    publishOdom();
-    if (s.scanned) publishScan();
+    for (int i = 0; i < core_->robots(); ++i) {
+      publishOdom(i);
+      if (steps[std::size_t(i)].scanned) publishScan(i);
+    }
     if (due(last_map_, map_period_)) publishMap();
     if (due(last_status_, 1.0)) publishStatus();
+  }
+
+  // The step's end of robot i's goal, or the feedback on the way.
+  void reportGoal(int i, const SimCore::Step& s) {
+    MoveBaseServer& move_base = *robots_[std::size_t(i)].move_base;
+    if (!move_base.isActive()) return;
+    if (s.goal == SimCore::GoalState::kSucceeded) {
+      move_base.setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
+    } else if (s.goal == SimCore::GoalState::kAborted) {
+      move_base.setAborted(move_base_msgs::MoveBaseResult(), s.goal_message);
+    } else {
+      move_base_msgs::MoveBaseFeedback feedback;
+      feedback.base_position.header.frame_id = map_frame_;
+      feedback.base_position.header.stamp = now();
+      feedback.base_position.pose = toPoseMsg(core_->pose(i));
+      move_base.publishFeedback(feedback);
+    }
   }
 
   bool due(double& last, double period) {
@@ -227,52 +259,57 @@ class SimNode {
     return true;
   }
 
-  void publishPlan() {
+  void publishPlan(int i) {
     nav_msgs::Path path;
     path.header.stamp = now();
     path.header.frame_id = map_frame_;
-    for (const auto& p : core_->path()) {
+    for (const auto& p : core_->path(i)) {
       geometry_msgs::PoseStamped ps;
       ps.header = path.header;
       ps.pose = toPoseMsg(p);
       path.poses.push_back(ps);
     }
-    path_pub_.publish(path);
+    robots_[std::size_t(i)].path_pub.publish(path);
   }
 
+  // map -> odom (identity: perfect localisation) and odom -> base_link of every robot.
   void publishTf() {
-    geometry_msgs::TransformStamped map_odom, odom_base;
-    map_odom.header.stamp = odom_base.header.stamp = now();
-    map_odom.header.frame_id = map_frame_;
-    map_odom.child_frame_id = odom_frame_;
-    map_odom.transform = toTransformMsg({});
-    odom_base.header.frame_id = odom_frame_;
-    odom_base.child_frame_id = base_frame_;
-    odom_base.transform = toTransformMsg(core_->pose());
     const double t = core_->time();
-    if (tf_gap_.size() == 2 && t >= tf_gap_[0] && t < tf_gap_[1]) {
-      tf_.sendTransform(odom_base);  // localisation lost: no map -> odom
-    } else {
-      tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{map_odom, odom_base});
+    const bool lost = tf_gap_.size() == 2 && t >= tf_gap_[0] && t < tf_gap_[1];
+    std::vector<geometry_msgs::TransformStamped> transforms;
+    for (int i = 0; i < core_->robots(); ++i) {
+      const RobotIo& r = robots_[std::size_t(i)];
+      geometry_msgs::TransformStamped map_odom, odom_base;
+      map_odom.header.stamp = odom_base.header.stamp = now();
+      map_odom.header.frame_id = map_frame_;
+      map_odom.child_frame_id = r.odom_frame;
+      map_odom.transform = toTransformMsg({});
+      odom_base.header.frame_id = r.odom_frame;
+      odom_base.child_frame_id = r.base_frame;
+      odom_base.transform = toTransformMsg(core_->pose(i));
+      if (!lost) transforms.push_back(map_odom);  // localisation lost: no map -> odom
+      transforms.push_back(odom_base);
     }
+    tf_.sendTransform(transforms);
   }
 
-  void publishOdom() {
+  void publishOdom(int i) {
+    const RobotIo& r = robots_[std::size_t(i)];
     nav_msgs::Odometry odom;
     odom.header.stamp = now();
-    odom.header.frame_id = odom_frame_;
-    odom.child_frame_id = base_frame_;
-    odom.pose.pose = toPoseMsg(core_->pose());
-    odom.twist.twist.linear.x = core_->velocity();
-    odom.twist.twist.angular.z = core_->turnRate();
-    odom_pub_.publish(odom);
+    odom.header.frame_id = r.odom_frame;
+    odom.child_frame_id = r.base_frame;
+    odom.pose.pose = toPoseMsg(core_->pose(i));
+    odom.twist.twist.linear.x = core_->velocity(i);
+    odom.twist.twist.angular.z = core_->turnRate(i);
+    r.odom_pub.publish(odom);
   }
 
-  void publishScan() {
-    const auto& s = core_->lastScan();
+  void publishScan(int i) {
+    const auto& s = core_->lastScan(i);
     sensor_msgs::LaserScan scan;
     scan.header.stamp = now();
-    scan.header.frame_id = laser_frame_;
+    scan.header.frame_id = robots_[std::size_t(i)].laser_frame;
     scan.angle_min = float(s.angle_min);
     scan.angle_increment = float(s.angle_increment);
     scan.angle_max = float(s.angle_min + s.angle_increment * double(s.ranges.size() - 1));
@@ -280,7 +317,7 @@ class SimNode {
     scan.range_min = float(s.range_min);
     scan.range_max = float(s.range_max);
     scan.ranges = s.ranges;
-    scan_pub_.publish(scan);
+    robots_[std::size_t(i)].scan_pub.publish(scan);
   }
 
   void publishMap() {
@@ -309,6 +346,7 @@ class SimNode {
     status.coverage = m.coverage;
     status.path_length = m.path_length;
     status.collisions = m.collisions;
+    status.robot_collisions = m.robot_collisions;
     const double wall = (ros::WallTime::now() - wall_start_).toSec();
     status.real_time_factor = wall > 0.0 ? core_->time() / wall : 0.0;
     status_pub_.publish(status);
@@ -326,9 +364,8 @@ class SimNode {
   int resize_pad_ = 0, published_pad_ = 0;
   bool probability_map_ = false;
   std::unique_ptr<SimCore> core_;
-  MoveBaseServer move_base_;
-  ros::Publisher path_pub_, clock_pub_, scan_pub_, odom_pub_, map_pub_, map_update_pub_,
-      status_pub_;
+  std::vector<RobotIo> robots_;
+  ros::Publisher clock_pub_, map_pub_, map_update_pub_, status_pub_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::WallTimer timer_;

@@ -120,6 +120,103 @@ TEST(Bridge, ExplorerTakesWholeMapsUpdatesAndResizes) {
   EXPECT_THROW(explorer->setMap(bad, sim->pose(), sim->time()), BridgeInputError);
 }
 
+SimCore::Options env1Team() {
+  SimCore::Options o = env1();
+  o.config.settings = {"sim.robots=2"};
+  return o;
+}
+
+TEST(Bridge, ASimulatedTeamScansIntoOneMapAndEachRobotReachesItsGoal) {
+  auto sim = SimCore::create(env1Team());
+  ASSERT_EQ(sim->robots(), 2);
+  EXPECT_NEAR(sim->pose(0).x, 2.0, 1e-9);  // the first robot at env-1's start
+  EXPECT_GT(std::hypot(sim->pose(1).x - sim->pose(0).x, sim->pose(1).y - sim->pose(0).y), 0.3);
+  EXPECT_FALSE(sim->takeChanged().empty());  // both first scans
+  const Pose goals[] = {{3.5, 3.0, 0.0}, {1.5, 3.5, 0.0}};
+  for (int i = 0; i < 2; ++i) sim->setGoal(goals[i], false, i);
+  SimCore::GoalState state[] = {SimCore::GoalState::kActive, SimCore::GoalState::kActive};
+  bool scanned[] = {false, false};
+  for (int t = 0; t < 3000 && (state[0] == SimCore::GoalState::kActive ||
+                               state[1] == SimCore::GoalState::kActive);
+       ++t) {
+    for (int i = 0; i < 2; ++i) {
+      const SimCore::Step s = sim->step(i);
+      scanned[i] |= s.scanned;
+      if (state[i] == SimCore::GoalState::kActive) state[i] = s.goal;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(scanned[i]) << i;
+    EXPECT_FALSE(sim->lastScan(i).ranges.empty()) << i;
+    EXPECT_EQ(state[i], SimCore::GoalState::kSucceeded) << i;
+    EXPECT_LT(std::hypot(sim->pose(i).x - goals[i].x, sim->pose(i).y - goals[i].y), 0.5) << i;
+  }
+  EXPECT_EQ(sim->metrics().collisions, 0u);
+  EXPECT_EQ(sim->metrics().robot_collisions, 0u);
+}
+
+TEST(Bridge, ATeamThatDoesNotFitIsABridgeInputError) {
+  auto o = env1();
+  o.config.settings = {"sim.robots=9"};
+  EXPECT_THROW(SimCore::create(o), BridgeInputError);
+  ExplorerCore::Options e;
+  e.config.settings = {"sim.robots=0"};
+  EXPECT_THROW(ExplorerCore::create(e), BridgeInputError);
+}
+
+// Records the teammates each decision was given, and drives to a fixed goal.
+class TeamRecorder final : public gvdx::Explorer {
+ public:
+  explicit TeamRecorder(gvdx::Point2 goal) : goal_(goal) {}
+  std::string_view name() const override { return "team-recorder"; }
+  bool observe(const gvdx::OccupancyGrid&, const gvdx::MapChange&, gvdx::Pose2, double,
+               gvdx::Profiler*) override {
+    return false;
+  }
+  gvdx::Decision decide(const gvdx::DecisionContext& c, gvdx::Profiler*) override {
+    teams.emplace_back(c.team.begin(), c.team.end());
+    return gvdx::Decision::goTo(goal_, {});
+  }
+  double minFrontierSize_m() const override { return 1e9; }
+  std::vector<std::vector<gvdx::Teammate>> teams;
+
+ private:
+  gvdx::Point2 goal_;
+};
+
+TEST(Bridge, EachRobotOfATeamDecidesWithTheOthersAsTeammates) {
+  auto sim = SimCore::create(env1());
+  Grid map;
+  sim->copyMap(map);
+  std::vector<std::unique_ptr<gvdx::Explorer>> explorers;
+  explorers.push_back(std::make_unique<TeamRecorder>(gvdx::Point2{3.5, 3.0}));
+  explorers.push_back(std::make_unique<TeamRecorder>(gvdx::Point2{1.5, 3.5}));
+  const auto* first = static_cast<const TeamRecorder*>(explorers[0].get());
+  const auto* second = static_cast<const TeamRecorder*>(explorers[1].get());
+  auto core = detail::makeExplorerCore(gvdx::RunConfig{}, std::move(explorers));
+  ASSERT_EQ(core->robots(), 2);
+  const std::vector<Pose> poses = {{2.0, 2.0, 0.0}, {2.5, 2.0, 0.0}};
+  EXPECT_THROW(core->setMap(map, Pose{2.0, 2.0, 0.0}, 0.0), std::invalid_argument);
+  core->setMap(map, poses, 0.0);
+  for (int i = 0; i < 2; ++i) core->start(0.0, i);
+  ASSERT_TRUE(core->poll(poses, 1.0, 1));  // the second decides first: the first has no goal
+  const auto d = core->poll(poses, 1.0, 0);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->kind, ExplorerCore::Decision::Kind::kGoal);
+  ASSERT_EQ(second->teams.size(), 1u);
+  ASSERT_EQ(second->teams[0].size(), 1u);
+  EXPECT_EQ(second->teams[0][0].position, (gvdx::Point2{2.0, 2.0}));
+  EXPECT_FALSE(second->teams[0][0].goal);
+  ASSERT_EQ(first->teams.size(), 1u);
+  ASSERT_EQ(first->teams[0].size(), 1u);
+  EXPECT_EQ(first->teams[0][0].position, (gvdx::Point2{2.5, 2.0}));
+  EXPECT_EQ(first->teams[0][0].goal, (gvdx::Point2{1.5, 3.5}));  // the second's goal
+  // Each robot's goal ends on its own: the first's reached, the second keeps driving.
+  core->goalEnded(ExplorerCore::Outcome::kReached, 0);
+  EXPECT_TRUE(core->poll(poses, 2.0, 0));
+  EXPECT_FALSE(core->poll(poses, 2.0, 1));
+}
+
 // The simulator's run of a scripted explorer, replayed to the bridge (the same maps at the same
 // times, the same goal outcomes, polled whenever the simulator could have decided), gives the
 // explorer behind the bridge the same inputs: both front ends decide through one loop.

@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 # rostest: the explorer finishes exploring the sim's world, and the sim's ground-truth coverage
-# reaches ~min_coverage, with no collision and sim time faster than real time.
+# reaches ~min_coverage, with no collision and sim time faster than real time. With ~robots > 1
+# (a team: each robot under /robot_<i>/), every robot's scan and odom carry its own frames,
+# every robot is sent goals and finishes, and no robot ever overlaps another.
 import time
 import unittest
 
@@ -12,6 +14,17 @@ PKG = "gvdx_ros"
 
 
 class ClosedLoop(unittest.TestCase):
+    def check_team_frames(self, prefixes):
+        """Each robot's scan and odom come on its own topics, in its own frames."""
+        from nav_msgs.msg import Odometry
+        from sensor_msgs.msg import LaserScan
+        for prefix in prefixes:
+            scan = rospy.wait_for_message("/%sscan" % prefix, LaserScan, timeout=60)
+            self.assertEqual(scan.header.frame_id, prefix + "laser")
+            odom = rospy.wait_for_message("/%sodom" % prefix, Odometry, timeout=60)
+            self.assertEqual(odom.header.frame_id, prefix + "odom")
+            self.assertEqual(odom.child_frame_id, prefix + "base_link")
+
     def test_explores_to_completion(self):
         min_coverage = rospy.get_param("~min_coverage", 0.95)
         max_sim_time = rospy.get_param("~max_sim_time", 1800.0)
@@ -26,10 +39,14 @@ class ClosedLoop(unittest.TestCase):
             for m in array.markers:
                 marker_points[m.ns] = max(marker_points.get(m.ns, 0), len(m.points))
 
+        robots = rospy.get_param("~robots", 1)
+        prefixes = [""] if robots == 1 else ["robot_%d/" % (i + 1) for i in range(robots)]
         from visualization_msgs.msg import MarkerArray
-        rospy.Subscriber("/explorer/markers", MarkerArray, on_markers)
+        for prefix in prefixes:
+            rospy.Subscriber("/explorer/%smarkers" % prefix, MarkerArray, on_markers)
         from nav_msgs.msg import OccupancyGrid, Odometry
-        rospy.Subscriber("/odom", Odometry, lambda m: last.update(odom=m.pose.pose.position))
+        rospy.Subscriber("/%sodom" % prefixes[0], Odometry,
+                         lambda m: last.update(odom=m.pose.pose.position))
         expect_probabilities = rospy.get_param("~expect_probabilities", False)
 
         def on_map(m):
@@ -41,6 +58,12 @@ class ClosedLoop(unittest.TestCase):
         states = []
         rospy.Subscriber("/explorer/status", ExplorerStatus, lambda m: last.update(explorer=m))
         rospy.Subscriber("/sim/status", SimStatus, lambda m: last.update(sim=m))
+        members = {}  # a team's robots' own statuses
+        for prefix in prefixes if robots > 1 else []:
+            rospy.Subscriber("/explorer/%sstatus" % prefix, ExplorerStatus,
+                             lambda m, p=prefix: members.update({p: m}))
+        if robots > 1:
+            self.check_team_frames(prefixes)
         wall0 = time.time()
         while not rospy.is_shutdown():
             e, s = last.get("explorer"), last.get("sim")
@@ -57,9 +80,9 @@ class ClosedLoop(unittest.TestCase):
         wall = time.time() - wall0
         rospy.loginfo("closed loop: state %s, coverage %.3f, sim %.1f s, wall %.1f s (x%.1f), "
                       "path %.1f m, goals %d sent / %d reached / %d aborted / %d no progress, "
-                      "collisions %d", e.state, s.coverage, s.sim_time, wall, s.real_time_factor,
-                      s.path_length, e.goals_sent, e.goals_succeeded, e.goals_aborted,
-                      e.goals_no_progress, s.collisions)
+                      "collisions %d, robot collisions %d", e.state, s.coverage, s.sim_time, wall,
+                      s.real_time_factor, s.path_length, e.goals_sent, e.goals_succeeded,
+                      e.goals_aborted, e.goals_no_progress, s.collisions, s.robot_collisions)
         print("closed loop: state %s, coverage %.3f, sim %.1f s, wall %.1f s, path %.1f m, "
               "goals %d/%d" % (e.state, s.coverage, s.sim_time, wall, s.path_length,
                                e.goals_succeeded, e.goals_sent))
@@ -80,6 +103,13 @@ class ClosedLoop(unittest.TestCase):
             self.assertEqual([info.width, info.height], expect_map_size)
         self.assertGreaterEqual(s.coverage, min_coverage)
         self.assertEqual(s.collisions, 0)
+        self.assertEqual(s.robot_collisions, 0)
+        for prefix in prefixes if robots > 1 else []:
+            m = members[prefix]
+            rospy.loginfo("%s: %s, goals %d sent / %d reached", prefix, m.state, m.goals_sent,
+                          m.goals_succeeded)
+            self.assertEqual(m.state, ExplorerStatus.FINISHED, prefix + m.message)
+            self.assertGreater(m.goals_sent, 0, prefix)
         self.assertGreater(s.real_time_factor, 1.0)
         self.assertGreater(e.goals_sent, 0)
 

@@ -23,10 +23,12 @@ def run_node(node, name, *params):
 
 
 class BadParameters(unittest.TestCase):
-    def assert_refused(self, node, param, words):
-        """words may name the node as {node}: the name of this run."""
+    def assert_refused(self, node, *params_and_words):
+        """params, then the words the message must hold (a list); words may name the node as
+        {node}: the name of this run."""
+        *params, words = params_and_words
         name = "bad_%s_%d" % (node, next(RUNS))
-        status, output = run_node(node, name, param)
+        status, output = run_node(node, name, *params)
         self.assertEqual(status, 2, output)
         for word in words:
             self.assertIn(word.replace("{node}", name), output)
@@ -45,6 +47,14 @@ class BadParameters(unittest.TestCase):
         self.assert_refused("explorer", "_rate:=0", ["/{node}/rate", "outside"])
         self.assert_refused("explorer", "_autostart:=maybe", ["/{node}/autostart", "true or false"])
         self.assert_refused("sim", "_map_rate:=-1", ["/{node}/map_rate", "outside"])
+
+    def test_a_team_size_out_of_range_of_the_wrong_type_or_set_twice_is_refused(self):
+        for node in ("sim", "explorer"):
+            self.assert_refused(node, "_robots:=0", ["/{node}/robots", "outside [1, 8]"])
+            self.assert_refused(node, "_robots:=9", ["/{node}/robots", "outside [1, 8]"])
+            self.assert_refused(node, "_robots:=two", ["/{node}/robots", "an integer"])
+            self.assert_refused(node, "_robots:=2", "_sim/robots:=2",
+                                ["/{node}/robots", "/{node}/sim/robots", "both set the team size"])
 
     def test_a_configuration_value_the_core_rejects_is_refused_by_key(self):
         self.assert_refused("explorer", "_loop/warmup_s:=-1", ["loop.warmup_s"])

@@ -29,8 +29,9 @@ class NodeParams {
   /// Marks a parameter the node reads itself in another way (a list, say).
   void own(const std::string& name) { own_.insert(name); }
 
-  /// ~config, ~sensor and the configuration keys as a request for the core. Call it after the
-  /// node read all of its own parameters: any other private parameter is a BridgeInputError.
+  /// ~config, ~sensor, ~robots (the team size, configuration key sim.robots, 1 to 8) and the
+  /// configuration keys as a request for the core. Call it after the node read all of its own
+  /// parameters: any other private parameter is a BridgeInputError.
   ConfigRequest config();
 
  private:
@@ -40,5 +41,9 @@ class NodeParams {
   ros::NodeHandle nh_;
   std::set<std::string> own_;
 };
+
+/// Where robot (0-based) of a team of robots lives: "" for a robot alone (today's names),
+/// "robot_<robot + 1>/" in a team, before its topics, frames and action (docs/ros.md).
+std::string robotPrefix(int robots, int robot);
 
 }  // namespace gvdx_ros

@@ -17,6 +17,9 @@ gvdx::RunConfig makeConfig(const ConfigRequest& request);
 /// An ExplorerCore over any explorer (tests drive one of their own through it).
 std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
                                                std::unique_ptr<gvdx::Explorer> explorer);
+/// A team's: one explorer per robot, over one map.
+std::unique_ptr<ExplorerCore> makeExplorerCore(
+    const gvdx::RunConfig& config, std::vector<std::unique_ptr<gvdx::Explorer>> explorers);
 
 inline gvdx::Pose2 toCore(const Pose& p) {
   return {p.x, p.y, p.yaw};

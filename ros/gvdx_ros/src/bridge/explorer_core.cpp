@@ -1,6 +1,7 @@
 // ExplorerCore over gvdx::Explorer and gvdx::DecisionLoop (C++20, no ROS headers): keeps the
-// map the explorer sees, turns whole maps and updates into the MapChange the Explorer contract
-// asks for, and lets the core's decision loop say when to decide.
+// map the explorers see, turns whole maps and updates into the MapChange the Explorer contract
+// asks for, and lets the core's decision loop say when to decide: one explorer and loop per
+// robot of a team over the one map, each polled with the others as its teammates.
 #include "bridge_internal.h"
 #include "gvdx/explore/decision_loop.h"
 #include "gvdx/explore/registry.h"
@@ -10,14 +11,28 @@ namespace {
 
 using detail::toCore;
 
+// One robot's explorer, its decision loop and its no-progress watch.
+struct Member {
+  Member(const gvdx::RunConfig& config, std::unique_ptr<gvdx::Explorer> e)
+      : explorer(std::move(e)), loop(*explorer, config.loop), progress(config.loop) {}
+  std::unique_ptr<gvdx::Explorer> explorer;
+  gvdx::DecisionLoop loop;
+  gvdx::GoalProgressWatch progress;
+};
+
 class CoreExplorer final : public ExplorerCore {
  public:
-  CoreExplorer(const gvdx::RunConfig& config, std::unique_ptr<gvdx::Explorer> explorer)
-      : explorer_(std::move(explorer)),
-        loop_(*explorer_, config.loop),
-        progress_(config.loop) {}
+  CoreExplorer(const gvdx::RunConfig& config,
+               std::vector<std::unique_ptr<gvdx::Explorer>> explorers) {
+    members_.reserve(explorers.size());  // a loop refers to its explorer: no reallocation
+    for (auto& e : explorers) members_.emplace_back(config, std::move(e));
+  }
 
-  void setMap(const Grid& grid, const Pose& robot, double time_s) override {
+  int robots() const override { return int(members_.size()); }
+
+  using ExplorerCore::setMap;
+  void setMap(const Grid& grid, const std::vector<Pose>& robots, double time_s) override {
+    checkPoses(robots);
     const gvdx::GridGeometry g = detail::translateErrors("map", [&] {
       return gvdx::GridGeometry(grid.width, grid.height, grid.resolution,
                                 {grid.origin_x, grid.origin_y});
@@ -27,7 +42,8 @@ class CoreExplorer final : public ExplorerCore {
       map_.emplace(g);
       map_->data() = grid.data;
       const gvdx::MapChange change{gvdx::CellBox::of(g), nullptr, true};
-      loop_.observe(*map_, change, toCore(robot), time_s, nullptr);
+      for (std::size_t i = 0; i < members_.size(); ++i)
+        members_[i].loop.observe(*map_, change, toCore(robots[i]), time_s, nullptr);
       return;
     }
     changed_.clear();
@@ -39,11 +55,13 @@ class CoreExplorer final : public ExplorerCore {
       changed_.push_back(i);
       box.extend(g.cellAt(i));
     }
-    observe(box, robot, time_s);
+    observe(box, robots, time_s);
   }
 
-  void updateMap(const Box& b, const std::vector<std::int8_t>& data, const Pose& robot,
-                 double time_s) override {
+  using ExplorerCore::updateMap;
+  void updateMap(const Box& b, const std::vector<std::int8_t>& data,
+                 const std::vector<Pose>& robots, double time_s) override {
+    checkPoses(robots);
     if (!map_) return;
     if (data.size() != std::size_t(b.width()) * std::size_t(b.height()))
       throw BridgeInputError("map update: data size mismatch");
@@ -62,7 +80,7 @@ class CoreExplorer final : public ExplorerCore {
         box.extend({x, y});
       }
     }
-    observe(box, robot, time_s);
+    observe(box, robots, time_s);
   }
 
   bool hasMap() const override { return map_.has_value(); }
@@ -74,22 +92,62 @@ class CoreExplorer final : public ExplorerCore {
     return double(known) / double(map_->data().size());
   }
 
-  void start(double time_s) override { loop_.start(time_s); }
-  bool warmingUp(double time_s) const override { return loop_.warmingUp(time_s); }
-  void request() override { loop_.request(); }
-  void goalEnded(Outcome outcome) override {
+  void start(double time_s, int robot) override { at(robot).loop.start(time_s); }
+  bool warmingUp(double time_s, int robot) const override {
+    return members_.at(std::size_t(robot)).loop.warmingUp(time_s);
+  }
+  void request(int robot) override { at(robot).loop.request(); }
+  void goalEnded(Outcome outcome, int robot) override {
     static constexpr gvdx::GoalOutcome kOutcomes[] = {
         gvdx::GoalOutcome::kReached, gvdx::GoalOutcome::kFailed, gvdx::GoalOutcome::kPreempted};
-    loop_.goalEnded(kOutcomes[int(outcome)]);
+    at(robot).loop.goalEnded(kOutcomes[int(outcome)]);
   }
 
-  std::optional<Decision> poll(const Pose& robot, double time_s) override {
+  using ExplorerCore::poll;
+  std::optional<Decision> poll(const std::vector<Pose>& robots, double time_s,
+                               int robot) override {
+    checkPoses(robots);
     if (!map_) return std::nullopt;
-    const auto polled = loop_.poll(*map_, toCore(robot), time_s, nullptr);
+    team_.clear();  // the others as they stand, with the goals their loops handed out
+    for (std::size_t j = 0; j < members_.size(); ++j)
+      if (int(j) != robot) team_.push_back({{robots[j].x, robots[j].y}, members_[j].loop.goal()});
+    const auto polled =
+        at(robot).loop.poll(*map_, toCore(robots[std::size_t(robot)]), time_s, nullptr, team_);
     if (!polled) return std::nullopt;
-    const gvdx::Decision& d = polled->decision;
+    return decisionOf(*polled);
+  }
+
+  void watchProgress(const Pose& goal, const Pose& pose, double time_s, int robot) override {
+    at(robot).progress.start({goal.x, goal.y}, {pose.x, pose.y}, time_s);
+  }
+  void restartProgressClock(double time_s, int robot) override {
+    at(robot).progress.restartClock(time_s);
+  }
+  bool progressStalled(const Pose& pose, double time_s, int robot) override {
+    return at(robot).progress.stalled({pose.x, pose.y}, time_s);
+  }
+  double progressTimeout() const override { return members_.front().progress.timeout_s(); }
+
+  Picture picture(int robot) const override {
+    Picture p;
+    const gvdx::ExplorerPicture e = members_.at(std::size_t(robot)).explorer->picture();
+    if (map_) {
+      for (const auto& c : e.gvd_cells) {
+        const auto w = map_->geometry().centerOf(c);
+        p.gvd.push_back({w.x, w.y});
+      }
+    }
+    for (const auto& q : e.local_frontiers) p.local_frontiers.push_back({q.x, q.y});
+    for (const auto& q : e.global_frontiers) p.global_frontiers.push_back({q.x, q.y});
+    for (const auto& q : e.tour) p.tour.push_back({q.x, q.y});
+    return p;
+  }
+
+ private:
+  static Decision decisionOf(const gvdx::DecisionLoop::Polled& polled) {
+    const gvdx::Decision& d = polled.decision;
     Decision out;
-    out.wall_ms = polled->wall_ms;
+    out.wall_ms = polled.wall_ms;
     out.strategy = std::string(d.strategy);
     switch (d.kind) {
       case gvdx::Decision::Kind::kGoal:
@@ -107,40 +165,24 @@ class CoreExplorer final : public ExplorerCore {
     return out;
   }
 
-  void watchProgress(const Pose& goal, const Pose& robot, double time_s) override {
-    progress_.start({goal.x, goal.y}, {robot.x, robot.y}, time_s);
-  }
-  void restartProgressClock(double time_s) override { progress_.restartClock(time_s); }
-  bool progressStalled(const Pose& robot, double time_s) override {
-    return progress_.stalled({robot.x, robot.y}, time_s);
-  }
-  double progressTimeout() const override { return progress_.timeout_s(); }
+  Member& at(int robot) { return members_.at(std::size_t(robot)); }
 
-  Picture picture() const override {
-    Picture p;
-    const gvdx::ExplorerPicture e = explorer_->picture();
-    if (map_) {
-      for (const auto& c : e.gvd_cells) {
-        const auto w = map_->geometry().centerOf(c);
-        p.gvd.push_back({w.x, w.y});
-      }
-    }
-    for (const auto& q : e.local_frontiers) p.local_frontiers.push_back({q.x, q.y});
-    for (const auto& q : e.global_frontiers) p.global_frontiers.push_back({q.x, q.y});
-    for (const auto& q : e.tour) p.tour.push_back({q.x, q.y});
-    return p;
+  void checkPoses(const std::vector<Pose>& robots) const {
+    if (robots.size() != members_.size())
+      throw std::invalid_argument("ExplorerCore: " + std::to_string(robots.size()) +
+                                  " poses for a team of " + std::to_string(members_.size()));
   }
 
- private:
-  void observe(const gvdx::CellBox& box, const Pose& robot, double time_s) {
+  // Every robot's explorer hears of the change, from where that robot stands.
+  void observe(const gvdx::CellBox& box, const std::vector<Pose>& robots, double time_s) {
     if (box.empty()) return;
     const gvdx::MapChange change{box, &changed_, false};
-    loop_.observe(*map_, change, toCore(robot), time_s, nullptr);
+    for (std::size_t i = 0; i < members_.size(); ++i)
+      members_[i].loop.observe(*map_, change, toCore(robots[i]), time_s, nullptr);
   }
 
-  std::unique_ptr<gvdx::Explorer> explorer_;
-  gvdx::DecisionLoop loop_;
-  gvdx::GoalProgressWatch progress_;
+  std::vector<Member> members_;
+  std::vector<gvdx::Teammate> team_;  // scratch for poll()
   std::optional<gvdx::OccupancyGrid> map_;
   std::vector<std::size_t> changed_;
 };
@@ -154,16 +196,27 @@ std::vector<std::string> ExplorerCore::methods() {
 std::unique_ptr<ExplorerCore> ExplorerCore::create(const Options& o) {
   const gvdx::RunConfig config = detail::makeConfig(o.config);
   return detail::translateErrors("explorer", [&] {
-    return detail::makeExplorerCore(
-        config, gvdx::makeExplorer(o.method, config.explorer, config.footprint(), o.seed));
+    // Robot i's seed as gvdx::Simulation gives it, so that the first is a robot alone's.
+    std::vector<std::unique_ptr<gvdx::Explorer>> explorers;
+    for (int i = 0; i < config.sim.robots; ++i)
+      explorers.push_back(gvdx::makeExplorer(o.method, config.explorer, config.footprint(),
+                                             o.seed + std::uint64_t(i) * 7919u));
+    return detail::makeExplorerCore(config, std::move(explorers));
   });
 }
 
 namespace detail {
 
+std::unique_ptr<ExplorerCore> makeExplorerCore(
+    const gvdx::RunConfig& config, std::vector<std::unique_ptr<gvdx::Explorer>> explorers) {
+  return std::make_unique<CoreExplorer>(config, std::move(explorers));
+}
+
 std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
                                                std::unique_ptr<gvdx::Explorer> explorer) {
-  return std::make_unique<CoreExplorer>(config, std::move(explorer));
+  std::vector<std::unique_ptr<gvdx::Explorer>> explorers;
+  explorers.push_back(std::move(explorer));
+  return makeExplorerCore(config, std::move(explorers));
 }
 
 }  // namespace detail
