@@ -278,8 +278,8 @@ class ExplorerNode {
     Robot& r = robots_[std::size_t(i)];
     const auto pose = robotPose(r);
     if (!pose) {
-      setState(i, ExplorerStatus::WAITING_FOR_TF, "waiting for tf " + options_.map_frame +
-                                                      " -> " + r.base_frame + ": " + r.tf_error);
+      setState(i, ExplorerStatus::WAITING_FOR_TF,
+               "waiting for tf " + options_.map_frame + " -> " + r.base_frame + ": " + r.tf_error);
       return false;
     }
     r.pose = *pose;
@@ -419,17 +419,20 @@ class ExplorerNode {
 
   // A team's ~status: the state of the robot least far along (with its message), counts summed.
   void publishTeamStatus() {
-    static const std::array<std::string, 8> kOrder = {
-        ExplorerStatus::WAITING_FOR_MAP, ExplorerStatus::WAITING_FOR_TF,
-        ExplorerStatus::WAITING_FOR_MOVE_BASE, ExplorerStatus::STOPPED,
-        ExplorerStatus::EXPLORING, ExplorerStatus::IDLE, ExplorerStatus::RETURNING,
-        ExplorerStatus::FINISHED};
+    static const std::array<std::string, 8> kOrder = {ExplorerStatus::WAITING_FOR_MAP,
+                                                      ExplorerStatus::WAITING_FOR_TF,
+                                                      ExplorerStatus::WAITING_FOR_MOVE_BASE,
+                                                      ExplorerStatus::STOPPED,
+                                                      ExplorerStatus::EXPLORING,
+                                                      ExplorerStatus::IDLE,
+                                                      ExplorerStatus::RETURNING,
+                                                      ExplorerStatus::FINISHED};
     const auto rank = [](const Robot& r) {
       return std::find(kOrder.begin(), kOrder.end(), r.status.state) - kOrder.begin();
     };
-    const Robot& behind = *std::min_element(
-        robots_.begin(), robots_.end(),
-        [&](const Robot& a, const Robot& b) { return rank(a) < rank(b); });
+    const Robot& behind =
+        *std::min_element(robots_.begin(), robots_.end(),
+                          [&](const Robot& a, const Robot& b) { return rank(a) < rank(b); });
     ExplorerStatus team = robots_[0].status;
     team.state = behind.status.state;
     team.message = behind.name + ": " + behind.status.message;

@@ -84,8 +84,9 @@ class ClosedLoop(unittest.TestCase):
                       s.real_time_factor, s.path_length, e.goals_sent, e.goals_succeeded,
                       e.goals_aborted, e.goals_no_progress, s.collisions, s.robot_collisions)
         print("closed loop: state %s, coverage %.3f, sim %.1f s, wall %.1f s, path %.1f m, "
-              "goals %d/%d" % (e.state, s.coverage, s.sim_time, wall, s.path_length,
-                               e.goals_succeeded, e.goals_sent))
+              "goals %d/%d, finished at %.1f s" % (e.state, s.coverage, s.sim_time, wall,
+                                                   s.path_length, e.goals_succeeded,
+                                                   e.goals_sent, e.elapsed))
         self.assertEqual(e.state, ExplorerStatus.FINISHED, "states %s: %s" % (states, e.message))
         for state in expect_states:
             self.assertIn(state, states)
@@ -106,8 +107,9 @@ class ClosedLoop(unittest.TestCase):
         self.assertEqual(s.robot_collisions, 0)
         for prefix in prefixes if robots > 1 else []:
             m = members[prefix]
-            rospy.loginfo("%s: %s, goals %d sent / %d reached", prefix, m.state, m.goals_sent,
-                          m.goals_succeeded)
+            print("%s: %s, goals %d sent / %d reached / %d aborted / %d no progress"
+                  % (prefix, m.state, m.goals_sent, m.goals_succeeded, m.goals_aborted,
+                     m.goals_no_progress))
             self.assertEqual(m.state, ExplorerStatus.FINISHED, prefix + m.message)
             self.assertGreater(m.goals_sent, 0, prefix)
         self.assertGreater(s.real_time_factor, 1.0)

@@ -87,7 +87,7 @@ class SimCore {
     bool scanned = false;      // a scan was taken and integrated in this step
   };
   struct Metrics {
-    double coverage = 0.0;  // against the ground truth (docs/simulator.md), of the shared map
+    double coverage = 0.0;     // against the ground truth (docs/simulator.md), of the shared map
     double path_length = 0.0;  // summed over the robots
     unsigned collisions = 0;   // moves into a true obstacle, summed over the robots
     unsigned robot_collisions = 0;  // moves refused because they would overlap another robot
@@ -196,8 +196,7 @@ class ExplorerCore {
   /// The no-progress check for a goal sent to move_base (loop.stall_timeout_s and
   /// loop.stall_progress_m): watch a new goal from where the robot is, restart the clock (time
   /// without a pose does not count), ask whether it stalled.
-  virtual void watchProgress(const Pose& goal, const Pose& pose, double time_s,
-                             int robot = 0) = 0;
+  virtual void watchProgress(const Pose& goal, const Pose& pose, double time_s, int robot = 0) = 0;
   virtual void restartProgressClock(double time_s, int robot = 0) = 0;
   virtual bool progressStalled(const Pose& pose, double time_s, int robot = 0) = 0;
   virtual double progressTimeout() const = 0;

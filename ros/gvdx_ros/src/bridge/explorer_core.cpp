@@ -104,8 +104,7 @@ class CoreExplorer final : public ExplorerCore {
   }
 
   using ExplorerCore::poll;
-  std::optional<Decision> poll(const std::vector<Pose>& robots, double time_s,
-                               int robot) override {
+  std::optional<Decision> poll(const std::vector<Pose>& robots, double time_s, int robot) override {
     checkPoses(robots);
     if (!map_) return std::nullopt;
     team_.clear();  // the others as they stand, with the goals their loops handed out
