@@ -943,6 +943,7 @@ std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::str
     std::vector<Panel> panels;
     std::vector<ChartSeries> entropy, coverage;
     for (const std::string& method : r.methods) {
+      if (parseTeamMethod(method).robots > 1) continue;  // teams: the team table and figure
       const BenchRun* run = firstOkRun(r, map.name, method);
       Panel p;
       p.color = methodColor(r, method);
