@@ -1,13 +1,16 @@
-// gvdx plan: one path query on a map with the GVD planner, grid A* or OMPL's Informed RRT*.
+// gvdx plan: one path query on a map with the GVD planner, grid A* or OMPL's Informed RRT*; or,
+// with --random-pairs, the GVD planner's path quality against A* on seeded pairs.
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "gvd_common.h"
+#include "gvdx/bench/planning.h"
 #include "gvdx/common/error.h"
 #include "gvdx/gvd/planner.h"
 #include "gvdx/ompl/informed_rrt.h"
@@ -25,9 +28,76 @@ struct PlanArgs {
   int repeat = 5;
   double robot_radius = 0.18;
   std::uint64_t seed = 1;
+  int random_pairs = 0;
   bool json = false;
   std::string out;
 };
+
+// The free cell of largest clearance (lowest index among ties): the default region of the pairs.
+Point2 roomiestCell(const Gvd& gvd) {
+  const GridGeometry& g = gvd.geometry();
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < g.cellCount(); ++i)
+    if (!gvd.obstacleMask()[i] &&
+        (gvd.obstacleMask()[best] || gvd.sqDistances()[i] > gvd.sqDistances()[best]))
+      best = i;
+  return g.centerOf(g.cellAt(best));
+}
+
+// --random-pairs N: N seeded pairs (the bench's rule, planning.h) in the region 4-connected to
+// --from (default: the roomiest cell), each planned by gvd and astar; prints gvdPathQuality.
+int runRandomPairs(const PlanArgs& a) {
+  if (a.random_pairs > 100000) throw InputError("--random-pairs: at most 100000");
+  if (!a.to.empty()) throw InputError("--to: not with --random-pairs (the pairs are drawn)");
+  if (a.planner != "gvd") throw InputError("--random-pairs: only with --planner gvd");
+  const LoadedMap loaded = loadMap(a.map);
+  Gvd gvd;
+  gvd.build(loaded.grid);
+  (void)gvd.graph();
+  GvdPlannerOptions po;
+  po.robot_radius_m = a.robot_radius;
+  const GvdPlanner planner(gvd, po);
+  const GridGeometry& g = loaded.grid.geometry();
+  Point2 from = roomiestCell(gvd);
+  if (!a.from.empty()) {
+    const auto f = parseNumbers(a.from, 2, "--from");
+    from = {f[0], f[1]};
+    if (!g.contains(from)) throw InputError("--from " + a.from + " lies outside the map " + a.map);
+  }
+  if (!planner.traversable(g.cellOf(from)))
+    throw InputError(a.from.empty() ? "--map " + a.map + ": no cell fits the robot radius"
+                                    : "--from " + a.from +
+                                          " is in an obstacle, unknown space or within the robot "
+                                          "radius of one");
+  PlanningOptions o;
+  o.pairs = a.random_pairs;
+  // Named as the bench names the map (its file's stem), so that a seed draws the bench's pairs.
+  const std::string name = std::filesystem::path(a.map).stem().string();
+  const std::vector<PlanningPair> pairs = drawPlanningPairs(gvd, planner, from, name, a.seed, o);
+  std::vector<PlanningRow> rows;
+  for (const PlanningPair& pair : pairs)
+    for (const char* planner_name : {"gvd", "astar"})
+      rows.push_back(planPair(planner, g, name, pair, planner_name));
+  const GvdPathQuality q = gvdPathQuality(rows);
+  nlohmann::ordered_json j;
+  j["map"] = a.map;
+  j["seed"] = a.seed;
+  j["robot_radius_m"] = a.robot_radius;
+  putGvdPathQuality(j, q);
+  for (const PlanningPair& p : pairs)
+    if (p.index == q.worst_pair) {
+      j["worst_from"] = std::to_string(p.start.x) + "," + std::to_string(p.start.y);
+      j["worst_to"] = std::to_string(p.goal.x) + "," + std::to_string(p.goal.y);
+    }
+  if (a.json) {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    for (const char* key : {"pairs", "success", "fallback", "ratio_median", "ratio_p95",
+                            "ratio_max", "query_ms_median"})
+      std::printf("%s: %s\n", key, j[key].dump().c_str());
+  }
+  return q.success + q.fallback == q.pairs ? 0 : 1;
+}
 
 int runPlan(const PlanArgs& a) {
   if (a.samples < 1) throw InputError("--samples must be >= 1");
@@ -35,6 +105,10 @@ int runPlan(const PlanArgs& a) {
   if (!(a.robot_radius >= 0.0)) throw InputError("--robot-radius must be >= 0");
   if (a.planner == "informed-rrt" && !haveOmpl())
     throw InputError("--planner informed-rrt: this gvdx was built without OMPL (libompl-dev)");
+  if (a.random_pairs < 0) throw InputError("--random-pairs must be >= 1");
+  if (a.random_pairs > 0) return runRandomPairs(a);
+  if (a.from.empty() || a.to.empty())
+    throw InputError("--from and --to are required (or --random-pairs N)");
   const auto f = parseNumbers(a.from, 2, "--from");
   const auto t = parseNumbers(a.to, 2, "--to");
   const Point2 start{f[0], f[1]}, goal{t[0], t[1]};
@@ -138,8 +212,9 @@ void addPlanCommand(CLI::App& root, Action& action) {
   CLI::App* cmd = root.add_subcommand("plan", "plan one path on a map (gvd, astar, informed-rrt)");
   auto args = std::make_shared<PlanArgs>();
   cmd->add_option("--map", args->map, "map_server YAML file")->required();
-  cmd->add_option("--from", args->from, "start X,Y in world metres")->required();
-  cmd->add_option("--to", args->to, "goal X,Y in world metres")->required();
+  cmd->add_option("--from", args->from,
+                  "start X,Y in world metres (with --random-pairs: a cell of the pairs' region)");
+  cmd->add_option("--to", args->to, "goal X,Y in world metres");
   cmd->add_option("--planner", args->planner, "gvd (default), astar or informed-rrt")
       ->check(CLI::IsMember({"gvd", "astar", "informed-rrt"}));
   cmd->add_option("--samples", args->samples, "Informed RRT* iterations (default 5000)");
@@ -147,7 +222,11 @@ void addPlanCommand(CLI::App& root, Action& action) {
                   "builds and queries to take the median time over (default 5)");
   cmd->add_option("--robot-radius", args->robot_radius,
                   "clearance the path keeps, m (default 0.18)");
-  cmd->add_option("--seed", args->seed, "random seed for informed-rrt (default 1)");
+  cmd->add_option("--seed", args->seed,
+                  "random seed for informed-rrt and --random-pairs (default 1)");
+  cmd->add_option("--random-pairs", args->random_pairs,
+                  "plan N seeded pairs with gvd and astar; print pairs, success, fallback, "
+                  "ratio_median, ratio_p95, ratio_max (gvd / astar length), query_ms_median");
   cmd->add_flag("--json", args->json, "print JSON");
   cmd->add_option("--out", args->out, "draw the path over the map (PNG)");
   cmd->callback([&action, args] { action = [args] { return runPlan(*args); }; });

@@ -7,14 +7,15 @@
 #  - planning.csv without time_ms and build_ms (wall clock);
 #  - table.md without the header's date_utc, host, load_average, command, jobs, wall_s, cpu_s
 #    and peak_rss_mb lines (when, where and how the processes ran), without the planning
-#    table's median query time and GVD build time columns (wall clock) and without the note
+#    table's median query time and GVD build time columns and the GVD path quality table's
+#    median query column (wall clock) and without the note
 #    that those times were taken while other runs shared the CPU (there only with --jobs > 1,
 #    which shards on one core each do not have) and without the comparisons' compute time per
 #    decision tables (wall clock);
 #  - summary.json without those header keys, the merge's header "shards" (which shard ran
 #    where) and every wall-clock number: runs[].wall_s, reference_tours.*.wall_s,
-#    planning.rows[].time_ms / build_ms, planning.maps[].gvd_build_ms and
-#    planning.maps[].cells[].time_median_ms.
+#    planning.rows[].time_ms / build_ms, planning.maps[].gvd_build_ms,
+#    planning.maps[].gvd_quality.query_ms_median and planning.maps[].cells[].time_median_ms.
 #  - runs.db, every table in id order, without experiments' totaltime, hostname and date and
 #    the command in their setup, and runs' wall_s (where, when and how long).
 # Not compared: figures/ (a fresh run draws curves and trajectories from memory, a merge from
@@ -39,7 +40,11 @@ def table(path):
     text = text.replace(", taken while other runs of the bench share the CPU", "")
     text = re.sub(r"^Compute time per decision .*\n\n(\|.*\n)+", "", text, flags=re.M)
     head, sep, rest = text.partition("## Path planning")
-    return head + sep + re.sub(r"^\|.*\|$", planning_row, rest, flags=re.M)
+    rest, qsep, quality = rest.partition("GVD path quality:")
+    def quality_row(m):  # | map | pairs | ... | median query ms |: drop the last
+        return "|".join(m.group(0).split("|")[:-2]) + "|"
+    return (head + sep + re.sub(r"^\|.*\|$", planning_row, rest, flags=re.M) + qsep +
+            re.sub(r"^\|.*\|$", quality_row, quality, flags=re.M))
 def summary(path):
     j = json.load(open(path))
     for k in HEADER + ("shards",):
@@ -51,6 +56,7 @@ def summary(path):
         r.pop("time_ms", None); r.pop("build_ms", None)
     for m in p.get("maps", []):
         m.pop("gvd_build_ms", None)
+        m.get("gvd_quality", {}).pop("query_ms_median", None)
         for c in m["cells"]: c.pop("time_median_ms", None)
     return json.dumps(j, indent=1, sort_keys=True)
 def database(path):

@@ -44,6 +44,26 @@ check 2 stderr 'to' -- plan --map "$T/room.yaml" --from 1,1 --to 5
 check 2 stderr 'samples' -- plan --map "$T/room.yaml" --from 1,1 --to 5,3 --samples 0
 check 1 stderr 'no path' -- plan --map "$T/sealed.yaml" --from 1,2 --to 5,2
 check 1 stderr 'no path' -- plan --map "$T/sealed.yaml" --from 1,2 --to 5,2 --planner astar
+check 0 stdout '"ratio_p95"' -- plan --map "$T/room.yaml" --random-pairs 5 --seed 3 --json
+check 0 stdout 'query_ms_median: ' -- plan --map "$T/room.yaml" --random-pairs 5 --from 1,1
+check 2 stderr 'random-pairs' -- plan --map "$T/room.yaml" --random-pairs -1
+check 2 stderr 'random-pairs' -- plan --map "$T/room.yaml" --random-pairs x
+check 2 stderr 'to' -- plan --map "$T/room.yaml" --random-pairs 5 --to 5,3
+check 2 stderr 'planner' -- plan --map "$T/room.yaml" --random-pairs 5 --planner astar
+check 2 stderr 'obstacle' -- plan --map "$T/room.yaml" --random-pairs 5 --from 0.05,1
+check 2 stderr 'required' -- plan --map "$T/room.yaml" --from 1,1
+# Path quality on shipped maps (issue targets): every pair planned on the GVD graph, GVD length
+# over A*'s median <= 1.02 and 95th percentile <= 1.10.
+for m in env-4 real/willow-full_closed; do
+  "$G" plan --map "$(dirname "$0")/../../maps/$m.yaml" --random-pairs 100 --seed 1 --json \
+    >"$T/pairs.json" 2>"$T/stderr"
+  if python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))
+ok = j['pairs'] == 100 and j['success'] == 100 and j['ratio_median'] <= 1.02 and j['ratio_p95'] <= 1.10
+sys.exit(0 if ok else 1)" "$T/pairs.json"; then pass=$((pass + 1)); else
+    fail=$((fail + 1)); echo "FAIL: path quality on $m: $(cat "$T/pairs.json" "$T/stderr")"; fi
+done
 "$G" plan --map "$T/room.yaml" --from 1,1 --to 5,3 --planner informed-rrt --samples 200 --repeat 1 \
   >"$T/stdout" 2>"$T/stderr"; rc=$?
 if [ "$rc" = 0 ] || [ "$rc" = 1 ] || { [ "$rc" = 2 ] && grep -q OMPL "$T/stderr"; }; then pass=$((pass + 1)); else

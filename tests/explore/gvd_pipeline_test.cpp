@@ -44,14 +44,12 @@ TEST(GvdPaperPreset, ExploresWithThePapersPoolingGvdToo) {
   config.explorer.gvd_paper.gvd.engine = "pooling";
   Simulation sim(testing::twoRooms(), config, {"gvd-paper", {2.0, 5.0, 0.0}, 1, true});
   const RunResult r = sim.run();
-  // The pooling diagram is fragmented (pooling.h): its pieces that the GVD path does not connect
-  // leave frontiers out of reach, and the paper's run ends when the sets are empty, with
-  // frontiers left in plain sight: an early stop. Measured here: 0.61 (exact engine: finished
-  // at 1.00).
-  EXPECT_EQ(r.termination, "early_stop");
-  EXPECT_FALSE(r.frontiers_left.empty());
+  // The pooling diagram is fragmented (pooling.h), but here its pieces lie within the planner's
+  // connect radius (3 m) of each other, and a path attaches to every node within it
+  // (planner.h): the run reaches every frontier and finishes. Measured: coverage 1.00.
+  EXPECT_EQ(r.termination, "finished");
   EXPECT_EQ(r.collisions, 0);
-  EXPECT_GT(r.coverage, 0.3);
+  EXPECT_GT(r.coverage, 0.95);
   EXPECT_GT(r.profile.stages().count("gvd_update"), 0u);
 }
 

@@ -48,9 +48,7 @@ TEST(GvdConnectivity, RoomMapsKeepTheirComponents) {
 
 TEST(GvdConnectivity, RandomBlocksClutterAndSaltNoiseKeepTheirComponents) {
   std::uint64_t seed = 1;
-  // Not 5 % and more: salt noise that dense still splits a piece or two off among hundreds of
-  // components (docs/gvd.md, "Connectivity").
-  for (double p : {0.002, 0.01}) {
+  for (double p : {0.002, 0.01, 0.05, 0.1}) {
     for (double unknown : {0.0, 0.05}) {
       expectConnectivityKept(test::randomMap(200, 150, p, unknown, seed++),
                              "salt noise p " + std::to_string(p));
@@ -89,9 +87,6 @@ TEST(GvdConnectivity, EveryShippedMapKeepsItsComponents) {
     for (const auto& entry :
          std::filesystem::directory_iterator(std::string(GVDX_SOURCE_DIR) + "/" + dir)) {
       if (entry.path().extension() != ".yaml" || entry.path().filename() == "envs.yaml") continue;
-      // Known: one 2-node piece split off at a staircase corner (43 diagram components, 44 in
-      // the graph; docs/gvd.md, "Connectivity").
-      if (entry.path().filename() == "p2_15min_9401_Waples_st_corrected.yaml") continue;
       expectConnectivityKept(loadMap(entry.path().string()).grid, entry.path().string());
       ++maps;
     }

@@ -730,6 +730,28 @@ PlanningCellStats planningStats(const BenchResults& results, const std::string& 
   return s;
 }
 
+namespace {
+
+// GVD path quality per map (gvdPathQuality, planning.h): length over A*'s on every pair.
+std::string gvdQualityMarkdown(const BenchResults& r) {
+  std::string out =
+      "GVD path quality: pairs A* connects; on graph: of those, planned on the GVD graph (no "
+      "free-space fallback); GVD length / A* length over the pairs both found (median, "
+      "nearest-rank 95th percentile, maximum); median GVD query.\n\n| Map | Pairs | On graph | "
+      "Fallback | Ratio median | Ratio p95 | Ratio max | Median query (ms) |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (const BenchMap& m : r.maps) {
+    const GvdPathQuality q = gvdPathQuality(m.planning.rows);
+    out += "| " + m.name + " | " + std::to_string(q.pairs) + " | " + std::to_string(q.success) +
+           " | " + std::to_string(q.fallback) + " | " + fmt("%.3f", q.ratio_median) + " | " +
+           fmt("%.3f", q.ratio_p95) + " | " + fmt("%.3f", q.ratio_max) + " | " +
+           fmt("%.3f", q.query_ms_median) + " |\n";
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
 std::string planningMarkdown(const BenchResults& r, const char* heading) {
   const std::vector<std::string> planners = planningPlannerList(r);
   if (planners.empty()) return "";
@@ -737,12 +759,13 @@ std::string planningMarkdown(const BenchResults& r, const char* heading) {
   std::string out = std::string(heading) + " Path planning (Fig. 6)\n\n";
   out += std::to_string(o.pairs) +
          " seeded start/goal pairs per map (planning.csv has every pair and seed; "
-         "docs/bench.md), the same for every planner. GVD: the diagram is built once per map "
-         "(median of " +
+         "docs/bench.md) for gvd and astar, the first " +
+         std::to_string(std::min(o.pairs, o.rrt_pairs)) +
+         " of them for Informed RRT*. GVD: the diagram is built once per map (median of " +
          std::to_string(o.build_repeats) +
          " builds), then each pair is a query; astar: exact 8-connected grid A* through the same "
          "traversable cells (the shortest-path reference); informed-rrt-N: OMPL's Informed RRT* "
-         "with exactly N iterations. Found: queries that found a path, of all pairs. Median "
+         "with exactly N iterations. Found: queries that found a path, of the pairs it ran. Median "
          "time over every query that ran (failed ones included). Length / gvd: mean over the "
          "pairs both found of the path length over gvd's. Times are wall clock";
   out += r.options.jobs > 1 ? ", taken while other runs of the bench share the CPU.\n\n" : ".\n\n";
@@ -765,7 +788,7 @@ std::string planningMarkdown(const BenchResults& r, const char* heading) {
         out += " [" + std::to_string(s.compared) + " pairs]";
       out += " |\n";
     }
-  out += "\n";
+  out += "\n" + gvdQualityMarkdown(r);
   return out;
 }
 
@@ -870,8 +893,11 @@ nlohmann::json planningJson(const BenchResults& r, const std::vector<std::string
                        {"length_over_gvd", optionalJson(s.length_over_gvd)},
                        {"compared_pairs", s.compared}});
     }
+    nlohmann::json quality = nlohmann::json::object();
+    putGvdPathQuality(quality, gvdPathQuality(m.planning.rows));
     maps.push_back({{"env", m.name},
                     {"gvd_build_ms", optionalJson(m.planning.build_ms)},
+                    {"gvd_quality", quality},
                     {"resumed", m.planning.resumed},
                     {"pairs", pairs},
                     {"cells", cells}});

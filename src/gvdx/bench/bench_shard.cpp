@@ -29,6 +29,7 @@ nlohmann::json benchIdentity(const BenchResults& r, const RunConfig& config) {
           {"start_clearance_m", o.start_clearance_m},
           {"planning",
            {{"pairs", o.planning.pairs},
+            {"rrt_pairs", o.planning.rrt_pairs},
             {"rrt_samples", o.planning.rrt_samples},
             {"clearance_m", o.planning.clearance_m},
             {"min_distance_fraction", o.planning.min_distance_fraction},
@@ -52,6 +53,7 @@ BenchOptions optionsFromIdentity(const nlohmann::json& b) {
   o.start_clearance_m = b.at("start_clearance_m").get<double>();
   const nlohmann::json& p = b.at("planning");
   o.planning.pairs = p.at("pairs").get<int>();
+  o.planning.rrt_pairs = p.at("rrt_pairs").get<int>();
   o.planning.rrt_samples = p.at("rrt_samples").get<std::vector<int>>();
   o.planning.clearance_m = p.at("clearance_m").get<double>();
   o.planning.min_distance_fraction = p.at("min_distance_fraction").get<double>();

@@ -357,6 +357,7 @@ nlohmann::json benchHeader(const BenchOptions& o, const std::vector<std::string>
           {"methods", methods},
           {"planning",
            {{"pairs", o.planning.pairs},
+            {"rrt_pairs", o.planning.rrt_pairs},
             {"planners",
              o.planning.pairs > 0 ? planningPlanners(o.planning) : std::vector<std::string>{}},
             {"rrt_samples", o.planning.rrt_samples},
@@ -405,6 +406,9 @@ void checkBenchOptions(BenchOptions& o) {
                      ": must be at least 0 (0: no planning experiment)");
   if (o.planning.pairs > 1000)
     throw InputError("--planning-pairs " + std::to_string(o.planning.pairs) + ": at most 1000");
+  if (o.planning.rrt_pairs < 0)
+    throw InputError("planning: rrt_pairs " + std::to_string(o.planning.rrt_pairs) +
+                     ": must be at least 0");
   for (int s : o.planning.rrt_samples)
     if (s < 1) throw InputError("planning: Informed RRT* samples must be at least 1");
   if (o.shard.on() &&
@@ -715,6 +719,7 @@ nlohmann::json benchPlanningKey(const BenchOptions& o, const BenchMap& map,
           {"map", map.map_file},
           {"seed", o.seed},
           {"pairs", o.planning.pairs},
+          {"rrt_pairs", o.planning.rrt_pairs},
           {"planners", planningPlanners(o.planning)},
           {"clearance_m", o.planning.clearance_m},
           {"min_distance_fraction", o.planning.min_distance_fraction},

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <map>
 
 #include "gvdx/bench/seeding.h"
 #include "gvdx/gvd/gvd.h"
@@ -111,6 +112,73 @@ std::vector<std::string> planningPlanners(const PlanningOptions& o) {
   return out;
 }
 
+std::vector<std::string> planningPlannersFor(const PlanningOptions& o, int pair) {
+  if (pair < o.rrt_pairs) return planningPlanners(o);
+  return {"gvd", "astar"};
+}
+
+std::vector<PlanningPair> drawPlanningPairs(const Gvd& gvd, const GvdPlanner& planner, Point2 from,
+                                            const std::string& map_name, std::uint64_t seed,
+                                            const PlanningOptions& o) {
+  return drawPairs(gvd.geometry(), pairCandidates(gvd, planner, from, o.clearance_m), map_name,
+                   seed, o);
+}
+
+PlanningRow planPair(const GvdPlanner& planner, const GridGeometry& g, const std::string& map_name,
+                     const PlanningPair& pair, const std::string& name) {
+  PlanningRow row = rowFor(map_name, pair, name);
+  try {
+    if (row.samples > 0) {
+      const RrtResult r =
+          planInformedRrt(planner, g, pair.start, pair.goal, row.samples, pair.seed);
+      row.success = r.success;
+      row.length_m = r.length_m;
+      row.time_ms = r.time_ms;
+    } else {
+      const auto t0 = Clock::now();
+      const GvdPath p = name == "gvd" ? planner.plan(pair.start, pair.goal)
+                                      : planner.planFreeSpace(pair.start, pair.goal);
+      row.time_ms = msSince(t0);
+      row.success = p.success;
+      row.length_m = p.success ? p.length_m : 0.0;
+      row.via_free_space = name == "gvd" && p.via_free_space;
+    }
+  } catch (const std::exception& e) {
+    row.error = e.what();
+    if (row.error.empty()) row.error = "unknown error";
+  }
+  return row;
+}
+
+GvdPathQuality gvdPathQuality(const std::vector<PlanningRow>& rows) {
+  std::map<int, const PlanningRow*> gvd_rows, astar_rows;
+  for (const PlanningRow& r : rows)
+    if (r.ok() && (r.planner == "gvd" || r.planner == "astar"))
+      (r.planner == "gvd" ? gvd_rows : astar_rows)[r.pair] = &r;
+  GvdPathQuality q;
+  std::vector<double> ratios, times;
+  for (const auto& [pair, gvd] : gvd_rows) times.push_back(gvd->time_ms);
+  for (const auto& [pair, astar] : astar_rows) {
+    if (!astar->success) continue;
+    ++q.pairs;
+    const auto it = gvd_rows.find(pair);
+    if (it == gvd_rows.end() || !it->second->success) continue;
+    ++(it->second->via_free_space ? q.fallback : q.success);
+    if (!(astar->length_m > 0)) continue;
+    ratios.push_back(it->second->length_m / astar->length_m);
+    if (ratios.back() >= *std::max_element(ratios.begin(), ratios.end())) q.worst_pair = pair;
+  }
+  std::sort(ratios.begin(), ratios.end());
+  if (!ratios.empty()) {
+    q.ratio_median = median(ratios);
+    const std::size_t rank = std::size_t(std::ceil(0.95 * double(ratios.size())));
+    q.ratio_p95 = ratios[std::max<std::size_t>(rank, 1) - 1];
+    q.ratio_max = ratios.back();
+  }
+  q.query_ms_median = median(times);
+  return q;
+}
+
 PlanningMapResult runPlanningMap(const OccupancyGrid& truth, Point2 default_start,
                                  const std::string& map_name, std::uint64_t seed,
                                  const RunConfig& config, const PlanningOptions& o) {
@@ -127,10 +195,7 @@ PlanningMapResult runPlanningMap(const OccupancyGrid& truth, Point2 default_star
   GvdPlannerOptions po;
   po.robot_radius_m = config.robot.radius_m;
   const GvdPlanner planner(gvd, po);
-  const GridGeometry& g = truth.geometry();
-  result.pairs =
-      drawPairs(g, pairCandidates(gvd, planner, default_start, o.clearance_m), map_name, seed, o);
-  const std::vector<std::string> planners = planningPlanners(o);
+  result.pairs = drawPlanningPairs(gvd, planner, default_start, map_name, seed, o);
   if (result.pairs.empty()) {
     PlanningMapResult err =
         planningErrorRows(map_name, o,
@@ -140,31 +205,9 @@ PlanningMapResult runPlanningMap(const OccupancyGrid& truth, Point2 default_star
     return err;
   }
   for (const PlanningPair& pair : result.pairs)
-    for (const std::string& name : planners) {
-      PlanningRow row = rowFor(map_name, pair, name);
-      try {
-        if (row.samples > 0) {
-          const RrtResult r =
-              planInformedRrt(planner, g, pair.start, pair.goal, row.samples, pair.seed);
-          row.success = r.success;
-          row.length_m = r.length_m;
-          row.time_ms = r.time_ms;
-        } else {
-          const auto t0 = Clock::now();
-          const GvdPath p = name == "gvd" ? planner.plan(pair.start, pair.goal)
-                                          : planner.planFreeSpace(pair.start, pair.goal);
-          row.time_ms = msSince(t0);
-          row.success = p.success;
-          row.length_m = p.success ? p.length_m : 0.0;
-          if (name == "gvd") {
-            row.build_ms = result.build_ms;
-            row.via_free_space = p.via_free_space;
-          }
-        }
-      } catch (const std::exception& e) {
-        row.error = e.what();
-        if (row.error.empty()) row.error = "unknown error";
-      }
+    for (const std::string& name : planningPlannersFor(o, pair.index)) {
+      PlanningRow row = planPair(planner, truth.geometry(), map_name, pair, name);
+      if (name == "gvd") row.build_ms = result.build_ms;
       result.rows.push_back(std::move(row));
     }
   return result;
@@ -174,7 +217,7 @@ PlanningMapResult planningErrorRows(const std::string& map_name, const PlanningO
                                     const std::string& error) {
   PlanningMapResult result;
   for (int k = 0; k < o.pairs; ++k)
-    for (const std::string& name : planningPlanners(o)) {
+    for (const std::string& name : planningPlannersFor(o, k)) {
       PlanningRow r;
       r.map = map_name;
       r.pair = k;

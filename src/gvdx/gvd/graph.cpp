@@ -295,7 +295,18 @@ struct GvdGraphBuilder::State {
     ++live_nodes;
   }
 
-  // Traces the line from node k through its neighbour `first` to the next node.
+  // Whether a cell of node k is next to cell j.
+  bool touches(std::int32_t j, int k) const {
+    bool found = false;
+    forNeighbours(j, [&](std::int32_t n, int) { found |= label[std::size_t(n)] == k; });
+    return found;
+  }
+
+  // Traces the line from node k through its neighbour `first` to the next node. Leaving k, a line
+  // cell next to k is taken last: where the line turns a corner of k (a staircase of three
+  // cells, two of them next to k), stepping along k would cut the corner back into k's next line
+  // and strand the cell beyond it, which a later trace then meets as a dead end (a spurious end
+  // point, and the connection through the corner lost).
   void trace(int k, std::int32_t first, std::uint64_t key) {
     TopoEdge e;
     e.a = k;
@@ -310,7 +321,9 @@ struct GvdGraphBuilder::State {
     for (;;) {
       int end = -1;
       bool adj_k = false;
-      std::int32_t next4 = -1, next8 = -1;
+      // Candidates by preference: [0] 4-neighbour, [1] diagonal; [2], [3] the same but next to
+      // node k while the line has not left it yet.
+      std::int32_t next[4] = {-1, -1, -1, -1};
       forNeighbours(cur, [&](std::int32_t j, int dir) {
         const std::int32_t l = label[std::size_t(j)];
         if (l >= 0) {
@@ -319,11 +332,8 @@ struct GvdGraphBuilder::State {
           else if (end < 0)
             end = l;
         } else if (l == kLine) {
-          if (dir % 2 == 0) {
-            if (next4 < 0) next4 = j;
-          } else if (next8 < 0) {
-            next8 = j;
-          }
+          const int slot = (dir % 2) + (!left_start && touches(j, k) ? 2 : 0);
+          if (next[slot] < 0) next[slot] = j;
         }
       });
       left_start |= !adj_k;
@@ -332,16 +342,18 @@ struct GvdGraphBuilder::State {
         e.b = end;
         break;
       }
-      const std::int32_t next = next4 >= 0 ? next4 : next8;
-      if (next < 0) {  // dead end (the rest was traced already): make it a node
+      const std::int32_t* pick =
+          std::find_if(next, next + 4, [](std::int32_t j) { return j >= 0; });
+      const std::int32_t next_cell = pick < next + 4 ? *pick : -1;
+      if (next_cell < 0) {  // dead end (the rest was traced already): make it a node
         tcells.pop_back();
         e.b = addLineNode(cur, GvdNodeKind::kEndpoint);
         break;
       }
-      label[std::size_t(next)] = kVisited;
-      edge_of[std::size_t(next)] = eid;
-      tcells.push_back(next);
-      cur = next;
+      label[std::size_t(next_cell)] = kVisited;
+      edge_of[std::size_t(next_cell)] = eid;
+      tcells.push_back(next_cell);
+      cur = next_cell;
     }
     e.end = std::uint32_t(tcells.size());
     edges.push_back(e);

@@ -97,8 +97,6 @@ GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
   a.dist.assign(n, std::numeric_limits<float>::infinity());
   a.parent.assign(n, -1);
   a.valid = true;
-  const double slack = 2.0 * std::max(1.0, gvd_.options().graph.node_spacing_m / g.resolution());
-  double first = kUnreachable;
   MinHeap heap;
   a.dist[std::size_t(a.local(c))] = 0.0f;
   heap.push({0.0, a.local(c)});
@@ -108,13 +106,11 @@ GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
     const auto [d, li] = heap.top();
     heap.pop();
     if (d > a.dist[std::size_t(li)]) continue;
-    if (d > radius_cells || d > first + slack) break;
+    if (d > radius_cells) break;
     const Cell cell = a.global(li);
     const int node = graph.nodeAtIndex(std::int32_t(g.index(cell)));
-    if (node >= 0 && graph.nodes()[std::size_t(node)].radius_m >= robot_r - 1e-12) {
+    if (node >= 0 && graph.nodes()[std::size_t(node)].radius_m >= robot_r - 1e-12)
       a.nodes.emplace_back(node, d);
-      first = std::min(first, d);
-    }
     if (target && cell == *target) a.target_cost = d;
     for (int k = 0; k < 8; ++k) {
       const Cell nb{cell.x + kDx[k], cell.y + kDy[k]};

@@ -2,9 +2,12 @@
 // Path planning on the GVD (paper: connect start and goal to the nearest Voronoi edge, Dijkstra on
 // the GVD).
 //
-// Start and goal are connected to the diagram by a bounded Dijkstra through traversable free space
-// (clearance >= robot radius, 8-connected, no corner cutting), reaching the nearest graph nodes;
-// the graph search then uses only nodes and edges whose clearance is >= the robot radius. Passages
+// Start and goal are connected to the diagram by a Dijkstra through traversable free space
+// (clearance >= robot radius, 8-connected, no corner cutting) over the whole connect_radius_m,
+// reaching every graph node there: not only the nearest ones, whose side of an obstacle would
+// fix the path's way around it (a pillar between the start and the goal's side gave paths 1.2 to
+// 1.4 times the shortest); the graph search then uses only nodes and edges whose clearance is >=
+// the robot radius. Passages
 // too narrow to carry the diagram (under 3 cells wide with the default minimal clearance), or
 // goals in other diagram components, are handled on purpose: when the graph gives no path, an
 // exact A* through traversable free space decides (free_space_fallback), so a reachable goal is
