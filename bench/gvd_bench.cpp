@@ -125,12 +125,56 @@ void BM_IncrementalUpdate(benchmark::State& state) {
   }
   state.counters["full_rebuilds"] = double(rebuilds);
   state.counters["changed_cells"] = double(changed) / double(state.iterations());
+  state.counters["known_fraction"] = seq.replay->knownFraction();
 }
 BENCHMARK(BM_IncrementalUpdate)
     ->ArgsProduct({{300, 1000}, {0, 1}, {0, 50}})
     ->ArgNames({"size", "graph", "phase"})
     ->UseManualTime()
     ->Iterations(400)
+    ->Unit(benchmark::kMillisecond);
+
+// The 1000 x 1000 snake exploration (ExplorationReplay::snake: a 5 m disc revealed every metre
+// along rows 8 m apart, 1313 steps, the whole map known at the end). One iteration is the whole
+// sequence; every step's update (graph:1 with the graph brought up to date) is timed on its own:
+// step_mean_ms and step_max_ms over the steps, graph_mean_ms the graph's part.
+void BM_SnakeSequence(benchmark::State& state) {
+  const OccupancyGrid& truth = roomMap(int(state.range(0)));
+  const bool with_graph = state.range(1) != 0;
+  double total_s = 0.0, max_s = 0.0, graph_s = 0.0, known = 0.0;
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    ExplorationReplay replay = ExplorationReplay::snake(truth);
+    Gvd gvd;
+    gvd.build(replay.known());
+    (void)gvd.graph();
+    double sequence_s = 0.0;
+    for (CellBox box; replay.step(&box);) {
+      const CpuTime t0 = cpuNow();
+      gvd.update(replay.known(), box);
+      const CpuTime t1 = cpuNow();
+      if (with_graph) benchmark::DoNotOptimize(gvd.graph().nodeCount());
+      const CpuTime t2 = cpuNow();
+      sequence_s += seconds(t0, t2);
+      max_s = std::max(max_s, seconds(t0, t2));
+      graph_s += seconds(t1, t2);
+      ++steps;
+    }
+    state.SetIterationTime(sequence_s);
+    total_s += sequence_s;
+    known = replay.knownFraction();
+  }
+  state.counters["steps"] = double(steps) / double(state.iterations());
+  state.counters["step_mean_ms"] = 1e3 * total_s / double(steps);
+  state.counters["step_max_ms"] = 1e3 * max_s;
+  state.counters["graph_mean_ms"] = 1e3 * graph_s / double(steps);
+  state.counters["known_fraction"] = known;
+}
+BENCHMARK(BM_SnakeSequence)
+    ->ArgsProduct({{1000}, {0, 1}})
+    ->ArgNames({"size", "graph"})
+    ->UseManualTime()
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 // The same sequence, rebuilt from scratch after every scan.

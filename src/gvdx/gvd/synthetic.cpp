@@ -183,10 +183,55 @@ void ExplorationReplay::scan(Cell at, CellBox* changed) {
   }
 }
 
+ExplorationReplay::ExplorationReplay(const OccupancyGrid& truth, int radius_cells,
+                                     std::vector<Cell> path)
+    : truth_(truth),
+      known_(truth.geometry(), kUnknown),
+      radius_(std::max(1, radius_cells)),
+      path_(std::move(path)),
+      discs_(true) {}
+
+ExplorationReplay ExplorationReplay::snake(const OccupancyGrid& truth, int disc_radius_cells,
+                                           int step_cells, int row_spacing_cells) {
+  const int w = truth.width(), h = truth.height();
+  const int step = std::max(1, step_cells), spacing = std::max(1, row_spacing_cells);
+  std::vector<Cell> path;
+  for (int row = 0; w > 0 && row * spacing < h + spacing / 2; ++row) {
+    const int y = std::min(h - 1, spacing / 2 + row * spacing);
+    for (int k = 0; k * step < w + step - 1; ++k) {
+      const int x = std::min(w - 1, k * step);
+      path.push_back({row % 2 ? w - 1 - x : x, y});
+    }
+  }
+  return ExplorationReplay(truth, disc_radius_cells, std::move(path));
+}
+
+double ExplorationReplay::knownFraction() const {
+  const std::size_t n = known_.data().size();
+  const auto unknown = std::count(known_.data().begin(), known_.data().end(), kUnknown);
+  return n ? double(n - std::size_t(unknown)) / double(n) : 0.0;
+}
+
+void ExplorationReplay::reveal(Cell at, CellBox* changed) {
+  const CellBox box =
+      CellBox{at.x, at.y, at.x + 1, at.y + 1}.grown(radius_).clippedTo(truth_.geometry());
+  const long r2 = long(radius_) * radius_;
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) {
+      const long dx = x - at.x, dy = y - at.y;
+      if (dx * dx + dy * dy > r2) continue;
+      std::int8_t& k = known_.at({x, y});
+      if (k == truth_.at({x, y})) continue;
+      k = truth_.at({x, y});
+      if (changed) changed->extend({x, y});
+    }
+}
+
 bool ExplorationReplay::step(CellBox* changed) {
   if (changed) *changed = {};
   if (next_ >= path_.size()) return false;
-  scan(path_[next_++], changed);
+  const Cell at = path_[next_++];
+  discs_ ? reveal(at, changed) : scan(at, changed);
   return true;
 }
 

@@ -34,8 +34,15 @@ class ExplorationReplay {
   /// (spacing lattice_cells) depth first, advancing step_cells per scan.
   ExplorationReplay(const OccupancyGrid& truth, int scan_radius_cells = 60, int step_cells = 3,
                     int lattice_cells = 12);
+  /// A snake (boustrophedon) instead: rows row_spacing_cells apart, a step every step_cells along
+  /// them, each revealing the disc of disc_radius_cells around it, walls or not (what a mapper
+  /// integrating long scans does over open floor). Covers the whole map.
+  static ExplorationReplay snake(const OccupancyGrid& truth, int disc_radius_cells = 50,
+                                 int step_cells = 10, int row_spacing_cells = 80);
   /// The map as known so far (starts all unknown).
   const OccupancyGrid& known() const { return known_; }
+  /// Fraction of the map's cells known so far.
+  double knownFraction() const;
   /// Performs the next scan; returns false when the path is done. `changed` gets the cells whose
   /// value changed.
   bool step(CellBox* changed);
@@ -44,12 +51,15 @@ class ExplorationReplay {
   const std::vector<Cell>& path() const { return path_; }
 
  private:
+  ExplorationReplay(const OccupancyGrid& truth, int radius_cells, std::vector<Cell> path);
   void scan(Cell at, CellBox* changed);
+  void reveal(Cell at, CellBox* changed);
   const OccupancyGrid& truth_;
   OccupancyGrid known_;
   int radius_;
   std::vector<Cell> path_;
   std::size_t next_ = 0;
+  bool discs_ = false;  // snake(): discs, not rays
 };
 
 }  // namespace gvdx
