@@ -29,12 +29,12 @@ CanonicalGraph canonical(const GvdGraph& g, const GridGeometry& geo) {
   std::map<int, std::int32_t> comp_name;
   for (std::size_t i = 0; i < g.nodeCount(); ++i) {
     cell[i] = std::int32_t(geo.index(g.nodes()[i].cell));
-    auto [it, fresh] = comp_name.emplace(g.nodes()[i].component, cell[i]);
+    auto [it, fresh] = comp_name.emplace(g.componentOf(int(i)), cell[i]);
     if (!fresh) it->second = std::min(it->second, cell[i]);
   }
   for (std::size_t i = 0; i < g.nodeCount(); ++i) {
     const GvdNode& n = g.nodes()[i];
-    c.nodes.emplace_back(cell[i], n.radius_m, int(n.kind), comp_name[n.component]);
+    c.nodes.emplace_back(cell[i], n.radius_m, int(n.kind), comp_name[g.componentOf(int(i))]);
   }
   for (const GvdEdge& e : g.edges()) {
     std::int32_t a = cell[std::size_t(e.a)], b = cell[std::size_t(e.b)];
@@ -181,6 +181,67 @@ TEST(GvdIncremental, ExplorationSequenceEqualsRebuild) {
   }
   EXPECT_GT(steps, 50);
   expectSame(gvd, replay.known(), "end");
+}
+
+// Sets the cells of `box` (clipped) to v; returns the clipped box.
+CellBox fill(OccupancyGrid& map, CellBox box, std::int8_t v) {
+  box = box.clippedTo(map.geometry());
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) map.at({x, y}) = v;
+  return box;
+}
+
+// The patched graph over a long exploration with removals: the snake reveals a room map disc by
+// disc while doors close and reopen (occupied bars at random spots, later given back to what is
+// known) and salt noise comes and goes; after every step the graph equals a full extraction, the
+// graph was patched (never a full extraction, unless the engine rebuilt for a box over half the
+// map) and the dead topology was compacted along the way.
+TEST(GvdIncremental, SnakeWithDoorsClosingAndNoiseEqualsRebuild) {
+  for (std::uint64_t seed : {7}) {
+    const OccupancyGrid truth = makeRoomMap(240, 200, seed);
+    ExplorationReplay replay = ExplorationReplay::snake(truth, 30, 6, 48);
+    OccupancyGrid map = replay.known();
+    Gvd gvd;
+    gvd.build(map);
+    (void)gvd.graph();
+    SeededRng rng(seed * 1009);
+    std::vector<CellBox> doors;
+    int steps = 0, compactions = 0, fulls = 0;
+    for (CellBox revealed; replay.step(&revealed); ++steps) {
+      CellBox changed = revealed;
+      for (int y = revealed.y0; y < revealed.y1; ++y)
+        for (int x = revealed.x0; x < revealed.x1; ++x) map.at({x, y}) = replay.known().at({x, y});
+      const int x = rng.uniform(0, 239), y = rng.uniform(0, 199);
+      const double u = rng.uniform01();
+      if (u < 0.3) {  // a door closes
+        doors.push_back(u < 0.15 ? CellBox{x, y, x + 3, y + 12} : CellBox{x, y, x + 12, y + 3});
+        changed.unite(fill(map, doors.back(), kOccupied));
+      } else if (u < 0.5 && !doors.empty()) {  // the oldest reopens: what is known there
+        const CellBox door = doors.front().clippedTo(map.geometry());
+        doors.erase(doors.begin());
+        for (int yy = door.y0; yy < door.y1; ++yy)
+          for (int xx = door.x0; xx < door.x1; ++xx) map.at({xx, yy}) = replay.known().at({xx, yy});
+        changed.unite(door);
+      } else if (u < 0.8) {  // salt noise: a few cells flip
+        for (int k = 0; k < 6; ++k) {
+          const Cell c{std::min(239, x + rng.uniform(0, 15)),
+                       std::min(199, y + rng.uniform(0, 15))};
+          map.at(c) = rng.uniform01() < 0.5 ? kOccupied : kFree;
+          changed.extend(c);
+        }
+      }
+      const bool rebuilt = gvd.update(map, changed).full_rebuild;  // a box over half the map
+      (void)gvd.graph();
+      compactions += gvd.graphStats().compacted;
+      fulls += gvd.graphStats().full && !rebuilt;
+      Gvd ref;
+      ref.build(map);
+      expectSameGraph(gvd, ref, "seed " + std::to_string(seed) + " step " + std::to_string(steps));
+    }
+    EXPECT_GT(steps, 150);
+    EXPECT_EQ(fulls, 0);
+    EXPECT_GT(compactions, 0);
+  }
 }
 
 TEST(GvdIncremental, NewGeometryRebuilds) {

@@ -87,6 +87,7 @@ struct TopoEdge {
   bool alive = true;
   bool tiny = false;  // a loop too short to be one: ignored, as if never traced
   bool pruned = false;
+  bool emitted = false;  // its samples and pieces are in the output graph
 };
 
 // Launch order: phase 0 = from clusters (by lowest cell index, breadth-first position, direction),
@@ -137,20 +138,40 @@ struct GvdGraphBuilder::State {
   std::vector<Sample> samples;
   std::vector<Piece> pieces;
   std::size_t live_nodes = 0, live_edges = 0;
-  std::vector<std::uint32_t> inc_begin, inc;  // node -> incident live edges (CSR)
-  std::vector<int> degree;                    // live, non-tiny edge ends
+  // node v -> its live edges in launch order: inc[inc_begin[v] ..+ inc_count[v]], room for
+  // inc_cap[v]; inc_garbage: dead entries in the pool.
+  std::vector<std::uint32_t> inc_begin, inc, inc_count, inc_cap;
+  std::size_t inc_garbage = 0;
+  std::vector<int> degree;  // live, non-tiny edge ends
   // Scratch.
   const GvdGraphInput* in = nullptr;
   std::int32_t off[8] = {};
   std::vector<std::int32_t> work, dirty;
-  std::vector<int> involved, bases, final_id, parent, comp_of_root;
-  std::vector<std::uint8_t> node_mark;
+  // The output graph: which output node each topology node and sample is (-1: none), which output
+  // edge each piece is, and back: the owner of each output node (>= 0: a topology node, else
+  // -1 - its sample) and edge (its piece). stamp: the last output's GvdGraph::stamp_.
+  std::vector<int> node_out, sample_out;
+  std::vector<std::uint32_t> piece_out;
+  std::vector<std::int64_t> out_node_owner;
+  std::vector<std::uint32_t> out_edge_owner;
+  std::uint64_t stamp = 0;
+  // Scratch.
+  struct Spare {  // compactTopology()'s fresh pools
+    std::vector<int> new_id, node_out, sample_out;
+    std::vector<TopoNode> nodes;
+    std::vector<TopoEdge> edges;
+    std::vector<std::int32_t> node_cells, tcells;
+    std::vector<Sample> samples;
+    std::vector<Piece> pieces;
+    std::vector<std::uint32_t> piece_out;
+  } spare;
+  std::vector<int> involved, bases, check_nodes;
+  std::vector<std::uint32_t> check_edges, killed_edges;
+  std::vector<int> killed_nodes;
+  std::vector<std::uint8_t> node_mark, check_mark, edge_mark;
   std::vector<double> cum;
-  std::vector<std::uint32_t> fill;
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> short_edges;  // (node pair, key)
-  std::vector<std::uint8_t> drop;
-  std::vector<std::pair<std::int32_t, std::int32_t>> lookup_tmp;
-  std::vector<std::uint32_t> radix_count;
+  std::vector<std::uint32_t> fill, out_adj;
+  std::vector<std::int32_t> out_cells;
 
   int w() const { return geometry.width(); }
   int h() const { return geometry.height(); }
@@ -222,9 +243,37 @@ struct GvdGraphBuilder::State {
           border[std::size_t(y) * std::size_t(W) + std::size_t(W - 1)] = 1;
     for (int k = 0; k < 8; ++k) off[k] = kDx[k] + kDy[k] * W;
     clearTopology();
+    reservePools(n);
     valid = true;
   }
+  // Room for the pools to grow into, in proportion to the map: a vector that doubles copies
+  // megabytes into fresh pages, milliseconds at once on a large map. Untouched room costs no
+  // memory (the pages are mapped only once written).
+  void reservePools(std::size_t cells) {
+    auto reserve = [cells](auto& nodes_v, auto& node_out_v, auto& node_cells_v, auto& edges_v,
+                           auto& tcells_v, auto& samples_v, auto& sample_out_v, auto& pieces_v,
+                           auto& piece_out_v) {
+      nodes_v.reserve(cells / 16);
+      node_out_v.reserve(cells / 16);
+      node_cells_v.reserve(cells / 8);
+      edges_v.reserve(cells / 16);
+      tcells_v.reserve(cells / 4);
+      samples_v.reserve(cells / 8);
+      sample_out_v.reserve(cells / 8);
+      pieces_v.reserve(cells / 8);
+      piece_out_v.reserve(cells / 8);
+    };
+    reserve(nodes, node_out, node_cells, edges, tcells, samples, sample_out, pieces, piece_out);
+    Spare& c = spare;
+    reserve(c.nodes, c.node_out, c.node_cells, c.edges, c.tcells, c.samples, c.sample_out, c.pieces,
+            c.piece_out);
+  }
   void clearTopology() {
+    node_out.clear();
+    sample_out.clear();
+    piece_out.clear();
+    out_node_owner.clear();
+    out_edge_owner.clear();
     nodes.clear();
     edges.clear();
     node_cells.clear();
@@ -241,7 +290,7 @@ struct GvdGraphBuilder::State {
     return {tcells.data() + e.begin, tcells.data() + e.end};
   }
   std::span<const std::uint32_t> incident(int v) const {
-    return {inc.data() + inc_begin[std::size_t(v)], inc.data() + inc_begin[std::size_t(v) + 1]};
+    return {inc.data() + inc_begin[std::size_t(v)], inc_count[std::size_t(v)]};
   }
 
   int addLineNode(std::int32_t cell, GvdNodeKind k) {
@@ -432,7 +481,7 @@ struct GvdGraphBuilder::State {
       if (unclustered(label[std::size_t(c)])) cluster(c);
     involved.clear();
     for (int k = first_node; k < int(nodes.size()); ++k) involved.push_back(k);
-    node_mark.assign(nodes.size(), 0);
+    node_mark.resize(nodes.size(), 0);  // all zero between uses: cleared by clearMarks()
     for (std::int32_t c : cells) {
       if (first_node == 0) break;  // a full extraction: no clean cluster exists
       if (label[std::size_t(c)] != kLine) continue;
@@ -444,6 +493,7 @@ struct GvdGraphBuilder::State {
         }
       });
     }
+    clearMarks(involved);
     if (involved.size() > std::size_t(int(nodes.size()) - first_node))
       std::sort(involved.begin(), involved.end(), [&](int p, int q) {
         return node_cells[nodes[std::size_t(p)].cells_begin] <
@@ -473,36 +523,88 @@ struct GvdGraphBuilder::State {
     for (std::size_t e = first_edge; e < edges.size(); ++e) finishEdge(edges[e]);
   }
 
+  // Every node's incidence list afresh, with room for two more edges each.
   void buildIncidence() {
     const std::size_t nn = nodes.size();
-    inc_begin.assign(nn + 1, 0);
+    inc_count.assign(nn, 0);
     degree.assign(nn, 0);
     for (const TopoEdge& e : edges) {
       if (!e.alive) continue;
-      ++inc_begin[std::size_t(e.a) + 1];
-      if (e.b != e.a) ++inc_begin[std::size_t(e.b) + 1];
+      ++inc_count[std::size_t(e.a)];
+      if (e.b != e.a) ++inc_count[std::size_t(e.b)];
       if (!e.tiny) {
         ++degree[std::size_t(e.a)];
         ++degree[std::size_t(e.b)];
       }
     }
-    for (std::size_t i = 0; i < nn; ++i) inc_begin[i + 1] += inc_begin[i];
-    inc.resize(inc_begin[nn]);
-    fill.assign(inc_begin.begin(), inc_begin.end() - 1);
+    inc_begin.resize(nn);
+    inc_cap.resize(nn);
+    std::uint32_t at = 0;
+    for (std::size_t v = 0; v < nn; ++v) {
+      inc_begin[v] = at;
+      inc_cap[v] = inc_count[v] + 2;
+      at += inc_cap[v];
+      inc_count[v] = 0;
+    }
+    inc.resize(at);
+    inc_garbage = 0;
     for (std::size_t ei = 0; ei < edges.size(); ++ei) {
       const TopoEdge& e = edges[ei];
       if (!e.alive) continue;
-      inc[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
-      if (e.b != e.a) inc[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
+      inc[inc_begin[std::size_t(e.a)] + inc_count[std::size_t(e.a)]++] = std::uint32_t(ei);
+      if (e.b != e.a)
+        inc[inc_begin[std::size_t(e.b)] + inc_count[std::size_t(e.b)]++] = std::uint32_t(ei);
     }
     // Incident edges in launch order (already so after a full extraction).
     for (std::size_t v = 0; v < nn; ++v) {
       std::uint32_t* b = inc.data() + inc_begin[v];
-      std::uint32_t* e = inc.data() + inc_begin[v + 1];
+      std::uint32_t* e = b + inc_count[v];
       for (std::uint32_t* p = b + 1; p < e; ++p)
         for (std::uint32_t* q = p; q > b && edges[*(q - 1)].key > edges[*q].key; --q)
           std::swap(*(q - 1), *q);
     }
+  }
+  // update()'s incidence: the killed edges leave their ends' lists, the new nodes get empty
+  // ones, the new edges join their ends' lists in launch order (a full list moves to the end of
+  // the pool with twice the room; the pool is rebuilt once half of it is dead).
+  void patchIncidence(std::size_t first_edge) {
+    for (std::uint32_t ei : killed_edges) {
+      const TopoEdge& e = edges[ei];
+      for (int v : {e.a, e.b}) {
+        if (v == e.b && e.b == e.a) break;
+        std::uint32_t* list = inc.data() + inc_begin[std::size_t(v)];
+        std::uint32_t* end = list + inc_count[std::size_t(v)];
+        std::copy(std::find(list, end, ei) + 1, end, std::find(list, end, ei));
+        --inc_count[std::size_t(v)];
+      }
+      if (!e.tiny) --degree[std::size_t(e.a)], --degree[std::size_t(e.b)];
+    }
+    inc_begin.resize(nodes.size(), 0);
+    inc_count.resize(nodes.size(), 0);
+    inc_cap.resize(nodes.size(), 0);
+    degree.resize(nodes.size(), 0);
+    for (std::size_t ei = first_edge; ei < edges.size(); ++ei) {
+      const TopoEdge& e = edges[ei];
+      link(e.a, std::uint32_t(ei));
+      if (e.b != e.a) link(e.b, std::uint32_t(ei));
+      if (!e.tiny) ++degree[std::size_t(e.a)], ++degree[std::size_t(e.b)];
+    }
+    if (inc_garbage > inc.size() / 2 + 4096) buildIncidence();
+  }
+  void link(int v, std::uint32_t ei) {
+    const std::size_t k = std::size_t(v);
+    if (inc_count[k] == inc_cap[k]) {
+      const std::uint32_t from = inc_begin[k];
+      inc_garbage += inc_cap[k];
+      inc_begin[k] = std::uint32_t(inc.size());
+      inc_cap[k] = std::max(4u, 2 * inc_cap[k]);
+      inc.resize(inc.size() + inc_cap[k]);
+      std::copy_n(inc.begin() + from, inc_count[k], inc.begin() + inc_begin[k]);
+    }
+    std::uint32_t* b = inc.data() + inc_begin[k];
+    std::uint32_t* q = b + inc_count[k]++;
+    *q = ei;
+    for (; q > b && edges[*(q - 1)].key > edges[*q].key; --q) std::swap(*(q - 1), *q);
   }
 
   // Cells closer than the clearance are free by definition (unknown counts as obstacle), so only
@@ -546,6 +648,8 @@ struct GvdGraphBuilder::State {
     work.clear();
     dirty.clear();
     bases.clear();
+    killed_nodes.clear();
+    killed_edges.clear();
     for (int y = seeds.y0; y < seeds.y1; ++y)
       forEachSet(in->gvd, rowOf(y) + std::size_t(seeds.x0), rowOf(y) + std::size_t(seeds.x1),
                  [&](std::size_t i) { push(std::int32_t(i)); });
@@ -603,7 +707,7 @@ struct GvdGraphBuilder::State {
         if (double(dx) * dx + double(dy) * dy <= reach * reach) bases.push_back(int(v));
       }
     }
-    node_mark.assign(nodes.size(), 0);
+    node_mark.resize(nodes.size(), 0);
     std::size_t direct = bases.size();
     for (std::size_t i = 0; i < direct; ++i) {
       const int v = bases[i];
@@ -620,6 +724,40 @@ struct GvdGraphBuilder::State {
       bases[keep++] = v;
     }
     bases.resize(keep);
+  }
+
+  // What patchOutput() must look at after update(): the nodes whose wantNode may have changed
+  // (new, killed, re-pruned bases, ends of new, killed or re-pruned edges) and the edges whose
+  // wantEdge may have changed (new, killed, and every live edge at one of those nodes: its
+  // pruning, its ends and its short-edge group are all there).
+  void collectOutputChecks(int first_node, std::size_t first_edge) {
+    check_nodes.clear();
+    check_edges.clear();
+    check_mark.resize(nodes.size(), 0);
+    edge_mark.resize(edges.size(), 0);
+    auto node = [&](int v) {
+      if (check_mark[std::size_t(v)]) return;
+      check_mark[std::size_t(v)] = 1;
+      check_nodes.push_back(v);
+    };
+    auto edge = [&](std::uint32_t ei) {
+      if (edge_mark[ei]) return;
+      edge_mark[ei] = 1;
+      check_edges.push_back(ei);
+    };
+    for (int v : killed_nodes) node(v);
+    for (int v = first_node; v < int(nodes.size()); ++v) node(v);
+    for (std::uint32_t ei : killed_edges) node(edges[ei].a), node(edges[ei].b), edge(ei);
+    for (std::uint32_t ei = std::uint32_t(first_edge); ei < edges.size(); ++ei)
+      node(edges[ei].a), node(edges[ei].b), edge(ei);
+    for (int b : bases) {
+      node(b);
+      for (std::uint32_t ei : incident(b)) node(edges[ei].a), node(edges[ei].b);
+    }
+    for (int v : check_nodes)
+      for (std::uint32_t ei : incident(v)) edge(ei);
+    for (int v : check_nodes) check_mark[std::size_t(v)] = 0;
+    for (std::uint32_t ei : check_edges) edge_mark[ei] = 0;
   }
 
   // Spur pruning, never a branch that ends near unknown space. A spur (end point of degree 1 to a
@@ -657,77 +795,221 @@ struct GvdGraphBuilder::State {
     }
   }
 
-  // The final graph from the live topology: kept nodes, then per edge its sampled nodes and pieces.
-  void assemble(GvdGraph& graph) {
-    const double res = geometry.resolution();
-    final_id.assign(nodes.size(), -1);
-    auto addNode = [&](std::int32_t cell, double clearance_cells, GvdNodeKind k) {
-      GvdNode node;
-      node.cell = geometry.cellAt(std::size_t(cell));
-      node.position = geometry.centerOf(node.cell);
-      node.radius_m = clearance_cells * res;
-      node.kind = k;
-      graph.nodes_.push_back(node);
-      return int(graph.nodes_.size()) - 1;
-    };
-    // A pruned spur takes its end point (degree 1) with it.
-    drop.assign(nodes.size(), 0);
-    for (const TopoEdge& e : edges)
-      if (e.alive && e.pruned)
-        for (int v : {e.a, e.b})
-          if (degree[std::size_t(v)] == 1) drop[std::size_t(v)] = 1;
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const TopoNode& v = nodes[k];
-      if (v.alive && !drop[k]) final_id[k] = addNode(v.rep, v.clearance, v.kind);
-    }
-    auto kept = [&](const TopoEdge& e) {
-      return e.alive && !e.tiny && !e.pruned && final_id[std::size_t(e.a)] >= 0 &&
-             final_id[std::size_t(e.b)] >= 0;
-    };
-    // Parallel short edges between the same two nodes are artefacts: keep the first launched.
-    short_edges.clear();
-    drop.assign(edges.size(), 0);
-    for (std::size_t ei = 0; ei < edges.size(); ++ei) {
-      const TopoEdge& e = edges[ei];
-      if (!kept(e) || e.length >= 2.5 || e.a == e.b) continue;
-      short_edges.emplace_back(nodePair(e), e.key);
-    }
-    if (!short_edges.empty()) {
-      std::sort(short_edges.begin(), short_edges.end());
-      for (std::size_t ei = 0; ei < edges.size(); ++ei) {
-        const TopoEdge& e = edges[ei];
-        if (!kept(e) || e.length >= 2.5 || e.a == e.b) continue;
-        const auto first =
-            std::lower_bound(short_edges.begin(), short_edges.end(),
-                             std::pair<std::uint64_t, std::uint64_t>{nodePair(e), 0});
-        drop[ei] = first->second != e.key;
-      }
-    }
-    for (std::size_t ei = 0; ei < edges.size(); ++ei) {
-      const TopoEdge& e = edges[ei];
-      if (!kept(e) || drop[ei]) continue;
-      const int fa = final_id[std::size_t(e.a)], fb = final_id[std::size_t(e.b)];
-      const int base = int(graph.nodes_.size());
-      for (std::uint32_t si = e.samples_begin; si < e.samples_end; ++si)
-        addNode(samples[si].cell, samples[si].clearance, GvdNodeKind::kSampled);
-      auto id = [&](int local) { return local == kEndA ? fa : local == kEndB ? fb : base + local; };
-      for (std::uint32_t pi = e.pieces_begin; pi < e.pieces_end; ++pi) {
-        const Piece& p = pieces[pi];
-        GvdEdge out;
-        out.a = id(p.from);
-        out.b = id(p.to);
-        out.length_m = p.length * res;
-        out.min_clearance_m = p.min_clearance * res;
-        out.cells_begin = std::uint32_t(graph.edge_cells_.size());
-        graph.edge_cells_.insert(graph.edge_cells_.end(), tcells.begin() + p.cells_begin,
-                                 tcells.begin() + p.cells_end);
-        out.cells_end = std::uint32_t(graph.edge_cells_.size());
-        graph.edges_.push_back(out);
-      }
-    }
+  // ---- The output graph, patched: each live topology node and kept edge is in it exactly when
+  // it should be (wantNode, wantEdge), with back-pointers from the output to its owner. ----
 
-    indexComponentsAndAdjacency(graph);
-    sortNodeLookup(graph);
+  // A pruned spur takes its end point (degree 1) with it.
+  bool wantNode(int v) const {
+    const TopoNode& node = nodes[std::size_t(v)];
+    if (!node.alive) return false;
+    if (degree[std::size_t(v)] != 1) return true;
+    for (std::uint32_t ei : incident(v))
+      if (edges[ei].pruned) return false;
+    return true;
+  }
+  bool keptEdge(const TopoEdge& e) const {
+    return e.alive && !e.tiny && !e.pruned && wantNode(e.a) && wantNode(e.b);
+  }
+  static bool shortEdge(const TopoEdge& e) { return e.length < 2.5 && e.a != e.b; }
+  // Parallel short edges between the same two nodes are artefacts: only the first launched stays.
+  bool wantEdge(std::uint32_t ei) const {
+    const TopoEdge& e = edges[ei];
+    if (!keptEdge(e)) return false;
+    if (!shortEdge(e)) return true;
+    for (std::uint32_t fi : incident(e.a)) {
+      const TopoEdge& f = edges[fi];
+      if (fi != ei && shortEdge(f) && nodePair(f) == nodePair(e) && f.key < e.key && keptEdge(f))
+        return false;
+    }
+    return true;
+  }
+
+  int addOutNode(GvdGraph& g, std::int32_t cell, double clearance_cells, GvdNodeKind k,
+                 std::int64_t owner) {
+    GvdNode node;
+    node.cell = geometry.cellAt(std::size_t(cell));
+    node.position = geometry.centerOf(node.cell);
+    node.radius_m = clearance_cells * geometry.resolution();
+    node.kind = k;
+    const int id = int(g.nodes_.size());
+    g.nodes_.push_back(node);
+    g.adj_begin_.push_back(std::uint32_t(g.adj_.size()));
+    g.adj_count_.push_back(0);
+    g.adj_cap_.push_back(4);
+    g.adj_.resize(g.adj_.size() + 4);
+    g.node_at_[std::size_t(cell)] = id;
+    out_node_owner.push_back(owner);
+    return id;
+  }
+  void setOwnerOut(std::int64_t owner, int id) {
+    if (owner >= 0)
+      node_out[std::size_t(owner)] = id;
+    else
+      sample_out[std::size_t(-owner - 1)] = id;
+  }
+  // Removes output node f (no edge left at it): the last node takes its id.
+  void removeOutNode(GvdGraph& g, int f) {
+    const std::size_t fi = std::size_t(f), last = g.nodes_.size() - 1;
+    g.node_at_[geometry.index(g.nodes_[fi].cell)] = -1;
+    g.garbage_adj_ += g.adj_cap_[fi];
+    if (fi != last) {
+      g.nodes_[fi] = g.nodes_[last];
+      g.adj_begin_[fi] = g.adj_begin_[last];
+      g.adj_count_[fi] = g.adj_count_[last];
+      g.adj_cap_[fi] = g.adj_cap_[last];
+      g.node_at_[geometry.index(g.nodes_[fi].cell)] = f;
+      for (std::uint32_t ei : g.incident(f)) {
+        GvdEdge& e = g.edges_[ei];
+        if (e.a == int(last)) e.a = f;
+        if (e.b == int(last)) e.b = f;
+      }
+      out_node_owner[fi] = out_node_owner[last];
+      setOwnerOut(out_node_owner[fi], f);
+    }
+    g.nodes_.pop_back();
+    g.adj_begin_.pop_back();
+    g.adj_count_.pop_back();
+    g.adj_cap_.pop_back();
+    out_node_owner.pop_back();
+  }
+  void linkOut(GvdGraph& g, int v, std::uint32_t ei) {
+    const std::size_t k = std::size_t(v);
+    if (g.adj_count_[k] == g.adj_cap_[k]) {  // full: move the list to the end, twice the room
+      const std::uint32_t from = g.adj_begin_[k];
+      g.garbage_adj_ += g.adj_cap_[k];
+      g.adj_begin_[k] = std::uint32_t(g.adj_.size());
+      g.adj_cap_[k] = std::uint16_t(2 * g.adj_cap_[k]);
+      g.adj_.resize(g.adj_.size() + g.adj_cap_[k]);
+      std::copy_n(g.adj_.begin() + from, g.adj_count_[k], g.adj_.begin() + g.adj_begin_[k]);
+    }
+    g.adj_[g.adj_begin_[k] + g.adj_count_[k]++] = ei;
+  }
+  void unlinkOut(GvdGraph& g, int v, std::uint32_t ei) {
+    const std::size_t k = std::size_t(v);
+    std::uint32_t* list = g.adj_.data() + g.adj_begin_[k];
+    const std::uint32_t n = g.adj_count_[k];
+    std::uint32_t* at = std::find(list, list + n, ei);
+    std::copy(at + 1, list + n, at);  // keep the order: incident edges stay in launch order
+    --g.adj_count_[k];
+  }
+  void relinkOut(GvdGraph& g, int v, std::uint32_t from, std::uint32_t to) {
+    std::uint32_t* list = g.adj_.data() + g.adj_begin_[std::size_t(v)];
+    *std::find(list, list + g.adj_count_[std::size_t(v)], from) = to;
+  }
+  std::uint32_t addOutEdge(GvdGraph& g, int a, int b, const Piece& p, std::uint32_t piece) {
+    GvdEdge out;
+    out.a = a;
+    out.b = b;
+    out.length_m = p.length * geometry.resolution();
+    out.min_clearance_m = p.min_clearance * geometry.resolution();
+    out.cells_begin = std::uint32_t(g.edge_cells_.size());
+    g.edge_cells_.insert(g.edge_cells_.end(), tcells.begin() + p.cells_begin,
+                         tcells.begin() + p.cells_end);
+    out.cells_end = std::uint32_t(g.edge_cells_.size());
+    const std::uint32_t id = std::uint32_t(g.edges_.size());
+    g.edges_.push_back(out);
+    linkOut(g, a, id);
+    if (b != a) linkOut(g, b, id);
+    out_edge_owner.push_back(piece);
+    return id;
+  }
+  // Removes output edge ei: the last edge takes its id.
+  void removeOutEdge(GvdGraph& g, std::uint32_t ei) {
+    const GvdEdge e = g.edges_[ei];
+    unlinkOut(g, e.a, ei);
+    if (e.b != e.a) unlinkOut(g, e.b, ei);
+    g.garbage_cells_ += e.cells_end - e.cells_begin;
+    const std::uint32_t last = std::uint32_t(g.edges_.size() - 1);
+    if (ei != last) {
+      const GvdEdge& moved = g.edges_[last];
+      relinkOut(g, moved.a, last, ei);
+      if (moved.b != moved.a) relinkOut(g, moved.b, last, ei);
+      g.edges_[ei] = moved;
+      out_edge_owner[ei] = out_edge_owner[last];
+      piece_out[out_edge_owner[ei]] = ei;
+    }
+    g.edges_.pop_back();
+    out_edge_owner.pop_back();
+  }
+
+  void emitNode(GvdGraph& g, int v) {
+    const TopoNode& node = nodes[std::size_t(v)];
+    node_out[std::size_t(v)] = addOutNode(g, node.rep, node.clearance, node.kind, v);
+  }
+  void unemitNode(GvdGraph& g, int v) {
+    removeOutNode(g, node_out[std::size_t(v)]);
+    node_out[std::size_t(v)] = -1;
+  }
+  // An edge's sampled nodes, then its pieces between them.
+  void emitEdge(GvdGraph& g, std::uint32_t ei) {
+    TopoEdge& e = edges[ei];
+    for (std::uint32_t si = e.samples_begin; si < e.samples_end; ++si)
+      sample_out[si] = addOutNode(g, samples[si].cell, samples[si].clearance, GvdNodeKind::kSampled,
+                                  -std::int64_t(si) - 1);
+    auto id = [&](int local) {
+      return local == kEndA   ? node_out[std::size_t(e.a)]
+             : local == kEndB ? node_out[std::size_t(e.b)]
+                              : sample_out[e.samples_begin + std::uint32_t(local)];
+    };
+    for (std::uint32_t pi = e.pieces_begin; pi < e.pieces_end; ++pi)
+      piece_out[pi] = addOutEdge(g, id(pieces[pi].from), id(pieces[pi].to), pieces[pi], pi);
+    e.emitted = true;
+  }
+  void unemitEdge(GvdGraph& g, std::uint32_t ei) {
+    TopoEdge& e = edges[ei];
+    for (std::uint32_t pi = e.pieces_begin; pi < e.pieces_end; ++pi)
+      removeOutEdge(g, piece_out[pi]);
+    for (std::uint32_t si = e.samples_begin; si < e.samples_end; ++si)
+      removeOutNode(g, sample_out[si]);
+    e.emitted = false;
+  }
+
+  // Brings the output in line with the topology for the nodes `check_nodes` and the edges
+  // `check_edges` (together: everything whose wantNode / wantEdge may have changed): removals
+  // first (edges, then the nodes they leave bare), then additions (nodes, then edges).
+  void patchOutput(GvdGraph& g) {
+    node_out.resize(nodes.size(), -1);
+    sample_out.resize(samples.size(), -1);
+    piece_out.resize(pieces.size(), 0);
+    for (std::uint32_t ei : check_edges)
+      if (edges[ei].emitted && !wantEdge(ei)) unemitEdge(g, ei);
+    for (int v : check_nodes)
+      if (node_out[std::size_t(v)] >= 0 && !wantNode(v)) unemitNode(g, v);
+    for (int v : check_nodes)
+      if (node_out[std::size_t(v)] < 0 && wantNode(v)) emitNode(g, v);
+    for (std::uint32_t ei : check_edges)
+      if (!edges[ei].emitted && wantEdge(ei)) emitEdge(g, ei);
+    compactOutput(g);
+    g.components_ = -1;
+    g.stamp_ = ++stamp;
+  }
+
+  // The two pools keep dead ranges of removed edges and moved incidence lists: copy the live ones
+  // into fresh pools once the dead outnumber them (amortized O(1) per change).
+  void compactOutput(GvdGraph& g) {
+    if (g.garbage_cells_ > g.edge_cells_.size() / 2 + 4096) {
+      out_cells.clear();
+      for (GvdEdge& e : g.edges_) {
+        const std::uint32_t begin = std::uint32_t(out_cells.size());
+        out_cells.insert(out_cells.end(), g.edge_cells_.begin() + e.cells_begin,
+                         g.edge_cells_.begin() + e.cells_end);
+        e.cells_begin = begin;
+        e.cells_end = std::uint32_t(out_cells.size());
+      }
+      g.edge_cells_.swap(out_cells);
+      g.garbage_cells_ = 0;
+    }
+    if (g.garbage_adj_ > g.adj_.size() / 2 + 4096) {
+      out_adj.clear();
+      for (std::size_t v = 0; v < g.nodes_.size(); ++v) {
+        const std::uint32_t begin = std::uint32_t(out_adj.size());
+        out_adj.insert(out_adj.end(), g.adj_.begin() + g.adj_begin_[v],
+                       g.adj_.begin() + g.adj_begin_[v] + g.adj_cap_[v]);
+        g.adj_begin_[v] = begin;
+      }
+      g.adj_.swap(out_adj);
+      g.garbage_adj_ = 0;
+    }
   }
 
   // The two end nodes of an edge as one key, the lower first.
@@ -736,62 +1018,89 @@ struct GvdGraphBuilder::State {
            std::uint32_t(std::max(e.a, e.b));
   }
 
-  // The assembled graph's components and node -> edge adjacency (CSR).
-  void indexComponentsAndAdjacency(GvdGraph& graph) {
-    const std::size_t nn = graph.nodes_.size();
-    parent.resize(nn);
-    std::iota(parent.begin(), parent.end(), 0);
-    for (const GvdEdge& e : graph.edges_) {
-      const int ra = findRoot(parent, e.a), rb = findRoot(parent, e.b);
-      if (ra != rb) parent[std::size_t(ra)] = rb;
+  // Drops the dead topology from the pools, renumbering the live nodes and edges in their order
+  // (keys, labels and the output graph stay what they are; only ids and owner pointers move).
+  // The fresh pools are kept scratch (`spare`): no allocation once they have grown.
+  void compactTopology() {
+    compactNodes();
+    compactEdges();
+    node_mark.assign(nodes.size(), 0);
+  }
+  void compactNodes() {
+    Spare& c = spare;
+    c.new_id.assign(nodes.size(), -1);
+    c.nodes.clear();
+    c.node_cells.clear();
+    c.node_out.clear();
+    for (std::size_t v = 0; v < nodes.size(); ++v) {
+      if (!nodes[v].alive) continue;
+      TopoNode node = nodes[v];
+      const int id = int(c.nodes.size());
+      c.new_id[v] = id;
+      node.cells_begin = std::uint32_t(c.node_cells.size());
+      for (std::int32_t cell : cellsOf(nodes[v])) {
+        c.node_cells.push_back(cell);
+        label[std::size_t(cell)] = id;
+      }
+      node.cells_end = std::uint32_t(c.node_cells.size());
+      if (node_out[v] >= 0) out_node_owner[std::size_t(node_out[v])] = id;
+      c.node_out.push_back(node_out[v]);
+      c.nodes.push_back(node);
     }
-    comp_of_root.assign(nn, -1);
-    int comps = 0;
-    for (std::size_t i = 0; i < nn; ++i) {
-      const int r = findRoot(parent, int(i));
-      if (comp_of_root[std::size_t(r)] < 0) comp_of_root[std::size_t(r)] = comps++;
-      graph.nodes_[i].component = comp_of_root[std::size_t(r)];
+    nodes.swap(c.nodes);
+    node_cells.swap(c.node_cells);
+    node_out.swap(c.node_out);
+  }
+  void compactEdges() {
+    Spare& c = spare;
+    c.edges.clear();
+    c.tcells.clear();
+    c.samples.clear();
+    c.pieces.clear();
+    c.sample_out.clear();
+    c.piece_out.clear();
+    for (const TopoEdge& old : edges) {
+      if (!old.alive) continue;
+      TopoEdge e = old;
+      const std::int32_t eid = std::int32_t(c.edges.size());
+      e.a = c.new_id[std::size_t(old.a)];
+      e.b = c.new_id[std::size_t(old.b)];
+      e.begin = std::uint32_t(c.tcells.size());
+      for (std::int32_t cell : cellsOf(old)) {
+        c.tcells.push_back(cell);
+        edge_of[std::size_t(cell)] = eid;
+      }
+      e.end = std::uint32_t(c.tcells.size());
+      e.samples_begin = std::uint32_t(c.samples.size());
+      for (std::uint32_t si = old.samples_begin; si < old.samples_end; ++si) {
+        const int f = sample_out[si];
+        if (f >= 0) out_node_owner[std::size_t(f)] = -std::int64_t(c.samples.size()) - 1;
+        c.sample_out.push_back(f);
+        c.samples.push_back(samples[si]);
+      }
+      e.samples_end = std::uint32_t(c.samples.size());
+      e.pieces_begin = std::uint32_t(c.pieces.size());
+      for (std::uint32_t pi = old.pieces_begin; pi < old.pieces_end; ++pi) {
+        Piece p = pieces[pi];
+        p.cells_begin = p.cells_begin - old.begin + e.begin;
+        p.cells_end = p.cells_end - old.begin + e.begin;
+        if (old.emitted) out_edge_owner[piece_out[pi]] = std::uint32_t(c.pieces.size());
+        c.piece_out.push_back(piece_out[pi]);
+        c.pieces.push_back(p);
+      }
+      e.pieces_end = std::uint32_t(c.pieces.size());
+      c.edges.push_back(e);
     }
-    graph.components_ = comps;
-    graph.adj_begin_.assign(nn + 1, 0);
-    for (const GvdEdge& e : graph.edges_) {
-      ++graph.adj_begin_[std::size_t(e.a) + 1];
-      if (e.b != e.a) ++graph.adj_begin_[std::size_t(e.b) + 1];
-    }
-    for (std::size_t i = 0; i < nn; ++i) graph.adj_begin_[i + 1] += graph.adj_begin_[i];
-    graph.adj_.resize(graph.adj_begin_[nn]);
-    fill.assign(graph.adj_begin_.begin(), graph.adj_begin_.end() - 1);
-    for (std::size_t ei = 0; ei < graph.edges_.size(); ++ei) {
-      const GvdEdge& e = graph.edges_[ei];
-      graph.adj_[fill[std::size_t(e.a)]++] = std::uint32_t(ei);
-      if (e.b != e.a) graph.adj_[fill[std::size_t(e.b)]++] = std::uint32_t(ei);
-    }
+    edges.swap(c.edges);
+    tcells.swap(c.tcells);
+    samples.swap(c.samples);
+    pieces.swap(c.pieces);
+    sample_out.swap(c.sample_out);
+    piece_out.swap(c.piece_out);
   }
 
-  void sortNodeLookup(GvdGraph& graph) {
-    const std::size_t nn = graph.nodes_.size();
-    // Cell lookup, sorted by cell index: least-significant-digit radix sort (each node has its
-    // own cell, so the order is total). Only as many digits as the map's cell indices have, of at
-    // most 11 bits: clearing and summing the digit counts is a fixed cost of every (local) update,
-    // larger than the sort itself on small graphs.
-    auto& lookup = graph.node_lookup_;
-    lookup.resize(nn);
-    lookup_tmp.resize(nn);
-    for (std::size_t i = 0; i < nn; ++i)
-      lookup[i] = {std::int32_t(geometry.index(graph.nodes_[i].cell)), std::int32_t(i)};
-    int bits = 1;
-    while (bits < 31 && (std::size_t(1) << bits) < geometry.cellCount()) ++bits;
-    const int passes = (bits + 10) / 11, digit = (bits + passes - 1) / passes;
-    const std::uint32_t digit_mask = (1u << digit) - 1u;
-    for (int shift = 0; shift < passes * digit; shift += digit) {
-      radix_count.assign(std::size_t(digit_mask) + 2, 0);
-      std::uint32_t* count = radix_count.data();
-      for (const auto& p : lookup) ++count[((std::uint32_t(p.first) >> shift) & digit_mask) + 1];
-      for (std::size_t d = 1; d < radix_count.size(); ++d) count[d] += count[d - 1];
-      for (const auto& p : lookup)
-        lookup_tmp[count[(std::uint32_t(p.first) >> shift) & digit_mask]++] = p;
-      lookup.swap(lookup_tmp);
-    }
+  void clearMarks(const std::vector<int>& marked) {
+    for (int v : marked) node_mark[std::size_t(v)] = 0;
   }
 
   // Invalidation closure of update(): cells pushed here are re-extracted.
@@ -806,6 +1115,7 @@ struct GvdGraphBuilder::State {
     if (!e.alive) return;
     e.alive = false;
     --live_edges;
+    killed_edges.push_back(std::uint32_t(ei));
     for (std::int32_t c : cellsOf(e)) push(c);
     for (int v : {e.a, e.b}) {
       if (!nodes[std::size_t(v)].cluster)
@@ -819,8 +1129,9 @@ struct GvdGraphBuilder::State {
     if (!node.alive) return;
     node.alive = false;
     --live_nodes;
+    killed_nodes.push_back(v);
     for (std::int32_t c : cellsOf(node)) push(c);
-    if (std::size_t(v) + 1 < inc_begin.size())
+    if (std::size_t(v) < inc_begin.size())
       for (std::uint32_t ei : incident(v)) killEdge(std::int32_t(ei));
   }
 };
@@ -830,10 +1141,29 @@ GvdGraphBuilder::~GvdGraphBuilder() = default;
 GvdGraphBuilder::GvdGraphBuilder(GvdGraphBuilder&&) noexcept = default;
 GvdGraphBuilder& GvdGraphBuilder::operator=(GvdGraphBuilder&&) noexcept = default;
 
-int GvdGraph::nodeAtIndex(std::int32_t cell_index) const {
-  auto it = std::lower_bound(node_lookup_.begin(), node_lookup_.end(),
-                             std::pair<std::int32_t, std::int32_t>{cell_index, -1});
-  return it != node_lookup_.end() && it->first == cell_index ? it->second : -1;
+int GvdGraph::componentCount() const {
+  if (components_ >= 0) return components_;
+  std::vector<int> parent(nodes_.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const GvdEdge& e : edges_) {
+    const int ra = findRoot(parent, e.a), rb = findRoot(parent, e.b);
+    if (ra != rb) parent[std::size_t(ra)] = rb;
+  }
+  std::vector<int> comp_of_root(nodes_.size(), -1);
+  component_.resize(nodes_.size());
+  int comps = 0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int r = findRoot(parent, int(i));
+    if (comp_of_root[std::size_t(r)] < 0) comp_of_root[std::size_t(r)] = comps++;
+    component_[i] = comp_of_root[std::size_t(r)];
+  }
+  components_ = comps;
+  return comps;
+}
+
+int GvdGraph::componentOf(int i) const {
+  componentCount();
+  return component_[std::size_t(i)];
 }
 
 std::vector<int> GvdGraph::nodesIn(const CellBox& box) const {
@@ -852,9 +1182,15 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
   stats_ = {};
   stats_.full = true;
   const std::size_t n = in.geometry.cellCount();
+  graph.stamp_ = 0;
   if (n == 0 || !in.gvd) {
     s.valid = false;
     return graph;
+  }
+  if (graph.node_at_.size() != n || graph.lookup_width_ != in.geometry.width()) {
+    graph.node_at_.assign(n, -1);
+    graph.lookup_width_ = in.geometry.width();
+    graph.reserve(n);
   }
   s.in = &in;
   if (!s.valid || !(s.geometry == in.geometry) || s.label.size() != n) {
@@ -889,8 +1225,13 @@ GvdGraph GvdGraphBuilder::build(const GvdGraphInput& in, const GvdGraphOptions& 
       s.node_mark[v] = 1;
     }
   s.prune(s.bases);
+  s.clearMarks(s.bases);
   stats_.bases_repruned = s.bases.size();
-  s.assemble(graph);
+  s.check_nodes.resize(s.nodes.size());
+  std::iota(s.check_nodes.begin(), s.check_nodes.end(), 0);
+  s.check_edges.resize(s.edges.size());
+  std::iota(s.check_edges.begin(), s.check_edges.end(), 0u);
+  s.patchOutput(graph);
   s.in = nullptr;
   return graph;
 }
@@ -901,14 +1242,19 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
       options.node_spacing_m != s_->options.node_spacing_m ||
       options.spur_factor != s_->options.spur_factor ||
       options.unknown_margin_cells != s_->options.unknown_margin_cells ||
-      // Dead topology accumulates in the pools: compact by a full extraction now and then.
-      s_->nodes.size() > 2 * s_->live_nodes + 64 || s_->edges.size() > 2 * s_->live_edges + 64)
+      // Only the last output can be patched.
+      recycle.stamp_ != s_->stamp || recycle.stamp_ == 0)
     return build(in, options, std::move(recycle));
   State& s = *s_;
   GvdGraph graph = std::move(recycle);
-  graph.clear();
   stats_ = {};
   s.in = &in;
+  // Dead topology accumulates in the pools: drop it now and then (O(live topology)).
+  if (s.nodes.size() > 3 * s.live_nodes + 64 || s.edges.size() > 3 * s.live_edges + 64) {
+    s.compactTopology();
+    s.buildIncidence();
+    stats_.compacted = true;
+  }
   const int w = s.w();
   auto rowOf = [&](int y) { return std::size_t(y) * std::size_t(w); };
   // 1. Crossing numbers change only next to cells whose membership changed (`kind` is read only
@@ -929,12 +1275,14 @@ GvdGraph GvdGraphBuilder::update(const GvdGraphInput& in, const GvdGraphOptions&
   const std::size_t first_edge = s.edges.size();
   s.extract(s.dirty);
   stats_.cells_retraced = s.dirty.size();
-  s.buildIncidence();
+  s.patchIncidence(first_edge);
   // 4. Spur pruning again at the bases whose spurs may have changed.
   s.collectPruneBases(first_node, first_edge, change.unknown.clippedTo(s.geometry));
   s.prune(s.bases);
+  s.clearMarks(s.bases);
   stats_.bases_repruned = s.bases.size();
-  s.assemble(graph);
+  s.collectOutputChecks(first_node, first_edge);
+  s.patchOutput(graph);
   s.in = nullptr;
   return graph;
 }

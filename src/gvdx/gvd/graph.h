@@ -21,7 +21,6 @@ struct GvdNode {
   Point2 position;        ///< world metres, cell centre
   double radius_m = 0.0;  ///< clearance: distance from the cell centre to the nearest obstacle cell
   GvdNodeKind kind = GvdNodeKind::kSampled;
-  int component = 0;  ///< connected component of the graph, 0 .. componentCount()-1
 };
 
 struct GvdEdge {
@@ -77,7 +76,11 @@ class GvdGraph {
   const std::vector<GvdEdge>& edges() const { return edges_; }
   std::size_t nodeCount() const { return nodes_.size(); }
   std::size_t edgeCount() const { return edges_.size(); }
-  int componentCount() const { return components_; }
+  /// Connected components. Computed on the first call after a build or update (O(graph): the
+  /// update itself patches only what changed, and nothing on the exploration path needs them).
+  int componentCount() const;
+  /// Component of node i, 0 .. componentCount()-1 (computed as componentCount()).
+  int componentOf(int i) const;
   /// Sum of the edge lengths [m].
   double totalLength_m() const {
     double length_m = 0.0;
@@ -85,10 +88,11 @@ class GvdGraph {
     return length_m;
   }
   /// Independent loops: edges - nodes + components.
-  long cycleRank() const { return long(edges_.size()) - long(nodes_.size()) + components_; }
+  long cycleRank() const { return long(edges_.size()) - long(nodes_.size()) + componentCount(); }
   /// Edge indices incident to node i.
   std::span<const std::uint32_t> incident(int i) const {
-    return {adj_.data() + adj_begin_[std::size_t(i)], adj_.data() + adj_begin_[std::size_t(i) + 1]};
+    const std::size_t k = std::size_t(i);
+    return {adj_.data() + adj_begin_[k], adj_count_[k]};
   }
   int other(const GvdEdge& e, int i) const { return e.a == i ? e.b : e.a; }
   /// Interior cells of edge e (cell indices), ordered from e.a to e.b.
@@ -96,27 +100,51 @@ class GvdGraph {
     return {edge_cells_.data() + e.cells_begin, edge_cells_.data() + e.cells_end};
   }
   /// Node at cell index i, or -1.
-  int nodeAtIndex(std::int32_t cell_index) const;
+  int nodeAtIndex(std::int32_t cell_index) const {
+    return std::size_t(cell_index) < node_at_.size() ? node_at_[std::size_t(cell_index)] : -1;
+  }
   /// Nodes whose cell lies in box (half-open).
   std::vector<int> nodesIn(const CellBox& box) const;
 
  private:
   friend class GvdGraphBuilder;
   void clear() {
+    for (const GvdNode& n : nodes_)  // the lookup keeps its size: clear only what was set
+      if (std::size_t(n.cell.y) * std::size_t(lookup_width_) + std::size_t(n.cell.x) <
+          node_at_.size())
+        node_at_[std::size_t(n.cell.y) * std::size_t(lookup_width_) + std::size_t(n.cell.x)] = -1;
     nodes_.clear();
     edges_.clear();
     edge_cells_.clear();
-    adj_begin_.clear();
     adj_.clear();
-    node_lookup_.clear();
-    components_ = 0;
+    adj_begin_.clear();
+    adj_count_.clear();
+    adj_cap_.clear();
+    garbage_cells_ = garbage_adj_ = 0;
+    components_ = -1;
+  }
+  // Room to grow into for a map of `cells` cells (see GvdGraphBuilder's pools).
+  void reserve(std::size_t cells) {
+    nodes_.reserve(cells / 16);
+    edges_.reserve(cells / 16);
+    edge_cells_.reserve(cells / 8);
+    adj_.reserve(cells / 4);
+    adj_begin_.reserve(cells / 16);
+    adj_count_.reserve(cells / 16);
+    adj_cap_.reserve(cells / 16);
   }
   std::vector<GvdNode> nodes_;
   std::vector<GvdEdge> edges_;
-  std::vector<std::int32_t> edge_cells_;
-  std::vector<std::uint32_t> adj_begin_, adj_;
-  std::vector<std::pair<std::int32_t, std::int32_t>> node_lookup_;  // sorted (cell index, node)
-  int components_ = 0;
+  std::vector<std::int32_t> edge_cells_;  // pool: each edge's range; ranges of removed edges dead
+  // Incidence: node i's edges are adj_[adj_begin_[i] ..+ adj_count_[i]], room for adj_cap_[i].
+  std::vector<std::uint32_t> adj_, adj_begin_;
+  std::vector<std::uint16_t> adj_count_, adj_cap_;
+  std::size_t garbage_cells_ = 0, garbage_adj_ = 0;  // dead entries in the two pools
+  std::vector<std::int32_t> node_at_;                // per map cell: node there, or -1
+  int lookup_width_ = 0;
+  std::uint64_t stamp_ = 0;      // which builder output this is (update() patches only its own)
+  mutable int components_ = -1;  // -1: not computed since the last change
+  mutable std::vector<int> component_;
 };
 
 /// Where the diagram's input changed since the graph was last built (half-open cell boxes).
@@ -137,6 +165,7 @@ struct GvdGraphUpdateStats {
   bool full = false;               ///< the whole graph was extracted
   std::size_t cells_retraced = 0;  ///< diagram cells whose nodes and edges were re-extracted
   std::size_t bases_repruned = 0;  ///< nodes whose spurs were pruned again
+  bool compacted = false;          ///< the dead topology was dropped first (update() only)
 };
 
 /// Builds graphs and keeps the topology (node cell clusters, traced lines) of the last one, so that
@@ -164,9 +193,10 @@ class GvdGraphBuilder {
   /// avoid allocating, and page-faulting, fresh arrays on every build).
   GvdGraph build(const GvdGraphInput& in, const GvdGraphOptions& options, GvdGraph recycle = {});
   /// Local re-extraction after the input changed only inside `change` (relative to the input of the
-  /// last build/update). Falls back to build() on a new geometry or options, or when enough dead
-  /// topology has accumulated to be worth compacting. Same graph as build(in), up to the order of
-  /// nodes and edges.
+  /// last build/update), patched into `recycle`, which must be the graph the last build/update
+  /// returned (else, or on a new geometry or options, or when enough dead topology has
+  /// accumulated to be worth compacting, it falls back to build()). Same graph as build(in), up
+  /// to the order of nodes and edges.
   GvdGraph update(const GvdGraphInput& in, const GvdGraphOptions& options,
                   const GvdGraphChange& change, GvdGraph recycle = {});
   const GvdGraphUpdateStats& lastStats() const { return stats_; }
