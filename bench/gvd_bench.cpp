@@ -84,9 +84,13 @@ BENCHMARK(BM_PoolingFullBuild)->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoolingFullBuild)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Exploration replay: a robot with a 6 m (60 cell) laser walking the map depth first, a scan
-// every 0.3 m. Each iteration is one scan (the scan itself is not timed). phase: the percentage of
-// the walk done (untimed) before the timed scans start, so that both an early and a half-explored
-// map are measured.
+// every 0.3 m. Each iteration is one scan (the scan itself is not timed), the iterations the whole
+// walk (phase: the percentage of the walk skipped first, 0); known_fraction: the map's cells known
+// after the last timed scan. On 300 x 300 only: on 1000 x 1000 the lattice walk cannot pass most
+// doors and ends with 6 % of the map known (BM_SnakeSequence covers that map). The whole walk on
+// the 300 x 300 map, from its first scan to its last (1801 scans).
+constexpr int kWalkScans300 = 1801;
+
 struct Sequence {
   Sequence(int size, int phase_percent) : truth(roomMap(size)) {
     restart();
@@ -128,19 +132,20 @@ void BM_IncrementalUpdate(benchmark::State& state) {
   state.counters["known_fraction"] = seq.replay->knownFraction();
 }
 BENCHMARK(BM_IncrementalUpdate)
-    ->ArgsProduct({{300, 1000}, {0, 1}, {0, 50}})
+    ->ArgsProduct({{300}, {0, 1}, {0}})
     ->ArgNames({"size", "graph", "phase"})
     ->UseManualTime()
-    ->Iterations(400)
+    ->Iterations(kWalkScans300)
     ->Unit(benchmark::kMillisecond);
 
 // The 1000 x 1000 snake exploration (ExplorationReplay::snake: a 5 m disc revealed every metre
 // along rows 8 m apart, 1313 steps, the whole map known at the end). One iteration is the whole
-// sequence; every step's update (graph:1 with the graph brought up to date) is timed on its own:
-// step_mean_ms and step_max_ms over the steps, graph_mean_ms the graph's part.
+// sequence; every step is timed on its own: step_mean_ms and step_max_ms over the steps,
+// graph_mean_ms the graph's part. mode 0: the update alone, 1: update + graph, 2: a full build +
+// graph of the step's map instead (what the update saves).
 void BM_SnakeSequence(benchmark::State& state) {
   const OccupancyGrid& truth = roomMap(int(state.range(0)));
-  const bool with_graph = state.range(1) != 0;
+  const bool with_graph = state.range(1) != 0, rebuild = state.range(1) == 2;
   double total_s = 0.0, max_s = 0.0, graph_s = 0.0, known = 0.0;
   std::size_t steps = 0;
   for (auto _ : state) {
@@ -151,7 +156,10 @@ void BM_SnakeSequence(benchmark::State& state) {
     double sequence_s = 0.0;
     for (CellBox box; replay.step(&box);) {
       const CpuTime t0 = cpuNow();
-      gvd.update(replay.known(), box);
+      if (rebuild)
+        gvd.build(replay.known());
+      else
+        gvd.update(replay.known(), box);
       const CpuTime t1 = cpuNow();
       if (with_graph) benchmark::DoNotOptimize(gvd.graph().nodeCount());
       const CpuTime t2 = cpuNow();
@@ -171,8 +179,8 @@ void BM_SnakeSequence(benchmark::State& state) {
   state.counters["known_fraction"] = known;
 }
 BENCHMARK(BM_SnakeSequence)
-    ->ArgsProduct({{1000}, {0, 1}})
-    ->ArgNames({"size", "graph"})
+    ->ArgsProduct({{1000}, {0, 1, 2}})
+    ->ArgNames({"size", "mode"})
     ->UseManualTime()
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
@@ -192,10 +200,10 @@ void BM_RebuildOnSequence(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RebuildOnSequence)
-    ->ArgsProduct({{300, 1000}, {0, 1}, {0, 50}})
+    ->ArgsProduct({{300}, {0, 1}, {0}})
     ->ArgNames({"size", "graph", "phase"})
     ->UseManualTime()
-    ->Iterations(100)
+    ->Iterations(kWalkScans300)
     ->Unit(benchmark::kMillisecond);
 
 // The graph alone along the same sequence: the local re-extraction (graph() after each update)
@@ -230,10 +238,10 @@ void BM_GraphOnSequence(benchmark::State& state) {
   state.counters["nodes"] = double(nodes);
 }
 BENCHMARK(BM_GraphOnSequence)
-    ->ArgsProduct({{300, 1000}, {0, 50}, {1, 0}})
+    ->ArgsProduct({{300}, {0}, {1, 0}})
     ->ArgNames({"size", "phase", "local"})
     ->UseManualTime()
-    ->Iterations(300)
+    ->Iterations(kWalkScans300)
     ->Unit(benchmark::kMillisecond);
 
 Point2 robotPosition(const Gvd& gvd) {
