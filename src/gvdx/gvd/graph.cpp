@@ -250,23 +250,11 @@ struct GvdGraphBuilder::State {
   // megabytes into fresh pages, milliseconds at once on a large map. Untouched room costs no
   // memory (the pages are mapped only once written).
   void reservePools(std::size_t cells) {
-    auto reserve = [cells](auto& nodes_v, auto& node_out_v, auto& node_cells_v, auto& edges_v,
-                           auto& tcells_v, auto& samples_v, auto& sample_out_v, auto& pieces_v,
-                           auto& piece_out_v) {
-      nodes_v.reserve(cells / 16);
-      node_out_v.reserve(cells / 16);
-      node_cells_v.reserve(cells / 8);
-      edges_v.reserve(cells / 16);
-      tcells_v.reserve(cells / 4);
-      samples_v.reserve(cells / 8);
-      sample_out_v.reserve(cells / 8);
-      pieces_v.reserve(cells / 8);
-      piece_out_v.reserve(cells / 8);
-    };
-    reserve(nodes, node_out, node_cells, edges, tcells, samples, sample_out, pieces, piece_out);
     Spare& c = spare;
-    reserve(c.nodes, c.node_out, c.node_cells, c.edges, c.tcells, c.samples, c.sample_out, c.pieces,
-            c.piece_out);
+    reserveEach(cells / 16, nodes, node_out, edges, c.nodes, c.node_out, c.edges);
+    reserveEach(cells / 8, node_cells, samples, sample_out, pieces, piece_out, c.node_cells,
+                c.samples, c.sample_out, c.pieces, c.piece_out);
+    reserveEach(cells / 4, tcells, c.tcells);
   }
   void clearTopology() {
     node_out.clear();

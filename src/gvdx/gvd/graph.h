@@ -66,6 +66,12 @@ struct GvdGraphInput {
   double keyToCells(double key) const { return std::sqrt(key); }
 };
 
+/// v.reserve(n) for each vector v.
+template <class... Vectors>
+void reserveEach(std::size_t n, Vectors&... v) {
+  (v.reserve(n), ...);
+}
+
 /// Connected components of a diagram's cells (mask: 1 = diagram cell), 8-connected: what the
 /// graph's componentCount() equals (tests/gvd/connectivity_test.cpp).
 int diagramComponents(const GridGeometry& geometry, const std::vector<std::uint8_t>& mask);
@@ -125,13 +131,9 @@ class GvdGraph {
   }
   // Room to grow into for a map of `cells` cells (see GvdGraphBuilder's pools).
   void reserve(std::size_t cells) {
-    nodes_.reserve(cells / 16);
-    edges_.reserve(cells / 16);
-    edge_cells_.reserve(cells / 8);
-    adj_.reserve(cells / 4);
-    adj_begin_.reserve(cells / 16);
-    adj_count_.reserve(cells / 16);
-    adj_cap_.reserve(cells / 16);
+    reserveEach(cells / 16, nodes_, edges_, adj_begin_, adj_count_, adj_cap_);
+    reserveEach(cells / 8, edge_cells_);
+    reserveEach(cells / 4, adj_);
   }
   std::vector<GvdNode> nodes_;
   std::vector<GvdEdge> edges_;
