@@ -947,8 +947,10 @@ struct GvdGraphBuilder::State {
     TopoEdge& e = edges[ei];
     for (std::uint32_t pi = e.pieces_begin; pi < e.pieces_end; ++pi)
       removeOutEdge(g, piece_out[pi]);
-    for (std::uint32_t si = e.samples_begin; si < e.samples_end; ++si)
+    for (std::uint32_t si = e.samples_begin; si < e.samples_end; ++si) {
       removeOutNode(g, sample_out[si]);
+      sample_out[si] = -1;
+    }
     e.emitted = false;
   }
 
@@ -1061,7 +1063,7 @@ struct GvdGraphBuilder::State {
       e.end = std::uint32_t(c.tcells.size());
       e.samples_begin = std::uint32_t(c.samples.size());
       for (std::uint32_t si = old.samples_begin; si < old.samples_end; ++si) {
-        const int f = sample_out[si];
+        const int f = old.emitted ? sample_out[si] : -1;
         if (f >= 0) out_node_owner[std::size_t(f)] = -std::int64_t(c.samples.size()) - 1;
         c.sample_out.push_back(f);
         c.samples.push_back(samples[si]);
