@@ -52,6 +52,8 @@ check 2 stderr 'to' -- plan --map "$T/room.yaml" --random-pairs 5 --to 5,3
 check 2 stderr 'planner' -- plan --map "$T/room.yaml" --random-pairs 5 --planner astar
 check 2 stderr 'obstacle' -- plan --map "$T/room.yaml" --random-pairs 5 --from 0.05,1
 check 2 stderr 'required' -- plan --map "$T/room.yaml" --from 1,1
+# A whole gvd exploration of env-6 on the patched graph (a stale output id once crashed it).
+check 0 stdout 'finished' -- explore --env env-6 --method gvd --deterministic
 # Path quality on shipped maps (issue targets): every pair planned on the GVD graph, GVD length
 # over A*'s median <= 1.02 and 95th percentile <= 1.10.
 for m in env-4 real/willow-full_closed; do
