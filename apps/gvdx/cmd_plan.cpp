@@ -99,6 +99,71 @@ int runRandomPairs(const PlanArgs& a) {
   return q.success + q.fallback == q.pairs ? 0 : 1;
 }
 
+// The --repeat queries of one planner: success when every one found a path; the lengths of
+// those that did; the last path and failure.
+struct Queries {
+  std::vector<double> times, lengths;
+  bool success = true;
+  std::vector<Point2> points;
+  std::string failure;
+};
+Queries runQueries(const PlanArgs& a, const GvdPlanner& planner, const GridGeometry& g,
+                   Point2 start, Point2 goal) {
+  using Clock = std::chrono::steady_clock;
+  Queries q;
+  for (int r = 0; r < a.repeat; ++r) {
+    if (a.planner == "informed-rrt") {
+      // The query times itself (OMPL's setup and solve).
+      const RrtResult res = planInformedRrt(planner, g, start, goal, a.samples, a.seed);
+      q.times.push_back(res.time_ms);
+      q.success = q.success && res.success;
+      if (res.success) {
+        q.lengths.push_back(res.length_m);
+        q.points = res.points;
+      } else {
+        q.failure = "no path found within " + std::to_string(a.samples) + " samples";
+      }
+    } else {
+      const auto t0 = Clock::now();
+      const GvdPath p =
+          a.planner == "gvd" ? planner.plan(start, goal) : planner.planFreeSpace(start, goal);
+      q.times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      q.success = q.success && p.success;
+      if (p.success) {
+        q.lengths.push_back(p.length_m);
+        q.points = p.points;
+      } else {
+        q.failure = p.failure;
+      }
+    }
+  }
+  return q;
+}
+
+// The result of one planner's queries, as JSON or text.
+void printPlan(const PlanArgs& a, const Queries& q, double build_ms) {
+  const double length = median(q.lengths);
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["map"] = a.map;
+    j["planner"] = a.planner;
+    j["success"] = q.success;
+    j["length_m"] = length;
+    j["time_ms"] = median(q.times);
+    if (a.planner == "gvd") j["build_ms"] = build_ms;
+    if (a.planner == "informed-rrt") j["samples"] = a.samples;
+    j["robot_radius_m"] = a.robot_radius;
+    j["waypoints"] = q.points.size();
+    if (!q.success) j["failure"] = q.failure;
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("planner: %s\nsuccess: %s\nlength_m: %.3f\ntime_ms: %.3f\n", a.planner.c_str(),
+                q.success ? "true" : "false", length, median(q.times));
+    if (a.planner == "gvd") std::printf("build_ms: %.3f\n", build_ms);
+    if (!q.success) std::fprintf(stderr, "gvdx plan: %s\n", q.failure.c_str());
+  }
+}
+
 int runPlan(const PlanArgs& a) {
   if (a.samples < 1) throw InputError("--samples must be >= 1");
   if (a.repeat < 1) throw InputError("--repeat must be >= 1");
@@ -143,67 +208,17 @@ int runPlan(const PlanArgs& a) {
     throw InputError("--to " + a.to +
                      " is in an obstacle, unknown space or within the robot radius of one");
 
-  // success: every query found a path; length: the median over the queries that did.
-  std::vector<double> times, lengths;
-  bool success = true;
-  double length = 0.0;
-  std::vector<Point2> points;
-  std::string failure;
-  for (int r = 0; r < a.repeat; ++r) {
-    if (a.planner == "informed-rrt") {
-      // The query times itself (OMPL's setup and solve).
-      const RrtResult res = planInformedRrt(planner, g, start, goal, a.samples, a.seed);
-      times.push_back(res.time_ms);
-      success = success && res.success;
-      if (res.success) {
-        lengths.push_back(res.length_m);
-        points = res.points;
-      } else {
-        failure = "no path found within " + std::to_string(a.samples) + " samples";
-      }
-    } else {
-      const auto t0 = Clock::now();
-      const GvdPath p =
-          a.planner == "gvd" ? planner.plan(start, goal) : planner.planFreeSpace(start, goal);
-      times.push_back(ms(t0));
-      success = success && p.success;
-      if (p.success) {
-        lengths.push_back(p.length_m);
-        points = p.points;
-      } else {
-        failure = p.failure;
-      }
-    }
-  }
-  length = median(lengths);
+  const Queries q = runQueries(a, planner, g, start, goal);
   if (!a.out.empty()) {
     MapCanvas canvas(map, pictureScale(g));
     if (a.planner == "gvd") drawGvd(canvas, g, gvd.gvdMask(), gvd.graph());
-    if (success) canvas.polyline(points, colors::kRed, 2.0);
+    if (q.success) canvas.polyline(q.points, colors::kRed, 2.0);
     canvas.marker(start, 4.0, colors::kGreen);
     canvas.marker(goal, 4.0, colors::kPurple);
     writePng(canvas.image(), a.out);
   }
-  if (a.json) {
-    nlohmann::ordered_json j;
-    j["map"] = a.map;
-    j["planner"] = a.planner;
-    j["success"] = success;
-    j["length_m"] = length;
-    j["time_ms"] = median(times);
-    if (a.planner == "gvd") j["build_ms"] = build_ms;
-    if (a.planner == "informed-rrt") j["samples"] = a.samples;
-    j["robot_radius_m"] = a.robot_radius;
-    j["waypoints"] = points.size();
-    if (!success) j["failure"] = failure;
-    std::printf("%s\n", j.dump(2).c_str());
-  } else {
-    std::printf("planner: %s\nsuccess: %s\nlength_m: %.3f\ntime_ms: %.3f\n", a.planner.c_str(),
-                success ? "true" : "false", length, median(times));
-    if (a.planner == "gvd") std::printf("build_ms: %.3f\n", build_ms);
-    if (!success) std::fprintf(stderr, "gvdx plan: %s\n", failure.c_str());
-  }
-  return success ? 0 : 1;
+  printPlan(a, q, build_ms);
+  return q.success ? 0 : 1;
 }
 
 }  // namespace
