@@ -7,7 +7,7 @@ function(gvdx_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module grid io gvd frontier tour explore sim viz bench cli reliability)
+foreach(module grid io gvd frontier tour explore sim viz bench cli reliability ros2)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -14,6 +14,12 @@ namespace gvdx_ros::detail {
 /// The full configuration tree with the request applied (file first, then settings).
 gvdx::RunConfig makeConfig(const ConfigRequest& request);
 
+/// ExplorerCore::create and SimCore::create over a configuration tree built elsewhere (gvdx-ros2
+/// reads one with a ros2 section of its own).
+std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
+                                               const ExplorerCore::Options& options);
+std::unique_ptr<SimCore> makeSimCore(const gvdx::RunConfig& config, const SimCore::Options& options);
+
 /// An ExplorerCore over any explorer (tests drive one of their own through it).
 std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
                                                std::unique_ptr<gvdx::Explorer> explorer);

@@ -152,14 +152,18 @@ std::vector<std::string> ExplorerCore::methods() {
 }
 
 std::unique_ptr<ExplorerCore> ExplorerCore::create(const Options& o) {
-  const gvdx::RunConfig config = detail::makeConfig(o.config);
-  return detail::translateErrors("explorer", [&] {
-    return detail::makeExplorerCore(
-        config, gvdx::makeExplorer(o.method, config.explorer, config.footprint(), o.seed));
-  });
+  return detail::makeExplorerCore(detail::makeConfig(o.config), o);
 }
 
 namespace detail {
+
+std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
+                                               const ExplorerCore::Options& o) {
+  return translateErrors("explorer", [&] {
+    return makeExplorerCore(
+        config, gvdx::makeExplorer(o.method, config.explorer, config.footprint(), o.seed));
+  });
+}
 
 std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
                                                std::unique_ptr<gvdx::Explorer> explorer) {

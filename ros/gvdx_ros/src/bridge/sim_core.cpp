@@ -108,7 +108,11 @@ class CoreSim final : public SimCore {
 }  // namespace
 
 std::unique_ptr<SimCore> SimCore::create(const Options& o) {
-  const gvdx::RunConfig config = detail::makeConfig(o.config);
+  return detail::makeSimCore(detail::makeConfig(o.config), o);
+}
+
+std::unique_ptr<SimCore> detail::makeSimCore(const gvdx::RunConfig& config,
+                                             const SimCore::Options& o) {
   return detail::translateErrors("sim", [&]() -> std::unique_ptr<SimCore> {
     gvdx::MapChoice map = gvdx::chooseMap(o.env, o.map_yaml);
     const gvdx::Pose2 start = o.has_start ? toCore(o.start) : map.default_start;

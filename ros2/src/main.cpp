@@ -1,0 +1,90 @@
+// gvdx-ros2: gvdx on ROS 2 robots at the DDS level (docs/ros2.md). Subcommands: explore (the
+// explorer for a SLAM + Nav2 robot), sim (the simulator as a ROS 2 world for tests), wire
+// (serialised messages and QoS for the wire checks of ros2/test.sh).
+// Exit codes: 0 done, 1 gave up (explore --max-wall-s) or DDS failed, 2 bad input.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <functional>
+
+#include "dds.h"
+#include "explorer.h"
+#include "gvdx/common/error.h"
+#include "gvdx_ros/bridge.h"
+#include "log.h"
+#include "sim.h"
+#include "wire.h"
+
+namespace {
+
+struct ConfigArgs {
+  std::string file;
+  std::vector<std::string> settings;
+  void add(CLI::App* cmd) {
+    cmd->add_option("--config", file, "YAML configuration (gvdx config sections and ros2:)");
+    cmd->add_option("--set", settings, "section.key=value, after the file (repeatable)");
+  }
+};
+
+void addExplore(CLI::App& app, std::function<int()>& action) {
+  auto* cmd = app.add_subcommand("explore", "explore with a SLAM + Nav2 robot over DDS");
+  auto req = std::make_shared<gvdx_ros2::ExploreRequest>();
+  auto cfg = std::make_shared<ConfigArgs>();
+  cmd->add_option("--method", req->method, "exploration method (gvdx methods)");
+  cmd->add_option("--seed", req->seed, "seed of the method's randomness");
+  cmd->add_option("--max-wall-s", req->max_wall_s, "give up after this long (exit 1); 0: never");
+  cfg->add(cmd);
+  cmd->callback([&action, req, cfg] {
+    action = [req, cfg] {
+      req->config = gvdx::loadRos2Config(cfg->file, cfg->settings);
+      return gvdx_ros2::explore(*req);
+    };
+  });
+}
+
+void addSim(CLI::App& app, std::function<int()>& action) {
+  auto* cmd = app.add_subcommand("sim", "the gvdx simulator as a ROS 2 world (tests)");
+  auto req = std::make_shared<gvdx_ros2::SimRequest>();
+  auto cfg = std::make_shared<ConfigArgs>();
+  cmd->add_option("--env", req->env, "built-in environment (gvdx envs)");
+  cmd->add_option("--map", req->map_yaml, "map_server YAML");
+  cmd->add_option("--seed", req->seed, "laser noise seed");
+  cmd->add_option("--real-time-factor", req->real_time_factor, "simulated s per wall s")
+      ->check(CLI::Range(0.01, 1000.0));
+  cmd->add_option("--map-period-s", req->map_period_s, "simulated s between maps")
+      ->check(CLI::Range(0.01, 1000.0));
+  cfg->add(cmd);
+  cmd->callback([&action, req, cfg] {
+    action = [req, cfg] {
+      req->config = gvdx::loadRos2Config(cfg->file, cfg->settings);
+      return gvdx_ros2::simulate(*req);
+    };
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gvdx-ros2: gvdx exploration on ROS 2 robots, at the DDS level (no rclcpp)"};
+  app.require_subcommand(1);
+  std::function<int()> action;
+  addExplore(app, action);
+  addSim(app, action);
+  gvdx_ros2::addWireCommand(app, action);
+  try {
+    app.parse(argc, argv);
+    gvdx_ros2::installStopHandlers();
+    return action();
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const gvdx::InputError& e) {
+    std::fprintf(stderr, "gvdx-ros2: %s\n", e.what());
+    return 2;
+  } catch (const gvdx_ros::BridgeInputError& e) {
+    std::fprintf(stderr, "gvdx-ros2: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gvdx-ros2: %s\n", e.what());
+    return 1;
+  }
+}
