@@ -29,7 +29,7 @@ kill -TERM "$explorer"
 wait "$explorer" || { cat "$work/robust.log"; echo "FAIL: the explorer did not exit cleanly"; exit 1; }
 for reason in "width * height" "over ros2.max_map_cells" "resolution nan m" "not the map frame" \
               "the map shrank" "fraction of a cell" "rotated origin" "cell value 120" \
-              "a value is not finite" "not a unit quaternion" "unknown frame 'base_link'"; do
+              "a value is not finite" "not a unit quaternion" "unknown frame 'map'"; do
   grep -qF "$reason" "$work/robust.log" ||
     { cat "$work/robust.log"; echo "FAIL: no rejection naming '$reason'"; exit 1; }
 done

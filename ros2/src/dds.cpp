@@ -45,8 +45,8 @@ dds_qos_t* makeQos(const Qos& spec) {
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, spec.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
                        DDS_SECS(1));
-  dds_qset_durability(q, spec.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
-                                              : DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(
+      q, spec.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, spec.depth);
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(q, 1, &xcdr1);
@@ -92,15 +92,17 @@ nlohmann::json describeEndpoint(const Entity& endpoint) {
   dds_qget_history(q.get(), &history, &depth);
   dds_qget_data_representation(q.get(), &n, &representations);
   nlohmann::json reps = nlohmann::json::array();
-  for (uint32_t i = 0; i < n; ++i) reps.push_back(representations[i] == DDS_DATA_REPRESENTATION_XCDR1 ? "XCDR1" : "XCDR2");
+  for (uint32_t i = 0; i < n; ++i)
+    reps.push_back(representations[i] == DDS_DATA_REPRESENTATION_XCDR1 ? "XCDR1" : "XCDR2");
   dds_free(representations);
-  return {{"topic", name},
-          {"type", type},
-          {"reliability", reliability == DDS_RELIABILITY_RELIABLE ? "reliable" : "best_effort"},
-          {"durability", durability == DDS_DURABILITY_TRANSIENT_LOCAL ? "transient_local" : "volatile"},
-          {"history", history == DDS_HISTORY_KEEP_LAST ? "keep_last" : "keep_all"},
-          {"depth", depth},
-          {"data_representation", reps}};
+  return {
+      {"topic", name},
+      {"type", type},
+      {"reliability", reliability == DDS_RELIABILITY_RELIABLE ? "reliable" : "best_effort"},
+      {"durability", durability == DDS_DURABILITY_TRANSIENT_LOCAL ? "transient_local" : "volatile"},
+      {"history", history == DDS_HISTORY_KEEP_LAST ? "keep_last" : "keep_all"},
+      {"depth", depth},
+      {"data_representation", reps}};
 }
 
 int matchedCount(const Entity& endpoint) {

@@ -5,7 +5,6 @@
 #include <dds/dds.h>
 
 #include <nlohmann/json.hpp>
-
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -28,14 +27,14 @@ struct Qos {
 /// The QoS gvdx uses per topic (docs/ros2.md): what slam_toolbox, map_server, tf2_ros and Nav2
 /// publish or subscribe with, so every pair matches.
 namespace qos {
-inline constexpr Qos kMap{true, true, 1};         // slam_toolbox, map_server: latched map
-inline constexpr Qos kTf{true, false, 100};       // tf2_ros dynamic transforms
-inline constexpr Qos kTfStatic{true, true, 1};    // tf2_ros static transforms (all in one message)
-inline constexpr Qos kGoal{true, false, 1};       // bt_navigator's /goal_pose: system default
-inline constexpr Qos kNavStatus{true, true, 1};   // rclcpp_action's status topic
-inline constexpr Qos kMarkers{true, true, 1};     // a late RViz 2 still gets the last markers
+inline constexpr Qos kMap{true, true, 1};        // slam_toolbox, map_server: latched map
+inline constexpr Qos kTf{true, false, 100};      // tf2_ros dynamic transforms
+inline constexpr Qos kTfStatic{true, true, 1};   // tf2_ros static transforms (all in one message)
+inline constexpr Qos kGoal{true, false, 1};      // bt_navigator's /goal_pose: system default
+inline constexpr Qos kNavStatus{true, true, 1};  // rclcpp_action's status topic
+inline constexpr Qos kMarkers{true, true, 1};    // a late RViz 2 still gets the last markers
 inline constexpr Qos kPlan{true, false, 1};
-inline constexpr Qos kClock{false, false, 1};     // rclcpp's ClockQoS: best effort, keep last 1
+inline constexpr Qos kClock{false, false, 1};  // rclcpp's ClockQoS: best effort, keep last 1
 }  // namespace qos
 
 /// An entity handle deleted (with its children) when it goes.

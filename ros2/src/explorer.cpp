@@ -36,34 +36,44 @@ class Explorer {
  public:
   explicit Explorer(const ExploreRequest& r)
       : opt_(r.config.ros2),
-        core_(gvdx_ros::detail::makeExplorerCore(r.config.run, ExplorerCore::Options{r.method, r.seed, {}})),
+        core_(gvdx_ros::detail::makeExplorerCore(r.config.run,
+                                                 ExplorerCore::Options{r.method, r.seed, {}})),
         gate_(opt_.map_frame, std::size_t(opt_.max_map_cells)),
         participant_(makeParticipant(resolveDomain(opt_.domain_id))) {
     using gvdx::ddsTopicName;
-    map_ = makeReader(participant_, nav_msgs_msg_dds__OccupancyGrid__desc, ddsTopicName(opt_.map_topic), qos::kMap);
-    tf_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, ddsTopicName(opt_.tf_topic), qos::kTf);
-    tf_static_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, ddsTopicName(opt_.tf_static_topic),
-                            Qos{true, true, 100});
+    map_ = makeReader(participant_, nav_msgs_msg_dds__OccupancyGrid__desc,
+                      ddsTopicName(opt_.map_topic), qos::kMap);
+    tf_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, ddsTopicName(opt_.tf_topic),
+                     qos::kTf);
+    tf_static_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc,
+                            ddsTopicName(opt_.tf_static_topic), Qos{true, true, 100});
     status_ = makeReader(participant_, action_msgs_msg_dds__GoalStatusArray__desc,
                          ddsTopicName(opt_.nav_status_topic), qos::kNavStatus);
     if (opt_.use_sim_time) {
-      clock_ = makeReader(participant_, rosgraph_msgs_msg_dds__Clock__desc, ddsTopicName(opt_.clock_topic), qos::kClock);
+      clock_ = makeReader(participant_, rosgraph_msgs_msg_dds__Clock__desc,
+                          ddsTopicName(opt_.clock_topic), qos::kClock);
     }
-    goal_pub_ = makeWriter(participant_, geometry_msgs_msg_dds__PoseStamped__desc, ddsTopicName(opt_.goal_topic), qos::kGoal);
+    goal_pub_ = makeWriter(participant_, geometry_msgs_msg_dds__PoseStamped__desc,
+                           ddsTopicName(opt_.goal_topic), qos::kGoal);
     markers_pub_ = makeWriter(participant_, visualization_msgs_msg_dds__MarkerArray__desc,
                               ddsTopicName(opt_.markers_topic), qos::kMarkers);
-    plan_pub_ = makeWriter(participant_, nav_msgs_msg_dds__Path__desc, ddsTopicName(opt_.plan_topic), qos::kPlan);
-    log_.info("method " + r.method + ", frames " + opt_.map_frame + " -> " + opt_.base_frame + ", map on " +
-              opt_.map_topic + ", goals on " + opt_.goal_topic);
+    plan_pub_ = makeWriter(participant_, nav_msgs_msg_dds__Path__desc,
+                           ddsTopicName(opt_.plan_topic), qos::kPlan);
+    log_.info("method " + r.method + ", frames " + opt_.map_frame + " -> " + opt_.base_frame +
+              ", map on " + opt_.map_topic + ", goals on " + opt_.goal_topic);
   }
 
   /// One look at the network and the loop; true once exploration finished.
   bool tick();
   nlohmann::json endpoints() const {
-    const std::pair<const char*, const Entity*> all[] = {
-        {"map", &map_},         {"tf", &tf_},          {"tf_static", &tf_static_},
-        {"nav_status", &status_}, {"clock", &clock_},   {"goal", &goal_pub_},
-        {"markers", &markers_pub_}, {"plan", &plan_pub_}};
+    const std::pair<const char*, const Entity*> all[] = {{"map", &map_},
+                                                         {"tf", &tf_},
+                                                         {"tf_static", &tf_static_},
+                                                         {"nav_status", &status_},
+                                                         {"clock", &clock_},
+                                                         {"goal", &goal_pub_},
+                                                         {"markers", &markers_pub_},
+                                                         {"plan", &plan_pub_}};
     nlohmann::json out;
     for (const auto& [role, e] : all) {
       if (e->id() > 0) out[role] = describeEndpoint(*e);
@@ -110,8 +120,10 @@ void Explorer::readClock() {
   }
   takeAll<rosgraph_msgs_msg_dds__Clock_>(clock_, [&](const auto& c) {
     const double t = secondsOf(c.clock);
-    if (now_s_ && t < *now_s_) log_.warnThrottled("ignoring a clock that went back");
-    else now_s_ = t;
+    if (now_s_ && t < *now_s_)
+      log_.warnThrottled("ignoring a clock that went back");
+    else
+      now_s_ = t;
   });
 }
 
@@ -120,7 +132,8 @@ void Explorer::readTransforms() {
     const bool is_static = reader == &tf_static_;
     takeAll<tf2_msgs_msg_dds__TFMessage_>(*reader, [&](const auto& m) {
       for (const auto& t : transformsOf(m)) {
-        if (const auto why = frames_.set(t, is_static)) log_.warnThrottled("ignoring a transform: " + *why);
+        if (const auto why = frames_.set(t, is_static))
+          log_.warnThrottled("ignoring a transform: " + *why);
       }
     });
   }
@@ -147,7 +160,8 @@ void Explorer::readNavStatus() {
     if (!end || !goal_active_) return;
     if (*end == End::kSucceeded) nav_end_ = ExplorerCore::Outcome::kReached;
     if (*end == End::kAborted) nav_end_ = ExplorerCore::Outcome::kFailed;
-    if (*end == End::kCanceled || *end == End::kPreempted) nav_end_ = ExplorerCore::Outcome::kPreempted;
+    if (*end == End::kCanceled || *end == End::kPreempted)
+      nav_end_ = ExplorerCore::Outcome::kPreempted;
   });
 }
 
@@ -161,8 +175,8 @@ std::optional<Pose> Explorer::robotPose() {
   }
   const auto& l = std::get<gvdx::FrameTree::Lookup>(found);
   if (l.oldest_stamp_s && *now_s_ - *l.oldest_stamp_s > opt_.tf_timeout_s) {
-    setState("waiting for tf", "the latest transform " + opt_.map_frame + " -> " + opt_.base_frame + " is " +
-                                   fmt(*now_s_ - *l.oldest_stamp_s) + " s old");
+    setState("waiting for tf", "the latest transform " + opt_.map_frame + " -> " + opt_.base_frame +
+                                   " is " + fmt(*now_s_ - *l.oldest_stamp_s) + " s old");
     return std::nullopt;
   }
   return Pose{l.pose.x, l.pose.y, l.pose.yaw};
@@ -211,8 +225,9 @@ void Explorer::act(const ExplorerCore::Decision& d) {
     log_.info("sent " + what);
   } else if (d.kind == Kind::kFinished) {
     goal_active_ = false;
-    setState("finished", "exploration finished: nothing reachable is left (" + std::to_string(goals_sent_) +
-                             " goals sent, " + std::to_string(goals_reached_) + " reached, " +
+    setState("finished", "exploration finished: nothing reachable is left (" +
+                             std::to_string(goals_sent_) + " goals sent, " +
+                             std::to_string(goals_reached_) + " reached, " +
                              std::to_string(goals_failed_) + " failed; known fraction " +
                              fmt(core_->knownFraction()) + ")");
   }
@@ -285,8 +300,8 @@ int explore(const ExploreRequest& request) {
   const auto start = std::chrono::steady_clock::now();
   while (!stopRequested()) {
     if (explorer.tick()) return 0;
-    if (request.max_wall_s > 0 &&
-        std::chrono::steady_clock::now() - start > std::chrono::duration<double>(request.max_wall_s)) {
+    if (request.max_wall_s > 0 && std::chrono::steady_clock::now() - start >
+                                      std::chrono::duration<double>(request.max_wall_s)) {
       Log("gvdx-ros2 explore").info("gave up after --max-wall-s " + fmt(request.max_wall_s) + " s");
       return 1;
     }

@@ -31,7 +31,10 @@ std::vector<BadMap> badMaps() {
       {"another frame", [](auto& m) { m.header.frame_id = const_cast<char*>("odom"); }},
       {"a shrunk map", [](auto& m) { m.info.width = 10, m.data._length = 200; }},
       {"a map moved by a fraction of a cell", [](auto& m) { m.info.origin.position.x = 0.01; }},
-      {"a rotated map", [](auto& m) { m.info.origin.orientation = {0.0, 0.0, 0.5, 0.8660254037844386}; }},
+      {"a rotated map",
+       [](auto& m) {
+         m.info.origin.orientation = {0.0, 0.0, 0.5, 0.8660254037844386};
+       }},
       {"a cell value of 120", [](auto& m) { m.data._buffer[3] = 120; }},
   };
 }
@@ -42,12 +45,14 @@ void pause() {
 
 // Waits up to 20 s for a reader (the explorer) on writer's topic.
 void awaitReader(const Entity& writer, const std::string& topic) {
-  for (int k = 0; k < 200 && matchedCount(writer) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  for (int k = 0; k < 200 && matchedCount(writer) == 0; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   if (matchedCount(writer) == 0) throw DdsError("no reader on " + topic + " within 20 s");
 }
 
 void injectMaps(const Entity& participant, const gvdx::Ros2Options& o, Log& log) {
-  const Entity w = makeWriter(participant, nav_msgs_msg_dds__OccupancyGrid__desc, gvdx::ddsTopicName(o.map_topic), qos::kMap);
+  const Entity w = makeWriter(participant, nav_msgs_msg_dds__OccupancyGrid__desc,
+                              gvdx::ddsTopicName(o.map_topic), qos::kMap);
   awaitReader(w, o.map_topic);
   for (const auto& bad : badMaps()) {
     gvdx_ros::Grid grid{20, 20, 0.05, 0.0, 0.0, std::vector<std::int8_t>(400, 0)};
@@ -61,11 +66,15 @@ void injectMaps(const Entity& participant, const gvdx::Ros2Options& o, Log& log)
 }
 
 void injectTransforms(const Entity& participant, const gvdx::Ros2Options& o, Log& log) {
-  const Entity w = makeWriter(participant, tf2_msgs_msg_dds__TFMessage__desc, gvdx::ddsTopicName(o.tf_topic), qos::kTf);
+  const Entity w = makeWriter(participant, tf2_msgs_msg_dds__TFMessage__desc,
+                              gvdx::ddsTopicName(o.tf_topic), qos::kTf);
   awaitReader(w, o.tf_topic);
   const std::pair<const char*, std::function<void(geometry_msgs_msg_dds__Transform_&)>> bad[] = {
       {"a NaN translation", [](auto& t) { t.translation.x = kNaN; }},
-      {"a zero quaternion", [](auto& t) { t.rotation = {0.0, 0.0, 0.0, 0.0}; }},
+      {"a zero quaternion",
+       [](auto& t) {
+         t.rotation = {0.0, 0.0, 0.0, 0.0};
+       }},
   };
   for (const auto& [what, spoil] : bad) {
     TfOut tf;
@@ -81,7 +90,8 @@ void injectTransforms(const Entity& participant, const gvdx::Ros2Options& o, Log
 }  // namespace
 
 void addInjectCommand(CLI::App& wire, std::function<int()>& action) {
-  auto* cmd = wire.add_subcommand("inject", "publish bad maps and transforms on the explorer's topics");
+  auto* cmd =
+      wire.add_subcommand("inject", "publish bad maps and transforms on the explorer's topics");
   auto cfg = std::make_shared<std::string>();
   cmd->add_option("--config", *cfg, "YAML configuration, as for explore");
   cmd->callback([&action, cfg] {

@@ -42,9 +42,9 @@ double secondsOf(const TimeMsg& t) {
 gvdx::MapHeader mapHeaderOf(const nav_msgs_msg_dds__OccupancyGrid_& m) {
   const auto& i = m.info;
   const auto& o = i.origin;
-  return {i.width,          i.height,         double(i.resolution),   o.position.x,
-          o.position.y,     o.position.z,     o.orientation.x,        o.orientation.y,
-          o.orientation.z,  o.orientation.w,  textOf(m.header.frame_id)};
+  return {i.width,         i.height,        double(i.resolution),     o.position.x,
+          o.position.y,    o.position.z,    o.orientation.x,          o.orientation.y,
+          o.orientation.z, o.orientation.w, textOf(m.header.frame_id)};
 }
 
 std::vector<std::int8_t> cellsOf(const nav_msgs_msg_dds__OccupancyGrid_& m) {
@@ -79,7 +79,8 @@ std::vector<gvdx::GoalStatusEntry> goalStatusOf(const action_msgs_msg_dds__GoalS
   for (std::uint32_t k = 0; k < m.status_list._length; ++k) {
     const auto& s = m.status_list._buffer[k];
     gvdx::GoalStatusEntry e;
-    std::copy(std::begin(s.goal_info.goal_id.uuid), std::end(s.goal_info.goal_id.uuid), e.id.begin());
+    std::copy(std::begin(s.goal_info.goal_id.uuid), std::end(s.goal_info.goal_id.uuid),
+              e.id.begin());
     e.stamp_s = secondsOf(s.goal_info.stamp);
     e.status = s.status;
     out.push_back(e);
@@ -94,20 +95,24 @@ std::variant<StampedPose, std::string> stampedPoseOf(const geometry_msgs_msg_dds
     if (!std::isfinite(v)) return std::string("a pose value is not finite");
   }
   const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  if (std::abs(norm - 1.0) > 0.01) return "orientation quaternion of length " + std::to_string(norm);
-  return StampedPose{textOf(m.header.frame_id), {p.x, p.y, gvdx::yawOfQuaternion(q.x, q.y, q.z, q.w)}};
+  if (std::abs(norm - 1.0) > 0.01)
+    return "orientation quaternion of length " + std::to_string(norm);
+  return StampedPose{textOf(m.header.frame_id),
+                     {p.x, p.y, gvdx::yawOfQuaternion(q.x, q.y, q.z, q.w)}};
 }
 
 geometry_msgs_msg_dds__Pose_ poseMsg(const gvdx_ros::Pose& p) {
   return {{p.x, p.y, 0.0}, quaternionOfYaw(p.yaw)};
 }
 
-PoseStampedOut::PoseStampedOut(const std::string& frame, double stamp_s, const gvdx_ros::Pose& pose) {
+PoseStampedOut::PoseStampedOut(const std::string& frame, double stamp_s,
+                               const gvdx_ros::Pose& pose) {
   msg_.header = header(strings_, frame, stamp_s);
   msg_.pose = poseMsg(pose);
 }
 
-PathOut::PathOut(const std::string& frame, double stamp_s, const std::vector<gvdx_ros::Pose>& poses) {
+PathOut::PathOut(const std::string& frame, double stamp_s,
+                 const std::vector<gvdx_ros::Pose>& poses) {
   msg_.header = header(strings_, frame, stamp_s);
   for (const auto& p : poses) poses_.push_back({msg_.header, poseMsg(p)});
   point(msg_.poses, poses_);
@@ -139,7 +144,8 @@ const visualization_msgs_msg_dds__MarkerArray_& MarkerArrayOut::msg() {
   return msg_;
 }
 
-OccupancyGridOut::OccupancyGridOut(const std::string& frame, double stamp_s, const gvdx_ros::Grid& grid)
+OccupancyGridOut::OccupancyGridOut(const std::string& frame, double stamp_s,
+                                   const gvdx_ros::Grid& grid)
     : data_(grid.data) {
   msg_.header = header(strings_, frame, stamp_s);
   msg_.info.map_load_time = timeOf(stamp_s);

@@ -86,7 +86,8 @@ class MarkerArrayOut {
   MarkerArrayOut(std::string frame, double stamp_s) : frame_(std::move(frame)), stamp_s_(stamp_s) {}
   /// A marker of namespace ns: points (for lists and strips), or pose (for single shapes);
   /// remove: a DELETE of that marker instead.
-  void add(const std::string& ns, const Style& style, const std::vector<gvdx_ros::ExplorerCore::Point>& points,
+  void add(const std::string& ns, const Style& style,
+           const std::vector<gvdx_ros::ExplorerCore::Point>& points,
            const gvdx_ros::Pose& pose = {}, bool remove = false);
   /// The message (valid until the next add()).
   const visualization_msgs_msg_dds__MarkerArray_& msg();

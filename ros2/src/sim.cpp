@@ -5,9 +5,8 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
-#include <thread>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "bridge_internal.h"
 #include "dds.h"
@@ -29,23 +28,28 @@ class World {
   explicit World(const SimRequest& r)
       : r_(r),
         opt_(r.config.ros2),
-        core_(gvdx_ros::detail::makeSimCore(r.config.run, SimCore::Options{r.env, r.map_yaml, false, {}, r.seed, {}})),
+        core_(gvdx_ros::detail::makeSimCore(
+            r.config.run, SimCore::Options{r.env, r.map_yaml, false, {}, r.seed, {}})),
         participant_(makeParticipant(resolveDomain(opt_.domain_id))) {
     using gvdx::ddsTopicName;
-    map_pub_ = makeWriter(participant_, nav_msgs_msg_dds__OccupancyGrid__desc, ddsTopicName(opt_.map_topic), qos::kMap);
-    tf_pub_ = makeWriter(participant_, tf2_msgs_msg_dds__TFMessage__desc, ddsTopicName(opt_.tf_topic), qos::kTf);
-    tf_static_pub_ = makeWriter(participant_, tf2_msgs_msg_dds__TFMessage__desc, ddsTopicName(opt_.tf_static_topic),
-                                qos::kTfStatic);
+    map_pub_ = makeWriter(participant_, nav_msgs_msg_dds__OccupancyGrid__desc,
+                          ddsTopicName(opt_.map_topic), qos::kMap);
+    tf_pub_ = makeWriter(participant_, tf2_msgs_msg_dds__TFMessage__desc,
+                         ddsTopicName(opt_.tf_topic), qos::kTf);
+    tf_static_pub_ = makeWriter(participant_, tf2_msgs_msg_dds__TFMessage__desc,
+                                ddsTopicName(opt_.tf_static_topic), qos::kTfStatic);
     status_pub_ = makeWriter(participant_, action_msgs_msg_dds__GoalStatusArray__desc,
                              ddsTopicName(opt_.nav_status_topic), qos::kNavStatus);
-    clock_pub_ = makeWriter(participant_, rosgraph_msgs_msg_dds__Clock__desc, ddsTopicName(opt_.clock_topic), qos::kClock);
-    goal_sub_ = makeReader(participant_, geometry_msgs_msg_dds__PoseStamped__desc, ddsTopicName(opt_.goal_topic),
-                           Qos{true, false, 10});
+    clock_pub_ = makeWriter(participant_, rosgraph_msgs_msg_dds__Clock__desc,
+                            ddsTopicName(opt_.clock_topic), qos::kClock);
+    goal_sub_ = makeReader(participant_, geometry_msgs_msg_dds__PoseStamped__desc,
+                           ddsTopicName(opt_.goal_topic), Qos{true, false, 10});
     // Perfect localisation: map -> odom is the identity, for good.
     TfOut fixed;
     fixed.add(opt_.map_frame, r_.odom_frame, core_->time(), {});
     write(tf_static_pub_, &fixed.msg(), opt_.tf_static_topic);
-    log_.info("dt " + std::to_string(core_->dt()) + " s, real-time factor " + std::to_string(r.real_time_factor));
+    log_.info("dt " + std::to_string(core_->dt()) + " s, real-time factor " +
+              std::to_string(r.real_time_factor));
   }
 
   void step();
@@ -73,9 +77,11 @@ class World {
 void World::readGoals() {
   takeAll<geometry_msgs_msg_dds__PoseStamped_>(goal_sub_, [&](const auto& m) {
     const auto read = stampedPoseOf(m);
-    if (const auto* why = std::get_if<std::string>(&read)) return log_.warnThrottled("ignoring a goal: " + *why);
+    if (const auto* why = std::get_if<std::string>(&read))
+      return log_.warnThrottled("ignoring a goal: " + *why);
     const auto& goal = std::get<StampedPose>(read);
-    if (goal.frame != opt_.map_frame) return log_.warnThrottled("ignoring a goal in frame '" + goal.frame + "'");
+    if (goal.frame != opt_.map_frame)
+      return log_.warnThrottled("ignoring a goal in frame '" + goal.frame + "'");
     // As bt_navigator: a new goal pre-empts the running one, which ends aborted.
     setStatus(GoalStatusCode::kAborted);
     gvdx::GoalStatusEntry e;
@@ -130,8 +136,11 @@ void World::step() {
 
 nlohmann::json World::metrics() const {
   const auto m = core_->metrics();
-  return {{"coverage", m.coverage},      {"path_length_m", m.path_length}, {"collisions", m.collisions},
-          {"sim_time_s", core_->time()}, {"goals_received", goals_received_}};
+  return {{"coverage", m.coverage},
+          {"path_length_m", m.path_length},
+          {"collisions", m.collisions},
+          {"sim_time_s", core_->time()},
+          {"goals_received", goals_received_}};
 }
 
 }  // namespace
@@ -143,8 +152,9 @@ int simulate(const SimRequest& request) {
   for (long k = 1; !stopRequested(); ++k) {
     world.step();
     // Paced against the start, so slow steps are caught up and the factor holds on average.
-    std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                              std::chrono::duration<double>(double(k) * dt_s / request.real_time_factor)));
+    std::this_thread::sleep_until(
+        start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(double(k) * dt_s / request.real_time_factor)));
   }
   std::printf("%s\n", world.metrics().dump().c_str());
   return 0;

@@ -14,7 +14,7 @@ struct SimRequest {
   std::string env;       ///< a built-in environment; or
   std::string map_yaml;  ///< a map_server YAML (both empty: the default environment)
   std::uint64_t seed = 1;
-  gvdx::Ros2Config config;       ///< run sections and the ros2 frames and topics
+  gvdx::Ros2Config config;  ///< run sections and the ros2 frames and topics
   std::string odom_frame = "odom";
   double real_time_factor = 10.0;  ///< simulated seconds per wall second
   double map_period_s = 1.0;       ///< simulated seconds between maps (slam_toolbox: 5 s)

@@ -10,11 +10,11 @@
 #include <memory>
 
 #include "dds.h"
-#include "gvdx/common/error.h"
 #include "explorer.h"
-#include "inject.h"
+#include "gvdx/common/error.h"
 #include "gvdx/io/text_file.h"
 #include "gvdx/ros2/names.h"
+#include "inject.h"
 #include "wire_json.h"
 
 namespace gvdx_ros2 {
@@ -41,10 +41,14 @@ std::vector<WireType> wireTypes() {
   using gvdx_ros::Pose;
   return {
       {"geometry_msgs/msg/PoseStamped", &geometry_msgs_msg_dds__PoseStamped__desc,
-       [](const SampleSink& f) { f(&PoseStampedOut("map", 12.5, {1.5, -2.25, 0.5}).msg()); },
+       [](const SampleSink& f) {
+         f(&PoseStampedOut("map", 12.5, {1.5, -2.25, 0.5}).msg());
+       },
        jsonOf<geometry_msgs_msg_dds__PoseStamped_>()},
       {"nav_msgs/msg/Path", &nav_msgs_msg_dds__Path__desc,
-       [](const SampleSink& f) { f(&PathOut("map", 3.25, {{0.0, 0.0, 0.0}, {1.0, 2.0, 0.0}}).msg()); },
+       [](const SampleSink& f) {
+         f(&PathOut("map", 3.25, {{0.0, 0.0, 0.0}, {1.0, 2.0, 0.0}}).msg());
+       },
        jsonOf<nav_msgs_msg_dds__Path_>()},
       {"nav_msgs/msg/OccupancyGrid", &nav_msgs_msg_dds__OccupancyGrid__desc,
        [](const SampleSink& f) {
@@ -96,8 +100,10 @@ using SerdataPtr = std::unique_ptr<ddsi_serdata, decltype(&ddsi_serdata_unref)>;
 class Loopback {
  public:
   Loopback(const Entity& participant, const WireType& t, int index)
-      : writer_(makeWriter(participant, *t.desc, "rt/gvdx_wire/t" + std::to_string(index), {true, false, 1})),
-        reader_(makeReader(participant, *t.desc, "rt/gvdx_wire/t" + std::to_string(index), {true, false, 1})),
+      : writer_(makeWriter(participant, *t.desc, "rt/gvdx_wire/t" + std::to_string(index),
+                           {true, false, 1})),
+        reader_(makeReader(participant, *t.desc, "rt/gvdx_wire/t" + std::to_string(index),
+                           {true, false, 1})),
         type_(t) {}
 
   // The serialised sample, with its 4-byte encapsulation header (local delivery is synchronous).
@@ -118,7 +124,8 @@ class Loopback {
   // Decodes bytes as this type (Cyclone validates them first): the JSON, or null when rejected.
   json decode(const ddsi_serdata& like, const Bytes& bytes) const {
     ddsrt_iovec_t iov{const_cast<unsigned char*>(bytes.data()), ddsrt_iov_len_t(bytes.size())};
-    SerdataPtr d(ddsi_serdata_from_ser_iov(like.type, SDK_DATA, 1, &iov, bytes.size()), &ddsi_serdata_unref);
+    SerdataPtr d(ddsi_serdata_from_ser_iov(like.type, SDK_DATA, 1, &iov, bytes.size()),
+                 &ddsi_serdata_unref);
     if (!d) return nullptr;
     void* sample = dds_alloc(type_.desc->m_size);
     const bool ok = ddsi_serdata_to_sample(d.get(), sample, nullptr, nullptr);
@@ -171,13 +178,16 @@ int decode(const std::vector<std::string>& pairs) {
   const Entity participant = makeParticipant(resolveDomain(-1));
   const auto types = wireTypes();
   for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
-    const auto t = std::find_if(types.begin(), types.end(), [&](const auto& w) { return w.ros_type == pairs[k]; });
+    const auto t = std::find_if(types.begin(), types.end(),
+                                [&](const auto& w) { return w.ros_type == pairs[k]; });
     if (t == types.end()) throw gvdx::InputError("wire decode: unknown type '" + pairs[k] + "'");
     const Loopback loop(participant, *t, int(t - types.begin()));
     t->sample([&](const void* sample) {
       const SerdataPtr like = loop.serialise(sample);  // the type Cyclone decodes with
       const json value = loop.decode(*like, readBytes(pairs[k + 1]));
-      std::printf("%s\n", json{{"type", pairs[k]}, {"file", pairs[k + 1]}, {"value", value}}.dump().c_str());
+      std::printf(
+          "%s\n",
+          json{{"type", pairs[k]}, {"file", pairs[k + 1]}, {"value", value}}.dump().c_str());
     });
   }
   return 0;
@@ -193,7 +203,8 @@ void addWireCommand(CLI::App& app, std::function<int()>& action) {
   enc->add_option("dir", *dir, "output directory")->required()->check(CLI::ExistingDirectory);
   enc->callback([&action, dir] { action = [dir] { return encode(*dir); }; });
   auto pairs = std::make_shared<std::vector<std::string>>();
-  auto* dec = cmd->add_subcommand("decode", "decode CDR files (TYPE FILE ...) and print them as JSON");
+  auto* dec =
+      cmd->add_subcommand("decode", "decode CDR files (TYPE FILE ...) and print them as JSON");
   dec->add_option("pairs", *pairs, "ROS type and file, repeated")->required()->expected(2, -1);
   dec->callback([&action, pairs] {
     action = [pairs] {
@@ -202,7 +213,8 @@ void addWireCommand(CLI::App& app, std::function<int()>& action) {
     };
   });
   addInjectCommand(*cmd, action);
-  auto* qos = cmd->add_subcommand("qos", "print the explorer's endpoints (topic, type, QoS) as JSON");
+  auto* qos =
+      cmd->add_subcommand("qos", "print the explorer's endpoints (topic, type, QoS) as JSON");
   auto cfg = std::make_shared<std::string>();
   qos->add_option("--config", *cfg, "YAML configuration, as for explore");
   qos->callback([&action, cfg] {

@@ -58,11 +58,14 @@ json marker(const visualization_msgs_msg_dds__Marker_& m) {
            {{"header", header(m.texture.header)},
             {"format", text(m.texture.format)},
             {"data", numbers(m.texture.data)}}},
-          {"uv_coordinates",
-           array(m.uv_coordinates, [](const auto& uv) { return json{{"u", uv.u}, {"v", uv.v}}; })},
+          {"uv_coordinates", array(m.uv_coordinates,
+                                   [](const auto& uv) {
+                                     return json{{"u", uv.u}, {"v", uv.v}};
+                                   })},
           {"text", text(m.text)},
           {"mesh_resource", text(m.mesh_resource)},
-          {"mesh_file", {{"filename", text(m.mesh_file.filename)}, {"data", numbers(m.mesh_file.data)}}},
+          {"mesh_file",
+           {{"filename", text(m.mesh_file.filename)}, {"data", numbers(m.mesh_file.data)}}},
           {"mesh_use_embedded_materials", m.mesh_use_embedded_materials}};
 }
 
@@ -73,7 +76,8 @@ json toJson(const geometry_msgs_msg_dds__PoseStamped_& m) {
 }
 
 json toJson(const nav_msgs_msg_dds__Path_& m) {
-  return {{"header", header(m.header)}, {"poses", array(m.poses, [](const auto& p) { return toJson(p); })}};
+  return {{"header", header(m.header)},
+          {"poses", array(m.poses, [](const auto& p) { return toJson(p); })}};
 }
 
 json toJson(const nav_msgs_msg_dds__OccupancyGrid_& m) {
@@ -102,8 +106,9 @@ json toJson(const action_msgs_msg_dds__GoalStatusArray_& m) {
   return {{"status_list", array(m.status_list, [](const auto& s) {
              json uuid = json::array();
              for (auto b : s.goal_info.goal_id.uuid) uuid.push_back(b);
-             return json{{"goal_info", {{"goal_id", {{"uuid", uuid}}}, {"stamp", time(s.goal_info.stamp)}}},
-                         {"status", s.status}};
+             return json{
+                 {"goal_info", {{"goal_id", {{"uuid", uuid}}}, {"stamp", time(s.goal_info.stamp)}}},
+                 {"status", s.status}};
            })}};
 }
 

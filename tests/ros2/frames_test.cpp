@@ -8,8 +8,10 @@
 namespace gvdx {
 namespace {
 
-FrameTransform yawed(std::string parent, std::string child, double x, double y, double yaw, double stamp_s = 0.0) {
-  return {std::move(parent), std::move(child), stamp_s, x, y, 0.0, 0.0, 0.0, std::sin(yaw / 2), std::cos(yaw / 2)};
+FrameTransform yawed(std::string parent, std::string child, double x, double y, double yaw,
+                     double stamp_s = 0.0) {
+  return {std::move(parent), std::move(child), stamp_s, x, y, 0.0, 0.0, 0.0,
+          std::sin(yaw / 2), std::cos(yaw / 2)};
 }
 
 TEST(FrameTree, ComposesAChainIntoThePoseOfTheBaseInTheMap) {
@@ -50,7 +52,7 @@ TEST(FrameTree, RejectsBadTransformsWithAReason) {
   EXPECT_NE(why->find("not a unit quaternion"), std::string::npos) << *why;
   ASSERT_FALSE(tree.set(yawed("map", "odom", 0.0, 0.0, 0.0), false));
   ASSERT_FALSE(tree.set(yawed("odom", "base", 0.0, 0.0, 0.0), false));
-  EXPECT_TRUE(tree.set(yawed("base", "map", 0.0, 0.0, 0.0), false));   // a loop
+  EXPECT_TRUE(tree.set(yawed("base", "map", 0.0, 0.0, 0.0), false));    // a loop
   EXPECT_TRUE(tree.set(yawed("other", "base", 0.0, 0.0, 0.0), false));  // a second parent
   EXPECT_TRUE(std::holds_alternative<FrameTree::Lookup>(tree.lookup("map", "base")));
 }
@@ -61,7 +63,8 @@ TEST(FrameTree, UnknownAndUnconnectedFramesAreNamed) {
   ASSERT_FALSE(tree.set(yawed("world", "base_link", 0.0, 0.0, 0.0), false));
   const auto unknown = tree.lookup("map", "base_footprint");
   ASSERT_TRUE(std::holds_alternative<std::string>(unknown));
-  EXPECT_NE(std::get<std::string>(unknown).find("unknown frame 'base_footprint'"), std::string::npos);
+  EXPECT_NE(std::get<std::string>(unknown).find("unknown frame 'base_footprint'"),
+            std::string::npos);
   const auto apart = tree.lookup("map", "base_link");
   ASSERT_TRUE(std::holds_alternative<std::string>(apart));
   EXPECT_NE(std::get<std::string>(apart).find("not connected"), std::string::npos);

@@ -21,9 +21,11 @@ TEST(NavGoalTracker, FollowsTheFirstNewGoalAfterSending) {
   EXPECT_FALSE(t.update({goal(1, 1.0, GoalStatusCode::kSucceeded)}));
   t.sent();
   EXPECT_FALSE(t.accepted());
-  EXPECT_FALSE(t.update({goal(1, 1.0, GoalStatusCode::kSucceeded), goal(2, 5.0, GoalStatusCode::kExecuting)}));
+  EXPECT_FALSE(t.update(
+      {goal(1, 1.0, GoalStatusCode::kSucceeded), goal(2, 5.0, GoalStatusCode::kExecuting)}));
   EXPECT_TRUE(t.accepted());
-  EXPECT_EQ(t.update({goal(1, 1.0, GoalStatusCode::kSucceeded), goal(2, 5.0, GoalStatusCode::kSucceeded)}),
+  EXPECT_EQ(t.update({goal(1, 1.0, GoalStatusCode::kSucceeded),
+                      goal(2, 5.0, GoalStatusCode::kSucceeded)}),
             End::kSucceeded);
   // Told once: the same message again says nothing.
   EXPECT_FALSE(t.update({goal(2, 5.0, GoalStatusCode::kSucceeded)}));
@@ -42,7 +44,8 @@ TEST(NavGoalTracker, ANewerGoalOfSomeoneElsePreemptsGvdxsGoal) {
   NavGoalTracker t;
   t.sent();
   EXPECT_FALSE(t.update({goal(5, 1.0, GoalStatusCode::kExecuting)}));
-  EXPECT_EQ(t.update({goal(5, 1.0, GoalStatusCode::kExecuting), goal(6, 2.0, GoalStatusCode::kExecuting)}),
+  EXPECT_EQ(t.update({goal(5, 1.0, GoalStatusCode::kExecuting),
+                      goal(6, 2.0, GoalStatusCode::kExecuting)}),
             End::kPreempted);
 }
 

@@ -7,7 +7,8 @@
 namespace gvdx {
 namespace {
 
-MapHeader header(std::uint32_t w, std::uint32_t h, double ox = 0.0, double oy = 0.0, double res = 0.05) {
+MapHeader header(std::uint32_t w, std::uint32_t h, double ox = 0.0, double oy = 0.0,
+                 double res = 0.05) {
   MapHeader m;
   m.width = w;
   m.height = h;
@@ -37,10 +38,12 @@ TEST(MapGate, TakesAMapThatGrowsByWholeCells) {
 TEST(MapGate, RejectsInconsistentAndAbsurdMaps) {
   MapGate gate("map", 1000);
   const MapHeader ok = header(10, 10);
-  EXPECT_NE(verdict(gate, ok, std::vector<std::int8_t>(99, 0)).find("width * height"), std::string::npos);
+  EXPECT_NE(verdict(gate, ok, std::vector<std::int8_t>(99, 0)).find("width * height"),
+            std::string::npos);
   EXPECT_NE(verdict(gate, header(0, 10), {}).find("empty map"), std::string::npos);
   EXPECT_NE(verdict(gate, header(100000, 100000), {}).find("max_map_cells"), std::string::npos);
-  EXPECT_NE(verdict(gate, header(10, 10, 0.0, 0.0, 0.0), cells(ok)).find("resolution"), std::string::npos);
+  EXPECT_NE(verdict(gate, header(10, 10, 0.0, 0.0, 0.0), cells(ok)).find("resolution"),
+            std::string::npos);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(verdict(gate, header(10, 10, nan), cells(ok)).find("origin"), std::string::npos);
   MapHeader rotated = ok;
@@ -60,7 +63,8 @@ TEST(MapGate, RejectsAMapThatShrinksMovesOrChangesResolution) {
   ASSERT_EQ(verdict(gate, header(10, 10), cells(header(10, 10))), "");
   const MapHeader smaller = header(9, 10);
   EXPECT_NE(verdict(gate, smaller, cells(smaller)).find("shrank"), std::string::npos);
-  const MapHeader moved = header(10, 10, 0.1, 0.0);  // two cells right: the last map's left column is cut off
+  const MapHeader moved =
+      header(10, 10, 0.1, 0.0);  // two cells right: the last map's left column is cut off
   EXPECT_NE(verdict(gate, moved, cells(moved)).find("shrank or moved"), std::string::npos);
   const MapHeader fraction = header(12, 12, -0.02, 0.0);
   EXPECT_NE(verdict(gate, fraction, cells(fraction)).find("fraction of a cell"), std::string::npos);

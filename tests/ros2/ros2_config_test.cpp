@@ -10,7 +10,8 @@ namespace {
 
 TEST(Ros2Config, ReadsTheRos2SectionBesideTheRunSections) {
   Ros2Config c;
-  applyConfigYaml(c, "ros2:\n  base_frame: base_footprint\n  domain_id: 7\nloop:\n  warmup_s: 2.0\n", "test");
+  applyConfigYaml(
+      c, "ros2:\n  base_frame: base_footprint\n  domain_id: 7\nloop:\n  warmup_s: 2.0\n", "test");
   EXPECT_EQ(c.ros2.base_frame, "base_footprint");
   EXPECT_EQ(c.ros2.domain_id, 7);
   EXPECT_EQ(c.run.loop.warmup_s, 2.0);

@@ -45,18 +45,16 @@ std::optional<std::string> FrameTree::set(const FrameTransform& t, bool is_stati
   }
   const auto it = edges_.find(t.child);
   if (it != edges_.end() && it->second.parent != t.parent) {
-    return "transform " + t.parent + " -> " + t.child + ": '" + t.child +
-           "' already has parent '" + it->second.parent + "'";
+    return "transform " + t.parent + " -> " + t.child + ": '" + t.child + "' already has parent '" +
+           it->second.parent + "'";
   }
   for (auto up = edges_.find(t.parent); up != edges_.end(); up = edges_.find(up->second.parent)) {
     if (up->second.parent == t.child) {
       return "transform " + t.parent + " -> " + t.child + " closes a loop";
     }
   }
-  edges_[t.child] = {t.parent,
-                     {t.tx, t.ty, yawOfQuaternion(t.qx, t.qy, t.qz, t.qw)},
-                     t.stamp_s,
-                     is_static};
+  edges_[t.child] = {
+      t.parent, {t.tx, t.ty, yawOfQuaternion(t.qx, t.qy, t.qz, t.qw)}, t.stamp_s, is_static};
   return std::nullopt;
 }
 
@@ -73,8 +71,8 @@ FrameTree::Chain FrameTree::toRoot(const std::string& frame) const {
     chain.pose = compose(it->second.pose, chain.pose);
     chain.root = it->second.parent;
     if (!it->second.is_static) {
-      chain.oldest_stamp_s = std::min(chain.oldest_stamp_s.value_or(it->second.stamp_s),
-                                      it->second.stamp_s);
+      chain.oldest_stamp_s =
+          std::min(chain.oldest_stamp_s.value_or(it->second.stamp_s), it->second.stamp_s);
     }
   }
   return chain;

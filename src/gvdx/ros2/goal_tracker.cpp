@@ -7,10 +7,14 @@ namespace {
 
 std::optional<NavGoalTracker::End> endOf(std::int8_t status) {
   switch (GoalStatusCode(status)) {
-    case GoalStatusCode::kSucceeded: return NavGoalTracker::End::kSucceeded;
-    case GoalStatusCode::kAborted: return NavGoalTracker::End::kAborted;
-    case GoalStatusCode::kCanceled: return NavGoalTracker::End::kCanceled;
-    default: return std::nullopt;
+    case GoalStatusCode::kSucceeded:
+      return NavGoalTracker::End::kSucceeded;
+    case GoalStatusCode::kAborted:
+      return NavGoalTracker::End::kAborted;
+    case GoalStatusCode::kCanceled:
+      return NavGoalTracker::End::kCanceled;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -36,7 +40,8 @@ std::optional<NavGoalTracker::End> NavGoalTracker::update(
     fresh.erase(fresh.begin());
   }
   if (!ours_) return std::nullopt;
-  const auto mine = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.id == *ours_; });
+  const auto mine =
+      std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.id == *ours_; });
   std::optional<End> end = mine != list.end() ? endOf(mine->status) : std::nullopt;
   if (!end && !fresh.empty()) end = End::kPreempted;  // a newer goal took over
   if (end) ours_.reset();

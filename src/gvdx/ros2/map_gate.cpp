@@ -22,8 +22,10 @@ std::string num(double v) {
 }  // namespace
 
 std::optional<std::string> MapGate::checkAlone(const MapHeader& m, std::size_t data_size) const {
-  if (m.frame_id != frame_id_) return "frame '" + m.frame_id + "', not the map frame '" + frame_id_ + "'";
-  if (m.width == 0 || m.height == 0) return "empty map (" + num(m.width) + " x " + num(m.height) + " cells)";
+  if (m.frame_id != frame_id_)
+    return "frame '" + m.frame_id + "', not the map frame '" + frame_id_ + "'";
+  if (m.width == 0 || m.height == 0)
+    return "empty map (" + num(m.width) + " x " + num(m.height) + " cells)";
   const std::uint64_t cells = std::uint64_t(m.width) * m.height;
   if (cells > max_cells_) {
     return num(double(cells)) + " cells, over ros2.max_map_cells (" + num(double(max_cells_)) + ")";
@@ -35,7 +37,8 @@ std::optional<std::string> MapGate::checkAlone(const MapHeader& m, std::size_t d
     return "resolution " + num(m.resolution_m) + " m outside [0.001, 10] m";
   }
   for (double v : {m.origin_x_m, m.origin_y_m, m.origin_z_m}) {
-    if (!(std::abs(v) <= kMaxOrigin_m)) return "origin coordinate " + num(v) + " m is not finite or absurd";
+    if (!(std::abs(v) <= kMaxOrigin_m))
+      return "origin coordinate " + num(v) + " m is not finite or absurd";
   }
   const double yaw = yawOfQuaternion(m.qx, m.qy, m.qz, m.qw);
   if (!std::isfinite(yaw) || std::abs(m.qx) + std::abs(m.qy) > 1e-6 || std::abs(yaw) > 1e-6) {
@@ -51,7 +54,8 @@ std::optional<std::string> MapGate::checkAgainstLast(const MapHeader& m) const {
   }
   const double dx = (l.origin_x_m - m.origin_x_m) / m.resolution_m;
   const double dy = (l.origin_y_m - m.origin_y_m) / m.resolution_m;
-  if (std::abs(dx - std::round(dx)) > kCellAlignment || std::abs(dy - std::round(dy)) > kCellAlignment) {
+  if (std::abs(dx - std::round(dx)) > kCellAlignment ||
+      std::abs(dy - std::round(dy)) > kCellAlignment) {
     return "origin moved by a fraction of a cell (" + num(dx) + ", " + num(dy) + " cells)";
   }
   // The last map's cells [dx, dx + width) x [dy, dy + height) in the new one's.
@@ -64,9 +68,11 @@ std::optional<std::string> MapGate::checkAgainstLast(const MapHeader& m) const {
   return std::nullopt;
 }
 
-std::optional<std::string> MapGate::check(const MapHeader& m, const std::vector<std::int8_t>& data) {
+std::optional<std::string> MapGate::check(const MapHeader& m,
+                                          const std::vector<std::int8_t>& data) {
   if (auto why = checkAlone(m, data.size())) return why;
-  const auto bad = std::find_if(data.begin(), data.end(), [](std::int8_t v) { return v < -1 || v > 100; });
+  const auto bad =
+      std::find_if(data.begin(), data.end(), [](std::int8_t v) { return v < -1 || v > 100; });
   if (bad != data.end()) return "cell value " + num(*bad) + " outside -1..100";
   if (last_) {
     if (auto why = checkAgainstLast(m)) return why;

@@ -29,7 +29,8 @@ bool validTokens(const std::string& path) {
 }  // namespace
 
 std::string ddsTopicName(const std::string& ros_topic) {
-  const std::string path = !ros_topic.empty() && ros_topic[0] == '/' ? ros_topic.substr(1) : ros_topic;
+  const std::string path =
+      !ros_topic.empty() && ros_topic[0] == '/' ? ros_topic.substr(1) : ros_topic;
   if (!validTokens(path)) {
     throw InputError("topic '" + ros_topic +
                      "': not a ROS 2 topic name (tokens of [A-Za-z0-9_] separated by '/', "

@@ -5,8 +5,7 @@
 namespace gvdx {
 
 void Ros2Options::visit(OptionVisitor& v) {
-  v.field("domain_id", domain_id, "DDS domain (ROS_DOMAIN_ID); -1: $ROS_DOMAIN_ID or 0",
-          {-1, 232});
+  v.field("domain_id", domain_id, "DDS domain (ROS_DOMAIN_ID); -1: $ROS_DOMAIN_ID or 0", {-1, 232});
   v.field("map_frame", map_frame, "the frame of the map and of the goals sent");
   v.field("base_frame", base_frame, "the robot's frame (tf map_frame -> base_frame)");
   v.field("map_topic", map_topic, "nav_msgs/OccupancyGrid from SLAM (transient local)");

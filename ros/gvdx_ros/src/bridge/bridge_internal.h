@@ -18,7 +18,8 @@ gvdx::RunConfig makeConfig(const ConfigRequest& request);
 /// reads one with a ros2 section of its own).
 std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
                                                const ExplorerCore::Options& options);
-std::unique_ptr<SimCore> makeSimCore(const gvdx::RunConfig& config, const SimCore::Options& options);
+std::unique_ptr<SimCore> makeSimCore(const gvdx::RunConfig& config,
+                                     const SimCore::Options& options);
 
 /// An ExplorerCore over any explorer (tests drive one of their own through it).
 std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,

@@ -13,9 +13,7 @@ using detail::toCore;
 class CoreExplorer final : public ExplorerCore {
  public:
   CoreExplorer(const gvdx::RunConfig& config, std::unique_ptr<gvdx::Explorer> explorer)
-      : explorer_(std::move(explorer)),
-        loop_(*explorer_, config.loop),
-        progress_(config.loop) {}
+      : explorer_(std::move(explorer)), loop_(*explorer_, config.loop), progress_(config.loop) {}
 
   void setMap(const Grid& grid, const Pose& robot, double time_s) override {
     const gvdx::GridGeometry g = detail::translateErrors("map", [&] {
