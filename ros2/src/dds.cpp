@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "gvdx/common/error.h"
+#include "gvdx/ros2/names.h"
 
 namespace gvdx_ros2 {
 namespace {
@@ -53,20 +54,29 @@ dds_qos_t* makeQos(const Qos& spec) {
   return q;
 }
 
-Entity makeReader(const Entity& participant, const dds_topic_descriptor_t& desc,
-                  const std::string& dds_topic, const Qos& spec) {
+namespace {
+
+Entity makeEndpoint(const Entity& participant, const dds_topic_descriptor_t& desc,
+                    const std::string& ros_topic, const Qos& spec, bool is_writer) {
+  const std::string dds_topic = gvdx::ddsTopicName(ros_topic);
   const dds_entity_t topic = makeTopic(participant, desc, dds_topic);
   const QosPtr q(makeQos(spec), &dds_delete_qos);
-  return Entity(check(dds_create_reader(participant.id(), topic, q.get(), nullptr),
-                      "create reader on " + dds_topic));
+  const dds_entity_t e = is_writer ? dds_create_writer(participant.id(), topic, q.get(), nullptr)
+                                   : dds_create_reader(participant.id(), topic, q.get(), nullptr);
+  return Entity(
+      check(e, std::string(is_writer ? "create writer on " : "create reader on ") + dds_topic));
+}
+
+}  // namespace
+
+Entity makeReader(const Entity& participant, const dds_topic_descriptor_t& desc,
+                  const std::string& ros_topic, const Qos& spec) {
+  return makeEndpoint(participant, desc, ros_topic, spec, false);
 }
 
 Entity makeWriter(const Entity& participant, const dds_topic_descriptor_t& desc,
-                  const std::string& dds_topic, const Qos& spec) {
-  const dds_entity_t topic = makeTopic(participant, desc, dds_topic);
-  const QosPtr q(makeQos(spec), &dds_delete_qos);
-  return Entity(check(dds_create_writer(participant.id(), topic, q.get(), nullptr),
-                      "create writer on " + dds_topic));
+                  const std::string& ros_topic, const Qos& spec) {
+  return makeEndpoint(participant, desc, ros_topic, spec, true);
 }
 
 void write(const Entity& writer, const void* sample, const std::string& what) {

@@ -69,11 +69,12 @@ Entity makeParticipant(int domain);
 /// A DDS QoS object for spec (XCDR1 data representation: what ROS 2 sends).
 dds_qos_t* makeQos(const Qos& spec);
 
-/// A reader or writer of type desc on DDS topic dds_topic (rt/...).
+/// A reader or writer of type desc on ROS 2 topic ros_topic (DDS topic rt/...); InputError for
+/// a bad topic name.
 Entity makeReader(const Entity& participant, const dds_topic_descriptor_t& desc,
-                  const std::string& dds_topic, const Qos& spec);
+                  const std::string& ros_topic, const Qos& spec);
 Entity makeWriter(const Entity& participant, const dds_topic_descriptor_t& desc,
-                  const std::string& dds_topic, const Qos& spec);
+                  const std::string& ros_topic, const Qos& spec);
 
 /// Takes every valid sample waiting at reader, calling f(const T&) on each.
 template <class T, class F>

@@ -10,7 +10,6 @@
 
 #include "bridge_internal.h"
 #include "dds.h"
-#include "gvdx/ros2/names.h"
 #include "log.h"
 #include "messages.h"
 
@@ -40,25 +39,22 @@ class Explorer {
                                                  ExplorerCore::Options{r.method, r.seed, {}})),
         gate_(opt_.map_frame, std::size_t(opt_.max_map_cells)),
         participant_(makeParticipant(resolveDomain(opt_.domain_id))) {
-    using gvdx::ddsTopicName;
-    map_ = makeReader(participant_, nav_msgs_msg_dds__OccupancyGrid__desc,
-                      ddsTopicName(opt_.map_topic), qos::kMap);
-    tf_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, ddsTopicName(opt_.tf_topic),
-                     qos::kTf);
-    tf_static_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc,
-                            ddsTopicName(opt_.tf_static_topic), Qos{true, true, 100});
+    map_ =
+        makeReader(participant_, nav_msgs_msg_dds__OccupancyGrid__desc, opt_.map_topic, qos::kMap);
+    tf_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, opt_.tf_topic, qos::kTf);
+    tf_static_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, opt_.tf_static_topic,
+                            Qos{true, true, 100});
     status_ = makeReader(participant_, action_msgs_msg_dds__GoalStatusArray__desc,
-                         ddsTopicName(opt_.nav_status_topic), qos::kNavStatus);
+                         opt_.nav_status_topic, qos::kNavStatus);
     if (opt_.use_sim_time) {
-      clock_ = makeReader(participant_, rosgraph_msgs_msg_dds__Clock__desc,
-                          ddsTopicName(opt_.clock_topic), qos::kClock);
+      clock_ = makeReader(participant_, rosgraph_msgs_msg_dds__Clock__desc, opt_.clock_topic,
+                          qos::kClock);
     }
-    goal_pub_ = makeWriter(participant_, geometry_msgs_msg_dds__PoseStamped__desc,
-                           ddsTopicName(opt_.goal_topic), qos::kGoal);
+    goal_pub_ = makeWriter(participant_, geometry_msgs_msg_dds__PoseStamped__desc, opt_.goal_topic,
+                           qos::kGoal);
     markers_pub_ = makeWriter(participant_, visualization_msgs_msg_dds__MarkerArray__desc,
-                              ddsTopicName(opt_.markers_topic), qos::kMarkers);
-    plan_pub_ = makeWriter(participant_, nav_msgs_msg_dds__Path__desc,
-                           ddsTopicName(opt_.plan_topic), qos::kPlan);
+                              opt_.markers_topic, qos::kMarkers);
+    plan_pub_ = makeWriter(participant_, nav_msgs_msg_dds__Path__desc, opt_.plan_topic, qos::kPlan);
     log_.info("method " + r.method + ", frames " + opt_.map_frame + " -> " + opt_.base_frame +
               ", map on " + opt_.map_topic + ", goals on " + opt_.goal_topic);
   }

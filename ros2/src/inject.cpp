@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "dds.h"
-#include "gvdx/ros2/names.h"
 #include "gvdx/ros2/ros2_config.h"
 #include "log.h"
 #include "messages.h"
@@ -51,8 +50,8 @@ void awaitReader(const Entity& writer, const std::string& topic) {
 }
 
 void injectMaps(const Entity& participant, const gvdx::Ros2Options& o, Log& log) {
-  const Entity w = makeWriter(participant, nav_msgs_msg_dds__OccupancyGrid__desc,
-                              gvdx::ddsTopicName(o.map_topic), qos::kMap);
+  const Entity w =
+      makeWriter(participant, nav_msgs_msg_dds__OccupancyGrid__desc, o.map_topic, qos::kMap);
   awaitReader(w, o.map_topic);
   for (const auto& bad : badMaps()) {
     gvdx_ros::Grid grid{20, 20, 0.05, 0.0, 0.0, std::vector<std::int8_t>(400, 0)};
@@ -66,8 +65,7 @@ void injectMaps(const Entity& participant, const gvdx::Ros2Options& o, Log& log)
 }
 
 void injectTransforms(const Entity& participant, const gvdx::Ros2Options& o, Log& log) {
-  const Entity w = makeWriter(participant, tf2_msgs_msg_dds__TFMessage__desc,
-                              gvdx::ddsTopicName(o.tf_topic), qos::kTf);
+  const Entity w = makeWriter(participant, tf2_msgs_msg_dds__TFMessage__desc, o.tf_topic, qos::kTf);
   awaitReader(w, o.tf_topic);
   const std::pair<const char*, std::function<void(geometry_msgs_msg_dds__Transform_&)>> bad[] = {
       {"a NaN translation", [](auto& t) { t.translation.x = kNaN; }},

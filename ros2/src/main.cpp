@@ -26,26 +26,33 @@ struct ConfigArgs {
   }
 };
 
+// Adds --config and --set to cmd; when cmd is chosen, the action loads the configuration into
+// the request and runs it.
+template <class Request>
+void onRun(CLI::App* cmd, std::function<int()>& action, std::shared_ptr<Request> req,
+           int (*run)(const Request&)) {
+  auto cfg = std::make_shared<ConfigArgs>();
+  cfg->add(cmd);
+  cmd->callback([&action, req, cfg, run] {
+    action = [req, cfg, run] {
+      req->config = gvdx::loadRos2Config(cfg->file, cfg->settings);
+      return run(*req);
+    };
+  });
+}
+
 void addExplore(CLI::App& app, std::function<int()>& action) {
   auto* cmd = app.add_subcommand("explore", "explore with a SLAM + Nav2 robot over DDS");
   auto req = std::make_shared<gvdx_ros2::ExploreRequest>();
-  auto cfg = std::make_shared<ConfigArgs>();
   cmd->add_option("--method", req->method, "exploration method (gvdx methods)");
   cmd->add_option("--seed", req->seed, "seed of the method's randomness");
   cmd->add_option("--max-wall-s", req->max_wall_s, "give up after this long (exit 1); 0: never");
-  cfg->add(cmd);
-  cmd->callback([&action, req, cfg] {
-    action = [req, cfg] {
-      req->config = gvdx::loadRos2Config(cfg->file, cfg->settings);
-      return gvdx_ros2::explore(*req);
-    };
-  });
+  onRun(cmd, action, req, gvdx_ros2::explore);
 }
 
 void addSim(CLI::App& app, std::function<int()>& action) {
   auto* cmd = app.add_subcommand("sim", "the gvdx simulator as a ROS 2 world (tests)");
   auto req = std::make_shared<gvdx_ros2::SimRequest>();
-  auto cfg = std::make_shared<ConfigArgs>();
   cmd->add_option("--env", req->env, "built-in environment (gvdx envs)");
   cmd->add_option("--map", req->map_yaml, "map_server YAML");
   cmd->add_option("--seed", req->seed, "laser noise seed");
@@ -53,13 +60,7 @@ void addSim(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::Range(0.01, 1000.0));
   cmd->add_option("--map-period-s", req->map_period_s, "simulated s between maps")
       ->check(CLI::Range(0.01, 1000.0));
-  cfg->add(cmd);
-  cmd->callback([&action, req, cfg] {
-    action = [req, cfg] {
-      req->config = gvdx::loadRos2Config(cfg->file, cfg->settings);
-      return gvdx_ros2::simulate(*req);
-    };
-  });
+  onRun(cmd, action, req, gvdx_ros2::simulate);
 }
 
 }  // namespace

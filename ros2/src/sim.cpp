@@ -10,7 +10,6 @@
 
 #include "bridge_internal.h"
 #include "dds.h"
-#include "gvdx/ros2/names.h"
 #include "log.h"
 #include "messages.h"
 
@@ -31,19 +30,17 @@ class World {
         core_(gvdx_ros::detail::makeSimCore(
             r.config.run, SimCore::Options{r.env, r.map_yaml, false, {}, r.seed, {}})),
         participant_(makeParticipant(resolveDomain(opt_.domain_id))) {
-    using gvdx::ddsTopicName;
-    map_pub_ = makeWriter(participant_, nav_msgs_msg_dds__OccupancyGrid__desc,
-                          ddsTopicName(opt_.map_topic), qos::kMap);
-    tf_pub_ = makeWriter(participant_, tf2_msgs_msg_dds__TFMessage__desc,
-                         ddsTopicName(opt_.tf_topic), qos::kTf);
+    map_pub_ =
+        makeWriter(participant_, nav_msgs_msg_dds__OccupancyGrid__desc, opt_.map_topic, qos::kMap);
+    tf_pub_ = makeWriter(participant_, tf2_msgs_msg_dds__TFMessage__desc, opt_.tf_topic, qos::kTf);
     tf_static_pub_ = makeWriter(participant_, tf2_msgs_msg_dds__TFMessage__desc,
-                                ddsTopicName(opt_.tf_static_topic), qos::kTfStatic);
+                                opt_.tf_static_topic, qos::kTfStatic);
     status_pub_ = makeWriter(participant_, action_msgs_msg_dds__GoalStatusArray__desc,
-                             ddsTopicName(opt_.nav_status_topic), qos::kNavStatus);
-    clock_pub_ = makeWriter(participant_, rosgraph_msgs_msg_dds__Clock__desc,
-                            ddsTopicName(opt_.clock_topic), qos::kClock);
-    goal_sub_ = makeReader(participant_, geometry_msgs_msg_dds__PoseStamped__desc,
-                           ddsTopicName(opt_.goal_topic), Qos{true, false, 10});
+                             opt_.nav_status_topic, qos::kNavStatus);
+    clock_pub_ =
+        makeWriter(participant_, rosgraph_msgs_msg_dds__Clock__desc, opt_.clock_topic, qos::kClock);
+    goal_sub_ = makeReader(participant_, geometry_msgs_msg_dds__PoseStamped__desc, opt_.goal_topic,
+                           Qos{true, false, 10});
     // Perfect localisation: map -> odom is the identity, for good.
     TfOut fixed;
     fixed.add(opt_.map_frame, r_.odom_frame, core_->time(), {});

@@ -100,9 +100,9 @@ using SerdataPtr = std::unique_ptr<ddsi_serdata, decltype(&ddsi_serdata_unref)>;
 class Loopback {
  public:
   Loopback(const Entity& participant, const WireType& t, int index)
-      : writer_(makeWriter(participant, *t.desc, "rt/gvdx_wire/t" + std::to_string(index),
+      : writer_(makeWriter(participant, *t.desc, "/gvdx_wire/t" + std::to_string(index),
                            {true, false, 1})),
-        reader_(makeReader(participant, *t.desc, "rt/gvdx_wire/t" + std::to_string(index),
+        reader_(makeReader(participant, *t.desc, "/gvdx_wire/t" + std::to_string(index),
                            {true, false, 1})),
         type_(t) {}
 
