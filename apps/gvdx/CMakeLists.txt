@@ -1,7 +1,7 @@
 # The gvdx command line (build/bin/gvdx). Every cmd_*.cpp here is one subcommand.
 file(GLOB gvdx_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(gvdx ${gvdx_cli_sources})
-target_link_libraries(gvdx PRIVATE gvdx_bench CLI11::CLI11 gvdx_warnings)
+target_link_libraries(gvdx PRIVATE gvdx_bench gvdx_ros2 CLI11::CLI11 gvdx_warnings)
 # The git revision of every build, for the bench's log header (cmake/git_revision.cmake).
 set(gvdx_revision_header ${CMAKE_CURRENT_BINARY_DIR}/generated/gvdx_git_revision.h)
 add_custom_target(gvdx_git_revision

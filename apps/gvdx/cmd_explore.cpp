@@ -8,12 +8,13 @@
 #include "gvdx/bench/exploration_run.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
+#include "gvdx/ros2/run_recorder.h"
 
 namespace gvdx::cli {
 namespace {
 
 struct ExploreArgs {
-  std::string env, map, method = "gvd", start, out = "gvdx-out";
+  std::string env, map, method = "gvd", start, out = "gvdx-out", record;
   std::uint64_t seed = 1;
   bool deterministic = false, quiet = false;
   double max_time_s = 0.0;
@@ -51,6 +52,9 @@ void addExploreCommand(CLI::App& root, Action& action) {
                 "charge no compute time to simulated time: reruns are identical");
   cmd->add_option("--max-time", args->max_time_s, "time cap [simulated s] (sim.max_time_s)");
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
+  cmd->add_option("--record", args->record,
+                  "also write the run as a ROS 2 recording (MCAP: maps, tf, scans, goals, "
+                  "markers; docs/ros2.md)");
   cmd->callback([args, &action] {
     action = [args] {
       RunConfig config = args->config.load();
@@ -76,7 +80,15 @@ void addExploreCommand(CLI::App& root, Action& action) {
       auto progress = [&](double t) {
         if (show) std::fprintf(stderr, "\r  simulated %.0f s ...", t);
       };
+      std::optional<RunRecorder> recorder;
+      if (!args->record.empty()) {
+        recorder.emplace(args->record);
+        req.on_step = [&](const OccupancyGrid& truth, const Simulation& sim,
+                          const SimulatedRobot& robot,
+                          bool scanned) { recorder->step(truth, robot, sim.explorer(), scanned); };
+      }
       ExplorationOutcome o = runExploration(req, config, progress);
+      if (recorder) recorder->close();
       if (show) std::fprintf(stderr, "\r%40s\r", "");
       if (!args->quiet) printSummary(o, req);
       return o.result.termination == "finished" ? 0 : 1;

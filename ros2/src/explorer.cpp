@@ -264,14 +264,19 @@ void Explorer::publishPicture() {
   if (*now_s_ < next_picture_s_) return;
   next_picture_s_ = *now_s_ + opt_.markers_period_s;
   const auto picture = core_->picture();
+  gvdx::ExplorationPicture world;
+  const auto points = [](const auto& ps) {
+    std::vector<gvdx::Point2> out;
+    for (const auto& p : ps) out.push_back({p.x, p.y});
+    return out;
+  };
+  world = {points(picture.gvd), points(picture.local_frontiers), points(picture.global_frontiers),
+           points(picture.tour)};
+  const auto goal =
+      goal_active_ ? std::optional<gvdx::Pose2>({goal_.x, goal_.y, goal_.yaw}) : std::nullopt;
   MarkerArrayOut markers(opt_.map_frame, *now_s_);
-  // visualization_msgs/Marker types: ARROW 0, SPHERE 2, LINE_STRIP 4, SPHERE_LIST 7, POINTS 8.
-  markers.add("gvd", {8, 0.2f, 0.4f, 1.0f, 0.05}, picture.gvd);
-  markers.add("frontiers_local", {7, 0.1f, 0.8f, 0.1f, 0.25}, picture.local_frontiers);
-  markers.add("frontiers_global", {7, 1.0f, 0.6f, 0.0f, 0.25}, picture.global_frontiers);
-  markers.add("tour", {4, 0.8f, 0.2f, 0.8f, 0.04}, picture.tour);
-  markers.add("goal", {2, 1.0f, 0.1f, 0.1f, 0.35}, {}, goal_, !goal_active_);
-  markers.add("robot", {0, 0.1f, 0.4f, 1.0f, 0.4}, {}, pose_);
+  for (const auto& m : gvdx::explorationMarkers(world, goal, {pose_.x, pose_.y, pose_.yaw}))
+    markers.add(m);
   write(markers_pub_, &markers.msg(), opt_.markers_topic);
   std::vector<Pose> tour;
   for (const auto& p : picture.tour) tour.push_back({p.x, p.y, 0.0});

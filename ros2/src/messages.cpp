@@ -118,19 +118,17 @@ PathOut::PathOut(const std::string& frame, double stamp_s,
   point(msg_.poses, poses_);
 }
 
-void MarkerArrayOut::add(const std::string& ns, const Style& style,
-                         const std::vector<gvdx_ros::ExplorerCore::Point>& points,
-                         const gvdx_ros::Pose& pose, bool remove) {
+void MarkerArrayOut::add(const gvdx::MarkerSpec& spec) {
   visualization_msgs_msg_dds__Marker_ m{};
   m.header = header(strings_, frame_, stamp_s_);
-  m.ns = strings_.keep(ns);
-  m.type = style.type;
-  m.action = remove ? 2 : 0;  // DELETE or ADD
-  m.pose = poseMsg(pose);
-  m.scale = {style.scale, style.scale, style.scale};
-  m.color = {style.r, style.g, style.b, 1.0f};
+  m.ns = strings_.keep(spec.ns);
+  m.type = spec.type;
+  m.action = spec.remove ? 2 : 0;  // DELETE or ADD
+  m.pose = poseMsg({spec.pose.x, spec.pose.y, spec.pose.yaw});
+  m.scale = {spec.scale, spec.scale, spec.scale};
+  m.color = {spec.r, spec.g, spec.b, 1.0f};
   auto& pts = points_.emplace_back();
-  for (const auto& p : points) pts.push_back({p.x, p.y, 0.0});
+  for (const auto& p : spec.points) pts.push_back({p.x, p.y, 0.0});
   point(m.points, pts);
   char* empty = strings_.keep("");
   m.texture_resource = m.text = m.mesh_resource = m.mesh_file.filename = empty;

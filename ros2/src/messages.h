@@ -13,6 +13,7 @@
 #include "gvdx/ros2/frames.h"
 #include "gvdx/ros2/goal_tracker.h"
 #include "gvdx/ros2/map_gate.h"
+#include "gvdx/ros2/messages.h"
 #include "gvdx_ros/bridge.h"
 #include "nav_msgs.h"
 #include "rosgraph_msgs.h"
@@ -78,17 +79,8 @@ class PathOut {
 /// visualization_msgs/MarkerArray, one marker per add().
 class MarkerArrayOut {
  public:
-  struct Style {
-    std::int32_t type = 0;  ///< visualization_msgs/Marker type (ARROW 0, SPHERE 2, ...)
-    float r = 1.0f, g = 1.0f, b = 1.0f;
-    double scale = 0.1;
-  };
   MarkerArrayOut(std::string frame, double stamp_s) : frame_(std::move(frame)), stamp_s_(stamp_s) {}
-  /// A marker of namespace ns: points (for lists and strips), or pose (for single shapes);
-  /// remove: a DELETE of that marker instead.
-  void add(const std::string& ns, const Style& style,
-           const std::vector<gvdx_ros::ExplorerCore::Point>& points,
-           const gvdx_ros::Pose& pose = {}, bool remove = false);
+  void add(const gvdx::MarkerSpec& spec);
   /// The message (valid until the next add()).
   const visualization_msgs_msg_dds__MarkerArray_& msg();
 

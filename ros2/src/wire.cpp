@@ -74,8 +74,8 @@ std::vector<WireType> wireTypes() {
       {"visualization_msgs/msg/MarkerArray", &visualization_msgs_msg_dds__MarkerArray__desc,
        [](const SampleSink& f) {
          MarkerArrayOut m("map", 9.5);
-         m.add("frontiers", {7, 1.0f, 0.5f, 0.0f, 0.25}, {{1.0, 2.0}, {3.0, -4.0}});
-         m.add("goal", {2, 1.0f, 0.125f, 0.25f, 0.5}, {}, Pose{1.0, 1.0, 0.0}, true);
+         m.add({"frontiers", 7, 1.0f, 0.5f, 0.0f, 0.25, {{1.0, 2.0}, {3.0, -4.0}}, {}, false});
+         m.add({"goal", 2, 1.0f, 0.125f, 0.25f, 0.5, {}, {1.0, 1.0, 0.0}, true});
          f(&m.msg());
        },
        jsonOf<visualization_msgs_msg_dds__MarkerArray_>()},

@@ -3,7 +3,7 @@
 #
 #   common <- grid <- gvd, frontier, tour <- explore <- config <- sim <- bench <- apps, ros
 #   io and viz (files, pictures) stand on grid alone; ompl on gvd; bench uses all of them;
-#   ros2 (gvdx-ros2's ROS-free side) on config and io.
+#   ros2 (gvdx-ros2's ROS-free side, MCAP recordings) on sim and io.
 #
 # The headers are found in src/ here and in include/ once installed. tests/layers_test.sh checks
 # every #include against this graph (written to layers.txt below): an include of a layer that is
@@ -44,8 +44,8 @@ gvdx_layer(sim DEPENDS config)
 # config finds them again (find_dependency).
 gvdx_layer(io DEPENDS grid PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp PNG::PNG)
 gvdx_layer(viz DEPENDS grid PRIVATE PNG::PNG)
-# The ROS 2 topic interface's ROS-free side (names, frames, map and goal checks, config).
-gvdx_layer(ros2 DEPENDS config io)
+# ROS 2 without ROS: gvdx-ros2's checks and config, and ROS 2 recordings (MCAP) of runs.
+gvdx_layer(ros2 DEPENDS sim io)
 gvdx_layer(ompl DEPENDS gvd)
 gvdx_layer(bench DEPENDS sim io viz ompl PUBLIC Threads::Threads)
 file(WRITE ${PROJECT_BINARY_DIR}/layers.txt "${gvdx_layer_graph}")

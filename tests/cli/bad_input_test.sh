@@ -38,6 +38,7 @@ expect 2 'obstacle' -- explore --map "$T/ok.yaml" --start 0.05,1.0,0
 expect 2 'start' -- explore --map "$T/ok.yaml" --start nan,1,0
 expect 2 'start' -- explore --map "$T/ok.yaml" --start 1,1,0,4
 expect 2 'start' -- explore --map "$T/ok.yaml" --start 1,x,0
+expect 2 'nonexistent-dir/run.mcap' -- explore --map "$T/ok.yaml" --record "$T/nonexistent-dir/run.mcap"
 expect 2 'method' -- explore --map "$T/ok.yaml" --method no-such-method
 expect 2 'no.such.key' -- explore --map "$T/ok.yaml" --set no.such.key=1
 expect 2 'robot.radius_m' -- explore --map "$T/ok.yaml" --set robot.radius_m=-1

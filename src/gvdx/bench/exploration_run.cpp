@@ -47,6 +47,11 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
   RunSpec spec{request.method, request.start.value_or(map.default_start), request.seed,
                request.deterministic};
   Simulation sim(map.grid, config, spec);
+  if (request.on_step) {
+    sim.setStepObserver([&](const SimulatedRobot& robot, bool scanned) {
+      request.on_step(map.grid, sim, robot, scanned);
+    });
+  }
   // Every decision with its context: why it was asked, where the robot stood, what it chose.
   std::string decisions = "time_s,reason,robot_x,robot_y,kind,goal_x,goal_y,strategy\n";
   if (!request.out_dir.empty())

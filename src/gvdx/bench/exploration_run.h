@@ -26,6 +26,9 @@ struct ExplorationRequest {
   /// Off for the bench, whose hundreds of trials would each write an image of the map.
   bool write_map = false;
   std::string gvdx_version;
+  /// Called after every step of the simulation (gvdx explore --record): the ground truth, the
+  /// simulation, the robot and whether it scanned.
+  std::function<void(const OccupancyGrid&, const Simulation&, const SimulatedRobot&, bool)> on_step;
 };
 
 struct ExplorationOutcome {

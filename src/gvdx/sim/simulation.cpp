@@ -107,7 +107,9 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       checkFinish(result);
       break;
     }
-    if (robot_.step().scanned) observeScan(result);
+    const bool scanned = robot_.step().scanned;
+    if (scanned) observeScan(result);
+    if (step_observer_) step_observer_(robot_, scanned);
     if (distance(last_traj.position(), robot_.pose().position()) > 0.05) {
       last_traj = robot_.pose();
       result.trajectory.push_back(last_traj);

@@ -68,6 +68,9 @@ class Simulation {
   /// the map the explorer saw).
   using DecisionObserver = std::function<void(const DecisionContext&, const Decision&)>;
   void setDecisionObserver(DecisionObserver observer) { loop_.setObserver(std::move(observer)); }
+  /// Called after every step of the robot, with whether it scanned (recorders).
+  using StepObserver = std::function<void(const SimulatedRobot&, bool scanned)>;
+  void setStepObserver(StepObserver observer) { step_observer_ = std::move(observer); }
 
   const LogOddsMapper& mapper() const { return robot_.mapper(); }
   const Explorer& explorer() const { return *explorer_; }
@@ -90,6 +93,7 @@ class Simulation {
   std::unique_ptr<Explorer> explorer_;
   SimulatedRobot robot_;
   DecisionLoop loop_;
+  StepObserver step_observer_;
 };
 
 }  // namespace gvdx

@@ -1,0 +1,80 @@
+#include "gvdx/ros2/run_recorder.h"
+
+#include <cmath>
+
+#include "gvdx/ros2/messages.h"
+
+namespace gvdx {
+namespace {
+
+// Frames and topics as on a ROS 2 robot with SLAM (the simulated laser sits at the robot's
+// centre, so scans are in the base frame).
+constexpr const char* kMapFrame = "map";
+constexpr const char* kBaseFrame = "base_link";
+
+// A picture's GVD cells at their centres, frontiers and tour as they are.
+ExplorationPicture worldPicture(const ExplorerPicture& e, const GridGeometry& g) {
+  ExplorationPicture p{{}, e.local_frontiers, e.global_frontiers, e.tour};
+  p.gvd.reserve(e.gvd_cells.size());
+  for (const Cell& c : e.gvd_cells) p.gvd.push_back(g.centerOf(c));
+  return p;
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const std::string& path, double period_s)
+    : mcap_(path),
+      period_s_(period_s),
+      truth_(mcap_.addChannel("/ground_truth_map", "nav_msgs/msg/OccupancyGrid", {true, true, 1})),
+      map_(mcap_.addChannel("/map", "nav_msgs/msg/OccupancyGrid", {true, true, 1})),
+      tf_(mcap_.addChannel("/tf", "tf2_msgs/msg/TFMessage", {true, false, 100})),
+      scan_(mcap_.addChannel("/scan", "sensor_msgs/msg/LaserScan", {false, false, 5})),
+      goal_(mcap_.addChannel("/goal_pose", "geometry_msgs/msg/PoseStamped", {true, false, 1})),
+      markers_(mcap_.addChannel("/gvdx/markers", "visualization_msgs/msg/MarkerArray",
+                                {true, true, 1})) {}
+
+void RunRecorder::step(const OccupancyGrid& truth, const SimulatedRobot& robot,
+                       const Explorer& explorer, bool scanned) {
+  const double t = robot.time_s();
+  const auto t_ns = std::uint64_t(std::llround(t * 1e9));
+  if (!truth_written_) {
+    mcap_.write(truth_, t_ns, occupancyGridCdr(truth, kMapFrame, t));
+    truth_written_ = true;
+  }
+  mcap_.write(tf_, t_ns, transformCdr(kMapFrame, kBaseFrame, t, robot.pose()));
+  if (scanned) {
+    mcap_.write(scan_, t_ns, laserScanCdr(robot.lastScan(), kBaseFrame, t, robot.scanPeriod_s()));
+  }
+  recordGoal(robot, t_ns);
+  if (t >= next_map_s_) {
+    mcap_.write(map_, t_ns, occupancyGridCdr(robot.map(), kMapFrame, t));
+    next_map_s_ = t + period_s_;
+  }
+  if (t >= next_markers_s_) {
+    recordMarkers(robot, explorer, t_ns);
+    next_markers_s_ = t + period_s_;
+  }
+}
+
+// A goal, once, when the navigation takes it: facing it from where the robot stands.
+void RunRecorder::recordGoal(const SimulatedRobot& robot, std::uint64_t t_ns) {
+  const std::optional<Point2> g = robot.navigation().goal();
+  if (!g) {
+    goal_pose_.reset();
+    return;
+  }
+  if (goal_pose_ && goal_pose_->position() == *g) return;
+  const Pose2 r = robot.pose();
+  goal_pose_ = Pose2{g->x, g->y, std::atan2(g->y - r.y, g->x - r.x)};
+  mcap_.write(goal_, t_ns, poseStampedCdr(kMapFrame, robot.time_s(), *goal_pose_));
+}
+
+void RunRecorder::recordMarkers(const SimulatedRobot& robot, const Explorer& explorer,
+                                std::uint64_t t_ns) {
+  const ExplorationPicture p = worldPicture(explorer.picture(), robot.map().geometry());
+  mcap_.write(
+      markers_, t_ns,
+      markerArrayCdr(kMapFrame, robot.time_s(), explorationMarkers(p, goal_pose_, robot.pose())));
+}
+
+}  // namespace gvdx
