@@ -11,6 +11,16 @@ config=$here/test-config.yaml
 echo "== wire checks"
 node "$here/wire/check.js" "$bin" "$work/wire"
 
+echo "== live check"
+# @foxglove/ros2 finds participants by multicast only: multicast on lo, inside this namespace.
+ip link set lo multicast on
+ip route add 224.0.0.0/4 dev lo
+CYCLONEDDS_URI=file://$here/cyclonedds-live.xml "$bin" wire publish --seconds 30 &
+publisher=$!
+sleep 1  # the samples are written before the checker joins: it gets them as a late joiner
+node "$here/wire/live_check.js" "$work/wire/index.json" "$ROS_DOMAIN_ID"
+kill -TERM "$publisher" && wait "$publisher"
+
 echo "== bad input"
 # Exit code 2 for a bad configuration and a bad ROS_DOMAIN_ID, before any DDS traffic.
 set +e

@@ -5,9 +5,11 @@
 
 #include <dds/ddsi/ddsi_serdata.h>
 
+#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <thread>
 
 #include "dds.h"
 #include "explorer.h"
@@ -15,6 +17,7 @@
 #include "gvdx/io/text_file.h"
 #include "gvdx/ros2/names.h"
 #include "inject.h"
+#include "log.h"
 #include "wire_json.h"
 
 namespace gvdx_ros2 {
@@ -193,6 +196,29 @@ int decode(const std::vector<std::string>& pairs) {
   return 0;
 }
 
+// publish: the canonical OccupancyGrid on the map topic and MarkerArray on the markers topic,
+// with the explorer's QoS (transient local), once; then waits, so that late joiners get them.
+int publish(double seconds) {
+  const gvdx::Ros2Options o;
+  const Entity participant = makeParticipant(resolveDomain(-1));
+  const Entity map =
+      makeWriter(participant, nav_msgs_msg_dds__OccupancyGrid__desc, o.map_topic, qos::kMap);
+  const Entity markers = makeWriter(participant, visualization_msgs_msg_dds__MarkerArray__desc,
+                                    o.markers_topic, qos::kMarkers);
+  for (const auto& t : wireTypes()) {
+    const std::string type = t.ros_type;
+    if (type == "nav_msgs/msg/OccupancyGrid") t.sample([&](const void* s) { write(map, s, type); });
+    if (type == "visualization_msgs/msg/MarkerArray") {
+      t.sample([&](const void* s) { write(markers, s, type); });
+    }
+  }
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!stopRequested() && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return 0;
+}
+
 }  // namespace
 
 void addWireCommand(CLI::App& app, std::function<int()>& action) {
@@ -213,6 +239,11 @@ void addWireCommand(CLI::App& app, std::function<int()>& action) {
     };
   });
   addInjectCommand(*cmd, action);
+  auto seconds = std::make_shared<double>(20.0);
+  auto* pub = cmd->add_subcommand("publish", "publish the canonical map and markers, then wait");
+  pub->add_option("--seconds", *seconds, "how long to stay (late joiners get the samples)")
+      ->check(CLI::Range(0.0, 3600.0));
+  pub->callback([&action, seconds] { action = [seconds] { return publish(*seconds); }; });
   auto* qos =
       cmd->add_subcommand("qos", "print the explorer's endpoints (topic, type, QoS) as JSON");
   auto cfg = std::make_shared<std::string>();

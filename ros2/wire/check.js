@@ -14,7 +14,7 @@ const fs = require("fs");
 const path = require("path");
 const assert = require("assert");
 const { MessageReader, MessageWriter } = require("@foxglove/rosmsg2-serialization");
-const common = require("@foxglove/rosmsg-msgs-common");
+const { definitions, plain } = require("./defs");
 
 const [bin, work] = process.argv.slice(2);
 const failures = [];
@@ -26,29 +26,6 @@ function check(what, fn) {
   } catch (e) {
     failures.push(`${what}: ${e.message.split("\n").slice(0, 6).join(" ")}`);
   }
-}
-
-// The definitions of a type and of every type it uses, root first (the npm packages' form).
-function definitions(distro, rosType) {
-  const defs = common[distro];
-  const order = [];
-  const visit = (name) => {
-    if (order.some((d) => d.name === name)) return;
-    const d = defs[name];
-    if (!d) throw new Error(`${distro} has no ${name}`);
-    order.push(d);
-    for (const f of d.definitions) if (f.isComplex && !f.isConstant) visit(f.type);
-  };
-  visit(rosType.replace("/msg/", "/"));
-  return order;
-}
-
-// Typed arrays (the decoder's form of numeric arrays) as plain arrays; everything else as is.
-function plain(v) {
-  if (ArrayBuffer.isView(v)) return Array.from(v);
-  if (Array.isArray(v)) return v.map(plain);
-  if (v && typeof v === "object") return Object.fromEntries(Object.entries(v).map(([k, x]) => [k, plain(x)]));
-  return v;
 }
 
 // Cyclone pads a payload to a multiple of 4 and says how many bytes in the options' low bits.

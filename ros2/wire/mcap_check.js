@@ -11,7 +11,7 @@ const assert = require("assert");
 const { McapStreamReader } = require("@mcap/core");
 const { parse } = require("@foxglove/rosmsg");
 const { MessageReader, MessageWriter } = require("@foxglove/rosmsg2-serialization");
-const common = require("@foxglove/rosmsg-msgs-common");
+const { common } = require("./defs");
 
 const failures = [];
 function check(what, fn) {
