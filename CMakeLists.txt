@@ -46,13 +46,6 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(src/gvdx)
 add_subdirectory(apps/gvdx)
-# gvdx-ros2, the ROS 2 topic interface: only where Cyclone DDS is installed (docs/ros2.md).
-find_package(CycloneDDS QUIET)
-if(CycloneDDS_FOUND)
-  add_subdirectory(ros2)
-else()
-  message(STATUS "Cyclone DDS not found: gvdx-ros2 is not built (apt-get install cyclonedds-dev cyclonedds-tools)")
-endif()
 if(GVDX_INSTALL)
   include(cmake/install.cmake)  # cmake --install, find_package(gvdx CONFIG), cpack -G DEB
 endif()
@@ -69,4 +62,12 @@ endif()
 if(GVDX_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+# gvdx-ros2, the ROS 2 topic interface: only where Cyclone DDS is installed (docs/ros2.md).
+# After enable_testing(): ros2/ registers a test of its own.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  add_subdirectory(ros2)
+else()
+  message(STATUS "Cyclone DDS not found: gvdx-ros2 is not built (apt-get install cyclonedds-dev cyclonedds-tools)")
 endif()

@@ -29,3 +29,12 @@ add_executable(gvdx-ros2 src/main.cpp src/dds.cpp src/explorer.cpp src/log.cpp s
                          src/inject.cpp)
 target_link_libraries(gvdx-ros2 PRIVATE gvdx_ros2 gvdx_ros2_bridge gvdx_ros2_msgs CLI11::CLI11
                                         gvdx_warnings)
+
+# Bad input that gvdx-ros2 rejects before it starts DDS (exit code 2): no network is used. The
+# loopback configuration stands guard should a regression let one through to DDS.
+if(GVDX_BUILD_TESTS)
+  add_test(NAME ros2.cli_bad_input
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:gvdx-ros2>)
+  set_tests_properties(ros2.cli_bad_input PROPERTIES ENVIRONMENT
+                       "CYCLONEDDS_URI=file://${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
+endif()

@@ -22,13 +22,6 @@ node "$here/wire/live_check.js" "$work/wire/index.json" "$ROS_DOMAIN_ID"
 kill -TERM "$publisher" && wait "$publisher"
 
 echo "== bad input"
-# Exit code 2 for a bad configuration and a bad ROS_DOMAIN_ID, before any DDS traffic.
-set +e
-"$bin" explore --set ros2.map_topic=/1map 2>"$work/bad.log"; rc_topic=$?
-ROS_DOMAIN_ID=999 "$bin" explore 2>>"$work/bad.log"; rc_domain=$?
-set -e
-[ "$rc_topic" = 2 ] && [ "$rc_domain" = 2 ] ||
-  { cat "$work/bad.log"; echo "FAIL: bad topic exit $rc_topic, bad domain exit $rc_domain (want 2)"; exit 1; }
 # Bad maps and transforms from the network: each rejected with its reason, the explorer lives on.
 "$bin" explore --config "$config" --set ros2.use_sim_time=false 2>"$work/robust.log" &
 explorer=$!

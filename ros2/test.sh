@@ -18,11 +18,13 @@ command -v npm >/dev/null || { apt-get update -qq && apt-get install -y -qq node
 (cd "$here/wire" && npm ci --no-audit --no-fund --silent)
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGVDX_WERROR=ON >/dev/null
-cmake --build "$build" -j"$(nproc)" --target gvdx gvdx-ros2
+cmake --build "$build" -j"$(nproc)" --target gvdx gvdx-ros2 ros2_tests
 bin=$build/bin/gvdx-ros2
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+echo "== bad input before DDS, and the ROS-free unit tests"
+(cd "$build" && ctest --output-on-failure -R '^ros2\.|^Ros2|^FrameTree|^MapGate|^NavGoalTracker|^CdrWriter|^Mcap|^MessageDefinition|^Markers|^OfferedQos')
 echo "== recording"
 "$build/bin/gvdx" explore --env env-1 --out "" --quiet --record "$work/run.mcap"
 node "$here/wire/mcap_check.js" "$work/run.mcap"

@@ -1,6 +1,7 @@
 // gvdx-ros2: gvdx on ROS 2 robots at the DDS level (docs/ros2.md). Subcommands: explore (the
-// explorer for a SLAM + Nav2 robot), sim (the simulator as a ROS 2 world for tests), wire
-// (serialised messages and QoS for the wire checks of ros2/test.sh).
+// explorer for a SLAM + Nav2 robot), sim (the simulator as a ROS 2 world for tests), config
+// (the effective configuration), wire (serialised messages, QoS and bad input for the checks of
+// ros2/test.sh).
 // Exit codes: 0 done, 1 gave up (explore --max-wall-s) or DDS failed, 2 bad input.
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "dds.h"
 #include "explorer.h"
 #include "gvdx/common/error.h"
+#include "gvdx/io/config.h"
 #include "gvdx_ros/bridge.h"
 #include "log.h"
 #include "sim.h"
@@ -63,6 +65,19 @@ void addSim(CLI::App& app, std::function<int()>& action) {
   onRun(cmd, action, req, gvdx_ros2::simulate);
 }
 
+void addConfig(CLI::App& app, std::function<int()>& action) {
+  auto* cmd = app.add_subcommand("config", "print the effective configuration (ros2 section too)");
+  auto cfg = std::make_shared<ConfigArgs>();
+  cfg->add(cmd);
+  cmd->callback([&action, cfg] {
+    action = [cfg] {
+      gvdx::Ros2Config c = gvdx::loadRos2Config(cfg->file, cfg->settings);
+      std::printf("%s", gvdx::configToYaml(c).c_str());
+      return 0;
+    };
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,6 +86,7 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   addExplore(app, action);
   addSim(app, action);
+  addConfig(app, action);
   gvdx_ros2::addWireCommand(app, action);
   try {
     app.parse(argc, argv);

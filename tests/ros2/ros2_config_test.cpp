@@ -25,5 +25,12 @@ TEST(Ros2Config, UnknownKeysAndOutOfRangeValuesAreInputErrors) {
   EXPECT_THROW(applyConfigSetting(c, "ros2.rate_hz=0"), InputError);
 }
 
+TEST(Ros2Config, BadTopicAndFrameNamesAreInputErrors) {
+  EXPECT_THROW(loadRos2Config("", {"ros2.map_topic=/1map"}), InputError);
+  EXPECT_THROW(loadRos2Config("", {"ros2.goal_topic=goal//pose"}), InputError);
+  EXPECT_THROW(loadRos2Config("", {"ros2.base_frame="}), InputError);
+  EXPECT_EQ(loadRos2Config("", {"ros2.map_topic=slam/map"}).ros2.map_topic, "slam/map");
+}
+
 }  // namespace
 }  // namespace gvdx

@@ -1,6 +1,8 @@
 #include "gvdx/ros2/ros2_config.h"
 
+#include "gvdx/common/error.h"
 #include "gvdx/io/config.h"
+#include "gvdx/ros2/names.h"
 
 namespace gvdx {
 
@@ -36,6 +38,13 @@ Ros2Config loadRos2Config(const std::string& file, const std::vector<std::string
   Ros2Config config;
   if (!file.empty()) applyConfigFile(config, file);
   for (const auto& s : settings) applyConfigSetting(config, s);
+  const Ros2Options& o = config.ros2;
+  for (const std::string* topic :
+       {&o.map_topic, &o.tf_topic, &o.tf_static_topic, &o.goal_topic, &o.nav_status_topic,
+        &o.markers_topic, &o.plan_topic, &o.clock_topic}) {
+    ddsTopicName(*topic);  // InputError naming a topic ROS 2 would reject
+  }
+  if (o.map_frame.empty() || o.base_frame.empty()) throw InputError("ros2: empty frame name");
   return config;
 }
 

@@ -37,7 +37,8 @@ struct Ros2Config final : Configurable {
   void visit(OptionVisitor& v) override;
 };
 
-/// A YAML file (may be empty), then "section.key=value" settings; InputError naming the key.
+/// A YAML file (may be empty), then "section.key=value" settings; InputError naming the key,
+/// a topic name ROS 2 rejects or an empty frame name.
 Ros2Config loadRos2Config(const std::string& file, const std::vector<std::string>& settings);
 
 }  // namespace gvdx
