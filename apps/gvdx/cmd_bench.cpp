@@ -24,7 +24,7 @@ struct BenchArgs {
   int trials = 5, jobs = 0, planning_pairs = PlanningOptions{}.pairs;
   bool jobs_given = false;
   std::uint64_t seed = 1;
-  bool deterministic = false, fresh = false, no_reference = false, quiet = false;
+  bool deterministic = false, fresh = false, no_reference = false, quiet = false, record = false;
   ConfigArgs config;
 };
 
@@ -63,6 +63,7 @@ std::string commandLine(const BenchArgs& a) {
   if (!a.config.config_file.empty()) c += " --config " + a.config.config_file;
   for (const auto& s : a.config.settings) c += " --set " + s;
   if (a.no_reference) c += " --no-reference";
+  if (a.record) c += " --record";
   c += " --planning-pairs " + std::to_string(a.planning_pairs);
   if (!a.shard.empty()) c += " --shard " + a.shard;
   c += " --out " + a.out;
@@ -104,6 +105,7 @@ BenchOptions benchOptions(const BenchArgs& a) {
   o.out_dir = a.out;
   if (o.out_dir.empty()) throw InputError("--out: an empty folder name");
   o.resume = !a.fresh;
+  o.record = a.record;
   o.reference_tour = !a.no_reference;
   o.planning.pairs = a.planning_pairs;
   if (!a.shard.empty()) o.shard = parseShard(a.shard);
@@ -236,6 +238,8 @@ void addBenchCommand(CLI::App& root, Action& action) {
                 "charge no compute time to simulated time: reruns give identical rows");
   args->config.add(*cmd);
   cmd->add_flag("--fresh", args->fresh, "rerun everything, even runs already in --out");
+  cmd->add_flag("--record", args->record,
+                "also write each run as a ROS 2 recording (run.mcap in its folder, docs/ros2.md)");
   cmd->add_flag("--no-reference", args->no_reference, "skip the full-knowledge reference tours");
   cmd->add_option("--planning-pairs", args->planning_pairs,
                   "start/goal pairs per map for the path-planning experiment (Fig. 6; default " +

@@ -4,7 +4,8 @@
 // message is decoded from its channel's embedded schema by @foxglove/rosmsg2-serialization and
 // re-encoded to the same bytes. Then what a run must hold: the ground truth once, growing maps,
 // a transform per step, scans, goals and markers, in time order.
-// Usage: node mcap_check.js RUN.mcap   (exit 1 naming every failure)
+// Usage: node mcap_check.js RUN.mcap   (a run of the gvd method, which draws a GVD; exit 1
+// naming every failure)
 "use strict";
 const fs = require("fs");
 const assert = require("assert");

@@ -3,7 +3,7 @@
 #
 #   common <- grid <- gvd, frontier, tour <- explore <- config <- sim <- bench <- apps, ros
 #   io and viz (files, pictures) stand on grid alone; ompl on gvd; bench uses all of them;
-#   ros2 (gvdx-ros2's ROS-free side, MCAP recordings) on sim and io.
+#   ros2 (gvdx-ros2's ROS-free side, MCAP recordings) on sim and io; bench records with it.
 #
 # The headers are found in src/ here and in include/ once installed. tests/layers_test.sh checks
 # every #include against this graph (written to layers.txt below): an include of a layer that is
@@ -47,7 +47,7 @@ gvdx_layer(viz DEPENDS grid PRIVATE PNG::PNG)
 # ROS 2 without ROS: gvdx-ros2's checks and config, and ROS 2 recordings (MCAP) of runs.
 gvdx_layer(ros2 DEPENDS sim io)
 gvdx_layer(ompl DEPENDS gvd)
-gvdx_layer(bench DEPENDS sim io viz ompl PUBLIC Threads::Threads)
+gvdx_layer(bench DEPENDS sim io viz ompl ros2 PUBLIC Threads::Threads)
 file(WRITE ${PROJECT_BINARY_DIR}/layers.txt "${gvdx_layer_graph}")
 
 add_library(gvdx_core INTERFACE)

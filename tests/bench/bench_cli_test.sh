@@ -63,4 +63,13 @@ if [ "$rc" != 1 ] || ! grep -q "missing.pgm" "$tmp/stderr" ||
   cat "$tmp/mixed/runs.csv" "$tmp/mixed/planning.csv"
   fail=1
 fi
+# --record: every run's folder holds its ROS 2 recording (an MCAP file, magic at both ends).
+"$gvdx" bench --maps "$tmp/maps" --methods nearest --trials 1 --planning-pairs 0 --no-reference \
+  --deterministic --quiet --record --out "$tmp/rec" >/dev/null 2>&1
+mcap="$tmp/rec/runs/a-room/nearest/trial-0/run.mcap"
+if [ ! -s "$mcap" ] || [ "$(head -c 5 "$mcap" | tail -c 4)" != "MCAP" ] ||
+   [ "$(tail -c 7 "$mcap" | head -c 4)" != "MCAP" ]; then
+  echo "FAIL: gvdx bench --record wrote no recording at $mcap"
+  fail=1
+fi
 exit $fail

@@ -26,6 +26,7 @@
 #include "gvdx/io/config.h"
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
+#include "gvdx/ros2/run_recorder.h"
 #include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/world.h"
 
@@ -655,7 +656,16 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
       fs::remove(dir / "error.txt", ec);
       req.out_dir = dir.string();
     }
+    std::optional<RunRecorder> recorder;
+    if (writing && options.record) {
+      fs::create_directories(dir);
+      recorder.emplace((dir / "run.mcap").string());
+      req.on_step = [&](const OccupancyGrid& truth, const Simulation& sim,
+                        const SimulatedRobot& robot,
+                        bool scanned) { recorder->step(truth, robot, sim.explorer(), scanned); };
+    }
     fillFromResult(run, runExplorationOn(map.choice, req, config).result);
+    if (recorder) recorder->close();
   } catch (const std::exception& e) {
     run.termination = "error";
     run.error = e.what();

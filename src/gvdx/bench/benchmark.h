@@ -51,6 +51,9 @@ struct BenchOptions {
   std::string out_dir;
   /// Read back finished runs found in out_dir instead of rerunning them.
   bool resume = true;
+  /// Also write each run as a ROS 2 recording, run.mcap in its folder (needs out_dir; runs read
+  /// back instead of rerun get none).
+  bool record = false;
   /// Compute the full-knowledge reference tour of every map.
   bool reference_tour = true;
   double start_clearance_m = 0.5;
