@@ -27,9 +27,11 @@ struct Qos {
 /// The QoS gvdx uses per topic (docs/ros2.md): what slam_toolbox, map_server, tf2_ros and Nav2
 /// publish or subscribe with, so every pair matches.
 namespace qos {
-inline constexpr Qos kMap{true, true, 1};        // slam_toolbox, map_server: latched map
-inline constexpr Qos kTf{true, false, 100};      // tf2_ros dynamic transforms
-inline constexpr Qos kTfStatic{true, true, 1};   // tf2_ros static transforms (all in one message)
+inline constexpr Qos kMap{true, true, 1};       // slam_toolbox, map_server: latched map
+inline constexpr Qos kTf{true, false, 100};     // tf2_ros dynamic transforms
+inline constexpr Qos kTfStatic{true, true, 1};  // tf2_ros static transforms (all in one message)
+// tf2_ros's static listener: deep enough for every publisher's latched message.
+inline constexpr Qos kTfStaticReader{true, true, 100};
 inline constexpr Qos kGoal{true, false, 1};      // bt_navigator's /goal_pose: system default
 inline constexpr Qos kNavStatus{true, true, 1};  // rclcpp_action's status topic
 inline constexpr Qos kMarkers{true, true, 1};    // a late RViz 2 still gets the last markers

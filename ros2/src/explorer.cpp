@@ -43,7 +43,7 @@ class Explorer {
         makeReader(participant_, nav_msgs_msg_dds__OccupancyGrid__desc, opt_.map_topic, qos::kMap);
     tf_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, opt_.tf_topic, qos::kTf);
     tf_static_ = makeReader(participant_, tf2_msgs_msg_dds__TFMessage__desc, opt_.tf_static_topic,
-                            Qos{true, true, 100});
+                            qos::kTfStaticReader);
     status_ = makeReader(participant_, action_msgs_msg_dds__GoalStatusArray__desc,
                          opt_.nav_status_topic, qos::kNavStatus);
     if (opt_.use_sim_time) {
@@ -264,14 +264,13 @@ void Explorer::publishPicture() {
   if (*now_s_ < next_picture_s_) return;
   next_picture_s_ = *now_s_ + opt_.markers_period_s;
   const auto picture = core_->picture();
-  gvdx::ExplorationPicture world;
-  const auto points = [](const auto& ps) {
+  const auto points = [](const std::vector<ExplorerCore::Point>& ps) {
     std::vector<gvdx::Point2> out;
     for (const auto& p : ps) out.push_back({p.x, p.y});
     return out;
   };
-  world = {points(picture.gvd), points(picture.local_frontiers), points(picture.global_frontiers),
-           points(picture.tour)};
+  const gvdx::ExplorationPicture world{points(picture.gvd), points(picture.local_frontiers),
+                                       points(picture.global_frontiers), points(picture.tour)};
   const auto goal =
       goal_active_ ? std::optional<gvdx::Pose2>({goal_.x, goal_.y, goal_.yaw}) : std::nullopt;
   MarkerArrayOut markers(opt_.map_frame, *now_s_);
