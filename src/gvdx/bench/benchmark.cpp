@@ -111,6 +111,12 @@ void fillFromRecord(BenchRun& run, const nlohmann::json& r) {
   run.decisions = r.at("decisions").get<int>();
   run.goals_failed = r.at("goals_failed").get<int>();
   run.collisions = r.at("collisions").get<int>();
+  run.robot_collisions = r.value("robot_collisions", 0);
+  if (const auto robots = r.find("robots"); robots != r.end() && robots->is_array()) {
+    double swept = 0.0;
+    for (const auto& robot : *robots) swept += robot.at("coverage").get<double>();
+    run.overlap = swept - run.coverage;
+  }
   run.wall_s = r.at("wall_s").get<double>();
   if (const auto profile = r.find("profile_ms"); profile != r.end() && profile->is_object()) {
     const nlohmann::json decision = profile->value("decision", nlohmann::json::object());
@@ -131,6 +137,12 @@ void fillFromResult(BenchRun& run, const RunResult& r) {
   run.decisions = r.decisions;
   run.goals_failed = r.goals_failed;
   run.collisions = r.collisions;
+  run.robot_collisions = r.robot_collisions;
+  if (!r.robots.empty()) {
+    double swept = 0.0;
+    for (const RobotResult& robot : r.robots) swept += robot.swept_coverage;
+    run.overlap = swept - r.coverage;
+  }
   run.wall_s = r.wall_s;
   // summarize(), as result.json's profile_ms has it, so a resumed run reads back the same value.
   if (const auto it = r.profile.stages().find("decision");
@@ -163,7 +175,8 @@ bool readBenchRun(const std::string& dir_name, const BenchMap& map, BenchRun& ru
   try {
     std::ifstream in(file);
     const nlohmann::json r = nlohmann::json::parse(in);
-    if (r.value("schema", "") != kRunSchema || r.value("preset", "") != run.method ||
+    if (r.value("schema", "") != kRunSchema ||
+        r.value("preset", "") != parseTeamMethod(run.method).preset ||
         r.value("map", "") != map.map_file || r.at("seed").get<std::uint64_t>() != run.seed ||
         r.at("deterministic").get<bool>() != deterministic || !r.contains("config") ||
         configHash(r["config"]) != config_hash)
@@ -415,18 +428,20 @@ void checkBenchOptions(BenchOptions& o) {
 }
 
 // Given methods must all exist; the default list is whatever is registered.
-std::vector<std::string> benchMethods(const std::vector<std::string>& given) {
+std::vector<std::string> benchMethods(const std::vector<std::string>& given,
+                                      const std::vector<int>& robots) {
   std::vector<std::string> methods =
       given.empty() ? defaultBenchMethods() : splitNames(given, "--methods");
   const auto& known = explorerNames();
-  for (const std::string& m : methods)
-    if (std::find(known.begin(), known.end(), m) == known.end()) {
+  for (const std::string& label : methods)
+    if (const std::string m = parseTeamMethod(label).preset;
+        std::find(known.begin(), known.end(), m) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
       throw InputError("--methods: unknown method '" + m + "' (known: " + list + ")");
     }
   if (methods.empty()) throw InputError("--methods: no exploration method is registered");
-  return methods;
+  return teamMethods(methods, robots);
 }
 
 // Every *.yaml of the --maps folder, sorted; a map that fails to load is a load_error.
@@ -513,7 +528,7 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
     : options_(std::move(options)), config_(std::move(config)) {
   checkBenchOptions(options_);
   config_hash_ = gvdx::configHash(configToJson(config_));
-  methods_ = benchMethods(options_.methods);
+  methods_ = benchMethods(options_.methods, options_.robots);
   if (!options_.maps_dir.empty() && !options_.envs.empty())
     throw InputError("--envs and --maps exclude each other");
   maps_ = options_.maps_dir.empty() ? environmentMaps(options_.envs, config_)
@@ -639,13 +654,18 @@ std::vector<Benchmark::Task> Benchmark::schedule(RunState& s) const {
 
 namespace {
 
+RunConfig teamConfig(RunConfig config, const std::string& label) {
+  config.sim.robots = parseTeamMethod(label).robots;
+  return config;
+}
+
 // Runs one exploration into run (its outputs into dir when writing); an exception is an error
 // row.
 void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writing,
              const BenchOptions& options, const RunConfig& config) {
   try {
     ExplorationRequest req;
-    req.method = run.method;
+    req.method = parseTeamMethod(run.method).preset;
     req.start = run.start;
     req.seed = run.seed;
     req.deterministic = options.deterministic;
@@ -660,11 +680,9 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
     if (writing && options.record) {
       fs::create_directories(dir);
       recorder.emplace((dir / "run.mcap").string());
-      req.on_step = [&](const OccupancyGrid& truth, const Simulation& sim,
-                        const SimulatedRobot& robot,
-                        bool scanned) { recorder->step(truth, robot, sim.explorer(), scanned); };
+      req.on_step = recorder->observer();
     }
-    fillFromResult(run, runExplorationOn(map.choice, req, config).result);
+    fillFromResult(run, runExplorationOn(map.choice, req, teamConfig(config, run.method)).result);
     if (recorder) recorder->close();
   } catch (const std::exception& e) {
     run.termination = "error";
@@ -678,6 +696,13 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
 
 }  // namespace
 
+std::string Benchmark::runConfigHash(const std::string& label) const {
+  return parseTeamMethod(label).robots == 1 ? config_hash_ : [&] {
+    RunConfig team = teamConfig(config_, label);
+    return gvdx::configHash(configToJson(team));
+  }();
+}
+
 void Benchmark::runOne(RunState& s, const Task& task) {
   const BenchMap& map = maps_[std::size_t(task.map)];
   BenchRun& run = s.results.runs[std::size_t(task.run)];
@@ -686,7 +711,8 @@ void Benchmark::runOne(RunState& s, const Task& task) {
     run.termination = "error";
     run.error = map.load_error;
   } else if (!(s.writing && options_.resume &&
-               readBenchRun(dir.string(), map, run, config_hash_, options_.deterministic))) {
+               readBenchRun(dir.string(), map, run, runConfigHash(run.method),
+                            options_.deterministic))) {
     explore(map, run, dir, s.writing, options_, config_);
   }
   if (!run.ok() && s.writing) {

@@ -31,6 +31,7 @@
 #include "gvdx/bench/planning.h"
 #include "gvdx/bench/reference_tour.h"
 #include "gvdx/bench/shard.h"
+#include "gvdx/bench/team_methods.h"
 #include "gvdx/sim/simulation.h"
 
 namespace gvdx {
@@ -42,6 +43,9 @@ struct BenchOptions {
   std::string maps_dir;
   /// Method names; empty: the paper's methods plus mexplore, those that are registered.
   std::vector<std::string> methods;
+  /// Team sizes (--robots 1,2,4): every method runs at each, as the method label
+  /// teamMethodLabel() (team_methods.h) gives; empty: robots alone.
+  std::vector<int> robots;
   int trials = 5;
   /// Worker threads; 0: the number of cores.
   int jobs = 0;
@@ -100,6 +104,9 @@ struct BenchRun {
   double known_coverage = 0.0;  ///< what completeness is judged on (RunResult::known_coverage)
   std::optional<double> t90_s, t95_s, t99_s;
   int decisions = 0, goals_failed = 0, collisions = 0;
+  int robot_collisions = 0;
+  /// Teams: Explore-Bench's overlap rate, the robots' swept coverage summed minus the team's.
+  std::optional<double> overlap;
   double wall_s = 0.0;
   /// Wall clock: the run's median compute time per decision (result.json's
   /// profile_ms.decision.median); nullopt when it made none.
@@ -196,6 +203,8 @@ class Benchmark {
 
   BenchOptions options_;
   RunConfig config_;
+  /// The configuration hash a run of this method label records (its team size in sim.robots).
+  std::string runConfigHash(const std::string& label) const;
   std::string config_hash_;
   std::vector<std::string> methods_;
   std::vector<BenchMap> maps_;

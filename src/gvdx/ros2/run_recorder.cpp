@@ -33,48 +33,51 @@ RunRecorder::RunRecorder(const std::string& path, double period_s)
       markers_(mcap_.addChannel("/gvdx/markers", "visualization_msgs/msg/MarkerArray",
                                 {true, true, 1})) {}
 
-void RunRecorder::step(const OccupancyGrid& truth, const SimulatedRobot& robot,
+void RunRecorder::step(const OccupancyGrid& truth, const SimulatedTeam& team, int robot,
                        const Explorer& explorer, bool scanned) {
-  const double t = robot.time_s();
+  const double t = team.time_s(robot);
   const auto t_ns = std::uint64_t(std::llround(t * 1e9));
   if (!truth_written_) {
     mcap_.write(truth_, t_ns, occupancyGridCdr(truth, kMapFrame, t));
     truth_written_ = true;
   }
-  mcap_.write(tf_, t_ns, transformCdr(kMapFrame, kBaseFrame, t, robot.pose()));
+  const std::string base =
+      robot == 0 ? kBaseFrame : "robot" + std::to_string(robot) + "/" + kBaseFrame;
+  mcap_.write(tf_, t_ns, transformCdr(kMapFrame, base, t, team.pose(robot)));
+  if (robot != 0) return;
   if (scanned) {
-    mcap_.write(scan_, t_ns, laserScanCdr(robot.lastScan(), kBaseFrame, t, robot.scanPeriod_s()));
+    mcap_.write(scan_, t_ns, laserScanCdr(team.lastScan(0), kBaseFrame, t, team.scanPeriod_s()));
   }
-  recordGoal(robot, t_ns);
+  recordGoal(team, t_ns);
   if (t >= next_map_s_) {
-    mcap_.write(map_, t_ns, occupancyGridCdr(robot.map(), kMapFrame, t));
+    mcap_.write(map_, t_ns, occupancyGridCdr(team.map(), kMapFrame, t));
     next_map_s_ = t + period_s_;
   }
   if (t >= next_markers_s_) {
-    recordMarkers(robot, explorer, t_ns);
+    recordMarkers(team, explorer, t_ns);
     next_markers_s_ = t + period_s_;
   }
 }
 
-// A goal, once, when the navigation takes it: facing it from where the robot stands.
-void RunRecorder::recordGoal(const SimulatedRobot& robot, std::uint64_t t_ns) {
-  const std::optional<Point2> g = robot.navigation().goal();
+// A goal of robot 0, once, when its navigation takes it: facing it from where the robot stands.
+void RunRecorder::recordGoal(const SimulatedTeam& team, std::uint64_t t_ns) {
+  const std::optional<Point2> g = team.navigation(0).goal();
   if (!g) {
     goal_pose_.reset();
     return;
   }
   if (goal_pose_ && goal_pose_->position() == *g) return;
-  const Pose2 r = robot.pose();
+  const Pose2 r = team.pose(0);
   goal_pose_ = Pose2{g->x, g->y, std::atan2(g->y - r.y, g->x - r.x)};
-  mcap_.write(goal_, t_ns, poseStampedCdr(kMapFrame, robot.time_s(), *goal_pose_));
+  mcap_.write(goal_, t_ns, poseStampedCdr(kMapFrame, team.time_s(0), *goal_pose_));
 }
 
-void RunRecorder::recordMarkers(const SimulatedRobot& robot, const Explorer& explorer,
+void RunRecorder::recordMarkers(const SimulatedTeam& team, const Explorer& explorer,
                                 std::uint64_t t_ns) {
-  const ExplorationPicture p = worldPicture(explorer.picture(), robot.map().geometry());
+  const ExplorationPicture p = worldPicture(explorer.picture(), team.map().geometry());
   mcap_.write(
       markers_, t_ns,
-      markerArrayCdr(kMapFrame, robot.time_s(), explorationMarkers(p, goal_pose_, robot.pose())));
+      markerArrayCdr(kMapFrame, team.time_s(0), explorationMarkers(p, goal_pose_, team.pose(0))));
 }
 
 }  // namespace gvdx
