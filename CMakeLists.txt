@@ -63,3 +63,11 @@ if(GVDX_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+# gvdx-ros2, the ROS 2 topic interface: only where Cyclone DDS is installed (docs/ros2.md).
+# After enable_testing(): ros2/ registers a test of its own.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  add_subdirectory(ros2)
+else()
+  message(STATUS "Cyclone DDS not found: gvdx-ros2 is not built (apt-get install cyclonedds-dev cyclonedds-tools)")
+endif()

@@ -9,12 +9,13 @@
 #include "gvdx/bench/exploration_run.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
+#include "gvdx/ros2/run_recorder.h"
 
 namespace gvdx::cli {
 namespace {
 
 struct ExploreArgs {
-  std::string env, map, method = "gvd", start, out = "gvdx-out";
+  std::string env, map, method = "gvd", start, out = "gvdx-out", record;
   std::uint64_t seed = 1;
   bool deterministic = false, quiet = false;
   double max_time_s = 0.0;
@@ -60,6 +61,9 @@ void addExploreCommand(CLI::App& root, Action& action) {
   cmd->add_option("--robots", args->robots,
                   "robots sharing one map, 1 to 8 (sim.robots; docs/multi-robot.md)");
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
+  cmd->add_option("--record", args->record,
+                  "also write the run as a ROS 2 recording (MCAP: maps, tf, scans, goals, "
+                  "markers; docs/ros2.md)");
   cmd->callback([args, &action] {
     action = [args] {
       RunConfig config = args->config.load();
@@ -90,7 +94,13 @@ void addExploreCommand(CLI::App& root, Action& action) {
       auto progress = [&](double t) {
         if (show) std::fprintf(stderr, "\r  simulated %.0f s ...", t);
       };
+      std::optional<RunRecorder> recorder;
+      if (!args->record.empty()) {
+        recorder.emplace(args->record);
+        req.on_step = recorder->observer();
+      }
       ExplorationOutcome o = runExploration(req, config, progress);
+      if (recorder) recorder->close();
       if (show) std::fprintf(stderr, "\r%40s\r", "");
       if (!args->quiet) printSummary(o, req);
       return o.result.termination == "finished" ? 0 : 1;

@@ -66,6 +66,11 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
     spec.teammate_starts = teammateStarts(World(map.grid), spec.start, config.sim.robots,
                                           config.sim.team_starts, config.robot, request.seed);
   Simulation sim(map.grid, config, spec);
+  if (request.on_step) {
+    sim.setStepObserver([&](const SimulatedTeam& team, int robot, bool scanned) {
+      request.on_step(map.grid, sim, team, robot, scanned);
+    });
+  }
   // Every decision with its context: why it was asked, where the robot stood, what it chose.
   std::string decisions = "time_s,reason,robot_x,robot_y,kind,goal_x,goal_y,strategy\n";
   if (!request.out_dir.empty())

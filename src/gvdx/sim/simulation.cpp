@@ -184,7 +184,9 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       break;
     }
     for (int i = 0; i < team_.size(); ++i) {
-      if (team_.step(i).scanned) observeScan(i, result);
+      const bool scanned = team_.step(i).scanned;
+      if (scanned) observeScan(i, result);
+      if (step_observer_) step_observer_(team_, i, scanned);
       sampleTrajectory(i, result);
     }
     for (int i = 0; i < team_.size(); ++i) reportGoalOutcome(i, result);

@@ -87,6 +87,10 @@ class Simulation {
   /// the map the explorer saw).
   using DecisionObserver = std::function<void(const DecisionContext&, const Decision&)>;
   void setDecisionObserver(DecisionObserver observer);
+  /// Called after every step of each robot, with the team, the robot and whether it scanned
+  /// (recorders).
+  using StepObserver = std::function<void(const SimulatedTeam&, int robot, bool scanned)>;
+  void setStepObserver(StepObserver observer) { step_observer_ = std::move(observer); }
 
   const LogOddsMapper& mapper() const { return team_.mapper(); }
   const Explorer& explorer(int robot = 0) const { return *members_[robot].explorer; }
@@ -122,6 +126,7 @@ class Simulation {
   SimulatedTeam team_;
   std::vector<Member> members_;
   std::vector<Teammate> teammates_;  // scratch: robot i's view of the others
+  StepObserver step_observer_;
 };
 
 }  // namespace gvdx

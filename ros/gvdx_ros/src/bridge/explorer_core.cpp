@@ -193,15 +193,7 @@ std::vector<std::string> ExplorerCore::methods() {
 }
 
 std::unique_ptr<ExplorerCore> ExplorerCore::create(const Options& o) {
-  const gvdx::RunConfig config = detail::makeConfig(o.config);
-  return detail::translateErrors("explorer", [&] {
-    // Robot i's seed as gvdx::Simulation gives it, so that the first is a robot alone's.
-    std::vector<std::unique_ptr<gvdx::Explorer>> explorers;
-    for (int i = 0; i < config.sim.robots; ++i)
-      explorers.push_back(gvdx::makeExplorer(o.method, config.explorer, config.footprint(),
-                                             o.seed + std::uint64_t(i) * 7919u));
-    return detail::makeExplorerCore(config, std::move(explorers));
-  });
+  return detail::makeExplorerCore(detail::makeConfig(o.config), o);
 }
 
 namespace detail {
@@ -209,6 +201,18 @@ namespace detail {
 std::unique_ptr<ExplorerCore> makeExplorerCore(
     const gvdx::RunConfig& config, std::vector<std::unique_ptr<gvdx::Explorer>> explorers) {
   return std::make_unique<CoreExplorer>(config, std::move(explorers));
+}
+
+std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
+                                               const ExplorerCore::Options& o) {
+  return translateErrors("explorer", [&] {
+    // Robot i's seed as gvdx::Simulation gives it, so that the first is a robot alone's.
+    std::vector<std::unique_ptr<gvdx::Explorer>> explorers;
+    for (int i = 0; i < config.sim.robots; ++i)
+      explorers.push_back(gvdx::makeExplorer(o.method, config.explorer, config.footprint(),
+                                             o.seed + std::uint64_t(i) * 7919u));
+    return makeExplorerCore(config, std::move(explorers));
+  });
 }
 
 std::unique_ptr<ExplorerCore> makeExplorerCore(const gvdx::RunConfig& config,
