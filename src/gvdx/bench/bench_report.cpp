@@ -8,9 +8,9 @@
 #include <map>
 
 #include "gvdx/bench/bench_db.h"
+#include "gvdx/bench/bench_html.h"
 #include "gvdx/bench/run_record.h"
 #include "gvdx/bench/statistics.h"
-#include "gvdx/bench/bench_html.h"
 #include "gvdx/bench/team_report.h"
 #include "gvdx/common/error.h"
 #include "gvdx/io/text_file.h"
@@ -954,70 +954,69 @@ std::string benchTableMarkdown(const BenchResults& r) {
   return out;
 }
 
-std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create the folder: " + ec.message());
-  std::vector<std::string> files;
-  auto add = [&](const std::string& stem) {
-    files.push_back(stem + ".png");
-    files.push_back(stem + ".svg");
-  };
-  for (const BenchMap& map : r.maps) {
-    if (!map.load_error.empty()) continue;
-    // Fig. 8: one panel per method (its first trial that ran), plus the reference tour.
-    std::vector<Panel> panels;
-    std::vector<ChartSeries> entropy, coverage;
-    for (const std::string& method : r.methods) {
-      if (parseTeamMethod(method).robots > 1) continue;  // teams: the team table and figure
-      const BenchRun* run = firstOkRun(r, map.name, method);
-      Panel p;
-      p.color = methodColor(r, method);
-      p.title = method;
-      if (run) {
-        p.title += " trial " + std::to_string(run->trial) + ": " + fmt("%.0f m", run->path_m);
-        for (const Pose2& q : run->trajectory) p.path.push_back(q.position());
-        p.start = run->start;
-        ChartSeries e{method, {}, p.color}, c{method, {}, p.color};
-        for (const CurveSample& s : run->curves) {
-          e.points.push_back({s.t_s, s.entropy_bits});
-          c.points.push_back({s.t_s, s.coverage});
-        }
-        entropy.push_back(std::move(e));
-        coverage.push_back(std::move(c));
-      } else {
-        p.title += ": no run";
+namespace {
+
+// Figs. 8 and 9 of one map: trajectories (one panel per method alone, its first trial that
+// ran, plus the reference tour), entropy and coverage curves. Returns the stems written.
+std::vector<std::string> writeMapFigures(const BenchResults& r, const BenchMap& map,
+                                         const std::string& dir) {
+  std::vector<std::string> stems;
+  std::vector<Panel> panels;
+  std::vector<ChartSeries> entropy, coverage;
+  for (const std::string& method : r.methods) {
+    if (parseTeamMethod(method).robots > 1) continue;  // teams: the team table and figure
+    const BenchRun* run = firstOkRun(r, map.name, method);
+    Panel p;
+    p.color = methodColor(r, method);
+    p.title = method;
+    if (run) {
+      p.title += " trial " + std::to_string(run->trial) + ": " + fmt("%.0f m", run->path_m);
+      for (const Pose2& q : run->trajectory) p.path.push_back(q.position());
+      p.start = run->start;
+      ChartSeries e{method, {}, p.color}, c{method, {}, p.color};
+      for (const CurveSample& s : run->curves) {
+        e.points.push_back({s.t_s, s.entropy_bits});
+        c.points.push_back({s.t_s, s.coverage});
       }
-      panels.push_back(std::move(p));
+      entropy.push_back(std::move(e));
+      coverage.push_back(std::move(c));
+    } else {
+      p.title += ": no run";
     }
-    if (map.reference) {
-      Panel p;
-      p.title = "reference: " + fmt("%.0f m", map.reference->length_m);
-      p.color = {90, 90, 90};
-      p.path = map.reference->path;
-      p.markers = map.reference->viewpoints;
-      p.start = map.choice.default_start;
-      panels.push_back(std::move(p));
-    }
-    const std::string base = safeFileName(map.name);
-    writeTrajectoryFigure(map, panels, dir + "/trajectories-" + base);
-    add("trajectories-" + base);
-    if (!entropy.empty()) {
-      ChartOptions o;
-      o.title = map.name + ": map entropy";
-      o.x_label = "time [s]";
-      o.y_label = "entropy [bits]";
-      writeChart(entropy, o, dir + "/entropy-" + base);
-      add("entropy-" + base);
-      o.title = map.name + ": coverage";
-      o.y_label = "coverage";
-      o.y_min = 0.0;
-      o.y_max = 1.0;
-      writeChart(coverage, o, dir + "/coverage-" + base);
-      add("coverage-" + base);
-    }
+    panels.push_back(std::move(p));
   }
-  // Fig. 10: mean time and path cost per map and method.
+  if (map.reference) {
+    Panel p;
+    p.title = "reference: " + fmt("%.0f m", map.reference->length_m);
+    p.color = {90, 90, 90};
+    p.path = map.reference->path;
+    p.markers = map.reference->viewpoints;
+    p.start = map.choice.default_start;
+    panels.push_back(std::move(p));
+  }
+  const std::string base = safeFileName(map.name);
+  writeTrajectoryFigure(map, panels, dir + "/trajectories-" + base);
+  stems.push_back("trajectories-" + base);
+  if (!entropy.empty()) {
+    ChartOptions o;
+    o.title = map.name + ": map entropy";
+    o.x_label = "time [s]";
+    o.y_label = "entropy [bits]";
+    writeChart(entropy, o, dir + "/entropy-" + base);
+    stems.push_back("entropy-" + base);
+    o.title = map.name + ": coverage";
+    o.y_label = "coverage";
+    o.y_min = 0.0;
+    o.y_max = 1.0;
+    writeChart(coverage, o, dir + "/coverage-" + base);
+    stems.push_back("coverage-" + base);
+  }
+  return stems;
+}
+
+// Fig. 10: mean time and path cost per map and method.
+std::vector<std::string> writeCostFigures(const BenchResults& r, const std::string& dir) {
+  std::vector<std::string> stems;
   BarChartData time_bars, path_bars;
   for (const BenchMap& m : r.maps) {
     time_bars.categories.push_back(m.name);
@@ -1039,48 +1038,70 @@ std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::str
   o.y_label = "time [s]";
   o.y_min = 0.0;
   writeBars(time_bars, o, dir + "/time-cost");
-  add("time-cost");
+  stems.push_back("time-cost");
   o.title = "path cost";
   o.y_label = "path [m]";
   writeBars(path_bars, o, dir + "/path-cost");
-  add("path-cost");
-  // Fig. 6 as bars: median query time per planner and map, on a log axis (GVD queries take
-  // fractions of a millisecond, Informed RRT* hundreds).
+  stems.push_back("path-cost");
+  return stems;
+}
+
+// Fig. 6 as bars: median query time per planner and map, on a log axis (GVD queries take
+// fractions of a millisecond, Informed RRT* hundreds). Nothing without a planning experiment.
+std::vector<std::string> writePlanningFigure(const BenchResults& r, const std::string& dir) {
   const std::vector<std::string> planners = planningPlannerList(r);
-  if (!planners.empty()) {
-    BarChartData bars;
-    for (const BenchMap& m : r.maps) bars.categories.push_back(m.name);
-    BarSeries total{"gvd build + query", {}, std::nullopt};
-    for (std::size_t i = 0; i < planners.size(); ++i) {
-      BarSeries b{planners[i], {}, colors::palette(i)};
-      for (const BenchMap& m : r.maps) {
-        const PlanningCellStats s = planningStats(r, m.name, planners[i]);
-        b.values.push_back(s.time_median_ms.value_or(std::nan("")));
-        if (planners[i] == "gvd")
-          total.values.push_back(s.time_median_ms && s.build_median_ms
-                                     ? *s.time_median_ms + *s.build_median_ms
-                                     : std::nan(""));
-      }
-      bars.series.push_back(std::move(b));
-      if (planners[i] == "gvd") {
-        total.color = colors::palette(planners.size());
-        bars.series.push_back(total);
-      }
+  if (planners.empty()) return {};
+  BarChartData bars;
+  for (const BenchMap& m : r.maps) bars.categories.push_back(m.name);
+  BarSeries total{"gvd build + query", {}, std::nullopt};
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    BarSeries b{planners[i], {}, colors::palette(i)};
+    for (const BenchMap& m : r.maps) {
+      const PlanningCellStats s = planningStats(r, m.name, planners[i]);
+      b.values.push_back(s.time_median_ms.value_or(std::nan("")));
+      if (planners[i] == "gvd")
+        total.values.push_back(s.time_median_ms && s.build_median_ms
+                                   ? *s.time_median_ms + *s.build_median_ms
+                                   : std::nan(""));
     }
-    ChartOptions po;
-    po.width = std::max(640, 110 * int(r.maps.size()) + 160);
-    po.height = 480;
-    // Two decades of headroom above the slowest planner keep the legend (top right) off the bars.
-    double slowest = 0.0;
-    for (const BarSeries& b : bars.series)
-      for (double v : b.values)
-        if (std::isfinite(v)) slowest = std::max(slowest, v);
-    if (slowest > 0) po.y_max = slowest * 100.0;
-    po.title = "path planning: median time per query";
-    po.y_label = "time [ms]";
-    po.y_log = true;
-    writeBars(bars, po, dir + "/planning");
-    add("planning");
+    bars.series.push_back(std::move(b));
+    if (planners[i] == "gvd") {
+      total.color = colors::palette(planners.size());
+      bars.series.push_back(total);
+    }
+  }
+  ChartOptions po;
+  po.width = std::max(640, 110 * int(r.maps.size()) + 160);
+  po.height = 480;
+  // Two decades of headroom above the slowest planner keep the legend (top right) off the bars.
+  double slowest = 0.0;
+  for (const BarSeries& b : bars.series)
+    for (double v : b.values)
+      if (std::isfinite(v)) slowest = std::max(slowest, v);
+  if (slowest > 0) po.y_max = slowest * 100.0;
+  po.title = "path planning: median time per query";
+  po.y_label = "time [ms]";
+  po.y_log = true;
+  writeBars(bars, po, dir + "/planning");
+  return {"planning"};
+}
+
+}  // namespace
+
+std::vector<std::string> writeBenchFigures(const BenchResults& r, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the folder: " + ec.message());
+  std::vector<std::string> stems;
+  for (const BenchMap& map : r.maps)
+    if (map.load_error.empty())
+      for (std::string& stem : writeMapFigures(r, map, dir)) stems.push_back(std::move(stem));
+  for (std::string& stem : writeCostFigures(r, dir)) stems.push_back(std::move(stem));
+  for (std::string& stem : writePlanningFigure(r, dir)) stems.push_back(std::move(stem));
+  std::vector<std::string> files;
+  for (const std::string& stem : stems) {
+    files.push_back(stem + ".png");
+    files.push_back(stem + ".svg");
   }
   return files;
 }
@@ -1105,25 +1126,10 @@ void writeBenchReports(const BenchResults& r, const nlohmann::json& extra_header
   writeBenchDatabase(copy_header, dir + "runs.db");
 }
 
-void writeResultsMarkdown(const BenchResults& r, const std::string& path,
-                          const nlohmann::json& extra_header) {
-  const fs::path md(path);
-  const fs::path fig_dir = md.parent_path() / md.stem();
-  const std::string fig_rel = md.stem().string();
-  std::vector<std::string> figures = writeBenchFigures(r, fig_dir.string());
-  nlohmann::json h = r.header;
-  h["wall_s"] = r.wall_s;
-  for (const auto& [k, v] : extra_header.items()) h[k] = v;
+namespace {
 
-  std::string out =
-      "# gvdx results\n\n"
-      "Generated by `scripts/make_results.sh` (docs/bench.md): every built-in environment x the "
-      "methods below x the trials below (paired starts: trial k is the same start for every "
-      "method), then this page. Do not edit by hand; rerun the script.\n\n";
-  out += headerMarkdown(h);
-  out += "- methods: ";
-  for (const auto& m : r.methods) out += "`" + m + "` ";
-  out += "\n\n";
+// What the bench's timing means: its own wall time, or, after a resume, only the runs' sum.
+std::string measuredText(const BenchResults& r, const nlohmann::json& h) {
   int resumed = 0;
   double run_wall = 0.0;
   for (const BenchRun& run : r.runs) {
@@ -1146,17 +1152,12 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
                   "%.1f s (rerun with --fresh for a timing).\n\n",
                   resumed, r.runs.size(), r.wall_s, run_wall);
   }
-  out += line;
-  out += tablesMarkdown(r, "##");
-  out += comparisonsMarkdown(r, "##");
-  if (const std::string planning = planningMarkdown(r, "##"); !planning.empty())
-    out += planning +
-           "The paper's Fig. 6 (one start/goal pair on one map): GVD build 0.11 s and query "
-           "0.03 s; Informed RRT* found no path with 2000 samples and took 9.69 s with 5000. "
-           "Its absolute times are from its own machine and implementation; what carries over "
-           "is the ratio between the planners and whether 2000 samples suffice.\n\n";
+  return line;
+}
 
-  // The paper side by side.
+// The paper's improvements of gvd over each baseline beside gvdx's, and where the signs differ.
+std::string paperImprovementsMarkdown(const BenchResults& r) {
+  std::string out;
   const bool have_gvd = std::find(r.methods.begin(), r.methods.end(), "gvd") != r.methods.end();
   out += "## The paper's improvements next to gvdx's\n\n";
   out +=
@@ -1168,45 +1169,47 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
     out +=
         "`gvd` was not among the methods run (not registered yet?): the gvdx column stays "
         "empty until it is.\n\n";
-  {
-    out += "| Map | Cost |";
-    const std::vector<std::string> baselines = {"rrt", "nearest", "greedy"};
-    for (const auto& b : baselines) out += " " + b + " paper / gvdx |";
-    out += "\n|---|---|---|---|---|\n";
-    for (const BenchMap& m : r.maps) {
-      if (!m.env || !paperValue(*m.env, "gvd", true)) continue;
-      const BenchCellStats g = cellStats(r, m.name, "gvd");
-      for (bool time : {true, false}) {
-        out += "| " + m.name + " | " + (time ? "time" : "path") + " |";
-        for (const auto& b : baselines) {
-          const auto paper =
-              improvementPct(*paperValue(*m.env, b, time), *paperValue(*m.env, "gvd", time));
-          const BenchCellStats s = cellStats(r, m.name, b);
-          std::optional<double> ours;
-          if (s.finished && g.finished)
-            ours =
-                improvementPct(time ? s.time_mean : s.path_mean, time ? g.time_mean : g.path_mean);
-          out += " " + pctText(paper) + " / " + pctText(ours) + " |";
-          compared += paper && ours;
-          if (paper && ours && ((*paper > 0) != (*ours > 0)))
-            differ.push_back(m.name + " " + (time ? "time" : "path") + " vs " + b + ": paper " +
-                             pctText(paper) + ", gvdx " + pctText(ours));
-        }
-        out += "\n";
+  out += "| Map | Cost |";
+  const std::vector<std::string> baselines = {"rrt", "nearest", "greedy"};
+  for (const auto& b : baselines) out += " " + b + " paper / gvdx |";
+  out += "\n|---|---|---|---|---|\n";
+  for (const BenchMap& m : r.maps) {
+    if (!m.env || !paperValue(*m.env, "gvd", true)) continue;
+    const BenchCellStats g = cellStats(r, m.name, "gvd");
+    for (bool time : {true, false}) {
+      out += "| " + m.name + " | " + (time ? "time" : "path") + " |";
+      for (const auto& b : baselines) {
+        const auto paper =
+            improvementPct(*paperValue(*m.env, b, time), *paperValue(*m.env, "gvd", time));
+        const BenchCellStats s = cellStats(r, m.name, b);
+        std::optional<double> ours;
+        if (s.finished && g.finished)
+          ours = improvementPct(time ? s.time_mean : s.path_mean, time ? g.time_mean : g.path_mean);
+        out.append(" ").append(pctText(paper)).append(" / ").append(pctText(ours)).append(" |");
+        compared += paper && ours;
+        if (paper && ours && ((*paper > 0) != (*ours > 0)))
+          differ.push_back(m.name + " " + (time ? "time" : "path") + " vs " + b + ": paper " +
+                           pctText(paper) + ", gvdx " + pctText(ours));
       }
-    }
-    out += "\n";
-    if (compared == 0) {
-      out += "Nothing to compare yet: no map has both gvd and a baseline the paper ran.\n\n";
-    } else if (differ.empty()) {
-      out += "Every improvement gvdx measured has the sign the paper reports.\n\n";
-    } else {
-      out += "Where the sign differs from the paper's:\n\n";
-      for (const auto& d : differ) out += "- " + d + "\n";
       out += "\n";
     }
   }
-  out += "Absolute means, paper / gvdx (time s, path m):\n\n| Map | Cost |";
+  out += "\n";
+  if (compared == 0) {
+    out += "Nothing to compare yet: no map has both gvd and a baseline the paper ran.\n\n";
+  } else if (differ.empty()) {
+    out += "Every improvement gvdx measured has the sign the paper reports.\n\n";
+  } else {
+    out += "Where the sign differs from the paper's:\n\n";
+    for (const auto& d : differ) out += "- " + d + "\n";
+    out += "\n";
+  }
+  return out;
+}
+
+// The paper's absolute means beside gvdx's.
+std::string paperMeansMarkdown(const BenchResults& r) {
+  std::string out = "Absolute means, paper / gvdx (time s, path m):\n\n| Map | Cost |";
   const std::vector<std::string> paper_methods = {"rrt", "nearest", "greedy", "gvd"};
   for (const auto& m : paper_methods) out += std::string(" ") + methodTitle(m) + " |";
   out += "\n|---|---|---|---|---|---|\n";
@@ -1226,6 +1229,42 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
     }
   }
   out += "\n";
+  return out;
+}
+
+}  // namespace
+
+void writeResultsMarkdown(const BenchResults& r, const std::string& path,
+                          const nlohmann::json& extra_header) {
+  const fs::path md(path);
+  const fs::path fig_dir = md.parent_path() / md.stem();
+  const std::string fig_rel = md.stem().string();
+  std::vector<std::string> figures = writeBenchFigures(r, fig_dir.string());
+  nlohmann::json h = r.header;
+  h["wall_s"] = r.wall_s;
+  for (const auto& [k, v] : extra_header.items()) h[k] = v;
+
+  std::string out =
+      "# gvdx results\n\n"
+      "Generated by `scripts/make_results.sh` (docs/bench.md): every built-in environment x the "
+      "methods below x the trials below (paired starts: trial k is the same start for every "
+      "method), then this page. Do not edit by hand; rerun the script.\n\n";
+  out += headerMarkdown(h);
+  out += "- methods: ";
+  for (const auto& m : r.methods) out += "`" + m + "` ";
+  out += "\n\n";
+  out += measuredText(r, h);
+  out += tablesMarkdown(r, "##");
+  out += comparisonsMarkdown(r, "##");
+  if (const std::string planning = planningMarkdown(r, "##"); !planning.empty())
+    out += planning +
+           "The paper's Fig. 6 (one start/goal pair on one map): GVD build 0.11 s and query "
+           "0.03 s; Informed RRT* found no path with 2000 samples and took 9.69 s with 5000. "
+           "Its absolute times are from its own machine and implementation; what carries over "
+           "is the ratio between the planners and whether 2000 samples suffice.\n\n";
+
+  out += paperImprovementsMarkdown(r);
+  out += paperMeansMarkdown(r);
   out +=
       "Why numbers differ from the paper's at all: the paper ran Gazebo and real robots with "
       "ROS move_base; gvdx runs its own simulator (docs/simulator.md) on stand-in maps drawn from "

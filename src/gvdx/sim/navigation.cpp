@@ -14,6 +14,13 @@
 namespace gvdx {
 namespace {
 
+// Whether p lies within radius_m of any of points (the other robots a plan goes around).
+bool nearAny(Point2 p, std::span<const Point2> points, double radius_m) {
+  for (const Point2& q : points)
+    if (distance(p, q) < radius_m) return true;
+  return false;
+}
+
 // Calls visit(d) for every known obstacle cell within reach_m of p, with d = p minus the
 // nearest point of the cell's square (not its centre, so the cell a disc nearly touches counts
 // most).
@@ -123,15 +130,9 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
   const Traversability rule(g, robot_.radius_m, options_.inflationRadius(robot_), start,
                             options_.margin_lethal);
 
-  auto avoided = [&](Cell c) {
-    const Point2 p = g.centerOf(c);
-    for (const Point2& a : avoid)
-      if (distance(p, a) < avoid_radius_m) return true;
-    return false;
-  };
   auto cellCost = [&](Cell c) -> double {  // < 0: impassable
     const float d2 = clearance2_[g.index(c)];
-    if (!rule.passable(c, d2) || avoided(c)) return -1.0;
+    if (!rule.passable(c, d2) || nearAny(g.centerOf(c), avoid, avoid_radius_m)) return -1.0;
     if (rule.inflated(d2)) return 1.0 + options_.margin_cost_weight;  // squeezing through
     const double d = std::sqrt(double(d2));
     return 1.0 + options_.cost_weight * std::max(0.0, 1.0 - (d - inflation) / decay);
