@@ -127,20 +127,44 @@ void Gvd::drawPoolingDiagram(const OccupancyGrid& map) {
   gvd_count_ = pooling.gvdCellCount();
 }
 
+// The box's candidates before this pass (when the caller wants the changes), then cleared.
+void Gvd::clearCandidates(const CellBox& box, bool keep_old) {
+  const std::size_t w = std::size_t(geometry_.width()), bw = std::size_t(box.width());
+  if (keep_old) {
+    cand_old_.resize(box.area());
+    for (int y = box.y0; y < box.y1; ++y)
+      std::copy_n(candidate_.data() + std::size_t(y) * w + std::size_t(box.x0), bw,
+                  cand_old_.data() + std::size_t(y - box.y0) * bw);
+  }
+  for (int y = box.y0; y < box.y1; ++y)
+    std::fill_n(candidate_.data() + std::size_t(y) * w + std::size_t(box.x0), bw, std::uint8_t(0));
+}
+
+// Extends changed by the box's cells whose candidate flag differs from before the pass.
+void Gvd::extendByChangedCandidates(const CellBox& box, CellBox& changed) const {
+  const std::size_t w = std::size_t(geometry_.width()), bw = std::size_t(box.width());
+  for (int y = box.y0; y < box.y1; ++y) {
+    const std::uint8_t* now = candidate_.data() + std::size_t(y) * w + std::size_t(box.x0);
+    const std::uint8_t* old = cand_old_.data() + std::size_t(y - box.y0) * bw;
+    // Most words are unchanged: compare 8 cells at a time, single cells only where they differ.
+    std::size_t x = 0;
+    for (; x + 8 <= bw; x += 8) {
+      std::uint64_t a, b;
+      std::memcpy(&a, now + x, 8);
+      std::memcpy(&b, old + x, 8);
+      for (std::uint64_t d = a ^ b; d; d &= d - 1)
+        changed.extend({box.x0 + int(x) + (__builtin_ctzll(d) >> 3), y});
+    }
+    for (; x < bw; ++x)
+      if (now[x] != old[x]) changed.extend({box.x0 + int(x), y});
+  }
+}
+
 void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
   const int w = geometry_.width(), h = geometry_.height();
   const std::int32_t minc = std::max<std::int32_t>(min_clearance_sq_, 1),
                      minsep = min_separation_sq_;
-  const std::size_t bw = std::size_t(box.width());
-  if (changed) {
-    cand_old_.resize(box.area());
-    for (int y = box.y0; y < box.y1; ++y)
-      std::copy_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(box.x0), bw,
-                  cand_old_.data() + std::size_t(y - box.y0) * bw);
-  }
-  for (int y = box.y0; y < box.y1; ++y)
-    std::fill_n(candidate_.data() + std::size_t(y) * std::size_t(w) + std::size_t(box.x0), bw,
-                std::uint8_t(0));
+  clearCandidates(box, changed != nullptr);
   const std::int32_t* sq = sqdist_.data();
   const std::int32_t* fx = feature_x_.data();
   const std::int32_t* fy = feature_y_.data();
@@ -201,23 +225,7 @@ void Gvd::computeCandidates(const CellBox& box, CellBox* changed) {
       });
     }
   }
-  if (changed) {
-    for (int y = box.y0; y < box.y1; ++y) {
-      const std::uint8_t* now = cand + std::size_t(y) * std::size_t(w) + std::size_t(box.x0);
-      const std::uint8_t* old = cand_old_.data() + std::size_t(y - box.y0) * bw;
-      // Most words are unchanged: compare 8 cells at a time, single cells only where they differ.
-      std::size_t x = 0;
-      for (; x + 8 <= bw; x += 8) {
-        std::uint64_t a, b;
-        std::memcpy(&a, now + x, 8);
-        std::memcpy(&b, old + x, 8);
-        for (std::uint64_t d = a ^ b; d; d &= d - 1)
-          changed->extend({box.x0 + int(x) + (__builtin_ctzll(d) >> 3), y});
-      }
-      for (; x < bw; ++x)
-        if (now[x] != old[x]) changed->extend({box.x0 + int(x), y});
-    }
-  }
+  if (changed) extendByChangedCandidates(box, *changed);
 }
 
 void Gvd::thin(const CellBox& write_box) {

@@ -145,6 +145,8 @@ class Gvd {
   void updateColumns(const CellBox& box, int& ymin, int& ymax);
   CellBox updateRows(int ymin, int ymax, GvdUpdateStats& stats);
   void computeCandidates(const CellBox& box, CellBox* changed);
+  void clearCandidates(const CellBox& box, bool keep_old);
+  void extendByChangedCandidates(const CellBox& box, CellBox& changed) const;
   void thin(const CellBox& write_box);
   void drawPoolingDiagram(const OccupancyGrid& map);
 

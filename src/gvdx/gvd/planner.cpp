@@ -176,86 +176,92 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
   return dist;
 }
 
+// Keeps, from each point, only the farthest point ahead it sees (bounded look-ahead, searched
+// from the far end: a blocked segment stops at its first blocked cell, so this is cheap).
+void GvdPlanner::shortcutVisible(std::vector<Point2>& pts) const {
+  std::vector<Point2> out{pts.front()};
+  std::size_t i = 0;
+  const std::size_t n = pts.size();
+  while (i + 1 < n) {
+    std::size_t j = i + 1;
+    for (std::size_t k = std::min(n - 1, i + 400); k >= i + 2; --k)
+      if (segmentClear(pts[i], pts[k])) {
+        j = k;
+        break;
+      }
+    out.push_back(pts[j]);
+    i = j;
+  }
+  pts = std::move(out);
+}
+
+// Pulls each corner towards the chord of its neighbours as far as both segments stay clear: the
+// GVD runs mid-way between obstacles, the shortest path hugs the inner corners.
+void GvdPlanner::pullCorners(std::vector<Point2>& pts) const {
+  for (int iter = 0; iter < 12 && pts.size() > 2; ++iter) {
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      const Point2 a = pts[i - 1], b = pts[i + 1], v = pts[i];
+      const Point2 ab = b - a;
+      const double l2 = ab.x * ab.x + ab.y * ab.y;
+      double u = l2 > 0 ? ((v.x - a.x) * ab.x + (v.y - a.y) * ab.y) / l2 : 0.0;
+      u = std::clamp(u, 0.0, 1.0);
+      const Point2 target = a + u * ab;
+      double lo = 0.0, hi = 1.0;
+      if (segmentClear(a, target) && segmentClear(target, b)) {
+        lo = 1.0;
+      } else {
+        for (int k = 0; k < 6; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          const Point2 q = v + mid * (target - v);
+          if (segmentClear(a, q) && segmentClear(q, b))
+            lo = mid;
+          else
+            hi = mid;
+        }
+      }
+      pts[i] = v + lo * (target - v);
+    }
+    shortcutVisible(pts);
+  }
+}
+
+// Partial shortcuts between points anywhere on the path (deterministic sampling): removes the
+// detours the corner moves cannot, e.g. a GVD junction off the straight way to a door.
+void GvdPlanner::sampledShortcuts(std::vector<Point2>& pts) const {
+  SeededRng rng(0x5eedu);
+  std::vector<double> cum;
+  for (int k = 0; k < 300 && pts.size() > 2; ++k) {
+    cum.assign(pts.size(), 0.0);
+    for (std::size_t i = 1; i < pts.size(); ++i) cum[i] = cum[i - 1] + distance(pts[i - 1], pts[i]);
+    const double total = cum.back();
+    double s1 = rng.uniform01() * total, s2 = rng.uniform01() * total;
+    if (s1 > s2) std::swap(s1, s2);
+    auto seg = [&](double sv) {
+      const std::size_t i = std::size_t(std::upper_bound(cum.begin(), cum.end(), sv) - cum.begin());
+      return std::min(std::max<std::size_t>(i, 1), pts.size() - 1);  // segment (i-1, i)
+    };
+    const std::size_t i1 = seg(s1), i2 = seg(s2);
+    if (i1 == i2) continue;
+    auto at = [&](double sv, std::size_t i) {
+      const double l = cum[i] - cum[i - 1];
+      const double t = l > 0 ? (sv - cum[i - 1]) / l : 0.0;
+      return pts[i - 1] + t * (pts[i] - pts[i - 1]);
+    };
+    const Point2 p1 = at(s1, i1), p2 = at(s2, i2);
+    if (!segmentClear(p1, p2)) continue;
+    std::vector<Point2> out(pts.begin(), pts.begin() + std::ptrdiff_t(i1));
+    out.push_back(p1);
+    out.push_back(p2);
+    out.insert(out.end(), pts.begin() + std::ptrdiff_t(i2), pts.end());
+    pts = std::move(out);
+  }
+}
+
 void GvdPlanner::finish(GvdPath& path) const {
   if (options_.smooth && path.points.size() > 2) {
-    auto shortcut = [&](std::vector<Point2>& pts) {
-      std::vector<Point2> out{pts.front()};
-      std::size_t i = 0;
-      const std::size_t n = pts.size();
-      while (i + 1 < n) {
-        std::size_t j = i + 1;
-        // Farthest visible point ahead, searched from the far end (bounded look-ahead): a
-        // blocked segment stops at its first blocked cell, so this is cheap in practice.
-        for (std::size_t k = std::min(n - 1, i + 400); k >= i + 2; --k)
-          if (segmentClear(pts[i], pts[k])) {
-            j = k;
-            break;
-          }
-        out.push_back(pts[j]);
-        i = j;
-      }
-      pts = std::move(out);
-    };
-    shortcut(path.points);
-    // Pull each corner towards the chord of its neighbours as far as both segments stay clear:
-    // the GVD runs mid-way between obstacles, the shortest path hugs the inner corners.
-    std::vector<Point2>& pts = path.points;
-    for (int iter = 0; iter < 12 && pts.size() > 2; ++iter) {
-      for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
-        const Point2 a = pts[i - 1], b = pts[i + 1], v = pts[i];
-        const Point2 ab = b - a;
-        const double l2 = ab.x * ab.x + ab.y * ab.y;
-        double u = l2 > 0 ? ((v.x - a.x) * ab.x + (v.y - a.y) * ab.y) / l2 : 0.0;
-        u = std::clamp(u, 0.0, 1.0);
-        const Point2 target = a + u * ab;
-        double lo = 0.0, hi = 1.0;
-        if (segmentClear(a, target) && segmentClear(target, b)) {
-          lo = 1.0;
-        } else {
-          for (int k = 0; k < 6; ++k) {
-            const double mid = 0.5 * (lo + hi);
-            const Point2 q = v + mid * (target - v);
-            if (segmentClear(a, q) && segmentClear(q, b))
-              lo = mid;
-            else
-              hi = mid;
-          }
-        }
-        pts[i] = v + lo * (target - v);
-      }
-      shortcut(pts);
-    }
-    // Partial shortcuts between points anywhere on the path (deterministic sampling): removes
-    // the detours the vertex moves cannot, e.g. a GVD junction off the straight way to a door.
-    SeededRng rng(0x5eedu);
-    std::vector<double> cum;
-    for (int k = 0; k < 300 && pts.size() > 2; ++k) {
-      cum.assign(pts.size(), 0.0);
-      for (std::size_t i = 1; i < pts.size(); ++i)
-        cum[i] = cum[i - 1] + distance(pts[i - 1], pts[i]);
-      const double total = cum.back();
-      double s1 = rng.uniform01() * total, s2 = rng.uniform01() * total;
-      if (s1 > s2) std::swap(s1, s2);
-      auto seg = [&](double sv) {
-        const std::size_t i =
-            std::size_t(std::upper_bound(cum.begin(), cum.end(), sv) - cum.begin());
-        return std::min(std::max<std::size_t>(i, 1), pts.size() - 1);  // segment (i-1, i)
-      };
-      const std::size_t i1 = seg(s1), i2 = seg(s2);
-      if (i1 == i2) continue;
-      auto at = [&](double sv, std::size_t i) {
-        const double l = cum[i] - cum[i - 1];
-        const double t = l > 0 ? (sv - cum[i - 1]) / l : 0.0;
-        return pts[i - 1] + t * (pts[i] - pts[i - 1]);
-      };
-      const Point2 p1 = at(s1, i1), p2 = at(s2, i2);
-      if (!segmentClear(p1, p2)) continue;
-      std::vector<Point2> out(pts.begin(), pts.begin() + std::ptrdiff_t(i1));
-      out.push_back(p1);
-      out.push_back(p2);
-      out.insert(out.end(), pts.begin() + std::ptrdiff_t(i2), pts.end());
-      pts = std::move(out);
-    }
+    shortcutVisible(path.points);
+    pullCorners(path.points);
+    sampledShortcuts(path.points);
   }
   path.length_m = 0.0;
   for (std::size_t i = 1; i < path.points.size(); ++i)

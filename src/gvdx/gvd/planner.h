@@ -78,6 +78,9 @@ class GvdPlanner {
                                     const std::vector<double>* goal_cost, int* best_node) const;
   GvdPath freeSpacePath(Cell s, Cell g, Point2 start, Point2 goal) const;
   void finish(GvdPath& path) const;
+  void shortcutVisible(std::vector<Point2>& points) const;
+  void pullCorners(std::vector<Point2>& points) const;
+  void sampledShortcuts(std::vector<Point2>& points) const;
 
   const Gvd& gvd_;
   GvdPlannerOptions options_;
