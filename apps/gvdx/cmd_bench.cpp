@@ -84,7 +84,7 @@ BenchOptions benchOptions(const BenchArgs& a) {
   o.envs = splitList(a.envs);
   o.maps_dir = a.maps;
   if (!a.maps.empty() && a.maps.find_first_not_of(' ') == std::string::npos)
-    throw InputError("--maps: an empty folder name");
+    throw InputError("--maps: an empty folder or file name");
   o.methods = splitList(a.methods);
   if (!a.robots.empty()) o.robots = parseTeamSizes(a.robots);
   o.trials = a.trials;
@@ -216,7 +216,9 @@ void addBenchCommand(CLI::App& root, Action& action) {
   CLI::App* cmd = root.add_subcommand(
       "bench", "benchmark: environments x methods x trials, with tables and figures");
   cmd->add_option("--envs", args->envs, "built-in environments: all or NAME,... (default all)");
-  cmd->add_option("--maps", args->maps, "run every *.yaml map of this folder instead");
+  cmd->add_option("--maps", args->maps,
+                  "run every *.yaml map of this folder instead, or the maps of a list file "
+                  "(FILE.yaml: name, map, start, config each)");
   cmd->add_option("--methods", args->methods,
                   "methods NAME,... (default: gvd,rrt,nearest,greedy,mexplore, those registered)");
   cmd->add_option("--robots", args->robots,

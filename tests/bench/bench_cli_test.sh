@@ -25,6 +25,13 @@ expect 2 "no such folder" --maps "$tmp/missing" --methods nearest
 printf 'x' >"$tmp/a-file"
 expect 2 "not a folder" --maps "$tmp/a-file" --methods nearest
 expect 2 "exclude" --maps "$tmp/empty" --envs env-1 --methods nearest
+# A list of maps: its entry and problem are named.
+printf -- '- {name: a, map: nosuch.yaml, start: [1, 1, 0]}\n' >"$tmp/list.yaml"
+expect 2 "list.yaml: entry 1 (a): map file" --maps "$tmp/list.yaml" --methods nearest
+printf -- '- {name: a, map: list.yaml, start: [1, 1, 0], robot: x}\n' >"$tmp/list.yaml"
+expect 2 "unknown key 'robot'" --maps "$tmp/list.yaml" --methods nearest
+printf -- '- {name: a, map: list.yaml, start: [1, 1, 0], config: none.yaml}\n' >"$tmp/list.yaml"
+expect 2 "config file" --maps "$tmp/list.yaml" --methods nearest
 expect 2 "nosuch" --envs env-1 --methods nearest --set nosuch.key=1
 expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs -1
 expect 2 "--planning-pairs" --envs env-1 --methods nearest --planning-pairs abc

@@ -286,6 +286,37 @@ TEST(Bench, AMapThatFailsIsErrorRowsAndTheRestGoOn) {
   fs::remove_all(out);
 }
 
+TEST(Bench, AMapListGivesEachMapItsStartAndItsRobot) {
+  const fs::path maps = scratch("list"), out = scratch("list_out");
+  fs::create_directories(maps);
+  saveMap(testing::boxWorld(40, 30), (maps / "room.yaml").string());
+  std::ofstream(maps / "small-robot.yaml") << "robot:\n  radius_m: 0.1\n";
+  std::ofstream(maps / "maps.yaml")
+      << "- {name: own, map: room.yaml, start: [1.2, 1.4, 0.5], config: small-robot.yaml}\n"
+         "- {name: plain, map: room.yaml, start: [2.5, 1.5, 0]}\n";
+  BenchOptions o = tinyBench(out);
+  o.envs.clear();
+  o.maps_dir = (maps / "maps.yaml").string();
+  o.trials = 1;
+  const BenchResults r = runAndReport(o);
+  ASSERT_EQ(r.maps.size(), 2u);
+  ASSERT_EQ(r.runs.size(), 2u);
+  for (const BenchRun& run : r.runs) EXPECT_TRUE(run.ok()) << run.error;
+  // Trial 0 starts where the list says; each map runs with its own robot.
+  ASSERT_TRUE(r.runs[0].start && r.runs[1].start);
+  EXPECT_NEAR(r.runs[0].start->x, 1.2, 1e-9);
+  EXPECT_NEAR(r.runs[1].start->x, 2.5, 1e-9);
+  EXPECT_EQ(r.maps[0].config.robot.radius_m, 0.1);
+  EXPECT_EQ(r.maps[1].config.robot.radius_m, RunConfig().robot.radius_m);
+  EXPECT_NE(r.maps[0].config_hash, r.maps[1].config_hash);
+  const auto result = nlohmann::json::parse(readFile(out / "runs/own/nearest/trial-0/result.json"));
+  EXPECT_EQ(result["config"]["robot"]["radius_m"].get<double>(), 0.1);
+  EXPECT_NE(readFile(out / "table.md").find("| own | 4m x 3m, robot r 0.1 m |"), std::string::npos)
+      << readFile(out / "table.md");
+  fs::remove_all(maps);
+  fs::remove_all(out);
+}
+
 // planning.csv without its wall-clock columns (time_ms, build_ms).
 std::string withoutPlanningTimes(const std::string& csv) {
   std::stringstream in(csv);

@@ -167,6 +167,54 @@ TEST(Environments, LoadReportsTheFilePathOfAMalformedList) {
                    {(fs::path(dir.str()) / "envs.yaml").string(), "unknown key 'extra'"});
 }
 
+TEST(Environments, AMapListGivesEachMapItsStartAndConfigurationAndMayLeaveOutTheSize) {
+  TempDir dir;
+  dir.write("robot.yaml", "robot:\n  radius_m: 0.1\n");
+  dir.write("maps.yaml",
+            "- {name: a, map: a.yaml, start: [1, 2, 0.5], config: robot.yaml}\n"
+            "- {name: b, map: a.yaml, start: [3, 4, 0], size: [5, 6]}\n");
+  const auto maps = loadMapList((fs::path(dir.str()) / "maps.yaml").string());
+  ASSERT_EQ(maps.size(), 2u);
+  EXPECT_EQ(maps[0].config_file, (fs::path(dir.str()) / "robot.yaml").string());
+  EXPECT_EQ(maps[0].start.y, 2.0);
+  EXPECT_EQ(maps[0].width_m, 0.0);  // left to the map
+  EXPECT_EQ(maps[1].config_file, "");
+  EXPECT_EQ(maps[1].width_m, 5.0);
+}
+
+TEST(Environments, MalformedMapListsAreInputErrorsAndTheRegistryTakesNoConfig) {
+  TempDir dir;
+  const std::string d = dir.str();
+  auto bad = [&](const std::string& text, std::initializer_list<std::string> parts) {
+    SCOPED_TRACE(text);
+    expectInputError([&] { parseMapList(text, "list.yaml", d); }, parts);
+  };
+  bad("[]", {"list.yaml", "list of maps is empty"});
+  bad("- {name: a, map: a.yaml, start: [1, 2, 0], config: none.yaml}\n",
+      {"(a)", "none.yaml", "does not exist"});
+  bad("- {name: a, map: a.yaml, start: [1, 2, 0], config: [x]}\n", {"'config'", "string"});
+  bad("- {name: a, map: a.yaml}\n", {"(a)", "missing key 'start'"});
+  bad("- {name: a, map: a.yaml, start: [1, 2, 0], robot: x}\n", {"unknown key 'robot'", "config"});
+  expectInputError(
+      [&] {
+        parseEnvironmentList(
+            "- {name: a, map: a.yaml, start: [1, 2, 0], size: [3, 4], config: x}\n", "envs.yaml",
+            d);
+      },
+      {"unknown key 'config'"});
+}
+
+TEST(Environments, TheShippedListOfRealBuildingsLoadsEveryMapWithItsRobot) {
+  const auto maps = loadMapList(kMapsDir + "/real/buildings.yaml");
+  ASSERT_EQ(maps.size(), 8u);
+  int burger = 0;
+  for (const auto& m : maps) {
+    EXPECT_TRUE(fs::is_regular_file(m.map_file)) << m.map_file;
+    burger += m.config_file.find("turtlebot3_burger.yaml") != std::string::npos;
+  }
+  EXPECT_EQ(burger, 3);  // the TurtleBot3 worlds, with the robot they were made for
+}
+
 TEST(Environments, DefaultMapsDirectoryHoldsTheList) {
   EXPECT_TRUE(fs::is_regular_file(fs::path(defaultMapsDirectory()) / "envs.yaml"));
 }

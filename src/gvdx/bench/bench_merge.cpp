@@ -46,7 +46,7 @@ void Benchmark::mergeRun(BenchRun& run, const BenchMap& map, const BenchShardFol
   const nlohmann::json* entry = shardEntry(*owner, dir);
   if (!entry) return markError(run, where + ": not in the shard's record");
   if (!entry->value("error", "").empty()) return markError(run, entry->value("error", ""));
-  if (!readBenchRun(owner->dir + "/" + dir, map, run, runConfigHash(run.method),
+  if (!readBenchRun(owner->dir + "/" + dir, map, run, runConfigHash(map, run.method),
                     options_.deterministic))
     return markError(run, where + "/result.json: missing, broken or not this bench's run");
   run.resumed = entry->value("resumed", false);  // as the shard reported it, not the merge
@@ -61,7 +61,7 @@ void Benchmark::mergeMap(BenchMap& map, const BenchShardFolder* owner, const std
     std::optional<PlanningMapResult> back;
     if (map.load_error.empty() && owner)
       back = planningFromRecord(readJsonFile(owner->dir + "/planning/" + file),
-                                benchPlanningKey(options_, map, config_hash_));
+                                benchPlanningKey(options_, map, map.config_hash));
     if (back) {
       map.planning = std::move(*back);
       map.planning.resumed = false;
@@ -80,7 +80,7 @@ void Benchmark::mergeMap(BenchMap& map, const BenchShardFolder* owner, const std
   if (!options_.reference_tour || !map.load_error.empty() || !owner) return;
   const std::string path = owner->dir + "/reference/" + file;
   const auto record =
-      referenceFromRecord(readJsonFile(path), benchReferenceKey(options_, map, config_hash_));
+      referenceFromRecord(readJsonFile(path), benchReferenceKey(options_, map, map.config_hash));
   if (!record)
     problems.push_back("reference tour of " + map.name + ": " + path +
                        ": missing or not this bench's");

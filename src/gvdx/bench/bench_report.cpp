@@ -68,7 +68,10 @@ std::string sizeText(const BenchMap& m) {
     std::snprintf(buf, sizeof buf, "%g", std::round(v * 10.0) / 10.0);
     return std::string(buf);
   };
-  return one(m.width_m) + "m x " + one(m.height_m) + "m";
+  std::string text = one(m.width_m) + "m x " + one(m.height_m) + "m";
+  // A map list's own configuration names the robot the map was made for: state its size.
+  if (!m.config_file.empty()) text += fmt(", robot r %.3g m", m.config.robot.radius_m);
+  return text;
 }
 
 const char* methodTitle(const std::string& m) {

@@ -349,6 +349,8 @@ nlohmann::json benchHeader(const BenchOptions& o, const std::vector<std::string>
                         {"map", m.map_file},
                         {"env", m.env ? nlohmann::json(*m.env) : nlohmann::json(nullptr)},
                         {"size_m", {m.width_m, m.height_m}},
+                        {"config", m.config_file},
+                        {"robot_radius_m", m.config.robot.radius_m},
                         {"starts", starts},
                         {"load_error", m.load_error}});
   }
@@ -452,7 +454,8 @@ std::vector<std::string> benchMethods(const std::vector<std::string>& given,
 std::vector<BenchMap> folderMaps(const std::string& folder, const RunConfig& config) {
   const fs::path dir(folder);
   std::error_code ec;
-  if (!fs::exists(dir, ec)) throw InputError("--maps " + folder + ": no such folder");
+  if (!fs::exists(dir, ec))
+    throw InputError("--maps " + folder + ": no such folder or list of maps");
   if (!fs::is_directory(dir, ec)) throw InputError("--maps " + folder + ": not a folder");
   const auto unreadable = [&] {
     return InputError("--maps " + folder + ": cannot read the folder: " + ec.message());
@@ -482,6 +485,51 @@ std::vector<BenchMap> folderMaps(const std::string& folder, const RunConfig& con
     maps.push_back(std::move(m));
   }
   return maps;
+}
+
+// The maps of a list file (loadMapList): each with its start and, where the list gives one, its
+// configuration file applied on top of the bench's; a map that fails to load is a load_error.
+std::vector<BenchMap> listMaps(const std::string& list_file, const RunConfig& config) {
+  std::vector<EnvironmentInfo> entries;
+  try {
+    entries = loadMapList(list_file);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--maps: ") + e.what());
+  }
+  std::vector<BenchMap> maps;
+  for (const EnvironmentInfo& info : entries) {
+    BenchMap m;
+    m.name = info.name;
+    m.map_file = info.map_file;
+    m.config_file = info.config_file;
+    m.config = config;
+    try {
+      if (!m.config_file.empty()) applyConfigFile(m.config, m.config_file);
+      MapLoadLimits limits;
+      limits.max_cells = std::size_t(m.config.sim.max_map_cells);
+      m.choice.grid = loadMap(info.map_file, limits).grid;
+      m.choice.map_file = info.map_file;
+      m.choice.default_start = info.start;
+      const bool sized = info.width_m > 0.0;
+      m.width_m = sized ? info.width_m : m.choice.grid.geometry().widthMetres();
+      m.height_m = sized ? info.height_m : m.choice.grid.geometry().heightMetres();
+    } catch (const std::exception& e) {
+      m.load_error = e.what();
+    }
+    maps.push_back(std::move(m));
+  }
+  return maps;
+}
+
+// A folder of maps or a list file.
+std::vector<BenchMap> givenMaps(const std::string& maps, const RunConfig& config) {
+  std::error_code ec;
+  if (fs::is_regular_file(maps, ec)) {
+    if (fs::path(maps).extension() != ".yaml")
+      throw InputError("--maps " + maps + ": not a folder or a .yaml list of maps");
+    return listMaps(maps, config);
+  }
+  return folderMaps(maps, config);
 }
 
 // The built-in environments named (empty or "all": every one); an unknown name is an
@@ -536,13 +584,15 @@ Benchmark::Benchmark(BenchOptions options, RunConfig config)
   if (!options_.maps_dir.empty() && !options_.envs.empty())
     throw InputError("--envs and --maps exclude each other");
   maps_ = options_.maps_dir.empty() ? environmentMaps(options_.envs, config_)
-                                    : folderMaps(options_.maps_dir, config_);
+                                    : givenMaps(options_.maps_dir, config_);
   for (BenchMap& m : maps_) {
+    if (m.config_file.empty()) m.config = config_;
+    m.config_hash = m.config_file.empty() ? config_hash_ : gvdx::configHash(configToJson(m.config));
     if (!m.load_error.empty()) continue;
     try {
       m.starts =
           trialStarts(m.choice.grid, m.choice.default_start, m.name, options_.seed, options_.trials,
-                      options_.start_clearance_m, config_.nav, config_.robot);
+                      options_.start_clearance_m, m.config.nav, m.config.robot);
     } catch (const std::exception& e) {
       m.load_error = e.what();
     }
@@ -700,9 +750,9 @@ void explore(const BenchMap& map, BenchRun& run, const fs::path& dir, bool writi
 
 }  // namespace
 
-std::string Benchmark::runConfigHash(const std::string& label) const {
-  return parseTeamMethod(label).robots == 1 ? config_hash_ : [&] {
-    RunConfig team = teamConfig(config_, label);
+std::string Benchmark::runConfigHash(const BenchMap& map, const std::string& label) const {
+  return parseTeamMethod(label).robots == 1 ? map.config_hash : [&] {
+    RunConfig team = teamConfig(map.config, label);
     return gvdx::configHash(configToJson(team));
   }();
 }
@@ -715,9 +765,9 @@ void Benchmark::runOne(RunState& s, const Task& task) {
     run.termination = "error";
     run.error = map.load_error;
   } else if (!(s.writing && options_.resume &&
-               readBenchRun(dir.string(), map, run, runConfigHash(run.method),
+               readBenchRun(dir.string(), map, run, runConfigHash(map, run.method),
                             options_.deterministic))) {
-    explore(map, run, dir, s.writing, options_, config_);
+    explore(map, run, dir, s.writing, options_, map.config);
   }
   if (!run.ok() && s.writing) {
     std::error_code ec;
@@ -767,7 +817,7 @@ nlohmann::json benchPlanningKey(const BenchOptions& o, const BenchMap& map,
 // it (last and atomically, as result.json).
 void Benchmark::planOne(RunState& s, const Task& task) {
   BenchMap& map = s.results.maps[std::size_t(task.map)];
-  const nlohmann::json key = benchPlanningKey(options_, map, config_hash_);
+  const nlohmann::json key = benchPlanningKey(options_, map, map.config_hash);
   const fs::path file = s.out / "planning" / (safeFileName(map.name) + ".json");
   std::optional<PlanningMapResult> back;
   std::string write_error;
@@ -780,7 +830,7 @@ void Benchmark::planOne(RunState& s, const Task& task) {
   } else {
     try {
       map.planning = runPlanningMap(map.choice.grid, map.choice.default_start.position(), map.name,
-                                    options_.seed, config_, options_.planning);
+                                    options_.seed, map.config, options_.planning);
     } catch (const std::exception& e) {
       map.planning = planningErrorRows(map.name, options_.planning, e.what());
     }
@@ -812,7 +862,7 @@ void Benchmark::referenceOne(RunState& s, const Task& task) {
   ReferenceRecord record;
   try {
     record.tour =
-        referenceTour(map.choice.grid, map.choice.default_start, config_, options_.reference);
+        referenceTour(map.choice.grid, map.choice.default_start, map.config, options_.reference);
     map.reference = record.tour;
   } catch (const std::exception& e) {
     record.error = e.what();
@@ -823,7 +873,7 @@ void Benchmark::referenceOne(RunState& s, const Task& task) {
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
     try {
-      const nlohmann::json key = benchReferenceKey(options_, map, config_hash_);
+      const nlohmann::json key = benchReferenceKey(options_, map, map.config_hash);
       writeFileAtomically(file.string(), referenceRecordJson(key, record).dump(1) + "\n");
     } catch (const std::exception& e) {
       write_error = e.what();

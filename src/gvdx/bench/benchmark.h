@@ -39,7 +39,9 @@ namespace gvdx {
 struct BenchOptions {
   /// Built-in environment names; empty (and no maps_dir): every built-in environment.
   std::vector<std::string> envs;
-  /// A folder whose *.yaml maps are run instead of the built-in environments.
+  /// Instead of the built-in environments: a folder whose *.yaml maps are run, or a list of
+  /// maps (a .yaml file in envs.yaml's format, loadMapList) giving each map's start and
+  /// configuration.
   std::string maps_dir;
   /// Method names; empty: the paper's methods plus mexplore, those that are registered.
   std::vector<std::string> methods;
@@ -86,6 +88,11 @@ struct BenchMap {
   std::optional<std::string> env;
   std::string load_error;  ///< non-empty: the map could not be loaded, its runs are error rows
   MapChoice choice;        ///< the ground truth and default start
+  /// A map list's configuration file for this map (empty: none) and the configuration its runs,
+  /// planning and reference tour use: the bench's, with that file applied on top.
+  std::string config_file;
+  RunConfig config;
+  std::string config_hash;  ///< of config
   double width_m = 0.0, height_m = 0.0;
   std::vector<Pose2> starts;  ///< one per trial
   std::optional<ReferenceTour> reference;
@@ -204,7 +211,7 @@ class Benchmark {
   BenchOptions options_;
   RunConfig config_;
   /// The configuration hash a run of this method label records (its team size in sim.robots).
-  std::string runConfigHash(const std::string& label) const;
+  std::string runConfigHash(const BenchMap& map, const std::string& label) const;
   std::string config_hash_;
   std::vector<std::string> methods_;
   std::vector<BenchMap> maps_;

@@ -75,17 +75,50 @@ class EntryReader {
   std::string name_;
 };
 
-const std::set<std::string>& knownKeys() {
-  static const std::set<std::string> keys{"name", "map", "start", "size", "description"};
-  return keys;
+// The registry (envs.yaml) and a bench's map list share one format; a list may also give each
+// map a configuration file and may leave its size to the map.
+enum class ListKind { registry, map_list };
+
+const std::set<std::string>& knownKeys(ListKind kind) {
+  static const std::set<std::string> registry{"name", "map", "start", "size", "description"};
+  static const std::set<std::string> map_list{"name", "map",         "start",
+                                              "size", "description", "config"};
+  return kind == ListKind::registry ? registry : map_list;
 }
 
-}  // namespace
+std::string keyList(ListKind kind) {
+  std::string out;
+  for (const auto& k : knownKeys(kind)) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
 
-std::vector<EnvironmentInfo> parseEnvironmentList(const std::string& yaml_text,
-                                                  std::string_view source,
-                                                  const std::string& maps_dir) {
+fs::path resolvedFile(const fs::path& base, const std::string& name) {
+  fs::path path(name);
+  if (path.is_relative()) path = base / path;
+  return path.lexically_normal();
+}
+
+// The optional `size` and `config` of an entry (size required in the registry).
+void readSizeAndConfig(const YAML::Node& entry, const EntryReader& r, ListKind kind,
+                       const fs::path& base, EnvironmentInfo& info) {
+  if (kind == ListKind::registry || entry["size"].IsDefined()) {
+    const auto size = r.numbers(entry, "size", 2, "[width, height] in metres");
+    if (size[0] <= 0.0 || size[1] <= 0.0) r.fail("'size' must be positive");
+    info.width_m = size[0];
+    info.height_m = size[1];
+  }
+  if (!entry["config"].IsDefined()) return;
+  const fs::path config = resolvedFile(base, r.string(entry, "config"));
+  info.config_file = config.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(config, ec))
+    r.fail("config file '" + info.config_file + "' does not exist");
+}
+
+std::vector<EnvironmentInfo> parseEntries(const std::string& yaml_text, std::string_view source,
+                                          const std::string& maps_dir, ListKind kind) {
   const std::string src(source);
+  const std::string what = kind == ListKind::registry ? "list of environments" : "list of maps";
   YAML::Node doc;
   try {
     doc = YAML::Load(yaml_text);
@@ -93,8 +126,8 @@ std::vector<EnvironmentInfo> parseEnvironmentList(const std::string& yaml_text,
     throw InputError(src + ": not valid YAML: " + e.what());
   }
   if (!doc.IsSequence())
-    throw InputError(src + ": must be a list of environments (- {name: ..., map: ..., ...})");
-  if (doc.size() == 0) throw InputError(src + ": the list of environments is empty");
+    throw InputError(src + ": must be a " + what + " (- {name: ..., map: ..., ...})");
+  if (doc.size() == 0) throw InputError(src + ": the " + what + " is empty");
 
   std::error_code ec;
   fs::path base = fs::absolute(fs::path(maps_dir.empty() ? "." : maps_dir), ec);
@@ -111,39 +144,56 @@ std::vector<EnvironmentInfo> parseEnvironmentList(const std::string& yaml_text,
     r.setName(info.name);
     for (const auto& kv : entry) {
       std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-      if (!knownKeys().count(key))
-        r.fail("unknown key '" + key + "' (known: description, map, name, size, start)");
+      if (!knownKeys(kind).count(key))
+        r.fail("unknown key '" + key + "' (known: " + keyList(kind) + ")");
     }
     if (!names.insert(info.name).second) r.fail("duplicate name '" + info.name + "'");
     const std::string map = r.string(entry, "map");
     const auto start = r.numbers(entry, "start", 3, "[x, y, yaw]");
     info.start = {start[0], start[1], start[2]};
-    const auto size = r.numbers(entry, "size", 2, "[width, height] in metres");
-    if (size[0] <= 0.0 || size[1] <= 0.0) r.fail("'size' must be positive");
-    info.width_m = size[0];
-    info.height_m = size[1];
+    readSizeAndConfig(entry, r, kind, base, info);
     if (entry["description"].IsDefined()) {
       if (!entry["description"].IsScalar()) r.fail("'description' must be a string");
       info.description = entry["description"].Scalar();
     }
-    fs::path map_path(map);
-    if (map_path.is_relative()) map_path = base / map_path;
-    info.map_file = map_path.lexically_normal().string();
-    if (!fs::is_regular_file(map_path, ec))
+    info.map_file = resolvedFile(base, map).string();
+    if (!fs::is_regular_file(info.map_file, ec))
       r.fail("map file '" + info.map_file + "' does not exist");
     envs.push_back(std::move(info));
   }
   return envs;
 }
 
-std::vector<EnvironmentInfo> loadEnvironmentList(const std::string& maps_dir) {
-  const std::string path = (fs::path(maps_dir) / "envs.yaml").string();
+std::string readListFile(const std::string& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the list of environments");
+  if (!in) throw InputError(path + ": cannot open the " + what);
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the list of environments");
-  return parseEnvironmentList(text.str(), path, maps_dir);
+  if (in.bad()) throw InputError(path + ": cannot read the " + what);
+  return text.str();
+}
+
+}  // namespace
+
+std::vector<EnvironmentInfo> parseEnvironmentList(const std::string& yaml_text,
+                                                  std::string_view source,
+                                                  const std::string& maps_dir) {
+  return parseEntries(yaml_text, source, maps_dir, ListKind::registry);
+}
+
+std::vector<EnvironmentInfo> parseMapList(const std::string& yaml_text, std::string_view source,
+                                          const std::string& base_dir) {
+  return parseEntries(yaml_text, source, base_dir, ListKind::map_list);
+}
+
+std::vector<EnvironmentInfo> loadMapList(const std::string& list_file) {
+  const std::string base = fs::path(list_file).parent_path().string();
+  return parseMapList(readListFile(list_file, "list of maps"), list_file, base);
+}
+
+std::vector<EnvironmentInfo> loadEnvironmentList(const std::string& maps_dir) {
+  const std::string path = (fs::path(maps_dir) / "envs.yaml").string();
+  return parseEnvironmentList(readListFile(path, "list of environments"), path, maps_dir);
 }
 
 const EnvironmentInfo& findEnvironment(const std::vector<EnvironmentInfo>& envs,

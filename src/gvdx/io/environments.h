@@ -21,6 +21,9 @@ struct EnvironmentInfo {
   Pose2 start;              ///< default start pose (world metres, radians)
   double width_m = 0.0;     ///< map width as listed in envs.yaml
   double height_m = 0.0;    ///< map height as listed in envs.yaml
+  /// Map lists only: a configuration file (absolute path) for this map's runs, such as the robot
+  /// the map was made for; empty for none.
+  std::string config_file;
 };
 
 /// Reads MAPS_DIR/envs.yaml. Entries look like
@@ -36,6 +39,17 @@ std::vector<EnvironmentInfo> loadEnvironmentList(const std::string& maps_dir);
 std::vector<EnvironmentInfo> parseEnvironmentList(const std::string& yaml_text,
                                                   std::string_view source,
                                                   const std::string& maps_dir);
+
+/// A bench's list of maps (`gvdx bench --maps FILE.yaml`, docs/bench.md): entries as in
+/// envs.yaml, where `size` may be left out (0 x 0: the bench takes it from the map) and
+/// `config` names a configuration file for that map's runs. `map` and `config` are relative to
+/// the list's folder unless absolute. Throws InputError as loadEnvironmentList does, and for a
+/// `config` file that does not exist.
+std::vector<EnvironmentInfo> loadMapList(const std::string& list_file);
+
+/// As loadMapList, from YAML text; paths are resolved against base_dir.
+std::vector<EnvironmentInfo> parseMapList(const std::string& yaml_text, std::string_view source,
+                                          const std::string& base_dir);
 
 /// The environment called `name`; throws InputError listing the known names when there is none.
 const EnvironmentInfo& findEnvironment(const std::vector<EnvironmentInfo>& envs,
