@@ -205,7 +205,7 @@ TEST(Environments, MalformedMapListsAreInputErrorsAndTheRegistryTakesNoConfig) {
 }
 
 TEST(Environments, TheShippedListOfRealBuildingsLoadsEveryMapWithItsRobot) {
-  const auto maps = loadMapList(kMapsDir + "/real/buildings.yaml");
+  const auto maps = loadMapList(kMapsDir + "/lists/buildings.yaml");
   ASSERT_EQ(maps.size(), 8u);
   int burger = 0;
   for (const auto& m : maps) {
