@@ -317,6 +317,27 @@ TEST(Bench, AMapListGivesEachMapItsStartAndItsRobot) {
   fs::remove_all(out);
 }
 
+TEST(Bench, TheResultsPageSaysHowMuchDrivingEachMapTakesBesideThePapers) {
+  const fs::path out = scratch("demand");
+  BenchOptions o = tinyBench(out);
+  o.reference_tour = true;
+  const BenchResults r = runAndReport(o);
+  double path_sum = 0.0;
+  int finished = 0;
+  for (const BenchRun& run : r.runs)
+    if (run.termination == "finished") path_sum += run.path_m, ++finished;
+  ASSERT_GT(finished, 0);
+  ASSERT_TRUE(r.maps[0].reference);
+  writeResultsMarkdown(r, (out / "results.md").string());
+  const std::string page = readFile(out / "results.md");
+  char row[256];
+  // The paper's shortest mean path on its Env-1 is its gvd's, 70.25 m.
+  std::snprintf(row, sizeof row, "| env-1 | 10m x 10m | %.1f | %.1f (nearest) | 70.2 | %.2f |",
+                r.maps[0].reference->length_m, path_sum / finished, 70.25 / (path_sum / finished));
+  EXPECT_NE(page.find(row), std::string::npos) << row << "\n" << page;
+  fs::remove_all(out);
+}
+
 // planning.csv without its wall-clock columns (time_ms, build_ms).
 std::string withoutPlanningTimes(const std::string& csv) {
   std::stringstream in(csv);

@@ -1235,6 +1235,36 @@ std::string paperMeansMarkdown(const BenchResults& r) {
   return out;
 }
 
+// How much driving each map takes (issue: stand-ins as demanding as the paper's maps): the
+// full-knowledge reference tour, the shortest mean path of any method here, and the shortest of
+// the paper's methods on its map of the same name.
+std::string demandMarkdown(const BenchResults& r) {
+  std::string rows;
+  for (const BenchMap& m : r.maps) {
+    if (!m.env || !paperValue(*m.env, "gvd", false)) continue;
+    double paper_best = 1e300, best = 1e300;
+    std::string best_method = "-";
+    for (const char* method : {"rrt", "nearest", "greedy", "gvd"})
+      paper_best = std::min(paper_best, *paperValue(*m.env, method, false));
+    for (const std::string& method : r.methods)
+      if (const BenchCellStats s = cellStats(r, m.name, method); s.finished && s.path_mean < best)
+        best = s.path_mean, best_method = method;
+    const bool ran = best_method != "-";
+    rows += "| " + m.name + " | " + sizeText(m) + " | " +
+            (m.reference ? fmt("%.1f", m.reference->length_m) : std::string("-")) + " | " +
+            (ran ? fmt("%.1f", best) + " (" + best_method + ")" : std::string("-")) + " | " +
+            fmt("%.1f", paper_best) + " | " +
+            (ran ? fmt("%.2f", paper_best / best) : std::string("-")) + " |\n";
+  }
+  if (rows.empty()) return "";
+  return "How much driving each map takes: the full-knowledge reference tour, the shortest mean "
+         "path of any method here, and the shortest mean path of the paper's four methods on "
+         "its map (results-discussion.md measures why the paper's maps take more):\n\n"
+         "| Map | Size | Reference tour (m) | Shortest path here (m) | Paper's shortest (m) | "
+         "Paper / here |\n|---|---|---|---|---|---|\n" +
+         rows + "\n";
+}
+
 }  // namespace
 
 void writeResultsMarkdown(const BenchResults& r, const std::string& path,
@@ -1278,6 +1308,7 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
       "ranking and the size of the differences between methods on the same maps, starts and "
       "seeds. The reference-tour ratio shows how far each method is from a full-knowledge "
       "path.\n\n";
+  out += demandMarkdown(r);
   out += "## Figures\n\n";
   for (const std::string& f : figures)
     if (f.ends_with(".png")) out += "![" + f + "](" + fig_rel + "/" + f + ")\n";
