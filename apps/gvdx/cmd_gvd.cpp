@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "gvd_common.h"
 #include "gvdx/common/error.h"
+#include "gvdx/gvd/coverage.h"
 #include "gvdx/gvd/gvd.h"
 #include "gvdx/gvd/pooling.h"
 #include "gvdx/viz/png.h"
@@ -53,6 +54,9 @@ int runGvd(const GvdArgs& a) {
   const GvdGraph& g = is_exact ? exact.graph() : pooling.graph();
   const std::size_t cells = is_exact ? exact.gvdCellCount() : pooling.gvdCellCount();
   const std::vector<std::uint8_t>& mask = is_exact ? exact.gvdMask() : pooling.gvdMask();
+  // Both engines build their graph with the default options.
+  const GvdCoverage coverage =
+      measureGraphCoverage(map.geometry(), mask, g, GvdGraphOptions{}.spur_factor);
   if (!a.out.empty()) {
     MapCanvas canvas(map, pictureScale(map.geometry()));
     drawGvd(canvas, map.geometry(), mask, g);
@@ -75,6 +79,9 @@ int runGvd(const GvdArgs& a) {
     j["components"] = g.componentCount();
     j["diagram_components"] = diagramComponents(map.geometry(), mask);
     j["cycle_rank"] = g.cycleRank();
+    j["diagram_cells_far"] = coverage.far_cells;
+    j["diagram_far_reach_max_cells"] = coverage.far_reach_max_cells;
+    j["diagram_cells_unexplained"] = coverage.unexplained_cells;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("map: %s (%d x %d cells)\nalgo: %s\nrepeat: %d\n", a.map.c_str(), map.width(),
@@ -84,6 +91,10 @@ int runGvd(const GvdArgs& a) {
     std::printf("gvd_cells: %zu\nnodes: %zu\nedges: %zu\ncomponents: %d\ndiagram_components: %d\n",
                 cells, g.nodeCount(), g.edgeCount(), g.componentCount(),
                 diagramComponents(map.geometry(), mask));
+    std::printf(
+        "diagram_cells_far: %zu\ndiagram_far_reach_max_cells: %.1f\n"
+        "diagram_cells_unexplained: %zu\n",
+        coverage.far_cells, coverage.far_reach_max_cells, coverage.unexplained_cells);
   }
   return 0;
 }

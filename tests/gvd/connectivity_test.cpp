@@ -1,7 +1,9 @@
 // The GVD graph keeps the diagram's connectivity: as many graph components as 8-connected
 // diagram components, on every map family the explorers meet and on every shipped map. Where two
 // diagonal branches cross inside a 2 x 2 block of diagram cells the graph used to split (willow:
-// 72 graph components for 69 of the diagram).
+// 72 graph components for 69 of the diagram). And it covers the diagram: every diagram cell is
+// within one cell of a node or edge cell, or in a piece the graph leaves out on purpose (a pruned
+// spur, or an artefact a few cells long: gvdx/gvd/coverage.h).
 
 #include <gtest/gtest.h>
 
@@ -9,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "gvdx/gvd/coverage.h"
 #include "gvdx/gvd/gvd.h"
 #include "gvdx/gvd/synthetic.h"
 #include "gvdx/io/map_io.h"
@@ -17,10 +20,25 @@
 namespace gvdx {
 namespace {
 
+GvdCoverage coverageOf(const OccupancyGrid& map, double spur_factor) {
+  GvdOptions options;
+  options.graph.spur_factor = spur_factor;
+  Gvd gvd(options);
+  gvd.build(map);
+  return measureGraphCoverage(gvd.geometry(), gvd.gvdMask(), gvd.graph(), spur_factor);
+}
+
 void expectConnectivityKept(const OccupancyGrid& map, const std::string& what) {
   Gvd gvd;
   gvd.build(map);
   EXPECT_EQ(gvd.graph().componentCount(), gvd.diagramComponentCount()) << what;
+  const GvdCoverage c = measureGraphCoverage(gvd.geometry(), gvd.gvdMask(), gvd.graph(),
+                                             gvd.options().graph.spur_factor);
+  EXPECT_EQ(c.unexplained_cells, 0u) << what << ": " << c.unexplained_pieces << " pieces";
+  // With pruning off only the artefacts stay out, and they are a few cells long.
+  const GvdCoverage unpruned = coverageOf(map, 0.0);
+  EXPECT_EQ(unpruned.unexplained_cells, 0u) << what << " unpruned";
+  EXPECT_LE(unpruned.far_reach_max_cells, kArtefactReachCells) << what << " unpruned";
 }
 
 // Walls at an angle: staircases of cells in every direction, crossing each other.
@@ -67,7 +85,7 @@ TEST(GvdConnectivity, RandomBlocksClutterAndSaltNoiseKeepTheirComponents) {
 
 TEST(GvdConnectivity, DiagonalWallsAtEveryAngleKeepTheirComponents) {
   std::uint64_t seed = 1;
-  for (double angle = 0.0; angle < 45.0; angle += 5.0)
+  for (double angle = 0.0; angle < 45.0; angle += 1.0)
     expectConnectivityKept(diagonalWalls(240, angle, seed++), "angle " + std::to_string(angle));
 }
 
@@ -92,6 +110,31 @@ TEST(GvdConnectivity, EveryShippedMapKeepsItsComponents) {
     }
   }
   EXPECT_GE(maps, 15);
+}
+
+// The coverage check fails on a graph that drops real branches: spurs pruned up to 10 x their
+// junction's radius instead of 1 x leave out dead ends the check does not accept.
+TEST(GvdConnectivity, CoverageCheckFailsOnAGraphThatDropsRealBranches) {
+  for (const char* map : {"maps/env-6.yaml", "maps/real/willow-full_closed.yaml"}) {
+    const OccupancyGrid grid = loadMap(std::string(GVDX_SOURCE_DIR) + "/" + map).grid;
+    GvdOptions options;
+    options.graph.spur_factor = 10.0;
+    Gvd gvd(options);
+    gvd.build(grid);
+    const GvdCoverage c = measureGraphCoverage(gvd.geometry(), gvd.gvdMask(), gvd.graph(), 1.0);
+    EXPECT_GT(c.unexplained_cells, 20u) << map;
+    EXPECT_GT(c.far_reach_max_cells, 14.0) << map;
+  }
+  // A graph that lacks a connection: built with a wall across the room, checked against the
+  // diagram without it. The line through the missing wall reaches 32 cells from the graph.
+  OccupancyGrid open = test::room(120, 80), closed = open;
+  test::rect(closed, 59, 0, 61, 80, kOccupied);
+  Gvd with_wall, without_wall;
+  with_wall.build(closed);
+  without_wall.build(open);
+  const GvdCoverage c =
+      measureGraphCoverage(without_wall.geometry(), without_wall.gvdMask(), with_wall.graph(), 1.0);
+  EXPECT_GT(c.unexplained_cells, 0u);
 }
 
 }  // namespace

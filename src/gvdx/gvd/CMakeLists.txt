@@ -1,2 +1,2 @@
 target_sources(gvdx_gvd PRIVATE gvd.cpp graph.cpp planner.cpp pooling.cpp thinning.cpp
-                                 synthetic.cpp)
+                                 synthetic.cpp coverage.cpp)
