@@ -41,6 +41,8 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
+# librsvg (with cairo) renders the charts' SVG to PNG, in gvdx_viz only (docs/dependencies.md).
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config python3
           libyaml-cpp-dev libpng-dev libcli11-dev nlohmann-json3-dev libompl-dev
           libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-          libsqlite3-dev sqlite3 libgtest-dev libgmock-dev libbenchmark-dev
+          libsqlite3-dev sqlite3 librsvg2-dev libgtest-dev libgmock-dev libbenchmark-dev
           chromium fonts-dejavu-core)
 missing=()
 for p in "${packages[@]}"; do

@@ -40,10 +40,10 @@ gvdx_layer(tour DEPENDS grid)
 gvdx_layer(explore DEPENDS gvd frontier tour)
 gvdx_layer(config DEPENDS explore)
 gvdx_layer(sim DEPENDS config)
-# yaml-cpp and PNG::PNG are private, but a static library's consumers link them: the package
-# config finds them again (find_dependency).
+# yaml-cpp, PNG::PNG and librsvg are private, but a static library's consumers link them: the
+# package config finds them again (find_dependency, pkg_check_modules).
 gvdx_layer(io DEPENDS grid PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp PNG::PNG)
-gvdx_layer(viz DEPENDS grid PRIVATE PNG::PNG)
+gvdx_layer(viz DEPENDS grid PRIVATE PNG::PNG PkgConfig::RSVG)
 # ROS 2 without ROS: gvdx-ros2's checks and config, and ROS 2 recordings (MCAP) of runs.
 gvdx_layer(ros2 DEPENDS sim io)
 gvdx_layer(ompl DEPENDS gvd)

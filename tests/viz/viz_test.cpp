@@ -11,6 +11,7 @@
 #include "gvdx/viz/image.h"
 #include "gvdx/viz/png.h"
 #include "gvdx/viz/svg.h"
+#include "gvdx/viz/svg_render.h"
 
 namespace gvdx {
 namespace {
@@ -20,6 +21,23 @@ int countPixels(const Image& img, Rgb c) {
   for (int y = 0; y < img.height(); ++y) {
     for (int x = 0; x < img.width(); ++x) n += img.at(x, y) == c;
   }
+  return n;
+}
+// Pixels within tol of c in every channel (the renderer anti-aliases edges).
+int countNear(const Image& img, Rgb c, int tol = 8) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const Rgb p = img.at(x, y);
+      n += std::abs(p.r - c.r) <= tol && std::abs(p.g - c.g) <= tol && std::abs(p.b - c.b) <= tol;
+    }
+  return n;
+}
+// Pixels that differ between two images of one size, inside the box [x0, x1) x [y0, y1).
+int differingPixels(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) n += !(a.at(x, y) == b.at(x, y));
   return n;
 }
 int countSubstr(const std::string& s, const std::string& sub) {
@@ -254,17 +272,40 @@ TEST(Chart, LineChartSvgAndPng) {
   EXPECT_NE(svg.find(">40</text>"), std::string::npos);   // an x tick
   EXPECT_NE(svg.find(svgColor(colors::kRed)), std::string::npos);
 
-  Image img = lineChartImage(series, o);
+  // The PNG is the SVG rendered by librsvg: its size, the series' colours, text in real fonts.
+  const Image img = renderSvg(svg);
   EXPECT_EQ(img.width(), 640);
   EXPECT_EQ(img.height(), 400);
-  EXPECT_GT(countPixels(img, colors::kRed), 50);
-  EXPECT_GT(countPixels(img, colors::palette(0)), 50);
+  EXPECT_GT(countNear(img, colors::kRed), 50);
+  EXPECT_GT(countNear(img, colors::palette(0)), 50);
+  EXPECT_LT(countPixels(img, colors::kWhite), 640 * 400 * 98 / 100);  // not blank
   EXPECT_FALSE(encodePng(img).empty());
+  // The text is drawn: another x label changes the pixels under it (and only there, bar the
+  // label's own width), a lower-case series name differs from its upper-case spelling.
+  ChartOptions relabelled = o;
+  relabelled.x_label = "time [min]";
+  const Image other = renderSvg(lineChartSvg(series, relabelled));
+  EXPECT_GT(differingPixels(img, other, 0, 370, 640, 400), 20);
+  EXPECT_EQ(differingPixels(img, other, 0, 0, 640, 340), 0);
+  std::vector<ChartSeries> upper = series;
+  upper[0].name = "GVD";
+  EXPECT_GT(differingPixels(img, renderSvg(lineChartSvg(upper, o)), 0, 0, 640, 400), 10);
 
   // Degenerate data still gives a picture.
-  EXPECT_NO_THROW(lineChartImage({}, {}));
+  EXPECT_NO_THROW(renderSvg(lineChartSvg({}, {})));
   EXPECT_NO_THROW(lineChartSvg({{"flat", {{1, 5}, {1, 5}}, std::nullopt}}));
-  EXPECT_NO_THROW(lineChartImage({{"nan", {{std::nan(""), 1}}, std::nullopt}}));
+  EXPECT_NO_THROW(renderSvg(lineChartSvg({{"nan", {{std::nan(""), 1}}, std::nullopt}})));
+}
+
+TEST(SvgRender, RejectsWhatItCannotRender) {
+  EXPECT_THROW(renderSvg("not svg"), std::runtime_error);
+  EXPECT_THROW(renderSvg("<svg xmlns=\"http://www.w3.org/2000/svg\"></svg>"), std::runtime_error);
+  const std::string dir = ::testing::TempDir() + "/gvdx_chart_files";
+  std::filesystem::create_directories(dir);
+  writeChartFiles(SvgDocument(50, 30).str(), dir + "/c");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/c.svg"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/c.png"));
+  EXPECT_THROW(writeChartFiles(SvgDocument(50, 30).str(), dir + "/missing/c"), InputError);
 }
 
 TEST(Chart, BarChart) {
@@ -277,8 +318,7 @@ TEST(Chart, BarChart) {
   // 6 bars + background + legend box.
   EXPECT_EQ(countSubstr(svg, "<rect"), 8);
   EXPECT_NE(svg.find(">env2</text>"), std::string::npos);
-  Image img = barChartImage(d, o);
-  EXPECT_GT(countPixels(img, colors::palette(1)), 100);
+  EXPECT_GT(countNear(renderSvg(svg), colors::palette(1)), 100);
 }
 
 TEST(Chart, LogScaleBarsSpanDecades) {
@@ -294,8 +334,7 @@ TEST(Chart, LogScaleBarsSpanDecades) {
   EXPECT_EQ(svg.find(">10000</text>"), std::string::npos);
   EXPECT_EQ(countSubstr(svg, "<rect"), 5);
   // On a log axis the small values still get visible bars.
-  Image img = barChartImage(d, o);
-  EXPECT_GT(countPixels(img, colors::palette(0)), 100);
+  EXPECT_GT(countNear(renderSvg(svg), colors::palette(0)), 100);
   o.y_max = 1e5;  // headroom, in values
   EXPECT_NE(barChartSvg(d, o).find(">100000</text>"), std::string::npos);
 }

@@ -19,6 +19,7 @@
 #include "gvdx/viz/image.h"
 #include "gvdx/viz/png.h"
 #include "gvdx/viz/svg.h"
+#include "gvdx/viz/svg_render.h"
 
 namespace gvdx {
 namespace fs = std::filesystem;
@@ -554,13 +555,11 @@ void writeTrajectoryFigure(const BenchMap& map, const std::vector<Panel>& panels
 
 void writeChart(const std::vector<ChartSeries>& series, const ChartOptions& o,
                 const std::string& stem) {
-  writePng(lineChartImage(series, o), stem + ".png");
-  writeTextFile(stem + ".svg", lineChartSvg(series, o));
+  writeChartFiles(lineChartSvg(series, o), stem);
 }
 
 void writeBars(const BarChartData& data, const ChartOptions& o, const std::string& stem) {
-  writePng(barChartImage(data, o), stem + ".png");
-  writeTextFile(stem + ".svg", barChartSvg(data, o));
+  writeChartFiles(barChartSvg(data, o), stem);
 }
 
 // The paper's Tables I and II (method -> env -> {time s, path m}).
@@ -1005,7 +1004,7 @@ std::vector<std::string> writeMapFigures(const BenchResults& r, const BenchMap& 
     writeChart(entropy, o, dir + "/entropy-" + base);
     stems.push_back("entropy-" + base);
     o.title = map.name + ": coverage";
-    o.y_label = "coverage";
+    o.y_label = "coverage [fraction of free cells]";
     o.y_min = 0.0;
     o.y_max = 1.0;
     writeChart(coverage, o, dir + "/coverage-" + base);

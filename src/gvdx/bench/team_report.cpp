@@ -10,6 +10,7 @@
 #include "gvdx/io/text_file.h"
 #include "gvdx/viz/chart.h"
 #include "gvdx/viz/png.h"
+#include "gvdx/viz/svg_render.h"
 
 namespace gvdx {
 namespace {
@@ -125,12 +126,11 @@ std::vector<std::string> writeTeamFigure(const BenchResults& r, const std::strin
   }
   ChartOptions o;
   o.title = "Speedup T(1)/T(k), geometric mean over maps";
-  o.x_label = "robots";
-  o.y_label = "speedup";
+  o.x_label = "team size [robots]";
+  o.y_label = "speedup [T(1)/T(k)]";
   o.x_min = 1.0;
   o.y_min = 0.0;
-  writePng(lineChartImage(series, o), dir + "/speedup.png");
-  writeTextFile(dir + "/speedup.svg", lineChartSvg(series, o));
+  writeChartFiles(lineChartSvg(series, o), dir + "/speedup");
   return {"speedup.png", "speedup.svg"};
 }
 

@@ -1,1 +1,1 @@
-target_sources(gvdx_viz PRIVATE image.cpp png.cpp svg.cpp chart.cpp run_picture.cpp)
+target_sources(gvdx_viz PRIVATE image.cpp png.cpp svg.cpp svg_render.cpp chart.cpp run_picture.cpp)

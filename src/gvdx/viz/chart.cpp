@@ -12,22 +12,6 @@ namespace {
 
 enum class Anchor { kStart, kMiddle, kEnd };
 
-int pixelInt(double v) {
-  return std::isnan(v) ? 0 : int(std::lround(std::clamp(v, -1e9, 1e9)));
-}
-
-// The drawing operations a chart needs; implemented once for SVG and once for Image.
-class Painter {
- public:
-  virtual ~Painter() = default;
-  virtual void line(Point2 a, Point2 b, Rgb c, double width) = 0;
-  virtual void polyline(const std::vector<Point2>& pts, Rgb c, double width) = 0;
-  virtual void rect(double x, double y, double w, double h, Rgb fill) = 0;
-  /// Text vertically centred on at.y.
-  virtual void text(Point2 at, const std::string& s, Rgb c, Anchor anchor, bool large = false,
-                    bool vertical = false) = 0;
-};
-
 SvgStyle strokeStyle(Rgb c, double width) {
   SvgStyle s;
   s.stroke = svgColor(c);
@@ -35,23 +19,23 @@ SvgStyle strokeStyle(Rgb c, double width) {
   return s;
 }
 
-class SvgPainter final : public Painter {
+// The drawing operations a chart needs, on an SVG document.
+class Painter {
  public:
-  explicit SvgPainter(SvgDocument& doc) : doc_(doc) {}
-  void line(Point2 a, Point2 b, Rgb c, double width) override {
-    doc_.line(a, b, strokeStyle(c, width));
-  }
-  void polyline(const std::vector<Point2>& pts, Rgb c, double width) override {
+  explicit Painter(SvgDocument& doc) : doc_(doc) {}
+  void line(Point2 a, Point2 b, Rgb c, double width) { doc_.line(a, b, strokeStyle(c, width)); }
+  void polyline(const std::vector<Point2>& pts, Rgb c, double width) {
     doc_.polyline(pts, strokeStyle(c, width));
   }
-  void rect(double x, double y, double w, double h, Rgb fill) override {
+  void rect(double x, double y, double w, double h, Rgb fill) {
     SvgStyle s;
     s.stroke = "none";
     s.fill = svgColor(fill);
     doc_.rect(x, y, w, h, s);
   }
-  void text(Point2 at, const std::string& s, Rgb c, Anchor anchor, bool large,
-            bool vertical) override {
+  /// Text vertically centred on at.y.
+  void text(Point2 at, const std::string& s, Rgb c, Anchor anchor, bool large = false,
+            bool vertical = false) {
     const double size = large ? 15 : 11;
     const char* a = anchor == Anchor::kStart    ? "start"
                     : anchor == Anchor::kMiddle ? "middle"
@@ -61,47 +45,6 @@ class SvgPainter final : public Painter {
 
  private:
   SvgDocument& doc_;
-};
-
-class ImagePainter final : public Painter {
- public:
-  explicit ImagePainter(Image& img) : img_(img) {}
-  void line(Point2 a, Point2 b, Rgb c, double width) override { img_.line(a, b, c, width); }
-  void polyline(const std::vector<Point2>& pts, Rgb c, double width) override {
-    std::vector<Point2> ok;
-    for (const auto& p : pts) {
-      if (std::isfinite(p.x) && std::isfinite(p.y)) ok.push_back(p);
-    }
-    img_.polyline(ok, c, width);
-  }
-  void rect(double x, double y, double w, double h, Rgb fill) override {
-    if (w < 0) x += w, w = -w;
-    if (h < 0) y += h, h = -h;
-    img_.fillRect(pixelInt(x), pixelInt(y), pixelInt(x + w), pixelInt(y + h), fill);
-  }
-  void text(Point2 at, const std::string& s, Rgb c, Anchor anchor, bool large,
-            bool vertical) override {
-    const int scale = large ? 2 : 1;
-    if (vertical) {  // the bitmap font cannot rotate: stack the characters instead
-      const double step = Image::textHeight(scale) + 2.0 * scale;
-      double y = at.y - step * double(s.size()) / 2.0;
-      for (char ch : s) {
-        img_.text(pixelInt(at.x - 2.5 * scale), pixelInt(y), std::string(1, ch), c, scale);
-        y += step;
-      }
-      return;
-    }
-    const int w = Image::textWidth(s, scale);
-    double x = at.x;
-    if (anchor == Anchor::kMiddle) x -= w / 2.0;
-    if (anchor == Anchor::kEnd) x -= w;
-    // Keep the text inside the picture.
-    x = std::clamp(x, 1.0, std::max(1.0, double(img_.width() - w - 1)));
-    img_.text(pixelInt(x), pixelInt(at.y - Image::textHeight(scale) / 2.0), s, c, scale);
-  }
-
- private:
-  Image& img_;
 };
 
 std::string tickLabel(double v, double step) {
@@ -313,33 +256,17 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
 std::string lineChartSvg(const std::vector<ChartSeries>& series, const ChartOptions& options) {
   const ChartOptions o = sane(options);
   SvgDocument doc(o.width, o.height);
-  SvgPainter p(doc);
+  Painter p(doc);
   lineChart(p, series, o);
   return doc.str();
-}
-
-Image lineChartImage(const std::vector<ChartSeries>& series, const ChartOptions& options) {
-  const ChartOptions o = sane(options);
-  Image img(o.width, o.height);
-  ImagePainter p(img);
-  lineChart(p, series, o);
-  return img;
 }
 
 std::string barChartSvg(const BarChartData& data, const ChartOptions& options) {
   const ChartOptions o = sane(options);
   SvgDocument doc(o.width, o.height);
-  SvgPainter p(doc);
+  Painter p(doc);
   barChart(p, data, o);
   return doc.str();
-}
-
-Image barChartImage(const BarChartData& data, const ChartOptions& options) {
-  const ChartOptions o = sane(options);
-  Image img(o.width, o.height);
-  ImagePainter p(img);
-  barChart(p, data, o);
-  return img;
 }
 
 }  // namespace gvdx

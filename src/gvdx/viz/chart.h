@@ -1,6 +1,6 @@
 #pragma once
-// Line and bar charts with axes, ticks and a legend, rendered to SVG text or to an Image (tick
-// labels in the built-in 5x7 font). Both renderings share one layout.
+// Line and bar charts with axes, ticks and a legend, drawn as SVG text (fonts: DejaVu Sans). The
+// PNG of a chart is that SVG rendered by librsvg (svg_render.h).
 
 #include <optional>
 #include <string>
@@ -46,8 +46,6 @@ struct ChartOptions {
 std::vector<double> niceTicks(double lo, double hi, int target = 6);
 
 std::string lineChartSvg(const std::vector<ChartSeries>& series, const ChartOptions& options = {});
-Image lineChartImage(const std::vector<ChartSeries>& series, const ChartOptions& options = {});
 std::string barChartSvg(const BarChartData& data, const ChartOptions& options = {});
-Image barChartImage(const BarChartData& data, const ChartOptions& options = {});
 
 }  // namespace gvdx

@@ -127,7 +127,7 @@ std::string SvgDocument::str() const {
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width_) + "\" height=\"" +
        num(height_) + "\" viewBox=\"0 0 " + num(width_) + " " + num(height_) +
-       "\" font-family=\"sans-serif\">\n";
+       "\" font-family=\"DejaVu Sans, sans-serif\">\n";
   if (!background_.empty() && background_ != "none") {
     s += "  <rect x=\"0\" y=\"0\" width=\"" + num(width_) + "\" height=\"" + num(height_) +
          "\" fill=\"" + escape(background_) + "\"/>\n";
@@ -136,9 +136,13 @@ std::string SvgDocument::str() const {
 }
 
 void SvgDocument::write(const std::string& path) const {
+  writeSvgFile(path, str());
+}
+
+void writeSvgFile(const std::string& path, const std::string& svg) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw InputError(path + ": cannot open SVG file for writing");
-  out << str();
+  out << svg;
   out.flush();
   if (!out) throw InputError(path + ": cannot write SVG file");
 }

@@ -48,4 +48,7 @@ class SvgDocument {
   std::string body_;
 };
 
+/// Writes SVG text to path; throws InputError naming path on failure.
+void writeSvgFile(const std::string& path, const std::string& svg);
+
 }  // namespace gvdx
