@@ -9,14 +9,14 @@
 //    same two nodes;
 //  - nothing else.
 // A far piece is explained when it hangs off the covered diagram (some of its cells are next to
-// covered diagram cells) and reaches no further along the diagram than such a spur or artefact
-// could: kArtefactReachCells, or spur_factor x the largest radius of the graph nodes within
-// kBaseSearchCells of where it hangs + kSpurSlackCells. A graph that drops a real branch (a dead
-// end longer than that, or a connection longer than twice that) has unexplained cells; a dropped
-// bridge also splits the graph's components (diagramComponents). Not checked: that a piece hangs
-// at one place only. A spur pruned beside a kept edge (staircase walls at 10-30 degrees) dips in
-// and out of the kept edge's neighbourhood and touches it at several places, like a lost short
-// loop would.
+// covered diagram cells) and reaches no further along the diagram than an artefact
+// (kArtefactReachCells) or a pruned spur of a junction within kBaseSearchCells of where it hangs
+// (spur_factor x that node's radius + kSpurSlackCells): a piece reaching further than 3 cells
+// must hang next to a graph node. A graph that drops a real branch (a dead end longer than that,
+// or a connection longer than twice that) has unexplained cells; a dropped bridge also splits the
+// graph's components (diagramComponents). Not checked: that a piece hangs at one place only. A
+// spur pruned beside a kept edge (staircase walls at 10-30 degrees) dips in and out of the kept
+// edge's neighbourhood and touches it at several places, as a lost short loop would.
 
 #include <cstddef>
 #include <cstdint>
