@@ -2,7 +2,7 @@
 # report.html (docs/bench.md) opened in headless Chromium (Debian's chromium): every table has
 # rows, every figure drew, every run thumbnail decoded; and a missing thumbnail is reported, so
 # the check can fail. Chromium runs in a network namespace of its own where unshare allows it:
-# the page must need no network. The figures table.md links resolve, and every chart's PNG is
+# the page must need no network. The figures table.md links resolve, and every figure's PNG is
 # its SVG rendered (docs/bench.md): same size, not blank.
 # usage: report_html_test.sh path/to/gvdx
 set -u
@@ -31,11 +31,10 @@ check "Chromium rendered all of it (got: $got)" \
 missing=$(cd "$T/b" && grep -o '](figures/[^)]*)' table.md | sed 's/^](//; s/)$//' |
   while read -r f; do [ -s "$f" ] || echo "$f"; done)
 check "every figure table.md links exists (missing: ${missing:-none})" [ -z "$missing" ]
-charts=$(python3 - "$T/b/figures" <<'PY'
+figures_png=$(python3 - "$T/b/figures" <<'PY'
 import re, struct, sys, zlib, pathlib
 bad, n = [], 0
 for svg in sorted(pathlib.Path(sys.argv[1]).glob("*.svg")):
-    if svg.name.startswith("trajectories-"): continue  # a map picture, not a chart
     n += 1
     w, h = (int(float(v)) for v in re.search(r'<svg[^>]* width="([\d.]+)" height="([\d.]+)"', svg.read_text()).groups())
     png, at, idat = svg.with_suffix(".png").read_bytes(), 8, b""
@@ -48,8 +47,8 @@ for svg in sorted(pathlib.Path(sys.argv[1]).glob("*.svg")):
 print(n, " ".join(bad) or "none")
 PY
 )
-check "every chart's PNG has its SVG's size and is not blank (charts and failures: $charts)" \
-  bash -c "[ '${charts#* }' = none ] && [ '${charts%% *}' -ge 4 ]"
+check "every figure's PNG has its SVG's size and is not blank (figures and failures: $figures_png)" \
+  bash -c "[ '${figures_png#* }' = none ] && [ '${figures_png%% *}' -ge 4 ]"
 rm "$T/b/runs/env-1/nearest/trial-0/trajectory.png"
 got=$(rendered)
 check "a missing thumbnail is reported (got: $got)" bash -c "echo '$got' | grep -q 'broken=1'"

@@ -138,35 +138,12 @@ TEST(Image, FarAwayAndNonFiniteCoordinatesAreSafe) {
   img.disc({1e300, -1e300}, 1e300, colors::kRed);
   img.circle({-1e300, 1e300}, 5, colors::kRed);
   img.line({1e308, -1e308}, {-1e308, 1e308}, colors::kRed, 3);
-  img.text(-2000000000, 3, "HUGE", colors::kRed, 1 << 30);
-  img.text(5, 5, "X", colors::kRed, 1 << 30);  // scale capped: draws, does not overflow
+  img.disc({5, 5}, 2, colors::kRed);  // and the image still draws
   EXPECT_GT(countPixels(img, colors::kRed), 0);
   img.fill(colors::kWhite);
   EXPECT_EQ(countPixels(img, colors::kRed), 0);
   EXPECT_THROW(Image(-1, 5), std::invalid_argument);
   EXPECT_THROW(Image(1 << 20, 1 << 20), std::invalid_argument);
-}
-
-TEST(Image, BitmapFont) {
-  Image img(60, 10, colors::kWhite);
-  img.text(1, 1, "0123456789", colors::kBlack);
-  EXPECT_GT(countPixels(img, colors::kBlack), 60);
-  EXPECT_EQ(Image::textWidth("12", 1), 11);
-  EXPECT_EQ(Image::textWidth("12", 2), 22);
-  EXPECT_EQ(Image::textHeight(2), 14);
-  Image a(20, 10), b(20, 10);
-  a.text(0, 0, "abc", colors::kBlack);
-  b.text(0, 0, "ABC", colors::kBlack);
-  EXPECT_EQ(a, b);  // lower case is drawn as upper case
-  Image c(20, 10);
-  c.text(0, 0, "\x01\x7f", colors::kBlack);  // unknown characters draw nothing
-  EXPECT_EQ(countPixels(c, colors::kBlack), 0);
-  // Every digit and letter has a glyph.
-  for (char ch : std::string("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ.-+%")) {
-    Image g(6, 8);
-    g.text(0, 0, std::string(1, ch), colors::kBlack);
-    EXPECT_GT(countPixels(g, colors::kBlack), 0) << ch;
-  }
 }
 
 TEST(MapCanvas, WorldToPixelMapping) {
@@ -302,10 +279,10 @@ TEST(SvgRender, RejectsWhatItCannotRender) {
   EXPECT_THROW(renderSvg("<svg xmlns=\"http://www.w3.org/2000/svg\"></svg>"), std::runtime_error);
   const std::string dir = ::testing::TempDir() + "/gvdx_chart_files";
   std::filesystem::create_directories(dir);
-  writeChartFiles(SvgDocument(50, 30).str(), dir + "/c");
+  writeSvgAndPng(SvgDocument(50, 30).str(), dir + "/c");
   EXPECT_TRUE(std::filesystem::exists(dir + "/c.svg"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/c.png"));
-  EXPECT_THROW(writeChartFiles(SvgDocument(50, 30).str(), dir + "/missing/c"), InputError);
+  EXPECT_THROW(writeSvgAndPng(SvgDocument(50, 30).str(), dir + "/missing/c"), InputError);
 }
 
 TEST(Chart, BarChart) {

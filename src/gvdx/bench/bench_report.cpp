@@ -17,7 +17,6 @@
 #include "gvdx/ompl/informed_rrt.h"
 #include "gvdx/viz/chart.h"
 #include "gvdx/viz/image.h"
-#include "gvdx/viz/png.h"
 #include "gvdx/viz/svg.h"
 #include "gvdx/viz/svg_render.h"
 
@@ -483,6 +482,17 @@ std::vector<CellRect> mapRects(const OccupancyGrid& grid) {
   return done;
 }
 
+// The start pose: a dot and a heading line (pixel y grows downwards, so its y flips).
+void drawStartPose(SvgDocument& svg, Point2 at, double yaw) {
+  SvgStyle dot;
+  dot.stroke = "none";
+  dot.fill = "black";
+  svg.circle(at, 4.0, dot);
+  SvgStyle heading;
+  heading.stroke_width = 2.0;
+  svg.line(at, {at.x + 10.0 * std::cos(yaw), at.y - 10.0 * std::sin(yaw)}, heading);
+}
+
 struct Panel {
   std::string title;
   std::vector<Point2> path;  ///< world metres
@@ -491,6 +501,8 @@ struct Panel {
   std::optional<Pose2> start;
 };
 
+// One panel per run: the map as rectangles, the path, goal markers, the start pose. Drawn once,
+// as SVG; the PNG is its rendering.
 void writeTrajectoryFigure(const BenchMap& map, const std::vector<Panel>& panels,
                            const std::string& stem) {
   const OccupancyGrid& grid = map.choice.grid;
@@ -500,20 +512,12 @@ void writeTrajectoryFigure(const BenchMap& map, const std::vector<Panel>& panels
   const int gap = 12, title_h = 18;
   const int w = gap + int(panels.size()) * (pw + gap), h = title_h + ph + gap + 4;
 
-  Image img(w, h, colors::kWhite);
   SvgDocument svg(w, h);
   const std::vector<CellRect> rects = mapRects(grid);
+  const MapCanvas canvas(grid.geometry(), scale);  // the world -> pixel mapping
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const Panel& p = panels[k];
     const int ox = gap + int(k) * (pw + gap), oy = title_h;
-    MapCanvas canvas(grid, scale);
-    if (!p.path.empty()) canvas.polyline(p.path, p.color, 2.0);
-    for (Point2 m : p.markers) canvas.marker(m, 2.5, p.color);
-    if (p.start) canvas.pose(*p.start, 4.0, colors::kBlack);
-    for (int y = 0; y < ph; ++y)
-      for (int x = 0; x < pw; ++x) img.set(ox + x, oy + y, canvas.image().at(x, y));
-    img.text(ox, 5, p.title, colors::kBlack);
-
     SvgStyle frame;
     frame.stroke = "#999999";
     frame.fill = "white";
@@ -535,31 +539,23 @@ void writeTrajectoryFigure(const BenchMap& map, const std::vector<Panel>& panels
     s.stroke = svgColor(p.color);
     s.stroke_width = 1.5;
     svg.polyline(line, s);
-    for (Point2 m : p.markers) {
-      SvgStyle ms;
-      ms.stroke = "none";
-      ms.fill = svgColor(p.color);
-      svg.circle(px(m), 2.5, ms);
-    }
-    if (p.start) {
-      SvgStyle ss;
-      ss.stroke = "none";
-      ss.fill = "black";
-      svg.circle(px(p.start->position()), 4.0, ss);
-    }
+    SvgStyle dot;
+    dot.stroke = "none";
+    dot.fill = svgColor(p.color);
+    for (Point2 m : p.markers) svg.circle(px(m), 2.5, dot);
+    if (p.start) drawStartPose(svg, px(p.start->position()), p.start->yaw);
     svg.text({double(ox), 13.0}, p.title, 12);
   }
-  writePng(img, stem + ".png");
-  svg.write(stem + ".svg");
+  writeSvgAndPng(svg.str(), stem);
 }
 
 void writeChart(const std::vector<ChartSeries>& series, const ChartOptions& o,
                 const std::string& stem) {
-  writeChartFiles(lineChartSvg(series, o), stem);
+  writeSvgAndPng(lineChartSvg(series, o), stem);
 }
 
 void writeBars(const BarChartData& data, const ChartOptions& o, const std::string& stem) {
-  writeChartFiles(barChartSvg(data, o), stem);
+  writeSvgAndPng(barChartSvg(data, o), stem);
 }
 
 // The paper's Tables I and II (method -> env -> {time s, path m}).

@@ -7,9 +7,7 @@
 #include <map>
 #include <optional>
 
-#include "gvdx/io/text_file.h"
 #include "gvdx/viz/chart.h"
-#include "gvdx/viz/png.h"
 #include "gvdx/viz/svg_render.h"
 
 namespace gvdx {
@@ -130,7 +128,7 @@ std::vector<std::string> writeTeamFigure(const BenchResults& r, const std::strin
   o.y_label = "speedup [T(1)/T(k)]";
   o.x_min = 1.0;
   o.y_min = 0.0;
-  writeChartFiles(lineChartSvg(series, o), dir + "/speedup");
+  writeSvgAndPng(lineChartSvg(series, o), dir + "/speedup");
   return {"speedup.png", "speedup.svg"};
 }
 

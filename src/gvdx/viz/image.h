@@ -1,13 +1,11 @@
 #pragma once
 // Raster pictures: an RGB8 image (y down, row 0 at the top, as image files store it) with a few
 // clipped drawing primitives in continuous pixel coordinates (pixel (i, j) covers
-// [i, i+1) x [j, j+1)), a 5x7 bitmap font, and MapCanvas, which draws in world metres on top of
+// [i, i+1) x [j, j+1)), and MapCanvas, which draws in world metres on top of
 // an occupancy grid. Nothing here draws outside the image or loops over more than the image's
 // pixels, whatever the coordinates (non-finite ones are ignored).
 
 #include <cstdint>
-#include <string>
-#include <string_view>
 #include <vector>
 
 #include "gvdx/grid/geometry.h"
@@ -65,13 +63,6 @@ class Image {
   void disc(Point2 center, double radius, Rgb c);
   /// Pixels whose centres lie within width / 2 of the circle.
   void circle(Point2 center, double radius, Rgb c, double width = 1.0);
-
-  /// Text in the built-in 5x7 font (digits, letters (lower case drawn as upper case) and
-  /// . , : ; - + / % ( ) [ ] = _ # ' < > !), top-left corner at (x, y), each font pixel
-  /// scale x scale image pixels, 6 * scale pixels a character.
-  void text(int x, int y, std::string_view s, Rgb c, int scale = 1);
-  static int textWidth(std::string_view s, int scale = 1);
-  static int textHeight(int scale = 1) { return 7 * scale; }
 
   friend bool operator==(const Image&, const Image&) = default;
 

@@ -71,7 +71,7 @@ Image renderSvg(const std::string& svg) {
   return fromSurface(surface.get(), width, height);
 }
 
-void writeChartFiles(const std::string& svg, const std::string& stem) {
+void writeSvgAndPng(const std::string& svg, const std::string& stem) {
   writeSvgFile(stem + ".svg", svg);
   writePng(renderSvg(svg), stem + ".png");
 }
