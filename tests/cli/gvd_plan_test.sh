@@ -29,6 +29,8 @@ room True > "$T/sealed.pgm"; yaml sealed.pgm > "$T/sealed.yaml"
 
 check 0 stdout 'gvd_cells: [1-9]' -- gvd --map "$T/room.yaml" --repeat 2
 check 0 stdout '"components": 1' -- gvd --map "$T/room.yaml" --json --out "$T/gvd.png"
+check 0 stdout '"diagram_cells_unexplained": 0' -- gvd --map "$T/room.yaml" --json
+check 0 stdout 'diagram_far_reach_max_cells: [0-9.]+' -- gvd --map "$T/room.yaml" --algo pooling
 [ -s "$T/gvd.png" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: no gvd.png"; }
 check 0 stdout 'total_ms' -- gvd --map "$T/room.yaml" --algo pooling
 check 2 stderr 'none.yaml' -- gvd --map "$T/none.yaml"
