@@ -373,6 +373,22 @@ TEST_P(FailureModes, WithTheWorstSensorExploresBothRoomsAndFinishes) {
   EXPECT_GE(r.known_coverage, 0.99) << describeRun(r);
 }
 
+// SLAM drift and loop closures on top of the worst sensor: the mapper's pose drifts by 2 cm per
+// metre driven (and 0.5 degrees) and a loop closure every 20 s on average snaps it back,
+// re-rendering the map the explorer sees through the correction (docs/simulator.md, "Map
+// corrections"). Every method absorbs the moving map and still finishes both rooms.
+TEST_P(FailureModes, WithMapCorrectionsExploresBothRoomsAndFinishes) {
+  RunConfig config;
+  applySensorProfile(config, "worst");
+  config.localization.drift_m_per_m = 0.02;
+  config.localization.drift_deg_per_m = 0.5;
+  config.localization.correction_interval_s = 20.0;
+  const RunResult r = run(testing::twoRooms(), {2.0, 5.0, 0.0}, config);
+  EXPECT_GE(r.map_corrections, 1) << describeRun(r);
+  expectFinishes(r);
+  EXPECT_GE(r.known_coverage, 0.99) << describeRun(r);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryMethod, FailureModes, ::testing::ValuesIn(explorerNames()),
                          testing::MethodTestName{});
 

@@ -234,6 +234,86 @@ TEST(Localization, JitterIsOffByDefaultSeededAndOfTheGivenSize) {
   EXPECT_NEAR(std::sqrt(syaw / n) * 180.0 / std::numbers::pi, 1.0, 0.08);
 }
 
+LocalizationOptions drifting() {
+  LocalizationOptions o;
+  o.drift_m_per_m = 0.02;
+  o.drift_deg_per_m = 0.5;
+  o.correction_interval_s = 20.0;
+  return o;
+}
+
+TEST(PoseDrift, IsOffByDefault) {
+  PoseDrift off(LocalizationOptions{}, 1);
+  for (int k = 0; k < 100; ++k) {
+    const Pose2 truth{1.0 + k, 2.0, 0.3};
+    const PoseDrift::Scan s = off.atScan(truth, 10.0 * k, 100.0 * k);
+    EXPECT_EQ(s.pose, truth);
+    EXPECT_FALSE(s.corrected);
+  }
+  EXPECT_EQ(off.corrections(), 0);
+}
+
+// The drift grows in proportion to the distance driven; a loop closure returns the true pose and
+// the transform that takes the drifted pose of that moment onto it.
+TEST(PoseDrift, GrowsWithTheDistanceDrivenAndACorrectionSnapsItBack) {
+  PoseDrift drift(drifting(), 7), twin(drifting(), 7);  // twin: asked at time 0, never closes
+  const Pose2 truth{5.0, 5.0, 0.2};
+  int corrections = 0;
+  for (int k = 1; k <= 600; ++k) {
+    const double path_m = 0.05 * k, time_s = 0.2 * k;
+    const PoseDrift::Scan s = drift.atScan(truth, path_m, time_s);
+    const PoseDrift::Scan drifted = twin.atScan(truth, path_m, 0.0);
+    if (!s.corrected) {
+      EXPECT_EQ(s.pose, drifted.pose);
+      continue;
+    }
+    ++corrections;
+    EXPECT_EQ(s.pose, truth);
+    const Point2 snapped = transformed(s.correction, drifted.pose.position());
+    EXPECT_NEAR(snapped.x, truth.x, 1e-9);
+    EXPECT_NEAR(snapped.y, truth.y, 1e-9);
+    EXPECT_NEAR(wrapAngle(drifted.pose.yaw + s.correction.yaw), truth.yaw, 1e-9);
+    twin = drift;  // both drift afresh from here
+  }
+  // 120 s at a mean interval of 20 s.
+  EXPECT_GE(corrections, 2);
+  EXPECT_LE(corrections, 15);
+  EXPECT_EQ(drift.corrections(), corrections);
+  // Half-way to the next closure the error is the rate times the distance since the last one.
+  PoseDrift a(drifting(), 3), b(drifting(), 3);
+  const Pose2 e1 = a.atScan(truth, 1.0, 0.0).pose, e2 = b.atScan(truth, 2.0, 0.0).pose;
+  EXPECT_NEAR(e2.x - truth.x, 2.0 * (e1.x - truth.x), 1e-12);
+  EXPECT_NEAR(wrapAngle(e2.yaw - truth.yaw), 2.0 * wrapAngle(e1.yaw - truth.yaw), 1e-12);
+}
+
+// A correction re-renders the map through the rigid transform, and the update lists every cell
+// whose published value moved, with its value before.
+TEST(Mapper, ACorrectionMovesTheMapAndReportsEveryChangedCell) {
+  MapperOptions options;
+  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), options);
+  const Pose2 pose{1.05, 2.05, 0.0};
+  for (int k = 0; k < 3; ++k) mapper.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
+  ASSERT_EQ(mapper.map().at({30, 20}), kOccupied);
+  const std::vector<std::int8_t> before = mapper.map().data();
+  LaserScan nothing = threeBeams(0.0f, 0.0f, 0.0f);  // invalid readings: the scan adds nothing
+  const MapUpdate& update = mapper.integrateCorrected({0.2, -0.1, 0.0}, pose, nothing);
+  EXPECT_EQ(mapper.map().at({32, 19}), kOccupied);  // 2 cells along x, 1 down
+  EXPECT_EQ(mapper.map().at({30, 20}), kUnknown);
+  EXPECT_EQ(mapper.map().at({0, 0}), kUnknown);  // came from outside the map
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) differing += before[i] != mapper.map()[i];
+  ASSERT_EQ(update.changed.size(), differing);
+  for (std::size_t k = 0; k < update.changed.size(); ++k)
+    EXPECT_EQ(update.previous[k], before[update.changed[k]]);
+  EXPECT_FALSE(update.newly_occupied.empty());
+  // A quarter turn about the map's origin corner, back into the map: (30, 20) -> (19, 30).
+  LogOddsMapper turned(GridGeometry(60, 40, 0.1), options);
+  for (int k = 0; k < 3; ++k) turned.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
+  turned.integrateCorrected({5.0, 0.0, std::numbers::pi / 2.0}, pose, nothing);
+  EXPECT_EQ(turned.map().at({29, 30}), kOccupied);
+  EXPECT_GT(turned.probability({29, 30}), 0.65);
+}
+
 TEST(SensorProfiles, EveryProfileLoadsAndAnUnknownOneIsNamed) {
   ASSERT_GE(sensorProfiles().size(), 5u);
   for (const SensorProfile& p : sensorProfiles()) {

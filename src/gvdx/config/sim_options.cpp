@@ -49,10 +49,26 @@ void LocalizationOptions::visit(OptionVisitor& v) {
           {0.0, 10.0});
   v.field("jitter_deg", jitter_deg,
           "per-scan Gaussian error of the mapper's heading, 0 = off [deg]", {0.0, 90.0});
+  v.field("drift_m_per_m", drift_m_per_m,
+          "standard deviation of the rate the mapper's x and y drift at, per metre driven, until "
+          "the next loop closure, 0 = off [m/m]",
+          {0.0, 0.2});
+  v.field("drift_deg_per_m", drift_deg_per_m,
+          "standard deviation of the rate the mapper's heading drifts at, per metre driven, "
+          "0 = off [deg/m]",
+          {0.0, 5.0});
+  v.field("correction_interval_s", correction_interval_s,
+          "mean simulated time between loop closures, which snap the drift back and re-render "
+          "the map through the correction [s]",
+          {1.0, 1e6});
 }
 
 void MapperOptions::visit(OptionVisitor& v) {
   v.field("hit_logodds", hit_logodds, "log-odds added by a hit", {0.01, 10.0});
+  v.field("noisy_hit_logodds", noisy_hit_logodds,
+          "log-odds added by a hit when the laser's ranges are noisy (laser.noise_stddev_m or "
+          "noise_range_fraction above 0)",
+          {0.01, 10.0});
   v.field("miss_logodds", miss_logodds, "log-odds added by a miss", {-10.0, -0.01});
   v.field("min_logodds", min_logodds, "lower clamp", {-20.0, -0.01});
   v.field("max_logodds", max_logodds, "upper clamp", {0.01, 20.0});

@@ -48,12 +48,28 @@ struct LaserOptions {
 struct LocalizationOptions {
   double jitter_m = 0.0;    ///< standard deviation of x and of y [m]; 0 = off
   double jitter_deg = 0.0;  ///< standard deviation of the heading [deg]; 0 = off
+  /// SLAM drift and loop closures (docs/simulator.md, "Map corrections"): the mapper's pose
+  /// drifts from the true one in proportion to the distance driven, at a rate drawn afresh
+  /// after each correction; at seeded random times a loop closure snaps it back and the map is
+  /// re-rendered through the correction. Standard deviation of the drift rate of x and of y
+  /// [m per m driven]; 0 = off.
+  double drift_m_per_m = 0.0;
+  double drift_deg_per_m = 0.0;  ///< standard deviation of the heading's drift rate [deg/m]
+  /// Mean simulated time between loop closures [s] (exponentially distributed); used only
+  /// while the pose drifts.
+  double correction_interval_s = 60.0;
   void visit(OptionVisitor& v);
   bool jitters() const { return jitter_m > 0.0 || jitter_deg > 0.0; }
+  bool drifts() const { return drift_m_per_m > 0.0 || drift_deg_per_m > 0.0; }
 };
 
 struct MapperOptions {
-  double hit_logodds = 0.85;   // p = 0.7 per hit, as OctoMap
+  double hit_logodds = 0.85;  // p = 0.7 per hit, as OctoMap
+  /// What a hit adds instead when the laser's ranges are noisy (LaserOptions::noisy()): p = 0.65-,
+  /// below the occupied threshold, so a cell the map does not hold free needs hits in two scans
+  /// to be published occupied. With one, a single noisy reading in the free cell beside a door
+  /// jamb closed a 0.4 m door to a 0.21 m robot (docs/simulator.md, "Mapping under noise").
+  double noisy_hit_logodds = 0.6;
   double miss_logodds = -0.4;  // p = 0.4 per miss, as OctoMap
   double min_logodds = -2.0;   // clamp, so cells can change their mind
   double max_logodds = 3.5;
@@ -77,6 +93,13 @@ struct MapperOptions {
   /// soak runs.
   bool no_return_stops_at_walls = false;
   void visit(OptionVisitor& v);
+  /// These options as the mapper of this laser uses them: noisy_hit_logodds as the hit's
+  /// log-odds when its ranges are noisy.
+  MapperOptions forLaser(const LaserOptions& laser) const {
+    MapperOptions o = *this;
+    if (laser.noisy()) o.hit_logodds = noisy_hit_logodds;
+    return o;
+  }
 };
 
 struct NavOptions {

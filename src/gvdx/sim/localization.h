@@ -3,7 +3,18 @@
 // and the error changes from scan to scan; the simulator models it as seeded Gaussian jitter of
 // the true pose, drawn afresh for each scan (it does not accumulate). Navigation and the
 // explorer use the true pose: the jitter only blurs the map, as a SLAM pose error does.
+//
+// Between loop closures a SLAM pose also drifts: scan matching adds a small error with every
+// metre, and the map built meanwhile is built a little off. PoseDrift models it as a drift
+// growing linearly with the distance driven, at a rate (x, y, heading) drawn afresh after each
+// closure; at seeded random times (exponential, mean LocalizationOptions::correction_interval_s)
+// a loop closure snaps the pose back and hands the mapper the correction, the rigid transform
+// from the drifted frame to the true one, through which it re-renders its map
+// (LogOddsMapper::integrateCorrected). The whole map moves with it, as if it had all been built
+// with the final drift: the parts built before the drift grew are then off by the correction,
+// an error later scans repair (real SLAM moves each part by its own pose's error).
 
+#include <cstdint>
 #include <random>
 
 #include "gvdx/config/sim_options.h"
@@ -13,5 +24,34 @@ namespace gvdx {
 
 /// true_pose with this scan's jitter (true_pose itself when off; rng is then not used).
 Pose2 mapperPose(const LocalizationOptions& options, Pose2 true_pose, std::mt19937_64& rng);
+
+/// A rigid transform of the plane: p -> R(yaw) p + (x, y).
+Point2 transformed(const Pose2& transform, Point2 p);
+
+class PoseDrift {
+ public:
+  /// Off (every pose the true one, no correction) unless options.drifts(); seeded.
+  PoseDrift(const LocalizationOptions& options, std::uint64_t seed);
+
+  struct Scan {
+    Pose2 pose;              ///< where the mapper believes the robot is (before jitter)
+    bool corrected = false;  ///< a loop closure happened at this scan
+    Pose2 correction;        ///< then: drifted frame -> true frame, to re-render the map by
+  };
+  /// The drifted pose of a scan taken at true_pose after path_m driven in all, at time_s.
+  Scan atScan(Pose2 true_pose, double path_m, double time_s);
+
+  /// Loop closures so far.
+  int corrections() const { return corrections_; }
+
+ private:
+  void restart(double path_m, double time_s);
+
+  LocalizationOptions options_;
+  std::mt19937_64 rng_;
+  double rate_x_ = 0.0, rate_y_ = 0.0, rate_yaw_ = 0.0;  // per metre driven [m/m, rad/m]
+  double since_path_m_ = 0.0, next_correction_s_ = 0.0;
+  int corrections_ = 0;
+};
 
 }  // namespace gvdx

@@ -39,6 +39,7 @@ SimulatedTeam::Member::Member(const RunConfig& config, Pose2 start_pose, std::ui
       nav(config.nav, config.robot, rank),
       rng(memberSeed(seed, rank)),
       pose_rng(memberSeed(seed, rank) ^ 0x9e3779b97f4a7c15ull),
+      drift(config.localization, memberSeed(seed, rank) ^ 0x94d049bb133111ebull),
       start(start_pose),
       pose(start_pose) {}
 
@@ -49,7 +50,7 @@ SimulatedTeam::SimulatedTeam(const OccupancyGrid& truth, const RunConfig& config
       scan_every_steps_(std::max(1, int(std::lround(1.0 / (config.laser.rate_hz * dt_s_))))),
       world_(checkedTruth(truth, starts)),
       localization_(config.localization),
-      mapper_(truth.geometry(), config.mapper) {
+      mapper_(truth.geometry(), config.mapper.forLaser(config.laser)) {
   for (std::size_t i = 0; i < starts.size(); ++i) {
     robots_.emplace_back(config, starts[i], seed, int(i));
     const Point2 at = starts[i].position();
@@ -131,8 +132,11 @@ void SimulatedTeam::markSwept(int i) {
 void SimulatedTeam::scanAndMap(int i) {
   Member& m = robots_[i];
   m.laser.scan(world_, m.pose, m.rng, m.scan, &m.trace);
-  const MapUpdate& update =
-      mapper_.integrate(mapperPose(localization_, m.pose, m.pose_rng), m.scan, &m.trace);
+  const PoseDrift::Scan slam = m.drift.atScan(m.pose, m.path_m, m.time_s);
+  const Pose2 at = mapperPose(localization_, slam.pose, m.pose_rng);
+  const MapUpdate& update = slam.corrected
+                                ? mapper_.integrateCorrected(slam.correction, at, m.scan, &m.trace)
+                                : mapper_.integrate(at, m.scan, &m.trace);
   countChanges(update);
   for (Member& r : robots_) r.nav.onMapUpdate(update);
   if (!swept_by_.empty()) markSwept(i);

@@ -66,6 +66,8 @@ class SimulatedTeam {
   double path_m(int i) const { return robots_[i].path_m; }
   int collisions(int i) const { return robots_[i].collisions; }
   int robotCollisions(int i) const { return robots_[i].robot_collisions; }
+  /// Loop closures that re-rendered the map after robot i's drift (LocalizationOptions).
+  int mapCorrections(int i) const { return robots_[i].drift.corrections(); }
   /// Counted cells robot i's own laser swept (free in the truth and reachable), over all
   /// counted cells; kept for teams only (0 for a robot alone: the team's coverage is its own).
   double sweptCoverage(int i) const;
@@ -85,6 +87,7 @@ class SimulatedTeam {
     Navigator nav;
     std::mt19937_64 rng;       // the laser's noise and dropouts
     std::mt19937_64 pose_rng;  // the mapper's pose jitter, a stream of its own
+    PoseDrift drift;           // the mapper's drift and loop closures, another stream
     Pose2 start, pose;
     LaserScan scan;
     ScanTrace trace;  // the laser's walks of scan, which the mapper replays

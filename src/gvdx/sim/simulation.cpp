@@ -219,6 +219,7 @@ void Simulation::recordEnd(RunResult& result) const {
     result.path_m += team_.path_m(i);
     result.collisions += team_.collisions(i);
     result.robot_collisions += team_.robotCollisions(i);
+    result.map_corrections += team_.mapCorrections(i);
     result.plans += team_.navigation(i).plans();
   }
   for (std::size_t i = 0; i < result.robots.size(); ++i) {
