@@ -373,16 +373,17 @@ TEST_P(FailureModes, WithTheWorstSensorExploresBothRoomsAndFinishes) {
   EXPECT_GE(r.known_coverage, 0.99) << describeRun(r);
 }
 
-// SLAM drift and loop closures on top of the worst sensor: the mapper's pose drifts by 2 cm per
-// metre driven (and 0.5 degrees) and a loop closure every 20 s on average snaps it back,
-// re-rendering the map the explorer sees through the correction (docs/simulator.md, "Map
-// corrections"). Every method absorbs the moving map and still finishes both rooms.
+// SLAM drift and loop closures on top of the worst sensor: the mapper's pose drifts by 3 cm per
+// metre driven (and 0.5 degrees) and a loop closure every 8 s on average snaps it back,
+// re-rendering the map the explorer sees through the correction, several cm and about a degree
+// each (docs/simulator.md, "Map corrections"; the runs last 10 to 60 s, so closures must come
+// often). Every method absorbs the moving map and still finishes both rooms.
 TEST_P(FailureModes, WithMapCorrectionsExploresBothRoomsAndFinishes) {
   RunConfig config;
   applySensorProfile(config, "worst");
-  config.localization.drift_m_per_m = 0.02;
+  config.localization.drift_m_per_m = 0.03;
   config.localization.drift_deg_per_m = 0.5;
-  config.localization.correction_interval_s = 20.0;
+  config.localization.correction_interval_s = 8.0;
   const RunResult r = run(testing::twoRooms(), {2.0, 5.0, 0.0}, config);
   EXPECT_GE(r.map_corrections, 1) << describeRun(r);
   expectFinishes(r);
