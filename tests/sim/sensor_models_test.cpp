@@ -204,6 +204,23 @@ TEST(Mapper, ALostReturnDoesNotClearThroughAWallTheMapHolds) {
   EXPECT_EQ(old.map().at({40, 20}), kFree);
 }
 
+// With noisy ranges one hit no longer publishes a cell occupied: a single noisy reading beside a
+// door jamb closed the door. Two scans' hits do; with an ideal laser one still does.
+TEST(Mapper, WithNoisyRangesACellNeedsHitsInTwoScansToBeOccupied) {
+  const Pose2 pose{1.05, 2.05, 0.0};
+  LaserOptions noisy;
+  noisy.noise_stddev_m = 0.05;
+  LogOddsMapper careful(GridGeometry(60, 40, 0.1), MapperOptions{}.forLaser(noisy));
+  careful.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
+  EXPECT_EQ(careful.map().at({30, 20}), kUnknown);
+  EXPECT_EQ(careful.map().at({29, 20}), kUnknown);  // one miss is not free either
+  careful.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
+  EXPECT_EQ(careful.map().at({30, 20}), kOccupied);
+  LogOddsMapper ideal(GridGeometry(60, 40, 0.1), MapperOptions{}.forLaser(LaserOptions{}));
+  ideal.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
+  EXPECT_EQ(ideal.map().at({30, 20}), kOccupied);
+}
+
 TEST(Mapper, InvalidReadingsChangeNothing) {
   LogOddsMapper mapper(GridGeometry(60, 40, 0.1), MapperOptions{});
   LaserScan scan = threeBeams(0.0f, 0.05f, std::numeric_limits<float>::quiet_NaN());

@@ -49,17 +49,11 @@ void LocalizationOptions::visit(OptionVisitor& v) {
           {0.0, 10.0});
   v.field("jitter_deg", jitter_deg,
           "per-scan Gaussian error of the mapper's heading, 0 = off [deg]", {0.0, 90.0});
-  v.field("drift_m_per_m", drift_m_per_m,
-          "standard deviation of the rate the mapper's x and y drift at, per metre driven, until "
-          "the next loop closure, 0 = off [m/m]",
+  v.field("drift_m_per_m", drift_m_per_m, "SLAM drift of x and y, rate's SD, 0 = off [m/m]",
           {0.0, 0.2});
-  v.field("drift_deg_per_m", drift_deg_per_m,
-          "standard deviation of the rate the mapper's heading drifts at, per metre driven, "
-          "0 = off [deg/m]",
+  v.field("drift_deg_per_m", drift_deg_per_m, "SLAM drift of the heading, rate's SD [deg/m]",
           {0.0, 5.0});
-  v.field("correction_interval_s", correction_interval_s,
-          "mean simulated time between loop closures, which snap the drift back and re-render "
-          "the map through the correction [s]",
+  v.field("correction_interval_s", correction_interval_s, "mean time between loop closures [s]",
           {1.0, 1e6});
 }
 
