@@ -36,4 +36,7 @@ expect_bad nope soak --maps 1 --sensors ideal,nope --out "$T/x"
 expect_bad no_return explore --env env-1 --set laser.no_return=sometimes --out "$T/x"
 expect_bad range_min explore --env env-1 --set laser.range_min_m=20 --out "$T/x"
 expect_bad jitter_m explore --env env-1 --set localization.jitter_m=-1 --out "$T/x"
+expect_bad drift_m_per_m explore --env env-1 --set localization.drift_m_per_m=-0.1 --out "$T/x"
+expect_bad correction_interval_s explore --env env-1 --set localization.correction_interval_s=0 --out "$T/x"
+expect_bad noisy_hit_logodds explore --env env-1 --set mapper.noisy_hit_logodds=0 --out "$T/x"
 check_summary
