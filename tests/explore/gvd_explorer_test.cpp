@@ -325,6 +325,35 @@ TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {
   }
 }
 
+TEST(GvdExplorer, APocketIsClearedBeforeAGoalTakesTheRobotAway) {
+  // The 0.6 m gap (no GVD frontier with delta 8) about 3.5 m of path behind the robot, beyond
+  // the passing radius, and a real opening 9 m ahead (real-time with a 16 m window): leaving
+  // for the opening would leave the pocket for the end of the run.
+  Corridor c;
+  c.openPocket();
+  c.open(kP3, true);
+  GvdExplorerOptions o = sceneOptions();
+  o.frontiers.delta = 8;
+  o.frontiers.window_m = 16.0;
+  o.departure_pockets.enabled = true;
+  GvdExplorer e(footprint(), o, 1);
+  Decision d = decideAt(e, c.map, {6.5, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_EQ(d.strategy, "departure");
+  EXPECT_NEAR(d.goal.x, 3.3, 0.6);
+  // Off, with the goal nearer than leave_m, or the pocket beyond radius_m: the opening.
+  for (int variant = 0; variant < 3; ++variant) {
+    GvdExplorerOptions v = o;
+    if (variant == 0) v.departure_pockets.enabled = false;
+    if (variant == 1) v.departure_pockets.leave_m = 12.0;
+    if (variant == 2) v.departure_pockets.radius_m = 2.0;
+    GvdExplorer stays(footprint(), v, 1);
+    d = decideAt(stays, c.map, {6.5, 3.5}, 1.0, DecisionReason::kStart);
+    EXPECT_EQ(d.strategy, "realtime_local") << variant;
+    EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.0) << variant;
+  }
+}
+
 TEST(GvdExplorer, NewRealTimeFrontierPreemptsAGlobalGoal) {
   Corridor c;
   c.open(kP3, true);

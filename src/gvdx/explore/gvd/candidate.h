@@ -19,6 +19,7 @@ inline constexpr std::string_view kLocal = "local";              ///< the paper
 inline constexpr std::string_view kGlobal = "global";            ///< the paper
 inline constexpr std::string_view kPocket = "pocket";            ///< pockets policy
 inline constexpr std::string_view kPassing = "passing";          ///< passing_pockets policy
+inline constexpr std::string_view kDeparture = "departure";      ///< departure_pockets policy
 inline constexpr std::string_view kFallback = "fallback";        ///< fallback policy
 inline constexpr std::string_view kLastLook = "last_look";       ///< last_look policy
 inline constexpr std::string_view kView = "view";                ///< view_poses policy

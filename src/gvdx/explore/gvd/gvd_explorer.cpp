@@ -167,7 +167,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
       sets_.current.push_back(*p);
       passing = true;
     }
-  if (!sets_.current.empty()) return realtimeLocal(scene, heading, passing);
+  if (!sets_.current.empty()) return realtimeLocal(scene, heading, passing, pockets);
   if (pockets_apply && options_.pockets.enabled)
     if (const GvdCandidate* p = nearestPocket(pockets, scene.robot)) {
       tour_.clear();
@@ -178,25 +178,30 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   const auto bonus = [&](const GvdCandidate& c) { return heading.bonus(c); };
   if (!sets_.local.empty()) {
     tour_.clear();
-    return goTo(sets_.local[lowestCost(sets_.local, cost, options_.cost.lambda_local_m, bonus)],
-                s::kLocal);
+    return leaveFor(pockets,
+                    sets_.local[lowestCost(sets_.local, cost, options_.cost.lambda_local_m, bonus)],
+                    s::kLocal);
   }
-  if (!sets_.global.empty()) return globalStrategy(scene, keep_global ? heading : Heading{});
+  if (!sets_.global.empty())
+    return globalStrategy(scene, keep_global ? heading : Heading{}, pockets);
   tour_.clear();
   if (options_.fallback.enabled) return fallback(context, scene);
   return Decision::finished();  // the paper: all three sets empty
 }
 
-Decision GvdExplorer::realtimeLocal(const GvdScene& scene, const Heading& heading, bool passing) {
+Decision GvdExplorer::realtimeLocal(const GvdScene& scene, const Heading& heading, bool passing,
+                                    PocketSearch& pockets) {
   tour_.clear();
   const AssignmentCost cost(options_.cost, scene.map.geometry().resolution());
   const std::size_t best = lowestCost(sets_.current, cost, options_.cost.lambda_realtime_m,
                                       [&](const GvdCandidate& c) { return heading.bonus(c); });
   const bool pocket = passing && best + 1 == sets_.current.size();
-  return goTo(sets_.current[best], pocket ? s::kPassing : s::kRealtime);
+  if (pocket) return goTo(sets_.current[best], s::kPassing);
+  return leaveFor(pockets, sets_.current[best], s::kRealtime);
 }
 
-Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept) {
+Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept,
+                                     PocketSearch& pockets) {
   if (options_.global_pockets.enabled && !wavefront_source_) {
     // The classic frontiers no global GVD frontier shows join the tour.
     const std::size_t gvd_frontiers = sets_.global.size();
@@ -211,12 +216,23 @@ Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept)
   }
   if (const GvdCandidate* goal = kept.keptAmong(sets_.global)) {
     if (!tour_.empty()) tour_.front() = scene.robot;  // the rest of the tour solved before holds
-    return goTo(*goal, s::kGlobal);
+    return leaveFor(pockets, *goal, s::kGlobal);
   }
   const AssignmentCost cost(options_.cost, scene.map.geometry().resolution());
   const std::size_t first = global_tour_.solve(
       sets_.global, scene.robot, cost, euclidean_cost_ ? nullptr : &gvd_, footprint_, tour_);
-  return goTo(sets_.global[first], s::kGlobal);
+  return leaveFor(pockets, sets_.global[first], s::kGlobal);
+}
+
+Decision GvdExplorer::leaveFor(PocketSearch& pockets, const GvdCandidate& c,
+                               std::string_view strategy) {
+  const DeparturePocketsPolicy& p = options_.departure_pockets;
+  if (p.enabled && !wavefront_source_) {
+    const DepartureRule rule{p.leave_m, p.radius_m, options_.frontiers.match_radius_m};
+    if (const GvdCandidate* pocket = departurePocket(pockets, sets_, c, rule))
+      return goTo(*pocket, s::kDeparture);
+  }
+  return goTo(c, strategy);
 }
 
 Decision GvdExplorer::fallback(const DecisionContext& context, const GvdScene& scene) {

@@ -11,7 +11,9 @@
 //  2. cost every frontier by GVD path distance G and gain I, and build V_current, V_local and
 //     V_global (candidate_sets.h) [standability, blacklist, path_limits];
 //  3. real-time local strategy: the lowest C over V_current, lambda large [passing_pockets
-//     joins the set, goal_keeping favours the frontier the robot heads for];
+//     joins the set, goal_keeping favours the frontier the robot heads for; a goal of this or
+//     the next two strategies that takes the robot away waits for a nearer pocket:
+//     departure_pockets];
 //     [pockets: the pockets around the robot before it leaves the area];
 //  4. local strategy: the lowest C over V_local, lambda = 0 [goal_keeping];
 //  5. global strategy: clusters of V_global ordered by an ant-colony open tour from the robot
@@ -44,13 +46,14 @@
 
 namespace gvdx {
 
+class PocketSearch;
+
 class GvdExplorer : public Explorer {
  public:
   /// name: the method name it reports (gvd, gvd-paper). information_radius_m: the radius of the
   /// information gain I (explorer.information_radius_m, the one every method uses).
   GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::uint64_t seed,
-              std::string name = "gvd",
-              double information_radius_m = kDefaultInformationRadiusM);
+              std::string name = "gvd", double information_radius_m = kDefaultInformationRadiusM);
 
   std::string_view name() const override { return name_; }
   /// The classic frontiers' minimum (explorer.gvd.classic.min_size_m): the GVD frontiers have
@@ -76,8 +79,10 @@ class GvdExplorer : public Explorer {
   Heading headingFor(const DecisionContext& context) const;
   void buildSets(const GvdScene& scene, const std::vector<HeuristicFrontier>& local,
                  const std::vector<HeuristicFrontier>& global, double time_s);
-  Decision realtimeLocal(const GvdScene& scene, const Heading& heading, bool passing);
-  Decision globalStrategy(const GvdScene& scene, const Heading& kept);
+  Decision realtimeLocal(const GvdScene& scene, const Heading& heading, bool passing,
+                         PocketSearch& pockets);
+  Decision globalStrategy(const GvdScene& scene, const Heading& kept, PocketSearch& pockets);
+  Decision leaveFor(PocketSearch& pockets, const GvdCandidate& c, std::string_view strategy);
   Decision fallback(const DecisionContext& context, const GvdScene& scene);
   Decision goTo(const GvdCandidate& c, std::string_view strategy);
 

@@ -119,6 +119,16 @@ void PassingPocketsPolicy::visit(OptionVisitor& v) {
           kPositive);
 }
 
+void DeparturePocketsPolicy::visit(OptionVisitor& v) {
+  v.field("enabled", enabled,
+          "before a goal leave_m or more away, clear the nearest pocket no candidate shows "
+          "within radius_m of path and nearer than the goal");
+  v.field("leave_m", leave_m, "a goal at least this far by path takes the robot away [m]",
+          kNonNegative);
+  v.field("radius_m", radius_m, "free-space path from the robot to a departure pocket [m]",
+          kPositive);
+}
+
 void GoalKeepingPolicy::visit(OptionVisitor& v) {
   v.field("enabled", enabled, "asked again on the way, keep the frontier the robot heads for");
   v.field("switch_margin_m", switch_margin_m,
@@ -183,8 +193,7 @@ void TeamPartitionPolicy::visit(OptionVisitor& v) {
           "teams: each robot explores the frontiers it reaches first along the GVD, and takes "
           "others' only when it has none");
   v.field("goal_radius_m", goal_radius_m,
-          "teams: a frontier this close to another robot's goal is that robot's [m]",
-          kNonNegative);
+          "teams: a frontier this close to another robot's goal is that robot's [m]", kNonNegative);
 }
 
 void GvdExplorerOptions::visit(OptionVisitor& v) {
@@ -200,6 +209,8 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
   v.section("path_limits", path_limits, "addition: local strategies limited by GVD path");
   v.section("pockets", pockets, "addition: classic frontiers around the robot");
   v.section("passing_pockets", passing_pockets, "addition: pockets the robot drives past");
+  v.section("departure_pockets", departure_pockets,
+            "addition: pockets cleared before a goal takes the robot away");
   v.section("goal_keeping", goal_keeping, "addition: hysteresis when asked again on the way");
   v.section("global_pockets", global_pockets, "addition: classic frontiers in the global tour");
   v.section("fallback", fallback, "addition: classic frontiers when the GVD shows none");

@@ -133,6 +133,16 @@ struct PassingPocketsPolicy {
   void visit(OptionVisitor& v);
 };
 
+/// Before a goal takes the robot away (leave_m of path or more), the nearest pocket no candidate
+/// shows, nearer than the goal and within radius_m of path, is cleared first: left behind, it
+/// is a trip across the map at the end of the run.
+struct DeparturePocketsPolicy {
+  bool enabled = false;
+  double leave_m = 4.0;   ///< a goal this far by path takes the robot away
+  double radius_m = 5.0;  ///< pockets within this free-space path of the robot
+  void visit(OptionVisitor& v);
+};
+
 /// Asked again on the way, the robot keeps heading for its frontier unless another is clearly
 /// better.
 struct GoalKeepingPolicy {
@@ -212,6 +222,7 @@ struct GvdExplorerOptions {
   PathLimitsPolicy path_limits;
   PocketsPolicy pockets;
   PassingPocketsPolicy passing_pockets;
+  DeparturePocketsPolicy departure_pockets;
   GoalKeepingPolicy goal_keeping;
   GlobalPocketsPolicy global_pockets;
   FallbackPolicy fallback;

@@ -21,6 +21,7 @@ GvdExplorerOptions gvdPaperPreset() {
   o.path_limits.enabled = false;
   o.pockets.enabled = false;
   o.passing_pockets.enabled = false;
+  o.departure_pockets.enabled = false;
   o.goal_keeping.enabled = false;
   o.global_pockets.enabled = false;
   o.fallback.enabled = false;

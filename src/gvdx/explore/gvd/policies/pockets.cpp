@@ -41,6 +41,33 @@ const GvdCandidate* passingPocket(PocketSearch& search, const std::vector<GvdCan
   return nearest;
 }
 
+namespace {
+
+bool shownBy(const std::vector<GvdCandidate>& set, const GvdCandidate& c, double radius_m) {
+  for (const GvdCandidate& r : set)
+    if (distance(r.f.look_at, c.f.look_at) <= radius_m) return true;
+  return false;
+}
+
+}  // namespace
+
+const GvdCandidate* departurePocket(PocketSearch& search, const GvdCandidateSets& sets,
+                                    const GvdCandidate& goal, const DepartureRule& rule) {
+  if (!(goal.cost_m >= rule.leave_m)) return nullptr;
+  const GvdCandidate* nearest = nullptr;
+  for (const GvdCandidate& c : search.pockets()) {
+    if (!(c.cost_m <= rule.radius_m) || !(c.cost_m < goal.cost_m)) continue;
+    if (nearest && c.cost_m >= nearest->cost_m) continue;
+    // A frontier the sets show is the strategies' to order; only what they cannot see would
+    // be left behind.
+    const double r = rule.match_radius_m;
+    if (shownBy(sets.current, c, r) || shownBy(sets.local, c, r) || shownBy(sets.global, c, r))
+      continue;
+    nearest = &c;
+  }
+  return nearest;
+}
+
 const GvdCandidate* nearestPocket(PocketSearch& search, Point2 robot) {
   const GvdCandidate* nearest = nullptr;
   for (const GvdCandidate& c : search.pockets()) {
