@@ -97,7 +97,7 @@ def main():
         for k, v in split.items():
             for j in range(3):
                 m["split"][k][j] += v[j]
-    print("| method | runs (reaching 0.99) | summed finish [s] | summed T99 [s] | after T99 | runs > 30 % after T99 | "
+    print("| method | runs (reaching 0.99) | summed finish [s], runs reaching 0.99 | summed T99 [s] | after T99 | runs > 30 % after T99 | "
           "after T99 by strategy: time / path / goals started | not finished | collisions |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, m in sorted(per_method.items()):

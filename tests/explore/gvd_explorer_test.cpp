@@ -341,11 +341,12 @@ TEST(GvdExplorer, APocketIsClearedBeforeAGoalTakesTheRobotAway) {
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
   EXPECT_EQ(d.strategy, "departure");
   EXPECT_NEAR(d.goal.x, 3.3, 0.6);
-  // Off, with the goal nearer than leave_m, or the pocket beyond radius_m: the opening.
+  // Off, with the goal less than leave_m from the pocket, or the pocket beyond radius_m: the
+  // opening.
   for (int variant = 0; variant < 3; ++variant) {
     GvdExplorerOptions v = o;
     if (variant == 0) v.departure_pockets.enabled = false;
-    if (variant == 1) v.departure_pockets.leave_m = 12.0;
+    if (variant == 1) v.departure_pockets.leave_m = 14.0;
     if (variant == 2) v.departure_pockets.radius_m = 2.0;
     GvdExplorer stays(footprint(), v, 1);
     d = decideAt(stays, c.map, {6.5, 3.5}, 1.0, DecisionReason::kStart);

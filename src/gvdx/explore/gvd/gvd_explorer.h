@@ -12,7 +12,7 @@
 //     V_global (candidate_sets.h) [standability, blacklist, path_limits];
 //  3. real-time local strategy: the lowest C over V_current, lambda large [passing_pockets
 //     joins the set, goal_keeping favours the frontier the robot heads for; a goal of this or
-//     the next two strategies that takes the robot away waits for a nearer pocket:
+//     the next two strategies that takes the robot away from a pocket waits for it:
 //     departure_pockets];
 //     [pockets: the pockets around the robot before it leaves the area];
 //  4. local strategy: the lowest C over V_local, lambda = 0 [goal_keeping];

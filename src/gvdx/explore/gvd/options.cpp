@@ -121,9 +121,10 @@ void PassingPocketsPolicy::visit(OptionVisitor& v) {
 
 void DeparturePocketsPolicy::visit(OptionVisitor& v) {
   v.field("enabled", enabled,
-          "before a goal leave_m or more away, clear the nearest pocket no candidate shows "
-          "within radius_m of path and nearer than the goal");
-  v.field("leave_m", leave_m, "a goal at least this far by path takes the robot away [m]",
+          "before a goal leave_m or more from a pocket, clear the nearest such pocket no "
+          "candidate shows within radius_m of path and nearer than the goal");
+  v.field("leave_m", leave_m,
+          "a goal at least this far from a pocket (straight line) leaves it behind [m]",
           kNonNegative);
   v.field("radius_m", radius_m, "free-space path from the robot to a departure pocket [m]",
           kPositive);

@@ -133,12 +133,12 @@ struct PassingPocketsPolicy {
   void visit(OptionVisitor& v);
 };
 
-/// Before a goal takes the robot away (leave_m of path or more), the nearest pocket no candidate
-/// shows, nearer than the goal and within radius_m of path, is cleared first: left behind, it
-/// is a trip across the map at the end of the run.
+/// Before a goal takes the robot away from a pocket (the goal leave_m or more from it), the
+/// nearest pocket no candidate shows, nearer than the goal and within radius_m of path, is
+/// cleared first: left behind, it is a trip across the map at the end of the run.
 struct DeparturePocketsPolicy {
   bool enabled = false;
-  double leave_m = 4.0;   ///< a goal this far by path takes the robot away
+  double leave_m = 4.0;   ///< a goal this far from a pocket (straight line) leaves it behind
   double radius_m = 5.0;  ///< pockets within this free-space path of the robot
   void visit(OptionVisitor& v);
 };

@@ -53,10 +53,10 @@ bool shownBy(const std::vector<GvdCandidate>& set, const GvdCandidate& c, double
 
 const GvdCandidate* departurePocket(PocketSearch& search, const GvdCandidateSets& sets,
                                     const GvdCandidate& goal, const DepartureRule& rule) {
-  if (!(goal.cost_m >= rule.leave_m)) return nullptr;
   const GvdCandidate* nearest = nullptr;
   for (const GvdCandidate& c : search.pockets()) {
     if (!(c.cost_m <= rule.radius_m) || !(c.cost_m < goal.cost_m)) continue;
+    if (distance(c.f.position, goal.f.position) < rule.leave_m) continue;  // on the way back
     if (nearest && c.cost_m >= nearest->cost_m) continue;
     // A frontier the sets show is the strategies' to order; only what they cannot see would
     // be left behind.

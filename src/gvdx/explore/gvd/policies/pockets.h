@@ -4,10 +4,10 @@
 // it. Left alone, pockets wait for the fallback at the end of the run, with the robot far away.
 //  - passing_pockets: the nearest pocket within radius_m of free-space path that no real-time
 //    GVD frontier shows joins V_current, so the robot clears it as it drives past;
-//  - departure_pockets: before a goal leave_m or more away by path, the nearest pocket no
-//    candidate shows, within radius_m of path and nearer than the goal, is cleared first (the
-//    robot leaves a room by a real-time frontier with a nook of it unseen: at the end of the
-//    run, that nook is a trip across the map and back);
+//  - departure_pockets: before a goal that lies leave_m or more from a pocket, the nearest such
+//    pocket no candidate shows, within radius_m of path and nearer than the goal, is cleared
+//    first (the robot leaves a room by real-time frontiers with a nook of it unseen: at the end
+//    of the run, that nook is a trip across the map and back);
 //  - pockets: with V_current empty, the pockets of the window around the robot are visited,
 //    the nearest first, before the local and global strategies take the robot elsewhere.
 // Both read one search of the pocket window, made at most once per decision.
@@ -40,9 +40,9 @@ class PocketSearch {
 const GvdCandidate* passingPocket(PocketSearch& search, const std::vector<GvdCandidate>& current,
                                   double radius_m, double match_radius_m, const Heading& heading);
 
-/// Departure pockets: with goal leave_m or more away, the nearest pocket within radius_m of
-/// path, nearer than goal, that no candidate of sets shows (within match_radius_m of its
-/// look-at point). Null if none.
+/// Departure pockets: the nearest pocket within radius_m of path, nearer than goal and leave_m
+/// or more from it, that no candidate of sets shows (within match_radius_m of its look-at
+/// point). Null if none.
 struct DepartureRule {
   double leave_m = 0.0;
   double radius_m = 0.0;
