@@ -120,14 +120,9 @@ void PassingPocketsPolicy::visit(OptionVisitor& v) {
 }
 
 void DeparturePocketsPolicy::visit(OptionVisitor& v) {
-  v.field("enabled", enabled,
-          "before a goal leave_m or more from a pocket, clear the nearest such pocket no "
-          "candidate shows within radius_m of path and nearer than the goal");
-  v.field("leave_m", leave_m,
-          "a goal at least this far from a pocket (straight line) leaves it behind [m]",
-          kNonNegative);
-  v.field("radius_m", radius_m, "free-space path from the robot to a departure pocket [m]",
-          kPositive);
+  v.field("enabled", enabled, "clear a pocket before a goal leave_m from it takes the robot away");
+  v.field("leave_m", leave_m, "a goal this far from a pocket leaves it behind [m]", kNonNegative);
+  v.field("radius_m", radius_m, "pockets within this free-space path of the robot [m]", kPositive);
 }
 
 void GoalKeepingPolicy::visit(OptionVisitor& v) {
