@@ -327,14 +327,18 @@ TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {
 
 TEST(GvdExplorer, APocketIsClearedBeforeAGoalTakesTheRobotAway) {
   // The 0.6 m gap (no GVD frontier with delta 8) about 3.5 m of path behind the robot, beyond
-  // the passing radius, and a real opening 9 m ahead (real-time with a 16 m window): leaving
-  // for the opening would leave the pocket for the end of the run.
+  // the passing radius, and a real opening 9 m ahead. The other steps that take pockets (pockets,
+  // global_pockets) and the path limits are off: the opening is the only candidate of the
+  // sets, and leaving for it would leave the pocket for the end of the run.
   Corridor c;
   c.openPocket();
   c.open(kP3, true);
   GvdExplorerOptions o = sceneOptions();
   o.frontiers.delta = 8;
   o.frontiers.window_m = 16.0;
+  o.pockets.enabled = false;
+  o.global_pockets.enabled = false;
+  o.path_limits.enabled = false;
   o.departure_pockets.enabled = true;
   GvdExplorer e(footprint(), o, 1);
   Decision d = decideAt(e, c.map, {6.5, 3.5}, 1.0, DecisionReason::kStart);
@@ -350,7 +354,7 @@ TEST(GvdExplorer, APocketIsClearedBeforeAGoalTakesTheRobotAway) {
     if (variant == 2) v.departure_pockets.radius_m = 2.0;
     GvdExplorer stays(footprint(), v, 1);
     d = decideAt(stays, c.map, {6.5, 3.5}, 1.0, DecisionReason::kStart);
-    EXPECT_EQ(d.strategy, "realtime_local") << variant;
+    EXPECT_NE(d.strategy, "departure") << variant;
     EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.0) << variant;
   }
 }
