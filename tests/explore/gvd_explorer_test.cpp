@@ -336,9 +336,8 @@ TEST(GvdExplorer, APocketIsClearedBeforeAGoalTakesTheRobotAway) {
   GvdExplorerOptions o = sceneOptions();
   o.frontiers.delta = 8;
   o.frontiers.window_m = 16.0;
-  o.pockets.enabled = false;
-  o.global_pockets.enabled = false;
-  o.path_limits.enabled = false;
+  for (bool* off : {&o.pockets.enabled, &o.global_pockets.enabled, &o.path_limits.enabled})
+    *off = false;
   o.departure_pockets.enabled = true;
   GvdExplorer e(footprint(), o, 1);
   Decision d = decideAt(e, c.map, {6.5, 3.5}, 1.0, DecisionReason::kStart);
