@@ -38,6 +38,9 @@ void printSummary(const ExplorationOutcome& o, const ExplorationRequest& req) {
                 r.robots[i].path_m, r.robots[i].swept_coverage, r.robots[i].goals_reached,
                 r.robots[i].waits);
   if (!r.robots.empty()) std::printf("  robot-robot collisions %d\n", r.robot_collisions);
+  // A stop well below the bound is the explorer's, one at it the map's.
+  std::printf("  coverage bound %.3f: the share of the map any explorer can cover from the start\n",
+              o.coverage_bound);
   if (!req.out_dir.empty()) std::printf("  outputs in %s/\n", req.out_dir.c_str());
 }
 
@@ -88,6 +91,7 @@ void addExploreCommand(CLI::App& root, Action& action) {
       req.deterministic = args->deterministic;
       req.out_dir = args->out;
       req.write_map = true;
+      req.coverage_bound = true;
       req.gvdx_version = GVDX_VERSION;
       makeExplorer(req.method, config.explorer, config.footprint(), req.seed);  // name check first
       const bool show = !args->quiet && stderrIsTerminal();

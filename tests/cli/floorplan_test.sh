@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # gvdx floorplan --out: makes the folder it writes into, and a folder it cannot make is a bad
-# input (exit 2, naming --out). usage: floorplan_test.sh path/to/gvdx
+# input (exit 2, naming --out); buildings up to 200 x 200 m; explore on a plan prints its
+# coverage bound. usage: floorplan_test.sh path/to/gvdx
 set -u
 G="$1"
 source "$(dirname "$0")/check.sh"
@@ -15,4 +16,17 @@ touch "$T/a_file"
 "$G" floorplan --out "$T/a_file/plan.yaml" >"$T/stdout" 2>"$T/stderr"
 check "a folder that cannot be made exits 2" test $? = 2
 check "naming --out" grep -q -- "--out" "$T/stderr"
+# gvdx explore reports the coverage bound of the run's start: printed and in result.json.
+"$G" explore --map "$T/new/folder/plan.yaml" --deterministic --max-time 300 --out "$T/run" \
+  >"$T/explore" 2>&1
+check "explore prints the coverage bound" grep -Eq "coverage bound [01]\.[0-9]{3}" "$T/explore"
+check "result.json has it, in (0, 1]" python3 -c "
+import json, sys
+b = json.load(open('$T/run/result.json'))['coverage_bound']
+sys.exit(0 if 0 < b <= 1 else 1)"
+
+# The largest buildings the docs measure: 200 x 200 m at 0.1 m cells.
+"$G" floorplan --style office --size 200,200 --seed 5 --out "$T/big/plan.yaml" >"$T/stdout"
+check "a 200 x 200 m office exits 0" test $? = 0
+check "its image is 2000 x 2000 cells" grep -aq "^2000 2000$" "$T/big/plan.pgm"
 check_summary

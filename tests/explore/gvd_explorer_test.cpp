@@ -6,7 +6,9 @@
 #include <functional>
 
 #include "../sim/test_maps.h"
+#include "gvdx/explore/disc_count_cache.h"
 #include "gvdx/explore/heuristic_frontiers.h"
+#include "gvdx/gvd/synthetic.h"
 #include "gvdx/sim/simulation.h"
 
 namespace gvdx {
@@ -107,6 +109,47 @@ TEST(HeuristicFrontiers, LocalVersionSeesOnlyTheWindow) {
   const auto local = localHeuristicFrontiers(gvd, {2.0, 3.5}, 8.0, o);
   ASSERT_EQ(local.size(), 1u);
   EXPECT_LT(local[0].position.x, 6.0);
+}
+
+void expectSameFrontiers(const std::vector<HeuristicFrontier>& a,
+                         const std::vector<HeuristicFrontier>& b, int scan) {
+  ASSERT_EQ(a.size(), b.size()) << "scan " << scan;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].node, b[i].node) << "scan " << scan;
+    EXPECT_EQ(a[i].cell, b[i].cell) << "scan " << scan;
+    EXPECT_EQ(a[i].unknown, b[i].unknown) << "scan " << scan;
+    EXPECT_EQ(a[i].look_at.x, b[i].look_at.x) << "scan " << scan;  // exactly: the same sums
+    EXPECT_EQ(a[i].look_at.y, b[i].look_at.y) << "scan " << scan;
+  }
+}
+
+// Over an exploration (a room map revealed scan by scan), Algorithm 1 through the cache, which
+// reads a disc again only where cell states changed, gives exactly the frontiers of reading
+// every disc, globally and in a window around the replay's robot.
+TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
+  const OccupancyGrid truth = makeRoomMap(200, 150, 5);
+  ExplorationReplay replay(truth, 40, 3);
+  Gvd gvd;
+  gvd.build(replay.known());
+  DiscCountCache cache;
+  const HeuristicFrontierOptions o{8, 2.0};
+  CellBox changed;
+  int scans = 0, with_frontiers = 0;
+  while (replay.step(&changed) && scans < 300) {
+    gvd.update(replay.known(), changed);
+    cache.changed(gvd.geometry(), changed);
+    cache.nextUse();
+    const auto fresh = globalHeuristicFrontiers(gvd, o);
+    expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, scans);
+    const Point2 at = truth.geometry().centerOf(replay.path()[replay.position() - 1]);
+    expectSameFrontiers(localHeuristicFrontiers(gvd, at, 6.0, o, cache),
+                        localHeuristicFrontiers(gvd, at, 6.0, o), scans);
+    with_frontiers += !fresh.empty();
+    ++scans;
+  }
+  EXPECT_GT(scans, 50);
+  EXPECT_GT(with_frontiers, 25);  // the comparison saw frontiers, not only empty lists
+  EXPECT_GT(cache.size(), 0u);    // and counted through the cache
 }
 
 // --- The strategies (paper, Fig. 5) ----------------------------------------------------------

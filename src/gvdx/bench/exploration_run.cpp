@@ -10,6 +10,7 @@
 #include "gvdx/io/environments.h"
 #include "gvdx/io/map_io.h"
 #include "gvdx/io/text_file.h"
+#include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/team_starts.h"
 #include "gvdx/sim/world.h"
 #include "gvdx/viz/run_picture.h"
@@ -87,6 +88,10 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
   out.result = sim.run(progress);
   RunIdentity id{request.gvdx_version, map.map_file, map.env, spec, configToJson(config)};
   out.record = runRecordJson(id, out.result);
+  if (request.coverage_bound) {
+    out.coverage_bound = coverageBoundFor(map.grid, spec.start.position(), config).bound;
+    out.record["coverage_bound"] = out.coverage_bound;
+  }
   if (!request.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(request.out_dir, ec);

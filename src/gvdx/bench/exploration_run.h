@@ -4,6 +4,7 @@
 // `gvdx bench` both run exactly this.
 
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -26,6 +27,10 @@ struct ExplorationRequest {
   /// Off for the bench, whose hundreds of trials would each write an image of the map.
   bool write_map = false;
   std::string gvdx_version;
+  /// Also compute the map's coverage bound from the start (coverageBoundFor, coverage_bound.h)
+  /// into the outcome and result.json's coverage_bound: whether a stop is the map's or the
+  /// explorer's. Off for the bench (a pass over the whole map per run).
+  bool coverage_bound = false;
   /// Called after every step of each robot (gvdx explore --record): the ground truth, the
   /// simulation, the team, the robot and whether it scanned.
   std::function<void(const OccupancyGrid&, const Simulation&, const SimulatedTeam&, int, bool)>
@@ -35,6 +40,8 @@ struct ExplorationRequest {
 struct ExplorationOutcome {
   RunResult result;
   nlohmann::json record;  ///< result.json
+  /// With request.coverage_bound: the share of the counted cells the map allows (else NaN).
+  double coverage_bound = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Chooses the map by request.env / request.map_file, then runs as below.

@@ -39,10 +39,6 @@ struct Job {
   int index, plan, seed_index, sensor_index, method_index;
 };
 
-bool noisySensor(const RunConfig& c) {
-  return c.laser.noisy() || c.laser.dropsReturns() || c.localization.jitters();
-}
-
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -150,8 +146,7 @@ void preparePlan(PlanSlot& slot, int p, const SoakOptions& options,
           randomFloorPlanOptions(rng, options.min_side_m, options.max_side_m);
       auto plan = std::make_shared<FloorPlan>(generateFloorPlan(fo, plan_seed));
       for (const RunConfig& c : configs)
-        slot.bounds.push_back(coverageBound(plan->grid, plan->start.position(), c.nav, c.robot,
-                                            0.9 * c.laser.range_max_m, noisySensor(c) ? 1 : 0));
+        slot.bounds.push_back(coverageBoundFor(plan->grid, plan->start.position(), c));
       if (options.time_cap_gvd_drives > 0) slot.gvd_length_m = gvdLength(plan->grid);
       slot.plan = std::move(plan);
     } catch (const std::exception& e) {

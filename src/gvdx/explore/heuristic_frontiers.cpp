@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gvdx/explore/disc_count_cache.h"
+
 namespace gvdx {
 
 bool isBoundaryUnknown(const Gvd& gvd, Cell c) {
@@ -48,8 +50,12 @@ int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double 
   return count;
 }
 
-std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std::vector<int>& nodes,
-                                                      const HeuristicFrontierOptions& options) {
+namespace {
+
+// Algorithm 1, the disc counts read directly or through a cache (the same counts).
+std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& nodes,
+                                    const HeuristicFrontierOptions& options,
+                                    DiscCountCache* cache) {
   std::vector<HeuristicFrontier> out;
   if (gvd.empty() || nodes.empty()) return out;
   const GvdGraph& graph = gvd.graph();
@@ -69,8 +75,11 @@ std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std:
     const GvdNode& n = all[std::size_t(i)];
     if (!std::isfinite(n.radius_m)) continue;
     Entry e{i, 0, n.position};
-    e.unknown =
-        countBoundaryUnknown(gvd, n.cell, n.radius_m / res, options.disc_margin_cells, &e.look_at);
+    const double radius_cells = n.radius_m / res;
+    e.unknown = cache
+                    ? cache->count(gvd, n.cell, radius_cells, options.disc_margin_cells, &e.look_at)
+                    : countBoundaryUnknown(gvd, n.cell, radius_cells, options.disc_margin_cells,
+                                           &e.look_at);
     order.push_back(e);
   }
   std::sort(order.begin(), order.end(), [&](const Entry& a, const Entry& b) {
@@ -104,23 +113,59 @@ std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std:
   return out;
 }
 
-std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd, Point2 centre,
-                                                       double window_m,
-                                                       const HeuristicFrontierOptions& options) {
-  if (gvd.empty()) return {};
+std::vector<int> windowNodes(const Gvd& gvd, Point2 centre, double window_m) {
   const GridGeometry& g = gvd.geometry();
   const Cell c = g.cellOf(centre);
   const int half = std::max(1, int(std::lround(0.5 * window_m / g.resolution())));
   const CellBox box = CellBox{c.x - half, c.y - half, c.x + half + 1, c.y + half + 1}.clippedTo(g);
-  return fuseHeuristicFrontiers(gvd, gvd.graph().nodesIn(box), options);
+  return gvd.graph().nodesIn(box);
+}
+
+std::vector<int> allNodes(const Gvd& gvd) {
+  std::vector<int> all(gvd.graph().nodeCount());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  return all;
+}
+
+}  // namespace
+
+std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std::vector<int>& nodes,
+                                                      const HeuristicFrontierOptions& options) {
+  return fuse(gvd, nodes, options, nullptr);
+}
+
+std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std::vector<int>& nodes,
+                                                      const HeuristicFrontierOptions& options,
+                                                      DiscCountCache& cache) {
+  return fuse(gvd, nodes, options, &cache);
+}
+
+std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd, Point2 centre,
+                                                       double window_m,
+                                                       const HeuristicFrontierOptions& options) {
+  if (gvd.empty()) return {};
+  return fuse(gvd, windowNodes(gvd, centre, window_m), options, nullptr);
+}
+
+std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd, Point2 centre,
+                                                       double window_m,
+                                                       const HeuristicFrontierOptions& options,
+                                                       DiscCountCache& cache) {
+  if (gvd.empty()) return {};
+  return fuse(gvd, windowNodes(gvd, centre, window_m), options, &cache);
 }
 
 std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
                                                         const HeuristicFrontierOptions& options) {
   if (gvd.empty()) return {};
-  std::vector<int> all(gvd.graph().nodeCount());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
-  return fuseHeuristicFrontiers(gvd, all, options);
+  return fuse(gvd, allNodes(gvd), options, nullptr);
+}
+
+std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
+                                                        const HeuristicFrontierOptions& options,
+                                                        DiscCountCache& cache) {
+  if (gvd.empty()) return {};
+  return fuse(gvd, allNodes(gvd), options, &cache);
 }
 
 }  // namespace gvdx

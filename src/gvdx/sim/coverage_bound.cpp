@@ -144,4 +144,13 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
   return out;
 }
 
+bool noisySensor(const RunConfig& config) {
+  return config.laser.noisy() || config.laser.dropsReturns() || config.localization.jitters();
+}
+
+CoverageBound coverageBoundFor(const OccupancyGrid& truth, Point2 start, const RunConfig& config) {
+  return coverageBound(truth, start, config.nav, config.robot, 0.9 * config.laser.range_max_m,
+                       noisySensor(config) ? 1 : 0);
+}
+
 }  // namespace gvdx

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gvdx/config/run_config.h"
 #include "gvdx/grid/geometry.h"
 #include "gvdx/grid/occupancy_grid.h"
 #include "gvdx/sim/navigation.h"
@@ -61,5 +62,12 @@ RobotReach robotReach(const World& world, Point2 start, const NavOptions& nav,
 /// every door by two cells: a bound for noisy runs grows the walls by one.
 CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
                             const RobotOptions& robot, double sight_m, int grow_walls_cells = 0);
+
+/// Range noise, dropped returns or localization jitter: the mapper thickens walls (see above).
+bool noisySensor(const RunConfig& config);
+
+/// The bound of a run with config: sight 0.9 of the laser's range, walls grown by one cell when
+/// the sensor is noisy, as the soak and `gvdx explore` report it.
+CoverageBound coverageBoundFor(const OccupancyGrid& truth, Point2 start, const RunConfig& config);
 
 }  // namespace gvdx

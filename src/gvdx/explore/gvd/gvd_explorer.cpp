@@ -36,16 +36,19 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
   ScopedStage stage(profiler, "gvd_update");
   if (!gvd_valid_ || gvd_.geometry() != map.geometry() || !change || change->geometry_changed) {
     gvd_.build(map);
+    disc_counts_.clear();
     gvd_valid_ = true;
   } else if (!change->box.empty()) {
     gvd_.update(map, change->box);
+    disc_counts_.changed(map.geometry(), change->box);
   }
   gvd_.graph();  // the lazy graph is brought up to date here, not inside decide()
 }
 
 std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const GvdScene& scene) {
   const double window_m = options_.frontiers.window_m;
-  if (!wavefront_source_) return localHeuristicFrontiers(gvd_, scene.robot, window_m, hf_);
+  if (!wavefront_source_)
+    return localHeuristicFrontiers(gvd_, scene.robot, window_m, hf_, disc_counts_);
   std::vector<HeuristicFrontier> out;
   const double h = 0.5 * window_m;
   for (const HeuristicFrontier& f : classicFrontiers(classic_, scene))
@@ -55,7 +58,7 @@ std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const GvdScene& scene) 
 }
 
 std::vector<HeuristicFrontier> GvdExplorer::extractGlobal(const GvdScene& scene) {
-  if (!wavefront_source_) return globalHeuristicFrontiers(gvd_, hf_);
+  if (!wavefront_source_) return globalHeuristicFrontiers(gvd_, hf_, disc_counts_);
   return classicFrontiers(classic_, scene);
 }
 
@@ -150,6 +153,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   std::vector<HeuristicFrontier> local, global;
   {
     ScopedStage stage(profiler, "frontiers");
+    disc_counts_.nextUse();
     if (options_.sets.local_strategies) local = extractLocal(scene);
     global = extractGlobal(scene);
     memory_.stamp(local, context.time_s);

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "gvdx/explore/disc_count_cache.h"
 #include "gvdx/explore/explorer.h"
 #include "gvdx/explore/gvd/candidate.h"
 #include "gvdx/explore/gvd/candidate_sets.h"
@@ -91,6 +92,7 @@ class GvdExplorer : public Explorer {
   bool euclidean_cost_;
   bool fallback_tsp_;
   Gvd gvd_;
+  DiscCountCache disc_counts_;  // Algorithm 1's disc counts of gvd_, kept between decisions
   bool gvd_valid_ = false;
   WavefrontFrontierDetector classic_;
   GoalBlock blocked_;

@@ -1,0 +1,66 @@
+#include "gvdx/explore/disc_count_cache.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gvdx {
+
+void DiscCountCache::reset(const GridGeometry& geometry) {
+  geometry_ = geometry;
+  entries_.clear();
+  block_columns_ = (geometry.width() + kBlockCells - 1) / kBlockCells;
+  const int rows = (geometry.height() + kBlockCells - 1) / kBlockCells;
+  stamps_.assign(std::size_t(block_columns_) * std::size_t(std::max(0, rows)), revision_);
+}
+
+void DiscCountCache::changed(const GridGeometry& geometry, const CellBox& box) {
+  if (!(geometry == geometry_)) reset(geometry);
+  const CellBox b = box.clippedTo(geometry_);
+  if (b.empty()) return;
+  ++revision_;
+  for (int by = b.y0 / kBlockCells; by <= (b.y1 - 1) / kBlockCells; ++by)
+    for (int bx = b.x0 / kBlockCells; bx <= (b.x1 - 1) / kBlockCells; ++bx)
+      stamps_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)] = revision_;
+}
+
+void DiscCountCache::clear() {
+  entries_.clear();
+}
+
+bool DiscCountCache::changedSince(const CellBox& box, std::uint64_t revision) const {
+  const CellBox b = box.clippedTo(geometry_);
+  for (int by = b.y0 / kBlockCells; !b.empty() && by <= (b.y1 - 1) / kBlockCells; ++by)
+    for (int bx = b.x0 / kBlockCells; bx <= (b.x1 - 1) / kBlockCells; ++bx)
+      if (stamps_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)] > revision)
+        return true;
+  return false;
+}
+
+int DiscCountCache::count(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
+                          Point2* mean_m) {
+  if (!(gvd.geometry() == geometry_)) reset(gvd.geometry());
+  // The cells countBoundaryUnknown reads: the disc's square and the 4-neighbours around it.
+  const int reach = int(std::ceil(std::max(0.0, radius_cells) + std::max(0.0, margin_cells))) + 1;
+  const CellBox read{cell.x - reach, cell.y - reach, cell.x + reach + 1, cell.y + reach + 1};
+  auto [it, added] = entries_.try_emplace(geometry_.index(cell));
+  Entry& e = it->second;
+  if (added || e.radius_cells != radius_cells || e.margin_cells != margin_cells ||
+      changedSince(read, e.revision)) {
+    e.radius_cells = radius_cells;
+    e.margin_cells = margin_cells;
+    e.mean_m = {};
+    e.unknown = countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, &e.mean_m);
+    e.revision = revision_;
+  }
+  e.used = use_;
+  if (mean_m && e.unknown > 0) *mean_m = e.mean_m;  // as countBoundaryUnknown: only with cells
+  return e.unknown;
+}
+
+void DiscCountCache::nextUse() {
+  ++use_;
+  if (use_ % kForgetAfterUses != 0) return;
+  std::erase_if(entries_, [&](const auto& kv) { return use_ - kv.second.used > kForgetAfterUses; });
+}
+
+}  // namespace gvdx

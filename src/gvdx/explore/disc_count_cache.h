@@ -1,0 +1,72 @@
+#pragma once
+// Algorithm 1's disc counts kept between extractions (heuristic_frontiers.h).
+//
+// Every decision the global extraction counts the unknown boundary cells in the disc of every
+// GVD node: on a 100 m building tens of thousands of discs, almost all of them in parts of the
+// map that have not changed since the last decision. The cache keeps each node cell's count and
+// mean, and reads a disc again only when the map changed within the cells the count reads (the
+// disc's square grown by the cell of the 4-neighbour test) since it was counted, or when the
+// node's radius changed. Changes are tracked in blocks of kBlockCells a side, so a change can
+// make a nearby disc read again too, never a changed disc be missed. The counts are therefore
+// exactly countBoundaryUnknown's, and the frontiers exactly those of reading every disc.
+//
+// The owner reports every change of what the Gvd reads: changed(box) after each Gvd::update
+// with that box, clear() after each Gvd::build. One cache serves one Gvd.
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "gvdx/explore/heuristic_frontiers.h"
+
+namespace gvdx {
+
+class DiscCountCache {
+ public:
+  static constexpr int kBlockCells = 16;
+  /// Counts kept but not read for this many extractions (nextUse) are dropped.
+  static constexpr std::uint32_t kForgetAfterUses = 64;
+
+  /// The Gvd was updated with the cells of box (the map may differ only there).
+  void changed(const GridGeometry& geometry, const CellBox& box);
+  /// The Gvd was built anew: every disc is read again.
+  void clear();
+  /// countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, mean_m), clear_inside.
+  int count(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells, Point2* mean_m);
+  /// Once per extraction: drops the counts not read for kForgetAfterUses extractions.
+  void nextUse();
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    double radius_cells, margin_cells;
+    int unknown;
+    Point2 mean_m;
+    std::uint64_t revision;  // revision_ when counted
+    std::uint32_t used;      // use_ when last read
+  };
+  void reset(const GridGeometry& geometry);
+  bool changedSince(const CellBox& box, std::uint64_t revision) const;
+
+  GridGeometry geometry_;
+  std::vector<std::uint64_t> stamps_;  // per block, row-major: the revision of its last change
+  int block_columns_ = 0;
+  std::uint64_t revision_ = 0;
+  std::unordered_map<std::size_t, Entry> entries_;  // by node cell index
+  std::uint32_t use_ = 0;
+};
+
+/// fuseHeuristicFrontiers, localHeuristicFrontiers and globalHeuristicFrontiers with the disc
+/// counts read through cache: the same frontiers.
+std::vector<HeuristicFrontier> fuseHeuristicFrontiers(const Gvd& gvd, const std::vector<int>& nodes,
+                                                      const HeuristicFrontierOptions& options,
+                                                      DiscCountCache& cache);
+std::vector<HeuristicFrontier> localHeuristicFrontiers(const Gvd& gvd, Point2 centre,
+                                                       double window_m,
+                                                       const HeuristicFrontierOptions& options,
+                                                       DiscCountCache& cache);
+std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
+                                                        const HeuristicFrontierOptions& options,
+                                                        DiscCountCache& cache);
+
+}  // namespace gvdx
