@@ -127,12 +127,12 @@ void expectSameFrontiers(const std::vector<HeuristicFrontier>& a,
 // reads a disc again only where cell states changed, gives exactly the frontiers of reading
 // every disc, globally and in a window around the replay's robot.
 TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
-  const OccupancyGrid truth = makeRoomMap(200, 150, 5);
-  ExplorationReplay replay(truth, 40, 3);
-  Gvd gvd;
-  gvd.build(replay.known());
   DiscCountCache cache;
   const HeuristicFrontierOptions o{8, 2.0};
+  const OccupancyGrid truth = makeRoomMap(240, 160, 9);
+  ExplorationReplay replay(truth, 50, 4);
+  Gvd gvd;
+  gvd.build(replay.known());
   CellBox changed;
   int scans = 0, with_frontiers = 0;
   while (replay.step(&changed) && scans < 300) {

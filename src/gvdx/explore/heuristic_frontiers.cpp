@@ -80,7 +80,9 @@ std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& node
                     ? cache->count(gvd, n.cell, radius_cells, options.disc_margin_cells, &e.look_at)
                     : countBoundaryUnknown(gvd, n.cell, radius_cells, options.disc_margin_cells,
                                            &e.look_at);
-    order.push_back(e);
+    // A node with delta or fewer unknown cells is only removed, never removes another: leaving
+    // it out before the sort changes nothing but the sort's length (most nodes of a map).
+    if (e.unknown > options.delta) order.push_back(e);
   }
   std::sort(order.begin(), order.end(), [&](const Entry& a, const Entry& b) {
     const GvdNode& na = all[std::size_t(a.node)];
@@ -93,7 +95,6 @@ std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& node
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (removed[k]) continue;
     removed[k] = 1;
-    if (order[k].unknown <= options.delta) continue;  // not a frontier: only this node is removed
     const GvdNode& n = all[std::size_t(order[k].node)];
     HeuristicFrontier f;
     f.unknown = order[k].unknown;
