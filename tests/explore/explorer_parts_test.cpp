@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 #include "../sim/test_maps.h"
@@ -93,6 +94,33 @@ Frontier frontierAt(double distance_m, double size_m) {
   f.min_distance_m = distance_m;
   f.size_m = size_m;
   return f;
+}
+
+// When an RRT explorer standing in a fully known room (nothing left to find) says finished.
+double rrtFinishTime_s(const OccupancyGrid& room, const RrtOptions& options) {
+  RrtExplorer rrt(Footprint{0.18, 0.28}, options, 1.0, 1);
+  const Pose2 robot{1.0, 1.0, 0.0};
+  const MapChange nothing{};
+  DecisionReason reason = DecisionReason::kStart;
+  for (double t = 0.0; t < 1000.0; t += 0.5) {
+    rrt.observe(room, nothing, robot, t, nullptr);
+    const Decision d = rrt.decide({room, robot, t, reason, {}, {}}, nullptr);
+    if (d.kind == Decision::Kind::kFinished) return t;
+    EXPECT_EQ(d.kind, Decision::Kind::kKeepGoal) << "t " << t;
+    reason = DecisionReason::kRequested;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(RrtExplorer, TheFinishGraceGrowsWithTheAreaTheDetectorsSample) {
+  // 2.5 samples per m^2 at 100 per second: 2.5 s on a 10 x 10 m room, so the 10 s floor
+  // holds; 90 s on 60 x 60 m.
+  const RrtOptions defaults;
+  EXPECT_EQ(rrtFinishTime_s(testing::boxWorld(100, 100), defaults), 10.0);
+  EXPECT_EQ(rrtFinishTime_s(testing::boxWorld(600, 600), defaults), 90.0);
+  RrtOptions seconds_only = defaults;
+  seconds_only.finish_samples_per_m2 = 0.0;
+  EXPECT_EQ(rrtFinishTime_s(testing::boxWorld(600, 600), seconds_only), 10.0);
 }
 
 TEST(FrontierCosts, ExploreLiteWeighsDistanceAgainstSizeInMetres) {

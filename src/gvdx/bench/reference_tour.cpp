@@ -1,6 +1,7 @@
 #include "gvdx/bench/reference_tour.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -17,34 +18,115 @@
 namespace gvdx {
 namespace {
 
-// Appends the cells of a shortest path to target, descending dist (from shortestPaths) from the
-// target back to its source, in source-to-target order.
-void appendPath(const GridGeometry& g, const std::vector<std::uint8_t>& passable,
-                const std::vector<double>& dist, std::size_t target, std::vector<Point2>& out) {
-  if (!std::isfinite(dist[target])) return;
-  std::vector<Point2> back;
-  std::size_t i = target;
-  while (dist[i] > 0.0 && back.size() <= g.cellCount()) {
-    back.push_back(g.centerOf(g.cellAt(i)));
-    const Cell c = g.cellAt(i);
+// A set of cells (a view) as a bitset over its bounding box: a 360-degree view with a 10 m laser
+// spans at most 201 x 201 cells, 5 KB, where the list of its cells took up to 4 bytes a cell.
+class CellSet {
+ public:
+  CellSet(const GridGeometry& g, const std::vector<std::uint32_t>& cells)
+      : grid_width_(std::size_t(g.width())), size_(cells.size()) {
+    if (cells.empty()) return;
+    int x0 = g.width(), y0 = g.height(), x1 = 0, y1 = 0;
+    for (std::uint32_t i : cells) {
+      const Cell c = g.cellAt(i);
+      x0 = std::min(x0, c.x), y0 = std::min(y0, c.y);
+      x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+    }
+    x0_ = x0, y0_ = y0, width_ = x1 - x0 + 1;
+    bits_.assign((std::size_t(width_) * std::size_t(y1 - y0 + 1) + 63) / 64, 0);
+    for (std::uint32_t i : cells) {
+      const Cell c = g.cellAt(i);
+      const std::size_t k = std::size_t(c.y - y0) * std::size_t(width_) + std::size_t(c.x - x0);
+      bits_[k / 64] |= std::uint64_t(1) << (k % 64);
+    }
+  }
+  std::size_t size() const { return size_; }
+  /// Calls visit(cell index) for every cell of the set.
+  template <class Visit>
+  void forEach(Visit&& visit) const {
+    for (std::size_t w = 0; w < bits_.size(); ++w)
+      for (std::uint64_t word = bits_[w]; word; word &= word - 1) {
+        const std::size_t k = w * 64 + std::size_t(std::countr_zero(word));
+        const std::size_t row = k / std::size_t(width_), col = k % std::size_t(width_);
+        visit(std::uint32_t((std::size_t(y0_) + row) * grid_width_ + std::size_t(x0_) + col));
+      }
+  }
+
+ private:
+  std::size_t grid_width_;
+  std::size_t size_;
+  int x0_ = 0, y0_ = 0, width_ = 1;
+  std::vector<std::uint64_t> bits_;
+};
+
+// The paths out of one viewpoint: for every cell the robot can reach, the step that descends
+// its distance field fastest (the first strictly smaller neighbour in scan order), 4 bits per
+// reachable cell. The field itself (8 bytes per map cell) is dropped once its costs are read:
+// the tour keeps one per viewpoint, and on a 140 x 60 m map those alone took over 700 MB.
+class DescentSteps {
+ public:
+  static constexpr std::uint32_t kUnreachable = ~std::uint32_t(0);
+
+  /// reach: each cell's index among the cells reachable from the start (kUnreachable if none).
+  DescentSteps(const GridGeometry& g, const std::vector<std::uint8_t>& passable,
+               const std::vector<std::uint32_t>& reach, std::size_t reachable,
+               const std::vector<double>& dist)
+      : g_(g), reach_(reach), nibbles_((reachable + 1) / 2, 0) {
+    for (std::size_t i = 0; i < g.cellCount(); ++i)
+      if (reach[i] != kUnreachable)
+        set(reach[i], dist[i] > 0.0 ? stepOf(passable, dist, i) : kSource);
+  }
+
+  /// Appends the cells of the shortest path from the field's source to target, in order.
+  void appendPath(std::size_t target, std::vector<Point2>& out) const {
+    if (reach_[target] == kUnreachable) return;
+    std::vector<Point2> back;
+    std::size_t i = target;
+    for (int step = get(reach_[i]); step != kSource; step = get(reach_[i])) {
+      back.push_back(g_.centerOf(g_.cellAt(i)));
+      if (step == kStay) break;
+      const Cell c = g_.cellAt(i);
+      i = g_.index({c.x + step % 3 - 1, c.y + step / 3 - 1});
+    }
+    back.push_back(g_.centerOf(g_.cellAt(i)));
+    out.insert(out.end(), back.rbegin(), back.rend());
+  }
+
+ private:
+  static constexpr int kStay = 4;     // (dx, dy) = (0, 0): no neighbour lies lower
+  static constexpr int kSource = 15;  // the field's source: the path starts here
+
+  // The neighbour (dx + 1 + 3 (dy + 1)) a path through cell i comes from: legal steps only
+  // (passable, no corner cutting), strictly lower, the first of equals in scan order.
+  int stepOf(const std::vector<std::uint8_t>& passable, const std::vector<double>& dist,
+             std::size_t i) const {
+    const Cell c = g_.cellAt(i);
     std::size_t best = i;
+    int step = kStay;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const Cell n{c.x + dx, c.y + dy};
-        if ((!dx && !dy) || !g.contains(n)) continue;
-        const std::size_t j = g.index(n);
+        if ((!dx && !dy) || !g_.contains(n)) continue;
+        const std::size_t j = g_.index(n);
         if (!passable[j] ||
             (dx && dy &&
-             (!passable[g.index({c.x + dx, c.y})] || !passable[g.index({c.x, c.y + dy})])))
+             (!passable[g_.index({c.x + dx, c.y})] || !passable[g_.index({c.x, c.y + dy})])))
           continue;
-        if (dist[j] < dist[best]) best = j;
+        if (dist[j] < dist[best]) {
+          best = j;
+          step = dx + 1 + 3 * (dy + 1);
+        }
       }
-    if (best == i) break;
-    i = best;
+    return step;
   }
-  back.push_back(g.centerOf(g.cellAt(i)));
-  out.insert(out.end(), back.rbegin(), back.rend());
-}
+  void set(std::uint32_t k, int step) {
+    nibbles_[k / 2] = std::uint8_t(nibbles_[k / 2] | (step << (4 * (k % 2))));
+  }
+  int get(std::uint32_t k) const { return (nibbles_[k / 2] >> (4 * (k % 2))) & 15; }
+
+  const GridGeometry& g_;
+  const std::vector<std::uint32_t>& reach_;
+  std::vector<std::uint8_t> nibbles_;
+};
 
 }  // namespace
 
@@ -91,8 +173,9 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
                        : std::clamp(int(std::ceil(2.0 * std::numbers::pi * range_cells)), 64, 4096);
   std::vector<std::uint32_t> stamp(g.cellCount(), 0);
   std::uint32_t mark = 0;
+  std::vector<std::uint32_t> view;  // the cells of the view being traced
   auto viewFrom = [&](std::size_t cell) {
-    std::vector<std::uint32_t> view;
+    view.clear();
     ++mark;
     const Cell c = g.cellAt(cell);
     const double ox = c.x + 0.5, oy = c.y + 0.5;
@@ -109,28 +192,31 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
         if (world.countsForCoverage(i)) view.push_back(std::uint32_t(i));
       }
     }
-    return view;
+    return CellSet(g, view);
   };
-  std::vector<std::vector<std::uint32_t>> views(candidates.size());
-  for (std::size_t k = 0; k < candidates.size(); ++k) views[k] = viewFrom(candidates[k]);
+  std::vector<CellSet> views;
+  views.reserve(candidates.size());
+  for (std::size_t candidate : candidates) views.push_back(viewFrom(candidate));
 
   // What any viewpoint can see: the most an explorer can map from where it fits.
   std::vector<std::uint8_t> seen(g.cellCount(), 0);
   std::size_t seeable = 0;
-  for (const auto& v : views)
-    for (std::uint32_t i : v)
+  for (const CellSet& v : views)
+    v.forEach([&](std::uint32_t i) {
       if (!seen[i]) seen[i] = 1, ++seeable;
+    });
   std::fill(seen.begin(), seen.end(), 0);
   const double goal = options.coverage_target * double(seeable);
 
   // Greedy set cover from the start's view (lazy: gains only shrink).
   std::size_t covered = 0;
   auto take = [&](std::size_t k) {
-    for (std::uint32_t i : views[k])
+    views[k].forEach([&](std::uint32_t i) {
       if (!seen[i]) {
         seen[i] = 1;
         ++covered;
       }
+    });
   };
   std::vector<std::size_t> chosen{0};
   take(0);
@@ -143,7 +229,7 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
     heap.pop();
     const std::size_t k = candidates.size() - top.second;
     std::size_t gain = 0;
-    for (std::uint32_t i : views[k]) gain += !seen[i];
+    views[k].forEach([&](std::uint32_t i) { gain += !seen[i]; });
     if (gain == 0) continue;
     if (!heap.empty() && gain < heap.top().first) {
       heap.push({gain, top.second});
@@ -153,16 +239,22 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
     take(k);
   }
 
-  // Path costs between the chosen viewpoints (distance fields cached for the paths).
+  // Path costs between the chosen viewpoints, and each one's descent steps for the paths.
   const int n = int(chosen.size());
-  std::vector<std::vector<double>> fields(static_cast<std::size_t>(n));
-  fields[0] = from_start;
-  for (int a = 1; a < n; ++a)
-    fields[std::size_t(a)] = shortestPaths(g, standable, candidates[chosen[std::size_t(a)]]);
+  std::vector<std::uint32_t> reach(g.cellCount(), DescentSteps::kUnreachable);
+  std::uint32_t reached = 0;
+  for (std::size_t i = 0; i < g.cellCount(); ++i)
+    if (std::isfinite(from_start[i])) reach[i] = reached++;
   CostMatrix full(n);
-  for (int a = 0; a < n; ++a)
+  std::vector<DescentSteps> fields;
+  fields.reserve(std::size_t(n));
+  for (int a = 0; a < n; ++a) {
+    const std::vector<double> dist =
+        a == 0 ? from_start : shortestPaths(g, standable, candidates[chosen[std::size_t(a)]]);
     for (int b = 0; b < n; ++b)
-      if (a != b) full.set(a, b, fields[std::size_t(a)][candidates[chosen[std::size_t(b)]]]);
+      if (a != b) full.set(a, b, dist[candidates[chosen[std::size_t(b)]]]);
+    fields.emplace_back(g, standable, reach, reached, dist);
+  }
 
   // A tour of a subset (indices into chosen, 0 first): ordered, its path, what it sees on the
   // way (views from path cells every sample_cells, cached) and at its viewpoints.
@@ -173,7 +265,7 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
     std::size_t covered = 0;
   };
   const int sample_cells = std::max(1, int(std::lround(1.0 / g.resolution())));
-  std::map<std::size_t, std::vector<std::uint32_t>> path_views;
+  std::map<std::size_t, CellSet> path_views;
   auto plan = [&](const std::vector<int>& subset) {
     const int m = int(subset.size());
     CostMatrix costs(m);
@@ -185,15 +277,16 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
     p.length = tour.cost;
     for (int k : tour.order) p.order.push_back(subset[std::size_t(k)]);
     std::fill(seen.begin(), seen.end(), 0);
-    auto see = [&](const std::vector<std::uint32_t>& v) {
-      for (std::uint32_t i : v)
+    auto see = [&](const CellSet& v) {
+      v.forEach([&](std::uint32_t i) {
         if (!seen[i]) seen[i] = 1, ++p.covered;
+      });
     };
     for (int k : p.order) see(views[chosen[std::size_t(k)]]);
     for (std::size_t k = 1; k < p.order.size(); ++k) {
       const std::size_t before = p.path.size();
-      appendPath(g, standable, fields[std::size_t(p.order[k - 1])],
-                 candidates[chosen[std::size_t(p.order[k])]], p.path);
+      fields[std::size_t(p.order[k - 1])].appendPath(candidates[chosen[std::size_t(p.order[k])]],
+                                                     p.path);
       for (std::size_t s = before; s < p.path.size(); s += std::size_t(sample_cells)) {
         const std::size_t cell = g.index(g.cellOf(p.path[s]));
         auto it = path_views.find(cell);

@@ -31,9 +31,12 @@ void RrtOptions::visit(OptionVisitor& v) {
   v.field("switch_margin", switch_margin,
           "while driving, revenue another point needs over the assigned one to take over",
           kNonNegative);
-  v.field("finish_grace_s", finish_grace_s,
-          "finished when no assignable point is left this long after the map last grew [s]",
+  v.field("finish_samples_per_m2", finish_samples_per_m2,
+          "finished when no assignable point turned up while each detector drew this many "
+          "samples per square metre of the map since it last grew [1/m^2]",
           kNonNegative);
+  v.field("finish_grace_s", finish_grace_s,
+          "the finish rule waits at least this long after the map last grew [s]", kNonNegative);
   v.field("goal_search_radius_m", goal_search_radius_m,
           "how far from a frontier point its standing goal may be [m]", kPositive);
   v.field("blacklist_radius_m", blacklist_radius_m, "a failed goal blocks goals this close [m]",
@@ -292,6 +295,12 @@ bool RrtExplorer::inflated(const OccupancyGrid& map, Point2 p) const {
                       [&](Cell c) { return !g.contains(c) || map.isOccupied(c); });
 }
 
+// The detectors draw tick_rate_hz samples per second each over the whole map.
+double RrtExplorer::finishGrace_s(const GridGeometry& g) const {
+  const double samples = options_.finish_samples_per_m2 * g.widthMetres() * g.heightMetres();
+  return std::max(options_.finish_grace_s, samples / options_.tick_rate_hz);
+}
+
 void RrtExplorer::filter(const OccupancyGrid& map) {
   ++stats_.filter_passes;
   stats_.max_points_in = std::max(stats_.max_points_in, points_.size());
@@ -374,7 +383,7 @@ Decision RrtExplorer::decide(const DecisionContext& context, Profiler* profiler)
   }
   had_candidates_ = best.has_value();
   if (!best) {
-    if (!busy_ && now - last_news_t_ >= options_.finish_grace_s) return Decision::finished();
+    if (!busy_ && now - last_news_t_ >= finishGrace_s(g)) return Decision::finished();
     return Decision::keepGoal();  // keep driving, or stand and let the detectors search
   }
   if (busy_ && goal_cell_ && *goal_cell_ == best->goal) return Decision::keepGoal();

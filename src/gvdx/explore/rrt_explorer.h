@@ -13,7 +13,8 @@
 //    driving the choice is revisited every reassign_period_s.
 // Added to the original (documented deviations): goals are snapped to reachable standing cells,
 // failed or fruitless goals are blacklisted, and the run finishes when no assignable point is
-// left for finish_grace_s after the map stopped growing.
+// left while the detectors drew finish_samples_per_m2 samples per square metre of the map (at
+// least finish_grace_s of ticks) since the map stopped growing.
 
 #include <cstdint>
 #include <optional>
@@ -42,7 +43,12 @@ struct RrtOptions {
   /// While driving, another point must beat the assigned one's revenue by this much to take
   /// over (gvdx's guard against goal ping-pong; 0: the original's plain maximum).
   double switch_margin = 1.0;
-  double finish_grace_s = 10.0;  ///< finished: no assignable point this long after the map grew
+  /// Finished: no assignable point while the detectors drew this many samples each per square
+  /// metre of the map since it last grew. They sample the whole map, so the chance that one
+  /// sample finds a given frontier falls as the map grows: a grace in seconds (10 s, the
+  /// earlier rule) ended runs on a 140 x 60 m building at 3 % coverage.
+  double finish_samples_per_m2 = 2.5;
+  double finish_grace_s = 10.0;       ///< the grace is at least this long (small maps)
   double goal_search_radius_m = 1.0;  ///< how far from a point its standing goal may be
   double blacklist_radius_m = 0.5;
   int blacklist_strikes = 3;
@@ -108,6 +114,7 @@ class RrtExplorer : public Explorer {
   bool grow(RrtTree& tree, double eta_m, const OccupancyGrid& map);
   void filter(const OccupancyGrid& map);
   bool inflated(const OccupancyGrid& map, Point2 p) const;
+  double finishGrace_s(const GridGeometry& g) const;
 
   Footprint footprint_;
   RrtOptions options_;
