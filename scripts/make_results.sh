@@ -49,6 +49,9 @@ page() {
   rm -rf "docs/$name"
   build/bin/gvdx bench --out "build/$name-bench" --results-md "docs/$name.md" \
     --methods "$methods" "$@"
+  # The pages show the PNGs (rendered from the SVGs); the SVGs stay in the bench's figures/: a
+  # trajectory drawing of a real building is megabytes of path points.
+  rm -f "docs/$name"/*.svg
   if ! grep -q "^- git_revision: \`${revision}\`$" "docs/$name.md"; then
     echo "make_results.sh: docs/$name.md does not name revision ${revision}" >&2
     exit 1
