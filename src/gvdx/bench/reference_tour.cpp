@@ -128,31 +128,26 @@ class DescentSteps {
   std::vector<std::uint8_t> nibbles_;
 };
 
-}  // namespace
-
-ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunConfig& config,
-                            const ReferenceTourOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const GridGeometry& g = truth.geometry();
-  World world(truth);
-  const Cell start_cell = g.cellOf(start.position());
-  if (!g.contains(start_cell) || world.blocked(start_cell))
-    throw InputError("reference tour: the start is outside the map or not free");
-  const std::size_t targets = world.setCoverageStart(start.position());
-
-  // Where the robot centre may stand, connected to the start.
-  // The robot's own radius, not the navigation's inflated one: narrow doors stay open.
-  const double min_clearance = config.robot.radius_m / g.resolution() + 0.5;
+// Where the robot centre may stand: the robot's own radius, not the navigation's inflated one,
+// so narrow doors stay open; the start is valid by the simulator's own test.
+std::vector<std::uint8_t> standableCells(const World& world, const GridGeometry& g, double radius_m,
+                                         std::size_t start_index) {
+  const double min_clearance = radius_m / g.resolution() + 0.5;
   std::vector<std::uint8_t> standable(g.cellCount(), 0);
   for (std::size_t i = 0; i < g.cellCount(); ++i) {
     const Cell c = g.cellAt(i);
     standable[i] = !world.blocked(c) && world.clearanceCells(c) >= min_clearance;
   }
-  const std::size_t start_index = g.index(start_cell);
-  standable[start_index] = 1;  // the start is valid by the simulator's own test
-  const std::vector<double> from_start = shortestPaths(g, standable, start_index);
+  standable[start_index] = 1;
+  return standable;
+}
 
-  // Candidate viewpoints on a lattice, widened to at most max_candidates.
+// Candidate viewpoints on a lattice of reachable cells, the start first, the lattice widened
+// until there are at most max_candidates.
+std::vector<std::size_t> candidateViewpoints(const GridGeometry& g,
+                                             const std::vector<double>& from_start,
+                                             std::size_t start_index,
+                                             const ReferenceTourOptions& options) {
   std::size_t reachable_cells = 0;
   for (double d : from_start) reachable_cells += std::isfinite(d);
   int stride = std::max(1, int(std::lround(options.spacing_m / g.resolution())));
@@ -165,69 +160,76 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
       const std::size_t i = g.index({x, y});
       if (i != start_index && std::isfinite(from_start[i])) candidates.push_back(i);
     }
+  return candidates;
+}
 
-  // Views: rays over 360 degrees to the laser range.
-  const double range_cells = config.laser.range_max_m / g.resolution();
-  const int rays = options.rays > 0
-                       ? options.rays
-                       : std::clamp(int(std::ceil(2.0 * std::numbers::pi * range_cells)), 64, 4096);
-  std::vector<std::uint32_t> stamp(g.cellCount(), 0);
-  std::uint32_t mark = 0;
-  std::vector<std::uint32_t> view;  // the cells of the view being traced
-  auto viewFrom = [&](std::size_t cell) {
-    view.clear();
-    ++mark;
-    const Cell c = g.cellAt(cell);
+// Views: rays over 360 degrees to the laser range, the coverage cells they reach.
+class ViewTracer {
+ public:
+  ViewTracer(const World& world, const GridGeometry& g, const RunConfig& config,
+             const ReferenceTourOptions& options)
+      : world_(world),
+        g_(g),
+        range_cells_(config.laser.range_max_m / g.resolution()),
+        rays_(options.rays > 0
+                  ? options.rays
+                  : std::clamp(int(std::ceil(2.0 * std::numbers::pi * range_cells_)), 64, 4096)),
+        stamp_(g.cellCount(), 0) {}
+
+  CellSet from(std::size_t cell) {
+    view_.clear();
+    ++mark_;
+    const Cell c = g_.cellAt(cell);
     const double ox = c.x + 0.5, oy = c.y + 0.5;
-    const int steps = int(range_cells * 2.0);
-    for (int r = 0; r < rays; ++r) {
-      const double a = 2.0 * std::numbers::pi * r / rays;
+    const int steps = int(range_cells_ * 2.0);
+    for (int r = 0; r < rays_; ++r) {
+      const double a = 2.0 * std::numbers::pi * r / rays_;
       const double dx = std::cos(a) * 0.5, dy = std::sin(a) * 0.5;
       for (int st = 0; st <= steps; ++st) {
         const Cell p{int(std::floor(ox + dx * st)), int(std::floor(oy + dy * st))};
-        if (!g.contains(p) || world.blocked(p)) break;
-        const std::size_t i = g.index(p);
-        if (stamp[i] == mark) continue;
-        stamp[i] = mark;
-        if (world.countsForCoverage(i)) view.push_back(std::uint32_t(i));
+        if (!g_.contains(p) || world_.blocked(p)) break;
+        const std::size_t i = g_.index(p);
+        if (stamp_[i] == mark_) continue;
+        stamp_[i] = mark_;
+        if (world_.countsForCoverage(i)) view_.push_back(std::uint32_t(i));
       }
     }
-    return CellSet(g, view);
-  };
-  std::vector<CellSet> views;
-  views.reserve(candidates.size());
-  for (std::size_t candidate : candidates) views.push_back(viewFrom(candidate));
+    return CellSet(g_, view_);
+  }
 
-  // What any viewpoint can see: the most an explorer can map from where it fits.
-  std::vector<std::uint8_t> seen(g.cellCount(), 0);
-  std::size_t seeable = 0;
-  for (const CellSet& v : views)
-    v.forEach([&](std::uint32_t i) {
-      if (!seen[i]) seen[i] = 1, ++seeable;
-    });
-  std::fill(seen.begin(), seen.end(), 0);
-  const double goal = options.coverage_target * double(seeable);
+ private:
+  const World& world_;
+  const GridGeometry& g_;
+  double range_cells_;
+  int rays_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t mark_ = 0;
+  std::vector<std::uint32_t> view_;  ///< the cells of the view being traced
+};
 
-  // Greedy set cover from the start's view (lazy: gains only shrink).
-  std::size_t covered = 0;
-  auto take = [&](std::size_t k) {
-    views[k].forEach([&](std::uint32_t i) {
-      if (!seen[i]) {
-        seen[i] = 1;
-        ++covered;
-      }
-    });
-  };
+// Marks what a view adds to seen; returns how many cells were new.
+std::size_t see(const CellSet& v, std::vector<std::uint8_t>& seen) {
+  std::size_t added = 0;
+  v.forEach([&](std::uint32_t i) {
+    if (!seen[i]) seen[i] = 1, ++added;
+  });
+  return added;
+}
+
+// Greedy set cover from the start's view (index 0) until goal cells are covered (lazy: gains
+// only shrink). Returns the chosen indices into views, 0 first.
+std::vector<std::size_t> greedyCover(const std::vector<CellSet>& views, double goal,
+                                     std::size_t cell_count) {
+  std::vector<std::uint8_t> seen(cell_count, 0);
+  std::size_t covered = see(views[0], seen);
   std::vector<std::size_t> chosen{0};
-  take(0);
   using Gain = std::pair<std::size_t, std::size_t>;  // (gain, reversed index for ties)
   std::priority_queue<Gain> heap;
-  for (std::size_t k = 1; k < candidates.size(); ++k)
-    heap.push({views[k].size(), candidates.size() - k});
+  for (std::size_t k = 1; k < views.size(); ++k) heap.push({views[k].size(), views.size() - k});
   while (double(covered) < goal && !heap.empty()) {
     const Gain top = heap.top();
     heap.pop();
-    const std::size_t k = candidates.size() - top.second;
+    const std::size_t k = views.size() - top.second;
     std::size_t gain = 0;
     views[k].forEach([&](std::uint32_t i) { gain += !seen[i]; });
     if (gain == 0) continue;
@@ -236,80 +238,105 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
       continue;
     }
     chosen.push_back(k);
-    take(k);
+    covered += see(views[k], seen);
+  }
+  return chosen;
+}
+
+// A tour of a subset of the chosen viewpoints: ordered, its path, what it sees on the way.
+struct Plan {
+  std::vector<int> order;  ///< indices into the chosen viewpoints, 0 first
+  double length = 0.0;
+  std::vector<Point2> path;
+  std::size_t covered = 0;
+};
+
+// Tours over the chosen viewpoints: path costs between them, each one's descent steps for the
+// paths, and the views from path cells every sample_cells (cached across plans).
+class TourPlanner {
+ public:
+  TourPlanner(const GridGeometry& g, const std::vector<std::uint8_t>& standable,
+              const std::vector<double>& from_start, std::vector<std::size_t> viewpoints,
+              std::vector<CellSet> views, ViewTracer& tracer)
+      : g_(g),
+        viewpoints_(std::move(viewpoints)),
+        views_(std::move(views)),
+        tracer_(tracer),
+        reach_(g.cellCount(), DescentSteps::kUnreachable),
+        full_(int(viewpoints_.size())),
+        seen_(g.cellCount(), 0),
+        sample_cells_(std::max(1, int(std::lround(1.0 / g.resolution())))) {
+    const int n = int(viewpoints_.size());
+    std::uint32_t reached = 0;
+    for (std::size_t i = 0; i < g.cellCount(); ++i)
+      if (std::isfinite(from_start[i])) reach_[i] = reached++;
+    fields_.reserve(std::size_t(n));
+    for (int a = 0; a < n; ++a) {
+      const std::vector<double> dist =
+          a == 0 ? from_start : shortestPaths(g, standable, viewpoints_[std::size_t(a)]);
+      for (int b = 0; b < n; ++b)
+        if (a != b) full_.set(a, b, dist[viewpoints_[std::size_t(b)]]);
+      fields_.emplace_back(g, standable, reach_, reached, dist);
+    }
   }
 
-  // Path costs between the chosen viewpoints, and each one's descent steps for the paths.
-  const int n = int(chosen.size());
-  std::vector<std::uint32_t> reach(g.cellCount(), DescentSteps::kUnreachable);
-  std::uint32_t reached = 0;
-  for (std::size_t i = 0; i < g.cellCount(); ++i)
-    if (std::isfinite(from_start[i])) reach[i] = reached++;
-  CostMatrix full(n);
-  std::vector<DescentSteps> fields;
-  fields.reserve(std::size_t(n));
-  for (int a = 0; a < n; ++a) {
-    const std::vector<double> dist =
-        a == 0 ? from_start : shortestPaths(g, standable, candidates[chosen[std::size_t(a)]]);
-    for (int b = 0; b < n; ++b)
-      if (a != b) full.set(a, b, dist[candidates[chosen[std::size_t(b)]]]);
-    fields.emplace_back(g, standable, reach, reached, dist);
-  }
+  double cost(int a, int b) const { return full_.at(a, b); }
+  std::size_t viewpoint(int k) const { return viewpoints_[std::size_t(k)]; }
 
-  // A tour of a subset (indices into chosen, 0 first): ordered, its path, what it sees on the
-  // way (views from path cells every sample_cells, cached) and at its viewpoints.
-  struct Plan {
-    std::vector<int> order;  ///< indices into chosen
-    double length = 0.0;
-    std::vector<Point2> path;
-    std::size_t covered = 0;
-  };
-  const int sample_cells = std::max(1, int(std::lround(1.0 / g.resolution())));
-  std::map<std::size_t, CellSet> path_views;
-  auto plan = [&](const std::vector<int>& subset) {
+  Plan plan(const std::vector<int>& subset) {
     const int m = int(subset.size());
     CostMatrix costs(m);
     for (int a = 0; a < m; ++a)
       for (int b = 0; b < m; ++b)
-        if (a != b) costs.set(a, b, full.at(subset[std::size_t(a)], subset[std::size_t(b)]));
+        if (a != b) costs.set(a, b, full_.at(subset[std::size_t(a)], subset[std::size_t(b)]));
     const Tour tour = m <= 12 ? HeldKarpSolver().solve(costs) : AntColonySolver().solve(costs);
     Plan p;
     p.length = tour.cost;
     for (int k : tour.order) p.order.push_back(subset[std::size_t(k)]);
-    std::fill(seen.begin(), seen.end(), 0);
-    auto see = [&](const CellSet& v) {
-      v.forEach([&](std::uint32_t i) {
-        if (!seen[i]) seen[i] = 1, ++p.covered;
-      });
-    };
-    for (int k : p.order) see(views[chosen[std::size_t(k)]]);
+    std::fill(seen_.begin(), seen_.end(), 0);
+    for (int k : p.order) p.covered += see(views_[std::size_t(k)], seen_);
     for (std::size_t k = 1; k < p.order.size(); ++k) {
       const std::size_t before = p.path.size();
-      fields[std::size_t(p.order[k - 1])].appendPath(candidates[chosen[std::size_t(p.order[k])]],
-                                                     p.path);
-      for (std::size_t s = before; s < p.path.size(); s += std::size_t(sample_cells)) {
-        const std::size_t cell = g.index(g.cellOf(p.path[s]));
-        auto it = path_views.find(cell);
-        if (it == path_views.end()) it = path_views.emplace(cell, viewFrom(cell)).first;
-        see(it->second);
+      fields_[std::size_t(p.order[k - 1])].appendPath(viewpoint(p.order[k]), p.path);
+      for (std::size_t s = before; s < p.path.size(); s += std::size_t(sample_cells_)) {
+        const std::size_t cell = g_.index(g_.cellOf(p.path[s]));
+        auto it = path_views_.find(cell);
+        if (it == path_views_.end()) it = path_views_.emplace(cell, tracer_.from(cell)).first;
+        p.covered += see(it->second, seen_);
       }
     }
     return p;
-  };
+  }
 
-  // Drop viewpoints the rest of the tour sees on its way: the largest detour first.
+ private:
+  const GridGeometry& g_;
+  std::vector<std::size_t> viewpoints_;  ///< cell indices, the start first
+  std::vector<CellSet> views_;           ///< of each viewpoint
+  ViewTracer& tracer_;
+  /// Each reachable cell's index among them, which fields_ hold by reference.
+  std::vector<std::uint32_t> reach_;
+  CostMatrix full_;
+  std::vector<DescentSteps> fields_;
+  std::vector<std::uint8_t> seen_;
+  int sample_cells_;
+  std::map<std::size_t, CellSet> path_views_;
+};
+
+// Drops viewpoints the rest of the tour sees on its way, the largest detour first, while the
+// tour still covers goal cells and gets no longer.
+Plan dropSeenOnTheWay(TourPlanner& planner, int n, double goal) {
   std::vector<int> subset(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) subset[std::size_t(k)] = k;
-  Plan best = plan(subset);
+  Plan best = planner.plan(subset);
   for (bool improved = true; improved && n > 1;) {
     improved = false;
     std::vector<std::pair<double, int>> detours;  // (saving, viewpoint) along best's order
     for (std::size_t k = 1; k < best.order.size(); ++k) {
       const int prev = best.order[k - 1], v = best.order[k];
       const bool last = k + 1 == best.order.size();
-      const double saving = last ? full.at(prev, v)
-                                 : full.at(prev, v) + full.at(v, best.order[k + 1]) -
-                                       full.at(prev, best.order[k + 1]);
+      const double saving = last ? planner.cost(prev, v)
+                                 : planner.cost(prev, v) + planner.cost(v, best.order[k + 1]) -
+                                       planner.cost(prev, best.order[k + 1]);
       detours.push_back({saving, v});
     }
     std::sort(detours.begin(), detours.end(), std::greater<>());
@@ -317,7 +344,7 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
       std::vector<int> fewer;
       for (int k : best.order)
         if (k != v) fewer.push_back(k);
-      Plan p = plan(fewer);
+      Plan p = planner.plan(fewer);
       if (double(p.covered) >= goal && p.length <= best.length) {
         best = std::move(p);
         improved = true;
@@ -325,11 +352,49 @@ ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunCo
       }
     }
   }
+  return best;
+}
+
+}  // namespace
+
+ReferenceTour referenceTour(const OccupancyGrid& truth, Pose2 start, const RunConfig& config,
+                            const ReferenceTourOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const GridGeometry& g = truth.geometry();
+  World world(truth);
+  const Cell start_cell = g.cellOf(start.position());
+  if (!g.contains(start_cell) || world.blocked(start_cell))
+    throw InputError("reference tour: the start is outside the map or not free");
+  const std::size_t targets = world.setCoverageStart(start.position());
+  const std::size_t start_index = g.index(start_cell);
+  const std::vector<std::uint8_t> standable =
+      standableCells(world, g, config.robot.radius_m, start_index);
+  const std::vector<double> from_start = shortestPaths(g, standable, start_index);
+  const std::vector<std::size_t> candidates =
+      candidateViewpoints(g, from_start, start_index, options);
+
+  ViewTracer tracer(world, g, config, options);
+  std::vector<CellSet> views;
+  views.reserve(candidates.size());
+  for (std::size_t candidate : candidates) views.push_back(tracer.from(candidate));
+  // What any viewpoint can see: the most an explorer can map from where it fits.
+  std::vector<std::uint8_t> seen(g.cellCount(), 0);
+  std::size_t seeable = 0;
+  for (const CellSet& v : views) seeable += see(v, seen);
+  const double goal = options.coverage_target * double(seeable);
+
+  const std::vector<std::size_t> chosen = greedyCover(views, goal, g.cellCount());
+  std::vector<std::size_t> viewpoints;
+  std::vector<CellSet> chosen_views;
+  for (std::size_t k : chosen)
+    viewpoints.push_back(candidates[k]), chosen_views.push_back(std::move(views[k]));
+  TourPlanner planner(g, standable, from_start, std::move(viewpoints), std::move(chosen_views),
+                      tracer);
+  Plan best = dropSeenOnTheWay(planner, int(chosen.size()), goal);
 
   ReferenceTour out;
   out.length_m = best.length;
-  for (int k : best.order)
-    out.viewpoints.push_back(g.centerOf(g.cellAt(candidates[chosen[std::size_t(k)]])));
+  for (int k : best.order) out.viewpoints.push_back(g.centerOf(g.cellAt(planner.viewpoint(k))));
   if (!out.viewpoints.empty()) out.viewpoints.front() = start.position();
   out.path = std::move(best.path);
   out.covered = targets ? double(best.covered) / double(targets) : 1.0;
