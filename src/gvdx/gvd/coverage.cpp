@@ -47,9 +47,11 @@ std::vector<double> reachAlongDiagram(const GridGeometry& g, const std::vector<s
   for (std::size_t i = 0; i < mask.size(); ++i)
     if (mask[i] && near[i]) reach[i] = 0.0, open.push({0.0, i});
   while (!open.empty()) {
-    const auto [d, i] = open.top();
+    const double d = open.top().first;
+    const std::size_t i = open.top().second;
     open.pop();
     if (d > reach[i]) continue;
+    // Plain locals, not a structured binding: clang 14 cannot capture bindings in a lambda.
     forNeighbours8(g, i, [&](std::size_t j, double step) {
       if (mask[j] && d + step < reach[j]) reach[j] = d + step, open.push({d + step, j});
     });
