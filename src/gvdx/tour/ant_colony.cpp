@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
@@ -64,6 +65,109 @@ std::uint64_t pathHash(const std::vector<int>& path) {
   return h;
 }
 
+// One solve's colony: the heuristic and pheromone matrices, and the ants' scratch space.
+class Colony {
+ public:
+  Colony(const tour_detail::Penalised& c, const AntColonyOptions& o)
+      : c_(c),
+        o_(o),
+        n_(std::size_t(c.size())),
+        rng_(std::uint64_t(o.seed) * 0x2545f4914f6cdd1dULL + 1),
+        floor_cost_(1e-3 * c.minPositive()),
+        heuristic_(n_ * n_, 0.0),
+        neighbours_(tour_detail::neighboursFor(c, o.local)),
+        weight_(n_) {
+    // eta^beta; a zero cost counts as a thousandth of the cheapest positive one.
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = 1; j < n_; ++j)
+        if (i != j)
+          heuristic_[i * n_ + j] =
+              std::pow(1.0 / std::max(c.at(int(i), int(j)), floor_cost_), o.beta);
+    rest_.reserve(n_);
+  }
+
+  /// Starts the pheromone at tau0 = 1 / (n L_nn); returns the nearest-neighbour path after
+  /// local search, the first best-so-far.
+  std::vector<int> start(double& best_cost) {
+    std::vector<int> best = tour_detail::nearestNeighbourOrder(c_);
+    const double nn_cost = tour_detail::pathCost(c_, best);
+    best_cost = localSearch(best);
+    tau0_ = 1.0 / (double(n_) * std::max(nn_cost, double(n_) * floor_cost_));
+    tau_.assign(n_ * n_, tau0_);
+    return best;
+  }
+
+  /// One ant's path from node 0, with the ACS local update on every edge it takes.
+  void construct(std::vector<int>& path) {
+    rest_.clear();
+    for (int j = 1; j < int(n_); ++j) rest_.push_back(j);
+    path[0] = 0;
+    int cur = 0;
+    for (std::size_t step = 1; step < n_; ++step) {
+      const std::size_t row = std::size_t(cur) * n_;
+      const std::size_t pick = pickFrom(row);
+      const int next = rest_[pick];
+      rest_[pick] = rest_.back();
+      rest_.pop_back();
+      double& t = tau_[row + std::size_t(next)];
+      t = (1.0 - o_.xi) * t + o_.xi * tau0_;
+      path[step] = next;
+      cur = next;
+    }
+  }
+
+  /// The global update on the best-so-far path's edges.
+  void deposit(const std::vector<int>& best, double best_cost) {
+    const double amount = o_.rho / std::max(best_cost, double(n_) * floor_cost_);
+    for (std::size_t s = 1; s < n_; ++s) {
+      double& t = tau_[std::size_t(best[s - 1]) * n_ + std::size_t(best[s])];
+      t = (1.0 - o_.rho) * t + amount;
+    }
+  }
+
+  double localSearch(std::vector<int>& path) const {
+    return tour_detail::localSearch(c_, path, o_.local, neighbours_.get());
+  }
+
+ private:
+  // The position in rest_ of the next node: the best-weighted with probability q0, else sampled.
+  std::size_t pickFrom(std::size_t row) {
+    const int k = int(rest_.size());
+    double total = 0.0;
+    for (int r = 0; r < k; ++r) {
+      const std::size_t e = row + std::size_t(rest_[std::size_t(r)]);
+      const double t = o_.alpha == 1.0 ? tau_[e] : std::pow(tau_[e], o_.alpha);
+      weight_[std::size_t(r)] = t * heuristic_[e];
+      total += weight_[std::size_t(r)];
+    }
+    // Every weight underflowed: any choice is as good.
+    if (!(total > 0.0) || !std::isfinite(total)) return std::size_t(rng_.below(k));
+    int pick = 0;
+    if (rng_.uniform() < o_.q0) {
+      for (int r = 1; r < k; ++r)
+        if (weight_[std::size_t(r)] > weight_[std::size_t(pick)]) pick = r;
+      return std::size_t(pick);
+    }
+    double x = rng_.uniform() * total;
+    for (int r = 0; r < k; ++r) {
+      x -= weight_[std::size_t(r)];
+      if (x < 0.0) return std::size_t(r);
+    }
+    return std::size_t(k - 1);
+  }
+
+  const tour_detail::Penalised& c_;
+  const AntColonyOptions& o_;
+  const std::size_t n_;
+  SplitMix64 rng_;
+  const double floor_cost_;
+  std::vector<double> heuristic_, tau_;
+  double tau0_ = 0.0;
+  std::unique_ptr<tour_detail::Neighbours> neighbours_;
+  std::vector<double> weight_;
+  std::vector<int> rest_;
+};
+
 }  // namespace
 
 AntColonySolver::AntColonySolver(AntColonyOptions options) : options_(std::move(options)) {
@@ -77,81 +181,23 @@ Tour AntColonySolver::solve(const CostMatrix& costs) const {
   const AntColonyOptions& o = options_;
   const tour_detail::Penalised c(costs);
   const auto start_time = std::chrono::steady_clock::now();
-  SplitMix64 rng(std::uint64_t(o.seed) * 0x2545f4914f6cdd1dULL + 1);
-  const std::size_t nn = std::size_t(n);
-
-  // eta^beta; a zero cost counts as a thousandth of the cheapest positive one.
-  const double floor_cost = 1e-3 * c.minPositive();
-  std::vector<double> heuristic(nn * nn, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 1; j < n; ++j)
-      if (i != j)
-        heuristic[std::size_t(i) * nn + std::size_t(j)] =
-            std::pow(1.0 / std::max(c.at(i, j), floor_cost), o.beta);
-
-  std::vector<int> best = tour_detail::nearestNeighbourOrder(c);
-  const double nn_cost = tour_detail::pathCost(c, best);
-  const auto neighbours = tour_detail::neighboursFor(c, o.local);
-  double best_cost = tour_detail::localSearch(c, best, o.local, neighbours.get());
-  const double tau0 = 1.0 / (double(n) * std::max(nn_cost, double(n) * floor_cost));
-  std::vector<double> tau(nn * nn, tau0);
-  const bool unit_alpha = o.alpha == 1.0;
-  const bool search_all = o.local_search == "all";
-  const bool search_best = o.local_search == "iteration_best";
-
-  std::vector<int> path(nn), iter_best(nn), rest;
-  std::vector<double> weight(nn);
-  rest.reserve(nn);
+  Colony colony(c, o);
+  double best_cost = 0.0;
+  std::vector<int> best = colony.start(best_cost);
+  const std::size_t nodes = static_cast<std::size_t>(n);
+  std::vector<int> path(nodes), iter_best(nodes);
   std::unordered_set<std::uint64_t> searched;
   int stall = 0;
   for (int iter = 0; iter < o.iterations; ++iter) {
     double iter_cost = std::numeric_limits<double>::infinity();
     for (int ant = 0; ant < o.ants; ++ant) {
-      rest.clear();
-      for (int j = 1; j < n; ++j) rest.push_back(j);
-      path[0] = 0;
-      int cur = 0;
-      for (int step = 1; step < n; ++step) {
-        const std::size_t row = std::size_t(cur) * nn;
-        const int k = int(rest.size());
-        int pick = 0;
-        double total = 0.0;
-        for (int r = 0; r < k; ++r) {
-          const std::size_t e = row + std::size_t(rest[std::size_t(r)]);
-          const double t = unit_alpha ? tau[e] : std::pow(tau[e], o.alpha);
-          weight[std::size_t(r)] = t * heuristic[e];
-          total += weight[std::size_t(r)];
-        }
-        if (!(total > 0.0) || !std::isfinite(total)) {
-          pick = rng.below(k);  // every weight underflowed: any choice is as good
-        } else if (rng.uniform() < o.q0) {
-          for (int r = 1; r < k; ++r)
-            if (weight[std::size_t(r)] > weight[std::size_t(pick)]) pick = r;
-        } else {
-          double x = rng.uniform() * total;
-          pick = k - 1;
-          for (int r = 0; r < k; ++r) {
-            x -= weight[std::size_t(r)];
-            if (x < 0.0) {
-              pick = r;
-              break;
-            }
-          }
-        }
-        const int next = rest[std::size_t(pick)];
-        rest[std::size_t(pick)] = rest.back();
-        rest.pop_back();
-        double& t = tau[row + std::size_t(next)];
-        t = (1.0 - o.xi) * t + o.xi * tau0;
-        path[std::size_t(step)] = next;
-        cur = next;
-      }
+      colony.construct(path);
       double cost = 0.0;
-      if (search_all) {
+      if (o.local_search == "all") {
         // Ants often rebuild a path already searched in this solve: skip the repeat, its
         // result has already competed for the best.
         if (!searched.insert(pathHash(path)).second) continue;
-        cost = tour_detail::localSearch(c, path, o.local, neighbours.get());
+        cost = colony.localSearch(path);
       } else {
         cost = tour_detail::pathCost(c, path);
       }
@@ -160,7 +206,7 @@ Tour AntColonySolver::solve(const CostMatrix& costs) const {
         iter_best = path;
       }
     }
-    if (search_best) iter_cost = tour_detail::localSearch(c, iter_best, o.local, neighbours.get());
+    if (o.local_search == "iteration_best") iter_cost = colony.localSearch(iter_best);
     if (iter_cost < best_cost) {
       best_cost = iter_cost;
       best = iter_best;
@@ -168,12 +214,7 @@ Tour AntColonySolver::solve(const CostMatrix& costs) const {
     } else {
       ++stall;
     }
-    const double deposit = o.rho / std::max(best_cost, double(n) * floor_cost);
-    for (int s = 1; s < n; ++s) {
-      double& t =
-          tau[std::size_t(best[std::size_t(s - 1)]) * nn + std::size_t(best[std::size_t(s)])];
-      t = (1.0 - o.rho) * t + deposit;
-    }
+    colony.deposit(best, best_cost);
     if (o.stall_iterations > 0 && stall >= o.stall_iterations) break;
     if (o.time_limit_ms > 0.0 &&
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time)
