@@ -343,10 +343,59 @@ std::string quoteYaml(const std::string& s) {
   return out + "\"";
 }
 
-}  // namespace
+// The optional `negate`: 0, 1, true or false.
+void parseNegate(const YAML::Node& n, const std::string& source, MapMetadata& m) {
+  if (!n.IsDefined() || n.IsNull()) return;
+  if (n.IsScalar()) {
+    int i = 0;
+    bool b = false;
+    if (YAML::convert<int>::decode(n, i) && (i == 0 || i == 1)) {
+      m.negate = i == 1;
+      return;
+    }
+    if (YAML::convert<bool>::decode(n, b)) {
+      m.negate = b;
+      return;
+    }
+  }
+  fail(source, "key 'negate' is " + describe(n) + ", must be 0, 1, true or false");
+}
 
-MapMetadata parseMapYaml(const std::string& yaml_text, const std::string& source,
-                         const std::string& yaml_dir) {
+// The optional thresholds, each in [0, 1], free below occupied.
+void parseThresholds(const YAML::Node& doc, const std::string& source, MapMetadata& m) {
+  for (auto [key, dst] : {std::pair{"occupied_thresh", &m.occupied_thresh},
+                          std::pair{"free_thresh", &m.free_thresh}}) {
+    if (const YAML::Node n = doc[key]; n.IsDefined() && !n.IsNull()) {
+      *dst = yamlNumber(n, source, key);
+      if (*dst < 0 || *dst > 1) {
+        fail(source,
+             std::string("key '") + key + "' is " + formatDouble(*dst) + ", must be in [0, 1]");
+      }
+    }
+  }
+  if (m.free_thresh >= m.occupied_thresh) {
+    fail(source, "free_thresh (" + formatDouble(m.free_thresh) +
+                     ") must be less than occupied_thresh (" + formatDouble(m.occupied_thresh) +
+                     ")");
+  }
+}
+
+// The optional `mode`: trinary, scale or raw.
+void parseMode(const YAML::Node& n, const std::string& source, MapMetadata& m) {
+  if (!n.IsDefined() || n.IsNull()) return;
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  if (s == "trinary") {
+    m.mode = MapMode::kTrinary;
+  } else if (s == "scale") {
+    m.mode = MapMode::kScale;
+  } else if (s == "raw") {
+    m.mode = MapMode::kRaw;
+  } else {
+    fail(source, "key 'mode' is " + describe(n) + ", must be trinary, scale or raw");
+  }
+}
+
+YAML::Node loadYamlMapping(const std::string& yaml_text, const std::string& source) {
   YAML::Node doc;
   try {
     doc = YAML::Load(yaml_text);
@@ -360,7 +409,14 @@ MapMetadata parseMapYaml(const std::string& yaml_text, const std::string& source
     fail(source,
          "not a map description (expected a YAML mapping with 'image', "
          "'resolution' and 'origin')");
-  const YAML::Node& cdoc = doc;
+  return doc;
+}
+
+}  // namespace
+
+MapMetadata parseMapYaml(const std::string& yaml_text, const std::string& source,
+                         const std::string& yaml_dir) {
+  const YAML::Node cdoc = loadYamlMapping(yaml_text, source);
   auto get = [&](const char* key, bool required) {
     YAML::Node n = cdoc[key];
     if (required && (!n.IsDefined() || n.IsNull()))
@@ -389,48 +445,9 @@ MapMetadata parseMapYaml(const std::string& yaml_text, const std::string& source
   m.origin.y = yamlNumber(origin[1], source, "origin[1]");
   m.origin_yaw = yamlNumber(origin[2], source, "origin[2]");
 
-  if (YAML::Node n = get("negate", false); n.IsDefined() && !n.IsNull()) {
-    bool ok = false;
-    if (n.IsScalar()) {
-      int i = 0;
-      bool b = false;
-      if (YAML::convert<int>::decode(n, i) && (i == 0 || i == 1)) {
-        m.negate = i == 1;
-        ok = true;
-      } else if (YAML::convert<bool>::decode(n, b)) {
-        m.negate = b;
-        ok = true;
-      }
-    }
-    if (!ok) fail(source, "key 'negate' is " + describe(n) + ", must be 0, 1, true or false");
-  }
-  for (auto [key, dst] : {std::pair{"occupied_thresh", &m.occupied_thresh},
-                          std::pair{"free_thresh", &m.free_thresh}}) {
-    if (YAML::Node n = get(key, false); n.IsDefined() && !n.IsNull()) {
-      *dst = yamlNumber(n, source, key);
-      if (*dst < 0 || *dst > 1) {
-        fail(source,
-             std::string("key '") + key + "' is " + formatDouble(*dst) + ", must be in [0, 1]");
-      }
-    }
-  }
-  if (m.free_thresh >= m.occupied_thresh) {
-    fail(source, "free_thresh (" + formatDouble(m.free_thresh) +
-                     ") must be less than occupied_thresh (" + formatDouble(m.occupied_thresh) +
-                     ")");
-  }
-  if (YAML::Node n = get("mode", false); n.IsDefined() && !n.IsNull()) {
-    std::string s = n.IsScalar() ? n.Scalar() : "";
-    if (s == "trinary") {
-      m.mode = MapMode::kTrinary;
-    } else if (s == "scale") {
-      m.mode = MapMode::kScale;
-    } else if (s == "raw") {
-      m.mode = MapMode::kRaw;
-    } else {
-      fail(source, "key 'mode' is " + describe(n) + ", must be trinary, scale or raw");
-    }
-  }
+  parseNegate(get("negate", false), source, m);
+  parseThresholds(cdoc, source, m);
+  parseMode(get("mode", false), source, m);
 
   if (fs::path(m.image_path).is_absolute() || yaml_dir.empty()) {
     m.resolved_image_path = m.image_path;
