@@ -91,7 +91,6 @@ void addExploreCommand(CLI::App& root, Action& action) {
       req.deterministic = args->deterministic;
       req.out_dir = args->out;
       req.write_map = true;
-      req.coverage_bound = true;
       req.gvdx_version = GVDX_VERSION;
       makeExplorer(req.method, config.explorer, config.footprint(), req.seed);  // name check first
       const bool show = !args->quiet && stderrIsTerminal();

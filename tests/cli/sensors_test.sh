@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sensor profiles and the finish check from the command line: --sensor applies a named profile
 # (recorded in result.json's config); an explorer that says finished with reachable frontiers
-# left ends as an early stop with exit code 1; bad sensor input exits 2 naming the input.
+# left, or well below the map's coverage bound, ends as an early stop with exit code 1; bad sensor
+# input exits 2 naming the input.
 # usage: sensors_test.sh path/to/gvdx
 set -u
 G="$1"
@@ -18,12 +19,22 @@ check "an early stop is not completed" [ "$(key "$T/early/result.json" "d['compl
 check "frontiers_left lists them" [ "$(key "$T/early/result.json" "len(d['frontiers_left']) > 0")" = True ]
 check "known_coverage is recorded" \
   [ "$(key "$T/early/result.json" "0 < d['known_coverage'] < 0.99")" = True ]
+# explore_lite ignoring every frontier under 4 m says finished with half of env-1 unseen and no
+# frontier of its own minimum left: the coverage bound makes it an early stop.
+"$G" explore --env env-1 --method mexplore --set explorer.mexplore.frontier.min_size_m=4 \
+  --deterministic --quiet --out "$T/short" >/dev/null 2>&1; rc=$?
+check "a finish below the coverage bound exits 1 (got $rc)" [ "$rc" = 1 ]
+check "it is an early stop below the bound" [ "$(key "$T/short/result.json" \
+  "(d['termination'], d['stopped_below_bound'], d['frontiers_left'])")" = "('early_stop', True, [])" ]
+check "its known coverage is more than 0.02 below the bound" \
+  [ "$(key "$T/short/result.json" "d['known_coverage'] < d['coverage_bound'] - 0.02")" = True ]
 "$G" explore --env env-1 --method nearest --sensor turtlebot3-lds --deterministic --quiet \
   --out "$T/lds" >/dev/null 2>&1; rc=$?
 check "env-1 with the LDS profile finishes (exit $rc)" [ "$rc" = 0 ]
 check "the profile is in the recorded config" \
   [ "$(key "$T/lds/result.json" "d['config']['laser']['range_max_m']")" = 3.5 ]
 check "a finished run has no frontiers left" [ "$(key "$T/lds/result.json" "d['frontiers_left']")" = "[]" ]
+check "and is not below its bound" [ "$(key "$T/lds/result.json" "d['stopped_below_bound']")" = False ]
 # expect_bad PATTERN ARGS...: exit 2 and PATTERN in stderr.
 expect_bad() {
   local pattern="$1"; shift

@@ -35,6 +35,18 @@ RunDrawing runDrawing(const RunResult& result, const ExplorerPicture& picture) {
           result.frontiers_left};
 }
 
+// The map's coverage bound from the start into out, and a "finished" that stopped short of it
+// turned into an early stop.
+void judgeAgainstBound(ExplorationOutcome& out, const OccupancyGrid& truth, Point2 start,
+                       const RunConfig& config) {
+  const CoverageBound bound = coverageBoundFor(truth, start, config);
+  out.coverage_bound = bound.bound;
+  if (out.result.termination == "finished" && bound.stoppedShort(out.result.known_coverage)) {
+    out.result.termination = "early_stop";
+    out.result.stopped_below_bound = true;
+  }
+}
+
 }  // namespace
 
 std::string trajectoryCsv(const RunResult& result) {
@@ -86,12 +98,10 @@ ExplorationOutcome runExplorationOn(const MapChoice& map, const ExplorationReque
     });
   ExplorationOutcome out;
   out.result = sim.run(progress);
+  judgeAgainstBound(out, map.grid, spec.start.position(), config);
   RunIdentity id{request.gvdx_version, map.map_file, map.env, spec, configToJson(config)};
   out.record = runRecordJson(id, out.result);
-  if (request.coverage_bound) {
-    out.coverage_bound = coverageBoundFor(map.grid, spec.start.position(), config).bound;
-    out.record["coverage_bound"] = out.coverage_bound;
-  }
+  out.record["coverage_bound"] = out.coverage_bound;
   if (!request.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(request.out_dir, ec);

@@ -27,10 +27,6 @@ struct ExplorationRequest {
   /// Off for the bench, whose hundreds of trials would each write an image of the map.
   bool write_map = false;
   std::string gvdx_version;
-  /// Also compute the map's coverage bound from the start (coverageBoundFor, coverage_bound.h)
-  /// into the outcome and result.json's coverage_bound: whether a stop is the map's or the
-  /// explorer's. Off for the bench (a pass over the whole map per run).
-  bool coverage_bound = false;
   /// Called after every step of each robot (gvdx explore --record): the ground truth, the
   /// simulation, the team, the robot and whether it scanned.
   std::function<void(const OccupancyGrid&, const Simulation&, const SimulatedTeam&, int, bool)>
@@ -40,7 +36,9 @@ struct ExplorationRequest {
 struct ExplorationOutcome {
   RunResult result;
   nlohmann::json record;  ///< result.json
-  /// With request.coverage_bound: the share of the counted cells the map allows (else NaN).
+  /// The share of the counted cells the map allows from the start (coverageBoundFor,
+  /// coverage_bound.h; a pass over the whole map, 0.1-0.3 s on a building). A "finished" below
+  /// it by more than its margin is reported as an early stop (CoverageBound::stoppedShort).
   double coverage_bound = std::numeric_limits<double>::quiet_NaN();
 };
 

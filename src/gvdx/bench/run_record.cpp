@@ -67,6 +67,7 @@ nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& r) {
       {"coverage", r.coverage},
       {"known_coverage", r.known_coverage},
       {"frontiers_left", points(r.frontiers_left)},
+      {"stopped_below_bound", r.stopped_below_bound},
       {"t90_s", optionalNumber(r.t90_s)},
       {"t95_s", optionalNumber(r.t95_s)},
       {"t99_s", optionalNumber(r.t99_s)},

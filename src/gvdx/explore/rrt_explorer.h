@@ -38,7 +38,7 @@ struct RrtOptions {
   double hysteresis_radius_m = 3.0;  ///< assigner.py's hysteresis_radius
   double hysteresis_gain = 2.0;      ///< assigner.py's hysteresis_gain
   /// assigner.py re-assigns every delay_after_assignement (0.5 s); gvdx assigns on arrival (0),
-  /// since re-assigning sends the robot back and forth between equal frontiers (issue 8).
+  /// since re-assigning sends the robot back and forth between equal frontiers (docs/baselines.md).
   double reassign_period_s = 0.0;
   /// While driving, another point must beat the assigned one's revenue by this much to take
   /// over (gvdx's guard against goal ping-pong; 0: the original's plain maximum).

@@ -39,6 +39,16 @@ struct CoverageBound {
   /// corridors (a perfect maze); what one transit through a fully mapped plan may cost [m].
   double longest_transit_m = 0.0;
   bool allows(double coverage = 0.99) const { return bound >= coverage + 0.005; }
+  /// Whether a run that ends at known_coverage stopped short of what the map allows: more than
+  /// kShortfallMargin below the bound. A "finished" that does is an early stop, whatever the
+  /// method's own frontier rules say (a doorway's frontier shorter than its minimum frontier
+  /// length, say): the explorer left reachable space that a laser could see.
+  bool stoppedShort(double known_coverage) const {
+    return known_coverage < bound - kShortfallMargin;
+  }
+  /// Wider than the bound's own approximation (ray steps, sight below the range) and the wall-
+  /// side cells that range noise leaves unknown.
+  static constexpr double kShortfallMargin = 0.02;
 };
 
 class World;

@@ -36,13 +36,16 @@ struct RobotResult {
 };
 
 struct RunResult {
-  /// finished | early_stop (the explorer said finished with frontiers left, finish_check.h) |
-  /// timeout | stuck | error
+  /// finished | early_stop (the explorer said finished with frontiers left, finish_check.h, or
+  /// below the map's coverage bound, stopped_below_bound) | timeout | stuck | error
   std::string termination;
   double time_s = 0.0, motion_time_s = 0.0, path_m = 0.0, coverage = 0.0;
   double known_coverage = 0.0;  ///< SimulatedRobot::knownCoverage() at the end
   /// The reachable frontiers (centroids) left when the explorer said finished.
   std::vector<Point2> frontiers_left;
+  /// An early stop because known coverage ended below the map's coverage bound (the bench and
+  /// `gvdx explore` judge it, CoverageBound::stoppedShort), not because frontiers were left.
+  bool stopped_below_bound = false;
   std::optional<double> t90_s, t95_s, t99_s;
   int decisions = 0, goals_failed = 0, goals_reached = 0, collisions = 0, plans = 0;
   double wall_s = 0.0;

@@ -24,7 +24,7 @@
 //    reaches the optimum on all 600 instances of three seeds.
 //  - 8 ants, 50 iterations, stall_iterations 15: the smallest colony and budget that kept the
 //    gap at 0 on those instances and on 30-node instances (against a 20-ant, 400-iteration
-//    run); 30 nodes take ~1.35 ms of CPU (benchmark median), a quarter of the 5 ms
+//    run); 30 nodes take ~1.35 ms of CPU (benchmark median), a quarter of the 5 ms
 //    budget. A colony of 10 and 100 iterations was no better and took twice as long.
 //  - q0 0.8 instead of 0.9 lowers the worst gap on uniform random asymmetric costs at 1.3x the
 //    time; the explorer's GVD path costs are symmetric, so 0.9 stays.
