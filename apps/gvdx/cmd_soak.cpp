@@ -56,8 +56,8 @@ void savePlans(const SoakReport& report, const std::string& dir, bool all) {
                 method.preset + " --robots " + std::to_string(method.robots) + " --start " +
                 formatNumbers({plan.start.x, plan.start.y, plan.start.yaw}) + " --seed " +
                 std::to_string(r.seed) + " --deterministic --sensor " + r.sensor +
-                " --set sim.stuck_time_s=" + formatDouble(r.stuck_time_s) + " --max-time " +
-                formatDouble(r.time_cap_s) + "\n";
+                " --set sim.stuck_time_s=" + formatDouble(r.stuck_time_s) +
+                " --set sim.stuck_transits=0 --max-time " + formatDouble(r.time_cap_s) + "\n";
   }
   if (wanted.empty()) return;
   std::filesystem::create_directories(dir + "/plans");

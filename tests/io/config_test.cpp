@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "gvdx/common/error.h"
+#include "gvdx/config/run_config.h"
 
 namespace gvdx {
 namespace {
@@ -87,6 +88,17 @@ TEST(Config, SettingOverridesOneKey) {
   EXPECT_THROW(applyConfigSetting(r, "laser..beams=3"), InputError);
   EXPECT_THROW(applyConfigSetting(r, "laser.beams="), InputError);
   EXPECT_THROW(applyConfigSetting(r, "laser=3"), InputError);
+}
+
+// The stuck rule's transits (docs/simulator.md): 0 turns the map-scaled wait off; a negative or
+// absurd count is a bad input.
+TEST(Config, StuckTransitsAreBounded) {
+  RunConfig c;
+  EXPECT_EQ(c.sim.stuck_transits, 2.0);
+  applyConfigSetting(c, "sim.stuck_transits=0");
+  EXPECT_EQ(c.sim.stuck_transits, 0.0);
+  EXPECT_THROW(applyConfigSetting(c, "sim.stuck_transits=-1"), InputError);
+  EXPECT_THROW(applyConfigSetting(c, "sim.stuck_transits=1001"), InputError);
 }
 
 TEST(Config, YamlOutputRoundTrips) {

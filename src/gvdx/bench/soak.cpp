@@ -64,7 +64,7 @@ double soakTimeCap(const SoakOptions& options, double area_m2, double gvd_length
 double soakStuckTime(const SoakOptions& options, double stuck_time_s, double width_m,
                      double height_m, double longest_transit_m, double max_speed_mps) {
   const double transit_m = std::max(width_m + height_m, longest_transit_m);
-  return std::max(stuck_time_s, options.stuck_transits * transit_m / max_speed_mps);
+  return stuckLimitS(stuck_time_s, options.stuck_transits, transit_m, max_speed_mps);
 }
 
 namespace {
@@ -85,6 +85,7 @@ void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config
         soakTimeCap(options, fo.width_m * fo.height_m, gvd_length_m, config.robot.max_linear_mps);
   config.sim.stuck_time_s = soakStuckTime(options, config.sim.stuck_time_s, fo.width_m, fo.height_m,
                                           bound.longest_transit_m, config.robot.max_linear_mps);
+  config.sim.stuck_transits = 0.0;  // the limit above is the whole rule
   r.time_cap_s = config.sim.max_time_s;
   r.stuck_time_s = config.sim.stuck_time_s;
   try {

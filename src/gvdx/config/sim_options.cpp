@@ -1,5 +1,6 @@
 #include "gvdx/config/sim_options.h"
 
+#include <algorithm>
 #include <limits>
 #include <numbers>
 
@@ -128,6 +129,9 @@ void SimOptions::visit(OptionVisitor& v) {
   v.field("max_time_s", max_time_s, "time cap [simulated s]", kPositive);
   v.field("stuck_time_s", stuck_time_s, "stuck when nothing new was mapped for this long [s]",
           kPositive);
+  v.field("stuck_transits", stuck_transits,
+          "or, if longer, for this many drives of the map's width + height at full speed (0: off)",
+          {0.0, 1000.0});
   v.field("curve_period_s", curve_period_s, "curves.csv sampling period [s]", kPositive);
   v.field("max_map_cells", max_map_cells, "refuse ground-truth maps with more cells than this",
           {1, 2'000'000'000});
@@ -135,6 +139,10 @@ void SimOptions::visit(OptionVisitor& v) {
   v.field("team_starts", team_starts,
           "where robots 2..k start: close (around robot 1) or far (spread over the map)",
           {"close", "far"});
+}
+
+double stuckLimitS(double stuck_time_s, double transits, double transit_m, double max_speed_mps) {
+  return std::max(stuck_time_s, transits * transit_m / max_speed_mps);
 }
 
 }  // namespace gvdx

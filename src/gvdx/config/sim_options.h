@@ -139,7 +139,8 @@ struct NavOptions {
 struct SimOptions {
   double dt_s = 1.0 / 30.0;         ///< integration step; the laser fires every round(1/(rate dt))
   double max_time_s = 3600.0;       ///< time cap
-  double stuck_time_s = 300.0;      ///< stuck when no cell became known for this long
+  double stuck_time_s = 300.0;      ///< stuck when no cell became known for this long, or ...
+  double stuck_transits = 2.0;      ///< ... for this many drives of width + height at full speed
   double curve_period_s = 1.0;      ///< curves.csv sampling
   int max_map_cells = 100'000'000;  ///< larger ground-truth maps are refused before loading
   /// Robots sharing one map (docs/multi-robot.md); robot 1 starts at the run's start, the others
@@ -150,5 +151,12 @@ struct SimOptions {
   std::string team_starts = "close";
   void visit(OptionVisitor& v);
 };
+
+/// The stuck rule's limit: max(stuck_time_s, transits x transit_m / max_speed_mps) [s], the
+/// longer of a fixed wait and `transits` drives of transit_m at full speed. The wait alone is
+/// too short on large maps: a robot crossing known space to a far frontier maps nothing for a
+/// long time (on a 100 m office, 85 m at 0.3 m/s took 440 s), and ending such a run `stuck`
+/// is the rule's failure, not the explorer's.
+double stuckLimitS(double stuck_time_s, double transits, double transit_m, double max_speed_mps);
 
 }  // namespace gvdx

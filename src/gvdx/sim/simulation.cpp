@@ -136,6 +136,10 @@ void Simulation::reportGoalOutcome(int i, RunResult& result) {
 RunResult Simulation::run(const std::function<void(double)>& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   const SimOptions& opt = config_.sim;
+  const GridGeometry& geometry = team_.world().geometry();
+  const double stuck_limit_s =
+      stuckLimitS(opt.stuck_time_s, opt.stuck_transits,
+                  geometry.widthMetres() + geometry.heightMetres(), config_.robot.max_linear_mps);
   RunResult result;
   if (team_.size() > 1) result.robots.resize(std::size_t(team_.size()));
   double next_curve = 0.0, next_progress = 0.0;
@@ -174,7 +178,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
       result.termination = "timeout";
       break;
     }
-    if (t - last_new_knowledge_t > opt.stuck_time_s) {
+    if (t - last_new_knowledge_t > stuck_limit_s) {
       result.termination = "stuck";
       break;
     }
