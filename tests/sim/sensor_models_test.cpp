@@ -14,6 +14,8 @@
 #include "gvdx/sim/laser.h"
 #include "gvdx/sim/localization.h"
 #include "gvdx/sim/mapper.h"
+#include "gvdx/sim/navigation.h"
+#include "gvdx/sim/simulated_robot.h"
 #include "gvdx/sim/world.h"
 #include "test_maps.h"
 
@@ -301,6 +303,66 @@ TEST(PoseDrift, GrowsWithTheDistanceDrivenAndACorrectionSnapsItBack) {
   const Pose2 e1 = a.atScan(truth, 1.0, 0.0).pose, e2 = b.atScan(truth, 2.0, 0.0).pose;
   EXPECT_NEAR(e2.x - truth.x, 2.0 * (e1.x - truth.x), 1e-12);
   EXPECT_NEAR(wrapAngle(e2.yaw - truth.yaw), 2.0 * wrapAngle(e1.yaw - truth.yaw), 1e-12);
+}
+
+// The believed pose, which navigation and the explorer use, is the scan's drifted pose without
+// the jitter, and the true pose when the drift is off.
+TEST(PoseDrift, TheBelievedPoseIsTheDriftedPoseOfAScan) {
+  const Pose2 truth{5.0, 5.0, 0.2};
+  EXPECT_EQ(PoseDrift(LocalizationOptions{}, 1).believed(truth, 12.0), truth);
+  PoseDrift drift(drifting(), 7);
+  for (int k = 1; k <= 20; ++k) {
+    const double path_m = 0.5 * k;
+    const Pose2 believed = drift.believed(truth, path_m);
+    EXPECT_EQ(believed, drift.atScan(truth, path_m, 0.0).pose);  // time 0: no closure due
+    EXPECT_GT(distance(believed.position(), truth.position()), 0.0);
+  }
+}
+
+// A robot whose SLAM pose drifts far more than its clearance (a 1 m door, a 0.18 m disc): it
+// plans and follows its path on the map with the believed pose, the map's own frame, and drives
+// the commands from its true pose. It reaches the goal on its map with no refused step.
+TEST(SimulatedRobot, UnderLargeDriftNavigatesOnTheBelievedPoseWithoutCollisions) {
+  RunConfig config;
+  config.localization.drift_m_per_m = 0.08;
+  config.localization.drift_deg_per_m = 2.0;
+  config.localization.correction_interval_s = 1e9;  // no loop closure: the drift only grows
+  SimulatedRobot robot(testing::twoRooms(), config, {2.0, 5.0, 0.0}, 5);
+  const Point2 goal{8.0, 7.0};
+  robot.navigation().setGoal(goal, std::nullopt, robot.map(), robot.believedPose(), 0.0);
+  double most_drift_m = 0.0;
+  for (int i = 0; i < 3000 && robot.navigation().state() == NavState::kActive; ++i) {
+    robot.step();
+    most_drift_m =
+        std::max(most_drift_m, distance(robot.believedPose().position(), robot.pose().position()));
+  }
+  EXPECT_EQ(robot.navigation().state(), NavState::kReached);
+  EXPECT_EQ(robot.collisions(), 0);
+  EXPECT_GT(most_drift_m, 0.3);  // more than the door leaves on either side of the robot
+  EXPECT_LE(distance(robot.believedPose().position(), goal), NavOptions{}.goal_tolerance_m);
+}
+
+// A loop closure moves the map as a whole; the goal and the plan move with it, and the next step
+// plans again from the corrected pose.
+TEST(Navigator, ACorrectionMovesTheGoalAndThePathWithTheMap) {
+  const OccupancyGrid map = testing::twoRooms();
+  Navigator nav(NavOptions{}, RobotOptions{});
+  nav.setGoal({8.0, 5.0}, 0.5, map, {2.0, 5.0, 0.0}, 0.0);
+  ASSERT_EQ(nav.state(), NavState::kActive);
+  const std::vector<Point2> path = nav.path();
+  const Pose2 correction{0.2, -0.1, 0.03};
+  nav.onMapCorrection(correction);
+  const Point2 goal = transformed(correction, {8.0, 5.0});
+  EXPECT_NEAR(nav.goal()->x, goal.x, 1e-12);
+  EXPECT_NEAR(nav.goal()->y, goal.y, 1e-12);
+  ASSERT_EQ(nav.path().size(), path.size());
+  EXPECT_NEAR(distance(nav.path().back(), transformed(correction, path.back())), 0.0, 1e-12);
+  const int plans = nav.plans();
+  const Pose2 corrected{transformed(correction, {2.0, 5.0}).x,
+                        transformed(correction, {2.0, 5.0}).y, correction.yaw};
+  nav.step(map, corrected, 0.1, 0.05);
+  EXPECT_EQ(nav.plans(), plans + 1);
+  EXPECT_EQ(nav.state(), NavState::kActive);
 }
 
 // A correction re-renders the map through the rigid transform, and the update lists every cell

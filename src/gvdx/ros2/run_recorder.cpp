@@ -43,7 +43,7 @@ void RunRecorder::step(const OccupancyGrid& truth, const SimulatedTeam& team, in
   }
   const std::string base =
       robot == 0 ? kBaseFrame : "robot" + std::to_string(robot) + "/" + kBaseFrame;
-  mcap_.write(tf_, t_ns, transformCdr(kMapFrame, base, t, team.pose(robot)));
+  mcap_.write(tf_, t_ns, transformCdr(kMapFrame, base, t, team.believedPose(robot)));
   if (robot != 0) return;
   if (scanned) {
     mcap_.write(scan_, t_ns, laserScanCdr(team.lastScan(0), kBaseFrame, t, team.scanPeriod_s()));
@@ -67,7 +67,7 @@ void RunRecorder::recordGoal(const SimulatedTeam& team, std::uint64_t t_ns) {
     return;
   }
   if (goal_pose_ && goal_pose_->position() == *g) return;
-  const Pose2 r = team.pose(0);
+  const Pose2 r = team.believedPose(0);
   goal_pose_ = Pose2{g->x, g->y, std::atan2(g->y - r.y, g->x - r.x)};
   mcap_.write(goal_, t_ns, poseStampedCdr(kMapFrame, team.time_s(0), *goal_pose_));
 }
@@ -75,9 +75,9 @@ void RunRecorder::recordGoal(const SimulatedTeam& team, std::uint64_t t_ns) {
 void RunRecorder::recordMarkers(const SimulatedTeam& team, const Explorer& explorer,
                                 std::uint64_t t_ns) {
   const ExplorationPicture p = worldPicture(explorer.picture(), team.map().geometry());
-  mcap_.write(
-      markers_, t_ns,
-      markerArrayCdr(kMapFrame, team.time_s(0), explorationMarkers(p, goal_pose_, team.pose(0))));
+  mcap_.write(markers_, t_ns,
+              markerArrayCdr(kMapFrame, team.time_s(0),
+                             explorationMarkers(p, goal_pose_, team.believedPose(0))));
 }
 
 }  // namespace gvdx

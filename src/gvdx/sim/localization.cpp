@@ -33,11 +33,16 @@ void PoseDrift::restart(double path_m, double time_s) {
   next_correction_s_ = time_s + wait(rng_);
 }
 
+Pose2 PoseDrift::believed(Pose2 true_pose, double path_m) const {
+  if (!options_.drifts()) return true_pose;
+  const double driven_m = path_m - since_path_m_;
+  return {true_pose.x + rate_x_ * driven_m, true_pose.y + rate_y_ * driven_m,
+          wrapAngle(true_pose.yaw + rate_yaw_ * driven_m)};
+}
+
 PoseDrift::Scan PoseDrift::atScan(Pose2 true_pose, double path_m, double time_s) {
   if (!options_.drifts()) return {true_pose, false, {}};
-  const double driven_m = path_m - since_path_m_;
-  const Pose2 drifted{true_pose.x + rate_x_ * driven_m, true_pose.y + rate_y_ * driven_m,
-                      wrapAngle(true_pose.yaw + rate_yaw_ * driven_m)};
+  const Pose2 drifted = believed(true_pose, path_m);
   if (time_s < next_correction_s_) return {drifted, false, {}};
   // The transform T with T(drifted) = true: rotate by the heading error, then move the drifted
   // position onto the true one.

@@ -1,8 +1,8 @@
 #pragma once
 // The pose the mapper integrates a scan at. A robot's SLAM knows its pose to a few centimetres,
 // and the error changes from scan to scan; the simulator models it as seeded Gaussian jitter of
-// the true pose, drawn afresh for each scan (it does not accumulate). Navigation and the
-// explorer use the true pose: the jitter only blurs the map, as a SLAM pose error does.
+// the true pose, drawn afresh for each scan (it does not accumulate). The jitter only blurs the
+// map, as a SLAM pose error does: navigation and the explorer never see it.
 //
 // Between loop closures a SLAM pose also drifts: scan matching adds a small error with every
 // metre, and the map built meanwhile is built a little off. PoseDrift models it as a drift
@@ -12,7 +12,9 @@
 // from the drifted frame to the true one, through which it re-renders its map
 // (LogOddsMapper::integrateCorrected). The whole map moves with it, as if it had all been built
 // with the final drift: the parts built before the drift grew are then off by the correction,
-// an error later scans repair (real SLAM moves each part by its own pose's error).
+// an error later scans repair (real SLAM moves each part by its own pose's error). The drifted
+// pose is also the robot's believed pose, the one its navigation and explorer work with in the
+// map's frame, as a real robot plans in its SLAM frame (PoseDrift::believed).
 
 #include <cstdint>
 #include <random>
@@ -40,6 +42,9 @@ class PoseDrift {
   };
   /// The drifted pose of a scan taken at true_pose after path_m driven in all, at time_s.
   Scan atScan(Pose2 true_pose, double path_m, double time_s);
+  /// Where the robot believes it is (the drifted pose, without any correction due) when it
+  /// stands at true_pose after path_m driven in all: true_pose itself when off.
+  Pose2 believed(Pose2 true_pose, double path_m) const;
 
   /// Loop closures so far.
   int corrections() const { return corrections_; }

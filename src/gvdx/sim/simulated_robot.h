@@ -38,7 +38,9 @@ class SimulatedRobot {
   double scanPeriod_s() const { return team_.scanPeriod_s(); }
   double time_s() const { return team_.time_s(0); }
   double motionTime_s() const { return team_.motionTime_s(0); }
-  Pose2 pose() const { return team_.pose(0); }
+  Pose2 pose() const { return team_.pose(0); }  ///< the true pose
+  /// Where the robot believes it is (SimulatedTeam::believedPose): what navigation uses.
+  Pose2 believedPose() const { return team_.believedPose(0); }
   double velocity_mps() const { return team_.velocity_mps(0); }  ///< of the last step, signed
   double turnRate_radps() const { return team_.turnRate_radps(0); }
   double path_m() const { return team_.path_m(0); }

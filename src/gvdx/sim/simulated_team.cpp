@@ -80,6 +80,11 @@ double SimulatedTeam::sweptCoverage(int i) const {
   return all ? double(robots_[i].swept_cells) / double(all) : 1.0;
 }
 
+Pose2 SimulatedTeam::believedPose(int i) const {
+  const Member& m = robots_[i];
+  return m.drift.believed(m.pose, m.path_m);
+}
+
 bool SimulatedTeam::overlapsTeammate(int i, Point2 centre) const {
   for (int j = 0; j < int(robots_.size()); ++j)
     if (j != i && distance(centre, robots_[j].pose.position()) < 2.0 * robot_.radius_m) return true;
@@ -138,7 +143,10 @@ void SimulatedTeam::scanAndMap(int i) {
                                 ? mapper_.integrateCorrected(slam.correction, at, m.scan, &m.trace)
                                 : mapper_.integrate(at, m.scan, &m.trace);
   countChanges(update);
-  for (Member& r : robots_) r.nav.onMapUpdate(update);
+  for (Member& r : robots_) {
+    if (slam.corrected) r.nav.onMapCorrection(slam.correction);
+    r.nav.onMapUpdate(update);
+  }
   if (!swept_by_.empty()) markSwept(i);
   last_update_ = &update;
 }
@@ -149,10 +157,10 @@ SimulatedTeam::StepOutcome SimulatedTeam::step(int i) {
   if (size() > 1) {
     others_.clear();
     for (int j = 0; j < size(); ++j)
-      if (j != i) others_.push_back(robots_[j].pose.position());
+      if (j != i) others_.push_back(believedPose(j).position());
     m.nav.setTeammates(others_);
   }
-  Twist cmd = m.nav.step(mapper_.map(), m.pose, m.time_s, dt_s_);
+  Twist cmd = m.nav.step(mapper_.map(), believedPose(i), m.time_s, dt_s_);
   if (m.time_s < m.hold_until_s) cmd = {};
   const Pose2 next = integrateUnicycle(m.pose, cmd, dt_s_, robot_);
   m.velocity_mps = m.turn_rate_radps = 0.0;

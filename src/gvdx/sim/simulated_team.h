@@ -35,8 +35,10 @@ class SimulatedTeam {
     bool robot_collided = false;  ///< refused: it would have overlapped another robot
     bool scanned = false;         ///< a scan was taken and integrated (see lastUpdate())
   };
-  /// Advances robot i by dt: drives its navigation's command (the others as they stand now),
-  /// then scans when due. Every robot's navigation hears of the scan's map changes.
+  /// Advances robot i by dt: its navigation computes a command from the believed pose (the
+  /// others where they believe they stand), which the robot executes as a motion relative to its
+  /// true pose, as a base executes move_base's cmd_vel; then it scans when due. Every robot's
+  /// navigation hears of the scan's map changes, and of a loop closure's correction.
   StepOutcome step(int i);
   /// Robot i stands still for duration_s: no motion, no scan, its clock runs on (a robot alone
   /// while its explorer thinks).
@@ -59,7 +61,12 @@ class SimulatedTeam {
   double scanPeriod_s() const { return scan_every_steps_ * dt_s_; }
   double time_s(int i) const { return robots_[i].time_s; }
   double motionTime_s(int i) const { return robots_[i].motion_time_s; }
+  /// Robot i's true pose: the collision check, the laser and the motion use it.
   Pose2 pose(int i) const { return robots_[i].pose; }
+  /// Where robot i believes it is, in its map's frame: the true pose plus its SLAM drift
+  /// (PoseDrift::believed; the per-scan jitter stays the mapper's alone). Its navigation and
+  /// explorer work with this pose, as a real robot plans and follows its path in its SLAM frame.
+  Pose2 believedPose(int i) const;
   Pose2 start(int i) const { return robots_[i].start; }
   double velocity_mps(int i) const { return robots_[i].velocity_mps; }  ///< last step, signed
   double turnRate_radps(int i) const { return robots_[i].turn_rate_radps; }

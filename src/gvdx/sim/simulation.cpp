@@ -72,7 +72,8 @@ void Simulation::observeScan(int i, RunResult& result) {
   const MapUpdate& update = team_.lastUpdate();
   MapChange change{update.box, &update.changed, false};
   for (int j = 0; j < team_.size(); ++j)
-    members_[j].loop->observe(team_.map(), change, team_.pose(j), team_.time_s(i), &result.profile);
+    members_[j].loop->observe(team_.map(), change, team_.believedPose(j), team_.time_s(i),
+                              &result.profile);
   const double t = team_.time_s(i);
   const double c = team_.coverage();
   if (!result.t90_s && c >= 0.90) result.t90_s = t;
@@ -83,10 +84,11 @@ void Simulation::observeScan(int i, RunResult& result) {
 void Simulation::decide(int i, RunResult& result) {
   teammates_.clear();
   for (int j = 0; j < team_.size(); ++j)
-    if (j != i) teammates_.push_back({team_.pose(j).position(), members_[j].loop->goal()});
+    if (j != i) teammates_.push_back({team_.believedPose(j).position(), members_[j].loop->goal()});
   Member& m = members_[i];
   const double t = team_.time_s(i);
-  const auto polled = m.loop->poll(team_.map(), team_.pose(i), t, &result.profile, teammates_);
+  const auto polled =
+      m.loop->poll(team_.map(), team_.believedPose(i), t, &result.profile, teammates_);
   if (!polled) return;
   const Decision& d = polled->decision;
   result.profile.add("decision", polled->wall_ms);
@@ -104,7 +106,7 @@ void Simulation::decide(int i, RunResult& result) {
   if (m.said_finished && !allFinished()) m.loop->start(t);
   if (d.kind == Decision::Kind::kGoal) {
     result.goals.push_back(d.goal);
-    team_.navigation(i).setGoal(d.goal, d.goal_yaw, team_.map(), team_.pose(i), t);
+    team_.navigation(i).setGoal(d.goal, d.goal_yaw, team_.map(), team_.believedPose(i), t);
   }
 }
 
@@ -204,8 +206,8 @@ void Simulation::checkFinish(RunResult& result) const {
   double min_size_m = members_.front().explorer->minFrontierSize_m();
   for (const Member& m : members_)
     min_size_m = std::min(min_size_m, m.explorer->minFrontierSize_m());
-  for (const Frontier& f :
-       frontiersLeft(team_.map(), config_.footprint(), team_.pose(0).position(), min_size_m))
+  for (const Frontier& f : frontiersLeft(team_.map(), config_.footprint(),
+                                         team_.believedPose(0).position(), min_size_m))
     result.frontiers_left.push_back(f.centroid_m);
   result.termination = result.frontiers_left.empty() ? "finished" : "early_stop";
 }

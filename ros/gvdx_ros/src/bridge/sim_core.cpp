@@ -38,7 +38,7 @@ class CoreSim final : public SimCore {
   void setGoal(const Pose& goal, bool use_yaw, int robot) override {
     team_.navigation(robot).setGoal({goal.x, goal.y},
                                     use_yaw ? std::optional<double>(goal.yaw) : std::nullopt,
-                                    team_.map(), team_.pose(robot), team_.time_s(robot));
+                                    team_.map(), team_.believedPose(robot), team_.time_s(robot));
   }
   void cancelGoal(int robot) override { team_.navigation(robot).cancel(); }
 
@@ -68,7 +68,7 @@ class CoreSim final : public SimCore {
 
   double dt() const override { return team_.dt_s(); }
   double time() const override { return team_.time_s(0); }
-  Pose pose(int robot) const override { return fromCore(team_.pose(robot)); }
+  Pose pose(int robot) const override { return fromCore(team_.believedPose(robot)); }
   double velocity(int robot) const override { return team_.velocity_mps(robot); }
   double turnRate(int robot) const override { return team_.turnRate_radps(robot); }
   const Scan& lastScan(int robot) const override { return scans_.at(std::size_t(robot)); }
