@@ -107,6 +107,8 @@ class SimCore {
 
   virtual double dt() const = 0;
   virtual double time() const = 0;  // simulated seconds since the start (the first robot's clock)
+  /// Where the robot believes it is in the map frame (its SLAM pose: the true pose plus the
+  /// simulated drift, localization.drift_*), which goals are planned from.
   virtual Pose pose(int robot = 0) const = 0;
   virtual double velocity(int robot = 0) const = 0;
   virtual double turnRate(int robot = 0) const = 0;
