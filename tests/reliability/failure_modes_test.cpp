@@ -390,6 +390,31 @@ TEST_P(FailureModes, WithMapCorrectionsExploresBothRoomsAndFinishes) {
   EXPECT_GE(r.known_coverage, 0.99) << describeRun(r);
 }
 
+// SLAM drift far beyond the clearance, no loop closure to take it back: 5 cm per metre driven
+// and 1 degree, so that after the first few metres the walls near the robot stand off by more
+// than the 0.32 m the 1 m door leaves on either side of it. Navigation and the explorer work on
+// the believed pose, which agrees with the map around the robot, and the robot drives the
+// commands from its true pose: no step is refused, and with a 3 m laser the explorer must cross
+// the door to see the second room. (With navigation and explorer on the true pose every method
+// had refused steps, and seven of ten never crossed it.)
+TEST_P(FailureModes, UnderDriftBeyondTheClearanceNeverHitsAWall) {
+  RunConfig config;
+  config.localization.drift_m_per_m = 0.05;
+  config.localization.drift_deg_per_m = 1.0;
+  config.localization.correction_interval_s = 1e9;
+  config.laser.range_max_m = 3.0;  // the second room is seen only from inside it
+  config.sim.max_time_s = 600.0;
+  const OccupancyGrid truth = testing::twoRooms();
+  std::size_t right_room_steps = 0;
+  Simulation sim(truth, config, {GetParam(), {2.0, 5.0, 0.0}, 1, true, {}});
+  sim.setStepObserver(
+      [&](const SimulatedTeam& team, int, bool) { right_room_steps += team.pose(0).x > 5.5; });
+  const RunResult r = sim.run();
+  EXPECT_EQ(r.collisions, 0) << describeRun(r);
+  EXPECT_EQ(r.map_corrections, 0);
+  EXPECT_GT(right_room_steps, 0u) << describeRun(r);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryMethod, FailureModes, ::testing::ValuesIn(explorerNames()),
                          testing::MethodTestName{});
 
