@@ -231,6 +231,29 @@ TEST(Mapper, InvalidReadingsChangeNothing) {
   EXPECT_TRUE(update.changed.empty());
 }
 
+// The LDS driver reports a lost return as 0. slam_gmapping reads it as range_max, a beam with
+// no return that clears its range; with the option the mapper does too, and otherwise the 0
+// carries nothing. A NaN stays invalid either way.
+TEST(Mapper, AShortReadingCanBeABeamWithNoReturnAsGmappingReadsIt) {
+  MapperOptions gmapping;
+  gmapping.short_reading_is_no_return = true;
+  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), gmapping);
+  LaserScan scan = threeBeams(0.0f, 0.05f, std::numeric_limits<float>::quiet_NaN());
+  scan.range_min = 0.1;
+  scan.range_max = 3.0;
+  for (int k = 0; k < 3; ++k) mapper.integrate({1.05, 2.05, 0.0}, scan);
+  EXPECT_EQ(mapper.map().at({30, 20}), kFree);     // 1.95 m along the beams
+  EXPECT_EQ(mapper.map().at({45, 20}), kUnknown);  // beyond the 3 m range
+  LogOddsMapper plain(GridGeometry(60, 40, 0.1), MapperOptions{});
+  for (int k = 0; k < 3; ++k) plain.integrate({1.05, 2.05, 0.0}, scan);
+  EXPECT_EQ(plain.map().at({30, 20}), kUnknown);
+  LaserScan nan =
+      threeBeams(std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(),
+                 std::numeric_limits<float>::quiet_NaN());
+  LogOddsMapper nans(GridGeometry(60, 40, 0.1), gmapping);
+  EXPECT_TRUE(nans.integrate({1.05, 2.05, 0.0}, nan).changed.empty());
+}
+
 TEST(Localization, JitterIsOffByDefaultSeededAndOfTheGivenSize) {
   const Pose2 truth{3.0, 4.0, 0.5};
   std::mt19937_64 rng(1);

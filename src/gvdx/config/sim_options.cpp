@@ -78,6 +78,9 @@ void MapperOptions::visit(OptionVisitor& v) {
           {0, 100});
   v.field("no_return_stops_at_walls", no_return_stops_at_walls,
           "a beam with no return clears nothing from the first cell the map holds occupied on");
+  v.field("short_reading_is_no_return", short_reading_is_no_return,
+          "a reading below range_min (a driver's 0 for a lost return) is a beam with no return, "
+          "as slam_gmapping reads it (false: it carries nothing)");
   v.field("hysteresis", hysteresis,
           "a cell between the thresholds keeps its last published class (false: unknown)");
 }

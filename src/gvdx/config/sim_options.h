@@ -92,6 +92,12 @@ struct MapperOptions {
   /// passed only free cells, and stopping it at a cell mapped occupied changed 4 of 30 ideal
   /// soak runs.
   bool no_return_stops_at_walls = false;
+  /// A reading below the scan's range_min, a driver's 0 for a lost return among them, is a beam
+  /// with no return (as slam_gmapping reads it: range_max), not an invalid reading that carries
+  /// nothing. Off by default; on in the profile of the LDS, whose driver reports 0: read as
+  /// nothing, a scan cleared no open space farther than 3.5 m from anything, and gvd stopped
+  /// short in the soak's halls (docs/reliability.md).
+  bool short_reading_is_no_return = false;
   void visit(OptionVisitor& v);
   /// These options as the mapper of this laser uses them: noisy_hit_logodds as the hit's
   /// log-odds when its ranges are noisy.

@@ -257,8 +257,17 @@ void LogOddsMapper::integrateHits(Point2 origin, const LaserScan& scan,
   }
 }
 
-const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& scan,
+const LaserScan& LogOddsMapper::readAsNoReturns(const LaserScan& scan) {
+  if (!options_.short_reading_is_no_return) return scan;
+  read_scan_ = scan;
+  for (float& r : read_scan_.ranges)
+    if (r < scan.range_min || r == 0.0f) r = std::numeric_limits<float>::infinity();
+  return read_scan_;
+}
+
+const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& driver_scan,
                                           const ScanTrace* trace) {
+  const LaserScan& scan = readAsNoReturns(driver_scan);
   update_.box = {};
   update_.changed.clear();
   update_.previous.clear();

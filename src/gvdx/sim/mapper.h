@@ -18,7 +18,8 @@
 // inside the band; without hysteresis it kept dropping back to unknown, and every explorer saw a
 // frontier beside every wall.
 //
-// Readings below the scan's range_min (or at most 0) are invalid and skipped; readings at or
+// Readings below the scan's range_min (or at most 0) are invalid and skipped, unless
+// MapperOptions::short_reading_is_no_return reads them as slam_gmapping does; readings at or
 // beyond range_max (+infinity) are beams with no return: free along the whole range, no hit.
 
 #include <cstdint>
@@ -64,6 +65,9 @@ class LogOddsMapper {
 
  private:
   void update(std::size_t index, int delta);
+  /// scan as the mapper reads it: with short_reading_is_no_return, a copy whose readings below
+  /// range_min are beams with no return (+infinity).
+  const LaserScan& readAsNoReturns(const LaserScan& scan);
   /// Re-renders log-odds and published map through correction (integrateCorrected).
   void rerender(const Pose2& correction);
   /// A beam's walk as the laser recorded it (ScanTrace), how many of its cells the miss pass
@@ -122,6 +126,7 @@ class LogOddsMapper {
   std::vector<std::int64_t> entropy_table_;    // millibits by log-odds - lo_
   std::int64_t entropy_millibits_ = 0;
   MapUpdate update_;
+  LaserScan read_scan_;  // scratch of readAsNoReturns()
   BeamDirections directions_;
 };
 
