@@ -289,6 +289,32 @@ TEST(GridPlanner, ReportsNoPathWhenTheDoorIsClosedOrTheGoalIsOutside) {
   EXPECT_FALSE(planner.plan({2.0, 5.0}, {80.0, 5.0}, 0.3).has_value());
 }
 
+TEST(GridPlanner, RepeatsAFailedSearchOnlyOnceTheMapChanged) {
+  OccupancyGrid map = testing::boxWorld(100, 100, {{49, 0, 51, 100}});
+  GridPlanner planner(NavOptions{}, RobotOptions{});
+  planner.setMap(map, CellBox::of(map.geometry()));
+  EXPECT_FALSE(planner.plan({2.0, 5.0}, {8.0, 5.0}, 0.3).has_value());
+  EXPECT_EQ(planner.searches(), 1);
+  // The same request on an unchanged clearance (a free cell becoming unknown leaves it as it
+  // was), from elsewhere in the same start cell: the answer without a search.
+  map.at({10, 90}) = kUnknown;
+  planner.setMap(map, CellBox{10, 90, 11, 91});
+  EXPECT_FALSE(planner.plan({2.01, 5.02}, {8.0, 5.0}, 0.3).has_value());
+  EXPECT_EQ(planner.searches(), 1);
+  // Another request is searched: another start cell, goal, tolerance or robots to avoid.
+  EXPECT_FALSE(planner.plan({2.2, 5.0}, {8.0, 5.0}, 0.3).has_value());
+  EXPECT_FALSE(planner.plan({2.0, 5.0}, {8.0, 5.1}, 0.3).has_value());
+  EXPECT_FALSE(planner.plan({2.0, 5.0}, {8.0, 5.0}, 0.4).has_value());
+  const std::vector<Point2> robot{{3.0, 3.0}};
+  EXPECT_FALSE(planner.plan({2.0, 5.0}, {8.0, 5.0}, 0.3, robot, 0.5).has_value());
+  EXPECT_EQ(planner.searches(), 5);
+  // A door opens: the first request is searched again and now succeeds.
+  for (int y = 40; y < 60; ++y) map.at({49, y}) = map.at({50, y}) = kFree;
+  planner.setMap(map, CellBox{49, 40, 51, 60});
+  EXPECT_TRUE(planner.plan({2.0, 5.0}, {8.0, 5.0}, 0.3).has_value());
+  EXPECT_EQ(planner.searches(), 6);
+}
+
 // A wall across a 10 x 5 m room with one 0.5 m door (free cells 22..26, jambs at 21 and 27):
 // its middle cells are 0.3 m from the jambs' centres, so with a 0.15 m margin the 0.18 m robot
 // fits only inside the margin. Further doors are given as free row ranges [y0, y1).

@@ -76,6 +76,7 @@ void GridPlanner::setMap(const OccupancyGrid& map, const CellBox& changed) {
     parent_.assign(geometry_.cellCount(), -1);
     visited_.assign(geometry_.cellCount(), 0);
     search_id_ = 0;
+    failures_.clear();
     updateClearance(map, CellBox::of(geometry_));
     return;
   }
@@ -94,10 +95,16 @@ void GridPlanner::updateClearance(const OccupancyGrid& map, const CellBox& regio
     for (int x = 0; x < window.width(); ++x)
       occupied[sub.index({x, y})] = map.isOccupied({window.x0 + x, window.y0 + y});
   const auto d2 = squaredDistanceTransform(sub, occupied);
+  bool changed = false;
   for (int y = region.y0; y < region.y1; ++y)
-    for (int x = region.x0; x < region.x1; ++x)
-      clearance2_[geometry_.index({x, y})] =
-          std::min(cap2_, d2[sub.index({x - window.x0, y - window.y0})]);
+    for (int x = region.x0; x < region.x1; ++x) {
+      float& c2 = clearance2_[geometry_.index({x, y})];
+      const float now = std::min(cap2_, d2[sub.index({x - window.x0, y - window.y0})]);
+      changed |= c2 != now;
+      c2 = now;
+    }
+  // A search reads the map only through the clearance: failures stand while it is unchanged.
+  if (changed) failures_.clear();
 }
 
 bool GridPlanner::passable(Cell c) const {
@@ -118,6 +125,24 @@ std::optional<std::vector<Point2>> GridPlanner::plan(Point2 start_m, Point2 goal
                                                      double tolerance_m,
                                                      std::span<const Point2> avoid,
                                                      double avoid_radius_m) {
+  Request request{geometry_.cellOf(start_m), goal_m, tolerance_m,
+                  std::vector<Point2>(avoid.begin(), avoid.end()), avoid_radius_m};
+  if (std::find(failures_.begin(), failures_.end(), request) != failures_.end())
+    return std::nullopt;
+  auto path = search(start_m, goal_m, tolerance_m, avoid, avoid_radius_m);
+  if (!path) {
+    if (failures_.size() == kMaxFailures) failures_.erase(failures_.begin());
+    failures_.push_back(std::move(request));
+  }
+  return path;
+}
+
+// A* (Dijkstra without the heuristic) from the start cell to the goal disc.
+std::optional<std::vector<Point2>> GridPlanner::search(Point2 start_m, Point2 goal_m,
+                                                       double tolerance_m,
+                                                       std::span<const Point2> avoid,
+                                                       double avoid_radius_m) {
+  ++searches_;
   const GridGeometry& g = geometry_;
   const Cell start = g.cellOf(start_m);
   const Cell goal = g.cellOf(goal_m);

@@ -29,7 +29,8 @@ class GridPlanner {
   void setMap(const OccupancyGrid& map, const CellBox& changed);
   /// A path (world points, start first) from start to any passable cell within tolerance of
   /// goal, or nothing if there is none. Cells within avoid_radius_m of a point of avoid are
-  /// impassable (other robots, as they stand).
+  /// impassable (other robots, as they stand). A request that failed before, from the same start
+  /// cell, with no clearance changed since, fails again without a search.
   std::optional<std::vector<Point2>> plan(Point2 start, Point2 goal, double tolerance_m,
                                           std::span<const Point2> avoid = {},
                                           double avoid_radius_m = 0.0);
@@ -38,12 +39,27 @@ class GridPlanner {
   /// Whether the robot may stand at cell c, as a goal (clearance >= the inflation radius).
   bool standable(Cell c) const;
   const GridGeometry& geometry() const { return geometry_; }
+  /// Searches run so far (requests answered from the failures seen do not count).
+  std::int64_t searches() const { return searches_; }
 
  private:
+  // What a search depends on besides the clearance: the same request fails the same way.
+  struct Request {
+    Cell start;
+    Point2 goal_m;
+    double tolerance_m;
+    std::vector<Point2> avoid;
+    double avoid_radius_m;
+    friend bool operator==(const Request&, const Request&) = default;
+  };
+  static constexpr std::size_t kMaxFailures = 16;  // enough for a goal retried from a few cells
+
   NavOptions options_;
   RobotOptions robot_;
   GridGeometry geometry_;
   void updateClearance(const OccupancyGrid& map, const CellBox& region);
+  std::optional<std::vector<Point2>> search(Point2 start_m, Point2 goal_m, double tolerance_m,
+                                            std::span<const Point2> avoid, double avoid_radius_m);
 
   std::vector<float> clearance2_;  // squared distance to the nearest occupied cell [cells^2],
                                    // capped at cap2_
@@ -52,6 +68,11 @@ class GridPlanner {
   std::vector<std::int32_t> parent_;
   std::vector<std::uint32_t> visited_;
   std::uint32_t search_id_ = 0;
+  std::int64_t searches_ = 0;
+  // Requests that found no path since the clearance last changed: a goal the explorer picks
+  // again at once (gvd-paper keeps no blacklist) would otherwise be searched at every tick, each
+  // search flooding everything the robot can reach.
+  std::vector<Request> failures_;
 };
 
 enum class NavState { kIdle, kActive, kReached, kFailed };
