@@ -267,7 +267,8 @@ std::string tablesMarkdown(const BenchResults& r, const char* heading) {
     out += table(set, reachedTimesText);
     out +=
         "\nFailures: runs that did not finish, of all runs (early stop: the explorer said "
-        "finished with reachable frontiers left; timeout; stuck; error).\n\n";
+        "finished with reachable frontiers left or below the map's coverage bound; timeout; "
+        "stuck; error).\n\n";
     out += table(set, failuresText) + "\n";
   }
   return out;

@@ -269,8 +269,8 @@ std::map<std::string, std::map<std::string, MethodSummary>> summarise(const Soak
       m.allows_reached += r.completeness() >= 0.99;
     }
     // Finished although a good part of what it could see was still unmapped.
-    m.early_finish +=
-        r.termination == "finished" && r.completeness() < std::min(0.99, r.bound - 0.02);
+    m.early_finish += r.termination == "finished" &&
+                      r.completeness() < std::min(0.99, r.bound - CoverageBound::kShortfallMargin);
     m.max_goals_failed = std::max(m.max_goals_failed, r.goals_failed);
     m.p95_ms.push_back(r.p95_decision_ms);
     m.max_ms = std::max(m.max_ms, r.max_decision_ms);
