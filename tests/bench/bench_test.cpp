@@ -313,6 +313,9 @@ TEST(Bench, AMapListGivesEachMapItsStartAndItsRobot) {
   EXPECT_EQ(result["config"]["robot"]["radius_m"].get<double>(), 0.1);
   EXPECT_NE(readFile(out / "table.md").find("| own | 4m x 3m, robot r 0.1 m |"), std::string::npos)
       << readFile(out / "table.md");
+  // Maps the paper never ran get no section of the paper's numbers.
+  writeResultsMarkdown(r, (out / "results.md").string());
+  EXPECT_EQ(readFile(out / "results.md").find("The paper's improvements"), std::string::npos);
   fs::remove_all(maps);
   fs::remove_all(out);
 }
@@ -335,6 +338,7 @@ TEST(Bench, TheResultsPageSaysHowMuchDrivingEachMapTakesBesideThePapers) {
   std::snprintf(row, sizeof row, "| env-1 | 10m x 10m | %.1f | %.1f (nearest) | 70.2 | %.2f |",
                 r.maps[0].reference->length_m, path_sum / finished, 70.25 / (path_sum / finished));
   EXPECT_NE(page.find(row), std::string::npos) << row << "\n" << page;
+  EXPECT_NE(page.find("## The paper's improvements next to gvdx's"), std::string::npos);
   fs::remove_all(out);
 }
 

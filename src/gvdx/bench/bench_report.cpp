@@ -1294,16 +1294,22 @@ void writeResultsMarkdown(const BenchResults& r, const std::string& path,
            "Its absolute times are from its own machine and implementation; what carries over "
            "is the ratio between the planners and whether 2000 samples suffice.\n\n";
 
-  out += paperImprovementsMarkdown(r);
-  out += paperMeansMarkdown(r);
-  out +=
-      "Why numbers differ from the paper's at all: the paper ran Gazebo and real robots with "
-      "ROS move_base; gvdx runs its own simulator (docs/simulator.md) on stand-in maps drawn from "
-      "the paper's descriptions (maps/generate_envs.py), with the same robot, laser and speeds. "
-      "Absolute times and paths therefore do not match; the comparison that carries over is the "
-      "ranking and the size of the differences between methods on the same maps, starts and "
-      "seeds. The reference-tour ratio shows how far each method is from a full-knowledge "
-      "path.\n\n";
+  // Only maps the paper ran have its numbers: a page of other maps (real buildings) has none.
+  const bool paper_maps = std::any_of(r.maps.begin(), r.maps.end(), [](const BenchMap& m) {
+    return m.env && paperValue(*m.env, "gvd", true);
+  });
+  if (paper_maps) {
+    out += paperImprovementsMarkdown(r);
+    out += paperMeansMarkdown(r);
+    out +=
+        "Why numbers differ from the paper's at all: the paper ran Gazebo and real robots with "
+        "ROS move_base; gvdx runs its own simulator (docs/simulator.md) on stand-in maps drawn "
+        "from the paper's descriptions (maps/generate_envs.py), with the same robot, laser and "
+        "speeds. Absolute times and paths therefore do not match; the comparison that carries "
+        "over is the ranking and the size of the differences between methods on the same maps, "
+        "starts and seeds. The reference-tour ratio shows how far each method is from a "
+        "full-knowledge path.\n\n";
+  }
   out += demandMarkdown(r);
   out += "## Figures\n\n";
   for (const std::string& f : figures)
