@@ -5,9 +5,8 @@
 #   paper (no --deterministic), and the path-planning experiment of Fig. 6 (the bench's 100
 #   start/goal pairs per map, Informed RRT* on the first 10; planning table and figure);
 # - docs/results-buildings.md (docs/results-buildings/): the third table, every method on the
-#   shipped real buildings of maps/lists/buildings-without-willow.yaml (GVDX_BUILDINGS_LIST sets
-#   another list, such as maps/lists/buildings.yaml with willow), each with the robot it was
-#   made for, 10 paired starts.
+#   shipped real buildings of maps/lists/buildings.yaml (GVDX_BUILDINGS_LIST sets another
+#   list), each with the robot it was made for, 10 paired starts.
 # Resumable: rerun after an interruption and finished runs are read back (docs/bench.md).
 # Extra arguments go to both gvdx bench runs after these (for example --jobs 2, or --fresh for a
 # clean timing: a page states its bench's wall time only when no run was read back).
@@ -75,6 +74,6 @@ if [[ ",$pages," == *",results,"* ]]; then
 fi
 if [[ ",$pages," == *",buildings,"* ]]; then
   # No planning experiment here: the built-in maps' page has it.
-  page results-buildings --maps "${GVDX_BUILDINGS_LIST:-maps/lists/buildings-without-willow.yaml}" \
+  page results-buildings --maps "${GVDX_BUILDINGS_LIST:-maps/lists/buildings.yaml}" \
     --trials "${GVDX_BUILDINGS_TRIALS:-10}" --planning-pairs 0 "$@"
 fi

@@ -213,13 +213,6 @@ TEST(Environments, TheShippedListOfRealBuildingsLoadsEveryMapWithItsRobot) {
     burger += m.config_file.find("turtlebot3_burger.yaml") != std::string::npos;
   }
   EXPECT_EQ(burger, 3);  // the TurtleBot3 worlds, with the robot they were made for
-  // The results page's list is the same but for willow.
-  const auto results_list = loadMapList(kMapsDir + "/lists/buildings-without-willow.yaml");
-  ASSERT_EQ(results_list.size(), 7u);
-  for (std::size_t i = 0; i < results_list.size(); ++i) {
-    EXPECT_EQ(results_list[i].name, maps[i].name);
-    EXPECT_EQ(results_list[i].config_file, maps[i].config_file);
-  }
   EXPECT_EQ(maps.back().name, "willow");
 }
 
