@@ -9,6 +9,7 @@
 #include "../sim/test_maps.h"
 #include "gvdx/common/error.h"
 #include "gvdx/explore/registry.h"
+#include "gvdx/io/sensor_profiles.h"
 #include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/floor_plan.h"
 #include "gvdx/sim/world.h"
@@ -99,21 +100,19 @@ TEST(CoverageBound, GapNarrowerThanThePlannerAllowsLimitsTheBound) {
   EXPECT_DOUBLE_EQ(open.bound, 1.0);
 }
 
-// Range noise thickens walls by about a cell in the robot's map, so a door a little wider than
-// the robot's limit on the ground truth is closed for a noisy run: the bound for noisy runs
-// grows the walls by a cell.
-TEST(CoverageBound, WallsGrownByACellCloseADoorOnlyJustWideEnough) {
+// The bound is the ground truth's under every sensor: a door only just wide enough for the robot
+// is open to a noisy run too, so a run that stops in front of it is flagged.
+TEST(CoverageBound, ADoorOnlyJustWideEnoughIsOpenUnderEverySensor) {
   const OccupancyGrid truth = testing::boxWorld(100, 50, {{49, 0, 51, 22}, {49, 27, 51, 50}});
-  const CoverageBound exact = coverageBound(truth, {2.5, 2.5}, NavOptions{}, RobotOptions{}, 9.0);
-  EXPECT_TRUE(exact.allows()) << exact.bound;
-  const CoverageBound grown =
-      coverageBound(truth, {2.5, 2.5}, NavOptions{}, RobotOptions{}, 9.0, 1);
-  EXPECT_FALSE(grown.allows()) << grown.bound;
-  EXPECT_LT(grown.standable_cells, exact.standable_cells / 2 + exact.standable_cells / 10);
-  // A wide door stays open with grown walls.
-  const CoverageBound open =
-      coverageBound(testing::twoRooms(), {2.0, 5.0}, NavOptions{}, RobotOptions{}, 9.0, 1);
-  EXPECT_TRUE(open.allows()) << open.bound;
+  const CoverageBound ideal = coverageBoundFor(truth, {2.5, 2.5}, RunConfig{});
+  for (const SensorProfile& profile : sensorProfiles()) {
+    RunConfig config;
+    applySensorProfile(config, profile.name);
+    config.laser.range_max_m = RunConfig{}.laser.range_max_m;
+    const CoverageBound b = coverageBoundFor(truth, {2.5, 2.5}, config);
+    EXPECT_TRUE(b.allows()) << profile.name << ": " << b.bound;
+    EXPECT_EQ(b.standable_cells, ideal.standable_cells) << profile.name;  // both rooms
+  }
 }
 
 // The stuck rule's transit: the longest shortest path the robot can drive, around walls.

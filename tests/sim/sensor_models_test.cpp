@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -16,6 +17,7 @@
 #include "gvdx/sim/mapper.h"
 #include "gvdx/sim/navigation.h"
 #include "gvdx/sim/simulated_robot.h"
+#include "gvdx/sim/simulated_team.h"
 #include "gvdx/sim/world.h"
 #include "test_maps.h"
 
@@ -257,18 +259,16 @@ TEST(Mapper, AShortReadingCanBeABeamWithNoReturnAsGmappingReadsIt) {
 TEST(Localization, JitterIsOffByDefaultSeededAndOfTheGivenSize) {
   const Pose2 truth{3.0, 4.0, 0.5};
   std::mt19937_64 rng(1);
-  const Pose2 same = mapperPose(LocalizationOptions{}, truth, rng);
-  EXPECT_EQ(same.x, truth.x);
-  EXPECT_EQ(same.yaw, truth.yaw);
+  EXPECT_EQ(jittered(truth, scanJitter(LocalizationOptions{}, rng)), truth);
   LocalizationOptions o;
   o.jitter_m = 0.05;
   o.jitter_deg = 1.0;
   std::mt19937_64 a(2), b(2);
-  EXPECT_EQ(mapperPose(o, truth, a).x, mapperPose(o, truth, b).x);
+  EXPECT_EQ(scanJitter(o, a), scanJitter(o, b));
   double sx = 0.0, syaw = 0.0;
   const int n = 4000;
   for (int k = 0; k < n; ++k) {
-    const Pose2 p = mapperPose(o, truth, a);
+    const Pose2 p = jittered(truth, scanJitter(o, a));
     sx += (p.x - truth.x) * (p.x - truth.x);
     syaw += (p.yaw - truth.yaw) * (p.yaw - truth.yaw);
   }
@@ -295,8 +295,7 @@ TEST(PoseDrift, IsOffByDefault) {
   EXPECT_EQ(off.corrections(), 0);
 }
 
-// The drift grows in proportion to the distance driven; a loop closure returns the true pose and
-// the transform that takes the drifted pose of that moment onto it.
+// The drift grows in proportion to the distance driven; a loop closure returns the true pose.
 TEST(PoseDrift, GrowsWithTheDistanceDrivenAndACorrectionSnapsItBack) {
   PoseDrift drift(drifting(), 7), twin(drifting(), 7);  // twin: asked at time 0, never closes
   const Pose2 truth{5.0, 5.0, 0.2};
@@ -311,10 +310,7 @@ TEST(PoseDrift, GrowsWithTheDistanceDrivenAndACorrectionSnapsItBack) {
     }
     ++corrections;
     EXPECT_EQ(s.pose, truth);
-    const Point2 snapped = transformed(s.correction, drifted.pose.position());
-    EXPECT_NEAR(snapped.x, truth.x, 1e-9);
-    EXPECT_NEAR(snapped.y, truth.y, 1e-9);
-    EXPECT_NEAR(wrapAngle(drifted.pose.yaw + s.correction.yaw), truth.yaw, 1e-9);
+    EXPECT_GT(distance(drifted.pose.position(), truth.position()), 0.0);
     twin = drift;  // both drift afresh from here
   }
   // 120 s at a mean interval of 20 s.
@@ -365,55 +361,99 @@ TEST(SimulatedRobot, UnderLargeDriftNavigatesOnTheBelievedPoseWithoutCollisions)
   EXPECT_LE(distance(robot.believedPose().position(), goal), NavOptions{}.goal_tolerance_m);
 }
 
-// A loop closure moves the map as a whole; the goal and the plan move with it, and the next step
-// plans again from the corrected pose.
-TEST(Navigator, ACorrectionMovesTheGoalAndThePathWithTheMap) {
+// A loop closure moves the robot's pose in a map frame that stays put: the goal keeps its place,
+// and the next step plans again from the corrected pose.
+TEST(Navigator, APoseCorrectionKeepsTheGoalAndPlansAgainFromTheCorrectedPose) {
   const OccupancyGrid map = testing::twoRooms();
   Navigator nav(NavOptions{}, RobotOptions{});
   nav.setGoal({8.0, 5.0}, 0.5, map, {2.0, 5.0, 0.0}, 0.0);
   ASSERT_EQ(nav.state(), NavState::kActive);
-  const std::vector<Point2> path = nav.path();
-  const Pose2 correction{0.2, -0.1, 0.03};
-  nav.onMapCorrection(correction);
-  const Point2 goal = transformed(correction, {8.0, 5.0});
-  EXPECT_NEAR(nav.goal()->x, goal.x, 1e-12);
-  EXPECT_NEAR(nav.goal()->y, goal.y, 1e-12);
-  ASSERT_EQ(nav.path().size(), path.size());
-  EXPECT_NEAR(distance(nav.path().back(), transformed(correction, path.back())), 0.0, 1e-12);
+  nav.onPoseCorrection();
+  EXPECT_EQ(nav.goal()->x, 8.0);
+  EXPECT_EQ(nav.goal()->y, 5.0);
   const int plans = nav.plans();
-  const Pose2 corrected{transformed(correction, {2.0, 5.0}).x,
-                        transformed(correction, {2.0, 5.0}).y, correction.yaw};
+  const Pose2 corrected{2.2, 4.9, 0.03};
   nav.step(map, corrected, 0.1, 0.05);
   EXPECT_EQ(nav.plans(), plans + 1);
   EXPECT_EQ(nav.state(), NavState::kActive);
+  EXPECT_LE(distance(nav.path().front(), corrected.position()), map.geometry().resolution());
 }
 
-// A correction re-renders the map through the rigid transform, and the update lists every cell
-// whose published value moved, with its value before.
-TEST(Mapper, ACorrectionMovesTheMapAndReportsEveryChangedCell) {
-  MapperOptions options;
-  LogOddsMapper mapper(GridGeometry(60, 40, 0.1), options);
-  const Pose2 pose{1.05, 2.05, 0.0};
-  for (int k = 0; k < 3; ++k) mapper.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
-  ASSERT_EQ(mapper.map().at({30, 20}), kOccupied);
-  const std::vector<std::int8_t> before = mapper.map().data();
-  LaserScan nothing = threeBeams(0.0f, 0.0f, 0.0f);  // invalid readings: the scan adds nothing
-  const MapUpdate& update = mapper.integrateCorrected({0.2, -0.1, 0.0}, pose, nothing);
-  EXPECT_EQ(mapper.map().at({32, 19}), kOccupied);  // 2 cells along x, 1 down
-  EXPECT_EQ(mapper.map().at({30, 20}), kUnknown);
-  EXPECT_EQ(mapper.map().at({0, 0}), kUnknown);  // came from outside the map
+// Occupied cells of map farther than one cell from every obstacle of truth.
+std::size_t occupiedOffTheWalls(const OccupancyGrid& map, const OccupancyGrid& truth) {
+  const GridGeometry& g = map.geometry();
+  std::size_t off = 0;
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      if (!map.isOccupied({x, y})) continue;
+      bool near_wall = false;
+      for (int dy = -1; dy <= 1 && !near_wall; ++dy)
+        for (int dx = -1; dx <= 1 && !near_wall; ++dx)
+          near_wall = g.contains(Cell{x + dx, y + dy}) && truth.isOccupied({x + dx, y + dy});
+      off += !near_wall;
+    }
+  return off;
+}
+
+// Under drift the walls a robot maps stand off the true ones; a loop closure publishes the map
+// of every scan at its true pose, and the walls are back on the ground truth at once.
+TEST(SimulatedTeam, ALoopClosurePutsTheWallsBackOnTheGroundTruth) {
+  RunConfig config;
+  config.localization.drift_m_per_m = 0.08;
+  config.localization.drift_deg_per_m = 2.0;
+  config.localization.correction_interval_s = 15.0;
+  const OccupancyGrid truth = testing::twoRooms();
+  SimulatedTeam team(truth, config, {{2.0, 5.0, 0.0}}, 5);
+  const Point2 goals[] = {{8.0, 7.0}, {2.0, 3.0}};
+  int closures = 0, legs = 0;
+  std::size_t most_off_between = 0;
+  for (int i = 0; i < 20000 && closures < 2; ++i) {
+    if (team.navigation(0).state() != NavState::kActive)
+      team.navigation(0).setGoal(goals[legs++ % 2], std::nullopt, team.map(), team.believedPose(0),
+                                 team.time_s(0));
+    if (!team.step(0).scanned) continue;
+    const std::size_t off = occupiedOffTheWalls(team.map(), truth);
+    if (team.mapCorrections(0) > closures) {
+      ++closures;
+      EXPECT_EQ(off, 0u) << "closure " << closures;
+    } else {
+      most_off_between = std::max(most_off_between, off);
+    }
+  }
+  EXPECT_EQ(closures, 2);
+  EXPECT_GT(most_off_between, 10u);  // the drift did move the walls in between
+}
+
+// At a closure the published map becomes the optimised one (every scan at its true pose), and
+// the update lists every cell whose published value changed, with its value before.
+TEST(Mapper, AdoptingTheOptimisedMapReportsEveryChangedCell) {
+  const GridGeometry geometry(60, 40, 0.1);
+  LogOddsMapper drifted(geometry, MapperOptions{}), optimised(geometry, MapperOptions{});
+  const LaserScan wall = threeBeams(1.955f, 1.955f, 1.955f);
+  for (int k = 0; k < 3; ++k) {
+    drifted.integrate({1.25, 1.95, 0.0}, wall);  // 0.2 m off in x, 0.1 m in y
+    optimised.integrate({1.05, 2.05, 0.0}, wall);
+  }
+  ASSERT_EQ(optimised.map().at({30, 20}), kOccupied);
+  ASSERT_NE(drifted.map().at({30, 20}), kOccupied);
+  const std::vector<std::int8_t> before = drifted.map().data();
+  const MapUpdate& update = drifted.adopt(optimised);
+  EXPECT_EQ(drifted.map().data(), optimised.map().data());
+  EXPECT_EQ(drifted.entropyBits(), optimised.entropyBits());
+  EXPECT_EQ(drifted.probability({30, 20}), optimised.probability({30, 20}));
   std::size_t differing = 0;
-  for (std::size_t i = 0; i < before.size(); ++i) differing += before[i] != mapper.map()[i];
+  for (std::size_t i = 0; i < before.size(); ++i) differing += before[i] != drifted.map()[i];
+  ASSERT_GT(differing, 0u);
   ASSERT_EQ(update.changed.size(), differing);
   for (std::size_t k = 0; k < update.changed.size(); ++k)
     EXPECT_EQ(update.previous[k], before[update.changed[k]]);
-  EXPECT_FALSE(update.newly_occupied.empty());
-  // A quarter turn about the map's origin corner, back into the map: (30, 20) -> (19, 30).
-  LogOddsMapper turned(GridGeometry(60, 40, 0.1), options);
-  for (int k = 0; k < 3; ++k) turned.integrate(pose, threeBeams(1.955f, 1.955f, 1.955f));
-  turned.integrateCorrected({5.0, 0.0, std::numbers::pi / 2.0}, pose, nothing);
-  EXPECT_EQ(turned.map().at({29, 30}), kOccupied);
-  EXPECT_GT(turned.probability({29, 30}), 0.65);
+  EXPECT_NE(std::find(update.newly_occupied.begin(), update.newly_occupied.end(),
+                      geometry.index({30, 20})),
+            update.newly_occupied.end());
+  // The next scan updates the adopted map as it would the optimised one.
+  drifted.integrate({1.05, 2.05, 0.0}, wall);
+  optimised.integrate({1.05, 2.05, 0.0}, wall);
+  EXPECT_EQ(drifted.map().data(), optimised.map().data());
 }
 
 TEST(SensorProfiles, EveryProfileLoadsAndAnUnknownOneIsNamed) {
@@ -431,6 +471,7 @@ TEST(SensorProfiles, EveryProfileLoadsAndAnUnknownOneIsNamed) {
   EXPECT_EQ(worst.laser.noise_stddev_m, 0.1);
   EXPECT_EQ(worst.laser.dropout_rate, 0.1);
   EXPECT_EQ(worst.localization.jitter_m, 0.05);
+  EXPECT_EQ(worst.localization.drift_m_per_m, 0.01);
   RunConfig config;
   try {
     applySensorProfile(config, "sick-lms");

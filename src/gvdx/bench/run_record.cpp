@@ -75,6 +75,7 @@ nlohmann::json runRecordJson(const RunIdentity& id, const RunResult& r) {
       {"goals_failed", r.goals_failed},
       {"goals_reached", r.goals_reached},
       {"collisions", r.collisions},
+      {"map_corrections", r.map_corrections},
       {"plans", r.plans},
       {"wall_s", r.wall_s},
       {"speedup", r.wall_s > 0.0 ? r.time_s / r.wall_s : 0.0},

@@ -59,8 +59,7 @@ struct SoakRun {
   std::string termination;  ///< finished | early_stop | timeout | stuck | crash (an exception)
   std::string error;
   double coverage = 0;
-  /// The plan's coverage bound (coverage_bound.h) at the profile's laser range; for a noisy
-  /// profile, the bound with walls grown by a cell, which the noise does to the robot's map.
+  /// The plan's coverage bound (coverage_bound.h) at the profile's laser range.
   double bound = 0;
   /// Counted cells the final map knows (free or occupied) / counted cells. Under range noise
   /// the free cells in front of walls end up occupied (docs/simulator.md), so coverage, which

@@ -50,8 +50,8 @@ struct LocalizationOptions {
   double jitter_deg = 0.0;  ///< standard deviation of the heading [deg]; 0 = off
   /// SLAM drift and loop closures (docs/simulator.md, "Map corrections"): the mapper's pose
   /// drifts from the true one in proportion to the distance driven, at a rate drawn afresh
-  /// after each correction; at seeded random times a loop closure snaps it back and the map is
-  /// re-rendered through the correction. Standard deviation of the drift rate of x and of y
+  /// after each correction; at seeded random times a loop closure snaps it back and the map
+  /// becomes that of every scan at its true pose. Standard deviation of the drift rate of x and of y
   /// [m per m driven]; 0 = off.
   double drift_m_per_m = 0.0;
   double drift_deg_per_m = 0.0;  ///< standard deviation of the heading's drift rate [deg/m]

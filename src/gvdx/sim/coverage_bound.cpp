@@ -14,35 +14,6 @@ namespace gvdx {
 
 namespace {
 
-// Every obstacle cell of `binary` grown by `cells` in each direction (a square): a row pass,
-// then a column pass, each marking the cells within `cells` of an obstacle.
-void growObstacles(OccupancyGrid& binary, int cells) {
-  if (cells <= 0) return;
-  const GridGeometry& g = binary.geometry();
-  const int w = g.width(), h = g.height();
-  std::vector<std::uint8_t> row_grown(g.cellCount(), 0);
-  for (int y = 0; y < h; ++y) {
-    int last = -1 - cells;  // the nearest obstacle to the left, within the row
-    for (int x = 0; x < w; ++x) {
-      if (binary.at({x, y}) == kOccupied) {
-        last = x;
-        for (int k = std::max(0, x - cells); k < x; ++k) row_grown[g.index({k, y})] = 1;
-      }
-      if (x - last <= cells) row_grown[g.index({x, y})] = 1;
-    }
-  }
-  for (int x = 0; x < w; ++x) {
-    int last = -1 - cells;
-    for (int y = 0; y < h; ++y) {
-      if (row_grown[g.index({x, y})]) {
-        last = y;
-        for (int k = std::max(0, y - cells); k < y; ++k) binary.at({x, k}) = kOccupied;
-      }
-      if (y - last <= cells) binary.at({x, y}) = kOccupied;
-    }
-  }
-}
-
 // The double sweep of CoverageBound::longest_transit_m.
 double longestTransit_m(const GridGeometry& g, const std::vector<std::uint8_t>& reached) {
   const auto farthest = [&](std::size_t source) {
@@ -60,13 +31,12 @@ double longestTransit_m(const GridGeometry& g, const std::vector<std::uint8_t>& 
 }  // namespace
 
 RobotReach robotReach(const World& world, Point2 start, const NavOptions& nav,
-                      const RobotOptions& robot, int grow_walls_cells) {
+                      const RobotOptions& robot) {
   const GridGeometry& g = world.geometry();
   // The planner's own passability test on the ground truth (everything not free is an obstacle).
   OccupancyGrid binary(g, kFree);
   for (std::size_t i = 0; i < g.cellCount(); ++i)
     if (world.blocked(g.cellAt(i))) binary[i] = kOccupied;
-  growObstacles(binary, grow_walls_cells);
   GridPlanner planner(nav, robot);
   planner.setMap(binary, CellBox::of(g));
 
@@ -97,14 +67,14 @@ RobotReach robotReach(const World& world, Point2 start, const NavOptions& nav,
 }
 
 CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
-                            const RobotOptions& robot, double sight_m, int grow_walls_cells) {
+                            const RobotOptions& robot, double sight_m) {
   const GridGeometry& g = truth.geometry();
   World world(truth);
   CoverageBound out;
   out.counted_cells = world.setCoverageStart(start);
   if (out.counted_cells == 0) return out;
   // Where the robot looks from: the reachable cells it may also stand on.
-  const RobotReach reach = robotReach(world, start, nav, robot, grow_walls_cells);
+  const RobotReach reach = robotReach(world, start, nav, robot);
   const std::vector<std::uint8_t>& standable = reach.standable;
   out.standable_cells = reach.standable_cells;
   out.longest_transit_m = longestTransit_m(g, reach.reached);
@@ -149,8 +119,7 @@ bool noisySensor(const RunConfig& config) {
 }
 
 CoverageBound coverageBoundFor(const OccupancyGrid& truth, Point2 start, const RunConfig& config) {
-  return coverageBound(truth, start, config.nav, config.robot, 0.9 * config.laser.range_max_m,
-                       noisySensor(config) ? 1 : 0);
+  return coverageBound(truth, start, config.nav, config.robot, 0.9 * config.laser.range_max_m);
 }
 
 }  // namespace gvdx

@@ -57,27 +57,25 @@ class World;
 /// through passable cells, a diagonal step with both side cells passable), and those of them it
 /// may stand on (a goal's clearance): 0/1 masks by cell index. world must have had
 /// setCoverageStart(start) called: the search is seeded with the counted passable cells near the
-/// start, which may itself lie within the inflation. grow_walls_cells as for coverageBound.
+/// start, which may itself lie within the inflation.
 struct RobotReach {
   std::vector<std::uint8_t> reached, standable;
   std::size_t standable_cells = 0;
 };
 RobotReach robotReach(const World& world, Point2 start, const NavOptions& nav,
-                      const RobotOptions& robot, int grow_walls_cells = 0);
+                      const RobotOptions& robot);
 
-/// sight_m: the longest ray that counts (use somewhat less than the laser's range).
-/// grow_walls_cells: the robot moves as if every obstacle were this many cells thicker (square
-/// dilation), while rays still see through the ground truth's free cells. Range noise makes the
-/// mapper thicken walls by about a cell on the robot's side (docs/reliability.md), which narrows
-/// every door by two cells: a bound for noisy runs grows the walls by one.
+/// sight_m: the longest ray that counts (use somewhat less than the laser's range). The bound is
+/// the ground truth's, whatever the sensor: a door the robot fits through is open to every run,
+/// and a noisy map that closes it is the mapper's shortfall, not the map's limit.
 CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavOptions& nav,
-                            const RobotOptions& robot, double sight_m, int grow_walls_cells = 0);
+                            const RobotOptions& robot, double sight_m);
 
-/// Range noise, dropped returns or localization jitter: the mapper thickens walls (see above).
+/// Range noise, dropped returns or localization jitter.
 bool noisySensor(const RunConfig& config);
 
-/// The bound of a run with config: sight 0.9 of the laser's range, walls grown by one cell when
-/// the sensor is noisy, as the soak and `gvdx explore` report it.
+/// The bound of a run with config: sight 0.9 of the laser's range, as the soak and `gvdx
+/// explore` report it.
 CoverageBound coverageBoundFor(const OccupancyGrid& truth, Point2 start, const RunConfig& config);
 
 }  // namespace gvdx

@@ -5,17 +5,16 @@
 
 namespace gvdx {
 
-Pose2 mapperPose(const LocalizationOptions& options, Pose2 true_pose, std::mt19937_64& rng) {
-  if (!options.jitters()) return true_pose;
+Pose2 scanJitter(const LocalizationOptions& options, std::mt19937_64& rng) {
+  if (!options.jitters()) return {0.0, 0.0, 0.0};
   std::normal_distribution<double> unit(0.0, 1.0);
   const double dx = options.jitter_m * unit(rng), dy = options.jitter_m * unit(rng);
-  const double dyaw = options.jitter_deg * std::numbers::pi / 180.0 * unit(rng);
-  return {true_pose.x + dx, true_pose.y + dy, wrapAngle(true_pose.yaw + dyaw)};
+  return {dx, dy, options.jitter_deg * std::numbers::pi / 180.0 * unit(rng)};
 }
 
-Point2 transformed(const Pose2& t, Point2 p) {
-  const double c = std::cos(t.yaw), s = std::sin(t.yaw);
-  return {c * p.x - s * p.y + t.x, s * p.x + c * p.y + t.y};
+Pose2 jittered(Pose2 pose, Pose2 jitter) {
+  if (jitter == Pose2{}) return pose;  // off: the pose exactly as given, its heading unwrapped
+  return {pose.x + jitter.x, pose.y + jitter.y, wrapAngle(pose.yaw + jitter.yaw)};
 }
 
 PoseDrift::PoseDrift(const LocalizationOptions& options, std::uint64_t seed)
@@ -41,18 +40,11 @@ Pose2 PoseDrift::believed(Pose2 true_pose, double path_m) const {
 }
 
 PoseDrift::Scan PoseDrift::atScan(Pose2 true_pose, double path_m, double time_s) {
-  if (!options_.drifts()) return {true_pose, false, {}};
-  const Pose2 drifted = believed(true_pose, path_m);
-  if (time_s < next_correction_s_) return {drifted, false, {}};
-  // The transform T with T(drifted) = true: rotate by the heading error, then move the drifted
-  // position onto the true one.
-  Pose2 t{0.0, 0.0, wrapAngle(true_pose.yaw - drifted.yaw)};
-  const Point2 moved = transformed(t, drifted.position());
-  t.x = true_pose.x - moved.x;
-  t.y = true_pose.y - moved.y;
+  if (!options_.drifts()) return {true_pose, false};
+  if (time_s < next_correction_s_) return {believed(true_pose, path_m), false};
   ++corrections_;
   restart(path_m, time_s);
-  return {true_pose, true, t};
+  return {true_pose, true};
 }
 
 }  // namespace gvdx

@@ -8,13 +8,11 @@
 // metre, and the map built meanwhile is built a little off. PoseDrift models it as a drift
 // growing linearly with the distance driven, at a rate (x, y, heading) drawn afresh after each
 // closure; at seeded random times (exponential, mean LocalizationOptions::correction_interval_s)
-// a loop closure snaps the pose back and hands the mapper the correction, the rigid transform
-// from the drifted frame to the true one, through which it re-renders its map
-// (LogOddsMapper::integrateCorrected). The whole map moves with it, as if it had all been built
-// with the final drift: the parts built before the drift grew are then off by the correction,
-// an error later scans repair (real SLAM moves each part by its own pose's error). The drifted
-// pose is also the robot's believed pose, the one its navigation and explorer work with in the
-// map's frame, as a real robot plans in its SLAM frame (PoseDrift::believed).
+// a loop closure snaps the pose back. The pose graph's optimisation then puts every scan where
+// it was taken: SimulatedTeam keeps the map of every scan at its true pose (with its jitter)
+// beside the published one, and a closure publishes it (LogOddsMapper::adopt). The drifted pose
+// is also the robot's believed pose, the one its navigation and explorer work with in the map's
+// frame, as a real robot plans in its SLAM frame (PoseDrift::believed).
 
 #include <cstdint>
 #include <random>
@@ -24,11 +22,12 @@
 
 namespace gvdx {
 
-/// true_pose with this scan's jitter (true_pose itself when off; rng is then not used).
-Pose2 mapperPose(const LocalizationOptions& options, Pose2 true_pose, std::mt19937_64& rng);
+/// This scan's jitter, an offset (x, y, yaw) to add to the pose the mapper integrates it at:
+/// zero when off (rng is then not used).
+Pose2 scanJitter(const LocalizationOptions& options, std::mt19937_64& rng);
 
-/// A rigid transform of the plane: p -> R(yaw) p + (x, y).
-Point2 transformed(const Pose2& transform, Point2 p);
+/// pose moved by a jitter offset (scanJitter); pose itself for a zero offset.
+Pose2 jittered(Pose2 pose, Pose2 jitter);
 
 class PoseDrift {
  public:
@@ -37,8 +36,7 @@ class PoseDrift {
 
   struct Scan {
     Pose2 pose;              ///< where the mapper believes the robot is (before jitter)
-    bool corrected = false;  ///< a loop closure happened at this scan
-    Pose2 correction;        ///< then: drifted frame -> true frame, to re-render the map by
+    bool corrected = false;  ///< a loop closure happened at this scan: pose is the true one
   };
   /// The drifted pose of a scan taken at true_pose after path_m driven in all, at time_s.
   Scan atScan(Pose2 true_pose, double path_m, double time_s);

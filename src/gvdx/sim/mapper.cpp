@@ -313,44 +313,23 @@ const MapUpdate& LogOddsMapper::integrate(Pose2 pose, const LaserScan& driver_sc
   return update_;
 }
 
-void LogOddsMapper::rerender(const Pose2& correction) {
-  const GridGeometry& g = map_.geometry();
-  const std::vector<std::int8_t>& published = published_before_;
-  logodds_before_.resize(cells_.size());
-  for (std::size_t i = 0; i < cells_.size(); ++i) logodds_before_[i] = cells_[i].logodds;
-  // Each cell's centre, taken back through the inverse transform, lands in the cell it came from.
-  const Pose2 inverse_rotation{0.0, 0.0, -correction.yaw};
-  const Point2 shift = transformed(inverse_rotation, {correction.x, correction.y});
-  const Pose2 inverse{-shift.x, -shift.y, -correction.yaw};
-  entropy_millibits_ = 0;
-  for (std::size_t i = 0; i < cells_.size(); ++i) {
-    const Point2 from = transformed(inverse, g.centerOf(g.cellAt(i)));
-    const bool inside = g.contains(from);
-    const std::size_t j = inside ? g.index(g.cellOf(from)) : 0;
-    cells_[i].logodds = inside ? logodds_before_[j] : std::int16_t(0);
-    map_[i] = inside ? published[j] : kUnknown;
-    entropy_millibits_ += entropy_table_[std::size_t(cells_[i].logodds - lo_)];
-  }
-}
-
-const MapUpdate& LogOddsMapper::integrateCorrected(const Pose2& correction, Pose2 sensor_pose,
-                                                   const LaserScan& scan, const ScanTrace* trace) {
-  published_before_ = map_.data();
-  rerender(correction);
-  integrate(sensor_pose, scan, trace);
-  // The scan's own update saw the re-rendered map as its previous one: list the changes of
-  // both against the map before the correction instead.
+const MapUpdate& LogOddsMapper::adopt(const LogOddsMapper& optimised) {
   update_.box = {};
   update_.changed.clear();
   update_.previous.clear();
   update_.newly_occupied.clear();
+  const OccupancyGrid& next = optimised.map_;
   for (std::size_t i = 0; i < cells_.size(); ++i) {
-    if (map_[i] == published_before_[i]) continue;
+    if (next[i] == map_[i]) continue;
     update_.changed.push_back(i);
-    update_.previous.push_back(published_before_[i]);
+    update_.previous.push_back(map_[i]);
     update_.box.extend(map_.geometry().cellAt(i));
-    if (map_[i] == kOccupied) update_.newly_occupied.push_back(i);
+    if (next[i] == kOccupied) update_.newly_occupied.push_back(i);
   }
+  cells_ = optimised.cells_;
+  map_ = next;
+  scan_id_ = optimised.scan_id_;
+  entropy_millibits_ = optimised.entropy_millibits_;
   return update_;
 }
 

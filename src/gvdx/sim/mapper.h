@@ -49,13 +49,10 @@ class LogOddsMapper {
   const MapUpdate& integrate(Pose2 sensor_pose, const LaserScan& scan,
                              const ScanTrace* trace = nullptr);
 
-  /// A SLAM loop closure, then a scan: re-renders the map through correction (a rigid
-  /// transform, the old map frame -> the corrected one; PoseDrift) and integrates the scan as
-  /// integrate() does. Each cell takes the log-odds and published class of the cell its centre
-  /// came from (nearest neighbour); cells that came from outside the map are unknown. The
-  /// update holds every cell whose published value the two changed.
-  const MapUpdate& integrateCorrected(const Pose2& correction, Pose2 sensor_pose,
-                                      const LaserScan& scan, const ScanTrace* trace = nullptr);
+  /// A SLAM loop closure: this map becomes `optimised`, a mapper of the same geometry and
+  /// options that integrated every scan at its corrected pose (SimulatedTeam). The update lists
+  /// every cell whose published value changed, with its value before.
+  const MapUpdate& adopt(const LogOddsMapper& optimised);
 
   const OccupancyGrid& map() const { return map_; }
   /// Sum over cells of the binary entropy of the occupancy probability [bits].
@@ -68,8 +65,6 @@ class LogOddsMapper {
   /// scan as the mapper reads it: with short_reading_is_no_return, a copy whose readings below
   /// range_min are beams with no return (+infinity).
   const LaserScan& readAsNoReturns(const LaserScan& scan);
-  /// Re-renders log-odds and published map through correction (integrateCorrected).
-  void rerender(const Pose2& correction);
   /// A beam's walk as the laser recorded it (ScanTrace), how many of its cells the miss pass
   /// visited, and its index steps along x and y (signed, so the directions of the steps).
   struct TracedWalk {
@@ -121,9 +116,7 @@ class LogOddsMapper {
   std::vector<CrossedHit> crossed_previous_, crossed_;
   std::uint16_t scan_id_ = 0;
   int hit_, miss_, lo_, hi_, occ_thresh_, free_thresh_;
-  std::vector<std::int16_t> logodds_before_;   // scratch of rerender()
-  std::vector<std::int8_t> published_before_;  // and of integrateCorrected()
-  std::vector<std::int64_t> entropy_table_;    // millibits by log-odds - lo_
+  std::vector<std::int64_t> entropy_table_;  // millibits by log-odds - lo_
   std::int64_t entropy_millibits_ = 0;
   MapUpdate update_;
   LaserScan read_scan_;  // scratch of readAsNoReturns()

@@ -343,16 +343,8 @@ void Navigator::onMapUpdate(const MapUpdate& update) {
     }
 }
 
-// In real SLAM a closure mostly moves the robot's pose in a map frame that stays put, so a goal
-// and a plan keep their place on the map; here the map moves as a whole, and they move with it.
-void Navigator::onMapCorrection(const Pose2& correction) {
-  if (state_ != NavState::kActive) return;
-  markPath(false);
-  *goal_ = transformed(correction, *goal_);
-  if (goal_yaw_) goal_yaw_ = wrapAngle(*goal_yaw_ + correction.yaw);
-  for (Point2& p : path_) p = transformed(correction, p);
-  markPath(true);
-  replan_needed_ = true;
+void Navigator::onPoseCorrection() {
+  if (state_ == NavState::kActive) replan_needed_ = true;
 }
 
 bool Navigator::knownCollision(const OccupancyGrid& map, Point2 p) const {

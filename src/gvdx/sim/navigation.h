@@ -97,10 +97,10 @@ class Navigator {
   void cancel();
   /// Called after each map update: replans if newly occupied cells block the remaining path.
   void onMapUpdate(const MapUpdate& update);
-  /// A loop closure moved the whole map by correction (old map frame -> new; PoseDrift): the
-  /// goal and the path move with it, so they stay where they were on the map, and the path is
-  /// planned again from the corrected pose at the next step.
-  void onMapCorrection(const Pose2& correction);
+  /// A loop closure moved the robot's believed pose (PoseDrift) in a map frame that stays put:
+  /// the goal keeps its place on the map, and the path is planned again from the corrected pose
+  /// at the next step.
+  void onPoseCorrection();
   /// The velocity command for the next dt; detects arrival and lack of progress.
   Twist step(const OccupancyGrid& map, Pose2 pose, double time_s, double dt_s);
 

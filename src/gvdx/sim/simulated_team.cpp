@@ -51,6 +51,7 @@ SimulatedTeam::SimulatedTeam(const OccupancyGrid& truth, const RunConfig& config
       world_(checkedTruth(truth, starts)),
       localization_(config.localization),
       mapper_(truth.geometry(), config.mapper.forLaser(config.laser)) {
+  if (localization_.drifts()) optimised_.emplace(mapper_);
   for (std::size_t i = 0; i < starts.size(); ++i) {
     robots_.emplace_back(config, starts[i], seed, int(i));
     const Point2 at = starts[i].position();
@@ -138,15 +139,14 @@ void SimulatedTeam::scanAndMap(int i) {
   Member& m = robots_[i];
   m.laser.scan(world_, m.pose, m.rng, m.scan, &m.trace);
   const PoseDrift::Scan slam = m.drift.atScan(m.pose, m.path_m, m.time_s);
-  const Pose2 at = mapperPose(localization_, slam.pose, m.pose_rng);
+  const Pose2 jitter = scanJitter(localization_, m.pose_rng);
+  if (optimised_) optimised_->integrate(jittered(m.pose, jitter), m.scan, &m.trace);
   const MapUpdate& update = slam.corrected
-                                ? mapper_.integrateCorrected(slam.correction, at, m.scan, &m.trace)
-                                : mapper_.integrate(at, m.scan, &m.trace);
+                                ? mapper_.adopt(*optimised_)
+                                : mapper_.integrate(jittered(slam.pose, jitter), m.scan, &m.trace);
   countChanges(update);
-  for (Member& r : robots_) {
-    if (slam.corrected) r.nav.onMapCorrection(slam.correction);
-    r.nav.onMapUpdate(update);
-  }
+  if (slam.corrected) m.nav.onPoseCorrection();
+  for (Member& r : robots_) r.nav.onMapUpdate(update);
   if (!swept_by_.empty()) markSwept(i);
   last_update_ = &update;
 }

@@ -8,6 +8,7 @@
 // A team of one is the single robot (SimulatedRobot). Nothing here decides where to go.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -73,7 +74,7 @@ class SimulatedTeam {
   double path_m(int i) const { return robots_[i].path_m; }
   int collisions(int i) const { return robots_[i].collisions; }
   int robotCollisions(int i) const { return robots_[i].robot_collisions; }
-  /// Loop closures that re-rendered the map after robot i's drift (LocalizationOptions).
+  /// Loop closures of robot i's drift that corrected the map (LocalizationOptions).
   int mapCorrections(int i) const { return robots_[i].drift.corrections(); }
   /// Counted cells robot i's own laser swept (free in the truth and reachable), over all
   /// counted cells; kept for teams only (0 for a robot alone: the team's coverage is its own).
@@ -116,6 +117,9 @@ class SimulatedTeam {
   World world_;
   LocalizationOptions localization_;
   LogOddsMapper mapper_;
+  // Under drift: the map of every scan at its true pose with its jitter, what the pose graph's
+  // optimisation makes of the map at a loop closure, which then publishes it (mapper_.adopt).
+  std::optional<LogOddsMapper> optimised_;
   std::vector<Member> robots_;
   std::vector<std::uint8_t> swept_by_;  // bit i: robot i's laser swept the cell (teams only)
   std::vector<Point2> others_;          // scratch: the teammates' positions for one step

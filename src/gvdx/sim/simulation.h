@@ -59,7 +59,7 @@ struct RunResult {
   /// trajectory stays empty.
   std::vector<RobotResult> robots;
   int robot_collisions = 0;  ///< moves refused because they would overlap another robot
-  int map_corrections = 0;   ///< loop closures that re-rendered the map (PoseDrift)
+  int map_corrections = 0;   ///< loop closures that corrected the map (PoseDrift)
   std::string error;
 };
 
