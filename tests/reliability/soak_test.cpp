@@ -115,6 +115,17 @@ TEST(CoverageBound, ADoorOnlyJustWideEnoughIsOpenUnderEverySensor) {
   }
 }
 
+// The bound rule that `gvdx explore`, the bench and the soak share: only a "finished" more than
+// 0.02 below the bound is an early stop.
+TEST(CoverageBound, OnlyAFinishWellBelowTheBoundIsAnEarlyStop) {
+  CoverageBound b;
+  b.bound = 0.9;
+  EXPECT_TRUE(b.makesEarlyStop("finished", 0.85));
+  EXPECT_FALSE(b.makesEarlyStop("finished", 0.89));
+  EXPECT_FALSE(b.makesEarlyStop("stuck", 0.1));
+  EXPECT_FALSE(b.makesEarlyStop("timeout", 0.1));
+}
+
 // The stuck rule's transit: the longest shortest path the robot can drive, around walls.
 TEST(CoverageBound, LongestTransitFollowsThePathAroundAWall) {
   // An open 10 x 5 m box: corner to corner along 8-connected moves through the free space the

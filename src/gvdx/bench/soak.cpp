@@ -96,9 +96,10 @@ void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config
                                           config.sim.team_starts, config.robot, r.seed);
     Simulation sim(plan.grid, config, spec);
     const RunResult res = sim.run();
-    r.termination = res.termination;
     r.coverage = res.coverage;
     r.known_coverage = res.known_coverage;
+    r.below_bound = bound.makesEarlyStop(res.termination, r.known_coverage);
+    r.termination = r.below_bound ? "early_stop" : res.termination;
     r.collisions = res.collisions + res.robot_collisions;
     r.goals_failed = res.goals_failed;
     r.decisions = res.decisions;
@@ -243,7 +244,7 @@ namespace {
 
 struct MethodSummary {
   int runs = 0, finished = 0, early_stop = 0, timeout = 0, stuck = 0, crash = 0, collisions = 0,
-      collision_runs = 0, allows = 0, allows_reached = 0, early_finish = 0, max_goals_failed = 0;
+      collision_runs = 0, allows = 0, allows_reached = 0, below_bound = 0, max_goals_failed = 0;
   std::vector<double> coverage, ratio, p95_ms;
   double max_ms = 0;
 };
@@ -268,9 +269,7 @@ std::map<std::string, std::map<std::string, MethodSummary>> summarise(const Soak
       ++m.allows;
       m.allows_reached += r.completeness() >= 0.99;
     }
-    // Finished although a good part of what it could see was still unmapped.
-    m.early_finish += r.termination == "finished" &&
-                      r.completeness() < std::min(0.99, r.bound - CoverageBound::kShortfallMargin);
+    m.below_bound += r.below_bound;
     m.max_goals_failed = std::max(m.max_goals_failed, r.goals_failed);
     m.p95_ms.push_back(r.p95_decision_ms);
     m.max_ms = std::max(m.max_ms, r.max_decision_ms);
@@ -284,7 +283,8 @@ std::string soakSummaryMarkdown(const SoakReport& report) {
   std::string s =
       "| method | sensor | runs | finished | early stop | timeout | stuck | crash | collisions | "
       "known coverage min / p5 / median | completeness / bound p5 | map allows 0.99: runs, "
-      "reached | finished early | max goals failed | decision p95 (median run) / max ms |\n"
+      "reached | early stops below the bound | max goals failed | decision p95 (median run) / max "
+      "ms |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, by_sensor] : summarise(report))
     for (const auto& [sensor, m] : by_sensor) {
@@ -297,7 +297,7 @@ std::string soakSummaryMarkdown(const SoakReport& report) {
            fmt("%.3f", cmin) + " / " + fmt("%.3f", quantile(m.coverage, 0.05)) + " / " +
            fmt("%.3f", quantile(m.coverage, 0.5)) + " | " + fmt("%.3f", quantile(m.ratio, 0.05)) +
            " | " + std::to_string(m.allows) + ", " + std::to_string(m.allows_reached) + " | " +
-           std::to_string(m.early_finish) + " | " + std::to_string(m.max_goals_failed) + " | " +
+           std::to_string(m.below_bound) + " | " + std::to_string(m.max_goals_failed) + " | " +
            fmt("%.1f", quantile(m.p95_ms, 0.5)) + " / " + fmt("%.1f", m.max_ms) + " |\n";
     }
   return s;
@@ -317,6 +317,7 @@ nlohmann::json soakRunJson(const SoakRun& r) {
           {"sensor", r.sensor},
           {"noisy", r.noisy},
           {"termination", r.termination},
+          {"below_bound", r.below_bound},
           {"error", r.error},
           {"coverage", r.coverage},
           {"known_coverage", r.known_coverage},
@@ -370,7 +371,7 @@ nlohmann::json soakJson(const SoakReport& report) {
                                {"known_coverage_median", quantile(m.coverage, 0.5)},
                                {"allows99_runs", m.allows},
                                {"allows99_reached", m.allows_reached},
-                               {"finished_early", m.early_finish},
+                               {"below_bound", m.below_bound},
                                {"max_goals_failed", m.max_goals_failed},
                                {"max_decision_ms", m.max_ms}};
   j["summary"] = summary;
@@ -412,6 +413,7 @@ SoakRun soakRunFromJson(const nlohmann::json& j) {
   j.at("sensor").get_to(r.sensor);
   r.noisy = j.at("noisy").get<bool>();
   j.at("termination").get_to(r.termination);
+  r.below_bound = j.at("below_bound").get<bool>();
   j.at("error").get_to(r.error);
   r.coverage = j.at("coverage").get<double>();
   r.known_coverage = j.at("known_coverage").get<double>();

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "gvdx/config/run_config.h"
@@ -45,6 +46,11 @@ struct CoverageBound {
   /// length, say): the explorer left reachable space that a laser could see.
   bool stoppedShort(double known_coverage) const {
     return known_coverage < bound - kShortfallMargin;
+  }
+  /// The bound rule of every run (`gvdx explore`, the bench, the soak): a "finished" that
+  /// stoppedShort() is an early stop.
+  bool makesEarlyStop(std::string_view termination, double known_coverage) const {
+    return termination == "finished" && stoppedShort(known_coverage);
   }
   /// Wider than the bound's own approximation (ray steps, sight below the range) and the wall-
   /// side cells that range noise leaves unknown.
