@@ -1,8 +1,7 @@
 # worst: the default 10 m, 270 degree laser at its worst: 0.1 m plus 1 % of range of noise, a
-# tenth of the returns lost (a third at grazing incidence), 0.05 m of SLAM pose jitter, and SLAM
-# drift of 1 cm and 0.1 degree per metre driven that a loop closure takes back about once a
-# minute (corrections of up to a few cells and degrees). What exploration must survive
-# (docs/simulator.md, "Sensor models").
+# tenth of the returns lost (a third at grazing incidence), and 0.05 m of SLAM pose jitter.
+# What exploration must survive (docs/simulator.md, "Sensor models"). SLAM drift is left off
+# (docs/simulator.md, "Map corrections": the navigation reads obstacles from the map alone).
 laser:
   noise_stddev_m: 0.1
   noise_range_fraction: 0.01
@@ -11,9 +10,6 @@ laser:
 localization:
   jitter_m: 0.05
   jitter_deg: 0.5
-  drift_m_per_m: 0.01
-  drift_deg_per_m: 0.1
-  correction_interval_s: 60.0
 mapper:  # lost returns come as +infinity: they must not clear through walls
   no_return_neighbours: 2         # between returns a beam lost its own: clear only to them
   no_return_stops_at_walls: true  # and never past a wall the map holds

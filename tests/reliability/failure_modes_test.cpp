@@ -363,9 +363,8 @@ TEST_P(FailureModes, IsolatedObstacleCellsAreAvoidedAndExploredAround) {
 }
 
 // A cheap lidar and SLAM at their worst (config/sensors/worst.yaml: 0.1 m + 1 % of range of
-// noise, a tenth of the returns lost, 0.05 m of pose jitter, drift of 1 cm per metre that a loop
-// closure takes back about once a minute): every method still maps both rooms and says finished
-// only when nothing reachable is left.
+// noise, a tenth of the returns lost, 0.05 m of pose jitter): every method still maps both rooms
+// and says finished only when nothing reachable is left.
 TEST_P(FailureModes, WithTheWorstSensorExploresBothRoomsAndFinishes) {
   RunConfig config;
   applySensorProfile(config, "worst");
@@ -374,7 +373,7 @@ TEST_P(FailureModes, WithTheWorstSensorExploresBothRoomsAndFinishes) {
   EXPECT_GE(r.known_coverage, 0.99) << describeRun(r);
 }
 
-// Harsher drift and frequent loop closures on top of the worst sensor: the mapper's pose drifts
+// SLAM drift and frequent loop closures on top of the worst sensor: the mapper's pose drifts
 // by 3 cm per metre driven (and 0.5 degrees) and a loop closure every 8 s on average snaps it
 // back and publishes the map of every scan at its true pose, moving what was mapped since the
 // last closure by several cm and about a degree (docs/simulator.md, "Map corrections"; the runs

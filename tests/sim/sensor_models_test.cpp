@@ -471,7 +471,6 @@ TEST(SensorProfiles, EveryProfileLoadsAndAnUnknownOneIsNamed) {
   EXPECT_EQ(worst.laser.noise_stddev_m, 0.1);
   EXPECT_EQ(worst.laser.dropout_rate, 0.1);
   EXPECT_EQ(worst.localization.jitter_m, 0.05);
-  EXPECT_EQ(worst.localization.drift_m_per_m, 0.01);
   RunConfig config;
   try {
     applySensorProfile(config, "sick-lms");
