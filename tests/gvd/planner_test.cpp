@@ -96,6 +96,44 @@ TEST(GvdPlanner, OneToManyAndMatrixAgreeWithPlans) {
   }
 }
 
+// The searches that stop at the nodes they need (and the matrix's over the compact arcs) give
+// the full graph search's distances to the bit; a robot radius some edges are too narrow for
+// checks that both leave out the same edges.
+TEST(GvdPlanner, SearchesStoppedAtTheirNodesGiveTheFullSearchsDistances) {
+  const OccupancyGrid map = makeRoomMap(200, 150, 9);
+  Gvd gvd;
+  gvd.build(map);
+  GvdPlannerOptions opt;
+  opt.robot_radius_m = 0.3;
+  GvdPlanner planner(gvd, opt);
+  SeededRng rng(4);
+  std::vector<Point2> pts;
+  while (pts.size() < 8) {
+    const Cell c{rng.uniform(0, 199), rng.uniform(0, 149)};
+    if (planner.traversable(c)) pts.push_back(map.geometry().centerOf(c));
+  }
+  const std::vector<double> all = planner.distancesToNodes(pts[0]);
+  std::vector<int> nodes;
+  for (int k = 0; k < 12; ++k) nodes.push_back(rng.uniform(0, int(all.size()) - 1));
+  nodes.push_back(nodes.front());  // a node listed twice
+  const std::vector<double> listed = planner.distancesToNodes(pts[0], nodes);
+  ASSERT_EQ(listed.size(), nodes.size());
+  std::size_t finite = 0;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    EXPECT_EQ(listed[k], all[std::size_t(nodes[k])]);
+    finite += std::isfinite(listed[k]) ? 1 : 0;
+  }
+  EXPECT_GT(finite, nodes.size() / 2);
+  const auto m = planner.distanceMatrix(pts);
+  std::vector<std::vector<double>> rows;
+  for (const Point2& p : pts) rows.push_back(planner.distances(p, pts));
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = 0; j < pts.size(); ++j)
+      if (i != j) {
+        EXPECT_EQ(m[i][j], std::min(rows[i][j], rows[j][i])) << i << "," << j;
+      }
+}
+
 TEST(GvdPlanner, NarrowPassagesDoNotMakeReachableGoalsUnreachable) {
   // Two rooms joined by a passage 2 cells wide: it carries no diagram.
   OccupancyGrid map = test::room(101, 41);

@@ -17,7 +17,50 @@ constexpr double kSqrt2 = 1.4142135623730951;
 using HeapItem = std::pair<double, std::int32_t>;
 using MinHeap = std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>>;
 
+// Dijkstra from the nodes already in heap (their dist set), relaxing node u's arcs through
+// for_arcs(u, relax), relax(v, length_m); with `wanted` (a flag per node, wanted_count set) it
+// stops once those nodes are settled. A settled node's distance is final, and the distances do
+// not depend on the order in which arcs are relaxed (each is the least left-to-right sum of edge
+// lengths over the paths to it), so they are graphDijkstra's to the bit.
+// Flags node as one a search needs; count counts the nodes flagged.
+void want(std::vector<std::uint8_t>& wanted, std::size_t& count, int node) {
+  std::uint8_t& w = wanted[std::size_t(node)];
+  count += w == 0 ? 1 : 0;
+  w = 1;
+}
+
+template <class ForArcs>
+void settleNodes(std::vector<double>& dist, MinHeap& heap, const std::vector<std::uint8_t>* wanted,
+                 std::size_t wanted_count, ForArcs&& for_arcs) {
+  std::size_t left = wanted_count;
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[std::size_t(u)]) continue;
+    if (wanted && (*wanted)[std::size_t(u)] && --left == 0) return;
+    for_arcs(u, [&, d = d](std::int32_t v, double length_m) {
+      const double nd = d + length_m;
+      if (nd < dist[std::size_t(v)]) {
+        dist[std::size_t(v)] = nd;
+        heap.push({nd, v});
+      }
+    });
+  }
+}
+
 }  // namespace
+
+// The graph's edges the robot fits through, as one run of arcs per node: the many-to-many
+// searches read these instead of the graph's incidence lists, whose edges lie scattered through
+// its edge pool.
+struct GvdPlanner::Arcs {
+  struct Arc {
+    double length_m;
+    std::int32_t to;
+  };
+  std::vector<std::uint32_t> begin;  // node u's arcs: [begin[u], begin[u + 1])
+  std::vector<Arc> arcs;
+};
 
 struct GvdPlanner::Attachment {
   bool valid = false;
@@ -173,6 +216,53 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
       }
     }
   }
+  return dist;
+}
+
+GvdPlanner::Arcs GvdPlanner::passableArcs() const {
+  const GvdGraph& graph = gvd_.graph();
+  const double robot_r = options_.robot_radius_m - 1e-12;
+  Arcs a;
+  a.begin.reserve(graph.nodeCount() + 1);
+  a.begin.push_back(0);
+  for (int u = 0; u < int(graph.nodeCount()); ++u) {
+    for (std::uint32_t ei : graph.incident(u)) {
+      const GvdEdge& e = graph.edges()[ei];
+      if (e.min_clearance_m >= robot_r) a.arcs.push_back({e.length_m, graph.other(e, u)});
+    }
+    a.begin.push_back(std::uint32_t(a.arcs.size()));
+  }
+  return a;
+}
+
+std::vector<double> GvdPlanner::nodeDistances(const Attachment& from, const Arcs* arcs,
+                                              const std::vector<std::uint8_t>* wanted,
+                                              std::size_t wanted_count) const {
+  const GvdGraph& graph = gvd_.graph();
+  const double res = gvd_.geometry().resolution();
+  std::vector<double> dist(graph.nodeCount(), kUnreachable);
+  MinHeap heap;
+  for (const auto& [node, cost] : from.nodes) {
+    const double d = cost * res;
+    if (d < dist[std::size_t(node)]) {
+      dist[std::size_t(node)] = d;
+      heap.push({d, node});
+    }
+  }
+  if (arcs) {
+    settleNodes(dist, heap, wanted, wanted_count, [&](std::int32_t u, auto&& relax) {
+      for (std::uint32_t k = arcs->begin[std::size_t(u)]; k < arcs->begin[std::size_t(u) + 1]; ++k)
+        relax(arcs->arcs[k].to, arcs->arcs[k].length_m);
+    });
+    return dist;
+  }
+  const double robot_r = options_.robot_radius_m - 1e-12;
+  settleNodes(dist, heap, wanted, wanted_count, [&](std::int32_t u, auto&& relax) {
+    for (std::uint32_t ei : graph.incident(u)) {
+      const GvdEdge& e = graph.edges()[ei];
+      if (e.min_clearance_m >= robot_r) relax(graph.other(e, u), e.length_m);
+    }
+  });
   return dist;
 }
 
@@ -438,6 +528,19 @@ std::vector<double> GvdPlanner::distancesToNodes(Point2 from) const {
   return graphDijkstra(a, nullptr, nullptr, nullptr);
 }
 
+std::vector<double> GvdPlanner::distancesToNodes(Point2 from, const std::vector<int>& nodes) const {
+  std::vector<double> out(nodes.size(), kUnreachable);
+  if (gvd_.empty() || nodes.empty() || !gvd_.geometry().contains(from)) return out;
+  const Attachment a = attach(gvd_.geometry().cellOf(from), nullptr);
+  if (!a.valid) return out;
+  std::vector<std::uint8_t> wanted(gvd_.graph().nodeCount(), 0);
+  std::size_t count = 0;
+  for (int n : nodes) want(wanted, count, n);
+  const std::vector<double> d = nodeDistances(a, nullptr, &wanted, count);
+  for (std::size_t i = 0; i < nodes.size(); ++i) out[i] = d[std::size_t(nodes[i])];
+  return out;
+}
+
 std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>& to) const {
   std::vector<double> out(to.size(), kUnreachable);
   if (gvd_.empty() || !gvd_.geometry().contains(from)) return out;
@@ -468,10 +571,16 @@ std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
   att.reserve(m);
   for (const Point2& p : points)
     att.push_back(g.contains(p) ? attach(g.cellOf(p), nullptr) : Attachment{});
+  // Each row needs the distances of the nodes the points attach to, no others.
+  std::vector<std::uint8_t> wanted(gvd_.graph().nodeCount(), 0);
+  std::size_t wanted_count = 0;
+  for (const Attachment& a : att)
+    for (const auto& [node, cost] : a.nodes) want(wanted, wanted_count, node);
+  const Arcs arcs = passableArcs();
   for (std::size_t i = 0; i < m; ++i) {
     if (!att[i].valid) continue;
     out[i][i] = 0.0;
-    const std::vector<double> d = graphDijkstra(att[i], nullptr, nullptr, nullptr);
+    const std::vector<double> d = nodeDistances(att[i], &arcs, &wanted, wanted_count);
     for (std::size_t j = 0; j < m; ++j) {
       if (j == i || !att[j].valid) continue;
       const Cell t = g.cellOf(points[j]);

@@ -60,6 +60,9 @@ class GvdPlanner {
   GvdPath planFreeSpace(Point2 start, Point2 goal) const;
   /// GVD path distance (metres) from `from` to every node of gvd.graph(); kUnreachable where none.
   std::vector<double> distancesToNodes(Point2 from) const;
+  /// The same distances for the listed nodes only (each a node of gvd.graph()), in their order:
+  /// the search stops once it has settled them all.
+  std::vector<double> distancesToNodes(Point2 from, const std::vector<int>& nodes) const;
   /// GVD path distances from `from` to each point of `to` (each connected as plan() does).
   std::vector<double> distances(Point2 from, const std::vector<Point2>& to) const;
   /// Symmetric matrix of GVD path distances between points (for a TSP).
@@ -72,7 +75,16 @@ class GvdPlanner {
 
  private:
   struct Attachment;
+  struct Arcs;
   Attachment attach(Cell c, const Cell* target) const;
+  Arcs passableArcs() const;
+  /// graphDijkstra's distances alone (no predecessors, no goal), over arcs (null: the graph's
+  /// incidence lists); with `wanted`
+  /// (1 per node needed, `wanted_count` of them) it stops once those are settled, and only
+  /// their distances are final.
+  std::vector<double> nodeDistances(const Attachment& from, const Arcs* arcs,
+                                    const std::vector<std::uint8_t>* wanted = nullptr,
+                                    std::size_t wanted_count = 0) const;
   bool validate(Point2 start, Point2 goal, GvdPath& path) const;
   std::vector<double> graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
                                     const std::vector<double>* goal_cost, int* best_node) const;

@@ -45,10 +45,13 @@ std::vector<double> gvdPathCosts(const Gvd& gvd, Footprint footprint, Point2 rob
   bool all_nodes = true;
   for (const HeuristicFrontier& f : frontiers) all_nodes = all_nodes && f.node >= 0;
   if (all_nodes) {
-    const std::vector<double> d = planner.distancesToNodes(anchor);
-    for (std::size_t i = 0; i < frontiers.size(); ++i)
-      if (std::size_t(frontiers[i].node) < d.size())
-        out[i] = d[std::size_t(frontiers[i].node)] + offset;
+    const std::size_t node_count = gvd.graph().nodeCount();
+    std::vector<int> nodes;
+    for (const HeuristicFrontier& f : frontiers)
+      if (std::size_t(f.node) < node_count) nodes.push_back(f.node);
+    const std::vector<double> d = planner.distancesToNodes(anchor, nodes);
+    for (std::size_t i = 0, k = 0; i < frontiers.size(); ++i)
+      if (std::size_t(frontiers[i].node) < node_count) out[i] = d[k++] + offset;
     return out;
   }
   std::vector<Point2> points;
