@@ -7,27 +7,36 @@
 namespace gvdx {
 namespace {
 
-template <class IsFree>
-std::vector<float> breadthFirstSteps(const GridGeometry& g, Cell s, IsFree&& is_free) {
+// Breadth-first steps (8-connected, every step 1) from s through free cells. The walk reads a
+// copy of the free cells padded with a blocked border, by index, so it needs no bounds checks
+// and no cell classification per neighbour: the whole-map search runs at every global decision.
+std::vector<float> breadthFirstSteps(const OccupancyGrid& map, Cell s) {
+  const GridGeometry& g = map.geometry();
   std::vector<float> dist(g.cellCount(), std::numeric_limits<float>::infinity());
   if (!g.contains(s)) return dist;
-  std::vector<std::int32_t> queue;
+  const long w = g.width(), pw = w + 2;
+  std::vector<std::uint8_t> open(std::size_t(pw * (g.height() + 2)), 0);
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < w; ++x) open[std::size_t((y + 1) * pw + x + 1)] = map.isFree({x, y});
+  // Each open cell is queued once (its padded index), with its unpadded one beside it.
+  std::vector<std::pair<long, long>> queue;
   queue.reserve(g.cellCount() / 4);
-  dist[g.index(s)] = 0.0f;
-  queue.push_back(std::int32_t(g.index(s)));
-  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const long offsets[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
+  const long shifts[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
+  const long start = long(g.index(s));
+  dist[std::size_t(start)] = 0.0f;
+  const long padded_start = (s.y + 1) * pw + s.x + 1;
+  open[std::size_t(padded_start)] = 0;  // taken: each cell is queued once
+  queue.push_back({padded_start, start});
   for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::int32_t i = queue[head];
-    const Cell c = g.cellAt(std::size_t(i));
+    const auto [p, i] = queue[head];
     const float nd = dist[std::size_t(i)] + 1.0f;
     for (int k = 0; k < 8; ++k) {
-      const Cell n{c.x + kDx[k], c.y + kDy[k]};
-      if (!g.contains(n) || !is_free(n)) continue;
-      float& dn = dist[g.index(n)];
-      if (nd < dn) {
-        dn = nd;
-        queue.push_back(std::int32_t(g.index(n)));
-      }
+      const long pn = p + offsets[k];
+      if (!open[std::size_t(pn)]) continue;
+      open[std::size_t(pn)] = 0;
+      dist[std::size_t(i + shifts[k])] = nd;
+      queue.push_back({pn, i + shifts[k]});
     }
   }
   return dist;
@@ -68,8 +77,7 @@ HeuristicFrontier asHeuristicFrontier(Frontier& f, Cell shift, const GridGeometr
 }  // namespace
 
 std::vector<float> freeSpaceSteps(const OccupancyGrid& map, Point2 robot) {
-  const GridGeometry& g = map.geometry();
-  return breadthFirstSteps(g, g.cellOf(robot), [&](Cell c) { return map.isFree(c); });
+  return breadthFirstSteps(map, map.geometry().cellOf(robot));
 }
 
 std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detector,
