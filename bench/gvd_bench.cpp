@@ -271,6 +271,24 @@ void BM_OneToMany(benchmark::State& state) {
 }
 BENCHMARK(BM_OneToMany)->Arg(300)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
+// The global tour's matrix: GVD path distances between 40 points spread over the map (the
+// strategy's default max_clusters), each search stopped once the points' nodes are settled.
+void BM_DistanceMatrix(benchmark::State& state) {
+  Gvd gvd;
+  gvd.build(roomMap(int(state.range(0))));
+  GvdPlanner planner(gvd);
+  std::vector<Point2> points;
+  SeededRng rng(7);
+  const GridGeometry& g = gvd.geometry();
+  while (points.size() < 40) {
+    const Cell c{rng.uniform(0, g.width() - 1), rng.uniform(0, g.height() - 1)};
+    if (planner.traversable(c)) points.push_back(g.centerOf(c));
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(planner.distanceMatrix(points).data());
+  state.counters["nodes"] = double(gvd.graph().nodeCount());
+}
+BENCHMARK(BM_DistanceMatrix)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+
 // Point-to-point GVD plan across the map.
 void BM_PlanGvd(benchmark::State& state) {
   Gvd gvd;

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "../sim/test_maps.h"
 #include "gvdx/frontier/goal_blacklist.h"
 #include "gvdx/frontier/wavefront.h"
+#include "gvdx/grid/cell_loops.h"
 
 namespace gvdx {
 namespace {
@@ -123,6 +126,46 @@ TEST(WavefrontFrontiers, DropsFrontiersShorterThanTheMinimumSize) {
   FrontierOptions big;
   big.min_size_m = 0.6;
   EXPECT_TRUE(WavefrontFrontierDetector({0.18, 0.25}, big).detect(map, {0.5, 0.5}).empty());
+}
+
+// The frontiers come in the order of the flood from the robot (first in, first out,
+// kNeighbours8's order; the order decides ties downstream): each frontier's first cell, its
+// seed, is the first of its cells that flood meets, and the seeds come in flood order. The
+// robot stands on an occupied cell once (its flood still starts there).
+TEST(WavefrontFrontiers, ComeInTheOrderOfTheFloodFromTheRobot) {
+  OccupancyGrid map(GridGeometry(61, 47, 0.1));
+  std::mt19937 rng(5);
+  for (std::int8_t& v : map.data()) {
+    const unsigned r = rng() % 20;
+    v = r < 15 ? kFree : (r < 17 ? kOccupied : kUnknown);
+  }
+  const GridGeometry& g = map.geometry();
+  FrontierOptions options;
+  options.min_size_m = 0.0;
+  for (const std::int8_t robot_cell : {kFree, kOccupied}) {
+    const Cell robot{30, 23};
+    map.at(robot) = robot_cell;
+    std::vector<int> marks(g.cellCount(), 0);
+    std::vector<int> order(g.cellCount(), -1);  // place in the flood's visits
+    int visits = 0;
+    floodCells(
+        g, {robot}, marks, 1, [&](Cell, Cell c) { return c == robot || map.isFree(c); },
+        [&](Cell c) {
+          order[g.index(c)] = visits++;
+          return true;
+        });
+    WavefrontFrontierDetector detector(Footprint{0.05, 0.05}, options);
+    const std::vector<Frontier> found = detector.detect(map, g.centerOf(robot));
+    ASSERT_GT(found.size(), 5u);
+    int previous_seed = -1;
+    for (const Frontier& f : found) {
+      const int seed = order[g.index(f.cells.front())];
+      EXPECT_GT(seed, previous_seed);
+      for (Cell c : f.cells)
+        EXPECT_GE(order[g.index(c)], seed);  // every cell of it is reached (-1: not)
+      previous_seed = seed;
+    }
+  }
 }
 
 TEST(GoalBlacklist, AFailedGoalIsBlockedUntilTheMapAroundItChanges) {

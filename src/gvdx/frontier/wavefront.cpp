@@ -7,7 +7,9 @@
 namespace gvdx {
 namespace {
 
-constexpr std::int32_t kKnownFree = 1, kFrontierGroup = 2;
+constexpr std::int32_t kFrontierGroup = 2;
+// reachableFrontierCells' cell bits: free, unknown, and queued already.
+constexpr std::uint8_t kFreeBit = 1, kUnknownBit = 2, kQueuedBit = 4;
 
 }  // namespace
 
@@ -27,6 +29,46 @@ bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell ce
   return false;
 }
 
+// The flood reads the map's classes copied into an array padded with a border of cells that
+// are neither free nor unknown (as cells beyond the map count for isFrontierCell), by index:
+// no bounds test or classification per neighbour on the whole-map searches.
+std::vector<Cell> WavefrontFrontierDetector::reachableFrontierCells(const OccupancyGrid& map,
+                                                                    Cell robot) {
+  const GridGeometry& g = map.geometry();
+  const long w = g.width(), pw = w + 2;
+  padded_.assign(std::size_t(pw * (g.height() + 2)), 0);
+  const OccupancyThresholds classes;
+  for (int y = 0; y < g.height(); ++y) {
+    const std::int8_t* row = map.data().data() + std::size_t(y) * std::size_t(w);
+    std::uint8_t* out = padded_.data() + (y + 1) * pw + 1;
+    for (long x = 0; x < w; ++x) {
+      const CellState state = classes.classify(row[x]);
+      out[x] =
+          state == CellState::kFree ? kFreeBit : (state == CellState::kUnknown ? kUnknownBit : 0);
+    }
+  }
+  long offsets[8];
+  for (int k = 0; k < 8; ++k) offsets[k] = kNeighbours8[k].y * pw + kNeighbours8[k].x;
+  std::vector<Cell> frontier_cells;
+  queue_.assign(1, (robot.y + 1) * pw + robot.x + 1);  // the robot's cell joins, free or not
+  padded_[std::size_t(queue_[0])] |= kQueuedBit;
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const long c = queue_[head];
+    const std::uint8_t* p = padded_.data() + c;
+    // isFrontierCell: free, with an unknown 4-neighbour (kNeighbours8's first four).
+    if ((*p & kFreeBit) &&
+        ((p[offsets[0]] | p[offsets[1]] | p[offsets[2]] | p[offsets[3]]) & kUnknownBit))
+      frontier_cells.push_back({int(c % pw) - 1, int(c / pw) - 1});
+    for (long o : offsets) {
+      std::uint8_t& n = padded_[std::size_t(c + o)];
+      if ((n & (kFreeBit | kQueuedBit)) != kFreeBit) continue;
+      n |= kQueuedBit;
+      queue_.push_back(c + o);
+    }
+  }
+  return frontier_cells;
+}
+
 std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map, Point2 robot_m,
                                                         const GoalFilter& rejected) {
   const auto& g = map.geometry();
@@ -37,14 +79,7 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
   standing_.compute(map, footprint_, robot_m);
   marks_.assign(g.cellCount(), 0);
 
-  // Frontier cells connected to the robot through known free space.
-  std::vector<Cell> frontier_cells;
-  floodCells(
-      g, {robot}, marks_, kKnownFree, [&](Cell, Cell c) { return c == robot || map.isFree(c); },
-      [&](Cell c) {
-        if (isFrontierCell(map, c)) frontier_cells.push_back(c);
-        return true;
-      });
+  const std::vector<Cell> frontier_cells = reachableFrontierCells(map, robot);
 
   // Group them 8-connected, drop short ones, and give each a reachable goal.
   const std::size_t min_cells =

@@ -60,8 +60,14 @@ class WavefrontFrontierDetector {
  private:
   Footprint footprint_;
   FrontierOptions options_;
-  StandingMap standing_;             // reachable from the robot and safe to stand on
-  std::vector<std::int32_t> marks_;  // known-free and frontier-group flood marks
+  StandingMap standing_;  // reachable from the robot and safe to stand on
+  /// The frontier cells connected to robot through known free space, in the order of
+  /// floodCells from robot (first in, first out, kNeighbours8's order).
+  std::vector<Cell> reachableFrontierCells(const OccupancyGrid& map, Cell robot);
+
+  std::vector<std::int32_t> marks_;   // frontier-group flood marks
+  std::vector<std::uint8_t> padded_;  // reachableFrontierCells: cell classes with a border
+  std::vector<long> queue_;           // reachableFrontierCells: padded indices
   std::vector<std::vector<Cell>> unstandable_;
 };
 
