@@ -140,6 +140,19 @@ GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
   a.dist.assign(n, std::numeric_limits<float>::infinity());
   a.parent.assign(n, -1);
   a.valid = true;
+  // The window's cells and a ring around it (a diagonal move's side cells may lie in the
+  // ring), traversable() and inside the window as two bits, read by offset in the search.
+  constexpr std::uint8_t kTraversable = 1, kInWindow = 2;
+  const int pw = a.window.width() + 2;
+  std::vector<std::uint8_t> cells(std::size_t(pw) * std::size_t(a.window.height() + 2));
+  for (int y = a.window.y0 - 1, i = 0; y <= a.window.y1; ++y)
+    for (int x = a.window.x0 - 1; x <= a.window.x1; ++x, ++i)
+      cells[std::size_t(i)] = std::uint8_t((traversable({x, y}) ? kTraversable : 0) |
+                                           (a.window.contains({x, y}) ? kInWindow : 0));
+  const auto padded = [&](Cell q) {
+    return std::size_t(q.y - a.window.y0 + 1) * std::size_t(pw) +
+           std::size_t(q.x - a.window.x0 + 1);
+  };
   MinHeap heap;
   a.dist[std::size_t(a.local(c))] = 0.0f;
   heap.push({0.0, a.local(c)});
@@ -155,12 +168,12 @@ GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
     if (node >= 0 && graph.nodes()[std::size_t(node)].radius_m >= robot_r - 1e-12)
       a.nodes.emplace_back(node, d);
     if (target && cell == *target) a.target_cost = d;
+    const std::uint8_t* at = cells.data() + padded(cell);
     for (int k = 0; k < 8; ++k) {
-      const Cell nb{cell.x + kDx[k], cell.y + kDy[k]};
-      if (!a.window.contains(nb) || !traversable(nb)) continue;
-      if (k % 2 == 1 &&
-          (!traversable({cell.x + kDx[k], cell.y}) || !traversable({cell.x, cell.y + kDy[k]})))
+      if (at[kDy[k] * pw + kDx[k]] != (kTraversable | kInWindow)) continue;
+      if (k % 2 == 1 && !(at[kDx[k]] & at[kDy[k] * pw] & kTraversable))
         continue;  // no corner cutting
+      const Cell nb{cell.x + kDx[k], cell.y + kDy[k]};
       const double nd = d + (k % 2 ? kSqrt2 : 1.0);
       const std::int32_t nl = a.local(nb);
       if (nd < a.dist[std::size_t(nl)]) {
