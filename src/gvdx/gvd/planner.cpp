@@ -17,11 +17,6 @@ constexpr double kSqrt2 = 1.4142135623730951;
 using HeapItem = std::pair<double, std::int32_t>;
 using MinHeap = std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>>;
 
-// Dijkstra from the nodes already in heap (their dist set), relaxing node u's arcs through
-// for_arcs(u, relax), relax(v, length_m); with `wanted` (a flag per node, wanted_count set) it
-// stops once those nodes are settled. A settled node's distance is final, and the distances do
-// not depend on the order in which arcs are relaxed (each is the least left-to-right sum of edge
-// lengths over the paths to it), so they are graphDijkstra's to the bit.
 // Flags node as one a search needs; count counts the nodes flagged.
 void want(std::vector<std::uint8_t>& wanted, std::size_t& count, int node) {
   std::uint8_t& w = wanted[std::size_t(node)];
@@ -29,6 +24,12 @@ void want(std::vector<std::uint8_t>& wanted, std::size_t& count, int node) {
   w = 1;
 }
 
+// Dijkstra from the nodes already in heap (their dist set), relaxing node u's arcs through
+// for_arcs(u, relax), relax(v, length_m); with `wanted` (a flag per node, wanted_count set) it
+// stops once those nodes are settled. A settled node's distance is final, and the distances do
+// not depend on the order in which equal distances are settled or arcs relaxed (each is the
+// least left-to-right sum of edge lengths over the paths to it, and adding a length is monotone
+// in floating point), so they are graphDijkstra's to the bit.
 template <class ForArcs>
 void settleNodes(std::vector<double>& dist, MinHeap& heap, const std::vector<std::uint8_t>* wanted,
                  std::size_t wanted_count, ForArcs&& for_arcs) {
