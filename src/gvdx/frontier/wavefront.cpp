@@ -50,7 +50,8 @@ std::vector<Cell> WavefrontFrontierDetector::reachableFrontierCells(const Occupa
   long offsets[8];
   for (int k = 0; k < 8; ++k) offsets[k] = kNeighbours8[k].y * pw + kNeighbours8[k].x;
   std::vector<Cell> frontier_cells;
-  queue_.assign(1, (robot.y + 1) * pw + robot.x + 1);  // the robot's cell joins, free or not
+  // The robot's cell joins, free or not (int32 indices, as the planners' cell indices).
+  queue_.assign(1, std::int32_t((robot.y + 1) * pw + robot.x + 1));
   padded_[std::size_t(queue_[0])] |= kQueuedBit;
   for (std::size_t head = 0; head < queue_.size(); ++head) {
     const long c = queue_[head];
@@ -63,7 +64,7 @@ std::vector<Cell> WavefrontFrontierDetector::reachableFrontierCells(const Occupa
       std::uint8_t& n = padded_[std::size_t(c + o)];
       if ((n & (kFreeBit | kQueuedBit)) != kFreeBit) continue;
       n |= kQueuedBit;
-      queue_.push_back(c + o);
+      queue_.push_back(std::int32_t(c + o));
     }
   }
   return frontier_cells;

@@ -67,7 +67,7 @@ class WavefrontFrontierDetector {
 
   std::vector<std::int32_t> marks_;   // frontier-group flood marks
   std::vector<std::uint8_t> padded_;  // reachableFrontierCells: cell classes with a border
-  std::vector<long> queue_;           // reachableFrontierCells: padded indices
+  std::vector<std::int32_t> queue_;   // reachableFrontierCells: padded indices
   std::vector<std::vector<Cell>> unstandable_;
 };
 

@@ -18,8 +18,9 @@ std::vector<float> breadthFirstSteps(const OccupancyGrid& map, Cell s) {
   std::vector<std::uint8_t> open(std::size_t(pw * (g.height() + 2)), 0);
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < w; ++x) open[std::size_t((y + 1) * pw + x + 1)] = map.isFree({x, y});
-  // Each open cell is queued once (its padded index), with its unpadded one beside it.
-  std::vector<std::pair<long, long>> queue;
+  // Each open cell is queued once (its padded index), with its unpadded one beside it (int32:
+  // the queue holds every reachable cell; int32 as the planners' cell indices).
+  std::vector<std::pair<std::int32_t, std::int32_t>> queue;
   queue.reserve(g.cellCount() / 4);
   const long offsets[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
   const long shifts[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
@@ -27,16 +28,16 @@ std::vector<float> breadthFirstSteps(const OccupancyGrid& map, Cell s) {
   dist[std::size_t(start)] = 0.0f;
   const long padded_start = (s.y + 1) * pw + s.x + 1;
   open[std::size_t(padded_start)] = 0;  // taken: each cell is queued once
-  queue.push_back({padded_start, start});
+  queue.push_back({std::int32_t(padded_start), std::int32_t(start)});
   for (std::size_t head = 0; head < queue.size(); ++head) {
-    const auto [p, i] = queue[head];
+    const long p = queue[head].first, i = queue[head].second;
     const float nd = dist[std::size_t(i)] + 1.0f;
     for (int k = 0; k < 8; ++k) {
       const long pn = p + offsets[k];
       if (!open[std::size_t(pn)]) continue;
       open[std::size_t(pn)] = 0;
       dist[std::size_t(i + shifts[k])] = nd;
-      queue.push_back({pn, i + shifts[k]});
+      queue.push_back({std::int32_t(pn), std::int32_t(i + shifts[k])});
     }
   }
   return dist;
