@@ -50,12 +50,7 @@ TEST(InformationGain, TheOverlapOfTwoDiscsIsCountedOnce) {
 // 8-neighbour), on a map of free, occupied and unknown cells with the robot on a free cell and
 // on an occupied one (its steps still start there).
 TEST(FreeSpaceSteps, AreTheLeastStepCountsThroughFreeCells) {
-  OccupancyGrid map(GridGeometry(37, 23, 0.1));
-  std::mt19937 rng(11);
-  for (std::int8_t& v : map.data()) {
-    const unsigned r = rng() % 10;
-    v = r < 6 ? kFree : (r < 8 ? kOccupied : kUnknown);
-  }
+  OccupancyGrid map = testing::scatteredCells(37, 23, 11, 0.6, 0.2);
   const GridGeometry& g = map.geometry();
   for (const Cell robot : {Cell{5, 7}, Cell{30, 15}}) {
     map.at(robot) = robot.x == 5 ? kFree : kOccupied;

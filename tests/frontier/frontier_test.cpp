@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "../sim/test_maps.h"
 #include "gvdx/frontier/goal_blacklist.h"
 #include "gvdx/frontier/wavefront.h"
@@ -133,12 +131,7 @@ TEST(WavefrontFrontiers, DropsFrontiersShorterThanTheMinimumSize) {
 // seed, is the first of its cells that flood meets, and the seeds come in flood order. The
 // robot stands on an occupied cell once (its flood still starts there).
 TEST(WavefrontFrontiers, ComeInTheOrderOfTheFloodFromTheRobot) {
-  OccupancyGrid map(GridGeometry(61, 47, 0.1));
-  std::mt19937 rng(5);
-  for (std::int8_t& v : map.data()) {
-    const unsigned r = rng() % 20;
-    v = r < 15 ? kFree : (r < 17 ? kOccupied : kUnknown);
-  }
+  OccupancyGrid map = testing::scatteredCells(61, 47, 5, 0.75, 0.1);
   const GridGeometry& g = map.geometry();
   FrontierOptions options;
   options.min_size_m = 0.0;

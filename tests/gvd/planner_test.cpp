@@ -103,9 +103,7 @@ TEST(GvdPlanner, SearchesStoppedAtTheirNodesGiveTheFullSearchsDistances) {
   const OccupancyGrid map = makeRoomMap(200, 150, 9);
   Gvd gvd;
   gvd.build(map);
-  GvdPlannerOptions opt;
-  opt.robot_radius_m = 0.3;
-  GvdPlanner planner(gvd, opt);
+  const GvdPlanner planner(gvd, GvdPlannerOptions{.robot_radius_m = 0.3});
   SeededRng rng(4);
   std::vector<Point2> pts;
   while (pts.size() < 8) {

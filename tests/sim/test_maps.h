@@ -1,6 +1,7 @@
 #pragma once
 // Small constructed ground-truth maps for simulator and explorer tests.
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,20 @@ inline OccupancyGrid roomAboveSlots(int width_cells, const std::vector<int>& slo
 /// roomAboveSlots for a 6 m wide room with one slot at x = 2.9 m.
 inline OccupancyGrid roomAboveASlot(bool slot_open = true) {
   return roomAboveSlots(60, {29}, slot_open);
+}
+
+/// A w x h map (0.1 m cells) of cells drawn at random (seeded): free with probability
+/// free_share, occupied with occupied_share, else unknown.
+inline OccupancyGrid scatteredCells(int w, int h, unsigned seed, double free_share,
+                                    double occupied_share) {
+  OccupancyGrid map(GridGeometry(w, h, 0.1));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::int8_t& v : map.data()) {
+    const double r = u(rng);
+    v = r < free_share ? kFree : (r < free_share + occupied_share ? kOccupied : kUnknown);
+  }
+  return map;
 }
 
 /// Every frontier cell of map (WavefrontFrontierDetector::isFrontierCell), in index order.

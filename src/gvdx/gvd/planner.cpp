@@ -17,6 +17,19 @@ constexpr double kSqrt2 = 1.4142135623730951;
 using HeapItem = std::pair<double, std::int32_t>;
 using MinHeap = std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>>;
 
+// The graph searches start at the nodes an attachment (GvdPlanner::Attachment) reached, at its
+// costs (cells) in metres.
+template <class Attachment>
+void seedNodes(const Attachment& from, double res, std::vector<double>& dist, MinHeap& heap) {
+  for (const auto& [node, cost] : from.nodes) {
+    const double d = cost * res;
+    if (d < dist[std::size_t(node)]) {
+      dist[std::size_t(node)] = d;
+      heap.push({d, node});
+    }
+  }
+}
+
 // Flags node as one a search needs; count counts the nodes flagged.
 void want(std::vector<std::uint8_t>& wanted, std::size_t& count, int node) {
   std::uint8_t& w = wanted[std::size_t(node)];
@@ -196,13 +209,7 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
   std::vector<double> dist(nn, kUnreachable);
   if (pred_edge) pred_edge->assign(nn, -1);
   MinHeap heap;
-  for (const auto& [node, cost] : from.nodes) {
-    const double d = cost * res;
-    if (d < dist[std::size_t(node)]) {
-      dist[std::size_t(node)] = d;
-      heap.push({d, node});
-    }
-  }
+  seedNodes(from, res, dist, heap);
   double best = kUnreachable;
   if (best_node) *best_node = -1;
   const double robot_r = options_.robot_radius_m - 1e-12;
@@ -256,13 +263,7 @@ std::vector<double> GvdPlanner::nodeDistances(const Attachment& from, const Arcs
   const double res = gvd_.geometry().resolution();
   std::vector<double> dist(graph.nodeCount(), kUnreachable);
   MinHeap heap;
-  for (const auto& [node, cost] : from.nodes) {
-    const double d = cost * res;
-    if (d < dist[std::size_t(node)]) {
-      dist[std::size_t(node)] = d;
-      heap.push({d, node});
-    }
-  }
+  seedNodes(from, res, dist, heap);
   if (arcs) {
     settleNodes(dist, heap, wanted, wanted_count, [&](std::int32_t u, auto&& relax) {
       for (std::uint32_t k = arcs->begin[std::size_t(u)]; k < arcs->begin[std::size_t(u) + 1]; ++k)
