@@ -9,6 +9,25 @@
 
 namespace gvdx {
 
+namespace {
+
+// The box of the known cells and the robot's.
+CellBox knownBox(const OccupancyGrid& map, Cell robot) {
+  const GridGeometry& g = map.geometry();
+  const OccupancyThresholds classes;
+  CellBox known{robot.x, robot.y, robot.x + 1, robot.y + 1};
+  for (int y = 0; y < g.height(); ++y) {
+    const std::int8_t* row = map.data().data() + std::size_t(y) * std::size_t(g.width());
+    int x0 = 0, x1 = g.width();
+    while (x0 < x1 && classes.classify(row[x0]) == CellState::kUnknown) ++x0;
+    while (x1 > x0 && classes.classify(row[x1 - 1]) == CellState::kUnknown) --x1;
+    if (x0 < x1) known.unite({x0, y, x1, y + 1});
+  }
+  return known;
+}
+
+}  // namespace
+
 // Standing cells are free cells at least the inflation radius from anything not free (unknown
 // cells may hide a wall), reachable from the robot's cell moving as the planner does
 // (gvdx/grid/traversability.h): a goal the explorer finds here is one the planner can reach.
@@ -25,15 +44,7 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   const Cell robot = g.cellOf(robot_m);
   if (!g.contains(robot)) return;
   const OccupancyThresholds classes;
-  CellBox known{robot.x, robot.y, robot.x + 1, robot.y + 1};
-  for (int y = 0; y < g.height(); ++y) {
-    const std::int8_t* row = map.data().data() + std::size_t(y) * std::size_t(g.width());
-    int x0 = 0, x1 = g.width();
-    while (x0 < x1 && classes.classify(row[x0]) == CellState::kUnknown) ++x0;
-    while (x1 > x0 && classes.classify(row[x1 - 1]) == CellState::kUnknown) --x1;
-    if (x0 < x1) known.unite({x0, y, x1, y + 1});
-  }
-  const CellBox box = known.grown(1).clippedTo(g);
+  const CellBox box = knownBox(map, robot).grown(1).clippedTo(g);
   // Distances over box; the flood also reads passable, laid out over box with a zero border so
   // that it needs no bounds checks.
   const int bw = box.width(), bh = box.height(), pw = bw + 2;
@@ -74,12 +85,6 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   seen[std::size_t(queue[0])] = 1;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const long c = queue[head];
-    const int x = int(c % pw) - 1, y = int(c / pw) - 1;
-    const std::size_t i = sub.index({x, y});
-    standing_[g.index({box.x0 + x, box.y0 + y})] =
-        kReachable | (not_free[i] ? 0
-                                  : std::uint8_t((rule.inflated(d2_not_free[i]) ? 0 : kStanding) |
-                                                 (rule.inflated(d2[i]) ? 0 : kBesideUnknown)));
     for (int k = 0; k < 8; ++k) {
       const long n = c + offsets[k];
       if (!passable[std::size_t(n)] || seen[std::size_t(n)]) continue;
@@ -90,6 +95,17 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
       queue.push_back(n);
     }
   }
+  // The reached cells' kinds, row by row (the flood's padded indices would need a division each
+  // to give the cell).
+  for (int y = 0; y < bh; ++y)
+    for (int x = 0; x < bw; ++x) {
+      if (!seen[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)]) continue;
+      const std::size_t i = sub.index({x, y});
+      standing_[g.index({box.x0 + x, box.y0 + y})] =
+          kReachable | (not_free[i] ? 0
+                                    : std::uint8_t((rule.inflated(d2_not_free[i]) ? 0 : kStanding) |
+                                                   (rule.inflated(d2[i]) ? 0 : kBesideUnknown)));
+    }
 }
 
 namespace {
