@@ -72,31 +72,11 @@ TEST(FreeSpaceSteps, AreTheLeastStepCountsThroughFreeCells) {
       }
     }
     std::size_t reached = 0;
-    std::vector<Cell> goals;  // every 7th cell reached
     for (std::size_t i = 0; i < g.cellCount(); ++i) {
       EXPECT_EQ(steps[i], expected[i]) << g.cellAt(i).x << "," << g.cellAt(i).y;
       reached += std::isfinite(steps[i]) ? 1 : 0;
-      if (std::isfinite(steps[i]) && i % 7 == 0) goals.push_back(g.cellAt(i));
     }
     EXPECT_GT(reached, g.cellCount() / 4);
-    // Stopped at goals near the robot: their steps are the same, and it stopped before the end;
-    // with a goal it cannot reach, it runs to the end.
-    std::vector<Cell> few;
-    for (const Cell c : goals)
-      if (expected[g.index(c)] <= 2.0f) few.push_back(c);
-    EXPECT_FALSE(few.empty());
-    const std::vector<float> stopped = freeSpaceSteps(map, g.centerOf(robot), &few);
-    std::size_t stopped_reached = 0;
-    for (const Cell c : few) EXPECT_EQ(stopped[g.index(c)], expected[g.index(c)]);
-    for (float v : stopped) stopped_reached += std::isfinite(v) ? 1 : 0;
-    EXPECT_LT(stopped_reached, reached);
-    goals.push_back(robot);
-    // A free corner cell walled in: never reached, so the search runs to the end.
-    goals.push_back({36, 22});
-    map.at({36, 22}) = kFree;
-    for (const Cell wall : {Cell{35, 22}, Cell{35, 21}, Cell{36, 21}}) map.at(wall) = kOccupied;
-    const std::vector<float> all_goals = freeSpaceSteps(map, g.centerOf(robot), &goals);
-    EXPECT_EQ(all_goals, freeSpaceSteps(map, g.centerOf(robot)));
   }
 }
 

@@ -10,14 +10,11 @@ namespace {
 // Breadth-first steps (8-connected, every step 1) from s through free cells. The walk reads a
 // copy of the free cells padded with a blocked border, by index, so it needs no bounds checks
 // and no cell classification per neighbour: the whole-map search runs at every global decision.
-// With goals it stops once it has reached them all (a cell's steps are final when it is reached).
-std::vector<float> breadthFirstSteps(const OccupancyGrid& map, Cell s,
-                                     const std::vector<Cell>* goals) {
+std::vector<float> breadthFirstSteps(const OccupancyGrid& map, Cell s) {
   const GridGeometry& g = map.geometry();
   std::vector<float> dist(g.cellCount(), std::numeric_limits<float>::infinity());
   if (!g.contains(s)) return dist;
   const long w = g.width(), pw = w + 2;
-  constexpr std::uint8_t kOpen = 1, kGoal = 2;
   std::vector<std::uint8_t> open(std::size_t(pw * (g.height() + 2)), 0);
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < w; ++x) open[std::size_t((y + 1) * pw + x + 1)] = map.isFree({x, y});
@@ -31,28 +28,15 @@ std::vector<float> breadthFirstSteps(const OccupancyGrid& map, Cell s,
   dist[std::size_t(start)] = 0.0f;
   const long padded_start = (s.y + 1) * pw + s.x + 1;
   open[std::size_t(padded_start)] = 0;  // taken: each cell is queued once
-  // The goals still to reach: those the walk can reach at all (open cells).
-  std::size_t goals_left = 0;
-  if (goals)
-    for (const Cell c : *goals) {
-      if (!g.contains(c)) continue;
-      std::uint8_t& o = open[std::size_t((c.y + 1) * pw + c.x + 1)];
-      if (o != kOpen) continue;  // not free, the start, or listed already
-      o = kOpen | kGoal;
-      ++goals_left;
-    }
-  if (goals && goals_left == 0) return dist;
   queue.push_back({std::int32_t(padded_start), std::int32_t(start)});
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const long p = queue[head].first, i = queue[head].second;
     const float nd = dist[std::size_t(i)] + 1.0f;
     for (int k = 0; k < 8; ++k) {
       const long pn = p + offsets[k];
-      const std::uint8_t o = open[std::size_t(pn)];
-      if (!o) continue;
+      if (!open[std::size_t(pn)]) continue;
       open[std::size_t(pn)] = 0;
       dist[std::size_t(i + shifts[k])] = nd;
-      if ((o & kGoal) && --goals_left == 0) return dist;
       queue.push_back({std::int32_t(pn), std::int32_t(i + shifts[k])});
     }
   }
@@ -93,9 +77,8 @@ HeuristicFrontier asHeuristicFrontier(Frontier& f, Cell shift, const GridGeometr
 
 }  // namespace
 
-std::vector<float> freeSpaceSteps(const OccupancyGrid& map, Point2 robot,
-                                  const std::vector<Cell>* goals) {
-  return breadthFirstSteps(map, map.geometry().cellOf(robot), goals);
+std::vector<float> freeSpaceSteps(const OccupancyGrid& map, Point2 robot) {
+  return breadthFirstSteps(map, map.geometry().cellOf(robot));
 }
 
 std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detector,
@@ -116,17 +99,13 @@ std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detec
   }
   const Cell shift{box.x0, box.y0};
   const GridGeometry& sg = searched->geometry();
-  const auto blocked = [&](Point2 goal) { return scene.blocked.contains(map, goal); };
-  std::vector<Frontier> found = detector.detect(*searched, scene.robot, blocked);
   std::vector<float> steps;
   if (path_m) {
     path_m->clear();
-    // Only the goals' steps are read, unless the caller keeps them all.
-    std::vector<Cell> goals;
-    for (const Frontier& f : found) goals.push_back(f.goal);
-    steps = freeSpaceSteps(*searched, scene.robot, steps_out ? nullptr : &goals);
+    steps = freeSpaceSteps(*searched, scene.robot);
   }
-  for (Frontier& f : found) {
+  const auto blocked = [&](Point2 goal) { return scene.blocked.contains(map, goal); };
+  for (Frontier& f : detector.detect(*searched, scene.robot, blocked)) {
     if (path_m) path_m->push_back(double(steps[sg.index(f.goal)]) * sg.resolution());
     out.push_back(asHeuristicFrontier(f, shift, map.geometry(), scene.footprint));
   }

@@ -16,10 +16,8 @@ inline constexpr double kUnreachableCost_m = 1e6;
 
 /// Breadth-first step counts (every 8-neighbour step counts 1) from the robot's cell through
 /// the free cells of map, +inf elsewhere: a ranking, not an exact length, at a fraction of a
-/// Dijkstra's cost. With goals (cells of map), the search stops once it has reached them all:
-/// the goals' counts are exact, a cell it did not get to reads +inf.
-std::vector<float> freeSpaceSteps(const OccupancyGrid& map, Point2 robot,
-                                  const std::vector<Cell>* goals = nullptr);
+/// Dijkstra's cost.
+std::vector<float> freeSpaceSteps(const OccupancyGrid& map, Point2 robot);
 
 /// The classic frontiers reachable from the robot that are not blocked, over the whole map or
 /// (window_m > 0) over the window_m square around it only. path_m (optional) receives, for each,
