@@ -200,6 +200,16 @@ GvdPlanner::Attachment GvdPlanner::attach(Cell c, const Cell* target) const {
   return a;
 }
 
+template <class Visit>
+void GvdPlanner::forPassableEdges(int u, Visit&& visit) const {
+  const GvdGraph& graph = gvd_.graph();
+  const double robot_r = options_.robot_radius_m - 1e-12;
+  for (std::uint32_t ei : graph.incident(u)) {
+    const GvdEdge& e = graph.edges()[ei];
+    if (e.min_clearance_m >= robot_r) visit(ei, graph.other(e, u), e.length_m);
+  }
+}
+
 std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
                                               const std::vector<double>* goal_cost,
                                               int* best_node) const {
@@ -212,7 +222,6 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
   seedNodes(from, res, dist, heap);
   double best = kUnreachable;
   if (best_node) *best_node = -1;
-  const double robot_r = options_.robot_radius_m - 1e-12;
   while (!heap.empty()) {
     const auto [d, u] = heap.top();
     heap.pop();
@@ -225,32 +234,27 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
         *best_node = u;
       }
     }
-    for (std::uint32_t ei : graph.incident(u)) {
-      const GvdEdge& e = graph.edges()[ei];
-      if (e.min_clearance_m < robot_r) continue;
-      const int v = graph.other(e, u);
-      const double nd = d + e.length_m;
+    forPassableEdges(u, [&, d = d](std::uint32_t ei, int v, double length_m) {
+      const double nd = d + length_m;
       if (nd < dist[std::size_t(v)]) {
         dist[std::size_t(v)] = nd;
         if (pred_edge) (*pred_edge)[std::size_t(v)] = int(ei);
         heap.push({nd, v});
       }
-    }
+    });
   }
   return dist;
 }
 
 GvdPlanner::Arcs GvdPlanner::passableArcs() const {
-  const GvdGraph& graph = gvd_.graph();
-  const double robot_r = options_.robot_radius_m - 1e-12;
+  const std::size_t node_count = gvd_.graph().nodeCount();
   Arcs a;
-  a.begin.reserve(graph.nodeCount() + 1);
+  a.begin.reserve(node_count + 1);
   a.begin.push_back(0);
-  for (int u = 0; u < int(graph.nodeCount()); ++u) {
-    for (std::uint32_t ei : graph.incident(u)) {
-      const GvdEdge& e = graph.edges()[ei];
-      if (e.min_clearance_m >= robot_r) a.arcs.push_back({e.length_m, graph.other(e, u)});
-    }
+  for (int u = 0; u < int(node_count); ++u) {
+    forPassableEdges(u, [&](std::uint32_t, int v, double length_m) {
+      a.arcs.push_back({length_m, v});
+    });
     a.begin.push_back(std::uint32_t(a.arcs.size()));
   }
   return a;
@@ -271,12 +275,8 @@ std::vector<double> GvdPlanner::nodeDistances(const Attachment& from, const Arcs
     });
     return dist;
   }
-  const double robot_r = options_.robot_radius_m - 1e-12;
   settleNodes(dist, heap, wanted, wanted_count, [&](std::int32_t u, auto&& relax) {
-    for (std::uint32_t ei : graph.incident(u)) {
-      const GvdEdge& e = graph.edges()[ei];
-      if (e.min_clearance_m >= robot_r) relax(graph.other(e, u), e.length_m);
-    }
+    forPassableEdges(u, [&](std::uint32_t, int v, double length_m) { relax(v, length_m); });
   });
   return dist;
 }

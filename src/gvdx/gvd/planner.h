@@ -77,11 +77,13 @@ class GvdPlanner {
   struct Attachment;
   struct Arcs;
   Attachment attach(Cell c, const Cell* target) const;
+  /// visit(edge index, other end, length_m) for each edge at node u the robot fits through.
+  template <class Visit>
+  void forPassableEdges(int u, Visit&& visit) const;
   Arcs passableArcs() const;
   /// graphDijkstra's distances alone (no predecessors, no goal), over arcs (null: the graph's
-  /// incidence lists); with `wanted`
-  /// (1 per node needed, `wanted_count` of them) it stops once those are settled, and only
-  /// their distances are final.
+  /// incidence lists); with `wanted` (1 per node needed, `wanted_count` of them) it stops once
+  /// those are settled, and only their distances are final.
   std::vector<double> nodeDistances(const Attachment& from, const Arcs* arcs,
                                     const std::vector<std::uint8_t>* wanted = nullptr,
                                     std::size_t wanted_count = 0) const;
