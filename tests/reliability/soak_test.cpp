@@ -12,6 +12,7 @@
 #include "gvdx/io/sensor_profiles.h"
 #include "gvdx/sim/coverage_bound.h"
 #include "gvdx/sim/floor_plan.h"
+#include "gvdx/sim/simulation.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {
@@ -120,10 +121,19 @@ TEST(CoverageBound, ADoorOnlyJustWideEnoughIsOpenUnderEverySensor) {
 TEST(CoverageBound, OnlyAFinishWellBelowTheBoundIsAnEarlyStop) {
   CoverageBound b;
   b.bound = 0.9;
-  EXPECT_TRUE(b.makesEarlyStop("finished", 0.85));
-  EXPECT_FALSE(b.makesEarlyStop("finished", 0.89));
-  EXPECT_FALSE(b.makesEarlyStop("stuck", 0.1));
-  EXPECT_FALSE(b.makesEarlyStop("timeout", 0.1));
+  const auto judged = [&](const std::string& termination, double known) {
+    RunResult r;
+    r.termination = termination;
+    r.known_coverage = known;
+    judgeAgainstBound(r, b);
+    return r;
+  };
+  EXPECT_EQ(judged("finished", 0.85).termination, "early_stop");
+  EXPECT_TRUE(judged("finished", 0.85).stopped_below_bound);
+  EXPECT_EQ(judged("finished", 0.89).termination, "finished");
+  EXPECT_FALSE(judged("finished", 0.89).stopped_below_bound);
+  EXPECT_EQ(judged("stuck", 0.1).termination, "stuck");
+  EXPECT_EQ(judged("timeout", 0.1).termination, "timeout");
 }
 
 // The stuck rule's transit: the longest shortest path the robot can drive, around walls.

@@ -41,10 +41,7 @@ void judgeAgainstBound(ExplorationOutcome& out, const OccupancyGrid& truth, Poin
                        const RunConfig& config) {
   const CoverageBound bound = coverageBoundFor(truth, start, config);
   out.coverage_bound = bound.bound;
-  if (bound.makesEarlyStop(out.result.termination, out.result.known_coverage)) {
-    out.result.termination = "early_stop";
-    out.result.stopped_below_bound = true;
-  }
+  judgeAgainstBound(out.result, bound);
 }
 
 }  // namespace

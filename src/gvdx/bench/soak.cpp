@@ -95,11 +95,12 @@ void runOnPlan(SoakRun& r, const FloorPlan& plan, const RunConfig& sensor_config
     spec.teammate_starts = teammateStarts(World(plan.grid), plan.start, method.robots,
                                           config.sim.team_starts, config.robot, r.seed);
     Simulation sim(plan.grid, config, spec);
-    const RunResult res = sim.run();
+    RunResult res = sim.run();
+    judgeAgainstBound(res, bound);
+    r.termination = res.termination;
+    r.below_bound = res.stopped_below_bound;
     r.coverage = res.coverage;
     r.known_coverage = res.known_coverage;
-    r.below_bound = bound.makesEarlyStop(res.termination, r.known_coverage);
-    r.termination = r.below_bound ? "early_stop" : res.termination;
     r.collisions = res.collisions + res.robot_collisions;
     r.goals_failed = res.goals_failed;
     r.decisions = res.decisions;

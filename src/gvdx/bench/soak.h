@@ -57,8 +57,8 @@ struct SoakRun {
   std::string sensor;       ///< the sensor profile
   bool noisy = false;       ///< the profile has range noise, dropouts or pose jitter
   std::string termination;  ///< finished | early_stop | timeout | stuck | crash (an exception)
-  /// An early stop by the bound rule (CoverageBound::makesEarlyStop): the explorer said
-  /// finished more than 0.02 below the plan's bound.
+  /// An early stop by the bound rule (judgeAgainstBound): the explorer said finished more than
+  /// 0.02 below the plan's bound.
   bool below_bound = false;
   std::string error;
   double coverage = 0;

@@ -8,6 +8,7 @@
 
 #include "gvdx/grid/cell_loops.h"
 #include "gvdx/grid/shortest_paths.h"
+#include "gvdx/sim/simulation.h"
 #include "gvdx/sim/world.h"
 
 namespace gvdx {
@@ -116,6 +117,12 @@ CoverageBound coverageBound(const OccupancyGrid& truth, Point2 start, const NavO
 
 bool noisySensor(const RunConfig& config) {
   return config.laser.noisy() || config.laser.dropsReturns() || config.localization.jitters();
+}
+
+void judgeAgainstBound(RunResult& result, const CoverageBound& bound) {
+  if (result.termination != "finished" || !bound.stoppedShort(result.known_coverage)) return;
+  result.termination = "early_stop";
+  result.stopped_below_bound = true;
 }
 
 CoverageBound coverageBoundFor(const OccupancyGrid& truth, Point2 start, const RunConfig& config) {

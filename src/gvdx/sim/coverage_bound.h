@@ -18,7 +18,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <string_view>
 #include <vector>
 
 #include "gvdx/config/run_config.h"
@@ -46,11 +45,6 @@ struct CoverageBound {
   /// length, say): the explorer left reachable space that a laser could see.
   bool stoppedShort(double known_coverage) const {
     return known_coverage < bound - kShortfallMargin;
-  }
-  /// The bound rule of every run (`gvdx explore`, the bench, the soak): a "finished" that
-  /// stoppedShort() is an early stop.
-  bool makesEarlyStop(std::string_view termination, double known_coverage) const {
-    return termination == "finished" && stoppedShort(known_coverage);
   }
   /// Wider than the bound's own approximation (ray steps, sight below the range) and the wall-
   /// side cells that range noise leaves unknown.
@@ -83,5 +77,10 @@ bool noisySensor(const RunConfig& config);
 /// The bound of a run with config: sight 0.9 of the laser's range, as the soak and `gvdx
 /// explore` report it.
 CoverageBound coverageBoundFor(const OccupancyGrid& truth, Point2 start, const RunConfig& config);
+
+struct RunResult;
+/// The bound rule of every run (`gvdx explore`, the bench, the soak): a "finished" that
+/// stoppedShort() becomes an early stop, with stopped_below_bound set.
+void judgeAgainstBound(RunResult& result, const CoverageBound& bound);
 
 }  // namespace gvdx

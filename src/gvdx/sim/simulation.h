@@ -43,8 +43,8 @@ struct RunResult {
   double known_coverage = 0.0;  ///< SimulatedRobot::knownCoverage() at the end
   /// The reachable frontiers (centroids) left when the explorer said finished.
   std::vector<Point2> frontiers_left;
-  /// An early stop because known coverage ended below the map's coverage bound (the bench and
-  /// `gvdx explore` judge it, CoverageBound::stoppedShort), not because frontiers were left.
+  /// An early stop because known coverage ended below the map's coverage bound (the bench, the
+  /// soak and `gvdx explore` judge it: judgeAgainstBound), not because frontiers were left.
   bool stopped_below_bound = false;
   std::optional<double> t90_s, t95_s, t99_s;
   int decisions = 0, goals_failed = 0, goals_reached = 0, collisions = 0, plans = 0;
