@@ -9,7 +9,6 @@
 
 #include "../sim/test_maps.h"
 #include "gvdx/explore/classic_frontier_explorer.h"
-#include "gvdx/explore/gvd/classic_frontiers.h"
 #include "gvdx/explore/rrt_explorer.h"
 #include "gvdx/frontier/information_gain.h"
 
@@ -44,40 +43,6 @@ TEST(InformationGain, TheOverlapOfTwoDiscsIsCountedOnce) {
             unknownCellsInDisc(map, g.centerOf({20, 20}), 0.5));
   EXPECT_EQ(unknownCellsInBothDiscs(map, g.centerOf({10, 20}), g.centerOf({30, 20}), 0.5), 0);
   EXPECT_EQ(unknownCellsInBothDiscs(map, g.centerOf({15, 20}), g.centerOf({25, 20}), 0.5), 1);
-}
-
-// freeSpaceSteps against relaxation to a fixed point (every free cell one more than its least
-// 8-neighbour), on a map of free, occupied and unknown cells with the robot on a free cell and
-// on an occupied one (its steps still start there).
-TEST(FreeSpaceSteps, AreTheLeastStepCountsThroughFreeCells) {
-  OccupancyGrid map = testing::scatteredCells(37, 23, 11, 0.6, 0.2);
-  const GridGeometry& g = map.geometry();
-  for (const Cell robot : {Cell{5, 7}, Cell{30, 15}}) {
-    map.at(robot) = robot.x == 5 ? kFree : kOccupied;
-    const std::vector<float> steps = freeSpaceSteps(map, g.centerOf(robot));
-    std::vector<float> expected(g.cellCount(), std::numeric_limits<float>::infinity());
-    expected[g.index(robot)] = 0.0f;
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t i = 0; i < g.cellCount(); ++i) {
-        const Cell c = g.cellAt(i);
-        if (c == robot || !map.isFree(c)) continue;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const Cell n{c.x + dx, c.y + dy};
-            if (!g.contains(n) || !(expected[g.index(n)] + 1.0f < expected[i])) continue;
-            expected[i] = expected[g.index(n)] + 1.0f;
-            changed = true;
-          }
-      }
-    }
-    std::size_t reached = 0;
-    for (std::size_t i = 0; i < g.cellCount(); ++i) {
-      EXPECT_EQ(steps[i], expected[i]) << g.cellAt(i).x << "," << g.cellAt(i).y;
-      reached += std::isfinite(steps[i]) ? 1 : 0;
-    }
-    EXPECT_GT(reached, g.cellCount() / 4);
-  }
 }
 
 TEST(MeanShift, MergesEachTightGroupIntoOneCentre) {

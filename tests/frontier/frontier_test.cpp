@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "../sim/test_maps.h"
 #include "gvdx/frontier/goal_blacklist.h"
 #include "gvdx/frontier/wavefront.h"
@@ -159,6 +162,81 @@ TEST(WavefrontFrontiers, ComeInTheOrderOfTheFloodFromTheRobot) {
       previous_seed = seed;
     }
   }
+}
+
+// The detector's steps() against relaxation to a fixed point (every free cell one more than its
+// least 8-neighbour), on a map of free, occupied and unknown cells with the robot on a free cell
+// and on an occupied one (its steps still start there).
+TEST(WavefrontFrontiers, StepsAreTheLeastStepCountsThroughFreeCells) {
+  OccupancyGrid map = testing::scatteredCells(37, 23, 11, 0.6, 0.2);
+  const GridGeometry& g = map.geometry();
+  for (const Cell robot : {Cell{5, 7}, Cell{30, 15}}) {
+    map.at(robot) = robot.x == 5 ? kFree : kOccupied;
+    WavefrontFrontierDetector detector({0.05, 0.05}, FrontierOptions{});
+    detector.detect(map, g.centerOf(robot));
+    const std::vector<float> steps = detector.steps();
+    std::vector<float> expected(g.cellCount(), std::numeric_limits<float>::infinity());
+    expected[g.index(robot)] = 0.0f;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t i = 0; i < g.cellCount(); ++i) {
+        const Cell c = g.cellAt(i);
+        if (c == robot || !map.isFree(c)) continue;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const Cell n{c.x + dx, c.y + dy};
+            if (!g.contains(n) || !(expected[g.index(n)] + 1.0f < expected[i])) continue;
+            expected[i] = expected[g.index(n)] + 1.0f;
+            changed = true;
+          }
+      }
+    }
+    std::size_t reached = 0;
+    for (std::size_t i = 0; i < g.cellCount(); ++i) {
+      EXPECT_EQ(steps[i], expected[i]) << g.cellAt(i).x << "," << g.cellAt(i).y;
+      reached += std::isfinite(steps[i]) ? 1 : 0;
+    }
+    EXPECT_GT(reached, g.cellCount() / 4);
+  }
+}
+
+// A detect() on the same map from the same cell reuses the scan (standing map, flood, steps):
+// its frontiers, goals, unstandable cells and steps are those of a detector that never scanned
+// before, for another minimum size and goal filter too; a changed map or robot cell scans anew.
+TEST(WavefrontFrontiers, ARepeatedDetectGivesAFreshDetectorsResult) {
+  OccupancyGrid map = testing::scatteredCells(61, 47, 9, 0.8, 0.08);
+  const GridGeometry& g = map.geometry();
+  const FrontierOptions options{0.3, 1.0};
+  const Footprint footprint{0.05, 0.1};
+  const auto same = [&](const std::vector<Frontier>& a, const std::vector<Frontier>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].cells, b[i].cells);
+      EXPECT_EQ(a[i].goal, b[i].goal);
+    }
+  };
+  WavefrontFrontierDetector reused(footprint, options);
+  const Point2 robot = g.centerOf({30, 23});
+  map.at({30, 23}) = kFree;
+  const auto rejected = [&](Point2 p) { return p.x < 3.0; };
+  for (const double min_size_m : {0.3, 0.0, 0.6}) {
+    for (const bool filtered : {false, true}) {
+      const WavefrontFrontierDetector::GoalFilter filter =
+          filtered ? WavefrontFrontierDetector::GoalFilter(rejected) : nullptr;
+      WavefrontFrontierDetector fresh(footprint, options);
+      const auto expected = fresh.detect(map, robot, filter, min_size_m);
+      ASSERT_GT(expected.size(), 2u);
+      same(reused.detect(map, robot, filter, min_size_m), expected);
+      EXPECT_EQ(reused.unstandable(), fresh.unstandable());
+      EXPECT_EQ(reused.steps(), fresh.steps());
+    }
+    map.at({10, 10}) = map.at({10, 10}) == kFree ? kUnknown : kFree;  // the next scans anew
+  }
+  WavefrontFrontierDetector fresh(footprint, options);
+  const Point2 moved = g.centerOf({31, 23});
+  map.at({31, 23}) = kFree;
+  same(reused.detect(map, moved), fresh.detect(map, moved));
+  EXPECT_EQ(reused.steps(), fresh.steps());
 }
 
 TEST(GoalBlacklist, AFailedGoalIsBlockedUntilTheMapAroundItChanges) {

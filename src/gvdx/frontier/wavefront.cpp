@@ -1,6 +1,8 @@
 #include "gvdx/frontier/wavefront.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "gvdx/grid/cell_loops.h"
 
@@ -8,8 +10,27 @@ namespace gvdx {
 namespace {
 
 constexpr std::int32_t kFrontierGroup = 2;
-// reachableFrontierCells' cell bits: free, unknown, and queued already.
+// floodFromRobot's cell bits: free, unknown, and queued already.
 constexpr std::uint8_t kFreeBit = 1, kUnknownBit = 2, kQueuedBit = 4;
+
+// The frontier of cells with its goal, centroid, size and distance from the robot.
+Frontier withGoal(const OccupancyGrid& map, Point2 robot_m, std::vector<Cell> cells, Cell goal) {
+  const GridGeometry& g = map.geometry();
+  Frontier f;
+  f.cells = std::move(cells);
+  f.goal = goal;
+  f.goal_m = g.centerOf(goal);
+  Point2 sum{};
+  f.min_distance_m = std::numeric_limits<double>::infinity();
+  for (Cell c : f.cells) {
+    Point2 p = g.centerOf(c);
+    sum = sum + p;
+    f.min_distance_m = std::min(f.min_distance_m, distance(p, robot_m));
+  }
+  f.centroid_m = (1.0 / double(f.cells.size())) * sum;
+  f.size_m = double(f.cells.size()) * g.resolution();
+  return f;
+}
 
 }  // namespace
 
@@ -31,9 +52,10 @@ bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell ce
 
 // The flood reads the map's classes copied into an array padded with a border of cells that
 // are neither free nor unknown (as cells beyond the map count for isFrontierCell), by index:
-// no bounds test or classification per neighbour on the whole-map searches.
-std::vector<Cell> WavefrontFrontierDetector::reachableFrontierCells(const OccupancyGrid& map,
-                                                                    Cell robot) {
+// no bounds test or classification per neighbour on the whole-map searches. First in, first
+// out, so the queue holds the cells by their step counts from the robot: level_ends_ marks
+// where each count's run ends, for steps(), at one comparison per cell.
+void WavefrontFrontierDetector::floodFromRobot(const OccupancyGrid& map, Cell robot) {
   const GridGeometry& g = map.geometry();
   const long w = g.width(), pw = w + 2;
   padded_.assign(std::size_t(pw * (g.height() + 2)), 0);
@@ -49,17 +71,23 @@ std::vector<Cell> WavefrontFrontierDetector::reachableFrontierCells(const Occupa
   }
   long offsets[8];
   for (int k = 0; k < 8; ++k) offsets[k] = kNeighbours8[k].y * pw + kNeighbours8[k].x;
-  std::vector<Cell> frontier_cells;
+  frontier_cells_.clear();
   // The robot's cell joins, free or not (int32 indices, as the planners' cell indices).
   queue_.assign(1, std::int32_t((robot.y + 1) * pw + robot.x + 1));
   padded_[std::size_t(queue_[0])] |= kQueuedBit;
+  level_ends_.clear();
+  std::size_t level_end = 1;
   for (std::size_t head = 0; head < queue_.size(); ++head) {
+    if (head == level_end) {
+      level_ends_.push_back(level_end);
+      level_end = queue_.size();
+    }
     const long c = queue_[head];
     const std::uint8_t* p = padded_.data() + c;
     // isFrontierCell: free, with an unknown 4-neighbour (kNeighbours8's first four).
     if ((*p & kFreeBit) &&
         ((p[offsets[0]] | p[offsets[1]] | p[offsets[2]] | p[offsets[3]]) & kUnknownBit))
-      frontier_cells.push_back({int(c % pw) - 1, int(c / pw) - 1});
+      frontier_cells_.push_back({int(c % pw) - 1, int(c / pw) - 1});
     for (long o : offsets) {
       std::uint8_t& n = padded_[std::size_t(c + o)];
       if ((n & (kFreeBit | kQueuedBit)) != kFreeBit) continue;
@@ -67,56 +95,79 @@ std::vector<Cell> WavefrontFrontierDetector::reachableFrontierCells(const Occupa
       queue_.push_back(std::int32_t(c + o));
     }
   }
-  return frontier_cells;
+  level_ends_.push_back(queue_.size());
+}
+
+const std::vector<float>& WavefrontFrontierDetector::steps() {
+  if (steps_valid_) return steps_;
+  const GridGeometry& g = scanned_map_.geometry();
+  steps_.assign(g.cellCount(), std::numeric_limits<float>::infinity());
+  steps_valid_ = true;
+  if (level_ends_.empty()) return steps_;  // no flood: the robot was off the map
+  // By padded index (the queue's), then row by row without the border: a division per cell to
+  // unpad each index would cost more than the flood.
+  const std::size_t w = std::size_t(g.width()), pw = w + 2;
+  padded_steps_.assign(pw * std::size_t(g.height() + 2), std::numeric_limits<float>::infinity());
+  std::size_t begin = 0;
+  for (std::size_t level = 0; level < level_ends_.size(); ++level) {
+    for (std::size_t k = begin; k < level_ends_[level]; ++k)
+      padded_steps_[std::size_t(queue_[k])] = float(level);
+    begin = level_ends_[level];
+  }
+  for (std::size_t y = 0; y < std::size_t(g.height()); ++y)
+    std::copy_n(padded_steps_.begin() + long((y + 1) * pw + 1), w, steps_.begin() + long(y * w));
+  return steps_;
 }
 
 std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map, Point2 robot_m,
                                                         const GoalFilter& rejected) {
+  return detect(map, robot_m, rejected, options_.min_size_m);
+}
+
+std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map, Point2 robot_m,
+                                                        const GoalFilter& rejected,
+                                                        double min_size_m) {
   const auto& g = map.geometry();
   std::vector<Frontier> out;
   unstandable_.clear();
   const Cell robot = g.cellOf(robot_m);
+  if (!(robot == scanned_robot_) || !(map == scanned_map_)) {
+    scanned_map_ = map;
+    scanned_robot_ = robot;
+    steps_valid_ = false;
+    level_ends_.clear();
+    frontier_cells_.clear();
+    if (!g.contains(robot)) return out;  // the standing map stays the last one
+    standing_.compute(map, footprint_, robot_m);
+    floodFromRobot(map, robot);
+  }
   if (!g.contains(robot)) return out;
-  standing_.compute(map, footprint_, robot_m);
   marks_.assign(g.cellCount(), 0);
-
-  const std::vector<Cell> frontier_cells = reachableFrontierCells(map, robot);
 
   // Group them 8-connected, drop short ones, and give each a reachable goal.
   const std::size_t min_cells =
-      std::max<std::size_t>(1, std::size_t(std::ceil(options_.min_size_m / g.resolution() - 1e-9)));
+      std::max<std::size_t>(1, std::size_t(std::ceil(min_size_m / g.resolution() - 1e-9)));
   const int max_goal_steps = int(options_.goal_search_radius_m / g.resolution());
-  for (Cell seed : frontier_cells) {
+  for (Cell seed : frontier_cells_) {
     if (marks_[g.index(seed)] == kFrontierGroup) continue;
-    Frontier f;
+    std::vector<Cell> cells;
     floodCells(
         g, {seed}, marks_, kFrontierGroup, [&](Cell, Cell c) { return isFrontierCell(map, c); },
         [&](Cell c) {
-          f.cells.push_back(c);
+          cells.push_back(c);
           return true;
         });
-    if (f.cells.size() < min_cells) continue;
+    if (cells.size() < min_cells) continue;
     // The goal (standing.h): a second try after a blacklisted one stands somewhere else; a
     // frontier with nowhere to stand was seen through a gap the robot does not fit.
     const auto goal = standing_.goal(
-        map, f.cells, max_goal_steps,
+        map, cells, max_goal_steps,
         rejected ? [&](Cell c) { return rejected(g.centerOf(c)); } : std::function<bool(Cell)>{});
     if (!goal) {
-      unstandable_.push_back(std::move(f.cells));
+      unstandable_.push_back(std::move(cells));
       continue;
     }
-    f.goal = *goal;
-    f.goal_m = g.centerOf(*goal);
-    Point2 sum{};
-    f.min_distance_m = std::numeric_limits<double>::infinity();
-    for (Cell c : f.cells) {
-      Point2 p = g.centerOf(c);
-      sum = sum + p;
-      f.min_distance_m = std::min(f.min_distance_m, distance(p, robot_m));
-    }
-    f.centroid_m = (1.0 / double(f.cells.size())) * sum;
-    f.size_m = double(f.cells.size()) * g.resolution();
-    out.push_back(std::move(f));
+    out.push_back(withGoal(map, robot_m, std::move(cells), *goal));
   }
   return out;
 }

@@ -47,6 +47,14 @@ class WavefrontFrontierDetector {
   /// frontier keep its nearest goal (so the caller's retry rules still see it).
   std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot,
                                const GoalFilter& rejected = {});
+  /// The same with frontiers from min_size_m up instead of the options' min_size_m.
+  std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot, const GoalFilter& rejected,
+                               double min_size_m);
+
+  /// The breadth-first step counts (8-connected, every step 1) from the robot's cell through the
+  /// free cells of the last detect()'s map, per cell, +inf where the flood did not reach: the
+  /// flood that found the frontiers counted them. Valid until the next detect().
+  const std::vector<float>& steps();
 
   /// The cells of the frontiers the last detect() gave no goal (nowhere to stand within
   /// goal_search_radius_m: seen through a gap the robot does not fit), and the standing map it
@@ -62,12 +70,23 @@ class WavefrontFrontierDetector {
   FrontierOptions options_;
   StandingMap standing_;  // reachable from the robot and safe to stand on
   /// The frontier cells connected to robot through known free space, in the order of
-  /// floodCells from robot (first in, first out, kNeighbours8's order).
-  std::vector<Cell> reachableFrontierCells(const OccupancyGrid& map, Cell robot);
+  /// floodCells from robot (first in, first out, kNeighbours8's order), into frontier_cells_;
+  /// the reached cells stay in queue_, by step count (level_ends_).
+  void floodFromRobot(const OccupancyGrid& map, Cell robot);
 
-  std::vector<std::int32_t> marks_;   // frontier-group flood marks
-  std::vector<std::uint8_t> padded_;  // reachableFrontierCells: cell classes with a border
-  std::vector<std::int32_t> queue_;   // reachableFrontierCells: padded indices
+  // The scan of the map and robot cell last detected on: the standing map, frontier_cells_,
+  // queue_ and level_ends_ depend on nothing else, so a detect() on the same map from the same cell
+  // (the fallback's and the last look's searches in one decision) reuses them.
+  OccupancyGrid scanned_map_;
+  Cell scanned_robot_{-1, -1};
+  std::vector<Cell> frontier_cells_;
+  std::vector<std::int32_t> marks_;      // frontier-group flood marks
+  std::vector<std::uint8_t> padded_;     // floodFromRobot: cell classes with a border
+  std::vector<std::int32_t> queue_;      // floodFromRobot: padded indices
+  std::vector<std::size_t> level_ends_;  // floodFromRobot: where each step count's cells end
+  std::vector<float> padded_steps_;      // steps(): per padded cell
+  std::vector<float> steps_;             // steps(): padded_steps_ without the border
+  bool steps_valid_ = false;
   std::vector<std::vector<Cell>> unstandable_;
 };
 

@@ -7,42 +7,6 @@
 namespace gvdx {
 namespace {
 
-// Breadth-first steps (8-connected, every step 1) from s through free cells. The walk reads a
-// copy of the free cells padded with a blocked border, by index, so it needs no bounds checks
-// and no cell classification per neighbour: the whole-map search runs at every global decision.
-std::vector<float> breadthFirstSteps(const OccupancyGrid& map, Cell s) {
-  const GridGeometry& g = map.geometry();
-  std::vector<float> dist(g.cellCount(), std::numeric_limits<float>::infinity());
-  if (!g.contains(s)) return dist;
-  const long w = g.width(), pw = w + 2;
-  std::vector<std::uint8_t> open(std::size_t(pw * (g.height() + 2)), 0);
-  for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < w; ++x) open[std::size_t((y + 1) * pw + x + 1)] = map.isFree({x, y});
-  // Each open cell is queued once (its padded index), with its unpadded one beside it (int32:
-  // the queue holds every reachable cell; int32 as the planners' cell indices).
-  std::vector<std::pair<std::int32_t, std::int32_t>> queue;
-  queue.reserve(g.cellCount() / 4);
-  const long offsets[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
-  const long shifts[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
-  const long start = long(g.index(s));
-  dist[std::size_t(start)] = 0.0f;
-  const long padded_start = (s.y + 1) * pw + s.x + 1;
-  open[std::size_t(padded_start)] = 0;  // taken: each cell is queued once
-  queue.push_back({std::int32_t(padded_start), std::int32_t(start)});
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const long p = queue[head].first, i = queue[head].second;
-    const float nd = dist[std::size_t(i)] + 1.0f;
-    for (int k = 0; k < 8; ++k) {
-      const long pn = p + offsets[k];
-      if (!open[std::size_t(pn)]) continue;
-      open[std::size_t(pn)] = 0;
-      dist[std::size_t(i + shifts[k])] = nd;
-      queue.push_back({std::int32_t(pn), std::int32_t(i + shifts[k])});
-    }
-  }
-  return dist;
-}
-
 // The map's cells in the window_m square around robot (same resolution, origin moved), so the
 // wavefront costs the window's area, not the map's; `box` receives the window's cells.
 OccupancyGrid windowAround(const OccupancyGrid& map, Point2 robot, double window_m, CellBox& box) {
@@ -77,14 +41,10 @@ HeuristicFrontier asHeuristicFrontier(Frontier& f, Cell shift, const GridGeometr
 
 }  // namespace
 
-std::vector<float> freeSpaceSteps(const OccupancyGrid& map, Point2 robot) {
-  return breadthFirstSteps(map, map.geometry().cellOf(robot));
-}
-
 std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detector,
                                                 const GvdScene& scene, double window_m,
                                                 std::vector<double>* path_m,
-                                                std::vector<float>* steps_out) {
+                                                std::vector<float>* steps_out, double min_size_m) {
   std::vector<HeuristicFrontier> out;
   const OccupancyGrid& map = scene.map;
   // Cells beyond the window's edge do not exist for the detector, so the edge makes no
@@ -99,25 +59,25 @@ std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detec
   }
   const Cell shift{box.x0, box.y0};
   const GridGeometry& sg = searched->geometry();
-  std::vector<float> steps;
-  if (path_m) {
-    path_m->clear();
-    steps = freeSpaceSteps(*searched, scene.robot);
-  }
   const auto blocked = [&](Point2 goal) { return scene.blocked.contains(map, goal); };
-  for (Frontier& f : detector.detect(*searched, scene.robot, blocked)) {
-    if (path_m) path_m->push_back(double(steps[sg.index(f.goal)]) * sg.resolution());
+  std::vector<Frontier> found = std::isnan(min_size_m)
+                                    ? detector.detect(*searched, scene.robot, blocked)
+                                    : detector.detect(*searched, scene.robot, blocked, min_size_m);
+  if (path_m) path_m->clear();
+  for (Frontier& f : found) {
+    if (path_m) path_m->push_back(double(detector.steps()[sg.index(f.goal)]) * sg.resolution());
     out.push_back(asHeuristicFrontier(f, shift, map.geometry(), scene.footprint));
   }
-  if (steps_out) *steps_out = std::move(steps);
+  if (path_m && steps_out) *steps_out = detector.steps();
   return out;
 }
 
 std::vector<GvdCandidate> classicCandidates(WavefrontFrontierDetector& detector,
-                                            const GvdScene& scene, ClassicLeftovers* leftovers) {
+                                            const GvdScene& scene, ClassicLeftovers* leftovers,
+                                            double min_size_m) {
   std::vector<double> path_m;
-  const std::vector<HeuristicFrontier> classic =
-      classicFrontiers(detector, scene, 0.0, &path_m, leftovers ? &leftovers->steps : nullptr);
+  const std::vector<HeuristicFrontier> classic = classicFrontiers(
+      detector, scene, 0.0, &path_m, leftovers ? &leftovers->steps : nullptr, min_size_m);
   const double res = scene.map.geometry().resolution();
   std::vector<GvdCandidate> out;
   for (std::size_t i = 0; i < classic.size(); ++i) {

@@ -3,6 +3,7 @@
 // global pockets, the fallback and the last look, and the wavefront-source ablation. Each is a
 // HeuristicFrontier without a node (node -1), its goal the detector's standing cell.
 
+#include <limits>
 #include <vector>
 
 #include "gvdx/explore/gvd/candidate.h"
@@ -14,20 +15,17 @@ namespace gvdx {
 /// robot's cell may lie in an inflated corner): after every reachable one, nearest first.
 inline constexpr double kUnreachableCost_m = 1e6;
 
-/// Breadth-first step counts (every 8-neighbour step counts 1) from the robot's cell through
-/// the free cells of map, +inf elsewhere: a ranking, not an exact length, at a fraction of a
-/// Dijkstra's cost.
-std::vector<float> freeSpaceSteps(const OccupancyGrid& map, Point2 robot);
-
 /// The classic frontiers reachable from the robot that are not blocked, over the whole map or
-/// (window_m > 0) over the window_m square around it only. path_m (optional) receives, for each,
-/// the 8-connected step count from the robot to its goal through known free space of the
-/// searched area, in metres (+inf where there is none); steps_out (optional, with path_m) the
-/// step counts themselves, per cell of the searched area.
-std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detector,
-                                                const GvdScene& scene, double window_m = 0.0,
-                                                std::vector<double>* path_m = nullptr,
-                                                std::vector<float>* steps_out = nullptr);
+/// (window_m > 0) over the window_m square around it only, from min_size_m up (NaN: the
+/// detector's own min_size_m). path_m (optional) receives, for each, the 8-connected step count
+/// from the robot to its goal through known free space of the searched area, in metres (+inf
+/// where there is none: the detector's steps(), a ranking, not an exact length, at a fraction of
+/// a Dijkstra's cost); steps_out (optional, with path_m) the step counts themselves, per cell of
+/// the searched area.
+std::vector<HeuristicFrontier> classicFrontiers(
+    WavefrontFrontierDetector& detector, const GvdScene& scene, double window_m = 0.0,
+    std::vector<double>* path_m = nullptr, std::vector<float>* steps_out = nullptr,
+    double min_size_m = std::numeric_limits<double>::quiet_NaN());
 
 /// What a search over the whole map found besides its candidates.
 struct ClassicLeftovers {
@@ -38,8 +36,10 @@ struct ClassicLeftovers {
 
 /// The classic frontiers of the whole map as candidates, costed by the free-space path (the
 /// wavefront's own reachability; the GVD often has no edge beside such a frontier), their gain
-/// their cell area; the blocked ones go to leftovers (when given) instead.
-std::vector<GvdCandidate> classicCandidates(WavefrontFrontierDetector& detector,
-                                            const GvdScene& scene, ClassicLeftovers* leftovers);
+/// their cell area; the blocked ones go to leftovers (when given) instead. min_size_m as for
+/// classicFrontiers.
+std::vector<GvdCandidate> classicCandidates(
+    WavefrontFrontierDetector& detector, const GvdScene& scene, ClassicLeftovers* leftovers,
+    double min_size_m = std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace gvdx

@@ -29,7 +29,7 @@ GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::u
       blocked_(options.blacklist.enabled, options.blacklist.radius_m, options.blacklist.strikes),
       memory_(options.frontiers.match_radius_m),
       global_tour_(options.global, options.cost.lambda_global_m, seed),
-      fallback_(options, footprint),
+      fallback_(options),
       finish_(options.finish, options.last_look.min_new_cells, options.blacklist.radius_m) {}
 
 void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler) {

@@ -2,9 +2,9 @@
 
 namespace gvdx {
 
-Fallback::Fallback(const GvdExplorerOptions& options, Footprint footprint) {
+Fallback::Fallback(const GvdExplorerOptions& options) {
   if (options.view_poses.enabled) view_poses_.emplace(options.view_poses);
-  if (options.last_look.enabled) last_look_.emplace(options.last_look, footprint, options.classic);
+  if (options.last_look.enabled) last_look_.emplace(options.last_look);
 }
 
 FallbackCandidates Fallback::candidates(WavefrontFrontierDetector& classic, const GvdScene& scene) {
@@ -14,7 +14,7 @@ FallbackCandidates Fallback::candidates(WavefrontFrontierDetector& classic, cons
     out = {view_poses_->candidates(classic, scene, leftovers), gvd_strategy::kView};
   if (out.candidates.empty()) out = {std::move(leftovers.retry), gvd_strategy::kFallback};
   if (out.candidates.empty() && last_look_)
-    out = {last_look_->candidates(scene), gvd_strategy::kLastLook};
+    out = {last_look_->candidates(classic, scene), gvd_strategy::kLastLook};
   return out;
 }
 

@@ -29,7 +29,7 @@ struct FallbackCandidates {
 
 class Fallback {
  public:
-  Fallback(const GvdExplorerOptions& options, Footprint footprint);
+  explicit Fallback(const GvdExplorerOptions& options);
 
   /// The candidates of the first step that has any (empty: nothing left).
   FallbackCandidates candidates(WavefrontFrontierDetector& classic, const GvdScene& scene);

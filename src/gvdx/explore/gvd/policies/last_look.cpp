@@ -30,13 +30,10 @@ bool opensOntoUnknown(const OccupancyGrid& map, const HeuristicFrontier& f, doub
 
 }  // namespace
 
-LastLook::LastLook(LastLookPolicy options, Footprint footprint, const FrontierOptions& classic)
-    : options_(options),
-      detector_(footprint, FrontierOptions{options.min_size_m, classic.goal_search_radius_m}) {}
-
-std::vector<GvdCandidate> LastLook::candidates(const GvdScene& scene) {
+std::vector<GvdCandidate> LastLook::candidates(WavefrontFrontierDetector& classic,
+                                               const GvdScene& scene) {
   std::vector<GvdCandidate> out;
-  for (const GvdCandidate& c : classicCandidates(detector_, scene, nullptr))
+  for (const GvdCandidate& c : classicCandidates(classic, scene, nullptr, options_.min_size_m))
     if (opensOntoUnknown(scene.map, c.f, options_.depth_m)) out.push_back(c);
   return out;
 }

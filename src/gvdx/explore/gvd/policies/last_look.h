@@ -15,12 +15,13 @@ namespace gvdx {
 
 class LastLook {
  public:
-  LastLook(LastLookPolicy options, Footprint footprint, const FrontierOptions& classic);
-  std::vector<GvdCandidate> candidates(const GvdScene& scene);
+  explicit LastLook(LastLookPolicy options) : options_(options) {}
+  /// The search runs with the fallback's detector, min_size_m and up: the fallback searched the
+  /// same map from the same cell just before, and the detector reuses that scan.
+  std::vector<GvdCandidate> candidates(WavefrontFrontierDetector& classic, const GvdScene& scene);
 
  private:
   LastLookPolicy options_;
-  WavefrontFrontierDetector detector_;  // min_size_m and up
 };
 
 }  // namespace gvdx
