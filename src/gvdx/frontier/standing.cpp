@@ -11,6 +11,8 @@ namespace gvdx {
 
 namespace {
 
+constexpr std::uint8_t kPassable = 1, kSeen = 2;  // compute()'s flood: the bits of passable_
+
 // The box of the known cells and the robot's.
 CellBox knownBox(const OccupancyGrid& map, Cell robot) {
   const GridGeometry& g = map.geometry();
@@ -72,26 +74,26 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
       const Cell c{box.x0 + x, box.y0 + y};
       const std::size_t i = sub.index({x, y});
       passable[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)] =
-          (c == robot || !not_free[i]) && rule.passable(c, d2[i]);
+          (c == robot || !not_free[i]) && rule.passable(c, d2[i]) ? kPassable : 0;
     }
   const long offsets[8] = {1, -1, pw, -pw, pw + 1, -pw + 1, pw - 1, -pw - 1};
   const long side_x[8] = {0, 0, 0, 0, 1, 1, -1, -1};      // the side cells a diagonal move
   const long side_y[8] = {0, 0, 0, 0, pw, -pw, pw, -pw};  // squeezes between
   auto padded = [&](Cell c) { return long(c.y - box.y0 + 1) * pw + long(c.x - box.x0 + 1); };
-  std::vector<std::uint8_t>& seen = seen_;
-  seen.assign(passable.size(), 0);
+  // The flood marks the cells it reached in passable itself (kSeen beside kPassable): one
+  // byte read per neighbour where a second array cost a second cache miss.
   std::vector<long>& queue = queue_;  // breadth-first order is irrelevant: reachability
   queue.assign(1, padded(robot));
-  seen[std::size_t(queue[0])] = 1;
+  passable[std::size_t(queue[0])] |= kSeen;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const long c = queue[head];
     for (int k = 0; k < 8; ++k) {
       const long n = c + offsets[k];
-      if (!passable[std::size_t(n)] || seen[std::size_t(n)]) continue;
-      if (k >= 4 && (!passable[std::size_t(c + side_x[k])] ||  // no corner cut
-                     !passable[std::size_t(c + side_y[k])]))
+      if ((passable[std::size_t(n)] & (kPassable | kSeen)) != kPassable) continue;
+      if (k >= 4 && (!(passable[std::size_t(c + side_x[k])] & kPassable) ||  // no corner cut
+                     !(passable[std::size_t(c + side_y[k])] & kPassable)))
         continue;
-      seen[std::size_t(n)] = 1;
+      passable[std::size_t(n)] |= kSeen;
       queue.push_back(n);
     }
   }
@@ -99,7 +101,7 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
   // to give the cell).
   for (int y = 0; y < bh; ++y)
     for (int x = 0; x < bw; ++x) {
-      if (!seen[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)]) continue;
+      if (!(passable[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)] & kSeen)) continue;
       const std::size_t i = sub.index({x, y});
       standing_[g.index({box.x0 + x, box.y0 + y})] =
           kReachable | (not_free[i] ? 0

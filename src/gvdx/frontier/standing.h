@@ -60,7 +60,7 @@ class StandingMap {
   std::vector<std::uint8_t> standing_;
   std::vector<std::int32_t> marks_;
   // compute()'s scratch, kept between decisions so that it is not reallocated every time.
-  std::vector<std::uint8_t> occupied_, not_free_, passable_, seen_;
+  std::vector<std::uint8_t> occupied_, not_free_, passable_;
   std::vector<float> d2_, d2_not_free_;
   std::vector<long> queue_;
   std::int32_t stamp_ = 0;
