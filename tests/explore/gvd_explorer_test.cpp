@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "../sim/test_maps.h"
@@ -150,6 +151,60 @@ TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
   EXPECT_GT(scans, 50);
   EXPECT_GT(with_frontiers, 25);  // the comparison saw frontiers, not only empty lists
   EXPECT_GT(cache.size(), 0u);    // and counted through the cache
+}
+
+// Algorithm 1 as the paper states it, every pair compared: the nodes seeing more than delta
+// unknown boundary cells, by decreasing radius (then unknown count, then cell index), each not
+// yet fused giving a frontier and fusing every later node within its radius.
+std::vector<int> fusedByEveryPair(const Gvd& gvd, const HeuristicFrontierOptions& o) {
+  const auto& nodes = gvd.graph().nodes();
+  std::vector<std::pair<int, int>> order;  // node, unknown count
+  for (int i = 0; i < int(nodes.size()); ++i) {
+    const GvdNode& n = nodes[std::size_t(i)];
+    if (!std::isfinite(n.radius_m)) continue;
+    const int unknown = countBoundaryUnknown(gvd, n.cell, n.radius_m / 0.1, o.disc_margin_cells);
+    if (unknown > o.delta) order.emplace_back(i, unknown);
+  }
+  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    const GvdNode &na = nodes[std::size_t(a.first)], &nb = nodes[std::size_t(b.first)];
+    if (na.radius_m != nb.radius_m) return na.radius_m > nb.radius_m;
+    if (a.second != b.second) return a.second > b.second;
+    return gvd.geometry().index(na.cell) < gvd.geometry().index(nb.cell);
+  });
+  std::vector<int> out;
+  std::vector<bool> fused(order.size(), false);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (fused[k]) continue;
+    const GvdNode& n = nodes[std::size_t(order[k].first)];
+    out.push_back(order[k].first);
+    for (std::size_t j = k + 1; j < order.size(); ++j) {
+      const Point2 d = nodes[std::size_t(order[j].first)].position - n.position;
+      fused[j] = fused[j] || d.x * d.x + d.y * d.y <= n.radius_m * n.radius_m + 1e-12;
+    }
+  }
+  return out;
+}
+
+// The fusion looks for the nodes within a radius in buckets of the map; over an exploration it
+// fuses exactly the nodes that comparing every pair does.
+TEST(HeuristicFrontiers, FuseTheNodesThatComparingEveryPairFuses) {
+  const HeuristicFrontierOptions o{8, 2.0};
+  const OccupancyGrid truth = makeRoomMap(240, 160, 9);
+  ExplorationReplay replay(truth, 50, 4);
+  Gvd gvd;
+  gvd.build(replay.known());
+  CellBox changed;
+  int scans = 0, several = 0;
+  while (replay.step(&changed) && scans < 150) {
+    gvd.update(replay.known(), changed);
+    std::vector<int> got;
+    for (const HeuristicFrontier& f : globalHeuristicFrontiers(gvd, o)) got.push_back(f.node);
+    const std::vector<int> expected = fusedByEveryPair(gvd, o);
+    EXPECT_EQ(got, expected) << "scan " << scans;
+    several += expected.size() > 1;
+    ++scans;
+  }
+  EXPECT_GT(several, 25);  // the comparison saw several frontiers, not one or none
 }
 
 // --- The strategies (paper, Fig. 5) ----------------------------------------------------------

@@ -52,12 +52,85 @@ int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double 
 
 namespace {
 
+// Points by square buckets of kCells x kCells map cells (in counting-sort layout), so that the
+// fusion looks for the nodes within a node's radius in the buckets that radius reaches only:
+// comparing every pair of the sorted nodes took 5 % of the 200 m office's gvd run.
+class PointBuckets {
+ public:
+  PointBuckets(const GridGeometry& g, const std::vector<Point2>& points) : g_(g) {
+    nx_ = g.width() / kCells + 1;
+    begin_.assign(std::size_t(nx_) * std::size_t(g.height() / kCells + 1) + 1, 0);
+    for (Point2 p : points) ++begin_[bucket(p) + 1];
+    for (std::size_t b = 1; b < begin_.size(); ++b) begin_[b] += begin_[b - 1];
+    items_.resize(points.size());
+    std::vector<std::size_t> fill(begin_.begin(), begin_.end() - 1);
+    for (std::size_t i = 0; i < points.size(); ++i) items_[fill[bucket(points[i])]++] = i;
+  }
+  /// visit(i) for every point i whose coordinates both lie within r of p's (and some others).
+  template <class Visit>
+  void forEachNear(Point2 p, double r, Visit&& visit) const {
+    const Cell lo = clamped(g_.cellOf({p.x - r, p.y - r})),
+               hi = clamped(g_.cellOf({p.x + r, p.y + r}));
+    for (int by = lo.y / kCells; by <= hi.y / kCells; ++by)
+      for (int bx = lo.x / kCells; bx <= hi.x / kCells; ++bx) {
+        const std::size_t b = std::size_t(by) * std::size_t(nx_) + std::size_t(bx);
+        for (std::size_t k = begin_[b]; k < begin_[b + 1]; ++k) visit(items_[k]);
+      }
+  }
+
+ private:
+  static constexpr int kCells = 16;
+  // Clamping keeps the order of cells, so a point off the map is still found.
+  Cell clamped(Cell c) const {
+    return {std::clamp(c.x, 0, g_.width() - 1), std::clamp(c.y, 0, g_.height() - 1)};
+  }
+  std::size_t bucket(Point2 p) const {
+    const Cell c = clamped(g_.cellOf(p));
+    return std::size_t(c.y / kCells) * std::size_t(nx_) + std::size_t(c.x / kCells);
+  }
+  const GridGeometry& g_;
+  int nx_ = 0;
+  std::vector<std::size_t> begin_, items_;
+};
+
+// Algorithm 1's fusion of the sorted nodes: each node not yet removed gives a frontier and
+// removes the later nodes within its radius (squared distance <= radius^2 + 1e-12, a later
+// node found through the buckets exactly as through a scan of every later node).
+template <class Entry>
+std::vector<HeuristicFrontier> fuseSorted(const Gvd& gvd, const std::vector<Entry>& order) {
+  const auto& all = gvd.graph().nodes();
+  std::vector<Point2> positions;
+  for (const Entry& e : order) positions.push_back(all[std::size_t(e.node)].position);
+  const PointBuckets buckets(gvd.geometry(), positions);
+  std::vector<HeuristicFrontier> out;
+  std::vector<std::uint8_t> removed(order.size(), 0);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (removed[k]) continue;
+    removed[k] = 1;
+    const GvdNode& n = all[std::size_t(order[k].node)];
+    HeuristicFrontier f;
+    f.unknown = order[k].unknown;
+    f.look_at = order[k].look_at;
+    f.node = order[k].node;
+    f.cell = n.cell;
+    f.position = n.position;
+    f.radius_m = n.radius_m;
+    const double r2 = n.radius_m * n.radius_m + 1e-12;
+    buckets.forEachNear(n.position, std::sqrt(r2) + 1e-9, [&](std::size_t j) {
+      if (j <= k || removed[j]) return;
+      const Point2 d = positions[j] - n.position;
+      if (d.x * d.x + d.y * d.y <= r2) removed[j] = 1;
+    });
+    out.push_back(f);
+  }
+  return out;
+}
+
 // Algorithm 1, the disc counts read directly or through a cache (the same counts).
 std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& nodes,
                                     const HeuristicFrontierOptions& options,
                                     DiscCountCache* cache) {
-  std::vector<HeuristicFrontier> out;
-  if (gvd.empty() || nodes.empty()) return out;
+  if (gvd.empty() || nodes.empty()) return {};
   const GvdGraph& graph = gvd.graph();
   const GridGeometry& g = gvd.geometry();
   const auto& all = graph.nodes();
@@ -91,27 +164,7 @@ std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& node
     if (a.unknown != b.unknown) return a.unknown > b.unknown;
     return g.index(na.cell) < g.index(nb.cell);
   });
-  std::vector<std::uint8_t> removed(order.size(), 0);
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    if (removed[k]) continue;
-    removed[k] = 1;
-    const GvdNode& n = all[std::size_t(order[k].node)];
-    HeuristicFrontier f;
-    f.unknown = order[k].unknown;
-    f.look_at = order[k].look_at;
-    f.node = order[k].node;
-    f.cell = n.cell;
-    f.position = n.position;
-    f.radius_m = n.radius_m;
-    const double r2 = n.radius_m * n.radius_m + 1e-12;
-    for (std::size_t j = k + 1; j < order.size(); ++j) {  // fuse the nodes within its radius
-      if (removed[j]) continue;
-      const Point2 d = all[std::size_t(order[j].node)].position - n.position;
-      if (d.x * d.x + d.y * d.y <= r2) removed[j] = 1;
-    }
-    out.push_back(f);
-  }
-  return out;
+  return fuseSorted(gvd, order);
 }
 
 std::vector<int> windowNodes(const Gvd& gvd, Point2 centre, double window_m) {

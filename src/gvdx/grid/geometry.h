@@ -32,6 +32,14 @@ inline double norm(Point2 a) {
 inline double distance(Point2 a, Point2 b) {
   return norm(a - b);
 }
+/// distance(a, b) <= radius_m, the answer distance() gives, with a box test first: a distance
+/// is at least either coordinate's difference, so far points need no hypot (the searches that
+/// ask this of every pair of frontiers, or every blacklist entry, spent up to 13 % of a run's
+/// CPU in hypot).
+inline bool withinDistance(Point2 a, Point2 b, double radius_m) {
+  return std::abs(a.x - b.x) <= radius_m && std::abs(a.y - b.y) <= radius_m &&
+         distance(a, b) <= radius_m;
+}
 
 /// A planar pose: position in metres, yaw in radians (counter-clockwise from +x).
 struct Pose2 {

@@ -15,7 +15,7 @@ std::vector<ExtractedFrontier> mergeExtractions(const std::vector<HeuristicFront
   for (const HeuristicFrontier& f : global) {
     bool shown = false;
     for (const HeuristicFrontier& l : local)
-      shown = shown || distance(l.position, f.position) <= match_radius_m;
+      shown = shown || withinDistance(l.position, f.position, match_radius_m);
     if (shown) continue;
     out.push_back({f, local_strategies ? memory.nearest(f.position) : -1, false});
   }

@@ -30,6 +30,7 @@ int FrontierMemory::nearest(Point2 p) const {
   int best = -1;
   double best_m = match_radius_m_;
   for (std::size_t i = 0; i < records_.size(); ++i) {
+    if (!withinDistance(records_[i].position, p, best_m)) continue;
     const double d = distance(records_[i].position, p);
     if (d <= best_m) {
       best_m = d;

@@ -213,8 +213,8 @@ Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept,
       if (c.cost_m >= kUnreachableCost_m) continue;
       bool shown = false;
       for (std::size_t k = 0; k < gvd_frontiers && !shown; ++k)
-        shown =
-            distance(sets_.global[k].f.look_at, c.f.look_at) <= options_.frontiers.match_radius_m;
+        shown = withinDistance(sets_.global[k].f.look_at, c.f.look_at,
+                               options_.frontiers.match_radius_m);
       if (!shown) sets_.global.push_back(c);
     }
   }

@@ -87,8 +87,8 @@ std::vector<std::size_t> GlobalTour::clusterSeeds(
     taken[k] = 1;
     seeds.push_back(k);
     for (std::size_t j = 0; j < candidates.size(); ++j)
-      if (!taken[j] &&
-          distance(candidates[j].f.position, candidates[k].f.position) <= options_.cluster_radius_m)
+      if (!taken[j] && withinDistance(candidates[j].f.position, candidates[k].f.position,
+                                      options_.cluster_radius_m))
         taken[j] = 1;
     if (int(seeds.size()) >= options_.max_clusters) break;
   }

@@ -31,7 +31,7 @@ const GvdCandidate* passingPocket(PocketSearch& search, const std::vector<GvdCan
     // few seconds, neither reached.
     bool shown = false;
     for (const GvdCandidate& r : current)
-      shown = shown || distance(r.f.look_at, c.f.look_at) <= match_radius_m;
+      shown = shown || withinDistance(r.f.look_at, c.f.look_at, match_radius_m);
     const double cost = c.cost_m - heading.bonus(c);
     if ((!shown || heading.isFor(c)) && cost < nearest_cost) {
       nearest = &c;
@@ -45,7 +45,7 @@ namespace {
 
 bool shownBy(const std::vector<GvdCandidate>& set, const GvdCandidate& c, double radius_m) {
   for (const GvdCandidate& r : set)
-    if (distance(r.f.look_at, c.f.look_at) <= radius_m) return true;
+    if (withinDistance(r.f.look_at, c.f.look_at, radius_m)) return true;
   return false;
 }
 
