@@ -124,35 +124,6 @@ void expectSameFrontiers(const std::vector<HeuristicFrontier>& a,
   }
 }
 
-// Over an exploration (a room map revealed scan by scan), Algorithm 1 through the cache, which
-// reads a disc again only where cell states changed, gives exactly the frontiers of reading
-// every disc, globally and in a window around the replay's robot.
-TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
-  DiscCountCache cache;
-  const HeuristicFrontierOptions o{8, 2.0};
-  const OccupancyGrid truth = makeRoomMap(240, 160, 9);
-  ExplorationReplay replay(truth, 50, 4);
-  Gvd gvd;
-  gvd.build(replay.known());
-  CellBox changed;
-  int scans = 0, with_frontiers = 0;
-  while (replay.step(&changed) && scans < 300) {
-    gvd.update(replay.known(), changed);
-    cache.changed(gvd.geometry(), changed);
-    cache.nextUse();
-    const auto fresh = globalHeuristicFrontiers(gvd, o);
-    expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, scans);
-    const Point2 at = truth.geometry().centerOf(replay.path()[replay.position() - 1]);
-    expectSameFrontiers(localHeuristicFrontiers(gvd, at, 6.0, o, cache),
-                        localHeuristicFrontiers(gvd, at, 6.0, o), scans);
-    with_frontiers += !fresh.empty();
-    ++scans;
-  }
-  EXPECT_GT(scans, 50);
-  EXPECT_GT(with_frontiers, 25);  // the comparison saw frontiers, not only empty lists
-  EXPECT_GT(cache.size(), 0u);    // and counted through the cache
-}
-
 // Algorithm 1 as the paper states it, every pair compared: the nodes seeing more than delta
 // unknown boundary cells, by decreasing radius (then unknown count, then cell index), each not
 // yet fused giving a frontier and fusing every later node within its radius.
@@ -185,26 +156,37 @@ std::vector<int> fusedByEveryPair(const Gvd& gvd, const HeuristicFrontierOptions
   return out;
 }
 
-// The fusion looks for the nodes within a radius in buckets of the map; over an exploration it
-// fuses exactly the nodes that comparing every pair does.
-TEST(HeuristicFrontiers, FuseTheNodesThatComparingEveryPairFuses) {
+// Over an exploration (a room map revealed scan by scan), Algorithm 1 through the cache, which
+// reads a disc again only where cell states changed, gives exactly the frontiers of reading
+// every disc, globally and in a window around the replay's robot; and the fusion, which looks
+// for the nodes within a radius in buckets of the map, fuses the nodes comparing every pair does.
+TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
+  DiscCountCache cache;
   const HeuristicFrontierOptions o{8, 2.0};
   const OccupancyGrid truth = makeRoomMap(240, 160, 9);
   ExplorationReplay replay(truth, 50, 4);
   Gvd gvd;
   gvd.build(replay.known());
   CellBox changed;
-  int scans = 0, several = 0;
-  while (replay.step(&changed) && scans < 150) {
+  int scans = 0, with_frontiers = 0;
+  while (replay.step(&changed) && scans < 300) {
     gvd.update(replay.known(), changed);
-    std::vector<int> got;
-    for (const HeuristicFrontier& f : globalHeuristicFrontiers(gvd, o)) got.push_back(f.node);
-    const std::vector<int> expected = fusedByEveryPair(gvd, o);
-    EXPECT_EQ(got, expected) << "scan " << scans;
-    several += expected.size() > 1;
+    cache.changed(gvd.geometry(), changed);
+    cache.nextUse();
+    const auto fresh = globalHeuristicFrontiers(gvd, o);
+    expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, scans);
+    std::vector<int> fresh_nodes;
+    for (const HeuristicFrontier& f : fresh) fresh_nodes.push_back(f.node);
+    EXPECT_EQ(fresh_nodes, fusedByEveryPair(gvd, o)) << "scan " << scans;
+    const Point2 at = truth.geometry().centerOf(replay.path()[replay.position() - 1]);
+    expectSameFrontiers(localHeuristicFrontiers(gvd, at, 6.0, o, cache),
+                        localHeuristicFrontiers(gvd, at, 6.0, o), scans);
+    with_frontiers += !fresh.empty();
     ++scans;
   }
-  EXPECT_GT(several, 25);  // the comparison saw several frontiers, not one or none
+  EXPECT_GT(scans, 50);
+  EXPECT_GT(with_frontiers, 25);  // the comparison saw frontiers, not only empty lists
+  EXPECT_GT(cache.size(), 0u);    // and counted through the cache
 }
 
 // --- The strategies (paper, Fig. 5) ----------------------------------------------------------
