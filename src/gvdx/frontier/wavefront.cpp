@@ -98,7 +98,7 @@ void WavefrontFrontierDetector::floodFromRobot(const OccupancyGrid& map, Cell ro
   level_ends_.push_back(queue_.size());
 }
 
-const std::vector<float>& WavefrontFrontierDetector::steps() {
+const std::vector<float>& WavefrontFrontierDetector::steps() const {
   if (steps_valid_) return steps_;
   const GridGeometry& g = scanned_map_.geometry();
   steps_.assign(g.cellCount(), std::numeric_limits<float>::infinity());

@@ -54,7 +54,7 @@ class WavefrontFrontierDetector {
   /// The breadth-first step counts (8-connected, every step 1) from the robot's cell through the
   /// free cells of the last detect()'s map, per cell, +inf where the flood did not reach: the
   /// flood that found the frontiers counted them. Valid until the next detect().
-  const std::vector<float>& steps();
+  const std::vector<float>& steps() const;
 
   /// The cells of the frontiers the last detect() gave no goal (nowhere to stand within
   /// goal_search_radius_m: seen through a gap the robot does not fit), and the standing map it
@@ -84,9 +84,10 @@ class WavefrontFrontierDetector {
   std::vector<std::uint8_t> padded_;     // floodFromRobot: cell classes with a border
   std::vector<std::int32_t> queue_;      // floodFromRobot: padded indices
   std::vector<std::size_t> level_ends_;  // floodFromRobot: where each step count's cells end
-  std::vector<float> padded_steps_;      // steps(): per padded cell
-  std::vector<float> steps_;             // steps(): padded_steps_ without the border
-  bool steps_valid_ = false;
+  // steps()'s cache, filled on the first call after a scan.
+  mutable std::vector<float> padded_steps_;  // per padded cell
+  mutable std::vector<float> steps_;         // padded_steps_ without the border
+  mutable bool steps_valid_ = false;
   std::vector<std::vector<Cell>> unstandable_;
 };
 

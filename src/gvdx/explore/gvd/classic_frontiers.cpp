@@ -43,8 +43,7 @@ HeuristicFrontier asHeuristicFrontier(Frontier& f, Cell shift, const GridGeometr
 
 std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detector,
                                                 const GvdScene& scene, double window_m,
-                                                std::vector<double>* path_m,
-                                                std::vector<float>* steps_out, double min_size_m) {
+                                                std::vector<double>* path_m, double min_size_m) {
   std::vector<HeuristicFrontier> out;
   const OccupancyGrid& map = scene.map;
   // Cells beyond the window's edge do not exist for the detector, so the edge makes no
@@ -68,7 +67,6 @@ std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detec
     if (path_m) path_m->push_back(double(detector.steps()[sg.index(f.goal)]) * sg.resolution());
     out.push_back(asHeuristicFrontier(f, shift, map.geometry(), scene.footprint));
   }
-  if (path_m && steps_out) *steps_out = detector.steps();
   return out;
 }
 
@@ -76,8 +74,8 @@ std::vector<GvdCandidate> classicCandidates(WavefrontFrontierDetector& detector,
                                             const GvdScene& scene, ClassicLeftovers* leftovers,
                                             double min_size_m) {
   std::vector<double> path_m;
-  const std::vector<HeuristicFrontier> classic = classicFrontiers(
-      detector, scene, 0.0, &path_m, leftovers ? &leftovers->steps : nullptr, min_size_m);
+  const std::vector<HeuristicFrontier> classic =
+      classicFrontiers(detector, scene, 0.0, &path_m, min_size_m);
   const double res = scene.map.geometry().resolution();
   std::vector<GvdCandidate> out;
   for (std::size_t i = 0; i < classic.size(); ++i) {

@@ -20,18 +20,16 @@ inline constexpr double kUnreachableCost_m = 1e6;
 /// detector's own min_size_m). path_m (optional) receives, for each, the 8-connected step count
 /// from the robot to its goal through known free space of the searched area, in metres (+inf
 /// where there is none: the detector's steps(), a ranking, not an exact length, at a fraction of
-/// a Dijkstra's cost); steps_out (optional, with path_m) the step counts themselves, per cell of
-/// the searched area.
+/// a Dijkstra's cost).
 std::vector<HeuristicFrontier> classicFrontiers(
     WavefrontFrontierDetector& detector, const GvdScene& scene, double window_m = 0.0,
-    std::vector<double>* path_m = nullptr, std::vector<float>* steps_out = nullptr,
+    std::vector<double>* path_m = nullptr,
     double min_size_m = std::numeric_limits<double>::quiet_NaN());
 
 /// What a search over the whole map found besides its candidates.
 struct ClassicLeftovers {
   std::vector<GvdCandidate> retry;     ///< blacklisted, but not given up for good
   std::vector<GvdCandidate> given_up;  ///< blacklisted for good: their goals cannot see them
-  std::vector<float> steps;            ///< 8-connected free-space steps from the robot, per cell
 };
 
 /// The classic frontiers of the whole map as candidates, costed by the free-space path (the

@@ -1,5 +1,7 @@
 #include "gvdx/explore/gvd/frontier_memory.h"
 
+#include <cmath>
+
 namespace gvdx {
 
 int FrontierMemory::stamp(const std::vector<HeuristicFrontier>& local, double time_s) {
@@ -30,8 +32,9 @@ int FrontierMemory::nearest(Point2 p) const {
   int best = -1;
   double best_m = match_radius_m_;
   for (std::size_t i = 0; i < records_.size(); ++i) {
-    if (!withinDistance(records_[i].position, p, best_m)) continue;
-    const double d = distance(records_[i].position, p);
+    const Point2 q = records_[i].position;
+    if (std::abs(q.x - p.x) > best_m || std::abs(q.y - p.y) > best_m) continue;  // no hypot
+    const double d = distance(q, p);
     if (d <= best_m) {
       best_m = d;
       best = int(i);

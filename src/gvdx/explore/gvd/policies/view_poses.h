@@ -20,8 +20,8 @@ class ViewPoses {
   explicit ViewPoses(ViewPosesPolicy options) : options_(options) {}
 
   /// The view poses of the leftovers and of the frontiers the detector's last search gave no
-  /// goal, costed by the leftovers' free-space steps; poses tried before, and poses within
-  /// min_distance_m of the robot (reached where it stands), are passed over.
+  /// goal, costed by the free-space steps of that search (detector.steps()); poses tried before,
+  /// and poses within min_distance_m of the robot (reached where it stands), are passed over.
   std::vector<GvdCandidate> candidates(const WavefrontFrontierDetector& detector,
                                        const GvdScene& scene, const ClassicLeftovers& leftovers);
   /// Records that the pose at goal was chosen.
