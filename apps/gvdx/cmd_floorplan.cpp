@@ -26,7 +26,8 @@ void addFloorPlanCommand(CLI::App& root, Action& action) {
   auto args = std::make_shared<FloorPlanArgs>();
   CLI::App* cmd =
       root.add_subcommand("floorplan", "write a random floor plan as a map (as gvdx soak makes)");
-  cmd->add_option("--style", args->style, "random | rooms | office | maze | hall | hospital")
+  cmd->add_option("--style", args->style,
+                  "random | rooms | office | maze | hall | hospital | cave | lab | grid")
       ->capture_default_str();
   cmd->add_option("--size", args->size, "W,H in metres (default: random, as the soak draws)")
       ->type_name("W,H");
@@ -47,13 +48,17 @@ void addFloorPlanCommand(CLI::App& root, Action& action) {
         o = hospitalFloorPlanOptions(140.0, 60.0);
       } else if (args->style != "random") {
         bool found = false;
-        for (FloorPlanStyle s : {FloorPlanStyle::kRooms, FloorPlanStyle::kOffice,
-                                 FloorPlanStyle::kMaze, FloorPlanStyle::kHall})
+        std::string names = "random, hospital";
+        for (FloorPlanStyle s : kFloorPlanStyles) {
+          names += std::string(", ") + floorPlanStyleName(s);
           if (args->style == floorPlanStyleName(s)) {
             o.style = s;
             found = true;
           }
-        if (!found) throw InputError("--style '" + args->style + "' is not one of the styles");
+        }
+        if (!found)
+          throw InputError("--style '" + args->style + "' is not one of the styles (" + names +
+                           ")");
       }
       if (!args->size.empty()) {
         const auto v = parseNumbers(args->size, 2, "--size");
