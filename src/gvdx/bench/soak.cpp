@@ -352,7 +352,8 @@ nlohmann::json soakJson(const SoakReport& report) {
                   {"time_cap_per_m2_s", o.time_cap_per_m2_s},
                   {"time_cap_gvd_drives", o.time_cap_gvd_drives},
                   {"stuck_transits", o.stuck_transits},
-                  {"budget_s", o.budget_s}};
+                  {"budget_s", o.budget_s},
+                  {"rerun_arguments", o.rerun_arguments}};
   if (o.shard.on()) j["options"]["shard"] = o.shard.text();
   j["planned_runs"] = report.planned_runs;
   j["budget_hit"] = report.budget_hit;
@@ -399,6 +400,7 @@ SoakOptions soakOptionsFromJson(const nlohmann::json& o) {
   opt.time_cap_gvd_drives = o.at("time_cap_gvd_drives").get<double>();
   opt.stuck_transits = o.at("stuck_transits").get<double>();
   opt.budget_s = o.at("budget_s").get<double>();
+  opt.rerun_arguments = o.value("rerun_arguments", std::string());
   return opt;
 }
 
