@@ -189,6 +189,43 @@ TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
   EXPECT_GT(cache.size(), 0u);    // and counted through the cache
 }
 
+// The cache's table grows from a thousand slots and drops the counts not read for a while: the
+// counts it gives are countBoundaryUnknown's all along, kept or counted again, and those not
+// read for kForgetAfterUses extractions are gone.
+TEST(HeuristicFrontiers, DiscCountCacheCountsStayExactThroughGrowthAndForgetting) {
+  const OccupancyGrid truth = makeRoomMap(240, 160, 9);
+  ExplorationReplay replay(truth, 50, 4);
+  for (int i = 0; i < 40 && replay.step(nullptr); ++i) {
+  }
+  Gvd gvd;
+  gvd.build(replay.known());
+  std::vector<Cell> cells;
+  for (int y = 2; y < 158; y += 2)
+    for (int x = 2; x < 238; x += 2) cells.push_back({x, y});
+  const auto expectExact = [&](DiscCountCache& cache, std::size_t from, std::size_t step) {
+    for (std::size_t i = from; i < cells.size(); i += step) {
+      const double radius_cells = 1.0 + double(i % 7);
+      Point2 cached{}, fresh{};
+      const int n = cache.count(gvd, cells[i], radius_cells, 2.0, &cached);
+      ASSERT_EQ(n, countBoundaryUnknown(gvd, cells[i], radius_cells, 2.0, &fresh)) << i;
+      EXPECT_EQ(cached.x, fresh.x);
+      EXPECT_EQ(cached.y, fresh.y);
+    }
+  };
+  DiscCountCache cache;
+  expectExact(cache, 0, 1);  // counted: the table grew past its first thousand slots
+  EXPECT_EQ(cache.size(), cells.size());
+  expectExact(cache, 0, 1);  // read back
+  // Counts are dropped at every kForgetAfterUses-th extraction once older than that.
+  for (std::uint32_t use = 0; use < 2 * DiscCountCache::kForgetAfterUses; ++use) {
+    cache.nextUse();
+    expectExact(cache, 0, 2);  // every other cell stays in use
+  }
+  EXPECT_EQ(cache.size(), (cells.size() + 1) / 2);
+  expectExact(cache, 0, 1);  // the forgotten ones counted again beside the kept ones
+  EXPECT_EQ(cache.size(), cells.size());
+}
+
 // --- The strategies (paper, Fig. 5) ----------------------------------------------------------
 
 // The paper's Fig. 5 read literally: V_current holds only the frontiers first extracted since the

@@ -14,7 +14,6 @@
 // with that box, clear() after each Gvd::build. One cache serves one Gvd.
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "gvdx/explore/heuristic_frontiers.h"
@@ -35,24 +34,37 @@ class DiscCountCache {
   int count(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells, Point2* mean_m);
   /// Once per extraction: drops the counts not read for kForgetAfterUses extractions.
   void nextUse();
-  std::size_t size() const { return entries_.size(); }
+  std::size_t size() const { return size_; }
 
  private:
-  struct Entry {
-    double radius_cells, margin_cells;
-    int unknown;
-    Point2 mean_m;
-    std::uint64_t revision;  // revision_ when counted
-    std::uint32_t used;      // use_ when last read
+  // One slot of the open-addressing table: a whole entry in one cache line, so that a lookup
+  // (a node of the whole map at every decision) costs one miss, where std::unordered_map's
+  // bucket, the node before and the node cost three (perf of the 200 m office's gvd run: 16 %
+  // of the CPU in count(), almost all of it in those loads).
+  struct alignas(64) Entry {
+    std::uint64_t key = 0;  // node cell index + 1; 0: the slot is empty
+    double radius_cells = 0.0, margin_cells = 0.0;
+    Point2 mean_m{};
+    std::uint64_t revision = 0;  // revision_ when counted
+    int unknown = 0;
+    std::uint32_t used = 0;  // use_ when last read
   };
   void reset(const GridGeometry& geometry);
   bool changedSince(const CellBox& box, std::uint64_t revision) const;
+  /// The slot of key, or the empty slot where it goes (linear probing).
+  Entry& slotOf(std::uint64_t key);
+  /// Makes room for one more entry: the table stays at most half full.
+  void reserveOne();
+  /// The table rebuilt at capacity slots with the entries keep() accepts.
+  template <class Keep>
+  void rehash(std::size_t capacity, Keep&& keep);
 
   GridGeometry geometry_;
   std::vector<std::uint64_t> stamps_;  // per block, row-major: the revision of its last change
   int block_columns_ = 0;
   std::uint64_t revision_ = 0;
-  std::unordered_map<std::size_t, Entry> entries_;  // by node cell index
+  std::vector<Entry> entries_;  // a power of two slots, or none
+  std::size_t size_ = 0;        // the slots in use
   std::uint32_t use_ = 0;
 };
 
