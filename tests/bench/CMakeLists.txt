@@ -14,3 +14,5 @@ if(TARGET gvdx)
   add_test(NAME bench_runs_db
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runs_db_test.sh $<TARGET_FILE:gvdx>)
 endif()
+# scripts/lead_table.py's ratios to the best baseline (docs/method.md, "Against the best baseline").
+add_test(NAME bench_lead_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lead_table_test.sh)
