@@ -2,6 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
+#include <string_view>
+
 #include "gvdx/common/error.h"
 #include "gvdx/io/config.h"
 #include "gvdx/io/sensor_profiles.h"
@@ -24,6 +28,24 @@ RunConfig ConfigArgs::load() const {
   if (!sensor.empty()) applySensorProfile(config, sensor);
   for (const auto& s : settings) applyConfigSetting(config, s);
   return config;
+}
+
+std::string ConfigArgs::commandArguments() const {
+  std::string out;
+  if (!config_file.empty()) out += " --config " + shellWord(config_file);
+  for (const std::string& s : settings) out += " --set " + shellWord(s);
+  return out;
+}
+
+std::string shellWord(const std::string& text) {
+  const bool plain = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("_-./=:,+@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return text;
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
 }
 
 bool stderrIsTerminal() {

@@ -21,7 +21,14 @@ struct ConfigArgs {
   /// with_sensor false: no --sensor (the soak sweeps its own list of profiles).
   void add(CLI::App& app, bool with_sensor = true);
   RunConfig load() const;
+  /// " --config FILE" and " --set KEY=VALUE" each, as a shell reads them back (shellWord): the
+  /// part of a command line that reruns this configuration. No --sensor.
+  std::string commandArguments() const;
 };
+
+/// text as one word of a POSIX shell: as it is when it holds only letters, digits and
+/// _-./=:,+@%, else in single quotes (a quote inside becomes '\'').
+std::string shellWord(const std::string& text);
 
 /// Strict "a,b[,c]" number lists (gvdx/io/cli_parse.h, where fuzz/ reaches it too).
 using gvdx::parseNumbers;

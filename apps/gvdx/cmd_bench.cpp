@@ -48,8 +48,7 @@ std::string commandLine(const BenchArgs& a) {
   if (a.jobs_given) c += " --jobs " + std::to_string(a.jobs);
   c += " --seed " + std::to_string(a.seed);
   if (a.deterministic) c += " --deterministic";
-  if (!a.config.config_file.empty()) c += " --config " + a.config.config_file;
-  for (const auto& s : a.config.settings) c += " --set " + s;
+  c += a.config.commandArguments();
   if (a.no_reference) c += " --no-reference";
   if (a.record) c += " --record";
   c += " --planning-pairs " + std::to_string(a.planning_pairs);

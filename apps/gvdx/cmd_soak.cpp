@@ -31,21 +31,6 @@ struct SoakArgs {
   ConfigArgs config;
 };
 
-// text in single quotes for a POSIX shell (a quote inside becomes '\'').
-std::string shellQuoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// The --config and --set arguments a rerun needs to run the soak's configuration.
-std::string configArguments(const ConfigArgs& config) {
-  std::string out;
-  if (!config.config_file.empty()) out += " --config " + shellQuoted(config.config_file);
-  for (const std::string& s : config.settings) out += " --set " + shellQuoted(s);
-  return out;
-}
-
 // The plans of interesting runs as map files, with the command that reruns each run.
 void savePlans(const SoakReport& report, const std::string& dir, bool all) {
   std::set<int> wanted;
@@ -141,7 +126,7 @@ int soakOutcome(const SoakReport& report, bool quiet) {
 int runSoakCommand(const SoakArgs& args) {
   SoakOptions opt = args.options;
   opt.sensors = splitList(args.sensors);
-  opt.rerun_arguments = configArguments(args.config);
+  opt.rerun_arguments = args.config.commandArguments();
   checkSoakOptions(opt);
   if (!args.shard.empty()) opt.shard = parseShard(args.shard);
   if (opt.shard.on() && args.out.empty())

@@ -1,21 +1,22 @@
 #!/usr/bin/env bash
 # gvdx soak's rerun.sh reruns each odd run exactly: the same termination, simulated time,
-# coverage and decisions as the soak recorded, under the soak's --set (a slower robot here). Its
-# runs time out by a cap that is not a whole number of seconds (a rounded cap, stuck time or
-# start yaw in the line would be another run).
+# coverage and decisions as the soak recorded, under the soak's --set (a slower robot; the value
+# ends in a space, which the rerun line must quote). Its runs time out by a cap that is not a
+# whole number of seconds (a rounded cap, stuck time or start yaw in the line would be another
+# run).
 # usage: soak_rerun_test.sh path/to/gvdx
 set -u
 G="$1"
 T="$(mktemp -d)"; trap 'rm -rf "$T"' EXIT
 "$G" soak --maps 2 --seed 3 --max-side 14 --methods nearest,gvd --sensors ideal,paper --jobs 2 \
-  --time-cap-base 20 --time-cap-per-m2 0.0137 --set robot.max_linear_mps=0.25 --quiet --out "$T/soak" ||
+  --time-cap-base 20 --time-cap-per-m2 0.0137 --set 'robot.max_linear_mps=0.25 ' --quiet --out "$T/soak" ||
   { echo "FAIL: soak"; exit 1; }
 python3 - "$G" "$T/soak" <<'PY'
 import json, os, shlex, subprocess, sys
 gvdx, soak = os.path.abspath(sys.argv[1]), sys.argv[2]
 runs = {(r["method"], r["plan"], r["sensor"]): r for r in json.load(open(soak + "/soak.json"))["runs"]}
 lines = [l for l in open(soak + "/rerun.sh").read().splitlines() if l.startswith("gvdx explore")]
-if not all(l.endswith(" --set 'robot.max_linear_mps=0.25'") for l in lines):
+if not all(l.endswith(" --set 'robot.max_linear_mps=0.25 '") for l in lines):
     sys.exit("FAIL: a rerun line does not carry the soak's --set")
 if len(lines) < 4:
     sys.exit(f"FAIL: {len(lines)} rerun lines for {len(runs)} runs capped at about 22 s")

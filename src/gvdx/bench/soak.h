@@ -45,7 +45,7 @@ struct SoakOptions {
   /// Run only this shard's runs (shard.h): run i of the plan (plan, seed, sensor, method order)
   /// is shard i mod N's. `gvdx soak merge` puts the shards' reports together (soak_shard.h).
   Shard shard;
-  /// The command line's --config and --set arguments, shell-quoted with a leading space: the
+  /// The command line's --config and --set arguments as shell words, each with a leading space: the
   /// odd runs' rerun commands (rerun.sh) carry them, so they run the soak's configuration.
   std::string rerun_arguments;
 };

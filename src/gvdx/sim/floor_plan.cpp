@@ -550,13 +550,14 @@ class Builder {
     Point2 at = g.centerOf(a);
     double heading = std::atan2(to.y - at.y, to.x - at.x) + uniform(-1.0, 1.0);
     const double step_m = o_.resolution_m;
-    const int wander_steps = int(3.0 * std::hypot(to.x - at.x, to.y - at.y) / step_m) + 10;
+    const int wander_steps = int(3.0 * distance(at, to) / step_m) + 10;
     const Point2 lo = g.centerOf({in.x0, in.y0}), hi = g.centerOf({in.x1 - 1, in.y1 - 1});
-    for (int step = 0; std::hypot(to.x - at.x, to.y - at.y) > step_m; ++step) {
+    for (int step = 0;; ++step) {
+      const double left_m = distance(at, to);
+      if (left_m <= step_m) break;
       carve(at, width_m / 2.0, in);
       // Past wander_steps the passage heads straight for b, so that it always arrives.
       // Steered harder near b, so that it does not circle it.
-      const double left_m = std::hypot(to.x - at.x, to.y - at.y);
       const double turn =
           std::remainder(std::atan2(to.y - at.y, to.x - at.x) - heading, 2.0 * std::numbers::pi);
       if (step < wander_steps)
