@@ -267,9 +267,11 @@ void BM_OneToMany(benchmark::State& state) {
     benchmark::DoNotOptimize(d.data());
   }
   state.counters["nodes"] = double(gvd.graph().nodeCount());
+  state.counters["hubs"] =
+      double(ChainGraph(gvd.graph(), GvdPlannerOptions{}.robot_radius_m).hubCount());
   state.counters["reached"] = double(reached);
 }
-BENCHMARK(BM_OneToMany)->Arg(300)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OneToMany)->Arg(300)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
 // The global tour's matrix: GVD path distances between 40 points spread over the map (the
 // strategy's default max_clusters), each search stopped once the points' nodes are settled.
@@ -287,7 +289,7 @@ void BM_DistanceMatrix(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(planner.distanceMatrix(points).data());
   state.counters["nodes"] = double(gvd.graph().nodeCount());
 }
-BENCHMARK(BM_DistanceMatrix)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DistanceMatrix)->Arg(300)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 // Point-to-point GVD plan across the map.
 void BM_PlanGvd(benchmark::State& state) {

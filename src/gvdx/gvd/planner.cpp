@@ -30,51 +30,7 @@ void seedNodes(const Attachment& from, double res, std::vector<double>& dist, Mi
   }
 }
 
-// Flags node as one a search needs; count counts the nodes flagged.
-void want(std::vector<std::uint8_t>& wanted, std::size_t& count, int node) {
-  std::uint8_t& w = wanted[std::size_t(node)];
-  count += w == 0 ? 1 : 0;
-  w = 1;
-}
-
-// Dijkstra from the nodes already in heap (their dist set), relaxing node u's arcs through
-// for_arcs(u, relax), relax(v, length_m); with `wanted` (a flag per node, wanted_count set) it
-// stops once those nodes are settled. A settled node's distance is final, and the distances do
-// not depend on the order in which equal distances are settled or arcs relaxed (each is the
-// least left-to-right sum of edge lengths over the paths to it, and adding a length is monotone
-// in floating point), so they are graphDijkstra's to the bit.
-template <class ForArcs>
-void settleNodes(std::vector<double>& dist, MinHeap& heap, const std::vector<std::uint8_t>* wanted,
-                 std::size_t wanted_count, ForArcs&& for_arcs) {
-  std::size_t left = wanted_count;
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > dist[std::size_t(u)]) continue;
-    if (wanted && (*wanted)[std::size_t(u)] && --left == 0) return;
-    for_arcs(u, [&, d = d](std::int32_t v, double length_m) {
-      const double nd = d + length_m;
-      if (nd < dist[std::size_t(v)]) {
-        dist[std::size_t(v)] = nd;
-        heap.push({nd, v});
-      }
-    });
-  }
-}
-
 }  // namespace
-
-// The graph's edges the robot fits through, as one run of arcs per node: the many-to-many
-// searches read these instead of the graph's incidence lists, whose edges lie scattered through
-// its edge pool.
-struct GvdPlanner::Arcs {
-  struct Arc {
-    double length_m;
-    std::int32_t to;
-  };
-  std::vector<std::uint32_t> begin;  // node u's arcs: [begin[u], begin[u + 1])
-  std::vector<Arc> arcs;
-};
 
 struct GvdPlanner::Attachment {
   bool valid = false;
@@ -246,39 +202,16 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
   return dist;
 }
 
-GvdPlanner::Arcs GvdPlanner::passableArcs() const {
-  const std::size_t node_count = gvd_.graph().nodeCount();
-  Arcs a;
-  a.begin.reserve(node_count + 1);
-  a.begin.push_back(0);
-  for (int u = 0; u < int(node_count); ++u) {
-    forPassableEdges(u, [&](std::uint32_t, int v, double length_m) {
-      a.arcs.push_back({length_m, v});
-    });
-    a.begin.push_back(std::uint32_t(a.arcs.size()));
-  }
-  return a;
+ChainGraph GvdPlanner::chains() const {
+  return ChainGraph(gvd_.graph(), options_.robot_radius_m - 1e-12);
 }
 
-std::vector<double> GvdPlanner::nodeDistances(const Attachment& from, const Arcs* arcs,
-                                              const std::vector<std::uint8_t>* wanted,
-                                              std::size_t wanted_count) const {
-  const GvdGraph& graph = gvd_.graph();
+std::vector<std::pair<int, double>> GvdPlanner::seeds(const Attachment& from) const {
   const double res = gvd_.geometry().resolution();
-  std::vector<double> dist(graph.nodeCount(), kUnreachable);
-  MinHeap heap;
-  seedNodes(from, res, dist, heap);
-  if (arcs) {
-    settleNodes(dist, heap, wanted, wanted_count, [&](std::int32_t u, auto&& relax) {
-      for (std::uint32_t k = arcs->begin[std::size_t(u)]; k < arcs->begin[std::size_t(u) + 1]; ++k)
-        relax(arcs->arcs[k].to, arcs->arcs[k].length_m);
-    });
-    return dist;
-  }
-  settleNodes(dist, heap, wanted, wanted_count, [&](std::int32_t u, auto&& relax) {
-    forPassableEdges(u, [&](std::uint32_t, int v, double length_m) { relax(v, length_m); });
-  });
-  return dist;
+  std::vector<std::pair<int, double>> out;
+  out.reserve(from.nodes.size());
+  for (const auto& [node, cost] : from.nodes) out.push_back({node, cost * res});
+  return out;
 }
 
 // Keeps, from each point, only the farthest point ahead it sees (bounded look-ahead, searched
@@ -540,7 +473,7 @@ std::vector<double> GvdPlanner::distancesToNodes(Point2 from) const {
   if (nn == 0 || !gvd_.geometry().contains(from)) return std::vector<double>(nn, kUnreachable);
   const Attachment a = attach(gvd_.geometry().cellOf(from), nullptr);
   if (!a.valid) return std::vector<double>(nn, kUnreachable);
-  return graphDijkstra(a, nullptr, nullptr, nullptr);
+  return chains().distances(seeds(a));
 }
 
 std::vector<double> GvdPlanner::distancesToNodes(Point2 from, const std::vector<int>& nodes) const {
@@ -548,12 +481,7 @@ std::vector<double> GvdPlanner::distancesToNodes(Point2 from, const std::vector<
   if (gvd_.empty() || nodes.empty() || !gvd_.geometry().contains(from)) return out;
   const Attachment a = attach(gvd_.geometry().cellOf(from), nullptr);
   if (!a.valid) return out;
-  std::vector<std::uint8_t> wanted(gvd_.graph().nodeCount(), 0);
-  std::size_t count = 0;
-  for (int n : nodes) want(wanted, count, n);
-  const std::vector<double> d = nodeDistances(a, nullptr, &wanted, count);
-  for (std::size_t i = 0; i < nodes.size(); ++i) out[i] = d[std::size_t(nodes[i])];
-  return out;
+  return chains().distancesTo(seeds(a), nodes);
 }
 
 std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>& to) const {
@@ -563,7 +491,7 @@ std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>
   const Cell s = g.cellOf(from);
   const Attachment a = attach(s, nullptr);
   if (!a.valid) return out;
-  const std::vector<double> d = graphDijkstra(a, nullptr, nullptr, nullptr);
+  const std::vector<double> d = chains().distances(seeds(a));
   for (std::size_t i = 0; i < to.size(); ++i) {
     if (!g.contains(to[i])) continue;
     const Cell t = g.cellOf(to[i]);
@@ -586,24 +514,27 @@ std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
   att.reserve(m);
   for (const Point2& p : points)
     att.push_back(g.contains(p) ? attach(g.cellOf(p), nullptr) : Attachment{});
-  // Each row needs the distances of the nodes the points attach to, no others.
-  std::vector<std::uint8_t> wanted(gvd_.graph().nodeCount(), 0);
-  std::size_t wanted_count = 0;
-  for (const Attachment& a : att)
-    for (const auto& [node, cost] : a.nodes) want(wanted, wanted_count, node);
-  const Arcs arcs = passableArcs();
+  // Each row needs the distances of the nodes the points attach to, no others: point j's
+  // nodes are wanted[first[j]...].
+  std::vector<int> wanted;
+  std::vector<std::size_t> first;
+  for (const Attachment& a : att) {
+    first.push_back(wanted.size());
+    for (const auto& [node, cost] : a.nodes) wanted.push_back(node);
+  }
+  const ChainGraph graph = chains();
   for (std::size_t i = 0; i < m; ++i) {
     if (!att[i].valid) continue;
     out[i][i] = 0.0;
-    const std::vector<double> d = nodeDistances(att[i], &arcs, &wanted, wanted_count);
+    const std::vector<double> d = graph.distancesTo(seeds(att[i]), wanted);
     for (std::size_t j = 0; j < m; ++j) {
       if (j == i || !att[j].valid) continue;
       const Cell t = g.cellOf(points[j]);
       double best = kUnreachable;
       if (att[i].window.contains(t) && std::isfinite(att[i].dist[std::size_t(att[i].local(t))]))
         best = att[i].dist[std::size_t(att[i].local(t))] * g.resolution();
-      for (const auto& [node, cost] : att[j].nodes)
-        best = std::min(best, d[std::size_t(node)] + cost * g.resolution());
+      for (std::size_t k = 0; k < att[j].nodes.size(); ++k)
+        best = std::min(best, d[first[j] + k] + att[j].nodes[k].second * g.resolution());
       out[i][j] = best;
     }
   }

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "gvdx/common/options.h"
+#include "gvdx/gvd/chain_graph.h"
 #include "gvdx/gvd/gvd.h"
 
 namespace gvdx {
@@ -75,18 +76,14 @@ class GvdPlanner {
 
  private:
   struct Attachment;
-  struct Arcs;
   Attachment attach(Cell c, const Cell* target) const;
   /// visit(edge index, other end, length_m) for each edge at node u the robot fits through.
   template <class Visit>
   void forPassableEdges(int u, Visit&& visit) const;
-  Arcs passableArcs() const;
-  /// graphDijkstra's distances alone (no predecessors, no goal), over arcs (null: the graph's
-  /// incidence lists); with `wanted` (1 per node needed, `wanted_count` of them) it stops once
-  /// those are settled, and only their distances are final.
-  std::vector<double> nodeDistances(const Attachment& from, const Arcs* arcs,
-                                    const std::vector<std::uint8_t>* wanted = nullptr,
-                                    std::size_t wanted_count = 0) const;
+  /// The graph's edges the robot fits through, chains contracted: the distance-only searches.
+  ChainGraph chains() const;
+  /// An attachment's nodes and costs in metres, where a graph search starts.
+  std::vector<std::pair<int, double>> seeds(const Attachment& from) const;
   bool validate(Point2 start, Point2 goal, GvdPath& path) const;
   std::vector<double> graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
                                     const std::vector<double>* goal_cost, int* best_node) const;
