@@ -391,6 +391,57 @@ TEST(GvdExplorer, PocketInTheWindowIsVisitedBeforeLeaving) {
   EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.5);
 }
 
+TEST(GvdExplorer, EnclosedPocketsRuleOutAFrontierOntoASmallClosedRegionOnly) {
+  // The 0.6 m gap at x = 3.0 m (a classic frontier only, delta 8) and a GVD frontier, the
+  // 1 m opening at x = 15 m. Behind the gap, a closed outline leaves 0.06 m^2 unknown (the
+  // inside of a box the laser saw but for its near side): with the policy the robot does not
+  // go there but to the opening; without, it clears the pocket first. Behind the opening the
+  // unknown runs to the map's edge, so the policy never rules it out.
+  Corridor c;
+  c.openPocket();
+  c.open(kP3, true);
+  for (int x = 29; x <= 36; ++x) c.map.at({x, 50}) = kOccupied;
+  GvdExplorerOptions o = sceneOptions();
+  o.frontiers.delta = 8;
+  GvdExplorer plain(footprint(), o, 1);
+  Decision d = decideAt(plain, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_NEAR(d.goal.x, 3.3, 0.6);
+  o.enclosed_pockets.enabled = true;
+  GvdExplorer e(footprint(), o, 1);
+  d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.5);
+  // The opening explored, nothing is left: finished, the pocket unvisited.
+  c.close(kP3, true);
+  EXPECT_EQ(decideAt(e, c.map, d.goal, 60.0, DecisionReason::kGoalReached, d.goal).kind,
+            Decision::Kind::kFinished);
+  // A closed region larger than max_area_m2 (1.3 m^2 here) may hold space worth the trip.
+  for (int x = 29; x <= 36; ++x) c.map.at({x, 50}) = kUnknown;
+  for (int x = 24; x <= 41; ++x) c.map.at({x, 58}) = kOccupied;
+  for (int y = 50; y <= 58; ++y) c.map.at({24, y}) = c.map.at({41, y}) = kOccupied;
+  GvdExplorer large(footprint(), o, 1);
+  d = decideAt(large, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
+  ASSERT_EQ(d.kind, Decision::Kind::kGoal);
+  EXPECT_NEAR(d.goal.x, 3.3, 0.6);
+}
+
+TEST(EnclosedPockets, AnUnknownRegionIsEnclosedWhenClosedWithinTheMapAndSmall) {
+  OccupancyGrid map{GridGeometry(20, 20, 0.1), kFree};
+  for (int y = 5; y <= 9; ++y)
+    for (int x = 5; x <= 9; ++x)
+      map.at({x, y}) = (x == 5 || x == 9 || y == 5 || y == 9) ? kOccupied : kUnknown;
+  EXPECT_TRUE(enclosedUnknown(map, {{7, 7}}, 9));   // 3 x 3 unknown inside the outline
+  EXPECT_FALSE(enclosedUnknown(map, {{7, 7}}, 8));  // larger than the bound
+  map.at({9, 9}) = kUnknown;                        // a diagonal leak: 8-connected, it joins
+  map.at({10, 10}) = kUnknown;
+  EXPECT_FALSE(enclosedUnknown(map, {{7, 7}}, 9));
+  map.at({9, 9}) = map.at({10, 10}) = kOccupied;
+  map.at({0, 7}) = kUnknown;  // a region on the map's edge is open
+  EXPECT_FALSE(enclosedUnknown(map, {{0, 7}}, 9));
+  EXPECT_FALSE(enclosedUnknown(map, {{12, 12}}, 9));  // no unknown seed: nothing enclosed
+}
+
 TEST(GvdExplorer, TheGlobalTourTakesAPocketLeftBehind) {
   // The 0.6 m gap at x = 3.0 m (no GVD frontier with delta 8) and an opening at x = 15-16 m
   // (a global GVD frontier); the robot at x = 8 m has neither in its window nor its pocket

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gvdx/explore/gvd/policies/enclosed_pockets.h"
 #include "gvdx/explore/heuristic_frontiers.h"
 #include "gvdx/frontier/goal_blacklist.h"
 #include "gvdx/frontier/standing.h"
@@ -77,6 +78,7 @@ struct GvdScene {
   Point2 robot;
   Footprint footprint;
   GoalBlock& blocked;
+  const EnclosedPockets& enclosed;  ///< frontiers that are no goals (the policy off: none)
 };
 
 }  // namespace gvdx

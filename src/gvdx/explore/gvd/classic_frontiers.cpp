@@ -64,8 +64,10 @@ std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detec
                                     : detector.detect(*searched, scene.robot, blocked, min_size_m);
   if (path_m) path_m->clear();
   for (Frontier& f : found) {
+    HeuristicFrontier h = asHeuristicFrontier(f, shift, map.geometry(), scene.footprint);
+    if (scene.enclosed.contains(map, h)) continue;
     if (path_m) path_m->push_back(double(detector.steps()[sg.index(f.goal)]) * sg.resolution());
-    out.push_back(asHeuristicFrontier(f, shift, map.geometry(), scene.footprint));
+    out.push_back(std::move(h));
   }
   return out;
 }

@@ -32,6 +32,11 @@ GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::u
       fallback_(options),
       finish_(options.finish, options.last_look.min_new_cells, options.blacklist.radius_m) {}
 
+void GvdExplorer::syncEnclosed(const GridGeometry& g) {
+  const EnclosedPocketsPolicy& p = options_.enclosed_pockets;
+  if (p.enabled) enclosed_ = {p.max_area_m2, g.resolution(), options_.frontiers.disc_margin_cells};
+}
+
 void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler) {
   ScopedStage stage(profiler, "gvd_update");
   if (!gvd_valid_ || gvd_.geometry() != map.geometry() || !change || change->geometry_changed) {
@@ -45,10 +50,25 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
   gvd_.graph();  // the lazy graph is brought up to date here, not inside decide()
 }
 
+namespace {
+
+// The enclosed-pockets policy at the source: a frontier it rules out is no candidate of any
+// set, is kept in no memory and preempts no goal (the classic frontiers: classicFrontiers).
+std::vector<HeuristicFrontier> withoutEnclosed(const GvdScene& scene,
+                                               std::vector<HeuristicFrontier> fs) {
+  if (scene.enclosed.enabled())
+    std::erase_if(
+        fs, [&](const HeuristicFrontier& f) { return scene.enclosed.contains(scene.map, f); });
+  return fs;
+}
+
+}  // namespace
+
 std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const GvdScene& scene) {
   const double window_m = options_.frontiers.window_m;
   if (!wavefront_source_)
-    return localHeuristicFrontiers(gvd_, scene.robot, window_m, hf_, disc_counts_);
+    return withoutEnclosed(scene,
+                           localHeuristicFrontiers(gvd_, scene.robot, window_m, hf_, disc_counts_));
   std::vector<HeuristicFrontier> out;
   const double h = 0.5 * window_m;
   for (const HeuristicFrontier& f : classicFrontiers(classic_, scene))
@@ -58,7 +78,8 @@ std::vector<HeuristicFrontier> GvdExplorer::extractLocal(const GvdScene& scene) 
 }
 
 std::vector<HeuristicFrontier> GvdExplorer::extractGlobal(const GvdScene& scene) {
-  if (!wavefront_source_) return globalHeuristicFrontiers(gvd_, hf_, disc_counts_);
+  if (!wavefront_source_)
+    return withoutEnclosed(scene, globalHeuristicFrontiers(gvd_, hf_, disc_counts_));
   return classicFrontiers(classic_, scene);
 }
 
@@ -73,6 +94,7 @@ bool GvdExplorer::targetObservedNow() const {
 bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot,
                           double time_s, Profiler* profiler) {
   syncGvd(map, &change, profiler);
+  syncEnclosed(map.geometry());
   if (!target_) return false;
   if (options_.observed_goal.enabled && targetObservedNow()) return true;
   if (!options_.preempt.enabled || !options_.sets.local_strategies ||
@@ -81,7 +103,7 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
   if (time_s - last_observe_extract_s_ < options_.frontiers.observe_period_s) return false;
   last_observe_extract_s_ = time_s;
   ScopedStage stage(profiler, "observe_frontiers");
-  const GvdScene scene{map, gvd_, robot.position(), footprint_, blocked_};
+  const GvdScene scene{map, gvd_, robot.position(), footprint_, blocked_, enclosed_};
   const std::size_t before = memory_.size();
   memory_.stamp(extractLocal(scene), time_s);
   // A new local frontier preempts the goal (the paper); one at the goal itself does not.
@@ -144,12 +166,14 @@ void GvdExplorer::buildSets(const GvdScene& scene, const std::vector<HeuristicFr
 Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler) {
   if (!gvd_valid_ || gvd_.geometry() != context.map.geometry())
     syncGvd(context.map, nullptr, profiler);
+  syncEnclosed(context.map.geometry());
   settleLastGoal(context);
   const Heading heading = headingFor(context);
   const bool keep_global = heading.any() && options_.goal_keeping.keep_global_goal &&
                            target_->strategy == s::kGlobal && !targetObservedNow();
   target_.reset();
-  const GvdScene scene{context.map, gvd_, context.robot.position(), footprint_, blocked_};
+  const GvdScene scene{context.map, gvd_,     context.robot.position(),
+                       footprint_,  blocked_, enclosed_};
   std::vector<HeuristicFrontier> local, global;
   {
     ScopedStage stage(profiler, "frontiers");

@@ -73,6 +73,7 @@ class GvdExplorer : public Explorer {
 
  private:
   void syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler);
+  void syncEnclosed(const GridGeometry& g);
   std::vector<HeuristicFrontier> extractLocal(const GvdScene& scene);
   std::vector<HeuristicFrontier> extractGlobal(const GvdScene& scene);
   bool targetObservedNow() const;
@@ -101,6 +102,7 @@ class GvdExplorer : public Explorer {
   bool gvd_valid_ = false;
   WavefrontFrontierDetector classic_;
   GoalBlock blocked_;
+  EnclosedPockets enclosed_;  // disabled until the policy is on and the map's resolution known
   FrontierMemory memory_;
   GlobalTour global_tour_;
   Fallback fallback_;
