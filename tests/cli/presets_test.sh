@@ -8,7 +8,7 @@ G="$1"
 source "$(dirname "$0")/check.sh"
 "$G" config > "$T/config.yaml" || { echo "FAIL: gvdx config"; exit 1; }
 policies="observed_goal standability approach blacklist path_limits pockets passing_pockets departure_pockets
-          goal_keeping global_pockets fallback view_poses last_look enclosed_pockets finish"
+          goal_keeping global_pockets fallback view_poses last_look finish"
 python3 - "$T/config.yaml" $policies > "$T/sections" <<'PY' || fail=$((fail + 1))
 import sys
 lines = open(sys.argv[1]).read().splitlines()

@@ -407,7 +407,7 @@ TEST(GvdExplorer, EnclosedPocketsRuleOutAFrontierOntoASmallClosedRegionOnly) {
   Decision d = decideAt(plain, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
   EXPECT_NEAR(d.goal.x, 3.3, 0.6);
-  o.enclosed_pockets.enabled = true;
+  o.classic.max_enclosed_unknown_m2 = 0.5;
   GvdExplorer e(footprint(), o, 1);
   d = decideAt(e, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
@@ -424,22 +424,6 @@ TEST(GvdExplorer, EnclosedPocketsRuleOutAFrontierOntoASmallClosedRegionOnly) {
   d = decideAt(large, c.map, {2.0, 3.5}, 1.0, DecisionReason::kStart);
   ASSERT_EQ(d.kind, Decision::Kind::kGoal);
   EXPECT_NEAR(d.goal.x, 3.3, 0.6);
-}
-
-TEST(EnclosedPockets, AnUnknownRegionIsEnclosedWhenClosedWithinTheMapAndSmall) {
-  OccupancyGrid map{GridGeometry(20, 20, 0.1), kFree};
-  for (int y = 5; y <= 9; ++y)
-    for (int x = 5; x <= 9; ++x)
-      map.at({x, y}) = (x == 5 || x == 9 || y == 5 || y == 9) ? kOccupied : kUnknown;
-  EXPECT_TRUE(enclosedUnknown(map, {{7, 7}}, 9));   // 3 x 3 unknown inside the outline
-  EXPECT_FALSE(enclosedUnknown(map, {{7, 7}}, 8));  // larger than the bound
-  map.at({9, 9}) = kUnknown;                        // a diagonal leak: 8-connected, it joins
-  map.at({10, 10}) = kUnknown;
-  EXPECT_FALSE(enclosedUnknown(map, {{7, 7}}, 9));
-  map.at({9, 9}) = map.at({10, 10}) = kOccupied;
-  map.at({0, 7}) = kUnknown;  // a region on the map's edge is open
-  EXPECT_FALSE(enclosedUnknown(map, {{0, 7}}, 9));
-  EXPECT_FALSE(enclosedUnknown(map, {{12, 12}}, 9));  // no unknown seed: nothing enclosed
 }
 
 TEST(GvdExplorer, TheGlobalTourTakesAPocketLeftBehind) {

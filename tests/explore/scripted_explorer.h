@@ -65,7 +65,7 @@ class ScriptedExplorer final : public Explorer {
     const std::size_t k = recording_->decides.size() - 1;
     return k < script_.size() ? script_[k] : Decision::finished();
   }
-  double minFrontierSize_m() const override { return 1e9; }  // its finish is never questioned
+  FrontierRule frontierRule() const override { return {1e9}; }  // its finish is never questioned
 
   std::shared_ptr<const Recording> recording() const { return recording_; }
   /// Keep a copy of the map at every observe() (to replay a run to another front end).

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "../sim/test_maps.h"
+#include "gvdx/frontier/enclosed_unknown.h"
 #include "gvdx/frontier/goal_blacklist.h"
 #include "gvdx/frontier/wavefront.h"
 #include "gvdx/grid/cell_loops.h"
@@ -237,6 +238,56 @@ TEST(WavefrontFrontiers, ARepeatedDetectGivesAFreshDetectorsResult) {
   map.at({31, 23}) = kFree;
   same(reused.detect(map, moved), fresh.detect(map, moved));
   EXPECT_EQ(reused.steps(), fresh.steps());
+}
+
+TEST(EnclosedUnknown, ARegionIsEnclosedWhenClosedWithinTheMapAndSmall) {
+  OccupancyGrid map{GridGeometry(20, 20, 0.1), kFree};
+  for (int y = 5; y <= 9; ++y)
+    for (int x = 5; x <= 9; ++x)
+      map.at({x, y}) = (x == 5 || x == 9 || y == 5 || y == 9) ? kOccupied : kUnknown;
+  EXPECT_TRUE(enclosedUnknown(map, {{7, 7}}, 9));   // 3 x 3 unknown inside the outline
+  EXPECT_FALSE(enclosedUnknown(map, {{7, 7}}, 8));  // larger than the bound
+  map.at({9, 9}) = kUnknown;                        // a diagonal leak: 8-connected, it joins
+  map.at({10, 10}) = kUnknown;
+  EXPECT_FALSE(enclosedUnknown(map, {{7, 7}}, 9));
+  map.at({9, 9}) = map.at({10, 10}) = kOccupied;
+  map.at({0, 7}) = kUnknown;  // a region on the map's edge is open
+  EXPECT_FALSE(enclosedUnknown(map, {{0, 7}}, 9));
+  EXPECT_FALSE(enclosedUnknown(map, {{12, 12}}, 9));  // no unknown seed: nothing enclosed
+}
+
+// A known room with a box whose inside is unknown, seen through a 0.3 m gap in its top side
+// (x 10-12), and a door on the right onto unknown space that reaches the map's edge.
+OccupancyGrid roomWithAnOpenBox() {
+  return testing::mapFromText({
+      "#####################?????",
+      "#...................#?????",
+      "#...................#?????",
+      "#...................#?????",
+      "#........#...#......#?????",
+      "#........#???#...........?",
+      "#........#???#...........?",
+      "#........#???#...........?",
+      "#........#####......#?????",
+      "#...................#?????",
+      "#...................#?????",
+      "#####################?????",
+  });
+}
+
+TEST(WavefrontFrontiers, AFrontierOntoASmallClosedUnknownRegionIsNoneUnderTheRule) {
+  const OccupancyGrid map = roomWithAnOpenBox();
+  const Footprint fp{0.1, 0.15};  // a small robot: the box stands 0.3 m below the wall
+  const Point2 robot{0.5, 0.5};
+  // Without the rule both frontiers count: the box's gap and the door.
+  EXPECT_EQ(WavefrontFrontierDetector(fp, {0.3, 1.0}).detect(map, robot).size(), 2u);
+  // With it, the gap (0.09 m^2 behind it) is none; the door, onto open unknown, stays.
+  const std::vector<Frontier> ruled =
+      WavefrontFrontierDetector(fp, {0.3, 1.0, 0.5}).detect(map, robot);
+  ASSERT_EQ(ruled.size(), 1u);
+  EXPECT_GT(ruled[0].centroid_m.x, 2.0);
+  // A bound below the region's area keeps it.
+  EXPECT_EQ(WavefrontFrontierDetector(fp, {0.3, 1.0, 0.05}).detect(map, robot).size(), 2u);
 }
 
 TEST(GoalBlacklist, AFailedGoalIsBlockedUntilTheMapAroundItChanges) {

@@ -497,15 +497,38 @@ TEST(FinishCheck, AFrontierTheRobotCanReachIsLeftAndOneBehindANarrowGapIsNot) {
         c = '.';
     }
   const OccupancyGrid open = testing::mapFromText(rows);
-  EXPECT_EQ(frontiersLeft(open, robotFootprint(), {1.0, 1.5}, 0.3).size(), 1u);
+  EXPECT_EQ(frontiersLeft(open, robotFootprint(), {1.0, 1.5}, {0.3}).size(), 1u);
   // The opening narrowed to 0.2 m: the robot saw the strip but cannot get there.
   for (int y = 10; y < 20; ++y)
     if (y < 14 || y >= 16) rows[std::size_t(y)][39] = '#';
-  EXPECT_TRUE(frontiersLeft(testing::mapFromText(rows), robotFootprint(), {1.0, 1.5}, 0.3).empty());
+  EXPECT_TRUE(
+      frontiersLeft(testing::mapFromText(rows), robotFootprint(), {1.0, 1.5}, {0.3}).empty());
   // Nothing beyond the wall at all: nothing left.
   for (int y = 0; y < 30; ++y)
     for (int x = 39; x < 46; ++x) rows[std::size_t(y)][std::size_t(x)] = x == 39 ? '#' : '?';
-  EXPECT_TRUE(frontiersLeft(testing::mapFromText(rows), robotFootprint(), {1.0, 1.5}, 0.3).empty());
+  EXPECT_TRUE(
+      frontiersLeft(testing::mapFromText(rows), robotFootprint(), {1.0, 1.5}, {0.3}).empty());
+}
+
+TEST(FinishCheck, AFrontierTheMethodsRuleLeavesOutIsNotLeft) {
+  // A box whose unknown inside (0.09 m^2) shows through a gap in its top side: a frontier,
+  // unless the method's rule leaves out frontiers onto closed regions that small.
+  const OccupancyGrid map = testing::mapFromText({
+      "#####################",
+      "#...................#",
+      "#...................#",
+      "#...................#",
+      "#........#...#......#",
+      "#........#???#......#",
+      "#........#???#......#",
+      "#........#???#......#",
+      "#........#####......#",
+      "#...................#",
+      "#####################",
+  });
+  const Footprint small{0.1, 0.15, false};
+  EXPECT_EQ(frontiersLeft(map, small, {0.5, 0.5}, {0.3}).size(), 1u);
+  EXPECT_TRUE(frontiersLeft(map, small, {0.5, 0.5}, {0.3, 0.5}).empty());
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ class StandingExplorer final : public Explorer {
   Decision decide(const DecisionContext& c, Profiler*) override {
     return Decision::goTo(c.robot.position(), std::nullopt);
   }
-  double minFrontierSize_m() const override { return 1e9; }
+  FrontierRule frontierRule() const override { return {1e9}; }
 };
 
 double stuckAfter_s(const OccupancyGrid& truth, const RunConfig& config) {

@@ -45,7 +45,9 @@ class ClassicFrontierExplorer : public Explorer {
                           FrontierCost cost);
 
   std::string_view name() const override { return name_; }
-  double minFrontierSize_m() const override { return options_.frontier.min_size_m; }
+  FrontierRule frontierRule() const override {
+    return {options_.frontier.min_size_m, options_.frontier.max_enclosed_unknown_m2};
+  }
   bool observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot, double time_s,
                Profiler* profiler) override;
   Decision decide(const DecisionContext& context, Profiler* profiler) override;

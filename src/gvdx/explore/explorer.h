@@ -16,7 +16,7 @@
 //    appear (the RRT detectors).
 //  - The explorer is told why it is asked (DecisionReason) and which goal failed, so it can
 //    blacklist unreachable goals. It keeps no reference to the map between calls.
-//  - kFinished is a claim the front end checks (minFrontierSize_m()): a method that gives up
+//  - kFinished is a claim the front end checks (frontierRule()): a method that gives up
 //    with reachable frontiers left has stopped early, whatever its own rules say.
 //  - Explorers are deterministic given their seed and inputs, and never print or do I/O.
 
@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "gvdx/common/profiler.h"
+#include "gvdx/frontier/frontier_rule.h"
 #include "gvdx/grid/geometry.h"
 #include "gvdx/grid/occupancy_grid.h"
 
@@ -91,10 +92,10 @@ class Explorer {
   virtual bool observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot,
                        double time_s, Profiler* profiler) = 0;
   virtual Decision decide(const DecisionContext& context, Profiler* profiler) = 0;
-  /// The shortest classic frontier (frontier/wavefront.h) this method still explores [m]. When
-  /// it says finished, the front end checks its map for reachable frontiers this long or
-  /// longer: any left make the run an early stop, not a finish.
-  virtual double minFrontierSize_m() const = 0;
+  /// The classic frontiers (frontier/wavefront.h) this method still explores. When it says
+  /// finished, the front end checks its map for reachable frontiers the rule counts: any left
+  /// make the run an early stop, not a finish.
+  virtual FrontierRule frontierRule() const = 0;
   virtual ExplorerPicture picture() const { return {}; }
 };
 

@@ -89,7 +89,7 @@ class RrtExplorer : public Explorer {
   std::string_view name() const override { return "rrt"; }
   /// The filter merges frontier points closer than its bandwidth: a shorter frontier is one
   /// point at most, which the detectors may never sample.
-  double minFrontierSize_m() const override { return options_.bandwidth_m; }
+  FrontierRule frontierRule() const override { return {options_.bandwidth_m}; }
   bool observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot, double time_s,
                Profiler* profiler) override;
   Decision decide(const DecisionContext& context, Profiler* profiler) override;

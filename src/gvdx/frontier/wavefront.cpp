@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdx/frontier/enclosed_unknown.h"
 #include "gvdx/grid/cell_loops.h"
 
 namespace gvdx {
@@ -38,6 +39,9 @@ void FrontierOptions::visit(OptionVisitor& v) {
   v.field("min_size_m", min_size_m, "frontiers shorter than this are ignored [m]", kNonNegative);
   v.field("goal_search_radius_m", goal_search_radius_m,
           "how far from a frontier the robot may stand to observe it [m]", kPositive);
+  v.field("max_enclosed_unknown_m2", max_enclosed_unknown_m2,
+          "frontiers onto closed unknown regions this small are ignored (0: none) [m^2]",
+          kNonNegative);
 }
 
 bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell cell) {
@@ -148,6 +152,7 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
   const std::size_t min_cells =
       std::max<std::size_t>(1, std::size_t(std::ceil(min_size_m / g.resolution() - 1e-9)));
   const int max_goal_steps = int(options_.goal_search_radius_m / g.resolution());
+  const int enclosed_cells = enclosedCells(options_.max_enclosed_unknown_m2, g.resolution());
   for (Cell seed : frontier_cells_) {
     if (marks_[g.index(seed)] == kFrontierGroup) continue;
     std::vector<Cell> cells;
@@ -158,6 +163,8 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
           return true;
         });
     if (cells.size() < min_cells) continue;
+    if (enclosed_cells > 0 && enclosedUnknown(map, unknownSide(map, cells), enclosed_cells))
+      continue;
     // The goal (standing.h): a second try after a blacklisted one stands somewhere else; a
     // frontier with nowhere to stand was seen through a gap the robot does not fit.
     const auto goal = standing_.goal(

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gvdx/common/options.h"
+#include "gvdx/frontier/frontier_rule.h"
 #include "gvdx/frontier/standing.h"
 #include "gvdx/grid/geometry.h"
 #include "gvdx/grid/occupancy_grid.h"
@@ -22,6 +23,9 @@ namespace gvdx {
 struct FrontierOptions {
   double min_size_m = 0.3;  ///< frontiers shorter than this (cells x resolution) are noise
   double goal_search_radius_m = 1.0;  ///< how far from the frontier a standing cell may be
+  /// A frontier onto an unknown region closed by known cells within the map, of at most this
+  /// area, is none (enclosed_unknown.h). 0: every frontier counts, as in explore_lite.
+  double max_enclosed_unknown_m2 = 0.0;
   void visit(OptionVisitor& v);
 };
 

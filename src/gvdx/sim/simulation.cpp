@@ -207,11 +207,16 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 }
 
 void Simulation::checkFinish(RunResult& result) const {
-  double min_size_m = members_.front().explorer->minFrontierSize_m();
-  for (const Member& m : members_)
-    min_size_m = std::min(min_size_m, m.explorer->minFrontierSize_m());
-  for (const Frontier& f : frontiersLeft(team_.map(), config_.footprint(),
-                                         team_.believedPose(0).position(), min_size_m))
+  // A team's finish is checked against its strictest member's rule.
+  FrontierRule rule = members_.front().explorer->frontierRule();
+  for (const Member& m : members_) {
+    const FrontierRule r = m.explorer->frontierRule();
+    rule.min_size_m = std::min(rule.min_size_m, r.min_size_m);
+    rule.max_enclosed_unknown_m2 =
+        std::min(rule.max_enclosed_unknown_m2, r.max_enclosed_unknown_m2);
+  }
+  for (const Frontier& f :
+       frontiersLeft(team_.map(), config_.footprint(), team_.believedPose(0).position(), rule))
     result.frontiers_left.push_back(f.centroid_m);
   result.termination = result.frontiers_left.empty() ? "finished" : "early_stop";
 }

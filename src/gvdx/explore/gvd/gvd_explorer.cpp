@@ -33,8 +33,8 @@ GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::u
       finish_(options.finish, options.last_look.min_new_cells, options.blacklist.radius_m) {}
 
 void GvdExplorer::syncEnclosed(const GridGeometry& g) {
-  const EnclosedPocketsPolicy& p = options_.enclosed_pockets;
-  if (p.enabled) enclosed_ = {p.max_area_m2, g.resolution(), options_.frontiers.disc_margin_cells};
+  const double area_m2 = options_.classic.max_enclosed_unknown_m2;
+  if (area_m2 > 0.0) enclosed_ = {area_m2, g.resolution(), options_.frontiers.disc_margin_cells};
 }
 
 void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler) {
@@ -52,8 +52,9 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
 
 namespace {
 
-// The enclosed-pockets policy at the source: a frontier it rules out is no candidate of any
-// set, is kept in no memory and preempts no goal (the classic frontiers: classicFrontiers).
+// The classic frontiers' rule for enclosed unknown regions, applied to the GVD frontiers at the
+// source: a frontier it rules out is no candidate of any set, is kept in no memory and preempts
+// no goal (the classic frontiers: the detector applies it).
 std::vector<HeuristicFrontier> withoutEnclosed(const GvdScene& scene,
                                                std::vector<HeuristicFrontier> fs) {
   if (scene.enclosed.enabled())

@@ -59,7 +59,9 @@ class GvdExplorer : public Explorer {
   std::string_view name() const override { return name_; }
   /// The classic frontiers' minimum (explorer.gvd.classic.min_size_m): the GVD frontiers have
   /// no length, and the classic ones are what the pockets and the fallback go to.
-  double minFrontierSize_m() const override { return options_.classic.min_size_m; }
+  FrontierRule frontierRule() const override {
+    return {options_.classic.min_size_m, options_.classic.max_enclosed_unknown_m2};
+  }
   bool observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot, double time_s,
                Profiler* profiler) override;
   Decision decide(const DecisionContext& context, Profiler* profiler) override;

@@ -172,16 +172,6 @@ void LastLookPolicy::visit(OptionVisitor& v) {
           {0, 1000000});
 }
 
-void EnclosedPocketsPolicy::visit(OptionVisitor& v) {
-  v.field("enabled", enabled,
-          "no goal at a frontier whose unknown side is a region closed by known cells (the inside "
-          "of a box, the gap behind it) of max_area_m2 or less");
-  v.field("max_area_m2", max_area_m2,
-          "the largest enclosed unknown region that is no goal: the most a skipped frontier "
-          "could map [m^2]",
-          kNonNegative);
-}
-
 void FinishPolicy::visit(OptionVisitor& v) {
   v.field("enabled", enabled, "end the fallback's series of goals by the rules below");
   v.field("idle_goals", idle_goals,
@@ -222,8 +212,6 @@ void GvdExplorerOptions::visit(OptionVisitor& v) {
   v.section("fallback", fallback, "addition: classic frontiers when the GVD shows none");
   v.section("view_poses", view_poses, "addition: looks at frontiers with nowhere to stand");
   v.section("last_look", last_look, "addition: short openings before finishing");
-  v.section("enclosed_pockets", enclosed_pockets,
-            "addition: no goals at frontiers onto small enclosed unknown regions");
   v.section("finish", finish, "addition: when the fallback's series ends");
   v.section("team", team, "addition: robots of a team divide the GVD (docs/multi-robot.md)");
   v.section("gvd", gvd, "the incremental GVD");

@@ -189,15 +189,6 @@ struct LastLookPolicy {
   void visit(OptionVisitor& v);
 };
 
-/// Frontiers onto enclosed pockets are no goals (policies/enclosed_pockets.h; issue 29): the
-/// unknown cells beside them, 8-connected, are closed by known cells within the map and cover
-/// no more than max_area_m2, so a trip there can map that much at most.
-struct EnclosedPocketsPolicy {
-  bool enabled = false;
-  double max_area_m2 = 0.5;  ///< the largest enclosed unknown region that is no goal
-  void visit(OptionVisitor& v);
-};
-
 /// When the fallback's series of goals ends: leftovers it can neither reach nor see.
 struct FinishPolicy {
   bool enabled = true;
@@ -237,7 +228,6 @@ struct GvdExplorerOptions {
   FallbackPolicy fallback;
   ViewPosesPolicy view_poses;
   LastLookPolicy last_look;
-  EnclosedPocketsPolicy enclosed_pockets;
   FinishPolicy finish;
   TeamPartitionPolicy team;
   GvdOptions gvd;
