@@ -268,7 +268,7 @@ void BM_OneToMany(benchmark::State& state) {
   }
   state.counters["nodes"] = double(gvd.graph().nodeCount());
   state.counters["hubs"] =
-      double(ChainGraph(gvd.graph(), GvdPlannerOptions{}.robot_radius_m).hubCount());
+      double(ChainGraph(gvd.graph(), GvdPlannerOptions{}.robot_radius_m - 1e-12).hubCount());
   state.counters["reached"] = double(reached);
 }
 BENCHMARK(BM_OneToMany)->Arg(300)->Arg(1000)->Arg(2000)->Unit(benchmark::kMicrosecond);

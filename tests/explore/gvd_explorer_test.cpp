@@ -416,7 +416,8 @@ TEST(GvdExplorer, EnclosedPocketsRuleOutAFrontierOntoASmallClosedRegionOnly) {
   c.close(kP3, true);
   EXPECT_EQ(decideAt(e, c.map, d.goal, 60.0, DecisionReason::kGoalReached, d.goal).kind,
             Decision::Kind::kFinished);
-  // A closed region larger than max_area_m2 (1.3 m^2 here) may hold space worth the trip.
+  // A closed region larger than max_enclosed_unknown_m2 (1.3 m^2 here) may hold space worth
+  // the trip.
   for (int x = 29; x <= 36; ++x) c.map.at({x, 50}) = kUnknown;
   for (int x = 24; x <= 41; ++x) c.map.at({x, 58}) = kOccupied;
   for (int y = 50; y <= 58; ++y) c.map.at({24, y}) = c.map.at({41, y}) = kOccupied;

@@ -42,8 +42,9 @@ std::vector<double> plainDijkstra(const GvdGraph& graph, double min_clearance_m,
   return dist;
 }
 
-// A room with a square pillar: wide enough a robot passes only around the pillar, so the
-// diagram's loop has no junction the robot can use (a loop of two-edge nodes without a hub).
+// A room with a square pillar: for a robot wide enough to pass only around the pillar, the
+// diagram's loop has no junction it can use (a loop of two-edge nodes without a hub,
+// ChainGraph.ALoopWithoutAHubGetsOne).
 OccupancyGrid pillarRoom() {
   OccupancyGrid map = test::room(60, 60);
   test::rect(map, 20, 20, 40, 40, kOccupied);
@@ -60,7 +61,7 @@ std::vector<Case> cases() {
   return {{"rooms", makeRoomMap(300, 200, 3), 0.18},
           {"rooms, a wide robot", makeRoomMap(300, 200, 5), 0.45},
           {"clutter", test::randomMap(150, 120, 0.03, 0.0, 7), 0.1},
-          {"pillar room", pillarRoom(), 0.8},
+          {"pillar room", pillarRoom(), 0.95},
           {"pillar room, every edge", pillarRoom(), 0.0}};
 }
 
@@ -104,6 +105,28 @@ TEST(ChainGraph, ASearchStoppedAtItsNodesGivesTheirFullDistances) {
     for (std::size_t k = 0; k < nodes.size(); ++k)
       EXPECT_EQ(stopped[k], full[std::size_t(nodes[k])]) << c.name << ", node " << nodes[k];
   }
+}
+
+// Nodes with other than two passable edges (self-loops aside): the hubs before any loop of
+// two-edge nodes is given one.
+std::size_t nodesNotOnAChain(const GvdGraph& graph, double min_clearance_m) {
+  std::size_t n = 0;
+  for (int u = 0; u < int(graph.nodeCount()); ++u) {
+    int degree = 0;
+    for (std::uint32_t e : graph.incident(u))
+      degree += graph.edges()[e].min_clearance_m >= min_clearance_m;
+    n += degree != 2;
+  }
+  return n;
+}
+
+TEST(ChainGraph, ALoopWithoutAHubGetsOne) {
+  // At 0.95 m of clearance the robot fits round the pillar (about 1 m from it) but along no
+  // spur to the room's corners: the loop's nodes all have two passable edges.
+  Gvd gvd;
+  gvd.build(pillarRoom());
+  const ChainGraph chains(gvd.graph(), 0.95);
+  EXPECT_EQ(chains.hubCount(), nodesNotOnAChain(gvd.graph(), 0.95) + 1);
 }
 
 TEST(ChainGraph, ASearchPopsFarFewerNodesThanTheGraphHas) {

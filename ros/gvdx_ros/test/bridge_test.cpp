@@ -177,7 +177,7 @@ class TeamRecorder final : public gvdx::Explorer {
     teams.emplace_back(c.team.begin(), c.team.end());
     return gvdx::Decision::goTo(goal_, {});
   }
-  FrontierRule frontierRule() const override { return {1e9}; }
+  gvdx::FrontierRule frontierRule() const override { return {1e9}; }
   std::vector<std::vector<gvdx::Teammate>> teams;
 
  private:

@@ -1,6 +1,8 @@
 #include "gvdx/frontier/enclosed_unknown.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 #include "gvdx/grid/cell_loops.h"
@@ -49,7 +51,9 @@ std::vector<Cell> unknownSide(const OccupancyGrid& map, const std::vector<Cell>&
 }
 
 int enclosedCells(double max_area_m2, double resolution_m) {
-  return int(std::floor(max_area_m2 / (resolution_m * resolution_m)));
+  // 1e-9: an area of whole cells (0.5 m^2 at 0.05 m) is that many cells, not one fewer.
+  const double cells = std::floor(max_area_m2 / (resolution_m * resolution_m) + 1e-9);
+  return int(std::clamp(cells, 0.0, double(std::numeric_limits<int>::max() - 1)));
 }
 
 }  // namespace gvdx

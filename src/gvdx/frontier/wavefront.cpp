@@ -41,7 +41,7 @@ void FrontierOptions::visit(OptionVisitor& v) {
           "how far from a frontier the robot may stand to observe it [m]", kPositive);
   v.field("max_enclosed_unknown_m2", max_enclosed_unknown_m2,
           "frontiers onto closed unknown regions this small are ignored (0: none) [m^2]",
-          kNonNegative);
+          {0.0, 4.0});
 }
 
 bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell cell) {

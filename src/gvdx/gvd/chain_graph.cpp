@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cassert>
 #include <limits>
 
 namespace gvdx {
@@ -23,6 +24,7 @@ class RadixHeap {
   bool empty() const { return size_ == 0; }
   /// key >= 0 and >= the last key popped.
   void push(Item item) {
+    assert(item.first >= 0.0);  // a negative key's sign bit would sort it last
     const std::uint64_t k = std::bit_cast<std::uint64_t>(item.first + 0.0);  // -0 as +0
     buckets_[bucketOf(k)].push_back({k, item.second});
     ++size_;
@@ -68,8 +70,7 @@ ChainGraph::ChainGraph(const GvdGraph& graph, double min_clearance_m)
   begin_.push_back(0);
   const auto traceAll = [&](int u) {
     for (std::uint32_t e : graph.incident(u))
-      if (!edge_done[e] && graph.edges()[e].min_clearance_m >= min_clearance_m_)
-        trace(graph, hub, u, e, edge_done);
+      if (!edge_done[e] && passable(graph.edges()[e])) trace(graph, hub, u, e, edge_done);
   };
   for (int u = 0; u < n; ++u)
     if (hub[std::size_t(u)]) traceAll(u);
@@ -116,7 +117,7 @@ int ChainGraph::passableDegree(const GvdGraph& graph, int node) const {
   int degree = 0;
   for (std::uint32_t e : graph.incident(node)) {
     const GvdEdge& edge = graph.edges()[e];
-    if (edge.min_clearance_m < min_clearance_m_) continue;
+    if (!passable(edge)) continue;
     if (edge.a == edge.b) return kSelfLoop;
     ++degree;
   }
@@ -125,7 +126,7 @@ int ChainGraph::passableDegree(const GvdGraph& graph, int node) const {
 
 std::uint32_t ChainGraph::otherEdge(const GvdGraph& graph, int u, std::uint32_t from) const {
   for (std::uint32_t e : graph.incident(u))
-    if (e != from && graph.edges()[e].min_clearance_m >= min_clearance_m_) return e;
+    if (e != from && passable(graph.edges()[e])) return e;
   return from;  // not reached: an interior node has two passable edges
 }
 

@@ -55,6 +55,8 @@ class ChainGraph {
   /// The chain from hub `from` along passable edge `edge` to the next hub (hub: per node id).
   void trace(const GvdGraph& graph, const std::vector<std::uint8_t>& hub, int from,
              std::uint32_t edge, std::vector<std::uint8_t>& edge_done);
+  /// The robot fits through edge (the one test every step uses: a NaN clearance fails it).
+  bool passable(const GvdEdge& edge) const { return edge.min_clearance_m >= min_clearance_m_; }
   int passableDegree(const GvdGraph& graph, int node) const;
   /// The passable edge of interior node u other than `from` (by index).
   std::uint32_t otherEdge(const GvdGraph& graph, int u, std::uint32_t from) const;

@@ -57,8 +57,9 @@ class GvdExplorer : public Explorer {
               std::string name = "gvd", double information_radius_m = kDefaultInformationRadiusM);
 
   std::string_view name() const override { return name_; }
-  /// The classic frontiers' minimum (explorer.gvd.classic.min_size_m): the GVD frontiers have
-  /// no length, and the classic ones are what the pockets and the fallback go to.
+  /// The classic frontiers' rule (explorer.gvd.classic: min_size_m, max_enclosed_unknown_m2):
+  /// the GVD frontiers have no length, and the classic ones are what the pockets and the
+  /// fallback go to.
   FrontierRule frontierRule() const override {
     return {options_.classic.min_size_m, options_.classic.max_enclosed_unknown_m2};
   }
