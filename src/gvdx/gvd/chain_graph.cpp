@@ -10,7 +10,6 @@ namespace gvdx {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kSelfLoop = -1;  // passableDegree's answer for a node with a passable loop edge
 
 // A monotone priority queue (a radix heap): Dijkstra never pushes a key below the last one
 // popped, and non-negative doubles order as their bit patterns do. Bucket 0 holds the keys
@@ -60,28 +59,62 @@ class RadixHeap {
 
 }  // namespace
 
+// What the construction reads besides the graph: per node, whether it is a hub and its first
+// two passable edges (an interior node's two), gathered in one pass over the edges; per edge,
+// whether a chain took it.
+struct ChainGraph::Build {
+  std::vector<std::uint8_t> hub;
+  std::vector<std::array<std::uint32_t, 2>> two;
+  std::vector<std::uint8_t> edge_done;
+};
+
 ChainGraph::ChainGraph(const GvdGraph& graph, double min_clearance_m)
     : min_clearance_m_(min_clearance_m) {
   const int n = int(graph.nodeCount());
   position_of_.assign(std::size_t(n), -1);
-  std::vector<std::uint8_t> hub(std::size_t(n), 0);
-  for (int u = 0; u < n; ++u) hub[std::size_t(u)] = passableDegree(graph, u) != 2;
-  std::vector<std::uint8_t> edge_done(graph.edgeCount(), 0);
+  Build b = gather(graph);
   begin_.push_back(0);
   const auto traceAll = [&](int u) {
     for (std::uint32_t e : graph.incident(u))
-      if (!edge_done[e] && passable(graph.edges()[e])) trace(graph, hub, u, e, edge_done);
+      if (!b.edge_done[e] && passable(graph.edges()[e])) trace(graph, b, u, e);
   };
   for (int u = 0; u < n; ++u)
-    if (hub[std::size_t(u)]) traceAll(u);
+    if (b.hub[std::size_t(u)]) traceAll(u);
   // A loop of two-edge nodes with no hub on it: its first node becomes one.
   for (int u = 0; u < n; ++u)
-    if (position_of_[std::size_t(u)] < 0 && !hub[std::size_t(u)]) {
-      hub[std::size_t(u)] = 1;
+    if (position_of_[std::size_t(u)] < 0 && !b.hub[std::size_t(u)]) {
+      b.hub[std::size_t(u)] = 1;
       traceAll(u);
     }
-  for (int u = 0; u < n; ++u) place(u, hub);  // hubs no passable edge reaches
+  for (int u = 0; u < n; ++u) place(u, b.hub);  // hubs no passable edge reaches
   groupChainEnds();
+}
+
+ChainGraph::Build ChainGraph::gather(const GvdGraph& graph) const {
+  const std::size_t n = graph.nodeCount();
+  constexpr std::uint8_t kMany = 3;  // three or more passable edges, or a loop edge
+  std::vector<std::uint8_t> degree(n, 0);
+  Build b{{},
+          std::vector<std::array<std::uint32_t, 2>>(n),
+          std::vector<std::uint8_t>(graph.edgeCount(), 0)};
+  const auto add = [&](int u, std::uint32_t e) {
+    std::uint8_t& d = degree[std::size_t(u)];
+    if (d < 2) b.two[std::size_t(u)][d] = e;
+    d = std::uint8_t(std::min<int>(d + 1, kMany));
+  };
+  for (std::uint32_t e = 0; e < graph.edgeCount(); ++e) {
+    const GvdEdge& edge = graph.edges()[e];
+    if (!passable(edge)) continue;
+    if (edge.a == edge.b) {
+      degree[std::size_t(edge.a)] = kMany;
+      continue;
+    }
+    add(edge.a, e);
+    add(edge.b, e);
+  }
+  b.hub.resize(n);
+  for (std::size_t u = 0; u < n; ++u) b.hub[u] = degree[u] != 2;
+  return b;
 }
 
 std::int32_t ChainGraph::place(int node, const std::vector<std::uint8_t>& hub) {
@@ -113,38 +146,21 @@ void ChainGraph::groupChainEnds() {
   }
 }
 
-int ChainGraph::passableDegree(const GvdGraph& graph, int node) const {
-  int degree = 0;
-  for (std::uint32_t e : graph.incident(node)) {
-    const GvdEdge& edge = graph.edges()[e];
-    if (!passable(edge)) continue;
-    if (edge.a == edge.b) return kSelfLoop;
-    ++degree;
-  }
-  return degree;
-}
-
-std::uint32_t ChainGraph::otherEdge(const GvdGraph& graph, int u, std::uint32_t from) const {
-  for (std::uint32_t e : graph.incident(u))
-    if (e != from && passable(graph.edges()[e])) return e;
-  return from;  // not reached: an interior node has two passable edges
-}
-
-void ChainGraph::trace(const GvdGraph& graph, const std::vector<std::uint8_t>& hub, int from,
-                       std::uint32_t edge, std::vector<std::uint8_t>& edge_done) {
+void ChainGraph::trace(const GvdGraph& graph, Build& b, int from, std::uint32_t edge) {
   const auto chain = std::int32_t(first_.size());
-  first_.push_back(place(from, hub));
+  first_.push_back(place(from, b.hub));
   int u = from;
   for (;;) {
-    edge_done[edge] = 1;
+    b.edge_done[edge] = 1;
     const GvdEdge& e = graph.edges()[edge];
     const int v = graph.other(e, u);
-    const std::int32_t p = place(v, hub);
+    const std::int32_t p = place(v, b.hub);
     steps_.push_back({e.length_m, p});
-    if (hub[std::size_t(v)]) break;
+    if (b.hub[std::size_t(v)]) break;
     chain_of_[std::size_t(p)] = chain;
     step_of_[std::size_t(p)] = std::uint32_t(steps_.size() - 1);
-    edge = otherEdge(graph, v, edge);
+    const auto& two = b.two[std::size_t(v)];  // an interior node's two passable edges
+    edge = two[0] == edge ? two[1] : two[0];
     u = v;
   }
   begin_.push_back(std::uint32_t(steps_.size()));

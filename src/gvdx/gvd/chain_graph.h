@@ -52,14 +52,12 @@ class ChainGraph {
   struct Search;
   static constexpr std::uint8_t kHub = 1, kWanted = 2;
 
-  /// The chain from hub `from` along passable edge `edge` to the next hub (hub: per node id).
-  void trace(const GvdGraph& graph, const std::vector<std::uint8_t>& hub, int from,
-             std::uint32_t edge, std::vector<std::uint8_t>& edge_done);
+  struct Build;
+  /// The chain from hub `from` along passable edge `edge` to the next hub.
+  void trace(const GvdGraph& graph, Build& build, int from, std::uint32_t edge);
   /// The robot fits through edge (the one test every step uses: a NaN clearance fails it).
   bool passable(const GvdEdge& edge) const { return edge.min_clearance_m >= min_clearance_m_; }
-  int passableDegree(const GvdGraph& graph, int node) const;
-  /// The passable edge of interior node u other than `from` (by index).
-  std::uint32_t otherEdge(const GvdGraph& graph, int u, std::uint32_t from) const;
+  Build gather(const GvdGraph& graph) const;
   /// node's position, given one if it has none yet.
   std::int32_t place(int node, const std::vector<std::uint8_t>& hub);
   void groupChainEnds();
