@@ -101,6 +101,22 @@ TEST(Config, StuckTransitsAreBounded) {
   EXPECT_THROW(applyConfigSetting(c, "sim.stuck_transits=1001"), InputError);
 }
 
+// The enclosed-unknown rule (frontier/enclosed_unknown.h) of every method: off by default, a
+// room-sized bound or a negative one is a bad input naming the key.
+TEST(Config, TheEnclosedUnknownBoundIsBounded) {
+  RunConfig c;
+  applyConfigSetting(c, "explorer.gvd.classic.max_enclosed_unknown_m2=0.5");
+  try {
+    applyConfigSetting(c, "explorer.nearest.frontier.max_enclosed_unknown_m2=5");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_enclosed_unknown_m2"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(applyConfigSetting(c, "explorer.mexplore.frontier.max_enclosed_unknown_m2=-1"),
+               InputError);
+}
+
 TEST(Config, YamlOutputRoundTrips) {
   Root a;
   a.laser.rate_hz = 7.25;

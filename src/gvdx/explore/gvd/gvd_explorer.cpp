@@ -32,9 +32,9 @@ GvdExplorer::GvdExplorer(Footprint footprint, GvdExplorerOptions options, std::u
       fallback_(options),
       finish_(options.finish, options.last_look.min_new_cells, options.blacklist.radius_m) {}
 
-void GvdExplorer::syncEnclosed(const GridGeometry& g) {
-  const double area_m2 = options_.classic.max_enclosed_unknown_m2;
-  if (area_m2 > 0.0) enclosed_ = {area_m2, g.resolution(), options_.frontiers.disc_margin_cells};
+EnclosedPockets GvdExplorer::enclosed(const OccupancyGrid& map) const {
+  return {options_.classic.max_enclosed_unknown_m2, map.geometry().resolution(),
+          options_.frontiers.disc_margin_cells};
 }
 
 void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler) {
@@ -95,7 +95,6 @@ bool GvdExplorer::targetObservedNow() const {
 bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pose2 robot,
                           double time_s, Profiler* profiler) {
   syncGvd(map, &change, profiler);
-  syncEnclosed(map.geometry());
   if (!target_) return false;
   if (options_.observed_goal.enabled && targetObservedNow()) return true;
   if (!options_.preempt.enabled || !options_.sets.local_strategies ||
@@ -104,7 +103,8 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
   if (time_s - last_observe_extract_s_ < options_.frontiers.observe_period_s) return false;
   last_observe_extract_s_ = time_s;
   ScopedStage stage(profiler, "observe_frontiers");
-  const GvdScene scene{map, gvd_, robot.position(), footprint_, blocked_, enclosed_};
+  const EnclosedPockets enclosed_rule = enclosed(map);
+  const GvdScene scene{map, gvd_, robot.position(), footprint_, blocked_, enclosed_rule};
   const std::size_t before = memory_.size();
   memory_.stamp(extractLocal(scene), time_s);
   // A new local frontier preempts the goal (the paper); one at the goal itself does not.
@@ -167,14 +167,14 @@ void GvdExplorer::buildSets(const GvdScene& scene, const std::vector<HeuristicFr
 Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler) {
   if (!gvd_valid_ || gvd_.geometry() != context.map.geometry())
     syncGvd(context.map, nullptr, profiler);
-  syncEnclosed(context.map.geometry());
   settleLastGoal(context);
   const Heading heading = headingFor(context);
   const bool keep_global = heading.any() && options_.goal_keeping.keep_global_goal &&
                            target_->strategy == s::kGlobal && !targetObservedNow();
   target_.reset();
+  const EnclosedPockets enclosed_rule = enclosed(context.map);
   const GvdScene scene{context.map, gvd_,     context.robot.position(),
-                       footprint_,  blocked_, enclosed_};
+                       footprint_,  blocked_, enclosed_rule};
   std::vector<HeuristicFrontier> local, global;
   {
     ScopedStage stage(profiler, "frontiers");

@@ -76,7 +76,8 @@ class GvdExplorer : public Explorer {
 
  private:
   void syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler);
-  void syncEnclosed(const GridGeometry& g);
+  /// The enclosed-unknown rule of classic.max_enclosed_unknown_m2 at map's resolution.
+  EnclosedPockets enclosed(const OccupancyGrid& map) const;
   std::vector<HeuristicFrontier> extractLocal(const GvdScene& scene);
   std::vector<HeuristicFrontier> extractGlobal(const GvdScene& scene);
   bool targetObservedNow() const;
@@ -105,7 +106,6 @@ class GvdExplorer : public Explorer {
   bool gvd_valid_ = false;
   WavefrontFrontierDetector classic_;
   GoalBlock blocked_;
-  EnclosedPockets enclosed_;  // disabled until the policy is on and the map's resolution known
   FrontierMemory memory_;
   GlobalTour global_tour_;
   Fallback fallback_;
