@@ -18,21 +18,19 @@ bool isBoundaryUnknown(const Gvd& gvd, Cell c) {
   return false;
 }
 
-int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
-                         Point2* mean_m, bool clear_inside) {
+namespace {
+
+// visit(x, y) for each cell countBoundaryUnknown counts.
+template <class Visit>
+void forEachBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
+                            bool clear_inside, Visit&& visit) {
   const GridGeometry& g = gvd.geometry();
   const double R = std::max(0.0, radius_cells) + std::max(0.0, margin_cells);
   const double rin = clear_inside ? std::max(0.0, radius_cells - 0.5) : 0.0;
   const int ri = int(std::ceil(R));
-  int count = 0;
-  double sx = 0.0, sy = 0.0;
   auto scan = [&](int y, int xa, int xb) {
-    for (int x = std::max(xa, 0); x <= std::min(xb, g.width() - 1); ++x) {
-      if (!isBoundaryUnknown(gvd, {x, y})) continue;
-      ++count;
-      sx += x;
-      sy += y;
-    }
+    for (int x = std::max(xa, 0); x <= std::min(xb, g.width() - 1); ++x)
+      if (isBoundaryUnknown(gvd, {x, y})) visit(x, y);
   };
   for (int dy = -ri; dy <= ri; ++dy) {
     const int y = cell.y + dy;
@@ -45,9 +43,32 @@ int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double 
     scan(y, cell.x - dxo, cell.x - dxi - 1);
     scan(y, std::max(cell.x + dxi + 1, cell.x - dxi), cell.x + dxo);
   }
+}
+
+}  // namespace
+
+int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
+                         Point2* mean_m, bool clear_inside) {
+  int count = 0;
+  double sx = 0.0, sy = 0.0;
+  forEachBoundaryUnknown(gvd, cell, radius_cells, margin_cells, clear_inside, [&](int x, int y) {
+    ++count;
+    sx += x;
+    sy += y;
+  });
+  const GridGeometry& g = gvd.geometry();
   if (mean_m && count > 0)
     *mean_m = g.centerOf({0, 0}) + g.resolution() * Point2{sx / count, sy / count};
   return count;
+}
+
+std::vector<Cell> boundaryUnknownCells(const Gvd& gvd, Cell cell, double radius_cells,
+                                       double margin_cells) {
+  std::vector<Cell> out;
+  forEachBoundaryUnknown(gvd, cell, radius_cells, margin_cells, true, [&](int x, int y) {
+    out.push_back({x, y});
+  });
+  return out;
 }
 
 namespace {

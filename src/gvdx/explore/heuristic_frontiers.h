@@ -51,6 +51,11 @@ struct HeuristicFrontier {
 int countBoundaryUnknown(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
                          Point2* mean_m = nullptr, bool clear_inside = true);
 
+/// The cells countBoundaryUnknown counts for a GVD node (clear_inside): the unknown side of its
+/// frontier.
+std::vector<Cell> boundaryUnknownCells(const Gvd& gvd, Cell cell, double radius_cells,
+                                       double margin_cells);
+
 /// Whether cell is unknown and has a free 4-neighbour.
 bool isBoundaryUnknown(const Gvd& gvd, Cell cell);
 

@@ -58,8 +58,9 @@ namespace {
 std::vector<HeuristicFrontier> withoutEnclosed(const GvdScene& scene,
                                                std::vector<HeuristicFrontier> fs) {
   if (scene.enclosed.enabled())
-    std::erase_if(
-        fs, [&](const HeuristicFrontier& f) { return scene.enclosed.contains(scene.map, f); });
+    std::erase_if(fs, [&](const HeuristicFrontier& f) {
+      return scene.enclosed.contains(scene.map, scene.gvd, f);
+    });
   return fs;
 }
 
