@@ -46,6 +46,12 @@ DiscCountCache::Entry& DiscCountCache::slotOf(std::uint64_t key) {
     if (entries_[i].key == key || entries_[i].key == 0) return entries_[i];
 }
 
+void DiscCountCache::prefetch(Cell cell) const {
+  if (entries_.empty() || !geometry_.contains(cell)) return;
+  const std::uint64_t key = std::uint64_t(geometry_.index(cell)) + 1;
+  __builtin_prefetch(&entries_[slotHash(key, entries_.size() - 1)]);
+}
+
 template <class Keep>
 void DiscCountCache::rehash(std::size_t capacity, Keep&& keep) {
   std::vector<Entry> old(capacity);

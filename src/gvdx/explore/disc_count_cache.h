@@ -32,6 +32,10 @@ class DiscCountCache {
   void clear();
   /// countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, mean_m), clear_inside.
   int count(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells, Point2* mean_m);
+  /// A hint that count() of cell follows soon: starts loading its slot, so that a loop over
+  /// the nodes of the whole map waits for one slot's miss at a time no longer (no effect on
+  /// any count).
+  void prefetch(Cell cell) const;
   /// Once per extraction: drops the counts not read for kForgetAfterUses extractions.
   void nextUse();
   std::size_t size() const { return size_; }

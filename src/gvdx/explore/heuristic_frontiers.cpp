@@ -165,7 +165,12 @@ std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& node
   };
   std::vector<Entry> order;
   order.reserve(nodes.size());
-  for (int i : nodes) {
+  // Slots a few nodes ahead are requested early: their misses overlap the counting.
+  constexpr std::size_t kPrefetchAhead = 8;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    if (cache && k + kPrefetchAhead < nodes.size())
+      cache->prefetch(all[std::size_t(nodes[k + kPrefetchAhead])].cell);
+    const int i = nodes[k];
     const GvdNode& n = all[std::size_t(i)];
     if (!std::isfinite(n.radius_m)) continue;
     Entry e{i, 0, n.position};
