@@ -138,5 +138,30 @@ TEST(ChainGraph, ASearchPopsFarFewerNodesThanTheGraphHas) {
   EXPECT_GT(chains.hubCount(), 0u);
 }
 
+// The Gvd keeps one ChainGraph while its graph stands: asked twice it is the same one, and after
+// an update that changed the diagram, or for another clearance, it is that of the graph as it
+// is now (the distances of a ChainGraph built afresh).
+TEST(ChainGraph, TheGvdKeepsItsChainGraphUntilTheGraphChanges) {
+  OccupancyGrid map = makeRoomMap(300, 200, 3);
+  Gvd gvd;
+  gvd.build(map);
+  const ChainGraph* first = &gvd.chains(0.18);
+  EXPECT_EQ(&gvd.chains(0.18), first);
+  const std::vector<std::pair<int, double>> seeds{{0, 0.0}};
+  const auto expectFresh = [&](double clearance_m) {
+    const std::vector<double> kept = gvd.chains(clearance_m).distances(seeds);
+    const std::vector<double> fresh = ChainGraph(gvd.graph(), clearance_m).distances(seeds);
+    ASSERT_EQ(kept.size(), fresh.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) ASSERT_EQ(kept[i], fresh[i]) << "node " << i;
+  };
+  expectFresh(0.45);
+  const std::size_t nodes_before = gvd.graph().nodeCount();
+  test::rect(map, 100, 60, 140, 100, kOccupied);  // a block in a room: the diagram goes round it
+  gvd.update(map, CellBox{100, 60, 140, 100});
+  ASSERT_NE(gvd.graph().nodeCount(), nodes_before);
+  expectFresh(0.45);  // the clearance asked for last: kept only if the graph had not changed
+  expectFresh(0.18);
+}
+
 }  // namespace
 }  // namespace gvdx

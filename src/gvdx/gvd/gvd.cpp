@@ -477,9 +477,19 @@ const GvdGraph& Gvd::graph() const {
                  : graph_builder_.update(in, options_.graph, graph_change_, std::move(graph_));
     graph_full_ = false;
     graph_change_ = {};
+    chains_.reset();
     timings_.graph_ms = msSince(t0);
   }
   return graph_;
+}
+
+const ChainGraph& Gvd::chains(double min_clearance_m) const {
+  const GvdGraph& g = graph();
+  if (!chains_ || chains_clearance_m_ != min_clearance_m) {
+    chains_.emplace(g, min_clearance_m);
+    chains_clearance_m_ = min_clearance_m;
+  }
+  return *chains_;
 }
 
 int Gvd::diagramComponentCount() const {

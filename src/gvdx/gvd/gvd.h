@@ -21,12 +21,14 @@
 // the distance data changed (grown by the bounded dependency radius). Result == rebuild, exactly.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gvdx/common/options.h"
 #include "gvdx/grid/feature_transform.h"
 #include "gvdx/grid/occupancy_grid.h"
+#include "gvdx/gvd/chain_graph.h"
 #include "gvdx/gvd/graph.h"
 #include "gvdx/gvd/pooling.h"
 
@@ -131,6 +133,11 @@ class Gvd {
   /// update()s (GvdGraphBuilder::update; same graph as a full extraction, up to the order of nodes
   /// and edges).
   const GvdGraph& graph() const;
+  /// graph()'s edges with min_clearance_m or more, chains contracted (ChainGraph), built on
+  /// first use and kept until the graph changes or another clearance is asked for: the path
+  /// costs and the tour's matrix of one decision search one ChainGraph, built once. Valid until
+  /// the next update(), build() or chains() with another clearance.
+  const ChainGraph& chains(double min_clearance_m) const;
   /// What the last graph() extraction did (full or local, how many diagram cells it re-traced).
   const GvdGraphUpdateStats& graphStats() const { return graph_builder_.lastStats(); }
   const GvdTimings& timings() const { return timings_; }
@@ -173,6 +180,8 @@ class Gvd {
   mutable GvdGraphChange graph_change_;  // else: what changed since the last graph()
   mutable GvdGraph graph_;
   mutable GvdGraphBuilder graph_builder_;
+  mutable std::optional<ChainGraph> chains_;  // of graph_ as it is; reset when it changes
+  mutable double chains_clearance_m_ = 0.0;
 };
 
 }  // namespace gvdx

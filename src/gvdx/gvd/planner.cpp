@@ -202,8 +202,8 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
   return dist;
 }
 
-ChainGraph GvdPlanner::chains() const {
-  return ChainGraph(gvd_.graph(), options_.robot_radius_m - 1e-12);
+const ChainGraph& GvdPlanner::chains() const {
+  return gvd_.chains(options_.robot_radius_m - 1e-12);
 }
 
 std::vector<std::pair<int, double>> GvdPlanner::seeds(const Attachment& from) const {
@@ -522,7 +522,7 @@ std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
     first.push_back(wanted.size());
     for (const auto& [node, cost] : a.nodes) wanted.push_back(node);
   }
-  const ChainGraph graph = chains();
+  const ChainGraph& graph = chains();
   for (std::size_t i = 0; i < m; ++i) {
     if (!att[i].valid) continue;
     out[i][i] = 0.0;

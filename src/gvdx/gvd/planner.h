@@ -81,7 +81,7 @@ class GvdPlanner {
   template <class Visit>
   void forPassableEdges(int u, Visit&& visit) const;
   /// The graph's edges the robot fits through, chains contracted: the distance-only searches.
-  ChainGraph chains() const;
+  const ChainGraph& chains() const;
   /// An attachment's nodes and costs in metres, where a graph search starts.
   std::vector<std::pair<int, double>> seeds(const Attachment& from) const;
   bool validate(Point2 start, Point2 goal, GvdPath& path) const;
