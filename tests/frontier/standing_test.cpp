@@ -18,7 +18,9 @@
 namespace gvdx {
 namespace {
 
-// Distance transforms over the whole map, then a breadth-first flood from the robot.
+// Distance transforms over the whole map, then a breadth-first flood from the robot, moving as
+// the planner does (8-connected, no corner cut): per cell, kRefStanding and kRefReachable.
+constexpr std::uint8_t kRefStanding = 1, kRefReachable = 2;
 std::vector<std::uint8_t> referenceStanding(const OccupancyGrid& map, const Footprint& fp,
                                             Point2 robot_m) {
   const GridGeometry& g = map.geometry();
@@ -43,7 +45,9 @@ std::vector<std::uint8_t> referenceStanding(const OccupancyGrid& map, const Foot
   while (!queue.empty()) {
     const Cell c = queue.front();
     queue.pop_front();
-    standing[g.index(c)] = map.isFree(c) && !rule.inflated(d2_not_free[g.index(c)]);
+    standing[g.index(c)] =
+        kRefReachable |
+        (map.isFree(c) && !rule.inflated(d2_not_free[g.index(c)]) ? kRefStanding : 0);
     for (int k = 0; k < 8; ++k) {
       const Cell n = c + moves[k];
       if (!passable(n) || seen[g.index(n)]) continue;
@@ -61,12 +65,15 @@ std::size_t expectSameAsReference(const OccupancyGrid& map, const Footprint& fp,
   StandingMap bounded;
   bounded.compute(map, fp, robot_m);
   const auto expect = referenceStanding(map, fp, robot_m);
-  std::size_t differ = 0, standing = 0;
+  const GridGeometry& g = map.geometry();
+  std::size_t differ = 0, unreached = 0, standing = 0;
   for (std::size_t i = 0; i < expect.size(); ++i) {
-    differ += bounded.standing(i) != bool(expect[i]);
-    standing += expect[i];
+    differ += bounded.standing(i) != bool(expect[i] & kRefStanding);
+    unreached += bounded.reachable(g.cellAt(i)) != bool(expect[i] & kRefReachable);
+    standing += expect[i] & kRefStanding;
   }
   EXPECT_EQ(differ, 0u) << what;
+  EXPECT_EQ(unreached, 0u) << what << ": cells reached differ";
   return standing;
 }
 

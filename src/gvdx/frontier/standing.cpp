@@ -28,6 +28,43 @@ CellBox knownBox(const OccupancyGrid& map, Cell robot) {
   return known;
 }
 
+// Marks kSeen on the cells of passable (rows of `width`, with a border of zeros) the robot at
+// `start` reaches moving as the planner does: 8-connected, a diagonal step only where both cells
+// beside it are passable. Such a step's two side cells are then a 4-connected way to the same
+// cell, so the cells reached are the 4-connected ones, and a scanline fill finds them: a run of
+// a row at a time, one byte read per cell in order, where a breadth-first flood read eight
+// scattered neighbours per cell (it was most of compute()'s time on a 200 m map).
+void markReachable(std::vector<std::uint8_t>& passable, long width, long start,
+                   std::vector<long>& stack) {
+  const auto open = [&](long i) {
+    return (passable[std::size_t(i)] & (kPassable | kSeen)) == kPassable;
+  };
+  // The robot's own cell may lie inside the inflation (traversability.h): the fill starts from
+  // its passable 4-neighbours.
+  passable[std::size_t(start)] |= kSeen;
+  stack.clear();
+  for (const long step : {1L, -1L, width, -width})
+    if (open(start + step)) stack.push_back(start + step);
+  while (!stack.empty()) {
+    const long seed = stack.back();
+    stack.pop_back();
+    if (!open(seed)) continue;
+    long left = seed, right = seed;
+    while (open(left - 1)) --left;
+    while (open(right + 1)) ++right;
+    for (long i = left; i <= right; ++i) passable[std::size_t(i)] |= kSeen;
+    // One seed per run of open cells above and below the span.
+    for (const long row : {-width, width}) {
+      bool in_run = false;
+      for (long i = left + row; i <= right + row; ++i) {
+        const bool o = open(i);
+        if (o && !in_run) stack.push_back(i);
+        in_run = o;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 // Standing cells are free cells at least the inflation radius from anything not free (unknown
@@ -76,27 +113,8 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
       passable[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)] =
           (c == robot || !not_free[i]) && rule.passable(c, d2[i]) ? kPassable : 0;
     }
-  const long offsets[8] = {1, -1, pw, -pw, pw + 1, -pw + 1, pw - 1, -pw - 1};
-  const long side_x[8] = {0, 0, 0, 0, 1, 1, -1, -1};      // the side cells a diagonal move
-  const long side_y[8] = {0, 0, 0, 0, pw, -pw, pw, -pw};  // squeezes between
   auto padded = [&](Cell c) { return long(c.y - box.y0 + 1) * pw + long(c.x - box.x0 + 1); };
-  // The flood marks the cells it reached in passable itself (kSeen beside kPassable): one
-  // byte read per neighbour where a second array cost a second cache miss.
-  std::vector<long>& queue = queue_;  // breadth-first order is irrelevant: reachability
-  queue.assign(1, padded(robot));
-  passable[std::size_t(queue[0])] |= kSeen;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const long c = queue[head];
-    for (int k = 0; k < 8; ++k) {
-      const long n = c + offsets[k];
-      if ((passable[std::size_t(n)] & (kPassable | kSeen)) != kPassable) continue;
-      if (k >= 4 && (!(passable[std::size_t(c + side_x[k])] & kPassable) ||  // no corner cut
-                     !(passable[std::size_t(c + side_y[k])] & kPassable)))
-        continue;
-      passable[std::size_t(n)] |= kSeen;
-      queue.push_back(n);
-    }
-  }
+  markReachable(passable, pw, padded(robot), queue_);
   // The reached cells' kinds, row by row (the flood's padded indices would need a division each
   // to give the cell).
   for (int y = 0; y < bh; ++y)
