@@ -11,6 +11,7 @@
 #include "../sim/test_maps.h"
 #include "gvdx/grid/distance_transform.h"
 #include "gvdx/grid/traversability.h"
+#include "gvdx/gvd/gvd.h"
 #include "gvdx/sim/laser.h"
 #include "gvdx/sim/mapper.h"
 #include "gvdx/sim/world.h"
@@ -131,6 +132,43 @@ TEST(StandingMap, BoundedComputationEqualsTheWholeMapAsAMapIsBuilt) {
     live += expectSameAsReference(mapper.map(), Footprint{}, p, "scan " + std::to_string(k)) > 0;
   }
   EXPECT_GT(live, 40u);
+}
+
+// The gvd explorer's Gvd keeps, scan by scan, the squared distances of every cell to the
+// nearest cell that is not free: given them, the standing map is the one it computes itself.
+TEST(StandingMap, TheGvdsDistancesGiveTheSameStandingMap) {
+  const OccupancyGrid truth = testing::roomsWithDoors();
+  const World world(truth);
+  const Laser laser(LaserOptions{});
+  LogOddsMapper mapper(truth.geometry(), MapperOptions{});
+  Gvd gvd;
+  gvd.build(mapper.map());
+  std::mt19937_64 rng(9);
+  const GridGeometry& g = truth.geometry();
+  LaserScan scan;
+  std::size_t live = 0;
+  for (int k = 0; k < 60; ++k) {
+    Cell c;
+    do c = {int(rng() % unsigned(g.width())), int(rng() % unsigned(g.height()))};
+    while (world.blocked(c));
+    const Point2 p = g.centerOf(c);
+    const Pose2 pose{p.x, p.y, double(rng() % 628) / 100.0};
+    laser.scan(world, pose, rng, scan);
+    const CellBox changed = mapper.integrate(pose, scan).box;
+    gvd.update(mapper.map(), changed);
+    StandingMap own, read;
+    own.compute(mapper.map(), Footprint{}, p);
+    read.compute(mapper.map(), Footprint{}, p, &gvd.sqDistances());
+    std::size_t differ = 0, standing = 0;
+    for (std::size_t i = 0; i < g.cellCount(); ++i) {
+      differ += own.standing(i) != read.standing(i) ||
+                own.reachable(g.cellAt(i)) != read.reachable(g.cellAt(i));
+      standing += own.standing(i);
+    }
+    EXPECT_EQ(differ, 0u) << "scan " << k;
+    live += standing > 0;
+  }
+  EXPECT_GT(live, 30u);
 }
 
 }  // namespace

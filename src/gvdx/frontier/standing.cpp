@@ -76,8 +76,11 @@ void markReachable(std::vector<std::uint8_t>& passable, long width, long start,
 // all unknown. That gives every cell of the box its exact distances: every occupied cell lies in
 // the box, and any not-free cell beyond the ring is farther from a box cell than the ring cell
 // on the way to it (no farther along either axis, nearer along one).
-void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m) {
+void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m,
+                          const std::vector<std::int32_t>* sq_distances_to_not_free) {
   const GridGeometry& g = map.geometry();
+  if (sq_distances_to_not_free && sq_distances_to_not_free->size() != g.cellCount())
+    sq_distances_to_not_free = nullptr;  // not of this map: computed here
   geometry_ = g;
   standing_.assign(g.cellCount(), 0);
   const Cell robot = g.cellOf(robot_m);
@@ -99,9 +102,14 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
       not_free[sub.index({x, y})] = state != CellState::kFree;
     }
   squaredDistanceTransform(sub, occupied, d2_);
-  squaredDistanceTransform(sub, not_free, d2_not_free_);
+  if (!sq_distances_to_not_free) squaredDistanceTransform(sub, not_free, d2_not_free_);
   const std::vector<float>& d2 = d2_;
-  const std::vector<float>& d2_not_free = d2_not_free_;
+  // The squared distance to the nearest not-free cell of box cell (x, y), sub index i.
+  const auto d2NotFree = [&](int x, int y, std::size_t i) {
+    return sq_distances_to_not_free
+               ? float((*sq_distances_to_not_free)[g.index({box.x0 + x, box.y0 + y})])
+               : d2_not_free_[i];
+  };
   const Traversability rule(g, footprint.radius_m, footprint.inflation_m, robot,
                             footprint.margin_lethal);
   std::vector<std::uint8_t>& passable = passable_;
@@ -122,9 +130,10 @@ void StandingMap::compute(const OccupancyGrid& map, const Footprint& footprint, 
       if (!(passable[std::size_t(y + 1) * std::size_t(pw) + std::size_t(x + 1)] & kSeen)) continue;
       const std::size_t i = sub.index({x, y});
       standing_[g.index({box.x0 + x, box.y0 + y})] =
-          kReachable | (not_free[i] ? 0
-                                    : std::uint8_t((rule.inflated(d2_not_free[i]) ? 0 : kStanding) |
-                                                   (rule.inflated(d2[i]) ? 0 : kBesideUnknown)));
+          kReachable |
+          (not_free[i] ? 0
+                       : std::uint8_t((rule.inflated(d2NotFree(x, y, i)) ? 0 : kStanding) |
+                                      (rule.inflated(d2[i]) ? 0 : kBesideUnknown)));
     }
 }
 

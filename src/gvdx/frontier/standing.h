@@ -24,8 +24,12 @@ struct Footprint {
 class StandingMap {
  public:
   /// Recomputes the standing cells of map for a robot at robot_m (see traversability.h for how
-  /// a robot already inside the inflation gets out).
-  void compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m);
+  /// a robot already inside the inflation gets out). sq_distances_to_not_free, when given, holds
+  /// for every cell of map the squared distance (cells^2, centre to centre) to the nearest cell
+  /// that is not free, as Gvd::sqDistances() keeps them for the same map with the same classes:
+  /// read instead of computed (the same standing map, one distance transform less).
+  void compute(const OccupancyGrid& map, const Footprint& footprint, Point2 robot_m,
+               const std::vector<std::int32_t>* sq_distances_to_not_free = nullptr);
 
   bool standing(Cell c) const {
     return geometry_.contains(c) && (standing_[geometry_.index(c)] & kStanding);

@@ -130,7 +130,8 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
 
 std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map, Point2 robot_m,
                                                         const GoalFilter& rejected,
-                                                        double min_size_m) {
+                                                        double min_size_m,
+                                                        const std::vector<std::int32_t>* sq) {
   const auto& g = map.geometry();
   std::vector<Frontier> out;
   unstandable_.clear();
@@ -142,7 +143,7 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
     level_ends_.clear();
     frontier_cells_.clear();
     if (!g.contains(robot)) return out;  // the standing map stays the last one
-    standing_.compute(map, footprint_, robot_m);
+    standing_.compute(map, footprint_, robot_m, sq);
     floodFromRobot(map, robot);
   }
   if (!g.contains(robot)) return out;

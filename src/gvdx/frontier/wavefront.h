@@ -51,9 +51,12 @@ class WavefrontFrontierDetector {
   /// frontier keep its nearest goal (so the caller's retry rules still see it).
   std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot,
                                const GoalFilter& rejected = {});
-  /// The same with frontiers from min_size_m up instead of the options' min_size_m.
+  /// The same with frontiers from min_size_m up instead of the options' min_size_m; with
+  /// sq_distances_to_not_free, the standing map reads them (StandingMap::compute).
   std::vector<Frontier> detect(const OccupancyGrid& map, Point2 robot, const GoalFilter& rejected,
-                               double min_size_m);
+                               double min_size_m,
+                               const std::vector<std::int32_t>* sq_distances_to_not_free = nullptr);
+  const FrontierOptions& options() const { return options_; }
 
   /// The breadth-first step counts (8-connected, every step 1) from the robot's cell through the
   /// free cells of the last detect()'s map, per cell, +inf where the flood did not reach: the

@@ -39,6 +39,18 @@ HeuristicFrontier asHeuristicFrontier(Frontier& f, Cell shift, const GridGeometr
   return h;
 }
 
+// The Gvd's squared distances to the nearest obstacle, where they are the standing map's
+// distances to not-free cells (StandingMap::compute): of the same cells, its obstacles the
+// cells not free by the standing map's classes. The explorer keeps its Gvd in step with the map.
+const std::vector<std::int32_t>* gvdDistancesToNotFree(const GvdScene& scene) {
+  const OccupancyThresholds standing_classes, gvd_classes = scene.gvd.options().thresholds;
+  const bool same_classes = gvd_classes.occupied_min == standing_classes.occupied_min &&
+                            gvd_classes.free_max == standing_classes.free_max;
+  if (scene.gvd.empty() || !same_classes || scene.gvd.geometry() != scene.map.geometry())
+    return nullptr;
+  return &scene.gvd.sqDistances();
+}
+
 }  // namespace
 
 std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detector,
@@ -59,9 +71,10 @@ std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detec
   const Cell shift{box.x0, box.y0};
   const GridGeometry& sg = searched->geometry();
   const auto blocked = [&](Point2 goal) { return scene.blocked.contains(map, goal); };
-  std::vector<Frontier> found = std::isnan(min_size_m)
-                                    ? detector.detect(*searched, scene.robot, blocked)
-                                    : detector.detect(*searched, scene.robot, blocked, min_size_m);
+  std::vector<Frontier> found =
+      detector.detect(*searched, scene.robot, blocked,
+                      std::isnan(min_size_m) ? detector.options().min_size_m : min_size_m,
+                      searched == &map ? gvdDistancesToNotFree(scene) : nullptr);
   if (path_m) path_m->clear();
   for (Frontier& f : found) {
     HeuristicFrontier h = asHeuristicFrontier(f, shift, map.geometry(), scene.footprint);
