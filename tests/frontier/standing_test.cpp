@@ -110,44 +110,19 @@ TEST(StandingMap, BoundedComputationEqualsTheWholeMapAfterRandomEdits) {
   EXPECT_GT(live, 100u);  // most cases had standing cells to compare
 }
 
-// Maps as exploration builds them: the simulator's laser and mapper, scan by scan, on rooms
-// with doors, the robot where it scanned from.
-TEST(StandingMap, BoundedComputationEqualsTheWholeMapAsAMapIsBuilt) {
+// Maps as exploration builds them: the simulator's laser and mapper on rooms with doors, one
+// scan at a time from seeded random free cells; after each, visit(map, the robot's position,
+// the box the scan changed, the scan's number).
+template <class Visit>
+void buildMapScanByScan(std::uint64_t seed, int scans, Visit&& visit) {
   const OccupancyGrid truth = testing::roomsWithDoors();
   const World world(truth);
   const Laser laser(LaserOptions{});
   LogOddsMapper mapper(truth.geometry(), MapperOptions{});
-  std::mt19937_64 rng(5);
+  std::mt19937_64 rng(seed);
   const GridGeometry& g = truth.geometry();
   LaserScan scan;
-  std::size_t live = 0;
-  for (int k = 0; k < 80; ++k) {
-    Cell c;
-    do c = {int(rng() % unsigned(g.width())), int(rng() % unsigned(g.height()))};
-    while (world.blocked(c));
-    const Point2 p = g.centerOf(c);
-    const Pose2 pose{p.x, p.y, double(rng() % 628) / 100.0};
-    laser.scan(world, pose, rng, scan);
-    mapper.integrate(pose, scan);
-    live += expectSameAsReference(mapper.map(), Footprint{}, p, "scan " + std::to_string(k)) > 0;
-  }
-  EXPECT_GT(live, 40u);
-}
-
-// The gvd explorer's Gvd keeps, scan by scan, the squared distances of every cell to the
-// nearest cell that is not free: given them, the standing map is the one it computes itself.
-TEST(StandingMap, TheGvdsDistancesGiveTheSameStandingMap) {
-  const OccupancyGrid truth = testing::roomsWithDoors();
-  const World world(truth);
-  const Laser laser(LaserOptions{});
-  LogOddsMapper mapper(truth.geometry(), MapperOptions{});
-  Gvd gvd;
-  gvd.build(mapper.map());
-  std::mt19937_64 rng(9);
-  const GridGeometry& g = truth.geometry();
-  LaserScan scan;
-  std::size_t live = 0;
-  for (int k = 0; k < 60; ++k) {
+  for (int k = 0; k < scans; ++k) {
     Cell c;
     do c = {int(rng() % unsigned(g.width())), int(rng() % unsigned(g.height()))};
     while (world.blocked(c));
@@ -155,19 +130,42 @@ TEST(StandingMap, TheGvdsDistancesGiveTheSameStandingMap) {
     const Pose2 pose{p.x, p.y, double(rng() % 628) / 100.0};
     laser.scan(world, pose, rng, scan);
     const CellBox changed = mapper.integrate(pose, scan).box;
-    gvd.update(mapper.map(), changed);
-    StandingMap own, read;
-    own.compute(mapper.map(), Footprint{}, p);
-    read.compute(mapper.map(), Footprint{}, p, &gvd.sqDistances());
-    std::size_t differ = 0, standing = 0;
-    for (std::size_t i = 0; i < g.cellCount(); ++i) {
-      differ += own.standing(i) != read.standing(i) ||
-                own.reachable(g.cellAt(i)) != read.reachable(g.cellAt(i));
-      standing += own.standing(i);
-    }
-    EXPECT_EQ(differ, 0u) << "scan " << k;
-    live += standing > 0;
+    visit(mapper.map(), p, changed, k);
   }
+}
+
+TEST(StandingMap, BoundedComputationEqualsTheWholeMapAsAMapIsBuilt) {
+  std::size_t live = 0;
+  buildMapScanByScan(5, 80, [&](const OccupancyGrid& map, Point2 robot, const CellBox&, int k) {
+    live += expectSameAsReference(map, Footprint{}, robot, "scan " + std::to_string(k)) > 0;
+  });
+  EXPECT_GT(live, 40u);
+}
+
+// The gvd explorer's Gvd keeps, scan by scan, the squared distances of every cell to the
+// nearest cell that is not free: given them, the standing map is the one it computes itself.
+TEST(StandingMap, TheGvdsDistancesGiveTheSameStandingMap) {
+  Gvd gvd;
+  std::size_t live = 0;
+  buildMapScanByScan(9, 60,
+                     [&](const OccupancyGrid& map, Point2 robot, const CellBox& changed, int k) {
+                       if (k == 0)
+                         gvd.build(map);
+                       else
+                         gvd.update(map, changed);
+                       StandingMap own, read;
+                       own.compute(map, Footprint{}, robot);
+                       read.compute(map, Footprint{}, robot, &gvd.sqDistances());
+                       const GridGeometry& g = map.geometry();
+                       std::size_t differ = 0, standing = 0;
+                       for (std::size_t i = 0; i < g.cellCount(); ++i) {
+                         differ += own.standing(i) != read.standing(i) ||
+                                   own.reachable(g.cellAt(i)) != read.reachable(g.cellAt(i));
+                         standing += own.standing(i);
+                       }
+                       EXPECT_EQ(differ, 0u) << "scan " << k;
+                       live += standing > 0;
+                     });
   EXPECT_GT(live, 30u);
 }
 
