@@ -48,8 +48,7 @@ DiscCountCache::Entry& DiscCountCache::slotOf(std::uint64_t key) {
 
 void DiscCountCache::prefetch(Cell cell) const {
   if (entries_.empty() || !geometry_.contains(cell)) return;
-  const std::uint64_t key = std::uint64_t(geometry_.index(cell)) + 1;
-  __builtin_prefetch(&entries_[slotHash(key, entries_.size() - 1)]);
+  __builtin_prefetch(&entries_[slotHash(keyOf(cell), entries_.size() - 1)]);
 }
 
 template <class Keep>
@@ -85,7 +84,7 @@ int DiscCountCache::count(const Gvd& gvd, Cell cell, double radius_cells, double
   const int reach = int(std::ceil(std::max(0.0, radius_cells) + std::max(0.0, margin_cells))) + 1;
   const CellBox read{cell.x - reach, cell.y - reach, cell.x + reach + 1, cell.y + reach + 1};
   reserveOne();
-  const std::uint64_t key = std::uint64_t(geometry_.index(cell)) + 1;
+  const std::uint64_t key = keyOf(cell);
   Entry& e = slotOf(key);
   const bool added = e.key == 0;
   if (added) {

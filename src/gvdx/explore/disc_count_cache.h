@@ -57,6 +57,8 @@ class DiscCountCache {
   bool changedSince(const CellBox& box, std::uint64_t revision) const;
   /// The slot of key, or the empty slot where it goes (linear probing).
   Entry& slotOf(std::uint64_t key);
+  /// A node cell's key: its index + 1 (0 marks an empty slot).
+  std::uint64_t keyOf(Cell cell) const { return std::uint64_t(geometry_.index(cell)) + 1; }
   /// Makes room for one more entry: the table stays at most half full.
   void reserveOne();
   /// The table rebuilt at capacity slots with the entries keep() accepts.

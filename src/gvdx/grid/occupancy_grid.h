@@ -26,6 +26,7 @@ struct OccupancyThresholds {
     if (v <= free_max) return CellState::kFree;
     return CellState::kUnknown;
   }
+  friend bool operator==(const OccupancyThresholds&, const OccupancyThresholds&) = default;
 };
 
 class OccupancyGrid {

@@ -36,6 +36,8 @@ class ChainGraph {
   std::vector<double> distancesTo(Seeds seeds, std::span<const int> nodes) const;
 
   std::size_t hubCount() const { return hub_count_; }
+  /// The clearance it was built for.
+  double minClearanceM() const { return min_clearance_m_; }
 
  private:
   // Nodes are numbered again, chain by chain (a chain's nodes in a row, each hub where a chain

@@ -485,10 +485,7 @@ const GvdGraph& Gvd::graph() const {
 
 const ChainGraph& Gvd::chains(double min_clearance_m) const {
   const GvdGraph& g = graph();
-  if (!chains_ || chains_clearance_m_ != min_clearance_m) {
-    chains_.emplace(g, min_clearance_m);
-    chains_clearance_m_ = min_clearance_m;
-  }
+  if (!chains_ || chains_->minClearanceM() != min_clearance_m) chains_.emplace(g, min_clearance_m);
   return *chains_;
 }
 

@@ -181,7 +181,6 @@ class Gvd {
   mutable GvdGraph graph_;
   mutable GvdGraphBuilder graph_builder_;
   mutable std::optional<ChainGraph> chains_;  // of graph_ as it is; reset when it changes
-  mutable double chains_clearance_m_ = 0.0;
 };
 
 }  // namespace gvdx

@@ -43,9 +43,7 @@ HeuristicFrontier asHeuristicFrontier(Frontier& f, Cell shift, const GridGeometr
 // distances to not-free cells (StandingMap::compute): of the same cells, its obstacles the
 // cells not free by the standing map's classes. The explorer keeps its Gvd in step with the map.
 const std::vector<std::int32_t>* gvdDistancesToNotFree(const GvdScene& scene) {
-  const OccupancyThresholds standing_classes, gvd_classes = scene.gvd.options().thresholds;
-  const bool same_classes = gvd_classes.occupied_min == standing_classes.occupied_min &&
-                            gvd_classes.free_max == standing_classes.free_max;
+  const bool same_classes = scene.gvd.options().thresholds == OccupancyThresholds{};
   if (scene.gvd.empty() || !same_classes || scene.gvd.geometry() != scene.map.geometry())
     return nullptr;
   return &scene.gvd.sqDistances();
