@@ -165,6 +165,13 @@ TEST(WavefrontFrontiers, ComeInTheOrderOfTheFloodFromTheRobot) {
   }
 }
 
+// The detector's step counts of every cell of g, in index order.
+std::vector<float> allSteps(const WavefrontFrontierDetector& detector, const GridGeometry& g) {
+  std::vector<float> out;
+  for (std::size_t i = 0; i < g.cellCount(); ++i) out.push_back(detector.steps(g.cellAt(i)));
+  return out;
+}
+
 // The detector's steps() against relaxation to a fixed point (every free cell one more than its
 // least 8-neighbour), on a map of free, occupied and unknown cells with the robot on a free cell
 // and on an occupied one (its steps still start there).
@@ -175,7 +182,8 @@ TEST(WavefrontFrontiers, StepsAreTheLeastStepCountsThroughFreeCells) {
     map.at(robot) = robot.x == 5 ? kFree : kOccupied;
     WavefrontFrontierDetector detector({0.05, 0.05}, FrontierOptions{});
     detector.detect(map, g.centerOf(robot));
-    const std::vector<float> steps = detector.steps();
+    const std::vector<float> steps = allSteps(detector, g);
+    EXPECT_EQ(detector.steps({-1, 0}), std::numeric_limits<float>::infinity());  // off the map
     std::vector<float> expected(g.cellCount(), std::numeric_limits<float>::infinity());
     expected[g.index(robot)] = 0.0f;
     for (bool changed = true; changed;) {
@@ -229,7 +237,7 @@ TEST(WavefrontFrontiers, ARepeatedDetectGivesAFreshDetectorsResult) {
       ASSERT_GT(expected.size(), 2u);
       same(reused.detect(map, robot, filter, min_size_m), expected);
       EXPECT_EQ(reused.unstandable(), fresh.unstandable());
-      EXPECT_EQ(reused.steps(), fresh.steps());
+      EXPECT_EQ(allSteps(reused, g), allSteps(fresh, g));
     }
     map.at({10, 10}) = map.at({10, 10}) == kFree ? kUnknown : kFree;  // the next scans anew
   }
@@ -237,7 +245,7 @@ TEST(WavefrontFrontiers, ARepeatedDetectGivesAFreshDetectorsResult) {
   const Point2 moved = g.centerOf({31, 23});
   map.at({31, 23}) = kFree;
   same(reused.detect(map, moved), fresh.detect(map, moved));
-  EXPECT_EQ(reused.steps(), fresh.steps());
+  EXPECT_EQ(allSteps(reused, g), allSteps(fresh, g));
 }
 
 TEST(EnclosedUnknown, ARegionIsEnclosedWhenClosedWithinTheMapAndSmall) {

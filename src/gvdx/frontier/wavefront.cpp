@@ -102,25 +102,22 @@ void WavefrontFrontierDetector::floodFromRobot(const OccupancyGrid& map, Cell ro
   level_ends_.push_back(queue_.size());
 }
 
-const std::vector<float>& WavefrontFrontierDetector::steps() const {
-  if (steps_valid_) return steps_;
+float WavefrontFrontierDetector::steps(Cell cell) const {
   const GridGeometry& g = scanned_map_.geometry();
-  steps_.assign(g.cellCount(), std::numeric_limits<float>::infinity());
-  steps_valid_ = true;
-  if (level_ends_.empty()) return steps_;  // no flood: the robot was off the map
-  // By padded index (the queue's), then row by row without the border: a division per cell to
-  // unpad each index would cost more than the flood.
-  const std::size_t w = std::size_t(g.width()), pw = w + 2;
-  padded_steps_.assign(pw * std::size_t(g.height() + 2), std::numeric_limits<float>::infinity());
-  std::size_t begin = 0;
-  for (std::size_t level = 0; level < level_ends_.size(); ++level) {
-    for (std::size_t k = begin; k < level_ends_[level]; ++k)
-      padded_steps_[std::size_t(queue_[k])] = float(level);
-    begin = level_ends_[level];
+  if (level_ends_.empty() || !g.contains(cell))  // no flood (the robot was off the map)
+    return std::numeric_limits<float>::infinity();
+  const std::size_t pw = std::size_t(g.width()) + 2;
+  if (!steps_valid_) {
+    padded_steps_.assign(pw * std::size_t(g.height() + 2), std::numeric_limits<float>::infinity());
+    std::size_t begin = 0;
+    for (std::size_t level = 0; level < level_ends_.size(); ++level) {
+      for (std::size_t k = begin; k < level_ends_[level]; ++k)
+        padded_steps_[std::size_t(queue_[k])] = float(level);
+      begin = level_ends_[level];
+    }
+    steps_valid_ = true;
   }
-  for (std::size_t y = 0; y < std::size_t(g.height()); ++y)
-    std::copy_n(padded_steps_.begin() + long((y + 1) * pw + 1), w, steps_.begin() + long(y * w));
-  return steps_;
+  return padded_steps_[std::size_t(cell.y + 1) * pw + std::size_t(cell.x + 1)];
 }
 
 std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map, Point2 robot_m,

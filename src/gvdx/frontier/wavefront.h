@@ -58,10 +58,11 @@ class WavefrontFrontierDetector {
                                const std::vector<std::int32_t>* sq_distances_to_not_free = nullptr);
   const FrontierOptions& options() const { return options_; }
 
-  /// The breadth-first step counts (8-connected, every step 1) from the robot's cell through the
-  /// free cells of the last detect()'s map, per cell, +inf where the flood did not reach: the
-  /// flood that found the frontiers counted them. Valid until the next detect().
-  const std::vector<float>& steps() const;
+  /// The breadth-first step count (8-connected, every step 1) from the robot's cell to cell
+  /// through the free cells of the last detect()'s map, +inf where the flood did not reach (or
+  /// off the map): the flood that found the frontiers counted them. Valid until the next
+  /// detect().
+  float steps(Cell cell) const;
 
   /// The cells of the frontiers the last detect() gave no goal (nowhere to stand within
   /// goal_search_radius_m: seen through a gap the robot does not fit), and the standing map it
@@ -91,9 +92,9 @@ class WavefrontFrontierDetector {
   std::vector<std::uint8_t> padded_;     // floodFromRobot: cell classes with a border
   std::vector<std::int32_t> queue_;      // floodFromRobot: padded indices
   std::vector<std::size_t> level_ends_;  // floodFromRobot: where each step count's cells end
-  // steps()'s cache, filled on the first call after a scan.
-  mutable std::vector<float> padded_steps_;  // per padded cell
-  mutable std::vector<float> steps_;         // padded_steps_ without the border
+  // steps()'s counts per padded cell, filled on its first call after a scan: the callers ask
+  // for a few cells (the frontiers' goals), so the counts stay padded, read by padded index.
+  mutable std::vector<float> padded_steps_;
   mutable bool steps_valid_ = false;
   std::vector<std::vector<Cell>> unstandable_;
 };

@@ -79,7 +79,7 @@ std::vector<HeuristicFrontier> classicFrontiers(WavefrontFrontierDetector& detec
     // The detector judged enclosure within the window: a region its edge cuts is judged on the
     // whole map here (on the whole map the detector's verdict is final).
     if (searched != &map && scene.enclosed.contains(map, scene.gvd, h)) continue;
-    if (path_m) path_m->push_back(double(detector.steps()[sg.index(f.goal)]) * sg.resolution());
+    if (path_m) path_m->push_back(double(detector.steps(f.goal)) * sg.resolution());
     out.push_back(std::move(h));
   }
   return out;

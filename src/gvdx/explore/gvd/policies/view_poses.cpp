@@ -51,7 +51,7 @@ std::vector<GvdCandidate> ViewPoses::candidates(const WavefrontFrontierDetector&
       f.unknown = pose->visible;
       f.look_at = pose->look_at_m;
       f.cells = std::move(tile);  // observed when none of them is a frontier cell any more
-      const double step_m = double(detector.steps()[g.index(pose->cell)]) * res;
+      const double step_m = double(detector.steps(pose->cell)) * res;
       const double cost_m =
           std::isfinite(step_m) ? step_m : kUnreachableCost_m + distance(scene.robot, f.position);
       out.push_back({std::move(f), cost_m, double(pose->visible) * res * res, -1});
