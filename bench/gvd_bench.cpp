@@ -286,10 +286,15 @@ void BM_DistanceMatrix(benchmark::State& state) {
     const Cell c{rng.uniform(0, g.width() - 1), rng.uniform(0, g.height() - 1)};
     if (planner.traversable(c)) points.push_back(g.centerOf(c));
   }
-  for (auto _ : state) benchmark::DoNotOptimize(planner.distanceMatrix(points).data());
+  const int threads = int(state.range(1));
+  for (auto _ : state) benchmark::DoNotOptimize(planner.distanceMatrix(points, threads).data());
   state.counters["nodes"] = double(gvd.graph().nodeCount());
 }
-BENCHMARK(BM_DistanceMatrix)->Arg(300)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DistanceMatrix)
+    ->ArgsProduct({{300, 1000, 2000}, {1, 2}})
+    ->ArgNames({"size", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // Point-to-point GVD plan across the map.
 void BM_PlanGvd(benchmark::State& state) {

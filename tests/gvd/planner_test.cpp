@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_maps.h"
@@ -130,6 +131,29 @@ TEST(GvdPlanner, SearchesStoppedAtTheirNodesGiveTheFullSearchsDistances) {
       if (i != j) {
         EXPECT_EQ(m[i][j], std::min(rows[i][j], rows[j][i])) << i << "," << j;
       }
+}
+
+// The rows split between threads, more threads than rows among them, make the same matrix to
+// the bit; a point outside the map keeps its row and column unreachable.
+TEST(GvdPlanner, TheMatrixIsTheSameOnAnyNumberOfThreads) {
+  const OccupancyGrid map = makeRoomMap(200, 150, 9);
+  Gvd gvd;
+  gvd.build(map);
+  const GvdPlanner planner(gvd);
+  SeededRng rng(6);
+  std::vector<Point2> pts;
+  while (pts.size() < 7) {
+    const Cell c{rng.uniform(0, 199), rng.uniform(0, 149)};
+    if (planner.traversable(c)) pts.push_back(map.geometry().centerOf(c));
+  }
+  pts.push_back({-5.0, -5.0});
+  const auto one = planner.distanceMatrix(pts, 1);
+  std::size_t finite = 0;
+  for (const auto& row : one)
+    finite += std::size_t(
+        std::count_if(row.begin(), row.end(), [](double d) { return std::isfinite(d); }));
+  EXPECT_EQ(finite, 7u * 7u);
+  for (int threads : {2, 3, 16}) EXPECT_EQ(planner.distanceMatrix(pts, threads), one) << threads;
 }
 
 TEST(GvdPlanner, NarrowPassagesDoNotMakeReachableGoalsUnreachable) {

@@ -3,12 +3,27 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <thread>
 
 #include "gvdx/gvd/synthetic.h"
 
 namespace gvdx {
 
 namespace {
+
+// fn(0) ... fn(n - 1) on up to `threads` threads, the calling one among them, the indices
+// interleaved: fn must write only what belongs to its index.
+template <class Fn>
+void forEachOnThreads(std::size_t n, int threads, Fn&& fn) {
+  const std::size_t stride =
+      std::min(std::size_t(std::max(threads, 1)), std::max<std::size_t>(n, 1));
+  const auto from = [&](std::size_t start) {
+    for (std::size_t i = start; i < n; i += stride) fn(i);
+  };
+  std::vector<std::jthread> helpers;
+  for (std::size_t t = 1; t < stride; ++t) helpers.emplace_back(from, t);
+  from(0);
+}
 
 constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
 constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
@@ -504,16 +519,17 @@ std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>
   return out;
 }
 
-std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
-    const std::vector<Point2>& points) const {
+std::vector<std::vector<double>> GvdPlanner::distanceMatrix(const std::vector<Point2>& points,
+                                                            int threads) const {
   const std::size_t m = points.size();
   std::vector<std::vector<double>> out(m, std::vector<double>(m, kUnreachable));
   if (gvd_.empty()) return out;
   const GridGeometry& g = gvd_.geometry();
-  std::vector<Attachment> att;
-  att.reserve(m);
-  for (const Point2& p : points)
-    att.push_back(g.contains(p) ? attach(g.cellOf(p), nullptr) : Attachment{});
+  const ChainGraph& graph = chains();  // built here, before the threads read it
+  std::vector<Attachment> att(m);
+  forEachOnThreads(m, threads, [&](std::size_t i) {
+    if (g.contains(points[i])) att[i] = attach(g.cellOf(points[i]), nullptr);
+  });
   // Each row needs the distances of the nodes the points attach to, no others: point j's
   // nodes are wanted[first[j]...].
   std::vector<int> wanted;
@@ -522,9 +538,8 @@ std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
     first.push_back(wanted.size());
     for (const auto& [node, cost] : a.nodes) wanted.push_back(node);
   }
-  const ChainGraph& graph = chains();
-  for (std::size_t i = 0; i < m; ++i) {
-    if (!att[i].valid) continue;
+  forEachOnThreads(m, threads, [&](std::size_t i) {
+    if (!att[i].valid) return;
     out[i][i] = 0.0;
     const std::vector<double> d = graph.distancesTo(seeds(att[i]), wanted);
     for (std::size_t j = 0; j < m; ++j) {
@@ -537,7 +552,7 @@ std::vector<std::vector<double>> GvdPlanner::distanceMatrix(
         best = std::min(best, d[first[j] + k] + att[j].nodes[k].second * g.resolution());
       out[i][j] = best;
     }
-  }
+  });
   // Symmetrize (both directions are valid paths; keep the shorter).
   for (std::size_t i = 0; i < m; ++i)
     for (std::size_t j = i + 1; j < m; ++j) out[i][j] = out[j][i] = std::min(out[i][j], out[j][i]);

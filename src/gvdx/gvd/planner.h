@@ -66,8 +66,10 @@ class GvdPlanner {
   std::vector<double> distancesToNodes(Point2 from, const std::vector<int>& nodes) const;
   /// GVD path distances from `from` to each point of `to` (each connected as plan() does).
   std::vector<double> distances(Point2 from, const std::vector<Point2>& to) const;
-  /// Symmetric matrix of GVD path distances between points (for a TSP).
-  std::vector<std::vector<double>> distanceMatrix(const std::vector<Point2>& points) const;
+  /// Symmetric matrix of GVD path distances between points (for a TSP). Its rows are searched
+  /// on up to `threads` threads (the calling one among them): the same matrix on any number.
+  std::vector<std::vector<double>> distanceMatrix(const std::vector<Point2>& points,
+                                                  int threads = 1) const;
 
   /// Free, and clearance >= robot radius.
   bool traversable(Cell c) const;

@@ -62,6 +62,10 @@ void GvdGlobalOptions::visit(OptionVisitor& v) {
           "at most this many clusters (largest gain first) in the tour", {1, 1000});
   v.field("frontier_reward", frontier_reward,
           "arcs into a cluster cost its path less gamma times its gain (the paper's reward)");
+  v.field("matrix_threads", matrix_threads,
+          "threads the path lengths between clusters are searched on (the same tour on any "
+          "number)",
+          {1, 64});
   v.section("ant_colony", ant_colony, "the ant colony that orders global clusters");
 }
 

@@ -59,6 +59,10 @@ struct GvdGlobalOptions {
   /// The paper's "cost function to reward each frontier": an arc into a cluster costs its path
   /// length less gamma times its gain (plus one shift that keeps every arc positive).
   bool frontier_reward = false;
+  /// Threads the matrix of GVD path lengths between the clusters is searched on, the deciding
+  /// one among them: the same matrix, and so the same tour, on any number; on a large map it is
+  /// most of a global decision's time.
+  int matrix_threads = 2;
   AntColonyOptions ant_colony;
   void visit(OptionVisitor& v);
 };

@@ -21,9 +21,9 @@ AntColonyOptions seeded(AntColonyOptions o, std::uint64_t seed) {
 // Clusters the diagram does not connect (another component) get twice the straight line, which
 // keeps the order sensible; the robot's own row decides reachability.
 std::vector<std::vector<double>> clusterDistances(const std::vector<Point2>& points, const Gvd* gvd,
-                                                  Footprint footprint) {
+                                                  Footprint footprint, int threads) {
   std::vector<std::vector<double>> m;
-  if (gvd) m = costPlanner(*gvd, footprint).distanceMatrix(points);
+  if (gvd) m = costPlanner(*gvd, footprint).distanceMatrix(points, threads);
   m.resize(points.size(), std::vector<double>(points.size(), kInf));
   for (std::size_t i = 0; i < points.size(); ++i)
     for (std::size_t j = 0; j < points.size(); ++j) {
@@ -122,7 +122,8 @@ std::size_t GlobalTour::solve(const std::vector<GvdCandidate>& candidates, Point
   }
   std::vector<Point2> points;
   for (std::size_t k : seeds) points.push_back(candidates[k].f.position);
-  const std::vector<std::vector<double>> between = clusterDistances(points, planner_gvd, footprint);
+  const std::vector<std::vector<double>> between =
+      clusterDistances(points, planner_gvd, footprint, options_.matrix_threads);
   // The paper's reward for each frontier: an arc into cluster j costs gamma I_j less. Every
   // cluster is entered exactly once, so the reward (and the shift that keeps arcs
   // non-negative) changes every open tour's cost by the same sum: it steers the colony's
