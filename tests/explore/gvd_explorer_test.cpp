@@ -8,6 +8,7 @@
 
 #include "../sim/test_maps.h"
 #include "gvdx/explore/disc_count_cache.h"
+#include "gvdx/explore/gvd/path_costs.h"
 #include "gvdx/explore/heuristic_frontiers.h"
 #include "gvdx/gvd/synthetic.h"
 #include "gvdx/sim/simulation.h"
@@ -450,6 +451,30 @@ TEST(GvdExplorer, TheGlobalTourTakesAPocketLeftBehind) {
   EXPECT_EQ(d.strategy, "global");
   EXPECT_EQ(gvd_only.lastSets().global.size(), 1u);
   EXPECT_NEAR(d.goal.x, (kP3 + 5) * 0.1, 1.0);
+}
+
+// The path costs are searched out to the path limits (16 m) only: a frontier farther along the
+// GVD is global whatever its cost, and until the global strategy orders it its cost is left
+// unmeasured; a global decision measures it, to the bit as a search over the whole graph does.
+TEST(GvdExplorer, MeasuresTheCostsOfFarFrontiersForTheGlobalStrategyOnly) {
+  Corridor c;
+  c.open(180, true);  // 18-19 m: beyond both path limits of a robot at 1 m
+  c.open(kP1, true);  // 2.8-3.8 m: real-time
+  GvdExplorer e(footprint(), sceneOptions(), 1);
+  const Point2 robot{1.0, 3.5};
+  Decision d = decideAt(e, c.map, robot, 1.0, DecisionReason::kStart);
+  EXPECT_EQ(d.strategy, "realtime_local");
+  ASSERT_EQ(e.lastSets().global.size(), 1u);
+  EXPECT_EQ(e.lastSets().global[0].cost_m, kFartherCost_m);
+  c.close(kP1, true);
+  d = decideAt(e, c.map, robot, 2.0, DecisionReason::kGoalReached, d.goal);
+  EXPECT_EQ(d.strategy, "global");
+  ASSERT_EQ(e.lastSets().global.size(), 1u);
+  const GvdCandidate& far = e.lastSets().global[0];
+  const std::vector<double> full = gvdPathCosts(e.gvd(), footprint(), robot, {far.f});
+  EXPECT_EQ(far.cost_m, full[0]);
+  EXPECT_GT(far.cost_m, 16.0);
+  EXPECT_LT(far.cost_m, 19.0);
 }
 
 TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {

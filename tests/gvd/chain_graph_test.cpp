@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
+#include <string>
 
 #include "gvdx/gvd/gvd.h"
 #include "test_maps.h"
@@ -104,6 +106,47 @@ TEST(ChainGraph, ASearchStoppedAtItsNodesGivesTheirFullDistances) {
     ASSERT_EQ(stopped.size(), nodes.size());
     for (std::size_t k = 0; k < nodes.size(); ++k)
       EXPECT_EQ(stopped[k], full[std::size_t(nodes[k])]) << c.name << ", node " << nodes[k];
+  }
+}
+
+// Out to its radius a bounded search gives every node its full distance to the bit; beyond, it
+// tells the nodes the seeds reach (kBeyond) from those they cannot (+inf). The cases with a
+// narrow robot leave parts of the graph the seeds cannot reach.
+TEST(ChainGraph, ASearchWithinARadiusGivesFullDistancesInsideAndReachabilityOutside) {
+  for (const Case& c : cases()) {
+    Gvd gvd;
+    gvd.build(c.map);
+    const GvdGraph& graph = gvd.graph();
+    const ChainGraph chains(graph, c.min_clearance_m);
+    SeededRng rng(8);
+    std::size_t inside = 0, beyond = 0, unreachable = 0;
+    for (int trial = 0; trial < 10; ++trial) {
+      const std::vector<std::pair<int, double>> seeds{
+          {rng.uniform(0, int(graph.nodeCount()) - 1), 0.1 * rng.uniform01()}};
+      const std::vector<double> full = chains.distances(seeds);
+      std::vector<int> nodes(graph.nodeCount());
+      for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i] = int(i);
+      const double radius_m = 1.0 + 3.0 * rng.uniform01();
+      const std::vector<double> within = chains.distancesWithin(seeds, nodes, radius_m);
+      ASSERT_EQ(within.size(), nodes.size());
+      for (std::size_t i = 0; i < nodes.size(); ++i) {
+        if (full[i] <= radius_m) {
+          ASSERT_EQ(within[i], full[i]) << c.name << ", node " << i;
+          ++inside;
+        } else if (std::isfinite(full[i])) {
+          ASSERT_EQ(within[i], ChainGraph::kBeyond) << c.name << ", node " << i;
+          ++beyond;
+        } else {
+          ASSERT_EQ(within[i], kInf) << c.name << ", node " << i;
+          ++unreachable;
+        }
+      }
+    }
+    EXPECT_GT(inside, 0u) << c.name;
+    EXPECT_GT(beyond, 0u) << c.name;
+    if (std::string(c.name) == "rooms, a wide robot") {
+      EXPECT_GT(unreachable, 0u);
+    }
   }
 }
 

@@ -499,6 +499,15 @@ std::vector<double> GvdPlanner::distancesToNodes(Point2 from, const std::vector<
   return chains().distancesTo(seeds(a), nodes);
 }
 
+std::vector<double> GvdPlanner::distancesToNodesWithin(Point2 from, const std::vector<int>& nodes,
+                                                       double radius_m) const {
+  std::vector<double> out(nodes.size(), kUnreachable);
+  if (gvd_.empty() || nodes.empty() || !gvd_.geometry().contains(from)) return out;
+  const Attachment a = attach(gvd_.geometry().cellOf(from), nullptr);
+  if (!a.valid) return out;
+  return chains().distancesWithin(seeds(a), nodes, radius_m);
+}
+
 std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>& to) const {
   std::vector<double> out(to.size(), kUnreachable);
   if (gvd_.empty() || !gvd_.geometry().contains(from)) return out;

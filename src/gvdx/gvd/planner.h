@@ -64,6 +64,10 @@ class GvdPlanner {
   /// The same distances for the listed nodes only (each a node of gvd.graph()), in their order:
   /// the search stops once it has settled them all.
   std::vector<double> distancesToNodes(Point2 from, const std::vector<int>& nodes) const;
+  /// The same out to radius_m of graph path only: a node farther along the graph gets
+  /// ChainGraph::kBeyond where the graph reaches it (kUnreachable where not).
+  std::vector<double> distancesToNodesWithin(Point2 from, const std::vector<int>& nodes,
+                                             double radius_m) const;
   /// GVD path distances from `from` to each point of `to` (each connected as plan() does).
   std::vector<double> distances(Point2 from, const std::vector<Point2>& to) const;
   /// Symmetric matrix of GVD path distances between points (for a TSP). Its rows are searched

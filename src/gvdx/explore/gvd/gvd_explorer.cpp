@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "gvdx/explore/gvd/classic_frontiers.h"
 #include "gvdx/explore/gvd/path_costs.h"
@@ -144,14 +145,40 @@ Heading GvdExplorer::headingFor(const DecisionContext& context) const {
           options_.goal_keeping.switch_margin_m};
 }
 
+double GvdExplorer::costRadiusM(const DecisionContext& context) const {
+  // With both path limits, the sets tell a frontier farther than both from the robot by its
+  // reachability alone, and of the strategies only the global one reads such a frontier's cost
+  // (it measures them then): a search out to the limits serves the other decisions, on a large
+  // map a small part of one over the whole graph. A team compares every candidate's cost.
+  const PathLimitsPolicy& limits = options_.path_limits;
+  const bool team = options_.team.enabled && !context.team.empty();
+  if (!limits.enabled || limits.realtime_max_path_m <= 0.0 || limits.local_max_path_m <= 0.0 ||
+      team)
+    return std::numeric_limits<double>::infinity();
+  return std::max(limits.realtime_max_path_m, limits.local_max_path_m);
+}
+
+void GvdExplorer::measureGlobalCosts(const GvdScene& scene) {
+  std::vector<HeuristicFrontier> fs;
+  for (const GvdCandidate& c : sets_.global)
+    if (c.cost_m == kFartherCost_m) fs.push_back(c.f);
+  if (fs.empty()) return;
+  const std::vector<double> g = gvdPathCosts(gvd_, footprint_, scene.robot, fs);
+  std::size_t k = 0;
+  for (GvdCandidate& c : sets_.global)
+    if (c.cost_m == kFartherCost_m) c.cost_m = g[k++];
+}
+
 void GvdExplorer::buildSets(const GvdScene& scene, const std::vector<HeuristicFrontier>& local,
-                            const std::vector<HeuristicFrontier>& global, double time_s) {
+                            const std::vector<HeuristicFrontier>& global, double time_s,
+                            double cost_radius_m) {
   const std::vector<ExtractedFrontier> frontiers = mergeExtractions(
       local, global, memory_, options_.frontiers.match_radius_m, options_.sets.local_strategies);
   std::vector<HeuristicFrontier> fs;
   for (const ExtractedFrontier& e : frontiers) fs.push_back(e.f);
-  const std::vector<double> g = euclidean_cost_ ? straightLineCosts(scene.robot, fs)
-                                                : gvdPathCosts(gvd_, footprint_, scene.robot, fs);
+  const std::vector<double> g =
+      euclidean_cost_ ? straightLineCosts(scene.robot, fs)
+                      : gvdPathCosts(gvd_, footprint_, scene.robot, fs, cost_radius_m);
   CandidateSetRules rules;
   rules.realtime_new = realtime_new_;
   rules.min_gain_cells = options_.sets.min_gain_cells;
@@ -185,7 +212,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
     memory_.stamp(local, context.time_s);
   }
   ScopedStage stage(profiler, "assignment");
-  buildSets(scene, local, global, context.time_s);
+  buildSets(scene, local, global, context.time_s, costRadiusM(context));
   if (options_.team.enabled) partitionSets(sets_, scene, context.team, options_.team);
   const bool pockets_apply = !wavefront_source_;
   PocketSearch pockets(classic_, scene, options_.pockets.window_m);
@@ -232,6 +259,7 @@ Decision GvdExplorer::realtimeLocal(const GvdScene& scene, const Heading& headin
 
 Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept,
                                      PocketSearch& pockets) {
+  measureGlobalCosts(scene);
   if (options_.global_pockets.enabled && !wavefront_source_) {
     // The classic frontiers no global GVD frontier shows join the tour.
     const std::size_t gvd_frontiers = sets_.global.size();

@@ -83,8 +83,12 @@ class GvdExplorer : public Explorer {
   bool targetObservedNow() const;
   void settleLastGoal(const DecisionContext& context);
   Heading headingFor(const DecisionContext& context) const;
+  /// How far along the GVD a decision's path costs are measured (+inf: all of them).
+  double costRadiusM(const DecisionContext& context) const;
   void buildSets(const GvdScene& scene, const std::vector<HeuristicFrontier>& local,
-                 const std::vector<HeuristicFrontier>& global, double time_s);
+                 const std::vector<HeuristicFrontier>& global, double time_s, double cost_radius_m);
+  /// Measures the path costs of the global candidates that buildSets left at kFartherCost_m.
+  void measureGlobalCosts(const GvdScene& scene);
   Decision realtimeLocal(const GvdScene& scene, const Heading& heading, bool passing,
                          PocketSearch& pockets);
   Decision globalStrategy(const GvdScene& scene, const Heading& kept, PocketSearch& pockets);

@@ -36,7 +36,7 @@ GvdPlanner costPlanner(const Gvd& gvd, Footprint footprint) {
 }
 
 std::vector<double> gvdPathCosts(const Gvd& gvd, Footprint footprint, Point2 robot,
-                                 const std::vector<HeuristicFrontier>& frontiers) {
+                                 const std::vector<HeuristicFrontier>& frontiers, double within_m) {
   std::vector<double> out(frontiers.size(), kInf);
   if (gvd.empty()) return out;
   const GvdPlanner planner = costPlanner(gvd, footprint);
@@ -49,9 +49,14 @@ std::vector<double> gvdPathCosts(const Gvd& gvd, Footprint footprint, Point2 rob
     std::vector<int> nodes;
     for (const HeuristicFrontier& f : frontiers)
       if (std::size_t(f.node) < node_count) nodes.push_back(f.node);
-    const std::vector<double> d = planner.distancesToNodes(anchor, nodes);
+    const std::vector<double> d = std::isfinite(within_m)
+                                      ? planner.distancesToNodesWithin(anchor, nodes, within_m)
+                                      : planner.distancesToNodes(anchor, nodes);
     for (std::size_t i = 0, k = 0; i < frontiers.size(); ++i)
-      if (std::size_t(frontiers[i].node) < node_count) out[i] = d[k++] + offset;
+      if (std::size_t(frontiers[i].node) < node_count) {
+        const double g = d[k++];
+        out[i] = g == kFartherCost_m ? g : g + offset;
+      }
     return out;
   }
   std::vector<Point2> points;

@@ -2,6 +2,7 @@
 // G, the path cost of the paper's Eq. 1: the GVD path distance from the robot (or, as an
 // ablation, the straight line).
 
+#include <limits>
 #include <vector>
 
 #include "gvdx/explore/heuristic_frontiers.h"
@@ -17,11 +18,19 @@ namespace gvdx {
 /// fails and is blacklisted instead.
 GvdPlanner costPlanner(const Gvd& gvd, Footprint footprint);
 
+/// The cost gvdPathCosts gives a frontier the diagram connects to the robot by more than the
+/// path it was asked to measure: farther, and not measured.
+inline constexpr double kFartherCost_m = ChainGraph::kBeyond;
+
 /// GVD path distance from robot to each frontier (+inf where the diagram does not connect them).
 /// The robot's own cell may lack clearance (unknown cells right behind it at the start, a wall it
-/// brushes): the path then starts from the nearest traversable cell within a metre.
+/// brushes): the path then starts from the nearest traversable cell within a metre. With
+/// within_m, a frontier on a GVD node more than within_m of graph path from where the robot's
+/// path starts costs kFartherCost_m, and the search ends there; the others cost what they cost
+/// without it, to the bit.
 std::vector<double> gvdPathCosts(const Gvd& gvd, Footprint footprint, Point2 robot,
-                                 const std::vector<HeuristicFrontier>& frontiers);
+                                 const std::vector<HeuristicFrontier>& frontiers,
+                                 double within_m = std::numeric_limits<double>::infinity());
 
 /// Straight-line distance from robot to each frontier (the euclidean ablation).
 std::vector<double> straightLineCosts(Point2 robot,
