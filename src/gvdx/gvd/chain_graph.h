@@ -35,7 +35,7 @@ class ChainGraph {
   /// The same distances for the listed nodes only, in their order: the search stops once it has
   /// settled them all.
   std::vector<double> distancesTo(Seeds seeds, std::span<const int> nodes) const;
-  /// What distancesTo's search gives a listed node it settled farther than radius_m only.
+  /// What distancesWithin gives a listed node that the seeds reach, but by more than its radius.
   static constexpr double kBeyond = std::numeric_limits<double>::max();
   /// The same distances for the nodes within radius_m of the seeds; a listed node farther away
   /// gets kBeyond where the seeds' graph reaches it and +inf where not. The search stops at
