@@ -67,6 +67,20 @@ std::vector<Case> cases() {
           {"pillar room, every edge", pillarRoom(), 0.0}};
 }
 
+const GvdGraph& graphOf(Gvd& gvd, const OccupancyGrid& map) {
+  gvd.build(map);
+  return gvd.graph();
+}
+
+// A case's diagram and its graph with the chains contracted for the case's clearance.
+struct CaseGraph {
+  explicit CaseGraph(const Case& c)
+      : graph(graphOf(gvd, c.map)), chains(graph, c.min_clearance_m) {}
+  Gvd gvd;
+  const GvdGraph& graph;
+  const ChainGraph chains;
+};
+
 TEST(ChainGraph, DistancesAreThoseOfAPlainDijkstra) {
   for (const Case& c : cases()) {
     Gvd gvd;
@@ -91,10 +105,8 @@ TEST(ChainGraph, DistancesAreThoseOfAPlainDijkstra) {
 
 TEST(ChainGraph, ASearchStoppedAtItsNodesGivesTheirFullDistances) {
   for (const Case& c : cases()) {
-    Gvd gvd;
-    gvd.build(c.map);
-    const GvdGraph& graph = gvd.graph();
-    const ChainGraph chains(graph, c.min_clearance_m);
+    const CaseGraph built(c);
+    const auto& [gvd, graph, chains] = built;
     SeededRng rng(5);
     const std::vector<std::pair<int, double>> seeds{
         {rng.uniform(0, int(graph.nodeCount()) - 1), 0.0}};
@@ -110,14 +122,12 @@ TEST(ChainGraph, ASearchStoppedAtItsNodesGivesTheirFullDistances) {
 }
 
 // Out to its radius a bounded search gives every node its full distance to the bit; beyond, it
-// tells the nodes the seeds reach (kBeyond) from those they cannot (+inf). The cases with a
-// narrow robot leave parts of the graph the seeds cannot reach.
+// tells the nodes the seeds reach (kBeyond) from those they cannot (+inf). For the wide robot,
+// narrow doors cut the rooms' graph into parts.
 TEST(ChainGraph, ASearchWithinARadiusGivesFullDistancesInsideAndReachabilityOutside) {
   for (const Case& c : cases()) {
-    Gvd gvd;
-    gvd.build(c.map);
-    const GvdGraph& graph = gvd.graph();
-    const ChainGraph chains(graph, c.min_clearance_m);
+    const CaseGraph built(c);
+    const auto& [gvd, graph, chains] = built;
     SeededRng rng(8);
     std::size_t inside = 0, beyond = 0, unreachable = 0;
     for (int trial = 0; trial < 10; ++trial) {
