@@ -123,31 +123,47 @@ TEST(ChainGraph, ASearchStoppedAtItsNodesGivesTheirFullDistances) {
 
 // Out to its radius a bounded search gives every node its full distance to the bit; beyond, it
 // tells the nodes the seeds reach (kBeyond) from those they cannot (+inf). For the wide robot,
-// narrow doors cut the rooms' graph into parts.
+// narrow doors cut the rooms' graph into parts. One or two seeds, anywhere (the second may lie
+// in another part), and every node listed or a few (most then get their distances from the
+// walks along chains, and the search may end once it has settled them).
 TEST(ChainGraph, ASearchWithinARadiusGivesFullDistancesInsideAndReachabilityOutside) {
   for (const Case& c : cases()) {
     const CaseGraph built(c);
     const auto& [gvd, graph, chains] = built;
     SeededRng rng(8);
     std::size_t inside = 0, beyond = 0, unreachable = 0;
-    for (int trial = 0; trial < 10; ++trial) {
-      const std::vector<std::pair<int, double>> seeds{
-          {rng.uniform(0, int(graph.nodeCount()) - 1), 0.1 * rng.uniform01()}};
+    for (int trial = 0; trial < 16; ++trial) {
+      const int last = int(graph.nodeCount()) - 1;
+      std::vector<std::pair<int, double>> seeds{{rng.uniform(0, last), 0.1 * rng.uniform01()}};
+      if (trial % 2) {  // a second seed, where the cases allow in a part the first cannot reach
+        const std::vector<double> first = chains.distances(seeds);
+        std::vector<int> apart;
+        for (int i = 0; i <= last; ++i)
+          if (!std::isfinite(first[std::size_t(i)])) apart.push_back(i);
+        const int second = apart.empty()
+                               ? rng.uniform(0, last)
+                               : apart[std::size_t(rng.uniform(0, int(apart.size()) - 1))];
+        seeds.push_back({second, 0.0});
+      }
       const std::vector<double> full = chains.distances(seeds);
-      std::vector<int> nodes(graph.nodeCount());
-      for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i] = int(i);
+      std::vector<int> nodes;
+      if (trial % 4 < 2)
+        for (int i = 0; i <= last; ++i) nodes.push_back(i);
+      else
+        for (int k = 0; k < 12; ++k) nodes.push_back(rng.uniform(0, last));
       const double radius_m = 1.0 + 3.0 * rng.uniform01();
       const std::vector<double> within = chains.distancesWithin(seeds, nodes, radius_m);
       ASSERT_EQ(within.size(), nodes.size());
-      for (std::size_t i = 0; i < nodes.size(); ++i) {
-        if (full[i] <= radius_m) {
-          ASSERT_EQ(within[i], full[i]) << c.name << ", node " << i;
+      for (std::size_t k = 0; k < nodes.size(); ++k) {
+        const double d = full[std::size_t(nodes[k])];
+        if (d <= radius_m) {
+          ASSERT_EQ(within[k], d) << c.name << ", node " << nodes[k];
           ++inside;
-        } else if (std::isfinite(full[i])) {
-          ASSERT_EQ(within[i], ChainGraph::kBeyond) << c.name << ", node " << i;
+        } else if (std::isfinite(d)) {
+          ASSERT_EQ(within[k], ChainGraph::kBeyond) << c.name << ", node " << nodes[k];
           ++beyond;
         } else {
-          ASSERT_EQ(within[i], kInf) << c.name << ", node " << i;
+          ASSERT_EQ(within[k], kInf) << c.name << ", node " << nodes[k];
           ++unreachable;
         }
       }

@@ -70,7 +70,8 @@ class GvdExplorer : public Explorer {
 
   using Candidate = GvdCandidate;
   using Sets = GvdCandidateSets;
-  /// The sets as the last decision saw them (for pictures and tests).
+  /// The sets as the last decision saw them (for pictures and tests); the global candidates'
+  /// costs are measured only where that decision was the global strategy's (GvdCandidate).
   const Sets& lastSets() const { return sets_; }
   const Gvd& gvd() const { return gvd_; }
 

@@ -25,9 +25,9 @@ inline constexpr double kFartherCost_m = ChainGraph::kBeyond;
 /// GVD path distance from robot to each frontier (+inf where the diagram does not connect them).
 /// The robot's own cell may lack clearance (unknown cells right behind it at the start, a wall it
 /// brushes): the path then starts from the nearest traversable cell within a metre. With
-/// within_m, a frontier on a GVD node more than within_m of graph path from where the robot's
-/// path starts costs kFartherCost_m, and the search ends there; the others cost what they cost
-/// without it, to the bit.
+/// within_m, when every frontier lies on a GVD node (else every cost is measured), a frontier
+/// more than within_m of graph path from where the robot's path starts costs kFartherCost_m,
+/// and the search ends there; the others cost what they cost without it, to the bit.
 std::vector<double> gvdPathCosts(const Gvd& gvd, Footprint footprint, Point2 robot,
                                  const std::vector<HeuristicFrontier>& frontiers,
                                  double within_m = std::numeric_limits<double>::infinity());
