@@ -477,6 +477,25 @@ TEST(GvdExplorer, MeasuresTheCostsOfFarFrontiersForTheGlobalStrategyOnly) {
   EXPECT_LT(far.cost_m, 19.0);
 }
 
+// A frontier in the window whose path runs longer than the local limit (12 m) but within the
+// real-time one (16 m) is real-time, its cost measured: a wall along the corridor's middle from
+// its west end to x = 7 m, the robot west in the southern lane, the opening north of the
+// northern lane beside it, 2 m away in a straight line and about 13 m round the wall's end.
+TEST(GvdExplorer, MeasuresTheCostsOfWindowFrontiersOutToTheRealTimeLimit) {
+  Corridor c;
+  for (int x = 0; x < 70; ++x) c.map.at({x, 35}) = kOccupied;
+  c.open(20, true);  // 2.0-3.0 m
+  GvdExplorer e(footprint(), sceneOptions(), 1);
+  const Point2 robot{1.5, 2.8};
+  const Decision d = decideAt(e, c.map, robot, 1.0, DecisionReason::kStart);
+  EXPECT_EQ(d.strategy, "realtime_local");
+  ASSERT_EQ(e.lastSets().current.size(), 1u);
+  const GvdCandidate& round = e.lastSets().current[0];
+  EXPECT_GT(round.cost_m, 12.0);
+  EXPECT_LT(round.cost_m, 16.0);
+  EXPECT_EQ(round.cost_m, gvdPathCosts(e.gvd(), footprint(), robot, {round.f})[0]);
+}
+
 TEST(GvdExplorer, PocketBesideTheRobotJoinsTheRealTimeFrontiers) {
   // The 0.6 m gap (no GVD frontier with delta 8) about 1.3 m from the robot, and a real opening
   // (a GVD frontier) 3 m on, both in the window: the pocket is the nearer real-time candidate.
