@@ -110,11 +110,26 @@ TEST(Config, TheEnclosedUnknownBoundIsBounded) {
     applyConfigSetting(c, "explorer.nearest.frontier.max_enclosed_unknown_m2=5");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("max_enclosed_unknown_m2"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("max_enclosed_unknown_m2"), std::string::npos) << e.what();
   }
   EXPECT_THROW(applyConfigSetting(c, "explorer.mexplore.frontier.max_enclosed_unknown_m2=-1"),
                InputError);
+}
+
+// The tour matrix's threads: at least the deciding one, and no more than a machine has.
+TEST(Config, TheMatrixThreadsAreBounded) {
+  RunConfig c;
+  applyConfigSetting(c, "explorer.gvd.global.matrix_threads=1");
+  for (const char* bad :
+       {"explorer.gvd.global.matrix_threads=0", "explorer.gvd.global.matrix_threads=65",
+        "explorer.gvd.global.matrix_threads=two"}) {
+    try {
+      applyConfigSetting(c, bad);
+      FAIL() << bad << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("matrix_threads"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Config, YamlOutputRoundTrips) {

@@ -292,15 +292,17 @@ std::vector<double> ChainGraph::distancesWithin(Seeds seeds, std::span<const int
   const std::vector<double> by_position = search(seeds, std::move(flags), wanted, radius_m);
   // A node settled is one within radius_m: every node at most that far is popped before the
   // search stops. The rest are beyond it where a seed's part of the graph holds them.
-  std::vector<std::uint8_t> seeded(node_at_.size(), 0);
+  // The seeds' parts: a few (the nodes a point attaches to), so a list, not a map-sized array.
+  std::vector<std::int32_t> seeded;
   for (const auto& [node, d] : seeds)
-    seeded[std::size_t(component_[std::size_t(position_of_[std::size_t(node)])])] = 1;
+    seeded.push_back(component_[std::size_t(position_of_[std::size_t(node)])]);
   std::vector<double> out;
   out.reserve(nodes.size());
   for (int node : nodes) {
     const std::size_t p = std::size_t(position_of_[std::size_t(node)]);
     const double d = by_position[p];
-    out.push_back(d <= radius_m ? d : seeded[std::size_t(component_[p])] ? kBeyond : kInf);
+    const bool reached = std::find(seeded.begin(), seeded.end(), component_[p]) != seeded.end();
+    out.push_back(d <= radius_m ? d : reached ? kBeyond : kInf);
   }
   return out;
 }
