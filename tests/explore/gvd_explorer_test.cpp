@@ -477,6 +477,40 @@ TEST(GvdExplorer, MeasuresTheCostsOfFarFrontiersForTheGlobalStrategyOnly) {
   EXPECT_LT(far.cost_m, 19.0);
 }
 
+// A frontier beyond both path limits waits in V_global unmeasured while a nearer strategy
+// decides. When the decision comes to V_global, the frontier behind a gap narrower than the robot
+// (0.2 m: no diagram through it) leaves the set and the run is finished (the fallback off); the
+// same frontier behind a 1.2 m gap is the global goal, its cost and gain measured.
+TEST(GvdExplorer, AFarFrontierTheGvdDoesNotReachIsNoGlobalGoal) {
+  for (const int gap_cells : {2, 12}) {
+    Corridor c;
+    for (int y = 21; y < 49; ++y)
+      c.map.at({100, y}) = y >= 34 && y < 34 + gap_cells ? kFree : kOccupied;
+    c.open(180, true);
+    c.open(kP1, true);
+    GvdExplorerOptions o = sceneOptions();
+    o.fallback.enabled = false;
+    GvdExplorer e(footprint(), o, 1);
+    const Point2 robot{1.0, 3.5};
+    Decision d = decideAt(e, c.map, robot, 1.0, DecisionReason::kStart);
+    EXPECT_EQ(d.strategy, "realtime_local") << gap_cells;
+    ASSERT_EQ(e.lastSets().global.size(), 1u) << gap_cells;
+    EXPECT_EQ(e.lastSets().global[0].cost_m, kFartherCost_m) << gap_cells;
+    c.close(kP1, true);
+    d = decideAt(e, c.map, robot, 2.0, DecisionReason::kGoalReached, d.goal);
+    if (gap_cells == 2) {
+      EXPECT_EQ(d.kind, Decision::Kind::kFinished);
+      EXPECT_TRUE(e.lastSets().global.empty());
+      continue;
+    }
+    EXPECT_EQ(d.strategy, "global");
+    ASSERT_EQ(e.lastSets().global.size(), 1u);
+    EXPECT_GT(e.lastSets().global[0].cost_m, 16.0);
+    EXPECT_LT(e.lastSets().global[0].cost_m, 20.0);
+    EXPECT_GT(e.lastSets().global[0].gain_m2, 0.0);
+  }
+}
+
 // A frontier in the window whose path runs longer than the local limit (12 m) but within the
 // real-time one (16 m) is real-time, its cost measured: a wall along the corridor's middle from
 // its west end to x = 7 m, the robot west in the southern lane, the opening north of the

@@ -2,11 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
-#include <string>
 
 #include "gvdx/gvd/gvd.h"
 #include "test_maps.h"
@@ -67,20 +65,6 @@ std::vector<Case> cases() {
           {"pillar room, every edge", pillarRoom(), 0.0}};
 }
 
-const GvdGraph& graphOf(Gvd& gvd, const OccupancyGrid& map) {
-  gvd.build(map);
-  return gvd.graph();
-}
-
-// A case's diagram and its graph with the chains contracted for the case's clearance.
-struct CaseGraph {
-  explicit CaseGraph(const Case& c)
-      : graph(graphOf(gvd, c.map)), chains(graph, c.min_clearance_m) {}
-  Gvd gvd;
-  const GvdGraph& graph;
-  const ChainGraph chains;
-};
-
 TEST(ChainGraph, DistancesAreThoseOfAPlainDijkstra) {
   for (const Case& c : cases()) {
     Gvd gvd;
@@ -105,8 +89,10 @@ TEST(ChainGraph, DistancesAreThoseOfAPlainDijkstra) {
 
 TEST(ChainGraph, ASearchStoppedAtItsNodesGivesTheirFullDistances) {
   for (const Case& c : cases()) {
-    const CaseGraph built(c);
-    const auto& [gvd, graph, chains] = built;
+    Gvd gvd;
+    gvd.build(c.map);
+    const GvdGraph& graph = gvd.graph();
+    const ChainGraph chains(graph, c.min_clearance_m);
     SeededRng rng(5);
     const std::vector<std::pair<int, double>> seeds{
         {rng.uniform(0, int(graph.nodeCount()) - 1), 0.0}};
@@ -118,61 +104,6 @@ TEST(ChainGraph, ASearchStoppedAtItsNodesGivesTheirFullDistances) {
     ASSERT_EQ(stopped.size(), nodes.size());
     for (std::size_t k = 0; k < nodes.size(); ++k)
       EXPECT_EQ(stopped[k], full[std::size_t(nodes[k])]) << c.name << ", node " << nodes[k];
-  }
-}
-
-// Out to its radius a bounded search gives every node its full distance to the bit; beyond, it
-// tells the nodes the seeds reach (kBeyond) from those they cannot (+inf). For the wide robot,
-// narrow doors cut the rooms' graph into parts. One or two seeds, anywhere (the second may lie
-// in another part), and every node listed or a few (most then get their distances from the
-// walks along chains, and the search may end once it has settled them).
-TEST(ChainGraph, ASearchWithinARadiusGivesFullDistancesInsideAndReachabilityOutside) {
-  for (const Case& c : cases()) {
-    const CaseGraph built(c);
-    const auto& [gvd, graph, chains] = built;
-    SeededRng rng(8);
-    std::size_t inside = 0, beyond = 0, unreachable = 0;
-    for (int trial = 0; trial < 16; ++trial) {
-      const int last = int(graph.nodeCount()) - 1;
-      std::vector<std::pair<int, double>> seeds{{rng.uniform(0, last), 0.1 * rng.uniform01()}};
-      if (trial % 2) {  // a second seed, where the cases allow in a part the first cannot reach
-        const std::vector<double> first = chains.distances(seeds);
-        std::vector<int> apart;
-        for (int i = 0; i <= last; ++i)
-          if (!std::isfinite(first[std::size_t(i)])) apart.push_back(i);
-        const int second = apart.empty()
-                               ? rng.uniform(0, last)
-                               : apart[std::size_t(rng.uniform(0, int(apart.size()) - 1))];
-        seeds.push_back({second, 0.0});
-      }
-      const std::vector<double> full = chains.distances(seeds);
-      std::vector<int> nodes;
-      if (trial % 4 < 2)
-        for (int i = 0; i <= last; ++i) nodes.push_back(i);
-      else
-        for (int k = 0; k < 12; ++k) nodes.push_back(rng.uniform(0, last));
-      const double radius_m = 1.0 + 3.0 * rng.uniform01();
-      const std::vector<double> within = chains.distancesWithin(seeds, nodes, radius_m);
-      ASSERT_EQ(within.size(), nodes.size());
-      for (std::size_t k = 0; k < nodes.size(); ++k) {
-        const double d = full[std::size_t(nodes[k])];
-        if (d <= radius_m) {
-          ASSERT_EQ(within[k], d) << c.name << ", node " << nodes[k];
-          ++inside;
-        } else if (std::isfinite(d)) {
-          ASSERT_EQ(within[k], ChainGraph::kBeyond) << c.name << ", node " << nodes[k];
-          ++beyond;
-        } else {
-          ASSERT_EQ(within[k], kInf) << c.name << ", node " << nodes[k];
-          ++unreachable;
-        }
-      }
-    }
-    EXPECT_GT(inside, 0u) << c.name;
-    EXPECT_GT(beyond, 0u) << c.name;
-    if (std::string(c.name) == "rooms, a wide robot") {
-      EXPECT_GT(unreachable, 0u);
-    }
   }
 }
 

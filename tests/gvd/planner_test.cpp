@@ -133,6 +133,47 @@ TEST(GvdPlanner, SearchesStoppedAtTheirNodesGiveTheFullSearchsDistances) {
       }
 }
 
+// Out to its radius the bounded search gives each listed node the full search's distance to the
+// bit; every other node gets kBeyond, the farther ones and those the graph does not reach (for
+// the wide robot some doors are too narrow: parts of the rooms are cut off). Every node listed,
+// or a few (the search may then end once it has settled them).
+TEST(GvdPlanner, ASearchWithinARadiusGivesTheFullDistancesInsideIt) {
+  const OccupancyGrid map = makeRoomMap(200, 150, 9);
+  Gvd gvd;
+  gvd.build(map);
+  const GvdPlanner planner(gvd, GvdPlannerOptions{.robot_radius_m = 0.3});
+  SeededRng rng(8);
+  const int last = int(gvd.graph().nodeCount()) - 1;
+  std::size_t inside = 0, farther = 0, unreachable = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    Cell from{rng.uniform(0, 199), rng.uniform(0, 149)};
+    while (!planner.traversable(from)) from = {rng.uniform(0, 199), rng.uniform(0, 149)};
+    const Point2 p = map.geometry().centerOf(from);
+    const std::vector<double> full = planner.distancesToNodes(p);
+    std::vector<int> nodes;
+    if (trial % 2)
+      for (int i = 0; i <= last; ++i) nodes.push_back(i);
+    else
+      for (int k = 0; k < 12; ++k) nodes.push_back(rng.uniform(0, last));
+    const double radius_m = 1.0 + 6.0 * rng.uniform01();
+    const std::vector<double> within = planner.distancesToNodesWithin(p, nodes, radius_m);
+    ASSERT_EQ(within.size(), nodes.size());
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const double d = full[std::size_t(nodes[k])];
+      if (d <= radius_m) {
+        ASSERT_EQ(within[k], d) << "node " << nodes[k];
+        ++inside;
+      } else {
+        ASSERT_EQ(within[k], GvdPlanner::kBeyond) << "node " << nodes[k];
+        ++(std::isfinite(d) ? farther : unreachable);
+      }
+    }
+  }
+  EXPECT_GT(inside, 100u);
+  EXPECT_GT(farther, 100u);
+  EXPECT_GT(unreachable, 0u);
+}
+
 // The rows split between threads, more threads than rows among them, make the same matrix to
 // the bit; a point outside the map keeps its row and column unreachable.
 TEST(GvdPlanner, TheMatrixIsTheSameOnAnyNumberOfThreads) {

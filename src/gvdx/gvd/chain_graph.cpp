@@ -88,27 +88,6 @@ ChainGraph::ChainGraph(const GvdGraph& graph, double min_clearance_m)
     }
   for (int u = 0; u < n; ++u) place(u, b.hub);  // hubs no passable edge reaches
   groupChainEnds();
-  labelComponents();
-}
-
-void ChainGraph::labelComponents() {
-  // Union-find over positions: a chain joins its first hub, its interior nodes and its end hub.
-  std::vector<std::int32_t> parent(node_at_.size());
-  for (std::size_t p = 0; p < parent.size(); ++p) parent[p] = std::int32_t(p);
-  const auto root = [&](std::int32_t p) {
-    while (parent[std::size_t(p)] != p)
-      p = parent[std::size_t(p)] = parent[std::size_t(parent[std::size_t(p)])];
-    return p;
-  };
-  for (std::size_t c = 0; c < first_.size(); ++c) {
-    const std::int32_t a = root(first_[c]);
-    for (std::uint32_t k = begin_[c]; k < begin_[c + 1]; ++k) {
-      const std::int32_t r = root(steps_[k].node);
-      if (r != a) parent[std::size_t(r)] = a;
-    }
-  }
-  component_.resize(parent.size());
-  for (std::size_t p = 0; p < parent.size(); ++p) component_[p] = root(std::int32_t(p));
 }
 
 ChainGraph::Build ChainGraph::gather(const GvdGraph& graph) const {
@@ -236,7 +215,7 @@ struct ChainGraph::Search {
 };
 
 std::vector<double> ChainGraph::search(Seeds seeds, std::vector<std::uint8_t> flags,
-                                       std::size_t left, double radius_m) const {
+                                       std::size_t left) const {
   Search s{*this, std::move(flags), std::vector<double>(node_at_.size(), kInf), {}};
   for (const auto& [node, d] : seeds) {
     const std::int32_t p = position_of_[std::size_t(node)];
@@ -248,7 +227,6 @@ std::vector<double> ChainGraph::search(Seeds seeds, std::vector<std::uint8_t> fl
   while (!s.heap.empty()) {
     const auto [d, u] = s.heap.pop();
     if (d > s.dist[std::size_t(u)]) continue;
-    if (d > radius_m) break;
     if ((s.flags[std::size_t(u)] & kWanted) && --left == 0) break;
     s.settle(u, d);
   }
@@ -256,15 +234,15 @@ std::vector<double> ChainGraph::search(Seeds seeds, std::vector<std::uint8_t> fl
 }
 
 std::vector<double> ChainGraph::distances(Seeds seeds) const {
-  const std::vector<double> by_position = search(seeds, hub_flags_, 0, kInf);
+  const std::vector<double> by_position = search(seeds, hub_flags_, 0);
   std::vector<double> out(by_position.size());
   for (std::size_t p = 0; p < by_position.size(); ++p)
     out[std::size_t(node_at_[p])] = by_position[p];
   return out;
 }
 
-std::pair<std::vector<std::uint8_t>, std::size_t> ChainGraph::wanting(
-    std::span<const int> nodes) const {
+std::vector<double> ChainGraph::distancesTo(Seeds seeds, std::span<const int> nodes) const {
+  if (nodes.empty()) return {};
   std::vector<std::uint8_t> flags = hub_flags_;
   std::size_t wanted = 0;
   for (int node : nodes) {
@@ -272,38 +250,10 @@ std::pair<std::vector<std::uint8_t>, std::size_t> ChainGraph::wanting(
     wanted += (f & kWanted) ? 0 : 1;
     f |= kWanted;
   }
-  return {std::move(flags), wanted};
-}
-
-std::vector<double> ChainGraph::distancesTo(Seeds seeds, std::span<const int> nodes) const {
-  if (nodes.empty()) return {};
-  auto [flags, wanted] = wanting(nodes);
-  const std::vector<double> by_position = search(seeds, std::move(flags), wanted, kInf);
+  const std::vector<double> by_position = search(seeds, std::move(flags), wanted);
   std::vector<double> out;
   out.reserve(nodes.size());
   for (int node : nodes) out.push_back(by_position[std::size_t(position_of_[std::size_t(node)])]);
-  return out;
-}
-
-std::vector<double> ChainGraph::distancesWithin(Seeds seeds, std::span<const int> nodes,
-                                                double radius_m) const {
-  if (nodes.empty()) return {};
-  auto [flags, wanted] = wanting(nodes);
-  const std::vector<double> by_position = search(seeds, std::move(flags), wanted, radius_m);
-  // A node settled is one within radius_m: every node at most that far is popped before the
-  // search stops. The rest are beyond it where a seed's part of the graph holds them.
-  // The seeds' parts: a few (the nodes a point attaches to), so a list, not a map-sized array.
-  std::vector<std::int32_t> seeded;
-  for (const auto& [node, d] : seeds)
-    seeded.push_back(component_[std::size_t(position_of_[std::size_t(node)])]);
-  std::vector<double> out;
-  out.reserve(nodes.size());
-  for (int node : nodes) {
-    const std::size_t p = std::size_t(position_of_[std::size_t(node)]);
-    const double d = by_position[p];
-    const bool reached = std::find(seeded.begin(), seeded.end(), component_[p]) != seeded.end();
-    out.push_back(d <= radius_m ? d : reached ? kBeyond : kInf);
-  }
   return out;
 }
 

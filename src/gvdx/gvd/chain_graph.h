@@ -13,7 +13,6 @@
 // (`ChainGraph.DistancesAreThoseOfAPlainDijkstra`).
 
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -35,13 +34,6 @@ class ChainGraph {
   /// The same distances for the listed nodes only, in their order: the search stops once it has
   /// settled them all.
   std::vector<double> distancesTo(Seeds seeds, std::span<const int> nodes) const;
-  /// What distancesWithin gives a listed node that the seeds reach, but by more than its radius.
-  static constexpr double kBeyond = std::numeric_limits<double>::max();
-  /// The same distances for the nodes within radius_m of the seeds; a listed node farther away
-  /// gets kBeyond where the seeds' graph reaches it and +inf where not. The search stops at
-  /// radius_m: on a large map, a small part of distancesTo's.
-  std::vector<double> distancesWithin(Seeds seeds, std::span<const int> nodes,
-                                      double radius_m) const;
 
   std::size_t hubCount() const { return hub_count_; }
   /// The clearance it was built for.
@@ -71,13 +63,8 @@ class ChainGraph {
   /// node's position, given one if it has none yet.
   std::int32_t place(int node, const std::vector<std::uint8_t>& hub);
   void groupChainEnds();
-  /// Settles the seeds' graph until `left` nodes flagged kWanted are settled (all: none flagged)
-  /// or the next one lies farther than radius_m.
-  std::vector<double> search(Seeds seeds, std::vector<std::uint8_t> flags, std::size_t left,
-                             double radius_m) const;
-  /// The flags of hub_flags_ with the positions of nodes flagged kWanted too, and their count.
-  std::pair<std::vector<std::uint8_t>, std::size_t> wanting(std::span<const int> nodes) const;
-  void labelComponents();
+  /// Settles the seeds' graph until `left` nodes flagged kWanted are settled (all: none flagged).
+  std::vector<double> search(Seeds seeds, std::vector<std::uint8_t> flags, std::size_t left) const;
 
   double min_clearance_m_;
   std::vector<std::int32_t> position_of_;  // per node id
@@ -88,9 +75,8 @@ class ChainGraph {
   std::vector<Step> steps_;
   std::vector<std::uint32_t> ends_begin_;  // per position: a hub's chain ends, [.., next)
   std::vector<ChainEnd> ends_;
-  std::vector<std::int32_t> chain_of_;   // per position: an interior node's chain
-  std::vector<std::uint32_t> step_of_;   // per position: an interior node's step in steps_
-  std::vector<std::int32_t> component_;  // per position: its connected part of the graph
+  std::vector<std::int32_t> chain_of_;  // per position: an interior node's chain
+  std::vector<std::uint32_t> step_of_;  // per position: an interior node's step in steps_
   std::size_t hub_count_ = 0;
 };
 

@@ -526,7 +526,40 @@ std::vector<double> GvdPlanner::distancesToNodesWithin(Point2 from, const std::v
   if (gvd_.empty() || nodes.empty() || !gvd_.geometry().contains(from)) return out;
   const Attachment a = attach(gvd_.geometry().cellOf(from), nullptr);
   if (!a.valid) return out;
-  return chains().distancesWithin(seeds(a), nodes, radius_m);
+  // Dijkstra over the graph's nodes as the chains' search adds the lengths (d + l, node by
+  // node), so the distances are the same to the bit; it stops at the radius, or once every
+  // listed node is settled.
+  const GvdGraph& graph = gvd_.graph();
+  std::vector<double> dist(graph.nodeCount(), kUnreachable);
+  std::vector<std::uint8_t> wanted(graph.nodeCount(), 0);
+  std::size_t left = 0;
+  for (int node : nodes) {
+    left += wanted[std::size_t(node)] ? 0 : 1;
+    wanted[std::size_t(node)] = 1;
+  }
+  MinHeap heap;
+  seedNodes(a, gvd_.geometry().resolution(), dist, heap);
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[std::size_t(u)]) continue;
+    if (d > radius_m) break;
+    if (wanted[std::size_t(u)] && --left == 0) break;
+    forPassableEdges(u, [&, d = d](std::uint32_t, int v, double length_m) {
+      const double nd = d + length_m;
+      if (nd < dist[std::size_t(v)]) {
+        dist[std::size_t(v)] = nd;
+        heap.push({nd, v});
+      }
+    });
+  }
+  // A node whose distance is at most the radius was settled: every node that near is popped
+  // before the search stops, and a tentative distance is never below the final one.
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const double d = dist[std::size_t(nodes[k])];
+    out[k] = d <= radius_m ? d : kBeyond;
+  }
+  return out;
 }
 
 std::vector<double> GvdPlanner::distances(Point2 from, const std::vector<Point2>& to) const {

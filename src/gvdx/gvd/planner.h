@@ -64,8 +64,12 @@ class GvdPlanner {
   /// The same distances for the listed nodes only (each a node of gvd.graph()), in their order:
   /// the search stops once it has settled them all.
   std::vector<double> distancesToNodes(Point2 from, const std::vector<int>& nodes) const;
-  /// The same out to radius_m of graph path only: a node farther along the graph gets
-  /// ChainGraph::kBeyond where the graph reaches it (kUnreachable where not).
+  /// What distancesToNodesWithin gives a node it did not reach within its radius.
+  static constexpr double kBeyond = std::numeric_limits<double>::max();
+  /// The same distances, to the bit, for the listed nodes within radius_m of graph path; the
+  /// others get kBeyond, whether the graph reaches them farther away or not at all (a full
+  /// search tells). A plain search of the graph out to the radius, without the contracted
+  /// chains: on a large map a small part of one search and of building chains().
   std::vector<double> distancesToNodesWithin(Point2 from, const std::vector<int>& nodes,
                                              double radius_m) const;
   /// GVD path distances from `from` to each point of `to` (each connected as plan() does).

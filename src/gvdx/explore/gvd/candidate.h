@@ -29,8 +29,9 @@ inline constexpr std::string_view kView = "view";                ///< view_poses
 /// A frontier an assignment strategy considers.
 struct GvdCandidate {
   HeuristicFrontier f;
-  /// G, the path distance from the robot; a global candidate of a decision that did not order
-  /// the global set may hold kFartherCost_m instead (path_costs.h: farther than the path limits)
+  /// G, the path distance from the robot; a global candidate of a decision that did not come to
+  /// the global strategy may hold kFartherCost_m instead (path_costs.h: not within the path
+  /// limits), and NaN as its gain (candidate_sets.h)
   double cost_m = 0.0;
   double gain_m2 = 0.0;  ///< I, as unknown area
   int record = -1;       ///< index of its frontier-memory record, -1 for a global frontier

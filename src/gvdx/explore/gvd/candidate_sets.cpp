@@ -1,7 +1,9 @@
 #include "gvdx/explore/gvd/candidate_sets.h"
 
 #include <cmath>
+#include <limits>
 
+#include "gvdx/explore/gvd/path_costs.h"
 #include "gvdx/frontier/information_gain.h"
 
 namespace gvdx {
@@ -26,12 +28,25 @@ std::vector<ExtractedFrontier> mergeExtractions(const std::vector<HeuristicFront
   return out;
 }
 
+namespace {
+
+double gainOf(const GvdScene& scene, const HeuristicFrontier& f, const CandidateSetRules& rules) {
+  const double res = scene.map.geometry().resolution();
+  return unknownCellsInDisc(scene.map, f.look_at, rules.info_radius_m) * res * res;
+}
+
+bool hasGain(const GvdScene& scene, double gain_m2, const CandidateSetRules& rules) {
+  const double res = scene.map.geometry().resolution();
+  return gain_m2 > rules.min_gain_cells * res * res;  // else no gain: pruned (paper)
+}
+
+}  // namespace
+
 GvdCandidateSets candidateSets(const GvdScene& scene,
                                const std::vector<ExtractedFrontier>& frontiers,
                                const std::vector<double>& path_costs_m,
                                const FrontierMemory& memory, double last_decision_s,
                                const CandidateSetRules& rules) {
-  const double res = scene.map.geometry().resolution();
   const auto within = [](double g, double limit) { return limit <= 0.0 || g <= limit; };
   GvdCandidateSets sets;
   for (std::size_t i = 0; i < frontiers.size(); ++i) {
@@ -40,21 +55,40 @@ GvdCandidateSets candidateSets(const GvdScene& scene,
     if (!std::isfinite(g)) continue;  // not reachable on the GVD
     if (e.f.node >= 0 && e.f.radius_m < rules.min_node_radius_m) continue;  // cannot stand there
     if (scene.blocked.contains(scene.map, e.f.position)) continue;
-    const GvdCandidate c{
-        e.f, g, unknownCellsInDisc(scene.map, e.f.look_at, rules.info_radius_m) * res * res,
-        e.record};
+    if (g == kFartherCost_m) {  // beyond both path limits: global, or no candidate at all
+      sets.global.push_back({e.f, g, std::numeric_limits<double>::quiet_NaN(), e.record});
+      continue;
+    }
+    const GvdCandidate c{e.f, g, gainOf(scene, e.f, rules), e.record};
     const bool is_new = e.record >= 0 && memory.firstSeen(std::size_t(e.record)) > last_decision_s;
     if (e.in_window && within(g, rules.realtime_max_path_m) && (is_new || !rules.realtime_new)) {
       sets.current.push_back(c);  // just extracted: > delta unknown cells, no pruning
       continue;
     }
-    if (!(c.gain_m2 > rules.min_gain_cells * res * res)) continue;  // no gain: pruned (paper)
+    if (!hasGain(scene, c.gain_m2, rules)) continue;
     if (e.record >= 0 && within(g, rules.local_max_path_m))
       sets.local.push_back(c);
     else
       sets.global.push_back(c);
   }
   return sets;
+}
+
+void completeGlobalSet(const GvdScene& scene, std::vector<GvdCandidate>& global,
+                       const std::vector<double>& deferred_costs_m,
+                       const CandidateSetRules& rules) {
+  std::size_t k = 0, kept = 0;
+  for (GvdCandidate& c : global) {
+    if (c.cost_m == kFartherCost_m) {
+      c.cost_m = deferred_costs_m[k++];
+      if (!std::isfinite(c.cost_m)) continue;  // not reachable on the GVD
+      c.gain_m2 = gainOf(scene, c.f, rules);
+      if (!hasGain(scene, c.gain_m2, rules)) continue;
+    }
+    if (&global[kept] != &c) global[kept] = std::move(c);  // a self-move could empty it
+    ++kept;
+  }
+  global.resize(kept);
 }
 
 }  // namespace gvdx

@@ -41,11 +41,21 @@ struct CandidateSetRules {
   double local_max_path_m = 0.0;
 };
 
-/// The three sets; path_costs_m[i] is G for frontiers[i].
+/// The three sets; path_costs_m[i] is G for frontiers[i]. A frontier whose cost is
+/// kFartherCost_m (path_costs.h: not within the path limits) can only be global: it joins
+/// V_global as it is, its gain not counted (NaN), its reachability not known, for
+/// completeGlobalSet to settle if a strategy reads V_global.
 GvdCandidateSets candidateSets(const GvdScene& scene,
                                const std::vector<ExtractedFrontier>& frontiers,
                                const std::vector<double>& path_costs_m,
                                const FrontierMemory& memory, double last_decision_s,
                                const CandidateSetRules& rules);
+
+/// Settles the global candidates candidateSets left at kFartherCost_m, given their path costs
+/// in the set's order: each takes its cost and gain, and the ones the GVD does not reach or
+/// without gain leave the set, as candidateSets would have left them out. The rest keep their
+/// order: the set is the one candidateSets gives with every cost measured.
+void completeGlobalSet(const GvdScene& scene, std::vector<GvdCandidate>& global,
+                       const std::vector<double>& deferred_costs_m, const CandidateSetRules& rules);
 
 }  // namespace gvdx

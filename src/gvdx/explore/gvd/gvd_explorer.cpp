@@ -148,10 +148,11 @@ Heading GvdExplorer::headingFor(const DecisionContext& context) const {
 }
 
 double GvdExplorer::costRadiusM(const DecisionContext& context) const {
-  // With both path limits, the sets tell a frontier farther than both from the robot by its
-  // reachability alone, and of the strategies only the global one reads such a frontier's cost
-  // (it measures them then): a search out to the limits serves the other decisions, on a large
-  // map a small part of one over the whole graph. A team compares every candidate's cost.
+  // With both path limits, a frontier farther than both from the robot can only be global, and
+  // only the global strategy reads V_global: a search out to the limits serves the other
+  // decisions (on a large map a small part of one over the whole graph, without the contracted
+  // chains), and the global set is completed when the decision comes to it. A team compares
+  // every candidate's cost.
   const PathLimitsPolicy& limits = options_.path_limits;
   const bool team = options_.team.enabled && !context.team.empty();
   if (!limits.enabled || limits.realtime_max_path_m <= 0.0 || limits.local_max_path_m <= 0.0 ||
@@ -160,15 +161,26 @@ double GvdExplorer::costRadiusM(const DecisionContext& context) const {
   return std::max(limits.realtime_max_path_m, limits.local_max_path_m);
 }
 
-void GvdExplorer::measureGlobalCosts(const GvdScene& scene) {
+void GvdExplorer::completeGlobalSet(const GvdScene& scene) {
   std::vector<HeuristicFrontier> fs;
   for (const GvdCandidate& c : sets_.global)
     if (c.cost_m == kFartherCost_m) fs.push_back(c.f);
   if (fs.empty()) return;
-  const std::vector<double> g = gvdPathCosts(gvd_, footprint_, scene.robot, fs);
-  std::size_t k = 0;
-  for (GvdCandidate& c : sets_.global)
-    if (c.cost_m == kFartherCost_m) c.cost_m = g[k++];
+  gvdx::completeGlobalSet(scene, sets_.global, gvdPathCosts(gvd_, footprint_, scene.robot, fs),
+                          setRules());
+}
+
+CandidateSetRules GvdExplorer::setRules() const {
+  CandidateSetRules rules;
+  rules.realtime_new = realtime_new_;
+  rules.min_gain_cells = options_.sets.min_gain_cells;
+  rules.info_radius_m = information_radius_m_;
+  if (options_.standability.enabled) rules.min_node_radius_m = footprint_.inflation_m;
+  if (options_.path_limits.enabled) {
+    rules.realtime_max_path_m = options_.path_limits.realtime_max_path_m;
+    rules.local_max_path_m = options_.path_limits.local_max_path_m;
+  }
+  return rules;
 }
 
 void GvdExplorer::buildSets(const GvdScene& scene, const std::vector<HeuristicFrontier>& local,
@@ -181,16 +193,7 @@ void GvdExplorer::buildSets(const GvdScene& scene, const std::vector<HeuristicFr
   const std::vector<double> g =
       euclidean_cost_ ? straightLineCosts(scene.robot, fs)
                       : gvdPathCosts(gvd_, footprint_, scene.robot, fs, cost_radius_m);
-  CandidateSetRules rules;
-  rules.realtime_new = realtime_new_;
-  rules.min_gain_cells = options_.sets.min_gain_cells;
-  rules.info_radius_m = information_radius_m_;
-  if (options_.standability.enabled) rules.min_node_radius_m = footprint_.inflation_m;
-  if (options_.path_limits.enabled) {
-    rules.realtime_max_path_m = options_.path_limits.realtime_max_path_m;
-    rules.local_max_path_m = options_.path_limits.local_max_path_m;
-  }
-  sets_ = candidateSets(scene, frontiers, g, memory_, last_decision_s_, rules);
+  sets_ = candidateSets(scene, frontiers, g, memory_, last_decision_s_, setRules());
   last_decision_s_ = time_s;
 }
 
@@ -241,6 +244,7 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
                     sets_.local[lowestCost(sets_.local, cost, options_.cost.lambda_local_m, bonus)],
                     s::kLocal);
   }
+  completeGlobalSet(scene);
   if (!sets_.global.empty())
     return globalStrategy(scene, keep_global ? heading : Heading{}, pockets);
   tour_.clear();
@@ -261,7 +265,6 @@ Decision GvdExplorer::realtimeLocal(const GvdScene& scene, const Heading& headin
 
 Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept,
                                      PocketSearch& pockets) {
-  measureGlobalCosts(scene);
   if (options_.global_pockets.enabled && !wavefront_source_) {
     // The classic frontiers no global GVD frontier shows join the tour.
     const std::size_t gvd_frontiers = sets_.global.size();

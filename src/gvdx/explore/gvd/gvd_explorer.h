@@ -88,8 +88,11 @@ class GvdExplorer : public Explorer {
   double costRadiusM(const DecisionContext& context) const;
   void buildSets(const GvdScene& scene, const std::vector<HeuristicFrontier>& local,
                  const std::vector<HeuristicFrontier>& global, double time_s, double cost_radius_m);
-  /// Measures the path costs of the global candidates that buildSets left at kFartherCost_m.
-  void measureGlobalCosts(const GvdScene& scene);
+  /// The rules candidateSets applies (the policies' settings).
+  CandidateSetRules setRules() const;
+  /// Measures the global candidates that buildSets left at kFartherCost_m (completeGlobalSet):
+  /// before a strategy reads V_global.
+  void completeGlobalSet(const GvdScene& scene);
   Decision realtimeLocal(const GvdScene& scene, const Heading& heading, bool passing,
                          PocketSearch& pockets);
   Decision globalStrategy(const GvdScene& scene, const Heading& kept, PocketSearch& pockets);

@@ -18,15 +18,15 @@ namespace gvdx {
 /// fails and is blacklisted instead.
 GvdPlanner costPlanner(const Gvd& gvd, Footprint footprint);
 
-/// The cost gvdPathCosts gives a frontier the diagram connects to the robot by more than the
-/// path it was asked to measure: farther, and not measured.
-inline constexpr double kFartherCost_m = ChainGraph::kBeyond;
+/// The cost gvdPathCosts gives a frontier it did not reach within the path it was asked to
+/// measure: farther, or not connected at all; a search without a bound tells which.
+inline constexpr double kFartherCost_m = GvdPlanner::kBeyond;
 
 /// GVD path distance from robot to each frontier (+inf where the diagram does not connect them).
 /// The robot's own cell may lack clearance (unknown cells right behind it at the start, a wall it
 /// brushes): the path then starts from the nearest traversable cell within a metre. With
 /// within_m, when every frontier lies on a GVD node (else every cost is measured), a frontier
-/// more than within_m of graph path from where the robot's path starts costs kFartherCost_m,
+/// not within within_m of graph path from where the robot's path starts costs kFartherCost_m,
 /// and the search ends there; the others cost what they cost without it, to the bit.
 std::vector<double> gvdPathCosts(const Gvd& gvd, Footprint footprint, Point2 robot,
                                  const std::vector<HeuristicFrontier>& frontiers,
