@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 
 #include "gvdx/gvd/gvd.h"
@@ -256,6 +257,57 @@ TEST(GvdIncremental, NewGeometryRebuilds) {
   EXPECT_TRUE(gvd.update(c, CellBox{}).full_rebuild);
   expectSame(gvd, c, "shifted");
   EXPECT_FALSE(gvd.update(c, CellBox{}).full_rebuild);  // nothing changed
+}
+
+// Edits recorded a few at a time and then refreshed give exactly a rebuild's distances,
+// diagram and graph; between a record and its refresh the masks are the map's already. Now and
+// then a record asks for a rebuild (a box over full_rebuild_fraction): the records after it are
+// refreshed too.
+TEST(GvdIncremental, RecordsRefreshedTogetherEqualARebuild) {
+  for (std::uint64_t seed : {6, 7}) {
+    OccupancyGrid map = makeRoomMap(160, 120, seed);
+    Gvd gvd;
+    gvd.build(map);
+    (void)gvd.graph();
+    SeededRng rng(seed * 17);
+    std::size_t full = 0;
+    for (int it = 0; it < 60; ++it) {
+      const int records = rng.uniform(1, 6);
+      for (int r = 0; r < records; ++r) {
+        const bool whole = rng.uniform(0, 29) == 0;
+        const CellBox box = whole ? CellBox::of(map.geometry()) : randomEdit(map, rng);
+        gvd.record(map, box);
+        for (int y = box.y0; y < box.y1; ++y)
+          for (int x = box.x0; x < box.x1; ++x) {
+            const std::int8_t v = map.at({x, y});
+            ASSERT_EQ(gvd.isUnknown({x, y}), v == kUnknown);
+            ASSERT_EQ(gvd.isObstacle({x, y}), v != kFree);
+          }
+      }
+      const GvdUpdateStats stats = gvd.refresh();
+      full += stats.full_rebuild ? 1 : 0;
+      EXPECT_TRUE(gvd.refreshed());
+      expectSame(gvd, map, "seed " + std::to_string(seed) + " step " + std::to_string(it));
+    }
+    EXPECT_GT(full, 0u);
+  }
+}
+
+// A changed cell recorded and not refreshed: the graph is not read from distances it does not
+// know yet.
+TEST(GvdIncremental, TheGraphIsNotReadBeforeARefresh) {
+  OccupancyGrid map = makeRoomMap(100, 80, 3);
+  Gvd gvd;
+  gvd.build(map);
+  EXPECT_TRUE(gvd.refreshed());
+  (void)gvd.graph();
+  const Cell c{50, 40};
+  map.at(c) = map.at(c) == kOccupied ? kFree : kOccupied;
+  gvd.record(map, CellBox{c.x, c.y, c.x + 1, c.y + 1});
+  EXPECT_FALSE(gvd.refreshed());
+  EXPECT_THROW((void)gvd.graph(), std::logic_error);
+  EXPECT_EQ(gvd.refresh().changed_cells, 1u);
+  expectSame(gvd, map, "refreshed");
 }
 
 }  // namespace

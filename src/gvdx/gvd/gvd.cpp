@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "gvdx/common/error.h"
 #include "gvdx/gvd/thinning.h"
@@ -99,6 +101,11 @@ void Gvd::build(const OccupancyGrid& map) {
   graph_full_ = true;
   graph_change_ = {};
   timings_ = {};
+  col_lo_.assign(std::size_t(w), INT_MAX);  // nothing recorded: refresh() has nothing to do
+  col_hi_.assign(std::size_t(w), -1);
+  pending_stats_ = {};
+  pending_ms_ = 0.0;
+  pending_cells_ = {};
   if (n == 0) return;
   if (w > kMaxSide || h > kMaxSide)
     throw InputError("map of " + std::to_string(w) + " x " + std::to_string(h) +
@@ -299,15 +306,14 @@ void Gvd::thin(const CellBox& write_box) {
   gvd_count_ = std::size_t(std::ptrdiff_t(gvd_count_) + delta);
 }
 
-// Step 1 of update(): binarizes box of map into the flags, counting the cells whose obstacle
-// state changed (stats, cells_changed) and each column's changed rows (col_lo_, col_hi_).
+// Step 1 of update() (record()): binarizes box of map into the flags, counting the cells whose
+// obstacle state changed (stats, cells_changed) and widening each column's changed rows
+// (col_lo_, col_hi_) to hold them.
 void Gvd::markChangedCells(const OccupancyGrid& map, const CellBox& box, GvdUpdateStats& stats,
                            CellBox& cells_changed) {
   const int w = geometry_.width();
   std::vector<int>& lo = col_lo_;
   std::vector<int>& hi = col_hi_;
-  lo.assign(std::size_t(box.width()), INT_MAX);
-  hi.assign(std::size_t(box.width()), -1);
   // The scan's box is mostly unchanged: binarize each row of it branch-free into scratch, and look
   // at single cells only in the 8-cell words that differ from the current flags.
   const int bw = box.width();
@@ -336,8 +342,8 @@ void Gvd::markChangedCells(const OccupancyGrid& map, const CellBox& box, GvdUpda
       obstacle_[i] = obs;
       ++stats.changed_cells;
       cells_changed.extend({x, y});
-      int& l = lo[std::size_t(x - box.x0)];
-      int& u = hi[std::size_t(x - box.x0)];
+      int& l = lo[std::size_t(x)];
+      int& u = hi[std::size_t(x)];
       l = std::min(l, y);
       u = std::max(u, y);
     }
@@ -356,9 +362,9 @@ void Gvd::updateColumns(const CellBox& box, int& ymin, int& ymax) {
   ymin = INT_MAX;
   ymax = -1;
   for (int x = box.x0; x < box.x1; ++x) {
-    const int l = lo[std::size_t(x - box.x0)];
+    const int l = lo[std::size_t(x)];
     if (l == INT_MAX) continue;
-    updateNearestObstacleInColumn(obstacle_.data(), w, h, x, l, hi[std::size_t(x - box.x0)],
+    updateNearestObstacleInColumn(obstacle_.data(), w, h, x, l, hi[std::size_t(x)],
                                   nearest_row_.data(), [&](int y) {
                                     row_lo_[std::size_t(y)] = std::min(row_lo_[std::size_t(y)], x);
                                     row_hi_[std::size_t(y)] = std::max(row_hi_[std::size_t(y)], x);
@@ -407,49 +413,65 @@ CellBox Gvd::updateRows(int ymin, int ymax, GvdUpdateStats& stats) {
 }
 
 GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
-  GvdUpdateStats stats;
+  record(map, changed);
+  return refresh();
+}
+
+void Gvd::record(const OccupancyGrid& map, const CellBox& changed) {
   if (!(map.geometry() == geometry_) || map.data().size() != geometry_.cellCount()) {
-    build(map);
-    stats.full_rebuild = true;
-    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
-    return stats;
+    rebuild(map);
+    return;
   }
   const CellBox box = changed.clippedTo(geometry_);
-  if (box.empty()) return stats;
+  if (box.empty()) return;
   // The pooling model is not incremental: every update is a full build.
   if (pooling_engine_ ||
       double(box.area()) > options_.full_rebuild_fraction * double(geometry_.cellCount())) {
-    build(map);
-    stats.full_rebuild = true;
-    stats.distance_changed = stats.gvd_changed = CellBox::of(geometry_);
+    rebuild(map);
+    return;
+  }
+  // 1. Which cells changed state: the masks now, the rest at refresh().
+  const auto t0 = Clock::now();
+  markChangedCells(map, box, pending_stats_, pending_cells_);
+  pending_ms_ += msSince(t0);
+}
+
+void Gvd::rebuild(const OccupancyGrid& map) {
+  build(map);
+  pending_stats_.full_rebuild = true;
+  pending_stats_.distance_changed = pending_stats_.gvd_changed = CellBox::of(geometry_);
+}
+
+GvdUpdateStats Gvd::refresh() {
+  GvdUpdateStats stats = std::exchange(pending_stats_, {});
+  const CellBox cells_changed = std::exchange(pending_cells_, {});
+  const double marking_ms = std::exchange(pending_ms_, 0.0);
+  if (cells_changed.empty()) {
+    if (!stats.full_rebuild) {  // else the timings are build()'s
+      timings_.distance_ms = marking_ms;
+      timings_.voronoi_ms = 0.0;
+    }
     return stats;
   }
   const auto t0 = Clock::now();
-  // 1. Which cells changed state.
-  CellBox cells_changed;
-  markChangedCells(map, box, stats, cells_changed);
-  if (stats.changed_cells == 0) {
-    timings_.distance_ms = msSince(t0);
-    timings_.voronoi_ms = 0.0;
-    return stats;
-  }
   // 2. Column segments bounded by unchanged obstacles; 3. row passes where they changed.
   int ymin = 0, ymax = -1;
-  updateColumns(box, ymin, ymax);
+  updateColumns(cells_changed, ymin, ymax);
   CellBox dist_changed = updateRows(ymin, ymax, stats);
-  const std::vector<int>& lo = col_lo_;
-  const std::vector<int>& hi = col_hi_;
   // Cells whose obstacle state changed matter to the diagram even when their distance did not.
-  for (int x = box.x0; x < box.x1; ++x) {
-    const int l = lo[std::size_t(x - box.x0)];
+  for (int x = cells_changed.x0; x < cells_changed.x1; ++x) {
+    int& l = col_lo_[std::size_t(x)];
+    int& h = col_hi_[std::size_t(x)];
     if (l == INT_MAX) continue;
     dist_changed.extend({x, l});
-    dist_changed.extend({x, hi[std::size_t(x - box.x0)]});
+    dist_changed.extend({x, h});
+    l = INT_MAX;  // recorded no more
+    h = -1;
   }
-  stats.distance_changed = dist_changed;
+  stats.distance_changed.unite(dist_changed);  // after a rebuild: every cell already
   graph_change_.clearance.unite(dist_changed);
   const auto t1 = Clock::now();
-  timings_.distance_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  timings_.distance_ms = marking_ms + std::chrono::duration<double, std::milli>(t1 - t0).count();
   // 4. Candidates, then thinning, in the boxes they can change.
   CellBox cand_changed;
   computeCandidates(dist_changed.grown(1).clippedTo(geometry_), &cand_changed);
@@ -458,13 +480,14 @@ GvdUpdateStats Gvd::update(const OccupancyGrid& map, const CellBox& changed) {
   if (!cand_changed.empty()) {
     const CellBox write = cand_changed.grown(1 + 4 * options_.thinning_passes).clippedTo(geometry_);
     thin(write);
-    stats.gvd_changed = write;
+    stats.gvd_changed.unite(write);
   }
   timings_.voronoi_ms = msSince(t1);
   return stats;
 }
 
 const GvdGraph& Gvd::graph() const {
+  if (!refreshed()) throw std::logic_error("Gvd::graph() after record() without refresh()");
   if (graph_full_ || !graph_change_.empty()) {
     const auto t0 = Clock::now();
     GvdGraphInput in;

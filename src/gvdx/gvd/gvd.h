@@ -97,10 +97,21 @@ class Gvd {
   const GvdOptions& options() const { return options_; }
   /// Full build from map. Any geometry is accepted (an empty map gives an empty diagram).
   void build(const OccupancyGrid& map);
-  /// Incremental update: `changed` bounds the cells that changed since the last build/update
-  /// (cells outside it must be unchanged). A new geometry (size, resolution or origin: a grown or
-  /// shifted map) rebuilds. Result identical to build(map).
+  /// Incremental update: `changed` bounds the cells that changed since the last build, update
+  /// or record (cells outside it must be unchanged). A new geometry (size, resolution or origin: a
+  /// grown or shifted map) rebuilds. Result identical to build(map). record() then refresh().
   GvdUpdateStats update(const OccupancyGrid& map, const CellBox& changed);
+  /// update()'s first half: the masks (isObstacle, isUnknown, isFree, obstacleMask, unknownMask)
+  /// take the cells of `changed` now; the distances, the diagram and the graph stay as they were
+  /// until refresh(), which does the work of every record() since the last refresh at once (the
+  /// changes of a few scans cost about what one scan's do). A new geometry, or a box update()
+  /// would rebuild for, rebuilds here at once.
+  void record(const OccupancyGrid& map, const CellBox& changed);
+  /// Brings the distances and the diagram up to what record() took: then exactly build() of the
+  /// map last recorded. The stats are of everything refreshed.
+  GvdUpdateStats refresh();
+  /// Nothing recorded waits for refresh(). graph() and chains() throw std::logic_error if not.
+  bool refreshed() const { return pending_cells_.empty(); }
 
   const GridGeometry& geometry() const { return geometry_; }
   bool empty() const { return geometry_.cellCount() == 0; }
@@ -147,6 +158,7 @@ class Gvd {
   void binarize(const OccupancyGrid& map, const CellBox& box);
   std::int8_t occupiedMin() const;  // the thresholds clamped to the map's value range
   std::int8_t freeMax() const;
+  void rebuild(const OccupancyGrid& map);  // build(), its stats those of a full update
   void markChangedCells(const OccupancyGrid& map, const CellBox& box, GvdUpdateStats& stats,
                         CellBox& cells_changed);
   void updateColumns(const CellBox& box, int& ymin, int& ymax);
@@ -169,9 +181,15 @@ class Gvd {
   BoundedRowPasses row_passes_;  // build()
   BoundedRowPasses row_update_;  // update(): single rows, only where their column data changed
   std::vector<std::int32_t> row_sq_, row_fx_, row_fy_;
-  // update() scratch, kept between calls (no allocation per scan): per changed-box column, the
-  // rows whose state changed; per map row, the columns whose column pass changed.
-  std::vector<int> col_lo_, col_hi_, row_lo_, row_hi_;
+  // Recorded, not refreshed yet: per map column the rows whose obstacle state changed (INT_MAX
+  // and -1: none), the box of those cells, and their count in the stats.
+  std::vector<int> col_lo_, col_hi_;
+  CellBox pending_cells_;
+  GvdUpdateStats pending_stats_;
+  double pending_ms_ = 0.0;  // the records' marking time, for timings_.distance_ms
+  // refresh() scratch, kept between calls (no allocation per scan): per map row, the columns
+  // whose column pass changed.
+  std::vector<int> row_lo_, row_hi_;
   std::vector<std::uint8_t> row_ob_, row_un_;  // one row of the changed box, binarized
   std::vector<std::uint8_t> thin_buf_, cand_old_, sep_mask_;
 

@@ -38,9 +38,10 @@ EnclosedPockets GvdExplorer::enclosed(const OccupancyGrid& map) const {
           options_.frontiers.disc_margin_cells};
 }
 
-// The graph is brought up to date where it is read first (an extraction, a decision), not
-// after every scan: the changes of the scans between two reads come to one re-extraction, the
-// same graph (Gvd::graph) for a fraction of the work (7 % of the CPU of the 200 m office's run).
+// Each scan's change is recorded (the masks the observed-goal test reads take it at once), and
+// the distances, the diagram and its graph are brought up to date where they are read first
+// (refreshGvd: an extraction, a decision), not after every scan: the scans between two reads
+// come to one update of the same GVD (Gvd::record) for a fraction of the work.
 void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler) {
   ScopedStage stage(profiler, "gvd_update");
   if (!gvd_valid_ || gvd_.geometry() != map.geometry() || !change || change->geometry_changed) {
@@ -48,9 +49,15 @@ void GvdExplorer::syncGvd(const OccupancyGrid& map, const MapChange* change, Pro
     disc_counts_.clear();
     gvd_valid_ = true;
   } else if (!change->box.empty()) {
-    gvd_.update(map, change->box);
+    gvd_.record(map, change->box);
     disc_counts_.changed(map.geometry(), change->box);
   }
+}
+
+void GvdExplorer::refreshGvd(Profiler* profiler) {
+  if (gvd_.refreshed()) return;
+  ScopedStage stage(profiler, "gvd_update");
+  gvd_.refresh();
 }
 
 namespace {
@@ -110,6 +117,7 @@ bool GvdExplorer::observe(const OccupancyGrid& map, const MapChange& change, Pos
   const EnclosedPockets enclosed_rule = enclosed(map);
   const GvdScene scene{map, gvd_, robot.position(), footprint_, blocked_, enclosed_rule};
   const std::size_t before = memory_.size();
+  refreshGvd(profiler);
   memory_.stamp(extractLocal(scene), time_s);
   // A new local frontier preempts the goal (the paper); one at the goal itself does not.
   bool ask = false;
@@ -200,6 +208,7 @@ void GvdExplorer::buildSets(const GvdScene& scene, const std::vector<HeuristicFr
 Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler) {
   if (!gvd_valid_ || gvd_.geometry() != context.map.geometry())
     syncGvd(context.map, nullptr, profiler);
+  refreshGvd(profiler);
   settleLastGoal(context);
   const Heading heading = headingFor(context);
   const bool keep_global = heading.any() && options_.goal_keeping.keep_global_goal &&

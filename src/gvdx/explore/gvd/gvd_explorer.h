@@ -77,6 +77,8 @@ class GvdExplorer : public Explorer {
 
  private:
   void syncGvd(const OccupancyGrid& map, const MapChange* change, Profiler* profiler);
+  /// Gvd::refresh(), where something recorded waits for it.
+  void refreshGvd(Profiler* profiler);
   /// The enclosed-unknown rule of classic.max_enclosed_unknown_m2 at map's resolution.
   EnclosedPockets enclosed(const OccupancyGrid& map) const;
   std::vector<HeuristicFrontier> extractLocal(const GvdScene& scene);
