@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include "../sim/test_maps.h"
 #include "gvdx/explore/disc_count_cache.h"
@@ -61,6 +62,15 @@ Decision decideAt(GvdExplorer& e, const OccupancyGrid& map, Point2 robot, double
   e.observe(map, everything(map), {robot.x, robot.y, 0.0}, t, nullptr);
   DecisionContext ctx{map, {robot.x, robot.y, 0.0}, t, reason, previous};
   return e.decide(ctx, nullptr);
+}
+
+// decideAt, with the decision's stages timed into profiler.
+Decision decideProfiledAt(GvdExplorer& e, const OccupancyGrid& map, Point2 robot, double t,
+                          DecisionReason reason, std::optional<Point2> previous,
+                          Profiler& profiler) {
+  e.observe(map, everything(map), {robot.x, robot.y, 0.0}, t, nullptr);
+  DecisionContext ctx{map, {robot.x, robot.y, 0.0}, t, reason, previous};
+  return e.decide(ctx, &profiler);
 }
 
 // --- Algorithm 1 ---------------------------------------------------------------------------
@@ -1093,9 +1103,14 @@ TEST(GvdExplorer, AskedAgainOnTheWayItKeepsItsGlobalGoalWhileItsFrontierIsThere)
     const Decision first = decideAt(e, c.map, {10.0, 3.5}, 1.0, DecisionReason::kStart);
     ASSERT_EQ(first.strategy, "global");
     ASSERT_NEAR(first.goal.x, 15.5, 1.0) << "the nearer end first";
+    Profiler stages;
     const Decision again =
-        decideAt(e, c.map, {7.0, 3.5}, 2.0, DecisionReason::kRequested, first.goal);
+        decideProfiledAt(e, c.map, {7.0, 3.5}, 2.0, DecisionReason::kRequested, first.goal, stages);
     ASSERT_EQ(again.strategy, "global");
+    // Kept on its GVD frontier, the goal needs neither the whole-map search for classic
+    // frontiers nor the tour.
+    EXPECT_EQ(stages.stages().count("global_pockets"), keep ? 0u : 1u);
+    EXPECT_EQ(stages.stages().count("global_tour"), keep ? 0u : 1u);
     if (keep)
       EXPECT_LT(distance(again.goal, first.goal), 0.05) << "turned round for the other end";
     else

@@ -259,6 +259,32 @@ TEST(GvdIncremental, NewGeometryRebuilds) {
   EXPECT_FALSE(gvd.update(c, CellBox{}).full_rebuild);  // nothing changed
 }
 
+// nodesIn gives the nodes whose cell lies in the box, in id order, whether it reads the box
+// cell by cell (small boxes) or passes over the nodes, after local updates as after a build;
+// boxes partly or wholly off the map among them.
+TEST(GvdIncremental, NodesInABoxAreThoseWhoseCellLiesInIt) {
+  OccupancyGrid map = makeRoomMap(160, 120, 8);
+  Gvd gvd;
+  gvd.build(map);
+  SeededRng rng(23);
+  std::size_t listed = 0;
+  for (int it = 0; it < 80; ++it) {
+    gvd.update(map, randomEdit(map, rng));
+    const GvdGraph& graph = gvd.graph();
+    for (int k = 0; k < 6; ++k) {
+      const int x = rng.uniform(-30, 170), y = rng.uniform(-30, 130);
+      const int side = k % 3 == 0 ? rng.uniform(100, 250) : rng.uniform(1, 40);
+      const CellBox box{x, y, x + side, y + side};
+      std::vector<int> expected;
+      for (std::size_t i = 0; i < graph.nodeCount(); ++i)
+        if (box.contains(graph.nodes()[i].cell)) expected.push_back(int(i));
+      ASSERT_EQ(graph.nodesIn(box), expected) << "edit " << it << ", box " << k;
+      listed += expected.size();
+    }
+  }
+  EXPECT_GT(listed, 1000u);
+}
+
 // Edits recorded a few at a time and then refreshed give exactly a rebuild's distances,
 // diagram and graph; between a record and its refresh the masks are the map's already. Now and
 // then a record asks for a rebuild (a box over full_rebuild_fraction): the records after it are

@@ -1158,8 +1158,23 @@ int GvdGraph::componentOf(int i) const {
 
 std::vector<int> GvdGraph::nodesIn(const CellBox& box) const {
   std::vector<int> out;
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (box.contains(nodes_[i].cell)) out.push_back(int(i));
+  // A box smaller than the graph (the explorer's window on a large map) is read cell by cell in
+  // the node lookup, its nodes then put in id order; a larger one by a pass over the nodes.
+  const int height = lookup_width_ > 0 ? int(node_at_.size() / std::size_t(lookup_width_)) : 0;
+  const CellBox b{std::max(box.x0, 0), std::max(box.y0, 0), std::min(box.x1, lookup_width_),
+                  std::min(box.y1, height)};
+  if (b.empty()) return out;  // every node's cell lies in the lookup
+  if (b.area() >= nodes_.size()) {
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (box.contains(nodes_[i].cell)) out.push_back(int(i));
+    return out;
+  }
+  for (int y = b.y0; y < b.y1; ++y) {
+    const std::int32_t* row = node_at_.data() + std::size_t(y) * std::size_t(lookup_width_);
+    for (int x = b.x0; x < b.x1; ++x)
+      if (row[x] >= 0) out.push_back(row[x]);
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -253,9 +253,12 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
                     sets_.local[lowestCost(sets_.local, cost, options_.cost.lambda_local_m, bonus)],
                     s::kLocal);
   }
-  completeGlobalSet(scene);
+  {
+    ScopedStage global_costs(profiler, "global_costs");
+    completeGlobalSet(scene);
+  }
   if (!sets_.global.empty())
-    return globalStrategy(scene, keep_global ? heading : Heading{}, pockets);
+    return globalStrategy(scene, keep_global ? heading : Heading{}, pockets, profiler);
   tour_.clear();
   if (options_.fallback.enabled) return fallback(context, scene);
   return Decision::finished();  // the paper: all three sets empty
@@ -273,9 +276,14 @@ Decision GvdExplorer::realtimeLocal(const GvdScene& scene, const Heading& headin
 }
 
 Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept,
-                                     PocketSearch& pockets) {
+                                     PocketSearch& pockets, Profiler* profiler) {
+  // A kept goal on its GVD frontier itself stays whatever classic frontiers join the set (none
+  // lies nearer it): the whole-map search for them is left out.
+  const GvdCandidate* kept_gvd = kept.keptAmong(sets_.global);
+  if (kept_gvd && kept.isAt(*kept_gvd)) return keepGlobalGoal(scene, *kept_gvd, pockets);
   if (options_.global_pockets.enabled && !wavefront_source_) {
     // The classic frontiers no global GVD frontier shows join the tour.
+    ScopedStage stage(profiler, "global_pockets");
     const std::size_t gvd_frontiers = sets_.global.size();
     for (const GvdCandidate& c : classicCandidates(classic_, scene, nullptr)) {
       if (c.cost_m >= kUnreachableCost_m) continue;
@@ -286,14 +294,19 @@ Decision GvdExplorer::globalStrategy(const GvdScene& scene, const Heading& kept,
       if (!shown) sets_.global.push_back(c);
     }
   }
-  if (const GvdCandidate* goal = kept.keptAmong(sets_.global)) {
-    if (!tour_.empty()) tour_.front() = scene.robot;  // the rest of the tour solved before holds
-    return leaveFor(pockets, *goal, s::kGlobal);
-  }
+  if (const GvdCandidate* goal = kept.keptAmong(sets_.global))
+    return keepGlobalGoal(scene, *goal, pockets);
+  ScopedStage stage(profiler, "global_tour");
   const AssignmentCost cost(options_.cost, scene.map.geometry().resolution());
   const std::size_t first = global_tour_.solve(
       sets_.global, scene.robot, cost, euclidean_cost_ ? nullptr : &gvd_, footprint_, tour_);
   return leaveFor(pockets, sets_.global[first], s::kGlobal);
+}
+
+Decision GvdExplorer::keepGlobalGoal(const GvdScene& scene, const GvdCandidate& goal,
+                                     PocketSearch& pockets) {
+  if (!tour_.empty()) tour_.front() = scene.robot;  // the rest of the tour solved before holds
+  return leaveFor(pockets, goal, s::kGlobal);
 }
 
 Decision GvdExplorer::leaveFor(PocketSearch& pockets, const GvdCandidate& c,

@@ -97,7 +97,9 @@ class GvdExplorer : public Explorer {
   void completeGlobalSet(const GvdScene& scene);
   Decision realtimeLocal(const GvdScene& scene, const Heading& heading, bool passing,
                          PocketSearch& pockets);
-  Decision globalStrategy(const GvdScene& scene, const Heading& kept, PocketSearch& pockets);
+  Decision globalStrategy(const GvdScene& scene, const Heading& kept, PocketSearch& pockets,
+                          Profiler* profiler);
+  Decision keepGlobalGoal(const GvdScene& scene, const GvdCandidate& goal, PocketSearch& pockets);
   Decision leaveFor(PocketSearch& pockets, const GvdCandidate& c, std::string_view strategy);
   Decision fallback(const DecisionContext& context, const GvdScene& scene);
   Decision goTo(const GvdCandidate& c, std::string_view strategy);

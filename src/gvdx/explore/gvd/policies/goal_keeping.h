@@ -29,6 +29,10 @@ class Heading {
   double bonus(const GvdCandidate& c) const { return isFor(c) ? margin_m_ : 0.0; }
   /// The global candidate nearest that frontier within the match radius; null if none.
   const GvdCandidate* keptAmong(const std::vector<GvdCandidate>& global) const;
+  /// Whether c lies on that frontier itself: no other candidate is nearer it.
+  bool isAt(const GvdCandidate& c) const {
+    return frontier_ && distance(c.f.position, *frontier_) == 0.0;
+  }
 
  private:
   std::optional<Point2> frontier_;
