@@ -134,6 +134,33 @@ TEST(WavefrontFrontiers, DropsFrontiersShorterThanTheMinimumSize) {
 // kNeighbours8's order; the order decides ties downstream): each frontier's first cell, its
 // seed, is the first of its cells that flood meets, and the seeds come in flood order. The
 // robot stands on an occupied cell once (its flood still starts there).
+// The standing map and the flood side by side on two threads (a map of 2^16 cells or more) give
+// the frontiers, goals and step counts of one thread, robot on a free cell or an occupied one.
+TEST(WavefrontFrontiers, TheSameOnOneThreadAndOnTwo) {
+  OccupancyGrid map = testing::scatteredCells(300, 240, 5, 0.75, 0.1);
+  const GridGeometry& g = map.geometry();
+  ASSERT_GE(g.cellCount(), std::size_t(1) << 16);
+  for (const std::int8_t robot_cell : {kFree, kOccupied}) {
+    const Cell robot{150, 120};
+    map.at(robot) = robot_cell;
+    FrontierOptions options;
+    options.min_size_m = 0.0;
+    options.search_threads = 1;
+    WavefrontFrontierDetector one(Footprint{0.05, 0.05}, options);
+    options.search_threads = 2;
+    WavefrontFrontierDetector two(Footprint{0.05, 0.05}, options);
+    const std::vector<Frontier> a = one.detect(map, g.centerOf(robot));
+    const std::vector<Frontier> b = two.detect(map, g.centerOf(robot));
+    ASSERT_GT(a.size(), 5u);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].cells, b[i].cells) << i;
+      EXPECT_EQ(a[i].goal, b[i].goal) << i;
+      EXPECT_EQ(one.steps(a[i].goal), two.steps(b[i].goal)) << i;
+    }
+  }
+}
+
 TEST(WavefrontFrontiers, ComeInTheOrderOfTheFloodFromTheRobot) {
   OccupancyGrid map = testing::scatteredCells(61, 47, 5, 0.75, 0.1);
   const GridGeometry& g = map.geometry();

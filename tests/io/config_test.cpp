@@ -117,17 +117,21 @@ TEST(Config, TheEnclosedUnknownBoundIsBounded) {
 }
 
 // The tour matrix's threads: at least the deciding one, and no more than a machine has.
-TEST(Config, TheMatrixThreadsAreBounded) {
+TEST(Config, TheThreadCountsAreBounded) {
   RunConfig c;
   applyConfigSetting(c, "explorer.gvd.global.matrix_threads=1");
+  applyConfigSetting(c, "explorer.gvd.classic.search_threads=1");
   for (const char* bad :
        {"explorer.gvd.global.matrix_threads=0", "explorer.gvd.global.matrix_threads=65",
-        "explorer.gvd.global.matrix_threads=two"}) {
+        "explorer.gvd.global.matrix_threads=two", "explorer.gvd.classic.search_threads=0",
+        "explorer.gvd.classic.search_threads=3"}) {
     try {
       applyConfigSetting(c, bad);
       FAIL() << bad << ": no error";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("matrix_threads"), std::string::npos) << e.what();
+      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+      const std::string name = key.substr(key.rfind('.') + 1);
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdx/common/parallel.h"
 #include "gvdx/frontier/enclosed_unknown.h"
 #include "gvdx/grid/cell_loops.h"
 
@@ -42,6 +43,10 @@ void FrontierOptions::visit(OptionVisitor& v) {
   v.field("max_enclosed_unknown_m2", max_enclosed_unknown_m2,
           "frontiers onto closed unknown regions this small are ignored (0: none) [m^2]",
           {0.0, 4.0});
+  v.field("search_threads", search_threads,
+          "threads of a search on 2^16 cells or more: its standing map and its flood side by "
+          "side (the same frontiers on 1 or 2)",
+          {1, 2});
 }
 
 bool WavefrontFrontierDetector::isFrontierCell(const OccupancyGrid& map, Cell cell) {
@@ -140,8 +145,16 @@ std::vector<Frontier> WavefrontFrontierDetector::detect(const OccupancyGrid& map
     level_ends_.clear();
     frontier_cells_.clear();
     if (!g.contains(robot)) return out;  // the standing map stays the last one
-    standing_.compute(map, footprint_, robot_m, sq);
-    floodFromRobot(map, robot);
+    // The two read the map and write apart: side by side, the wait of the longer. On a small
+    // map (the pocket searches' 8 m windows) a thread's start costs more than it saves.
+    constexpr std::size_t kSplitCells = std::size_t(1) << 16;
+    const int threads = g.cellCount() >= kSplitCells ? options_.search_threads : 1;
+    forEachOnThreads(2, threads, [&](std::size_t part) {
+      if (part == 0)
+        standing_.compute(map, footprint_, robot_m, sq);
+      else
+        floodFromRobot(map, robot);
+    });
   }
   if (!g.contains(robot)) return out;
   marks_.assign(g.cellCount(), 0);

@@ -26,6 +26,10 @@ struct FrontierOptions {
   /// A frontier onto an unknown region closed by known cells within the map, of at most this
   /// area, is none (enclosed_unknown.h). 0: every frontier counts, as in explore_lite.
   double max_enclosed_unknown_m2 = 0.0;
+  /// A search of a map of 2^16 cells or more computes the standing map and the flood from the
+  /// robot on this many threads (1 or 2: the two are independent, the result the same either
+  /// way; on smaller maps a thread's start costs more than it saves).
+  int search_threads = 2;
   void visit(OptionVisitor& v);
 };
 
