@@ -68,8 +68,9 @@ class GvdPlanner {
   static constexpr double kBeyond = std::numeric_limits<double>::max();
   /// The same distances, to the bit, for the listed nodes within radius_m of graph path; the
   /// others get kBeyond, whether the graph reaches them farther away or not at all (a full
-  /// search tells). A plain search of the graph out to the radius, without the contracted
-  /// chains: on a large map a small part of one search and of building chains().
+  /// search tells); all kUnreachable where `from` connects to no node. A plain search of the
+  /// graph out to the radius, without the contracted chains: on a large map a small part of
+  /// one search and of building chains().
   std::vector<double> distancesToNodesWithin(Point2 from, const std::vector<int>& nodes,
                                              double radius_m) const;
   /// GVD path distances from `from` to each point of `to` (each connected as plan() does).
