@@ -138,6 +138,42 @@ BENCHMARK(BM_IncrementalUpdate)
     ->Iterations(kWalkScans300)
     ->Unit(benchmark::kMillisecond);
 
+// The same walk with `batch` scans recorded (Gvd::record) before one refresh and graph update, as
+// the gvd explorer does between two reads of its GVD (at 15 scans a second and an extraction at
+// most every 0.3 s, about 4.5 scans): each iteration is one batch, scan_ms the time per scan.
+void BM_RecordedScans(benchmark::State& state) {
+  Sequence seq(300, 0);
+  const int batch = int(state.range(0));
+  double total_s = 0.0;
+  std::size_t scans = 0;
+  for (auto _ : state) {
+    std::vector<CellBox> boxes;
+    for (int k = 0; k < batch; ++k) boxes.push_back(seq.next());
+    const CpuTime t0 = cpuNow();
+    for (const CellBox& box : boxes) seq.gvd.record(seq.replay->known(), box);
+    seq.gvd.refresh();
+    benchmark::DoNotOptimize(seq.gvd.graph().nodeCount());
+    const double s = seconds(t0, cpuNow());
+    state.SetIterationTime(s);
+    total_s += s;
+    scans += boxes.size();
+  }
+  state.counters["scan_ms"] = 1e3 * total_s / double(scans);
+}
+// Both cover the whole walk.
+BENCHMARK(BM_RecordedScans)
+    ->Arg(1)
+    ->ArgName("batch")
+    ->UseManualTime()
+    ->Iterations(kWalkScans300)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RecordedScans)
+    ->Arg(4)
+    ->ArgName("batch")
+    ->UseManualTime()
+    ->Iterations(kWalkScans300 / 4)
+    ->Unit(benchmark::kMillisecond);
+
 // The 1000 x 1000 snake exploration (ExplorationReplay::snake: a 5 m disc revealed every metre
 // along rows 8 m apart, 1313 steps, the whole map known at the end). One iteration is the whole
 // sequence; every step is timed on its own: step_mean_ms and step_max_ms over the steps,
