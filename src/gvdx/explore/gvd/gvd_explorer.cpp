@@ -353,6 +353,9 @@ Decision GvdExplorer::goTo(const GvdCandidate& c, std::string_view strategy) {
   return Decision::goTo(goal, headingTowards(goal, c.f.look_at), strategy);
 }
 
+// The diagram as of the last decision or extraction (the scans since wait in the GVD's record),
+// and the sets of the last decision: its far global candidates as extracted, unmeasured unless
+// it came to the global strategy.
 ExplorerPicture GvdExplorer::picture() const {
   ExplorerPicture p;
   if (!gvd_.empty()) {
