@@ -30,11 +30,6 @@ std::vector<ExtractedFrontier> mergeExtractions(const std::vector<HeuristicFront
 
 namespace {
 
-double gainOf(const GvdScene& scene, const HeuristicFrontier& f, const CandidateSetRules& rules) {
-  const double res = scene.map.geometry().resolution();
-  return unknownCellsInDisc(scene.map, f.look_at, rules.info_radius_m) * res * res;
-}
-
 bool hasGain(const GvdScene& scene, double gain_m2, const CandidateSetRules& rules) {
   const double res = scene.map.geometry().resolution();
   return gain_m2 > rules.min_gain_cells * res * res;  // else no gain: pruned (paper)
@@ -59,7 +54,8 @@ GvdCandidateSets candidateSets(const GvdScene& scene,
       sets.global.push_back({e.f, g, std::numeric_limits<double>::quiet_NaN(), e.record});
       continue;
     }
-    const GvdCandidate c{e.f, g, gainOf(scene, e.f, rules), e.record};
+    const GvdCandidate c{e.f, g, unknownAreaInDisc(scene.map, e.f.look_at, rules.info_radius_m),
+                         e.record};
     const bool is_new = e.record >= 0 && memory.firstSeen(std::size_t(e.record)) > last_decision_s;
     if (e.in_window && within(g, rules.realtime_max_path_m) && (is_new || !rules.realtime_new)) {
       sets.current.push_back(c);  // just extracted: > delta unknown cells, no pruning
@@ -82,7 +78,7 @@ void completeGlobalSet(const GvdScene& scene, std::vector<GvdCandidate>& global,
     if (c.cost_m == kFartherCost_m) {
       c.cost_m = deferred_costs_m[k++];
       if (!std::isfinite(c.cost_m)) continue;  // not reachable on the GVD
-      c.gain_m2 = gainOf(scene, c.f, rules);
+      c.gain_m2 = unknownAreaInDisc(scene.map, c.f.look_at, rules.info_radius_m);
       if (!hasGain(scene, c.gain_m2, rules)) continue;
     }
     if (&global[kept] != &c) global[kept] = std::move(c);  // a self-move could empty it
