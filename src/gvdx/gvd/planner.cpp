@@ -167,30 +167,19 @@ void GvdPlanner::forPassableEdges(int u, Visit&& visit) const {
   }
 }
 
-std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
-                                              const std::vector<double>* goal_cost,
-                                              int* best_node) const {
-  const GvdGraph& graph = gvd_.graph();
-  const double res = gvd_.geometry().resolution();
-  const std::size_t nn = graph.nodeCount();
+template <class Settle>
+std::vector<double> GvdPlanner::dijkstra(const Attachment& from, std::vector<int>* pred_edge,
+                                         Settle&& settle) const {
+  const std::size_t nn = gvd_.graph().nodeCount();
   std::vector<double> dist(nn, kUnreachable);
   if (pred_edge) pred_edge->assign(nn, -1);
   MinHeap heap;
-  seedNodes(from, res, dist, heap);
-  double best = kUnreachable;
-  if (best_node) *best_node = -1;
+  seedNodes(from, gvd_.geometry().resolution(), dist, heap);
   while (!heap.empty()) {
     const auto [d, u] = heap.top();
     heap.pop();
     if (d > dist[std::size_t(u)]) continue;
-    if (goal_cost) {
-      if (d >= best) break;
-      const double gc = (*goal_cost)[std::size_t(u)];
-      if (d + gc < best) {
-        best = d + gc;
-        *best_node = u;
-      }
-    }
+    if (!settle(u, d)) break;
     forPassableEdges(u, [&, d = d](std::uint32_t ei, int v, double length_m) {
       const double nd = d + length_m;
       if (nd < dist[std::size_t(v)]) {
@@ -201,6 +190,23 @@ std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vecto
     });
   }
   return dist;
+}
+
+std::vector<double> GvdPlanner::graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
+                                              const std::vector<double>* goal_cost,
+                                              int* best_node) const {
+  double best = kUnreachable;
+  if (best_node) *best_node = -1;
+  return dijkstra(from, pred_edge, [&](int u, double d) {
+    if (!goal_cost) return true;
+    if (d >= best) return false;
+    const double gc = (*goal_cost)[std::size_t(u)];
+    if (d + gc < best) {
+      best = d + gc;
+      *best_node = u;
+    }
+    return true;
+  });
 }
 
 const ChainGraph& GvdPlanner::chains() const {
@@ -494,30 +500,15 @@ std::vector<double> GvdPlanner::distancesToNodesWithin(Point2 from, const std::v
   // Dijkstra over the graph's nodes as the chains' search adds the lengths (d + l, node by
   // node), so the distances are the same to the bit; it stops at the radius, or once every
   // listed node is settled.
-  const GvdGraph& graph = gvd_.graph();
-  std::vector<double> dist(graph.nodeCount(), kUnreachable);
-  std::vector<std::uint8_t> wanted(graph.nodeCount(), 0);
+  std::vector<std::uint8_t> wanted(gvd_.graph().nodeCount(), 0);
   std::size_t left = 0;
   for (int node : nodes) {
     left += wanted[std::size_t(node)] ? 0 : 1;
     wanted[std::size_t(node)] = 1;
   }
-  MinHeap heap;
-  seedNodes(a, gvd_.geometry().resolution(), dist, heap);
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > dist[std::size_t(u)]) continue;
-    if (d > radius_m) break;
-    if (wanted[std::size_t(u)] && --left == 0) break;
-    forPassableEdges(u, [&, d = d](std::uint32_t, int v, double length_m) {
-      const double nd = d + length_m;
-      if (nd < dist[std::size_t(v)]) {
-        dist[std::size_t(v)] = nd;
-        heap.push({nd, v});
-      }
-    });
-  }
+  const std::vector<double> dist = dijkstra(a, nullptr, [&](int u, double d) {
+    return d <= radius_m && !(wanted[std::size_t(u)] && --left == 0);
+  });
   // A node whose distance is at most the radius was settled: every node that near is popped
   // before the search stops, and a tentative distance is never below the final one.
   for (std::size_t k = 0; k < nodes.size(); ++k) {

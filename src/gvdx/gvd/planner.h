@@ -96,6 +96,14 @@ class GvdPlanner {
   /// An attachment's nodes and costs in metres, where a graph search starts.
   std::vector<std::pair<int, double>> seeds(const Attachment& from) const;
   bool validate(Point2 start, Point2 goal, GvdPath& path) const;
+  /// Dijkstra over the passable graph from from's nodes: each node's distance (kUnreachable
+  /// where not reached). settle(u, d) sees each node as it is settled, before its edges are
+  /// relaxed; false ends the search. pred_edge receives each reached node's edge from its
+  /// predecessor.
+  template <class Settle>
+  std::vector<double> dijkstra(const Attachment& from, std::vector<int>* pred_edge,
+                               Settle&& settle) const;
+  /// dijkstra() towards a goal: ends once no node can beat best_node's distance + goal_cost.
   std::vector<double> graphDijkstra(const Attachment& from, std::vector<int>* pred_edge,
                                     const std::vector<double>* goal_cost, int* best_node) const;
   GvdPath freeSpacePath(Cell s, Cell g, Point2 start, Point2 goal) const;
