@@ -293,8 +293,7 @@ TEST(GvdIncremental, RecordsRefreshedTogetherEqualARebuild) {
   for (std::uint64_t seed : {6, 7}) {
     OccupancyGrid map = makeRoomMap(160, 120, seed);
     Gvd gvd;
-    gvd.build(map);
-    (void)gvd.graph();
+    gvd.build(map);  // its graph is built at the first comparison, updated locally after
     SeededRng rng(seed * 17);
     std::size_t full = 0;
     for (int it = 0; it < 60; ++it) {

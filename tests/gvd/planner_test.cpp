@@ -97,14 +97,21 @@ TEST(GvdPlanner, OneToManyAndMatrixAgreeWithPlans) {
   }
 }
 
+// A room map, its diagram, and planners for a robot some doors are too narrow for (0.3 m).
+struct WideRobotRooms {
+  WideRobotRooms() { gvd.build(map); }
+  GvdPlanner planner() const { return GvdPlanner(gvd, GvdPlannerOptions{.robot_radius_m = 0.3}); }
+  const OccupancyGrid map = makeRoomMap(200, 150, 9);
+  Gvd gvd;
+};
+
 // The searches that stop at the nodes they need (and the matrix's over the compact arcs) give
 // the full graph search's distances to the bit; a robot radius some edges are too narrow for
 // checks that both leave out the same edges.
 TEST(GvdPlanner, SearchesStoppedAtTheirNodesGiveTheFullSearchsDistances) {
-  const OccupancyGrid map = makeRoomMap(200, 150, 9);
-  Gvd gvd;
-  gvd.build(map);
-  const GvdPlanner planner(gvd, GvdPlannerOptions{.robot_radius_m = 0.3});
+  const WideRobotRooms rooms;
+  const OccupancyGrid& map = rooms.map;
+  const GvdPlanner planner = rooms.planner();
   SeededRng rng(4);
   std::vector<Point2> pts;
   while (pts.size() < 8) {
@@ -138,10 +145,10 @@ TEST(GvdPlanner, SearchesStoppedAtTheirNodesGiveTheFullSearchsDistances) {
 // the wide robot some doors are too narrow: parts of the rooms are cut off). Every node listed,
 // or a few (the search may then end once it has settled them).
 TEST(GvdPlanner, ASearchWithinARadiusGivesTheFullDistancesInsideIt) {
-  const OccupancyGrid map = makeRoomMap(200, 150, 9);
-  Gvd gvd;
-  gvd.build(map);
-  const GvdPlanner planner(gvd, GvdPlannerOptions{.robot_radius_m = 0.3});
+  const WideRobotRooms rooms;
+  const OccupancyGrid& map = rooms.map;
+  const Gvd& gvd = rooms.gvd;
+  const GvdPlanner planner = rooms.planner();
   SeededRng rng(8);
   const int last = int(gvd.graph().nodeCount()) - 1;
   std::size_t inside = 0, farther = 0, unreachable = 0;
