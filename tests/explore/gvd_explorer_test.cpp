@@ -183,7 +183,6 @@ TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
   while (replay.step(&changed) && scans < 300) {
     gvd.update(replay.known(), changed);
     cache.changed(gvd.geometry(), changed);
-    cache.nextUse();
     const auto fresh = globalHeuristicFrontiers(gvd, o);
     expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, scans);
     std::vector<int> fresh_nodes;
@@ -200,10 +199,53 @@ TEST(HeuristicFrontiers, DiscCountCacheGivesTheFrontiersOfReadingEveryDisc) {
   EXPECT_GT(cache.size(), 0u);    // and counted through the cache
 }
 
-// The cache's table grows from a thousand slots and drops the counts not read for a while: the
-// counts it gives are countBoundaryUnknown's all along, kept or counted again, and those not
-// read for kForgetAfterUses extractions are gone.
-TEST(HeuristicFrontiers, DiscCountCacheCountsStayExactThroughGrowthAndForgetting) {
+// The global extraction through the cache looks again only at the nodes the graph wrote and
+// those whose discs the map changed in since it last ran. Read every few scans, with window
+// extractions (which count through the same cache) between, on an exploration with rooms
+// revealed and, now and then, cells hidden again (so that counts fall as well as rise), it
+// gives the frontiers of reading every disc.
+TEST(HeuristicFrontiers, GlobalExtractionsReadEveryFewScansStayExact) {
+  const HeuristicFrontierOptions o{4, 2.0};
+  const OccupancyGrid truth = makeRoomMap(240, 160, 11);
+  ExplorationReplay replay(truth, 40, 3);
+  OccupancyGrid known = replay.known();
+  Gvd gvd;
+  gvd.build(known);
+  DiscCountCache cache;
+  SeededRng rng(5);
+  CellBox changed;
+  int scans = 0, compared = 0, with_frontiers = 0;
+  while (replay.step(&changed) && scans < 240) {
+    known = replay.known();
+    if (scans % 7 == 3) {  // a patch of known cells hidden again for a scan
+      const int x = rng.uniform(0, 230), y = rng.uniform(0, 150);
+      const CellBox hidden{x, y, x + 10, y + 10};
+      for (int cy = hidden.y0; cy < hidden.y1; ++cy)
+        for (int cx = hidden.x0; cx < hidden.x1; ++cx) known.at({cx, cy}) = kUnknown;
+      changed.unite(hidden);
+    }
+    if (scans % 7 == 4) changed = CellBox::of(known.geometry());  // the patch back
+    gvd.update(known, changed);
+    cache.changed(gvd.geometry(), changed);
+    const Point2 at = truth.geometry().centerOf(replay.path()[replay.position() - 1]);
+    expectSameFrontiers(localHeuristicFrontiers(gvd, at, 6.0, o, cache),
+                        localHeuristicFrontiers(gvd, at, 6.0, o), scans);
+    if (scans % 3 == 2) {
+      const auto fresh = globalHeuristicFrontiers(gvd, o);
+      expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, scans);
+      with_frontiers += !fresh.empty();
+      ++compared;
+    }
+    ++scans;
+  }
+  EXPECT_GT(compared, 40);
+  EXPECT_GT(with_frontiers, 20);
+}
+
+// A slot keeps the count of the cell it was last asked for: asked for another cell (the graph
+// gave the node's index to another node), a new radius, or a cell whose disc the map changed
+// in, it counts again, and the counts it gives are countBoundaryUnknown's all along.
+TEST(HeuristicFrontiers, DiscCountCacheCountsStayExactWhenItsSlotsChangeHands) {
   const OccupancyGrid truth = makeRoomMap(240, 160, 9);
   ExplorationReplay replay(truth, 50, 4);
   for (int i = 0; i < 40 && replay.step(nullptr); ++i) {
@@ -213,28 +255,32 @@ TEST(HeuristicFrontiers, DiscCountCacheCountsStayExactThroughGrowthAndForgetting
   std::vector<Cell> cells;
   for (int y = 2; y < 158; y += 2)
     for (int x = 2; x < 238; x += 2) cells.push_back({x, y});
-  const auto expectExact = [&](DiscCountCache& cache, std::size_t from, std::size_t step) {
-    for (std::size_t i = from; i < cells.size(); i += step) {
-      const double radius_cells = 1.0 + double(i % 7);
+  const auto expectExact = [&](DiscCountCache& cache, std::size_t slots, double grow) {
+    int with_unknown = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const double radius_cells = grow + double(i % 7);
       Point2 cached{}, fresh{};
-      const int n = cache.count(gvd, cells[i], radius_cells, 2.0, &cached);
+      const int n = cache.count(gvd, int(i % slots), cells[i], radius_cells, 2.0, &cached);
       ASSERT_EQ(n, countBoundaryUnknown(gvd, cells[i], radius_cells, 2.0, &fresh)) << i;
       EXPECT_EQ(cached.x, fresh.x);
       EXPECT_EQ(cached.y, fresh.y);
+      with_unknown += n > 0;
     }
+    EXPECT_GT(with_unknown, 100);  // the comparison saw discs with unknown cells
   };
   DiscCountCache cache;
-  expectExact(cache, 0, 1);  // counted: the table grew past its first thousand slots
+  expectExact(cache, cells.size(), 1.0);  // counted, a slot per cell
   EXPECT_EQ(cache.size(), cells.size());
-  expectExact(cache, 0, 1);  // read back
-  // Counts are dropped at every kForgetAfterUses-th extraction once older than that.
-  for (std::uint32_t use = 0; use < 2 * DiscCountCache::kForgetAfterUses; ++use) {
-    cache.nextUse();
-    expectExact(cache, 0, 2);  // every other cell stays in use
+  expectExact(cache, cells.size(), 1.0);  // read back
+  expectExact(cache, cells.size(), 2.0);  // new radii
+  expectExact(cache, 97, 1.0);            // 97 slots change hands over and over
+  // The map changes: discs that read the changed cells are counted again.
+  CellBox changed;
+  for (int i = 0; i < 30 && replay.step(&changed); ++i) {
+    gvd.update(replay.known(), changed);
+    cache.changed(gvd.geometry(), changed);
   }
-  EXPECT_EQ(cache.size(), (cells.size() + 1) / 2);
-  expectExact(cache, 0, 1);  // the forgotten ones counted again beside the kept ones
-  EXPECT_EQ(cache.size(), cells.size());
+  expectExact(cache, cells.size(), 1.0);
 }
 
 // --- The strategies (paper, Fig. 5) ----------------------------------------------------------

@@ -318,6 +318,51 @@ TEST(GvdIncremental, RecordsRefreshedTogetherEqualARebuild) {
   }
 }
 
+// Data kept by node index (Algorithm 1's disc counts) is brought up to date by reading again
+// only the indices the graph lists as written: over random edits, which add nodes, remove them
+// and move the last node into a removed one's place, every index not listed since the last look
+// holds the node it held then. A full build starts a new generation.
+TEST(GvdIncremental, NodesNotListedAsWrittenAreTheNodesThatWereThere) {
+  for (std::uint64_t seed : {3, 4}) {
+    OccupancyGrid map = makeRoomMap(160, 120, seed);
+    Gvd gvd;
+    gvd.build(map);
+    std::vector<GvdNode> kept = gvd.graph().nodes();
+    std::uint64_t generation = gvd.graph().generation();
+    std::size_t read = gvd.graph().writtenNodes().size();
+    SeededRng rng(seed * 31);
+    std::size_t listed = 0, unlisted = 0;
+    for (int it = 0; it < 200; ++it) {
+      gvd.update(map, randomEdit(map, rng));
+      const GvdGraph& g = gvd.graph();
+      if (g.generation() == generation) {
+        std::vector<std::uint8_t> written(g.nodeCount(), 0);
+        for (std::size_t k = read; k < g.writtenNodes().size(); ++k)
+          if (std::size_t(g.writtenNodes()[k]) < g.nodeCount())
+            written[std::size_t(g.writtenNodes()[k])] = 1;
+        for (std::size_t i = 0; i < g.nodeCount(); ++i) {
+          if (written[i]) {
+            ++listed;
+            continue;
+          }
+          ++unlisted;
+          ASSERT_LT(i, kept.size()) << "a new node's index is listed";
+          EXPECT_EQ(g.nodes()[i].cell, kept[i].cell) << "seed " << seed << " edit " << it;
+          EXPECT_EQ(g.nodes()[i].radius_m, kept[i].radius_m);
+          EXPECT_EQ(g.nodes()[i].kind, kept[i].kind);
+        }
+      }
+      kept = g.nodes();
+      generation = g.generation();
+      read = g.writtenNodes().size();
+    }
+    EXPECT_GT(listed, 200u);      // nodes came and moved
+    EXPECT_GT(unlisted, 10000u);  // and most stayed
+    gvd.build(map);
+    EXPECT_NE(gvd.graph().generation(), generation);
+  }
+}
+
 // A changed cell recorded and not refreshed: the graph is not read from distances it does not
 // know yet.
 TEST(GvdIncremental, TheGraphIsNotReadBeforeARefresh) {

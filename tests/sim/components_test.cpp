@@ -37,12 +37,13 @@ OccupancyGrid randomClutter(std::uint64_t seed) {
   return map;
 }
 
+// The beams are cast four, two or one at a time: beam counts of every remainder by four.
 TEST(Laser, RangesMatchAFineRayMarchOnClutteredMaps) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const OccupancyGrid map = randomClutter(seed);
     const World world(map);
     LaserOptions opt;
-    opt.beams = 181;
+    opt.beams = 180 + int(seed);
     opt.range_max_m = 6.0;
     const Laser laser(opt);
     std::mt19937_64 rng(seed);
@@ -165,7 +166,8 @@ TEST(Mapper, EntropyStartsAtOneBitPerCellAndFalls) {
 // with the previous one; it must produce exactly what walking every beam itself produces. Random
 // clutter, random poses (some on cell corners at yaw 0, where the walk's ties decide), range
 // noise (noisy beams reach past the recorded walk) and a map with free edges, so that beams leave
-// it and the walks are clipped.
+// it and the walks are clipped; beam counts of every remainder by four (the laser casts beams
+// four, two or one at a time).
 TEST(Mapper, ReplayingTheLaserWalksGivesTheSameMapAsWalking) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     std::mt19937_64 rng(seed);
@@ -177,7 +179,7 @@ TEST(Mapper, ReplayingTheLaserWalksGivesTheSameMapAsWalking) {
     const World world(truth);
     LaserOptions opt;
     opt.range_max_m = 4.0 + double(seed);
-    opt.beams = 181 + 200 * int(seed);
+    opt.beams = 181 + 201 * int(seed);
     opt.noise_stddev_m = seed <= 3 ? 0.0 : 0.03;
     const Laser laser(opt);
     LogOddsMapper replaying(truth.geometry(), MapperOptions{});

@@ -5,24 +5,16 @@
 
 namespace gvdx {
 
-namespace {
-
-constexpr std::size_t kFirstCapacity = 1024;
-
-// Fibonacci hashing: node cells along a corridor have neighbouring indices, which linear
-// probing would pile into one run.
-std::size_t slotHash(std::uint64_t key, std::size_t mask) {
-  return std::size_t((key * 0x9E3779B97F4A7C15ULL) >> 32) & mask;
-}
-
-}  // namespace
-
 void DiscCountCache::reset(const GridGeometry& geometry) {
   geometry_ = geometry;
-  clear();
   block_columns_ = (geometry.width() + kBlockCells - 1) / kBlockCells;
   const int rows = (geometry.height() + kBlockCells - 1) / kBlockCells;
-  stamps_.assign(std::size_t(block_columns_) * std::size_t(std::max(0, rows)), revision_);
+  const std::size_t blocks = std::size_t(block_columns_) * std::size_t(std::max(0, rows));
+  stamps_.assign(blocks, revision_);
+  block_slots_.assign(blocks, {});
+  block_changed_.assign(blocks, 0);
+  changed_blocks_.clear();
+  clear();
 }
 
 void DiscCountCache::changed(const GridGeometry& geometry, const CellBox& box) {
@@ -31,83 +23,179 @@ void DiscCountCache::changed(const GridGeometry& geometry, const CellBox& box) {
   if (b.empty()) return;
   ++revision_;
   for (int by = b.y0 / kBlockCells; by <= (b.y1 - 1) / kBlockCells; ++by)
-    for (int bx = b.x0 / kBlockCells; bx <= (b.x1 - 1) / kBlockCells; ++bx)
-      stamps_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)] = revision_;
+    for (int bx = b.x0 / kBlockCells; bx <= (b.x1 - 1) / kBlockCells; ++bx) {
+      const std::size_t block = std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx);
+      stamps_[block] = revision_;
+      if (!block_changed_[block]) changed_blocks_.push_back(std::int32_t(block));
+      block_changed_[block] = 1;
+    }
 }
 
 void DiscCountCache::clear() {
   entries_.clear();
   size_ = 0;
+  for (std::vector<std::int32_t>& slots : block_slots_) slots.clear();
+  listed_ = entry_blocks_ = 0;
+  counted_.clear();
+  counted_at_.clear();
+  slot_seen_.clear();
+  synced_ = false;
 }
 
-DiscCountCache::Entry& DiscCountCache::slotOf(std::uint64_t key) {
-  const std::size_t mask = entries_.size() - 1;
-  for (std::size_t i = slotHash(key, mask);; i = (i + 1) & mask)
-    if (entries_[i].key == key || entries_[i].key == 0) return entries_[i];
-}
-
-void DiscCountCache::prefetch(Cell cell) const {
-  if (entries_.empty() || !geometry_.contains(cell)) return;
-  __builtin_prefetch(&entries_[slotHash(keyOf(cell), entries_.size() - 1)]);
-}
-
-template <class Keep>
-void DiscCountCache::rehash(std::size_t capacity, Keep&& keep) {
-  std::vector<Entry> old(capacity);
-  old.swap(entries_);
-  size_ = 0;
-  for (const Entry& e : old)
-    if (e.key != 0 && keep(e)) {
-      slotOf(e.key) = e;
-      ++size_;
-    }
-}
-
-void DiscCountCache::reserveOne() {
-  if (2 * (size_ + 1) <= entries_.size()) return;
-  rehash(std::max(kFirstCapacity, 2 * entries_.size()), [](const Entry&) { return true; });
-}
-
-bool DiscCountCache::changedSince(const CellBox& box, std::uint64_t revision) const {
-  const CellBox b = box.clippedTo(geometry_);
-  for (int by = b.y0 / kBlockCells; !b.empty() && by <= (b.y1 - 1) / kBlockCells; ++by)
-    for (int bx = b.x0 / kBlockCells; bx <= (b.x1 - 1) / kBlockCells; ++bx)
-      if (stamps_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)] > revision)
-        return true;
+bool DiscCountCache::changedSince(const Entry& e) const {
+  for (int by = e.block_y0; by <= e.block_y1; ++by) {
+    const std::uint64_t* row = stamps_.data() + std::size_t(by) * std::size_t(block_columns_);
+    for (int bx = e.block_x0; bx <= e.block_x1; ++bx)
+      if (row[bx] > e.revision) return true;
+  }
   return false;
 }
 
-int DiscCountCache::count(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells,
-                          Point2* mean_m) {
+bool DiscCountCache::bringUpToDate(const Gvd& gvd, int slot, Cell cell, double radius_cells,
+                                   double margin_cells) {
   if (!(gvd.geometry() == geometry_)) reset(gvd.geometry());
+  const auto s = std::size_t(slot);
+  if (s >= entries_.size()) {
+    entries_.resize(s + 1);
+    counted_at_.resize(s + 1, -1);
+    slot_seen_.resize(s + 1, 0);
+  }
+  Entry& e = entries_[s];
+  const auto key = std::int64_t(geometry_.index(cell));
+  if (e.key == key && e.radius_cells == radius_cells && e.margin_cells == margin_cells &&
+      !changedSince(e))
+    return false;
+  size_ += e.key < 0;
+  if (e.key >= 0) entry_blocks_ -= e.blocks();
+  e.key = key;
   // The cells countBoundaryUnknown reads: the disc's square and the 4-neighbours around it.
   const int reach = int(std::ceil(std::max(0.0, radius_cells) + std::max(0.0, margin_cells))) + 1;
-  const CellBox read{cell.x - reach, cell.y - reach, cell.x + reach + 1, cell.y + reach + 1};
-  reserveOne();
-  const std::uint64_t key = keyOf(cell);
-  Entry& e = slotOf(key);
-  const bool added = e.key == 0;
-  if (added) {
-    e.key = key;
-    ++size_;
-  }
-  if (added || e.radius_cells != radius_cells || e.margin_cells != margin_cells ||
-      changedSince(read, e.revision)) {
-    e.radius_cells = radius_cells;
-    e.margin_cells = margin_cells;
-    e.mean_m = {};
-    e.unknown = countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, &e.mean_m);
-    e.revision = revision_;
-  }
-  e.used = use_;
+  const CellBox read =
+      CellBox{cell.x - reach, cell.y - reach, cell.x + reach + 1, cell.y + reach + 1}.clippedTo(
+          geometry_);
+  e.block_x0 = read.x0 / kBlockCells;
+  e.block_y0 = read.y0 / kBlockCells;
+  e.block_x1 = read.empty() ? -1 : (read.x1 - 1) / kBlockCells;
+  e.block_y1 = read.empty() ? -1 : (read.y1 - 1) / kBlockCells;
+  e.radius_cells = radius_cells;
+  e.margin_cells = margin_cells;
+  e.mean_m = {};
+  e.unknown = countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, &e.mean_m);
+  e.revision = revision_;
+  for (int by = e.block_y0; by <= e.block_y1; ++by)
+    for (int bx = e.block_x0; bx <= e.block_x1; ++bx)
+      block_slots_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)].push_back(slot);
+  listed_ += e.blocks();
+  entry_blocks_ += e.blocks();
+  return true;
+}
+
+int DiscCountCache::count(const Gvd& gvd, int node, Cell cell, double radius_cells,
+                          double margin_cells, Point2* mean_m) {
+  bringUpToDate(gvd, node, cell, radius_cells, margin_cells);
+  const Entry& e = entries_[std::size_t(node)];
   if (mean_m && e.unknown > 0) *mean_m = e.mean_m;  // as countBoundaryUnknown: only with cells
   return e.unknown;
 }
 
-void DiscCountCache::nextUse() {
-  ++use_;
-  if (use_ % kForgetAfterUses != 0) return;
-  rehash(entries_.size(), [&](const Entry& e) { return use_ - e.used <= kForgetAfterUses; });
+void DiscCountCache::setCounted(int slot, bool counted) {
+  std::int32_t& at = counted_at_[std::size_t(slot)];
+  if (counted == (at >= 0)) return;
+  if (counted) {
+    at = std::int32_t(counted_.size());
+    counted_.push_back(slot);
+    return;
+  }
+  const std::int32_t last = counted_.back();
+  counted_[std::size_t(at)] = last;
+  counted_at_[std::size_t(last)] = at;
+  counted_.pop_back();
+  at = -1;
+}
+
+bool DiscCountCache::lookAgain(const Gvd& gvd, int node, double margin_cells) {
+  const GvdNode& n = gvd.graph().nodes()[std::size_t(node)];
+  if (!std::isfinite(n.radius_m)) {  // no disc: the extraction leaves the node out
+    if (std::size_t(node) < counted_at_.size()) setCounted(node, false);
+    return false;
+  }
+  const bool counted =
+      bringUpToDate(gvd, node, n.cell, n.radius_m / gvd.geometry().resolution(), margin_cells);
+  setCounted(node, entries_[std::size_t(node)].unknown > 0);
+  return counted;
+}
+
+void DiscCountCache::lookInChangedBlocks(const Gvd& gvd, double margin_cells) {
+  const auto nodes = std::int32_t(gvd.graph().nodeCount());
+  std::vector<std::int32_t> slots;
+  for (const std::int32_t block : changed_blocks_) {
+    const auto b = std::size_t(block);
+    block_changed_[b] = 0;
+    slots.swap(block_slots_[b]);
+    block_slots_[b].clear();
+    listed_ -= slots.size();
+    const int bx = block % block_columns_, by = block / block_columns_;
+    for (const std::int32_t slot : slots) {
+      const auto s = std::size_t(slot);
+      if (slot_seen_[s] || entries_[s].key < 0 || !entries_[s].reads(bx, by)) continue;  // stale
+      slot_seen_[s] = 1;
+      // Counted again, the slot is listed in the blocks it read; else it stays listed here.
+      // Slots past the graph's nodes keep their counts (and listings) for a node to come.
+      const bool counted = slot < nodes && lookAgain(gvd, slot, margin_cells);
+      if (!counted) {
+        block_slots_[b].push_back(slot);
+        ++listed_;
+      }
+    }
+    for (const std::int32_t slot : slots) slot_seen_[std::size_t(slot)] = 0;
+  }
+  changed_blocks_.clear();
+}
+
+void DiscCountCache::relistAll() {
+  for (std::vector<std::int32_t>& slots : block_slots_) slots.clear();
+  listed_ = 0;
+  for (std::size_t s = 0; s < entries_.size(); ++s) {
+    const Entry& e = entries_[s];
+    if (e.key < 0) continue;
+    for (int by = e.block_y0; by <= e.block_y1; ++by)
+      for (int bx = e.block_x0; bx <= e.block_x1; ++bx) {
+        block_slots_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)].push_back(
+            std::int32_t(s));
+        ++listed_;
+      }
+  }
+}
+
+void DiscCountCache::countedNodes(const Gvd& gvd, double margin_cells, int delta,
+                                  std::vector<Counted>& out) {
+  out.clear();
+  if (!(gvd.geometry() == geometry_)) reset(gvd.geometry());
+  const GvdGraph& graph = gvd.graph();
+  const auto nodes = int(graph.nodeCount());
+  const std::span<const int> written = graph.writtenNodes();
+  if (!synced_ || synced_generation_ != graph.generation() ||
+      synced_margin_cells_ != margin_cells) {
+    for (const std::int32_t block : changed_blocks_) block_changed_[std::size_t(block)] = 0;
+    changed_blocks_.clear();
+    for (const std::int32_t slot : counted_) counted_at_[std::size_t(slot)] = -1;
+    counted_.clear();
+    for (int i = 0; i < nodes; ++i) lookAgain(gvd, i, margin_cells);
+  } else {
+    for (std::size_t k = synced_written_; k < written.size(); ++k)
+      if (written[k] < nodes) lookAgain(gvd, written[k], margin_cells);
+    lookInChangedBlocks(gvd, margin_cells);
+  }
+  synced_ = true;
+  synced_generation_ = graph.generation();
+  synced_written_ = written.size();
+  synced_margin_cells_ = margin_cells;
+  // Stale listings pile up where the map stays the same (slots that went to nodes elsewhere).
+  if (listed_ > 2 * entry_blocks_ + 4096) relistAll();
+  for (const std::int32_t slot : counted_) {
+    const Entry& e = entries_[std::size_t(slot)];
+    if (slot < nodes && e.unknown > delta) out.push_back({slot, e.unknown, e.mean_m});
+  }
 }
 
 }  // namespace gvdx

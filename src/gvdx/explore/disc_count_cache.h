@@ -1,14 +1,23 @@
 #pragma once
 // Algorithm 1's disc counts kept between extractions (heuristic_frontiers.h).
 //
-// Every decision the global extraction counts the unknown boundary cells in the disc of every
-// GVD node: on a 100 m building tens of thousands of discs, almost all of them in parts of the
-// map that have not changed since the last decision. The cache keeps each node cell's count and
-// mean, and reads a disc again only when the map changed within the cells the count reads (the
-// disc's square grown by the cell of the 4-neighbour test) since it was counted, or when the
-// node's radius changed. Changes are tracked in blocks of kBlockCells a side, so a change can
+// Every decision the global extraction needs the unknown boundary cells in the disc of every
+// GVD node: on a 200 m building some 60,000 discs, almost all of them in parts of the map that
+// have not changed since the last decision. The cache keeps each node's count and mean, and
+// reads a disc again only when the map changed within the cells the count reads (the disc's
+// square grown by the cell of the 4-neighbour test) since it was counted, or when the node's
+// cell or radius changed. Changes are tracked in blocks of kBlockCells a side, so a change can
 // make a nearby disc read again too, never a changed disc be missed. The counts are therefore
 // exactly countBoundaryUnknown's, and the frontiers exactly those of reading every disc.
+//
+// Counts are kept by the node's index in the graph (a slot). An index the graph has given to
+// another node (a graph update moves its last node into a removed node's place) holds another
+// cell: that node's disc is counted again.
+//
+// The global extraction does not even look at every node (countedNodes): each block lists the
+// slots whose counts read it, so that the nodes to look at again are those the graph wrote
+// since the last extraction (GvdGraph::writtenNodes) and those listed in the blocks the map
+// changed in; the nodes whose discs hold unknown cells are kept in a set.
 //
 // The owner reports every change of what the Gvd reads: changed(box) after each Gvd::update
 // with that box, clear() after each Gvd::build. One cache serves one Gvd.
@@ -23,55 +32,83 @@ namespace gvdx {
 class DiscCountCache {
  public:
   static constexpr int kBlockCells = 16;
-  /// Counts kept but not read for this many extractions (nextUse) are dropped.
-  static constexpr std::uint32_t kForgetAfterUses = 64;
+
+  /// A node whose disc holds unknown boundary cells, with their number and mean.
+  struct Counted {
+    int node;
+    int unknown;
+    Point2 mean_m;
+  };
 
   /// The Gvd was updated with the cells of box (the map may differ only there).
   void changed(const GridGeometry& geometry, const CellBox& box);
   /// The Gvd was built anew: every disc is read again.
   void clear();
-  /// countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, mean_m), clear_inside.
-  int count(const Gvd& gvd, Cell cell, double radius_cells, double margin_cells, Point2* mean_m);
-  /// A hint that count() of cell follows soon: starts loading its slot, so that a loop over
-  /// the nodes of the whole map waits for one slot's miss at a time no longer (no effect on
-  /// any count).
-  void prefetch(Cell cell) const;
-  /// Once per extraction: drops the counts not read for kForgetAfterUses extractions.
-  void nextUse();
+  /// countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, mean_m), clear_inside; node is
+  /// the graph index of the node at cell (any index >= 0 names a slot: it is kept there).
+  int count(const Gvd& gvd, int node, Cell cell, double radius_cells, double margin_cells,
+            Point2* mean_m);
+  /// Every node of gvd's graph with a finite radius whose disc (its radius in cells, the
+  /// margin) holds more than delta unknown boundary cells, with count()'s count and mean, in no
+  /// particular order.
+  void countedNodes(const Gvd& gvd, double margin_cells, int delta, std::vector<Counted>& out);
+  /// The slots that hold a count.
   std::size_t size() const { return size_; }
 
  private:
-  // One slot of the open-addressing table: a whole entry in one cache line, so that a lookup
-  // (a node of the whole map at every decision) costs one miss, where std::unordered_map's
-  // bucket, the node before and the node cost three (perf of the 200 m office's gvd run: 16 %
-  // of the CPU in count(), almost all of it in those loads).
-  struct alignas(64) Entry {
-    std::uint64_t key = 0;  // node cell index + 1; 0: the slot is empty
+  struct Entry {
+    std::int64_t key = -1;  // the node's cell index; -1: the slot holds no count
     double radius_cells = 0.0, margin_cells = 0.0;
     Point2 mean_m{};
     std::uint64_t revision = 0;  // revision_ when counted
     int unknown = 0;
-    std::uint32_t used = 0;  // use_ when last read
+    // The blocks of the cells the count read (inclusive; x0 > x1: none in the map).
+    std::int32_t block_x0 = 0, block_y0 = 0, block_x1 = -1, block_y1 = -1;
+    std::size_t blocks() const {
+      return block_x1 < block_x0
+                 ? 0
+                 : std::size_t(block_x1 - block_x0 + 1) * std::size_t(block_y1 - block_y0 + 1);
+    }
+    bool reads(int block_x, int block_y) const {
+      return block_x0 <= block_x && block_x <= block_x1 && block_y0 <= block_y &&
+             block_y <= block_y1;
+    }
   };
   void reset(const GridGeometry& geometry);
-  bool changedSince(const CellBox& box, std::uint64_t revision) const;
-  /// The slot of key, or the empty slot where it goes (linear probing).
-  Entry& slotOf(std::uint64_t key);
-  /// A node cell's key: its index + 1 (0 marks an empty slot).
-  std::uint64_t keyOf(Cell cell) const { return std::uint64_t(geometry_.index(cell)) + 1; }
-  /// Makes room for one more entry: the table stays at most half full.
-  void reserveOne();
-  /// The table rebuilt at capacity slots with the entries keep() accepts.
-  template <class Keep>
-  void rehash(std::size_t capacity, Keep&& keep);
+  bool changedSince(const Entry& e) const;
+  /// Whether slot's entry holds the count of cell's disc as it is now; else counts it into the
+  /// slot and lists the slot in the blocks it read. Returns whether it counted.
+  bool bringUpToDate(const Gvd& gvd, int slot, Cell cell, double radius_cells, double margin_cells);
+  /// bringUpToDate for graph node `node`, and its membership of the set of nodes with counts.
+  bool lookAgain(const Gvd& gvd, int node, double margin_cells);
+  void setCounted(int slot, bool counted);
+  /// The blocks the map changed in since the last countedNodes: their listed slots looked at.
+  void lookInChangedBlocks(const Gvd& gvd, double margin_cells);
+  /// Every slot listed again in the blocks its count read, once (the lists drop what is stale).
+  void relistAll();
 
   GridGeometry geometry_;
   std::vector<std::uint64_t> stamps_;  // per block, row-major: the revision of its last change
   int block_columns_ = 0;
   std::uint64_t revision_ = 0;
-  std::vector<Entry> entries_;  // a power of two slots, or none
-  std::size_t size_ = 0;        // the slots in use
-  std::uint32_t use_ = 0;
+  std::vector<Entry> entries_;  // by slot (node index)
+  std::size_t size_ = 0;
+  // Per block, the slots whose counts read it (and some that no longer do, or twice); and the
+  // entries in all of them.
+  std::vector<std::vector<std::int32_t>> block_slots_;
+  std::size_t listed_ = 0;
+  std::size_t entry_blocks_ =
+      0;  // the blocks the entries read, summed: listed_ without what is stale
+  std::vector<std::int32_t> changed_blocks_;  // since the last countedNodes, each once
+  std::vector<std::uint8_t> block_changed_;   // per block: in changed_blocks_
+  std::vector<std::uint8_t> slot_seen_;       // per slot: scratch of lookInChangedBlocks
+  // The slots whose counts are above 0 (where in counted_, or -1), for the graph of
+  // synced_generation_ as of its writtenNodes()[0, synced_written_).
+  std::vector<std::int32_t> counted_, counted_at_;
+  bool synced_ = false;
+  std::uint64_t synced_generation_ = 0;
+  std::size_t synced_written_ = 0;
+  double synced_margin_cells_ = 0.0;
 };
 
 /// fuseHeuristicFrontiers, localHeuristicFrontiers and globalHeuristicFrontiers with the disc

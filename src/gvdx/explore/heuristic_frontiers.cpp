@@ -75,26 +75,37 @@ namespace {
 
 // Points by square buckets of kCells x kCells map cells (in counting-sort layout), so that the
 // fusion looks for the nodes within a node's radius in the buckets that radius reaches only:
-// comparing every pair of the sorted nodes took 5 % of the 200 m office's gvd run.
+// comparing every pair of the sorted nodes took 5 % of the 200 m office's gvd run. The buckets
+// cover the points' bounding box only: a window's extraction, several times a second, builds no
+// table of the whole map.
 class PointBuckets {
  public:
   PointBuckets(const GridGeometry& g, const std::vector<Point2>& points) : g_(g) {
-    nx_ = g.width() / kCells + 1;
-    begin_.assign(std::size_t(nx_) * std::size_t(g.height() / kCells + 1) + 1, 0);
-    for (Point2 p : points) ++begin_[bucket(p) + 1];
+    if (points.empty()) return;
+    Cell lo = clampedToMap(g.cellOf(points.front())), hi = lo;
+    for (Point2 p : points) {
+      const Cell c = clampedToMap(g.cellOf(p));
+      lo = {std::min(lo.x, c.x), std::min(lo.y, c.y)};
+      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
+    }
+    lo_ = {lo.x / kCells, lo.y / kCells};
+    hi_ = {hi.x / kCells, hi.y / kCells};
+    nx_ = hi_.x - lo_.x + 1;
+    begin_.assign(std::size_t(nx_) * std::size_t(hi_.y - lo_.y + 1) + 1, 0);
+    for (Point2 p : points) ++begin_[bucket(block(p)) + 1];
     for (std::size_t b = 1; b < begin_.size(); ++b) begin_[b] += begin_[b - 1];
     items_.resize(points.size());
     std::vector<std::size_t> fill(begin_.begin(), begin_.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i) items_[fill[bucket(points[i])]++] = i;
+    for (std::size_t i = 0; i < points.size(); ++i) items_[fill[bucket(block(points[i]))]++] = i;
   }
   /// visit(i) for every point i whose coordinates both lie within r of p's (and some others).
   template <class Visit>
   void forEachNear(Point2 p, double r, Visit&& visit) const {
-    const Cell lo = clamped(g_.cellOf({p.x - r, p.y - r})),
-               hi = clamped(g_.cellOf({p.x + r, p.y + r}));
-    for (int by = lo.y / kCells; by <= hi.y / kCells; ++by)
-      for (int bx = lo.x / kCells; bx <= hi.x / kCells; ++bx) {
-        const std::size_t b = std::size_t(by) * std::size_t(nx_) + std::size_t(bx);
+    if (items_.empty()) return;
+    const Cell lo = block({p.x - r, p.y - r}), hi = block({p.x + r, p.y + r});
+    for (int by = lo.y; by <= hi.y; ++by)
+      for (int bx = lo.x; bx <= hi.x; ++bx) {
+        const std::size_t b = bucket({bx, by});
         for (std::size_t k = begin_[b]; k < begin_[b + 1]; ++k) visit(items_[k]);
       }
   }
@@ -102,14 +113,19 @@ class PointBuckets {
  private:
   static constexpr int kCells = 16;
   // Clamping keeps the order of cells, so a point off the map is still found.
-  Cell clamped(Cell c) const {
+  Cell clampedToMap(Cell c) const {
     return {std::clamp(c.x, 0, g_.width() - 1), std::clamp(c.y, 0, g_.height() - 1)};
   }
-  std::size_t bucket(Point2 p) const {
-    const Cell c = clamped(g_.cellOf(p));
-    return std::size_t(c.y / kCells) * std::size_t(nx_) + std::size_t(c.x / kCells);
+  /// The bucket column and row of p, clamped to the points' box (which keeps the order too).
+  Cell block(Point2 p) const {
+    const Cell c = clampedToMap(g_.cellOf(p));
+    return {std::clamp(c.x / kCells, lo_.x, hi_.x), std::clamp(c.y / kCells, lo_.y, hi_.y)};
+  }
+  std::size_t bucket(Cell b) const {
+    return std::size_t(b.y - lo_.y) * std::size_t(nx_) + std::size_t(b.x - lo_.x);
   }
   const GridGeometry& g_;
+  Cell lo_{}, hi_{};  // the bucket columns and rows the points lie in
   int nx_ = 0;
   std::vector<std::size_t> begin_, items_;
 };
@@ -147,43 +163,21 @@ std::vector<HeuristicFrontier> fuseSorted(const Gvd& gvd, const std::vector<Entr
   return out;
 }
 
-// Algorithm 1, the disc counts read directly or through a cache (the same counts).
-std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& nodes,
-                                    const HeuristicFrontierOptions& options,
-                                    DiscCountCache* cache) {
-  if (gvd.empty() || nodes.empty()) return {};
-  const GvdGraph& graph = gvd.graph();
+// A node of Algorithm 1's sort: its count of unknown cells and where they lie.
+struct Ranked {
+  int node;
+  int unknown;
+  Point2 look_at;
+};
+
+// Algorithm 1's sort and fusion of the nodes with more than delta unknown cells. Unknown counts
+// second: equal radii are common on a GVD (a corridor of constant width), and among equal radii
+// the node seeing the most unknown cells goes first; then the cell index, so that the order is
+// the same whatever order the nodes come in.
+std::vector<HeuristicFrontier> sortAndFuse(const Gvd& gvd, std::vector<Ranked> order) {
+  const auto& all = gvd.graph().nodes();
   const GridGeometry& g = gvd.geometry();
-  const auto& all = graph.nodes();
-  const double res = g.resolution();
-  // Unknown counts first: equal radii are common on a GVD (a corridor of constant width), and
-  // among equal radii the node seeing the most unknown cells goes first.
-  struct Entry {
-    int node;
-    int unknown;
-    Point2 look_at;
-  };
-  std::vector<Entry> order;
-  order.reserve(nodes.size());
-  // Slots a few nodes ahead are requested early: their misses overlap the counting.
-  constexpr std::size_t kPrefetchAhead = 8;
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    if (cache && k + kPrefetchAhead < nodes.size())
-      cache->prefetch(all[std::size_t(nodes[k + kPrefetchAhead])].cell);
-    const int i = nodes[k];
-    const GvdNode& n = all[std::size_t(i)];
-    if (!std::isfinite(n.radius_m)) continue;
-    Entry e{i, 0, n.position};
-    const double radius_cells = n.radius_m / res;
-    e.unknown = cache
-                    ? cache->count(gvd, n.cell, radius_cells, options.disc_margin_cells, &e.look_at)
-                    : countBoundaryUnknown(gvd, n.cell, radius_cells, options.disc_margin_cells,
-                                           &e.look_at);
-    // A node with delta or fewer unknown cells is only removed, never removes another: leaving
-    // it out before the sort changes nothing but the sort's length (most nodes of a map).
-    if (e.unknown > options.delta) order.push_back(e);
-  }
-  std::sort(order.begin(), order.end(), [&](const Entry& a, const Entry& b) {
+  std::sort(order.begin(), order.end(), [&](const Ranked& a, const Ranked& b) {
     const GvdNode& na = all[std::size_t(a.node)];
     const GvdNode& nb = all[std::size_t(b.node)];
     if (na.radius_m != nb.radius_m) return na.radius_m > nb.radius_m;
@@ -191,6 +185,31 @@ std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& node
     return g.index(na.cell) < g.index(nb.cell);
   });
   return fuseSorted(gvd, order);
+}
+
+// Algorithm 1 on the given nodes, the disc counts read directly or through a cache (the same
+// counts).
+std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& nodes,
+                                    const HeuristicFrontierOptions& options,
+                                    DiscCountCache* cache) {
+  if (gvd.empty() || nodes.empty()) return {};
+  const auto& all = gvd.graph().nodes();
+  const double res = gvd.geometry().resolution();
+  std::vector<Ranked> order;
+  for (const int i : nodes) {
+    const GvdNode& n = all[std::size_t(i)];
+    if (!std::isfinite(n.radius_m)) continue;
+    Ranked e{i, 0, n.position};
+    const double radius_cells = n.radius_m / res;
+    e.unknown =
+        cache ? cache->count(gvd, i, n.cell, radius_cells, options.disc_margin_cells, &e.look_at)
+              : countBoundaryUnknown(gvd, n.cell, radius_cells, options.disc_margin_cells,
+                                     &e.look_at);
+    // A node with delta or fewer unknown cells is only removed, never removes another: leaving
+    // it out before the sort changes nothing but the sort's length (most nodes of a map).
+    if (e.unknown > options.delta) order.push_back(e);
+  }
+  return sortAndFuse(gvd, std::move(order));
 }
 
 std::vector<int> windowNodes(const Gvd& gvd, Point2 centre, double window_m) {
@@ -245,7 +264,12 @@ std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
                                                         const HeuristicFrontierOptions& options,
                                                         DiscCountCache& cache) {
   if (gvd.empty()) return {};
-  return fuse(gvd, allNodes(gvd), options, &cache);
+  std::vector<DiscCountCache::Counted> counted;
+  cache.countedNodes(gvd, options.disc_margin_cells, options.delta, counted);
+  std::vector<Ranked> order;
+  order.reserve(counted.size());
+  for (const DiscCountCache::Counted& c : counted) order.push_back({c.node, c.unknown, c.mean_m});
+  return sortAndFuse(gvd, std::move(order));
 }
 
 }  // namespace gvdx

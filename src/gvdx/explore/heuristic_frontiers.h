@@ -19,6 +19,8 @@
 //
 // No full-map pass: the local version reads the nodes of an M x M window, the global version all
 // nodes of the (incrementally maintained) GVD graph; both read only the cells of node discs.
+// Through a DiscCountCache (disc_count_cache.h) the global version looks only at the nodes whose
+// discs or nodes changed since it last ran.
 // Cell states are read from the Gvd's binarization (free / unknown / occupied), so the map the
 // Gvd was last built or updated with is the map these functions see.
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -11,6 +12,11 @@
 #include "gvdx/grid/cell_loops.h"
 
 namespace gvdx {
+
+std::uint64_t GvdGraph::nextGeneration() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
 
 namespace {
 
@@ -686,8 +692,11 @@ struct GvdGraphBuilder::State {
     }
     if (!unknown.empty() && in->unknown) {
       for (std::size_t v = 0; v < nodes.size(); ++v) {
+        // The degrees first: a small array, where most nodes are ruled out without loading
+        // their records (this loop runs over every node at each update).
+        if (degree[v] != 1) continue;
         const TopoNode& node = nodes[v];
-        if (!node.alive || degree[v] != 1) continue;
+        if (!node.alive) continue;
         const int x = node.rep % w(), y = node.rep / w();
         const int dx = std::max({unknown.x0 - x, 0, x - (unknown.x1 - 1)});
         const int dy = std::max({unknown.y0 - y, 0, y - (unknown.y1 - 1)});
@@ -826,6 +835,7 @@ struct GvdGraphBuilder::State {
     g.adj_cap_.push_back(4);
     g.adj_.resize(g.adj_.size() + 4);
     g.node_at_[std::size_t(cell)] = id;
+    g.written_.push_back(id);
     out_node_owner.push_back(owner);
     return id;
   }
@@ -846,6 +856,7 @@ struct GvdGraphBuilder::State {
       g.adj_count_[fi] = g.adj_count_[last];
       g.adj_cap_[fi] = g.adj_cap_[last];
       g.node_at_[geometry.index(g.nodes_[fi].cell)] = f;
+      g.written_.push_back(f);
       for (std::uint32_t ei : g.incident(f)) {
         GvdEdge& e = g.edges_[ei];
         if (e.a == int(last)) e.a = f;
@@ -970,6 +981,7 @@ struct GvdGraphBuilder::State {
     for (std::uint32_t ei : check_edges)
       if (!edges[ei].emitted && wantEdge(ei)) emitEdge(g, ei);
     compactOutput(g);
+    if (g.written_.size() > 2 * g.nodes_.size() + 4096) g.newGeneration();
     g.components_ = -1;
     g.stamp_ = ++stamp;
   }

@@ -111,6 +111,14 @@ class GvdGraph {
   }
   /// Nodes whose cell lies in box (half-open).
   std::vector<int> nodesIn(const CellBox& box) const;
+  /// For data kept by node index: every index whose node changed since generation() took its
+  /// value (a node added there, or the last node moved there by a removal), in the order
+  /// written, some more than once. A node's data never changes otherwise. generation() takes a
+  /// new value, unique in the process, at each full build and whenever the list grows past
+  /// twice the node count (it starts again): a reader that finds another generation than the
+  /// one it read the list in reads every node again.
+  std::span<const int> writtenNodes() const { return written_; }
+  std::uint64_t generation() const { return generation_; }
 
  private:
   friend class GvdGraphBuilder;
@@ -128,7 +136,13 @@ class GvdGraph {
     adj_cap_.clear();
     garbage_cells_ = garbage_adj_ = 0;
     components_ = -1;
+    newGeneration();
   }
+  void newGeneration() {
+    written_.clear();
+    generation_ = nextGeneration();
+  }
+  static std::uint64_t nextGeneration();
   // Room to grow into for a map of `cells` cells (see GvdGraphBuilder's pools).
   void reserve(std::size_t cells) {
     reserveEach(cells / 16, nodes_, edges_, adj_begin_, adj_count_, adj_cap_);
@@ -144,6 +158,8 @@ class GvdGraph {
   std::size_t garbage_cells_ = 0, garbage_adj_ = 0;  // dead entries in the two pools
   std::vector<std::int32_t> node_at_;                // per map cell: node there, or -1
   int lookup_width_ = 0;
+  std::vector<int> written_;  // writtenNodes()
+  std::uint64_t generation_ = nextGeneration();
   std::uint64_t stamp_ = 0;      // which builder output this is (update() patches only its own)
   mutable int components_ = -1;  // -1: not computed since the last change
   mutable std::vector<int> component_;

@@ -67,35 +67,43 @@ Double2 select(Long2 mask, Double2 a, Double2 b) {  // a where mask is set, else
 }
 }  // namespace
 
-// Two beams walked in one pair of registers: each step of a walk waits for its previous step's
-// comparison and addition, and alone its axis branch is mispredicted wherever the axes alternate
-// irregularly; a pair does both comparisons in one instruction and selects without a branch.
-// The arithmetic is RayWalk's, lane by lane, so the steps and ranges are castRay's. A lane that
-// is done parks on the start cell (free) and stops moving until the other is done too; it keeps
-// writing steps into the rest of its beam's room (each beam's room holds its longest walk).
-void Laser::castPair(const World& world, Point2 start, const Point2* dirs,
-                     std::uint8_t* const* along_x, std::size_t* steps, double* ranges_m,
-                     double* chords_m) const {
+// Beams walked two to a pair of registers, kPairs pairs side by side: each step of a walk waits
+// for its previous step's comparison and addition, and alone its axis branch is mispredicted
+// wherever the axes alternate irregularly; a pair does both comparisons in one instruction and
+// selects without a branch, and two pairs give the processor two independent chains of steps to
+// overlap. The arithmetic is RayWalk's, lane by lane, so the steps and ranges are castRay's. A
+// lane that is done parks on the start cell (free) and stops moving until every lane is done;
+// it keeps writing steps into the rest of its beam's room (each beam's room holds its longest
+// walk).
+template <int kPairs>
+void Laser::castBeams(const World& world, Point2 start, const Point2* dirs,
+                      std::uint8_t* const* along_x, std::size_t* steps, double* ranges_m,
+                      double* chords_m) const {
+  constexpr int kLanes = 2 * kPairs;
   const GridGeometry& g = world.geometry();
   const std::uint8_t* blocked = world.paddedBlocked().data();
   const double range = options_.range_max_m / g.resolution();
   const long first = startCell(world, start);
   if (first < 0) {
-    steps[0] = steps[1] = 0;
-    ranges_m[0] = ranges_m[1] = 0.0;
+    for (int l = 0; l < kLanes; ++l) {
+      steps[l] = 0;
+      ranges_m[l] = 0.0;
+    }
     return;
   }
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  Double2 next_x, next_y, delta_x, delta_y;
-  long index[2] = {first, first}, step_x[2], step_y[2], max_steps[2];
+  Double2 next_x[kPairs], next_y[kPairs], delta_x[kPairs], delta_y[kPairs];
+  long index[kLanes], step_x[kLanes], step_y[kLanes], max_steps[kLanes];
   int live = 0;
-  for (int l = 0; l < 2; ++l) {
+  for (int l = 0; l < kLanes; ++l) {
     const Point2 dir = dirs[l];
     const RayWalk::State w = RayWalk(start, dir, world.paddedWidth()).state();
-    next_x[l] = w.next_x;
-    next_y[l] = w.next_y;
-    delta_x[l] = w.delta_x;
-    delta_y[l] = w.delta_y;
+    const int p = l / 2, q = l % 2;
+    next_x[p][q] = w.next_x;
+    next_y[p][q] = w.next_y;
+    delta_x[p][q] = w.delta_x;
+    delta_y[p][q] = w.delta_y;
+    index[l] = first;
     step_x[l] = w.step_x;
     step_y[l] = w.step_y;
     max_steps[l] = cellsCrossed(start, start + range * dir);
@@ -108,23 +116,29 @@ void Laser::castPair(const World& world, Point2 start, const Point2* dirs,
     }
   }
   for (long k = 1; live > 0; ++k) {
-    const Long2 x = next_x < next_y;
-    const Double2 t = select(x, next_x, next_y);
-    next_x += select(x, delta_x, Double2{0.0, 0.0});
-    next_y += select(x, Double2{0.0, 0.0}, delta_y);
-    for (int l = 0; l < 2; ++l) {
-      const bool along = x[l] != 0;
-      index[l] += along ? step_x[l] : step_y[l];
-      along_x[l][k - 1] = std::uint8_t(along);  // a done lane writes on past its steps
+    Double2 t[kPairs];
+    bool stop = false;
+    for (int p = 0; p < kPairs; ++p) {
+      const Long2 x = next_x[p] < next_y[p];
+      t[p] = select(x, next_x[p], next_y[p]);
+      next_x[p] += select(x, delta_x[p], Double2{0.0, 0.0});
+      next_y[p] += select(x, Double2{0.0, 0.0}, delta_y[p]);
+      for (int q = 0; q < 2; ++q) {
+        const int l = 2 * p + q;
+        const bool along = x[q] != 0;
+        index[l] += along ? step_x[l] : step_y[l];
+        along_x[l][k - 1] = std::uint8_t(along);  // a done lane writes on past its steps
+        stop |= (blocked[index[l]] != 0) | (k == max_steps[l]);
+      }
     }
-    if (!(blocked[index[0]] | blocked[index[1]] | (k == max_steps[0]) | (k == max_steps[1])))
-      continue;
-    for (int l = 0; l < 2; ++l) {
+    if (!stop) continue;
+    for (int l = 0; l < kLanes; ++l) {
       const bool hit = blocked[index[l]] != 0;
       if (!hit && k != max_steps[l]) continue;
-      ranges_m[l] = hit ? t[l] * g.resolution() : kInf;
+      const int p = l / 2, q = l % 2;
+      ranges_m[l] = hit ? t[p][q] * g.resolution() : kInf;
       // The lane's next crossing (its state was advanced past the entry) leaves the cell.
-      if (hit) chords_m[l] = (std::min(next_x[l], next_y[l]) - t[l]) * g.resolution();
+      if (hit) chords_m[l] = (std::min(next_x[p][q], next_y[p][q]) - t[p][q]) * g.resolution();
       steps[l] = std::size_t(k);
       index[l] = first;
       step_x[l] = step_y[l] = 0;
@@ -191,18 +205,21 @@ void Laser::scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan
   std::size_t used = 0;
   const std::size_t n = out.ranges.size();
   for (std::size_t i = 0; i < n;) {
-    double r[2], chord[2] = {0.0, 0.0};
-    std::size_t steps[2];
-    std::size_t beams = 1;
-    if (i + 1 < n) {
-      // The second beam's steps go one beam's room further on, then move up behind the first's.
-      std::uint8_t* const at[2] = {tr.along_x.data() + used, tr.along_x.data() + used + per_beam};
-      castPair(world, tr.origin_grid, &dirs[i], at, steps, r, chord);
-      std::memmove(at[0] + steps[0], at[1], steps[1]);
-      beams = 2;
-    } else {
-      r[0] = castRay(world, tr.origin_grid, dirs[i], tr.along_x.data() + used, steps[0], chord[0]);
-    }
+    constexpr std::size_t kMaxBeams = 4;
+    double r[kMaxBeams], chord[kMaxBeams] = {};
+    std::size_t steps[kMaxBeams];
+    const std::size_t beams = i + 4 <= n ? 4 : (i + 2 <= n ? 2 : 1);
+    // Beam b's steps go b beams' rooms further on, then move up behind the ones before.
+    std::uint8_t* at[kMaxBeams];
+    for (std::size_t b = 0; b < beams; ++b) at[b] = tr.along_x.data() + used + b * per_beam;
+    if (beams == 4)
+      castBeams<2>(world, tr.origin_grid, &dirs[i], at, steps, r, chord);
+    else if (beams == 2)
+      castBeams<1>(world, tr.origin_grid, &dirs[i], at, steps, r, chord);
+    else
+      r[0] = castRay(world, tr.origin_grid, dirs[i], at[0], steps[0], chord[0]);
+    for (std::size_t b = 1, end = steps[0]; b < beams; end += steps[b++])
+      std::memmove(at[0] + end, at[b], steps[b]);
     for (std::size_t b = 0; b < beams; ++b, ++i) {
       tr.begin[i] = used;
       used += steps[b];

@@ -75,9 +75,11 @@ class Laser {
   /// chord_m: for a hit, how far the beam runs inside the blocked cell it enters.
   double castRay(const World& world, Point2 start, Point2 dir, std::uint8_t* along_x,
                  std::size_t& steps, double& chord_m) const;
-  /// castRay for two beams at once (dirs[0], dirs[1]), into along_x[k], steps[k], ranges_m[k].
-  void castPair(const World& world, Point2 start, const Point2* dirs, std::uint8_t* const* along_x,
-                std::size_t* steps, double* ranges_m, double* chords_m) const;
+  /// castRay for 2 kPairs beams at once (dirs[0], dirs[1], ...), into along_x[k], steps[k],
+  /// ranges_m[k], chords_m[k].
+  template <int kPairs>
+  void castBeams(const World& world, Point2 start, const Point2* dirs, std::uint8_t* const* along_x,
+                 std::size_t* steps, double* ranges_m, double* chords_m) const;
 
   /// The reading of a beam whose surface lies range_m away (+infinity: nothing within range),
   /// which it met at cos_incidence, with the sensor model applied.

@@ -220,7 +220,6 @@ Decision GvdExplorer::decide(const DecisionContext& context, Profiler* profiler)
   std::vector<HeuristicFrontier> local, global;
   {
     ScopedStage stage(profiler, "frontiers");
-    disc_counts_.nextUse();
     if (options_.sets.local_strategies) local = extractLocal(scene);
     global = extractGlobal(scene);
     memory_.stamp(local, context.time_s);
