@@ -36,10 +36,18 @@ void DiscCountCache::clear() {
   size_ = 0;
   for (std::vector<std::int32_t>& slots : block_slots_) slots.clear();
   listed_ = entry_blocks_ = 0;
-  counted_.clear();
-  counted_at_.clear();
+  ranked_.clear();
+  looked_at_.clear();
+  slot_looked_.clear();
   slot_seen_.clear();
   synced_ = false;
+}
+
+void DiscCountCache::holdSlot(std::size_t slot) {
+  if (slot < entries_.size()) return;
+  entries_.resize(slot + 1);
+  slot_looked_.resize(slot + 1, 0);
+  slot_seen_.resize(slot + 1, 0);
 }
 
 bool DiscCountCache::changedSince(const Entry& e) const {
@@ -55,11 +63,7 @@ bool DiscCountCache::bringUpToDate(const Gvd& gvd, int slot, Cell cell, double r
                                    double margin_cells) {
   if (!(gvd.geometry() == geometry_)) reset(gvd.geometry());
   const auto s = std::size_t(slot);
-  if (s >= entries_.size()) {
-    entries_.resize(s + 1);
-    counted_at_.resize(s + 1, -1);
-    slot_seen_.resize(s + 1, 0);
-  }
+  holdSlot(s);
   Entry& e = entries_[s];
   const auto key = std::int64_t(geometry_.index(cell));
   if (e.key == key && e.radius_cells == radius_cells && e.margin_cells == margin_cells &&
@@ -98,31 +102,39 @@ int DiscCountCache::count(const Gvd& gvd, int node, Cell cell, double radius_cel
   return e.unknown;
 }
 
-void DiscCountCache::setCounted(int slot, bool counted) {
-  std::int32_t& at = counted_at_[std::size_t(slot)];
-  if (counted == (at >= 0)) return;
-  if (counted) {
-    at = std::int32_t(counted_.size());
-    counted_.push_back(slot);
-    return;
-  }
-  const std::int32_t last = counted_.back();
-  counted_[std::size_t(at)] = last;
-  counted_at_[std::size_t(last)] = at;
-  counted_.pop_back();
-  at = -1;
+bool DiscCountCache::lookAgain(const Gvd& gvd, int node, double margin_cells) {
+  const auto s = std::size_t(node);
+  holdSlot(s);
+  if (!slot_looked_[s]) looked_at_.push_back(node);
+  slot_looked_[s] = 1;
+  const GvdNode& n = gvd.graph().nodes()[s];
+  if (!std::isfinite(n.radius_m)) return false;  // no disc: the extraction leaves the node out
+  return bringUpToDate(gvd, node, n.cell, n.radius_m / gvd.geometry().resolution(), margin_cells);
 }
 
-bool DiscCountCache::lookAgain(const Gvd& gvd, int node, double margin_cells) {
-  const GvdNode& n = gvd.graph().nodes()[std::size_t(node)];
-  if (!std::isfinite(n.radius_m)) {  // no disc: the extraction leaves the node out
-    if (std::size_t(node) < counted_at_.size()) setCounted(node, false);
-    return false;
+void DiscCountCache::rerank(const Gvd& gvd) {
+  const std::vector<GvdNode>& all = gvd.graph().nodes();
+  std::vector<Ranked> fresh;
+  for (const std::int32_t slot : looked_at_) {
+    const auto s = std::size_t(slot);
+    const GvdNode& n = all[s];
+    if (entries_[s].unknown > 0 && std::isfinite(n.radius_m))
+      fresh.push_back({slot, {n.radius_m, entries_[s].unknown, geometry_.index(n.cell)}});
   }
-  const bool counted =
-      bringUpToDate(gvd, node, n.cell, n.radius_m / gvd.geometry().resolution(), margin_cells);
-  setCounted(node, entries_[std::size_t(node)].unknown > 0);
-  return counted;
+  const auto before = [](const Ranked& a, const Ranked& b) { return fusedBefore(a.rank, b.rank); };
+  std::sort(fresh.begin(), fresh.end(), before);
+  reranked_.clear();
+  auto f = fresh.begin();
+  for (const Ranked& r : ranked_) {
+    const auto s = std::size_t(r.slot);
+    if (s >= all.size() || slot_looked_[s]) continue;  // gone, or ranked afresh
+    for (; f != fresh.end() && before(*f, r); ++f) reranked_.push_back(*f);
+    reranked_.push_back(r);
+  }
+  reranked_.insert(reranked_.end(), f, fresh.end());
+  ranked_.swap(reranked_);
+  for (const std::int32_t slot : looked_at_) slot_looked_[std::size_t(slot)] = 0;
+  looked_at_.clear();
 }
 
 void DiscCountCache::lookInChangedBlocks(const Gvd& gvd, double margin_cells) {
@@ -178,23 +190,23 @@ void DiscCountCache::countedNodes(const Gvd& gvd, double margin_cells, int delta
       synced_margin_cells_ != margin_cells) {
     for (const std::int32_t block : changed_blocks_) block_changed_[std::size_t(block)] = 0;
     changed_blocks_.clear();
-    for (const std::int32_t slot : counted_) counted_at_[std::size_t(slot)] = -1;
-    counted_.clear();
+    ranked_.clear();
     for (int i = 0; i < nodes; ++i) lookAgain(gvd, i, margin_cells);
   } else {
     for (std::size_t k = synced_written_; k < written.size(); ++k)
       if (written[k] < nodes) lookAgain(gvd, written[k], margin_cells);
     lookInChangedBlocks(gvd, margin_cells);
   }
+  rerank(gvd);
   synced_ = true;
   synced_generation_ = graph.generation();
   synced_written_ = written.size();
   synced_margin_cells_ = margin_cells;
   // Stale listings pile up where the map stays the same (slots that went to nodes elsewhere).
   if (listed_ > 2 * entry_blocks_ + 4096) relistAll();
-  for (const std::int32_t slot : counted_) {
-    const Entry& e = entries_[std::size_t(slot)];
-    if (slot < nodes && e.unknown > delta) out.push_back({slot, e.unknown, e.mean_m});
+  for (const Ranked& r : ranked_) {
+    const Entry& e = entries_[std::size_t(r.slot)];
+    if (e.unknown > delta) out.push_back({r.slot, e.unknown, e.mean_m});
   }
 }
 

@@ -17,7 +17,8 @@
 // The global extraction does not even look at every node (countedNodes): each block lists the
 // slots whose counts read it, so that the nodes to look at again are those the graph wrote
 // since the last extraction (GvdGraph::writtenNodes) and those listed in the blocks the map
-// changed in; the nodes whose discs hold unknown cells are kept in a set.
+// changed in; the nodes whose discs hold unknown cells are kept in Algorithm 1's order
+// (FusionRank), and the ones looked at again are sorted and merged in.
 //
 // The owner reports every change of what the Gvd reads: changed(box) after each Gvd::update
 // with that box, clear() after each Gvd::build. One cache serves one Gvd.
@@ -49,8 +50,8 @@ class DiscCountCache {
   int count(const Gvd& gvd, int node, Cell cell, double radius_cells, double margin_cells,
             Point2* mean_m);
   /// Every node of gvd's graph with a finite radius whose disc (its radius in cells, the
-  /// margin) holds more than delta unknown boundary cells, with count()'s count and mean, in no
-  /// particular order.
+  /// margin) holds more than delta unknown boundary cells, with count()'s count and mean, in
+  /// Algorithm 1's order (FusionRank).
   void countedNodes(const Gvd& gvd, double margin_cells, int delta, std::vector<Counted>& out);
   /// The slots that hold a count.
   std::size_t size() const { return size_; }
@@ -75,13 +76,17 @@ class DiscCountCache {
     }
   };
   void reset(const GridGeometry& geometry);
+  /// Makes room for slot in the per-slot arrays.
+  void holdSlot(std::size_t slot);
   bool changedSince(const Entry& e) const;
   /// Whether slot's entry holds the count of cell's disc as it is now; else counts it into the
   /// slot and lists the slot in the blocks it read. Returns whether it counted.
   bool bringUpToDate(const Gvd& gvd, int slot, Cell cell, double radius_cells, double margin_cells);
-  /// bringUpToDate for graph node `node`, and its membership of the set of nodes with counts.
+  /// bringUpToDate for graph node `node`, which joins the nodes looked at in this countedNodes.
   bool lookAgain(const Gvd& gvd, int node, double margin_cells);
-  void setCounted(int slot, bool counted);
+  /// ranked_ without the nodes looked at again (and those gone), merged with those of them
+  /// whose discs hold unknown cells.
+  void rerank(const Gvd& gvd);
   /// The blocks the map changed in since the last countedNodes: their listed slots looked at.
   void lookInChangedBlocks(const Gvd& gvd, double margin_cells);
   /// Every slot listed again in the blocks its count read, once (the lists drop what is stale).
@@ -102,9 +107,15 @@ class DiscCountCache {
   std::vector<std::int32_t> changed_blocks_;  // since the last countedNodes, each once
   std::vector<std::uint8_t> block_changed_;   // per block: in changed_blocks_
   std::vector<std::uint8_t> slot_seen_;       // per slot: scratch of lookInChangedBlocks
-  // The slots whose counts are above 0 (where in counted_, or -1), for the graph of
+  // The nodes whose discs hold unknown cells, in Algorithm 1's order, for the graph of
   // synced_generation_ as of its writtenNodes()[0, synced_written_).
-  std::vector<std::int32_t> counted_, counted_at_;
+  struct Ranked {
+    std::int32_t slot;
+    FusionRank rank;
+  };
+  std::vector<Ranked> ranked_, reranked_;
+  std::vector<std::int32_t> looked_at_;    // the slots looked at in this countedNodes, each once
+  std::vector<std::uint8_t> slot_looked_;  // per slot: in looked_at_
   bool synced_ = false;
   std::uint64_t synced_generation_ = 0;
   std::size_t synced_written_ = 0;

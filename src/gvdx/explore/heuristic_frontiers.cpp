@@ -170,20 +170,19 @@ struct Ranked {
   Point2 look_at;
 };
 
-// Algorithm 1's sort and fusion of the nodes with more than delta unknown cells. Unknown counts
-// second: equal radii are common on a GVD (a corridor of constant width), and among equal radii
-// the node seeing the most unknown cells goes first; then the cell index, so that the order is
-// the same whatever order the nodes come in.
+// Algorithm 1's sort (FusionRank) and fusion of the nodes with more than delta unknown cells.
+// Unknown counts second: equal radii are common on a GVD (a corridor of constant width), and
+// among equal radii the node seeing the most unknown cells goes first; then the cell index, so
+// that the order is the same whatever order the nodes come in.
 std::vector<HeuristicFrontier> sortAndFuse(const Gvd& gvd, std::vector<Ranked> order) {
   const auto& all = gvd.graph().nodes();
   const GridGeometry& g = gvd.geometry();
-  std::sort(order.begin(), order.end(), [&](const Ranked& a, const Ranked& b) {
-    const GvdNode& na = all[std::size_t(a.node)];
-    const GvdNode& nb = all[std::size_t(b.node)];
-    if (na.radius_m != nb.radius_m) return na.radius_m > nb.radius_m;
-    if (a.unknown != b.unknown) return a.unknown > b.unknown;
-    return g.index(na.cell) < g.index(nb.cell);
-  });
+  const auto rank = [&](const Ranked& r) {
+    const GvdNode& n = all[std::size_t(r.node)];
+    return FusionRank{n.radius_m, r.unknown, g.index(n.cell)};
+  };
+  std::sort(order.begin(), order.end(),
+            [&](const Ranked& a, const Ranked& b) { return fusedBefore(rank(a), rank(b)); });
   return fuseSorted(gvd, order);
 }
 
@@ -269,7 +268,7 @@ std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
   std::vector<Ranked> order;
   order.reserve(counted.size());
   for (const DiscCountCache::Counted& c : counted) order.push_back({c.node, c.unknown, c.mean_m});
-  return sortAndFuse(gvd, std::move(order));
+  return fuseSorted(gvd, order);  // in Algorithm 1's order already
 }
 
 }  // namespace gvdx

@@ -61,6 +61,20 @@ std::vector<Cell> boundaryUnknownCells(const Gvd& gvd, Cell cell, double radius_
 /// Whether cell is unknown and has a free 4-neighbour.
 bool isBoundaryUnknown(const Gvd& gvd, Cell cell);
 
+/// Where a node comes in Algorithm 1's order (fuseHeuristicFrontiers): radius decreasing, then
+/// unknown count decreasing, then cell index.
+struct FusionRank {
+  double radius_m;
+  int unknown;
+  std::size_t cell_index;
+  /// Whether a node ranked a is fused before one ranked b.
+  friend bool fusedBefore(const FusionRank& a, const FusionRank& b) {
+    if (a.radius_m != b.radius_m) return a.radius_m > b.radius_m;
+    if (a.unknown != b.unknown) return a.unknown > b.unknown;
+    return a.cell_index < b.cell_index;
+  }
+};
+
 /// Algorithm 1 on the given graph nodes (indices into gvd.graph().nodes()). Deterministic: equal
 /// radii (common: a corridor of constant width) are ordered by decreasing unknown count, then by
 /// cell index, so the node facing an opening, not the first one in memory, represents it. The
