@@ -92,6 +92,7 @@ void Laser::castBeams(const World& world, Point2 start, const Point2* dirs,
     return;
   }
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr long kNever = std::numeric_limits<long>::max();  // a done lane's max_steps
   Double2 next_x[kPairs], next_y[kPairs], delta_x[kPairs], delta_y[kPairs];
   long index[kLanes], step_x[kLanes], step_y[kLanes], max_steps[kLanes];
   int live = 0;
@@ -111,10 +112,13 @@ void Laser::castBeams(const World& world, Point2 start, const Point2* dirs,
     if (max_steps[l] == 0) {  // done before the first step
       ranges_m[l] = kInf;
       step_x[l] = step_y[l] = 0;
+      max_steps[l] = kNever;
     } else {
       ++live;
     }
   }
+  // The step at which the next lane runs out of range: one test a step instead of one a lane.
+  long next_end = *std::min_element(max_steps, max_steps + kLanes);
   for (long k = 1; live > 0; ++k) {
     Double2 t[kPairs];
     bool stop = false;
@@ -128,10 +132,10 @@ void Laser::castBeams(const World& world, Point2 start, const Point2* dirs,
         const bool along = x[q] != 0;
         index[l] += along ? step_x[l] : step_y[l];
         along_x[l][k - 1] = std::uint8_t(along);  // a done lane writes on past its steps
-        stop |= (blocked[index[l]] != 0) | (k == max_steps[l]);
+        stop |= blocked[index[l]] != 0;
       }
     }
-    if (!stop) continue;
+    if (!stop && k != next_end) continue;
     for (int l = 0; l < kLanes; ++l) {
       const bool hit = blocked[index[l]] != 0;
       if (!hit && k != max_steps[l]) continue;
@@ -142,9 +146,10 @@ void Laser::castBeams(const World& world, Point2 start, const Point2* dirs,
       steps[l] = std::size_t(k);
       index[l] = first;
       step_x[l] = step_y[l] = 0;
-      max_steps[l] = 0;
+      max_steps[l] = kNever;
       --live;
     }
+    next_end = *std::min_element(max_steps, max_steps + kLanes);
   }
 }
 
