@@ -2,7 +2,8 @@
 // decisions (globalHeuristicFrontiers through its DiscCountCache), after a small change of the
 // map: a 24 x 24 cell box at the border of the unknown half is revealed, then hidden again, in
 // turn. Map: a seeded room map of 2000 x 2000 cells (the 200 m office's size at 0.1 m) whose
-// right half is unknown. The map change and the GVD's update are not timed.
+// right half is unknown. The map change and the GVD's distance update are not timed; the graph's
+// update, which the extraction's first read of the graph makes, is.
 // Run: explore_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>

@@ -242,6 +242,33 @@ TEST(HeuristicFrontiers, GlobalExtractionsReadEveryFewScansStayExact) {
   EXPECT_GT(with_frontiers, 20);
 }
 
+// The cache's counts for other inputs between two global extractions (a window read with
+// another margin, a slot asked for another cell) and a negative delta leave the global
+// extraction exactly that of reading every disc.
+TEST(HeuristicFrontiers, GlobalExtractionsStayExactWhateverTheCacheWasAskedBetween) {
+  const OccupancyGrid truth = makeRoomMap(240, 160, 9);
+  ExplorationReplay replay(truth, 50, 4);
+  for (int i = 0; i < 40 && replay.step(nullptr); ++i) {
+  }
+  Gvd gvd;
+  gvd.build(replay.known());
+  DiscCountCache cache;
+  const HeuristicFrontierOptions o{4, 2.0};
+  const auto fresh = globalHeuristicFrontiers(gvd, o);
+  ASSERT_FALSE(fresh.empty());
+  expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, 0);
+  for (const HeuristicFrontier& f : fresh)  // the windows round the frontiers, margin 4
+    (void)localHeuristicFrontiers(gvd, f.position, 6.0, HeuristicFrontierOptions{4, 4.0}, cache);
+  expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, 1);
+  for (std::size_t i = 0; i < gvd.graph().nodeCount(); i += 3)  // slots asked for other cells
+    (void)cache.count(gvd, int(i), gvd.graph().nodes()[(i + 7) % gvd.graph().nodeCount()].cell, 3.0,
+                      2.0, nullptr);
+  expectSameFrontiers(globalHeuristicFrontiers(gvd, o, cache), fresh, 2);
+  const HeuristicFrontierOptions every{-1, 2.0};
+  expectSameFrontiers(globalHeuristicFrontiers(gvd, every, cache),
+                      globalHeuristicFrontiers(gvd, every), 3);
+}
+
 // A slot keeps the count of the cell it was last asked for: asked for another cell (the graph
 // gave the node's index to another node), a new radius, or a cell whose disc the map changed
 // in, it counts again, and the counts it gives are countBoundaryUnknown's all along.

@@ -96,7 +96,11 @@ bool DiscCountCache::bringUpToDate(const Gvd& gvd, int slot, Cell cell, double r
 
 int DiscCountCache::count(const Gvd& gvd, int node, Cell cell, double radius_cells,
                           double margin_cells, Point2* mean_m) {
-  bringUpToDate(gvd, node, cell, radius_cells, margin_cells);
+  if (bringUpToDate(gvd, node, cell, radius_cells, margin_cells) &&
+      !slot_looked_[std::size_t(node)]) {
+    looked_at_.push_back(node);  // the next countedNodes ranks it afresh, from its own count
+    slot_looked_[std::size_t(node)] = 1;
+  }
   const Entry& e = entries_[std::size_t(node)];
   if (mean_m && e.unknown > 0) *mean_m = e.mean_m;  // as countBoundaryUnknown: only with cells
   return e.unknown;
@@ -117,6 +121,7 @@ void DiscCountCache::rerank(const Gvd& gvd) {
   std::vector<Ranked> fresh;
   for (const std::int32_t slot : looked_at_) {
     const auto s = std::size_t(slot);
+    if (s >= all.size()) continue;  // a slot count() used, past the graph's nodes
     const GvdNode& n = all[s];
     if (entries_[s].unknown > 0 && std::isfinite(n.radius_m))
       fresh.push_back({slot, {n.radius_m, entries_[s].unknown, geometry_.index(n.cell)}});
@@ -190,9 +195,14 @@ void DiscCountCache::countedNodes(const Gvd& gvd, double margin_cells, int delta
       synced_margin_cells_ != margin_cells) {
     for (const std::int32_t block : changed_blocks_) block_changed_[std::size_t(block)] = 0;
     changed_blocks_.clear();
+    for (const std::int32_t slot : looked_at_) slot_looked_[std::size_t(slot)] = 0;
+    looked_at_.clear();
     ranked_.clear();
     for (int i = 0; i < nodes; ++i) lookAgain(gvd, i, margin_cells);
   } else {
+    // The slots count() counted again: each brought back to its node's count.
+    for (std::size_t k = 0, recounted = looked_at_.size(); k < recounted; ++k)
+      if (looked_at_[k] < nodes) lookAgain(gvd, looked_at_[k], margin_cells);
     for (std::size_t k = synced_written_; k < written.size(); ++k)
       if (written[k] < nodes) lookAgain(gvd, written[k], margin_cells);
     lookInChangedBlocks(gvd, margin_cells);

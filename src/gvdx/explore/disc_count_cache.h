@@ -50,8 +50,8 @@ class DiscCountCache {
   int count(const Gvd& gvd, int node, Cell cell, double radius_cells, double margin_cells,
             Point2* mean_m);
   /// Every node of gvd's graph with a finite radius whose disc (its radius in cells, the
-  /// margin) holds more than delta unknown boundary cells, with count()'s count and mean, in
-  /// Algorithm 1's order (FusionRank).
+  /// margin) holds more than delta (>= 0) unknown boundary cells, with count()'s count and mean,
+  /// in Algorithm 1's order (FusionRank).
   void countedNodes(const Gvd& gvd, double margin_cells, int delta, std::vector<Counted>& out);
   /// The slots that hold a count.
   std::size_t size() const { return size_; }
@@ -79,8 +79,8 @@ class DiscCountCache {
   /// Makes room for slot in the per-slot arrays.
   void holdSlot(std::size_t slot);
   bool changedSince(const Entry& e) const;
-  /// Whether slot's entry holds the count of cell's disc as it is now; else counts it into the
-  /// slot and lists the slot in the blocks it read. Returns whether it counted.
+  /// Counts cell's disc into slot unless the slot holds that count as the map is now, and lists
+  /// the slot in the blocks it read. Returns whether it counted.
   bool bringUpToDate(const Gvd& gvd, int slot, Cell cell, double radius_cells, double margin_cells);
   /// bringUpToDate for graph node `node`, which joins the nodes looked at in this countedNodes.
   bool lookAgain(const Gvd& gvd, int node, double margin_cells);
@@ -102,8 +102,8 @@ class DiscCountCache {
   // entries in all of them.
   std::vector<std::vector<std::int32_t>> block_slots_;
   std::size_t listed_ = 0;
-  std::size_t entry_blocks_ =
-      0;  // the blocks the entries read, summed: listed_ without what is stale
+  // The blocks the entries read, summed: listed_ without what is stale.
+  std::size_t entry_blocks_ = 0;
   std::vector<std::int32_t> changed_blocks_;  // since the last countedNodes, each once
   std::vector<std::uint8_t> block_changed_;   // per block: in changed_blocks_
   std::vector<std::uint8_t> slot_seen_;       // per slot: scratch of lookInChangedBlocks
@@ -114,7 +114,9 @@ class DiscCountCache {
     FusionRank rank;
   };
   std::vector<Ranked> ranked_, reranked_;
-  std::vector<std::int32_t> looked_at_;    // the slots looked at in this countedNodes, each once
+  // The slots to rank afresh at the next countedNodes, each once: those it looks at, and those
+  // count() counted again since the last (perhaps for another cell or margin).
+  std::vector<std::int32_t> looked_at_;
   std::vector<std::uint8_t> slot_looked_;  // per slot: in looked_at_
   bool synced_ = false;
   std::uint64_t synced_generation_ = 0;

@@ -263,6 +263,8 @@ std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
                                                         const HeuristicFrontierOptions& options,
                                                         DiscCountCache& cache) {
   if (gvd.empty()) return {};
+  // The cache keeps the nodes with unknown cells only: a negative delta takes the others too.
+  if (options.delta < 0) return fuse(gvd, allNodes(gvd), options, &cache);
   std::vector<DiscCountCache::Counted> counted;
   cache.countedNodes(gvd, options.disc_margin_cells, options.delta, counted);
   std::vector<Ranked> order;

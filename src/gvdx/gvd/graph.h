@@ -113,10 +113,11 @@ class GvdGraph {
   std::vector<int> nodesIn(const CellBox& box) const;
   /// For data kept by node index: every index whose node changed since generation() took its
   /// value (a node added there, or the last node moved there by a removal), in the order
-  /// written, some more than once. A node's data never changes otherwise. generation() takes a
-  /// new value, unique in the process, at each full build and whenever the list grows past
-  /// twice the node count (it starts again): a reader that finds another generation than the
-  /// one it read the list in reads every node again.
+  /// written, some more than once. A node's GvdNode fields never change otherwise (its edges
+  /// do). generation() takes a new value, unique in the process, at each full build and when
+  /// an update leaves the list longer than twice the node count + 4096 (it starts again): a
+  /// reader that finds another generation than the one it read the list in reads every node
+  /// again.
   std::span<const int> writtenNodes() const { return written_; }
   std::uint64_t generation() const { return generation_; }
 

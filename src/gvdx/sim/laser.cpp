@@ -213,12 +213,12 @@ void Laser::scan(const World& world, Pose2 pose, std::mt19937_64& rng, LaserScan
     constexpr std::size_t kMaxBeams = 4;
     double r[kMaxBeams], chord[kMaxBeams] = {};
     std::size_t steps[kMaxBeams];
-    const std::size_t beams = i + 4 <= n ? 4 : (i + 2 <= n ? 2 : 1);
+    const std::size_t beams = i + kMaxBeams <= n ? kMaxBeams : (i + 2 <= n ? 2 : 1);
     // Beam b's steps go b beams' rooms further on, then move up behind the ones before.
     std::uint8_t* at[kMaxBeams];
     for (std::size_t b = 0; b < beams; ++b) at[b] = tr.along_x.data() + used + b * per_beam;
-    if (beams == 4)
-      castBeams<2>(world, tr.origin_grid, &dirs[i], at, steps, r, chord);
+    if (beams == kMaxBeams)
+      castBeams<kMaxBeams / 2>(world, tr.origin_grid, &dirs[i], at, steps, r, chord);
     else if (beams == 2)
       castBeams<1>(world, tr.origin_grid, &dirs[i], at, steps, r, chord);
     else
