@@ -242,16 +242,24 @@ TEST(HeuristicFrontiers, GlobalExtractionsReadEveryFewScansStayExact) {
   EXPECT_GT(with_frontiers, 20);
 }
 
+// A room map's exploration replayed for 40 scans, and the Gvd of what they saw.
+struct RoomsAfter40Scans {
+  OccupancyGrid truth = makeRoomMap(240, 160, 9);
+  ExplorationReplay replay{truth, 50, 4};
+  Gvd gvd;
+  RoomsAfter40Scans() {
+    for (int i = 0; i < 40 && replay.step(nullptr); ++i) {
+    }
+    gvd.build(replay.known());
+  }
+};
+
 // The cache's counts for other inputs between two global extractions (a window read with
 // another margin, a slot asked for another cell) and a negative delta leave the global
 // extraction exactly that of reading every disc.
 TEST(HeuristicFrontiers, GlobalExtractionsStayExactWhateverTheCacheWasAskedBetween) {
-  const OccupancyGrid truth = makeRoomMap(240, 160, 9);
-  ExplorationReplay replay(truth, 50, 4);
-  for (int i = 0; i < 40 && replay.step(nullptr); ++i) {
-  }
-  Gvd gvd;
-  gvd.build(replay.known());
+  RoomsAfter40Scans scene;
+  const Gvd& gvd = scene.gvd;
   DiscCountCache cache;
   const HeuristicFrontierOptions o{4, 2.0};
   const auto fresh = globalHeuristicFrontiers(gvd, o);
@@ -273,12 +281,9 @@ TEST(HeuristicFrontiers, GlobalExtractionsStayExactWhateverTheCacheWasAskedBetwe
 // gave the node's index to another node), a new radius, or a cell whose disc the map changed
 // in, it counts again, and the counts it gives are countBoundaryUnknown's all along.
 TEST(HeuristicFrontiers, DiscCountCacheCountsStayExactWhenItsSlotsChangeHands) {
-  const OccupancyGrid truth = makeRoomMap(240, 160, 9);
-  ExplorationReplay replay(truth, 50, 4);
-  for (int i = 0; i < 40 && replay.step(nullptr); ++i) {
-  }
-  Gvd gvd;
-  gvd.build(replay.known());
+  RoomsAfter40Scans scene;
+  Gvd& gvd = scene.gvd;
+  ExplorationReplay& replay = scene.replay;
   std::vector<Cell> cells;
   for (int y = 2; y < 158; y += 2)
     for (int x = 2; x < 238; x += 2) cells.push_back({x, y});
