@@ -40,7 +40,7 @@ void DiscCountCache::clear() {
   looked_at_.clear();
   slot_looked_.clear();
   slot_seen_.clear();
-  synced_ = false;
+  synced_generation_ = 0;
 }
 
 void DiscCountCache::holdSlot(std::size_t slot) {
@@ -61,7 +61,6 @@ bool DiscCountCache::changedSince(const Entry& e) const {
 
 bool DiscCountCache::bringUpToDate(const Gvd& gvd, int slot, Cell cell, double radius_cells,
                                    double margin_cells) {
-  if (!(gvd.geometry() == geometry_)) reset(gvd.geometry());
   const auto s = std::size_t(slot);
   holdSlot(s);
   Entry& e = entries_[s];
@@ -86,9 +85,7 @@ bool DiscCountCache::bringUpToDate(const Gvd& gvd, int slot, Cell cell, double r
   e.mean_m = {};
   e.unknown = countBoundaryUnknown(gvd, cell, radius_cells, margin_cells, &e.mean_m);
   e.revision = revision_;
-  for (int by = e.block_y0; by <= e.block_y1; ++by)
-    for (int bx = e.block_x0; bx <= e.block_x1; ++bx)
-      block_slots_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)].push_back(slot);
+  forEachBlockOf(e, [&](std::size_t b) { block_slots_[b].push_back(slot); });
   listed_ += e.blocks();
   entry_blocks_ += e.blocks();
   return true;
@@ -96,6 +93,7 @@ bool DiscCountCache::bringUpToDate(const Gvd& gvd, int slot, Cell cell, double r
 
 int DiscCountCache::count(const Gvd& gvd, int node, Cell cell, double radius_cells,
                           double margin_cells, Point2* mean_m) {
+  if (!(gvd.geometry() == geometry_)) reset(gvd.geometry());
   if (bringUpToDate(gvd, node, cell, radius_cells, margin_cells) &&
       !slot_looked_[std::size_t(node)]) {
     looked_at_.push_back(node);  // the next countedNodes ranks it afresh, from its own count
@@ -118,7 +116,8 @@ bool DiscCountCache::lookAgain(const Gvd& gvd, int node, double margin_cells) {
 
 void DiscCountCache::rerank(const Gvd& gvd) {
   const std::vector<GvdNode>& all = gvd.graph().nodes();
-  std::vector<Ranked> fresh;
+  std::vector<Ranked>& fresh = fresh_;
+  fresh.clear();
   for (const std::int32_t slot : looked_at_) {
     const auto s = std::size_t(slot);
     if (s >= all.size()) continue;  // a slot count() used, past the graph's nodes
@@ -144,7 +143,7 @@ void DiscCountCache::rerank(const Gvd& gvd) {
 
 void DiscCountCache::lookInChangedBlocks(const Gvd& gvd, double margin_cells) {
   const auto nodes = std::int32_t(gvd.graph().nodeCount());
-  std::vector<std::int32_t> slots;
+  std::vector<std::int32_t>& slots = block_scratch_;
   for (const std::int32_t block : changed_blocks_) {
     const auto b = std::size_t(block);
     block_changed_[b] = 0;
@@ -175,12 +174,8 @@ void DiscCountCache::relistAll() {
   for (std::size_t s = 0; s < entries_.size(); ++s) {
     const Entry& e = entries_[s];
     if (e.key < 0) continue;
-    for (int by = e.block_y0; by <= e.block_y1; ++by)
-      for (int bx = e.block_x0; bx <= e.block_x1; ++bx) {
-        block_slots_[std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx)].push_back(
-            std::int32_t(s));
-        ++listed_;
-      }
+    forEachBlockOf(e, [&](std::size_t b) { block_slots_[b].push_back(std::int32_t(s)); });
+    listed_ += e.blocks();
   }
 }
 
@@ -191,8 +186,7 @@ void DiscCountCache::countedNodes(const Gvd& gvd, double margin_cells, int delta
   const GvdGraph& graph = gvd.graph();
   const auto nodes = int(graph.nodeCount());
   const std::span<const int> written = graph.writtenNodes();
-  if (!synced_ || synced_generation_ != graph.generation() ||
-      synced_margin_cells_ != margin_cells) {
+  if (synced_generation_ != graph.generation() || synced_margin_cells_ != margin_cells) {
     for (const std::int32_t block : changed_blocks_) block_changed_[std::size_t(block)] = 0;
     changed_blocks_.clear();
     for (const std::int32_t slot : looked_at_) slot_looked_[std::size_t(slot)] = 0;
@@ -208,7 +202,6 @@ void DiscCountCache::countedNodes(const Gvd& gvd, double margin_cells, int delta
     lookInChangedBlocks(gvd, margin_cells);
   }
   rerank(gvd);
-  synced_ = true;
   synced_generation_ = graph.generation();
   synced_written_ = written.size();
   synced_margin_cells_ = margin_cells;

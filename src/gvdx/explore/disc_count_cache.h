@@ -34,11 +34,12 @@ class DiscCountCache {
  public:
   static constexpr int kBlockCells = 16;
 
-  /// A node whose disc holds unknown boundary cells, with their number and mean.
+  /// A node whose disc holds unknown boundary cells, with their number and mean (where the
+  /// node looks): what Algorithm 1 sorts and fuses.
   struct Counted {
     int node;
     int unknown;
-    Point2 mean_m;
+    Point2 look_at;
   };
 
   /// The Gvd was updated with the cells of box (the map may differ only there).
@@ -79,8 +80,16 @@ class DiscCountCache {
   /// Makes room for slot in the per-slot arrays.
   void holdSlot(std::size_t slot);
   bool changedSince(const Entry& e) const;
+  /// fn(block index) for each block e read.
+  template <class Fn>
+  void forEachBlockOf(const Entry& e, Fn&& fn) const {
+    for (int by = e.block_y0; by <= e.block_y1; ++by)
+      for (int bx = e.block_x0; bx <= e.block_x1; ++bx)
+        fn(std::size_t(by) * std::size_t(block_columns_) + std::size_t(bx));
+  }
   /// Counts cell's disc into slot unless the slot holds that count as the map is now, and lists
-  /// the slot in the blocks it read. Returns whether it counted.
+  /// the slot in the blocks it read. Returns whether it counted. The cache is of gvd's geometry
+  /// (count() and countedNodes() see to it once per call).
   bool bringUpToDate(const Gvd& gvd, int slot, Cell cell, double radius_cells, double margin_cells);
   /// bringUpToDate for graph node `node`, which joins the nodes looked at in this countedNodes.
   bool lookAgain(const Gvd& gvd, int node, double margin_cells);
@@ -113,13 +122,13 @@ class DiscCountCache {
     std::int32_t slot;
     FusionRank rank;
   };
-  std::vector<Ranked> ranked_, reranked_;
+  std::vector<Ranked> ranked_, reranked_, fresh_;  // fresh_: rerank()'s scratch
+  std::vector<std::int32_t> block_scratch_;        // lookInChangedBlocks()'s
   // The slots to rank afresh at the next countedNodes, each once: those it looks at, and those
   // count() counted again since the last (perhaps for another cell or margin).
   std::vector<std::int32_t> looked_at_;
   std::vector<std::uint8_t> slot_looked_;  // per slot: in looked_at_
-  bool synced_ = false;
-  std::uint64_t synced_generation_ = 0;
+  std::uint64_t synced_generation_ = 0;    // 0: no countedNodes since the last clear()
   std::size_t synced_written_ = 0;
   double synced_margin_cells_ = 0.0;
 };

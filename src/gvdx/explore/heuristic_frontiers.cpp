@@ -164,25 +164,21 @@ std::vector<HeuristicFrontier> fuseSorted(const Gvd& gvd, const std::vector<Entr
 }
 
 // A node of Algorithm 1's sort: its count of unknown cells and where they lie.
-struct Ranked {
-  int node;
-  int unknown;
-  Point2 look_at;
-};
+using Counted = DiscCountCache::Counted;
 
 // Algorithm 1's sort (FusionRank) and fusion of the nodes with more than delta unknown cells.
 // Unknown counts second: equal radii are common on a GVD (a corridor of constant width), and
 // among equal radii the node seeing the most unknown cells goes first; then the cell index, so
 // that the order is the same whatever order the nodes come in.
-std::vector<HeuristicFrontier> sortAndFuse(const Gvd& gvd, std::vector<Ranked> order) {
+std::vector<HeuristicFrontier> sortAndFuse(const Gvd& gvd, std::vector<Counted> order) {
   const auto& all = gvd.graph().nodes();
   const GridGeometry& g = gvd.geometry();
-  const auto rank = [&](const Ranked& r) {
+  const auto rank = [&](const Counted& r) {
     const GvdNode& n = all[std::size_t(r.node)];
     return FusionRank{n.radius_m, r.unknown, g.index(n.cell)};
   };
   std::sort(order.begin(), order.end(),
-            [&](const Ranked& a, const Ranked& b) { return fusedBefore(rank(a), rank(b)); });
+            [&](const Counted& a, const Counted& b) { return fusedBefore(rank(a), rank(b)); });
   return fuseSorted(gvd, order);
 }
 
@@ -194,11 +190,11 @@ std::vector<HeuristicFrontier> fuse(const Gvd& gvd, const std::vector<int>& node
   if (gvd.empty() || nodes.empty()) return {};
   const auto& all = gvd.graph().nodes();
   const double res = gvd.geometry().resolution();
-  std::vector<Ranked> order;
+  std::vector<Counted> order;
   for (const int i : nodes) {
     const GvdNode& n = all[std::size_t(i)];
     if (!std::isfinite(n.radius_m)) continue;
-    Ranked e{i, 0, n.position};
+    Counted e{i, 0, n.position};
     const double radius_cells = n.radius_m / res;
     e.unknown =
         cache ? cache->count(gvd, i, n.cell, radius_cells, options.disc_margin_cells, &e.look_at)
@@ -265,12 +261,9 @@ std::vector<HeuristicFrontier> globalHeuristicFrontiers(const Gvd& gvd,
   if (gvd.empty()) return {};
   // The cache keeps the nodes with unknown cells only: a negative delta takes the others too.
   if (options.delta < 0) return fuse(gvd, allNodes(gvd), options, &cache);
-  std::vector<DiscCountCache::Counted> counted;
+  std::vector<Counted> counted;
   cache.countedNodes(gvd, options.disc_margin_cells, options.delta, counted);
-  std::vector<Ranked> order;
-  order.reserve(counted.size());
-  for (const DiscCountCache::Counted& c : counted) order.push_back({c.node, c.unknown, c.mean_m});
-  return fuseSorted(gvd, order);  // in Algorithm 1's order already
+  return fuseSorted(gvd, counted);  // in Algorithm 1's order already
 }
 
 }  // namespace gvdx
